@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(strm VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Closed-loop global motion planning for learned tasks: a benchmark and ablation framework")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(STRM_WERROR "Treat warnings as errors" OFF)
+option(STRM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(STRM_BUILD_BENCH "Build the Google Benchmark microbenchmarks" ON)
+set(STRM_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
+
+include(cmake/dependencies.cmake)
+
+add_library(strm_options INTERFACE)
+target_compile_options(strm_options INTERFACE -Wall -Wextra -Wpedantic -Wno-deprecated-declarations)
+target_include_directories(strm_options INTERFACE ${PROJECT_SOURCE_DIR})
+if(STRM_WERROR)
+  target_compile_options(strm_options INTERFACE -Werror)
+endif()
+if(STRM_SANITIZE)
+  target_compile_options(strm_options INTERFACE -fsanitize=${STRM_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(strm_options INTERFACE -fsanitize=${STRM_SANITIZE})
+endif()
+
+add_subdirectory(core)
+add_subdirectory(variants)
+add_subdirectory(environments)
+add_subdirectory(experiments)
+
+if(STRM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,43 @@
+#pragma once
+// The robot-and-world interface that the planner sees. Robots implement it in environments/;
+// nothing in core/ knows a specific robot.
+#include "core/types.hpp"
+
+namespace strm::core {
+
+/// A configuration space with bounds, a task point p(q) and (static) obstacles.
+///
+/// Distances are Euclidean in configuration space and motions are straight segments, as in the
+/// paper's roadmap (§IV-A). Implementations must be safe to call concurrently from several
+/// threads for const methods.
+class Environment {
+ public:
+  virtual ~Environment() = default;
+
+  /// Configuration dimension d.
+  virtual int dim() const = 0;
+  /// Lower and upper configuration bounds (size d each).
+  virtual const Vec& lowerBounds() const = 0;
+  virtual const Vec& upperBounds() const = 0;
+
+  /// Dimension k of the task point p(q) (2 for a planar point, 3 for a tool tip).
+  virtual int pointDim() const = 0;
+  /// p(q): the task point whose position relative to the landmarks enters the features (DESIGN §3).
+  virtual Vec taskPoint(const Vec& q) const = 0;
+
+  /// True when q is inside the bounds and collision-free.
+  virtual bool isStateValid(const Vec& q) const = 0;
+  /// True when the straight motion a -> b is valid: checked exactly where the robot allows it,
+  /// otherwise at motionResolution() in configuration-space distance. Both ends must be valid.
+  virtual bool isMotionValid(const Vec& a, const Vec& b) const = 0;
+  /// Configuration-space step used by discretised motion checks.
+  virtual double motionResolution() const = 0;
+
+  /// Time (s) the robot needs to move straight from a to b at its velocity limits.
+  virtual double travelTime(const Vec& a, const Vec& b) const = 0;
+
+  /// Euclidean distance in configuration space.
+  static double distance(const Vec& a, const Vec& b) { return (a - b).norm(); }
+};
+
+}  // namespace strm::core

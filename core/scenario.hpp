@@ -1,0 +1,61 @@
+#pragma once
+// A test case as the closed-loop simulator sees it (DESIGN §7): the true world, the start, the
+// scripted landmark motion and the success checker. Environments implement it per family;
+// a scenario is a pure function of (seed, parameters) and one object serves one trial.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/environment.hpp"
+#include "core/types.hpp"
+
+namespace strm::core {
+
+/// The executed motion of a trial, sampled densely enough for a checker (the executor records a
+/// sample at least every `Scenario::traceResolution()` of configuration-space distance).
+struct ExecutedTrace {
+  std::vector<double> time;         ///< simulated seconds
+  std::vector<Vec> q;               ///< configuration at each sample
+  std::vector<int> step;            ///< task progress s at each sample (0 .. S-1)
+  std::vector<Landmarks> landmarks;  ///< true landmark positions at each sample
+  int states = 0;                   ///< S of the task model
+  bool reached_end = false;         ///< the plan's last point was reached at step S-1
+};
+
+/// A checker's judgement: success, or the first reason it failed (a short kebab-case word such as
+/// "collision", "entered-beacon", "no-loop", "missed-goal", then details after ": ").
+struct Verdict {
+  bool success = false;
+  std::string reason;  ///< empty on success
+};
+
+class Scenario {
+ public:
+  virtual ~Scenario() = default;
+
+  /// Family name ("nav2d", "baxter") and seed the case was generated from.
+  virtual std::string family() const = 0;
+  virtual long seed() const = 0;
+
+  /// The true world: robot, bounds and static obstacles. The planner's 'checked' collision
+  /// variant plans in it; the 'ignored' variant wraps it and skips obstacles.
+  virtual const Environment& environment() const = 0;
+  /// Start configuration (valid in environment()).
+  virtual Vec start() const = 0;
+
+  /// Landmark positions now (what the sensor reports), k x L.
+  virtual Landmarks landmarks() const = 0;
+  /// Told after every executed step where the robot is (q, task step s of `states`, simulated
+  /// time); the scenario moves its landmarks when its scripted trigger fires (e.g. nav2d: the
+  /// beacon jumps when s reaches a quarter of the task).
+  virtual void advance(const Vec& q, int step, int states, double time) = 0;
+  /// True once the scripted landmark move has happened.
+  virtual bool landmarksMoved() const = 0;
+
+  /// Judges a whole executed trial.
+  virtual Verdict judge(const ExecutedTrace& trace) const = 0;
+  /// Largest configuration-space gap between trace samples the checker needs.
+  virtual double traceResolution() const = 0;
+};
+
+}  // namespace strm::core

@@ -1,0 +1,255 @@
+#include "core/task_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "core/json_io.hpp"
+
+namespace strm::core {
+
+using json_io::Json;
+
+TaskModel::TaskModel(FeatureSpec features, std::vector<Vec> means, std::vector<Mat> covariances,
+                     std::vector<double> stay, std::vector<double> spatial_weight)
+    : features_(std::move(features)),
+      means_(std::move(means)),
+      covs_(std::move(covariances)),
+      stay_(std::move(stay)),
+      spatial_weight_(std::move(spatial_weight)) {
+  const std::size_t S = means_.size();
+  if (S < 2) throw InputError("task model: needs at least two states");
+  if (covs_.size() != S || stay_.size() != S || spatial_weight_.size() != S)
+    throw InputError("task model: means, covariances, stay and spatial_weight differ in length");
+  const int n = features_.dim();
+  k_min_ = std::numeric_limits<double>::infinity();
+  for (std::size_t s = 0; s < S; ++s) {
+    const std::string at = "task model: state " + std::to_string(s);
+    if (means_[s].size() != n || covs_[s].rows() != n || covs_[s].cols() != n)
+      throw InputError(at + ": mean or covariance has the wrong dimension");
+    if (!means_[s].allFinite() || !covs_[s].allFinite())
+      throw InputError(at + ": non-finite parameter");
+    if (!(stay_[s] > 0.0 && stay_[s] < 1.0)) throw InputError(at + ": stay must be in (0, 1)");
+    if (!(spatial_weight_[s] > 0.0 && std::isfinite(spatial_weight_[s])))
+      throw InputError(at + ": spatial_weight must be positive");
+    if ((covs_[s] - covs_[s].transpose()).cwiseAbs().maxCoeff() >
+        1e-9 * (1.0 + covs_[s].cwiseAbs().maxCoeff()))
+      throw InputError(at + ": covariance is not symmetric");
+    Eigen::LLT<Mat> llt(covs_[s]);
+    if (llt.info() != Eigen::Success) throw InputError(at + ": covariance is not positive definite");
+    Mat L = llt.matrixL();
+    chol_l_.push_back(L);
+    precision_.push_back(llt.solve(Mat::Identity(n, n)));
+    log_det_.push_back(2.0 * L.diagonal().array().log().sum());
+    k_min_ = std::min(k_min_, 0.5 * log_det_.back());
+    stay_cost_.push_back(-std::log(stay_[s]));
+    advance_cost_.push_back(-std::log1p(-stay_[s]));
+  }
+}
+
+double TaskModel::mahalanobis2(int s, const Vec& phi) const {
+  const Vec z = chol_l_[s].triangularView<Eigen::Lower>().solve(phi - means_[s]);
+  return z.squaredNorm();
+}
+
+double TaskModel::logLikelihood(int s, const Vec& phi) const {
+  return -0.5 * (mahalanobis2(s, phi) + log_det_[s] + featureDim() * std::log(2.0 * std::numbers::pi));
+}
+
+std::string TaskModel::toJson() const {
+  Json j;
+  j["format"] = "strm-task-model";
+  j["version"] = 1;
+  j["config_dim"] = features_.config_dim;
+  j["point_dim"] = features_.point_dim;
+  j["features"] = {{"config", features_.use_config}, {"landmarks", features_.landmarks}};
+  Json states = Json::array();
+  for (int s = 0; s < this->states(); ++s)
+    states.push_back({{"mean", json_io::toJson(means_[s])},
+                      {"covariance", json_io::rowsToJson(covs_[s])},
+                      {"stay", stay_[s]},
+                      {"spatial_weight", spatial_weight_[s]}});
+  j["states"] = std::move(states);
+  return j.dump(1);
+}
+
+TaskModel TaskModel::fromJson(const std::string& text, const std::string& where) {
+  using namespace json_io;
+  const Json j = parse(text, where);
+  const Json& fmt = field(j, "format", where);
+  if (!fmt.is_string() || fmt.get<std::string>() != "strm-task-model")
+    throw InputError(where + ": field 'format' must be \"strm-task-model\"");
+  if (integer(field(j, "version", where), where + ": version") != 1)
+    throw InputError(where + ": unsupported version (this build reads version 1)");
+  FeatureSpec f;
+  f.config_dim = integer(field(j, "config_dim", where), where + ": config_dim");
+  f.point_dim = integer(field(j, "point_dim", where), where + ": point_dim");
+  const Json& feats = field(j, "features", where);
+  const Json& use_config = field(feats, "config", where + ": features");
+  if (!use_config.is_boolean()) throw InputError(where + ": features.config must be true or false");
+  f.use_config = use_config.get<bool>();
+  const Json& lms = field(feats, "landmarks", where + ": features");
+  if (!lms.is_array()) throw InputError(where + ": features.landmarks must be an array");
+  for (std::size_t i = 0; i < lms.size(); ++i)
+    f.landmarks.push_back(integer(lms[i], where + ": features.landmarks[" + std::to_string(i) + "]"));
+  f.validate(where + ": features");
+  const int n = f.dim();
+  const Json& states = field(j, "states", where);
+  if (!states.is_array()) throw InputError(where + ": states must be an array");
+  std::vector<Vec> means;
+  std::vector<Mat> covs;
+  std::vector<double> stay, weight;
+  for (std::size_t s = 0; s < states.size(); ++s) {
+    const std::string at = where + ": states[" + std::to_string(s) + "]";
+    means.push_back(vector(field(states[s], "mean", at), at + ".mean", n));
+    covs.push_back(matrix(field(states[s], "covariance", at), at + ".covariance", n, n));
+    stay.push_back(number(field(states[s], "stay", at), at + ".stay"));
+    weight.push_back(number(field(states[s], "spatial_weight", at), at + ".spatial_weight"));
+  }
+  try {
+    return TaskModel(f, std::move(means), std::move(covs), std::move(stay), std::move(weight));
+  } catch (const InputError& e) {
+    throw InputError(where + ": " + e.what());
+  }
+}
+
+void TaskModel::save(const std::string& path) const { json_io::writeFile(path, toJson()); }
+
+TaskModel TaskModel::load(const std::string& path) {
+  return fromJson(json_io::readFile(path), path);
+}
+
+std::vector<int> viterbiLeftToRight(const Mat& log_emission, const std::vector<double>& log_stay,
+                                    const std::vector<double>& log_advance, double* score) {
+  const int S = static_cast<int>(log_emission.rows());
+  const int T = static_cast<int>(log_emission.cols());
+  if (T < S) throw InputError("viterbi: fewer frames than states");
+  constexpr double kNegInf = -std::numeric_limits<double>::infinity();
+  // delta(s, t): best log-probability of frames 0..t ending in state s. Only states
+  // max(0, S-T+t) <= s <= min(t, S-1) can still reach S-1 at T-1.
+  Mat delta = Mat::Constant(S, T, kNegInf);
+  Eigen::MatrixXi came_by_advance = Eigen::MatrixXi::Zero(S, T);
+  delta(0, 0) = log_emission(0, 0);
+  for (int t = 1; t < T; ++t) {
+    const int lo = std::max(0, S - T + t), hi = std::min(t, S - 1);
+    for (int s = lo; s <= hi; ++s) {
+      const double stay = delta(s, t - 1) + log_stay[s];
+      const double adv = s > 0 ? delta(s - 1, t - 1) + log_advance[s - 1] : kNegInf;
+      came_by_advance(s, t) = adv > stay ? 1 : 0;
+      delta(s, t) = std::max(stay, adv) + log_emission(s, t);
+    }
+  }
+  std::vector<int> path(T);
+  int s = S - 1;
+  for (int t = T - 1; t >= 0; --t) {
+    path[t] = s;
+    if (t > 0 && came_by_advance(s, t)) --s;
+  }
+  if (score) *score = delta(S - 1, T - 1);
+  return path;
+}
+
+namespace {
+
+struct Estimate {
+  std::vector<Vec> means;
+  std::vector<Mat> covs;
+  std::vector<double> stay, durations;
+};
+
+Estimate estimate(const std::vector<Mat>& feats, const std::vector<std::vector<int>>& seg, int S,
+                  const LearnSettings& settings) {
+  const int n = static_cast<int>(feats[0].rows());
+  Estimate e;
+  e.means.assign(S, Vec::Zero(n));
+  e.covs.assign(S, Mat::Zero(n, n));
+  std::vector<double> count(S, 0.0);
+  for (std::size_t i = 0; i < feats.size(); ++i)
+    for (int t = 0; t < feats[i].cols(); ++t) {
+      e.means[seg[i][t]] += feats[i].col(t);
+      count[seg[i][t]] += 1.0;
+    }
+  for (int s = 0; s < S; ++s) e.means[s] /= count[s];
+  for (std::size_t i = 0; i < feats.size(); ++i)
+    for (int t = 0; t < feats[i].cols(); ++t) {
+      const Vec r = feats[i].col(t) - e.means[seg[i][t]];
+      e.covs[seg[i][t]].noalias() += r * r.transpose();
+    }
+  const double demos = static_cast<double>(feats.size());
+  for (int s = 0; s < S; ++s) {
+    e.covs[s] /= count[s];
+    e.covs[s].diagonal().array() += settings.shrinkage;
+    e.covs[s] = 0.5 * (e.covs[s] + e.covs[s].transpose());
+    const double duration = count[s] / demos;
+    e.durations.push_back(duration);
+    e.stay.push_back(std::clamp(1.0 - 1.0 / duration, settings.min_stay, settings.max_stay));
+  }
+  return e;
+}
+
+}  // namespace
+
+TaskModel learnTaskModel(const DemoSet& demos, const LearnSettings& settings, LearnReport* report) {
+  if (settings.states < 2) throw InputError("learn: states must be at least 2");
+  if (!(settings.shrinkage > 0.0) || !std::isfinite(settings.shrinkage))
+    throw InputError("learn: shrinkage must be a positive number");
+  if (settings.max_iterations < 1) throw InputError("learn: max_iterations must be at least 1");
+  if (!(settings.min_stay > 0.0 && settings.min_stay <= settings.max_stay && settings.max_stay < 1.0))
+    throw InputError("learn: need 0 < min_stay <= max_stay < 1");
+  demos.validate("demonstrations", settings.states);
+  const int S = settings.states;
+
+  std::vector<Mat> feats;
+  std::vector<std::vector<int>> seg;
+  double total_length = 0.0;
+  for (std::size_t i = 0; i < demos.demos.size(); ++i) {
+    feats.push_back(demos.featureMatrix(i));
+    const Mat& q = demos.demos[i].configurations;
+    const int T = demos.demos[i].frames();
+    for (int t = 0; t + 1 < T; ++t) total_length += (q.col(t + 1) - q.col(t)).norm();
+    std::vector<int> s(T);
+    for (int t = 0; t < T; ++t) s[t] = static_cast<int>((static_cast<long>(t) * S) / T);
+    seg.push_back(std::move(s));
+  }
+  const double mean_length = total_length / static_cast<double>(demos.demos.size());
+  const double w = mean_length > 0.0 ? S / mean_length : 1.0;
+
+  LearnReport local;
+  LearnReport& rep = report ? *report : local;
+  rep = LearnReport{};
+  Estimate est;
+  for (int iter = 1; iter <= settings.max_iterations; ++iter) {
+    est = estimate(feats, seg, S, settings);
+    TaskModel model(demos.features, est.means, est.covs, est.stay, std::vector<double>(S, w));
+    std::vector<double> log_stay(S), log_adv(S);
+    for (int s = 0; s < S; ++s) {
+      log_stay[s] = std::log(est.stay[s]);
+      log_adv[s] = std::log1p(-est.stay[s]);
+    }
+    bool changed = false;
+    double ll = 0.0;
+    for (std::size_t i = 0; i < feats.size(); ++i) {
+      Mat log_em(S, feats[i].cols());
+      for (int t = 0; t < feats[i].cols(); ++t)
+        for (int s = 0; s < S; ++s) log_em(s, t) = model.logLikelihood(s, feats[i].col(t));
+      double score = 0.0;
+      std::vector<int> next = viterbiLeftToRight(log_em, log_stay, log_adv, &score);
+      ll += score;
+      if (next != seg[i]) changed = true;
+      seg[i] = std::move(next);
+    }
+    rep.iterations = iter;
+    rep.log_likelihood = ll;
+    if (!changed) {
+      rep.converged = true;
+      break;
+    }
+  }
+  est = estimate(feats, seg, S, settings);
+  rep.segmentation = seg;
+  rep.mean_durations = est.durations;
+  return TaskModel(demos.features, est.means, est.covs, est.stay, std::vector<double>(S, w));
+}
+
+}  // namespace strm::core

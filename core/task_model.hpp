@@ -1,0 +1,111 @@
+#pragma once
+// The learned task model: a left-to-right HMM of Gaussians over motion features (paper §III-B,
+// DESIGN §3), and its cost c_s.
+#include <Eigen/Cholesky>
+#include <string>
+#include <vector>
+
+#include "core/demonstration.hpp"
+#include "core/features.hpp"
+#include "core/types.hpp"
+
+namespace strm::core {
+
+/// A left-to-right HMM with S states ("time steps"). State s emits features from N(mu_s, Sigma_s)
+/// and moves only s -> s (probability a_ss) or s -> s+1 (1 - a_ss).
+///
+/// Cost of a product state (q, s) (DESIGN §3):
+///   c_s(phi) = 0.5 (phi - mu_s)^T Sigma_s^-1 (phi - mu_s) + 0.5 log det Sigma_s - k_min,
+/// with k_min = min_s 0.5 log det Sigma_s, so every cost is >= 0; a path from step 0 to S-1
+/// crosses exactly S-1 temporal edges, so the shift changes no optimum.
+class TaskModel {
+ public:
+  TaskModel() = default;
+  /// Builds a model from its parameters; covariances must be symmetric positive definite,
+  /// 0 < stay < 1. `spatial_weight` is w_s of the spatial edge cost (> 0). Throws InputError.
+  TaskModel(FeatureSpec features, std::vector<Vec> means, std::vector<Mat> covariances,
+            std::vector<double> stay, std::vector<double> spatial_weight);
+
+  int states() const { return static_cast<int>(means_.size()); }
+  int featureDim() const { return features_.dim(); }
+  const FeatureSpec& features() const { return features_; }
+
+  const Vec& mean(int s) const { return means_[s]; }
+  const Mat& covariance(int s) const { return covs_[s]; }
+  /// Lower Cholesky factor L_s of Sigma_s (Sigma_s = L_s L_s^T), computed once.
+  const Mat& choleskyL(int s) const { return chol_l_[s]; }
+  /// Sigma_s^-1, computed once.
+  const Mat& precision(int s) const { return precision_[s]; }
+  double logDet(int s) const { return log_det_[s]; }
+  /// k_min = min over states of 0.5 log det Sigma_s.
+  double kMin() const { return k_min_; }
+  /// a_ss, the probability of staying in state s.
+  double stayProbability(int s) const { return stay_[s]; }
+  /// -log a_ss: the constant part of every spatial edge at step s.
+  double stayCost(int s) const { return stay_cost_[s]; }
+  /// -log a_{s,s+1}: the constant part of the temporal edge s -> s+1.
+  double advanceCost(int s) const { return advance_cost_[s]; }
+  /// w_s: weight of the line integral in the spatial edge cost at step s (1 / length).
+  double spatialWeight(int s) const { return spatial_weight_[s]; }
+  /// Expected number of frames spent in state s: 1 / (1 - a_ss).
+  double expectedDuration(int s) const { return 1.0 / (1.0 - stay_[s]); }
+
+  /// Squared Mahalanobis distance (phi - mu_s)^T Sigma_s^-1 (phi - mu_s).
+  double mahalanobis2(int s, const Vec& phi) const;
+  /// c_s(phi) >= 0 as above.
+  double stateCost(int s, const Vec& phi) const {
+    return 0.5 * mahalanobis2(s, phi) + 0.5 * log_det_[s] - k_min_;
+  }
+  /// log N(phi; mu_s, Sigma_s), the emission log-likelihood used by Viterbi.
+  double logLikelihood(int s, const Vec& phi) const;
+
+  /// JSON (`"format": "strm-task-model"`, `"version": 1`): features as in the demonstrations file,
+  /// and "states": [{"mean", "covariance" (rows), "stay", "spatial_weight"}].
+  std::string toJson() const;
+  static TaskModel fromJson(const std::string& text, const std::string& where);
+  void save(const std::string& path) const;
+  static TaskModel load(const std::string& path);
+
+ private:
+  FeatureSpec features_;
+  std::vector<Vec> means_;
+  std::vector<Mat> covs_, chol_l_, precision_;
+  std::vector<double> log_det_, stay_, stay_cost_, advance_cost_, spatial_weight_;
+  double k_min_ = 0.0;
+};
+
+/// Settings of segmental k-means learning (DESIGN §3).
+struct LearnSettings {
+  int states = 20;            ///< S, number of HMM states (time steps); >= 2
+  double shrinkage = 1e-4;    ///< lambda added to each covariance diagonal, feature units^2; > 0
+  int max_iterations = 100;   ///< cap on segment/re-estimate rounds
+  double min_stay = 0.01;     ///< a_ss is clamped to [min_stay, max_stay]
+  double max_stay = 0.999;
+};
+
+/// What learning did.
+struct LearnReport {
+  int iterations = 0;                          ///< rounds run
+  bool converged = false;                      ///< segmentation stopped changing before the cap
+  double log_likelihood = 0.0;                 ///< Viterbi log-likelihood of the last segmentation
+  std::vector<std::vector<int>> segmentation;  ///< state of every frame of every demonstration
+  std::vector<double> mean_durations;          ///< frames per state, averaged over demonstrations
+};
+
+/// Learns a left-to-right HMM by segmental k-means: uniform initial segmentation, then repeat
+/// {per-state mean and shrunk full covariance; transition probabilities from mean durations;
+/// Viterbi re-segmentation} until the segmentation stops changing. The spatial weight is
+/// w = S / (mean configuration-space path length of a demonstration), equal for every state:
+/// one state's worth of typical motion then costs about one unit of c_s.
+/// Throws InputError if the set is invalid or a demonstration has fewer than S frames.
+TaskModel learnTaskModel(const DemoSet& demos, const LearnSettings& settings,
+                         LearnReport* report = nullptr);
+
+/// Most likely left-to-right state sequence s_0 = 0, ..., s_{T-1} = S-1 with s_{t+1} in
+/// {s_t, s_t + 1}. `log_emission` is S x T; log_stay[s] = log a_ss, log_advance[s] = log a_{s,s+1}.
+/// Returns the states per frame and, in `score`, the maximised log-probability
+/// sum_t log_emission(s_t, t) + sum_t log transition(s_t -> s_{t+1}). Requires T >= S.
+std::vector<int> viterbiLeftToRight(const Mat& log_emission, const std::vector<double>& log_stay,
+                                    const std::vector<double>& log_advance, double* score = nullptr);
+
+}  // namespace strm::core

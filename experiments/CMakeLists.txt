@@ -1,0 +1,28 @@
+# The strm command line: one file per subcommand in cli/ (cmd_*.cpp), dispatched by cli/commands.cpp;
+# everything but main.cpp is a library so tests can run commands in-process.
+file(GLOB STRM_EXPERIMENTS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/baselines/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+list(REMOVE_ITEM STRM_EXPERIMENTS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
+add_library(strm_experiments STATIC ${STRM_EXPERIMENTS_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
+target_link_libraries(strm_experiments PUBLIC strm_variants strm_environments strm_ompl)
+execute_process(COMMAND git rev-parse HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE STRM_GIT_SHA OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT STRM_GIT_SHA)
+  set(STRM_GIT_SHA unknown)
+endif()
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
+set(STRM_BUILD_TYPE_FLAGS "${CMAKE_CXX_FLAGS_${_bt}}")
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/build_info.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp @ONLY)
+
+add_executable(strm ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
+target_link_libraries(strm PRIVATE strm_experiments)
+set_target_properties(strm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+if(STRM_BUILD_BENCH)
+  file(GLOB STRM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
+  if(STRM_BENCH_SOURCES)
+    add_executable(strm_bench ${STRM_BENCH_SOURCES})
+    target_link_libraries(strm_bench PRIVATE strm_experiments benchmark::benchmark benchmark::benchmark_main)
+    set_target_properties(strm_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+  endif()
+endif()

@@ -1,0 +1,160 @@
+#include "experiments/cli/args.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace strm::cli {
+
+using core::InputError;
+
+Args::Args(std::string command, std::string usage, std::string about)
+    : command_(std::move(command)), usage_(std::move(usage)), about_(std::move(about)) {}
+
+Args& Args::option(const std::string& name, const std::string& meta, const std::string& help,
+                   std::optional<std::string> default_value, bool required) {
+  order_.push_back(name);
+  specs_[name] = Spec{meta, help, std::move(default_value), required, false};
+  return *this;
+}
+
+Args& Args::flag(const std::string& name, const std::string& help) {
+  order_.push_back(name);
+  specs_[name] = Spec{"", help, std::nullopt, false, true};
+  return *this;
+}
+
+Args& Args::positional(const std::string& meta, const std::string& help, int min, int max) {
+  positional_meta_ = meta;
+  positional_help_ = help;
+  positional_min_ = min;
+  positional_max_ = max;
+  return *this;
+}
+
+bool Args::parse(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::fputs(help().c_str(), stdout);
+      return false;
+    }
+    if (a.rfind("--", 0) == 0) {
+      std::string name = a.substr(2), value;
+      bool inline_value = false;
+      if (auto eq = name.find('='); eq != std::string::npos) {
+        value = name.substr(eq + 1);
+        name = name.substr(0, eq);
+        inline_value = true;
+      }
+      auto it = specs_.find(name);
+      if (it == specs_.end())
+        throw InputError("strm " + command_ + ": unknown option '--" + name + "' (see --help)");
+      if (it->second.is_flag) {
+        if (inline_value) throw InputError("strm " + command_ + ": --" + name + " takes no value");
+        values_[name] = "1";
+        continue;
+      }
+      if (!inline_value) {
+        if (i + 1 >= argc) throw InputError("strm " + command_ + ": --" + name + " needs a value");
+        value = argv[++i];
+      }
+      values_[name] = value;
+    } else {
+      positional_values_.push_back(a);
+    }
+  }
+  const int np = static_cast<int>(positional_values_.size());
+  if (np < positional_min_)
+    throw InputError("strm " + command_ + ": missing " + positional_meta_ + " (see --help)");
+  if (positional_max_ >= 0 && np > positional_max_)
+    throw InputError("strm " + command_ + ": unexpected argument '" +
+                     positional_values_[positional_max_] + "' (see --help)");
+  for (const auto& [name, spec] : specs_)
+    if (spec.required && !values_.count(name))
+      throw InputError("strm " + command_ + ": missing required option --" + name);
+  return true;
+}
+
+bool Args::given(const std::string& name) const { return values_.count(name) > 0; }
+
+bool Args::has(const std::string& name) const {
+  if (given(name)) return true;
+  auto it = specs_.find(name);
+  return it != specs_.end() && it->second.default_value.has_value();
+}
+
+std::string Args::str(const std::string& name) const {
+  if (auto it = values_.find(name); it != values_.end()) return it->second;
+  auto it = specs_.find(name);
+  if (it != specs_.end() && it->second.default_value) return *it->second.default_value;
+  throw InputError("strm " + command_ + ": missing option --" + name);
+}
+
+double Args::number(const std::string& name) const {
+  const std::string s = str(name);
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(s, &used);
+  } catch (...) {
+    used = 0;
+  }
+  if (used != s.size() || s.empty() || !std::isfinite(v))
+    throw InputError("strm " + command_ + ": --" + name + " expects a number, got '" + s + "'");
+  return v;
+}
+
+long Args::integer(const std::string& name) const {
+  const std::string s = str(name);
+  std::size_t used = 0;
+  long v = 0;
+  try {
+    v = std::stol(s, &used);
+  } catch (...) {
+    used = 0;
+  }
+  if (used != s.size() || s.empty())
+    throw InputError("strm " + command_ + ": --" + name + " expects an integer, got '" + s + "'");
+  return v;
+}
+
+bool Args::isSet(const std::string& name) const { return given(name); }
+
+std::string Args::help() const {
+  std::ostringstream o;
+  o << "usage: strm " << command_ << " " << usage_ << "\n\n" << about_ << "\n";
+  if (!positional_meta_.empty())
+    o << "\narguments:\n  " << positional_meta_ << "\n      " << positional_help_ << "\n";
+  o << "\noptions:\n";
+  for (const std::string& name : order_) {
+    const Spec& s = specs_.at(name);
+    o << "  --" << name << (s.meta.empty() ? "" : " " + s.meta) << "\n      " << s.help;
+    if (s.default_value) o << " (default: " << *s.default_value << ")";
+    if (s.required) o << " (required)";
+    o << "\n";
+  }
+  o << "  --help\n      print this help and exit\n";
+  return o.str();
+}
+
+std::vector<double> parseNumberList(const std::string& text, const std::string& what) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(item, &used);
+    } catch (...) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || !std::isfinite(v))
+      throw InputError(what + ": '" + item + "' is not a finite number");
+    out.push_back(v);
+  }
+  return out;
+}
+
+}  // namespace strm::cli

@@ -1,0 +1,57 @@
+#pragma once
+// A small, strict command-line parser: every flag is declared with a help line; an unknown flag,
+// a missing value or a malformed number is an InputError naming the flag.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace strm::cli {
+
+class Args {
+ public:
+  /// `usage` is the synopsis line, `about` one paragraph printed by --help.
+  Args(std::string command, std::string usage, std::string about);
+
+  /// Declares `--name VALUE` (with a default shown in --help, or required when `required`).
+  Args& option(const std::string& name, const std::string& meta, const std::string& help,
+               std::optional<std::string> default_value = std::nullopt, bool required = false);
+  /// Declares a boolean `--name`.
+  Args& flag(const std::string& name, const std::string& help);
+  /// Declares positional arguments (name shown in --help); `max` = -1 for any number.
+  Args& positional(const std::string& meta, const std::string& help, int min = 0, int max = 1);
+
+  /// Parses argv (argv[0] is the subcommand). Returns false when --help was printed.
+  bool parse(int argc, char** argv);
+
+  bool has(const std::string& name) const;      ///< given explicitly, or has a default
+  bool given(const std::string& name) const;    ///< given explicitly
+  std::string str(const std::string& name) const;
+  double number(const std::string& name) const;  ///< finite number, else InputError
+  long integer(const std::string& name) const;   ///< integer, else InputError
+  bool isSet(const std::string& name) const;     ///< boolean flag
+  const std::vector<std::string>& positionals() const { return positional_values_; }
+
+  std::string help() const;
+
+ private:
+  struct Spec {
+    std::string meta, help;
+    std::optional<std::string> default_value;
+    bool required = false, is_flag = false;
+  };
+  std::string command_, usage_, about_;
+  std::vector<std::string> order_;
+  std::map<std::string, Spec> specs_;
+  std::map<std::string, std::string> values_;
+  std::string positional_meta_, positional_help_;
+  int positional_min_ = 0, positional_max_ = 0;
+  std::vector<std::string> positional_values_;
+};
+
+/// Parses "a,b,c" into numbers; an InputError names `what` if any entry is not a finite number.
+std::vector<double> parseNumberList(const std::string& text, const std::string& what);
+
+}  // namespace strm::cli

@@ -1,0 +1,54 @@
+#include "experiments/cli/commands.hpp"
+
+#include <cstdio>
+#include <cstring>
+#include <exception>
+
+#include "core/types.hpp"
+
+namespace strm::cli {
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> kCommands = {
+      {"learn", "learn a task model from demonstrations", cmdLearn},
+  };
+  return kCommands;
+}
+
+namespace {
+void printUsage(std::FILE* out) {
+  std::fprintf(out,
+               "usage: strm COMMAND [options]   (strm COMMAND --help for a command's options)\n\n"
+               "strm: closed-loop global motion planning for learned tasks (Bowen & Alterovitz, "
+               "IROS 2014),\nas a benchmark and ablation framework.\n\ncommands:\n");
+  for (const Command& c : commands()) std::fprintf(out, "  %-10s %s\n", c.name, c.summary);
+}
+}  // namespace
+
+int run(int argc, char** argv) {
+  if (argc < 2) {
+    printUsage(stderr);
+    return 2;
+  }
+  const char* name = argv[1];
+  if (!std::strcmp(name, "--help") || !std::strcmp(name, "-h") || !std::strcmp(name, "help")) {
+    printUsage(stdout);
+    return 0;
+  }
+  for (const Command& c : commands()) {
+    if (std::strcmp(c.name, name) != 0) continue;
+    try {
+      return c.run(argc - 1, argv + 1);
+    } catch (const core::InputError& e) {
+      std::fprintf(stderr, "strm: %s\n", e.what());
+      return 2;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "strm %s: internal error: %s\n", name, e.what());
+      return 3;
+    }
+  }
+  std::fprintf(stderr, "strm: unknown command '%s' (strm --help lists them)\n", name);
+  return 2;
+}
+
+}  // namespace strm::cli

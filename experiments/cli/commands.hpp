@@ -1,0 +1,23 @@
+#pragma once
+// The strm subcommands. Each takes (argc, argv) with argv[0] = the subcommand name, prints to
+// stdout/stderr and returns the process exit code; InputError propagates to run().
+#include <string>
+#include <vector>
+
+namespace strm::cli {
+
+int cmdLearn(int argc, char** argv);
+
+struct Command {
+  const char* name;
+  const char* summary;
+  int (*run)(int argc, char** argv);
+};
+
+/// Every subcommand, in the order `strm --help` lists them (explicit, no static registration).
+const std::vector<Command>& commands();
+
+/// Entry point: dispatches argv[1]; turns InputError into "strm: <message>" and exit code 2.
+int run(int argc, char** argv);
+
+}  // namespace strm::cli

@@ -1,0 +1,25 @@
+# One GoogleTest executable per test file, mirroring the source tree (tests/core/test_x.cpp tests
+# core/x.*). Each links everything; ctest labels carry the folder so a preset can pick a subset.
+include(GoogleTest)
+file(GLOB_RECURSE STRM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
+foreach(src ${STRM_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  get_filename_component(dir ${src} DIRECTORY)
+  get_filename_component(folder ${dir} NAME)
+  set(target ${folder}_${name})
+  add_executable(${target} ${src})
+  target_link_libraries(${target} PRIVATE strm_experiments GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE STRM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                               STRM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  # A test file that starts threads says so in a line "// ctest-labels: threads"; the TSan preset
+  # runs exactly those.
+  set(labels ${folder})
+  file(STRINGS ${src} extra REGEX "^// ctest-labels: ")
+  if(extra)
+    string(REGEX REPLACE "^// ctest-labels: " "" extra "${extra}")
+    string(REPLACE " " ";" extra "${extra}")
+    list(APPEND labels ${extra})
+  endif()
+  gtest_discover_tests(${target} TEST_PREFIX "${folder}." PROPERTIES LABELS "${labels}"
+                       DISCOVERY_TIMEOUT 60)
+endforeach()

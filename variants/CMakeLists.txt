@@ -1,0 +1,8 @@
+file(GLOB_RECURSE STRM_VARIANTS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(STRM_VARIANTS_SOURCES)
+  add_library(strm_variants STATIC ${STRM_VARIANTS_SOURCES})
+  target_link_libraries(strm_variants PUBLIC strm_core)
+else()
+  add_library(strm_variants INTERFACE)
+  target_link_libraries(strm_variants INTERFACE strm_core)
+endif()
