@@ -17,7 +17,8 @@ void DemoSet::validate(const std::string& where, int min_frames) const {
     const Demonstration& demo = demos[i];
     const std::string at = where + ": demonstrations[" + std::to_string(i) + "]";
     if (demo.configurations.rows() != d)
-      throw InputError(at + ".configurations: expected " + std::to_string(d) + " numbers per frame");
+      throw InputError(at + ".configurations: expected " + std::to_string(d) +
+                       " numbers per frame");
     if (demo.frames() < min_frames)
       throw InputError(at + ": has " + std::to_string(demo.frames()) + " frames, need at least " +
                        std::to_string(min_frames));

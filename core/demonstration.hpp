@@ -28,7 +28,8 @@ struct Demonstration {
 ///   point_dim      int     k
 ///   features       object  {"config": bool, "landmarks": [int, ...]} — the blocks of phi
 ///   landmark_names [str]   optional, names of the landmarks, for summaries
-///   demonstrations [obj]   each {"landmarks": [[k numbers] x L], "configurations": [[d numbers] x T],
+///   demonstrations [obj]   each {"landmarks": [[k numbers] x L], "configurations": [[d numbers] x
+///   T],
 ///                          "points": [[k numbers] x T] (optional if the robot's p(q) is known)}
 struct DemoSet {
   std::string robot;

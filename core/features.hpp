@@ -1,5 +1,6 @@
 #pragma once
-// Motion features phi(q, a) = [ q ; p(q) - a_l for each used landmark l ] (paper §III-B, DESIGN §3).
+// Motion features phi(q, a) = [ q ; p(q) - a_l for each used landmark l ] (paper §III-B, DESIGN
+// §3).
 #include <vector>
 
 #include "core/types.hpp"
@@ -10,10 +11,10 @@ namespace strm::core {
 /// phi = A x - b(a), with A a 0/1 selection matrix and b the stacked used landmarks. The planner
 /// relies on this to re-evaluate costs for new landmarks without touching configurations again.
 struct FeatureSpec {
-  int config_dim = 0;             ///< d, configuration dimension
-  int point_dim = 0;              ///< k, task point dimension
-  bool use_config = true;         ///< include the configuration block q
-  std::vector<int> landmarks;     ///< indices of the landmarks whose relative point is a block
+  int config_dim = 0;          ///< d, configuration dimension
+  int point_dim = 0;           ///< k, task point dimension
+  bool use_config = true;      ///< include the configuration block q
+  std::vector<int> landmarks;  ///< indices of the landmarks whose relative point is a block
 
   /// Feature dimension n = (use_config ? d : 0) + k * |landmarks|.
   int dim() const;

@@ -10,9 +10,9 @@ namespace strm::core::json_io {
 Json parse(const std::string& text, const std::string& where) {
   try {
     return Json::parse(text);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // parse_error, or out_of_range for 1e999
     std::string msg = e.what();
-    if (auto pos = msg.find("parse error"); pos != std::string::npos) msg = msg.substr(pos);
+    if (auto pos = msg.find("] "); pos != std::string::npos) msg = msg.substr(pos + 2);
     throw InputError(where + ": invalid JSON: " + msg);
   }
 }
@@ -33,7 +33,8 @@ void writeFile(const std::string& path, const std::string& text) {
     out << text;
     if (!out) throw InputError(path + ": write failed");
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw InputError(path + ": cannot rename " + tmp);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw InputError(path + ": cannot rename " + tmp);
 }
 
 const Json& field(const Json& j, const std::string& key, const std::string& where) {
@@ -64,8 +65,7 @@ Vec vector(const Json& j, const std::string& where, int size) {
   Vec v(j.size());
   for (std::size_t i = 0; i < j.size(); ++i) {
     const Json& e = j[i];
-    if (!e.is_number())
-      throw InputError(where + "[" + std::to_string(i) + "]: expected a number");
+    if (!e.is_number()) throw InputError(where + "[" + std::to_string(i) + "]: expected a number");
     v[static_cast<Eigen::Index>(i)] = e.get<double>();
     if (!std::isfinite(v[static_cast<Eigen::Index>(i)]))
       throw InputError(where + "[" + std::to_string(i) + "]: not a finite number");

@@ -18,9 +18,10 @@ void writeFile(const std::string& path, const std::string& text);
 
 /// The member `key` of object `j`, or an InputError "where: missing field 'key'".
 const Json& field(const Json& j, const std::string& key, const std::string& where);
-double number(const Json& j, const std::string& where);        ///< finite number
-int integer(const Json& j, const std::string& where);          ///< integral number
-Vec vector(const Json& j, const std::string& where, int size);  ///< array of `size` finite numbers (-1: any)
+double number(const Json& j, const std::string& where);  ///< finite number
+int integer(const Json& j, const std::string& where);    ///< integral number
+Vec vector(const Json& j, const std::string& where,
+           int size);  ///< array of `size` finite numbers (-1: any)
 /// Array of `cols` arrays of `rows` finite numbers, as a rows x cols matrix (column per entry).
 Mat columns(const Json& j, const std::string& where, int rows, int cols = -1);
 /// Symmetric square matrix given as an array of rows.

@@ -14,12 +14,12 @@ namespace strm::core {
 /// The executed motion of a trial, sampled densely enough for a checker (the executor records a
 /// sample at least every `Scenario::traceResolution()` of configuration-space distance).
 struct ExecutedTrace {
-  std::vector<double> time;         ///< simulated seconds
-  std::vector<Vec> q;               ///< configuration at each sample
-  std::vector<int> step;            ///< task progress s at each sample (0 .. S-1)
+  std::vector<double> time;          ///< simulated seconds
+  std::vector<Vec> q;                ///< configuration at each sample
+  std::vector<int> step;             ///< task progress s at each sample (0 .. S-1)
   std::vector<Landmarks> landmarks;  ///< true landmark positions at each sample
-  int states = 0;                   ///< S of the task model
-  bool reached_end = false;         ///< the plan's last point was reached at step S-1
+  int states = 0;                    ///< S of the task model
+  bool reached_end = false;          ///< the plan's last point was reached at step S-1
 };
 
 /// A checker's judgement: success, or the first reason it failed (a short kebab-case word such as

@@ -37,7 +37,8 @@ TaskModel::TaskModel(FeatureSpec features, std::vector<Vec> means, std::vector<M
         1e-9 * (1.0 + covs_[s].cwiseAbs().maxCoeff()))
       throw InputError(at + ": covariance is not symmetric");
     Eigen::LLT<Mat> llt(covs_[s]);
-    if (llt.info() != Eigen::Success) throw InputError(at + ": covariance is not positive definite");
+    if (llt.info() != Eigen::Success)
+      throw InputError(at + ": covariance is not positive definite");
     Mat L = llt.matrixL();
     chol_l_.push_back(L);
     precision_.push_back(llt.solve(Mat::Identity(n, n)));
@@ -54,7 +55,8 @@ double TaskModel::mahalanobis2(int s, const Vec& phi) const {
 }
 
 double TaskModel::logLikelihood(int s, const Vec& phi) const {
-  return -0.5 * (mahalanobis2(s, phi) + log_det_[s] + featureDim() * std::log(2.0 * std::numbers::pi));
+  return -0.5 *
+         (mahalanobis2(s, phi) + log_det_[s] + featureDim() * std::log(2.0 * std::numbers::pi));
 }
 
 std::string TaskModel::toJson() const {
@@ -92,7 +94,8 @@ TaskModel TaskModel::fromJson(const std::string& text, const std::string& where)
   const Json& lms = field(feats, "landmarks", where + ": features");
   if (!lms.is_array()) throw InputError(where + ": features.landmarks must be an array");
   for (std::size_t i = 0; i < lms.size(); ++i)
-    f.landmarks.push_back(integer(lms[i], where + ": features.landmarks[" + std::to_string(i) + "]"));
+    f.landmarks.push_back(
+        integer(lms[i], where + ": features.landmarks[" + std::to_string(i) + "]"));
   f.validate(where + ": features");
   const int n = f.dim();
   const Json& states = field(j, "states", where);
@@ -195,7 +198,8 @@ TaskModel learnTaskModel(const DemoSet& demos, const LearnSettings& settings, Le
   if (!(settings.shrinkage > 0.0) || !std::isfinite(settings.shrinkage))
     throw InputError("learn: shrinkage must be a positive number");
   if (settings.max_iterations < 1) throw InputError("learn: max_iterations must be at least 1");
-  if (!(settings.min_stay > 0.0 && settings.min_stay <= settings.max_stay && settings.max_stay < 1.0))
+  if (!(settings.min_stay > 0.0 && settings.min_stay <= settings.max_stay &&
+        settings.max_stay < 1.0))
     throw InputError("learn: need 0 < min_stay <= max_stay < 1");
   demos.validate("demonstrations", settings.states);
   const int S = settings.states;

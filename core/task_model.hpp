@@ -76,10 +76,10 @@ class TaskModel {
 
 /// Settings of segmental k-means learning (DESIGN §3).
 struct LearnSettings {
-  int states = 20;            ///< S, number of HMM states (time steps); >= 2
-  double shrinkage = 1e-4;    ///< lambda added to each covariance diagonal, feature units^2; > 0
-  int max_iterations = 100;   ///< cap on segment/re-estimate rounds
-  double min_stay = 0.01;     ///< a_ss is clamped to [min_stay, max_stay]
+  int states = 20;           ///< S, number of HMM states (time steps); >= 2
+  double shrinkage = 1e-4;   ///< lambda added to each covariance diagonal, feature units^2; > 0
+  int max_iterations = 100;  ///< cap on segment/re-estimate rounds
+  double min_stay = 0.01;    ///< a_ss is clamped to [min_stay, max_stay]
   double max_stay = 0.999;
 };
 
@@ -106,6 +106,7 @@ TaskModel learnTaskModel(const DemoSet& demos, const LearnSettings& settings,
 /// Returns the states per frame and, in `score`, the maximised log-probability
 /// sum_t log_emission(s_t, t) + sum_t log transition(s_t -> s_{t+1}). Requires T >= S.
 std::vector<int> viterbiLeftToRight(const Mat& log_emission, const std::vector<double>& log_stay,
-                                    const std::vector<double>& log_advance, double* score = nullptr);
+                                    const std::vector<double>& log_advance,
+                                    double* score = nullptr);
 
 }  // namespace strm::core

@@ -26,8 +26,8 @@ class Args {
   /// Parses argv (argv[0] is the subcommand). Returns false when --help was printed.
   bool parse(int argc, char** argv);
 
-  bool has(const std::string& name) const;      ///< given explicitly, or has a default
-  bool given(const std::string& name) const;    ///< given explicitly
+  bool has(const std::string& name) const;    ///< given explicitly, or has a default
+  bool given(const std::string& name) const;  ///< given explicitly
   std::string str(const std::string& name) const;
   double number(const std::string& name) const;  ///< finite number, else InputError
   long integer(const std::string& name) const;   ///< integer, else InputError
