@@ -1,0 +1,270 @@
+#pragma once
+// nav2d: the simulated navigation task of the paper (§V-A, Fig. 6). A point robot on a square
+// world must start at a fixed place, go once counter-clockwise around a beacon without entering
+// it, and stop at a goal. Obstacles are circles, queried through a static Box2D world.
+//
+// Layout of the default world (W = 10 m, y up), as in Fig. 6a:
+//
+//   y=10 +-------------------------------+
+//        |                    +------+   |   green goal region   [7.5, 9.5] x [7.5, 9.5]
+//        |                    | goal |   |
+//        |                    +------+   |
+//        |        +------+               |   yellow beacon region [3.5, 5.5] x [3.5, 5.5]
+//        |        |beacon|               |
+//        |        +------+               |
+//        |  S                            |   fixed start S = (1, 1)
+//   y=0  +-------------------------------+
+//       x=0                            x=10
+//
+// Landmarks (columns of core::Landmarks, 2 x 2): 0 = beacon centre, 1 = goal.
+// Features: phi = [q ; q - beacon ; q - goal] (n = 6).
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/demonstration.hpp"
+#include "core/environment.hpp"
+#include "core/scenario.hpp"
+#include "core/task_model.hpp"
+#include "core/types.hpp"
+
+class b2World;  // Box2D, kept out of this header
+
+namespace strm::environments::nav2d {
+
+using Vec2 = Eigen::Vector2d;
+
+/// An axis-aligned rectangle [lo, hi] in world coordinates (m).
+struct Region {
+  Vec2 lo{0.0, 0.0};  ///< lower-left corner, m
+  Vec2 hi{0.0, 0.0};  ///< upper-right corner, m
+  /// True when p is inside the closed rectangle.
+  bool contains(const Vec2& p) const;
+  /// A point drawn uniformly from the rectangle.
+  Vec2 sample(core::Rng& rng) const;
+  Vec2 centre() const { return 0.5 * (lo + hi); }
+};
+
+/// A circular obstacle (a closed disc: touching it is a collision).
+struct Circle {
+  Vec2 centre{0.0, 0.0};  ///< m
+  double radius = 0.0;    ///< m, > 0
+};
+
+/// Every setting of the nav2d family. The defaults are the benchmark's task.
+struct Params {
+  // --- world and robot ---
+  double width = 10.0;         ///< W: the world is the square [0, W]^2, m
+  double max_speed = 1.0;      ///< robot speed limit, m/s (travelTime = distance / max_speed)
+  double beacon_radius = 0.5;  ///< r_b: radius of the beacon disc the robot must not enter, m
+  Vec2 start{1.0, 1.0};        ///< fixed start position (lower left), m
+  Region beacon_region{{3.5, 3.5}, {5.5, 5.5}};  ///< yellow region: beacon centres drawn here, m
+  Region goal_region{{7.5, 7.5}, {9.5, 9.5}};    ///< green region: goals drawn here, m
+  double motion_resolution = 0.01;  ///< step for discretised checks (ours are exact), m
+
+  // --- demonstrator ---
+  int demonstrations = 7;           ///< number of demonstrations (the paper's 7)
+  double demo_dt = 0.1;             ///< time between demonstration frames, s
+  double loop_radius_min = 1.5;     ///< smallest loop radius around the beacon, in units of r_b
+  double loop_radius_max = 2.0;     ///< largest loop radius around the beacon, in units of r_b
+  double loop_growth = 0.15;        ///< loop radius grows by up to this fraction over the loop, so
+                                    ///< the path crosses itself where the loop closes; unitless
+  double demo_speed_min = 0.45;     ///< slowest nominal demonstration speed, fraction of max_speed
+  double demo_speed_max = 0.7;      ///< fastest nominal demonstration speed, fraction of max_speed
+  double demo_speed_wobble = 0.2;   ///< largest relative speed modulation within a demo; unitless
+  double demo_path_noise = 0.03;    ///< amplitude of smooth lateral path noise, m
+  double demo_frame_noise = 0.002;  ///< standard deviation of per-frame position noise, m
+
+  // --- test cases (scenarios) ---
+  int obstacles = 32;                ///< number of circular obstacles (the paper's 32)
+  double obstacle_radius_min = 0.2;  ///< smallest obstacle radius, m
+  double obstacle_radius_max = 0.6;  ///< largest obstacle radius, m
+  double start_clearance = 0.5;      ///< obstacle-free margin around the start and the goal, m
+  double beacon_clearance = 0.6;     ///< obstacle-free margin around the beacon disc, at its
+                                     ///< initial position and at every position it may jump to, m
+  double jump_fraction = 0.1;        ///< beacon jump length as a fraction of W (the paper's 10%)
+  double jump_trigger = 0.25;        ///< the beacon jumps when step >= jump_trigger * S; unitless
+  double robot_jump_margin = 0.1;    ///< the jumping beacon's path keeps r_b + this from the
+                                     ///< robot (so it never lands on it), m
+  double goal_tolerance = 0.5;       ///< success needs the trace to end this close to the goal, m
+  double trace_resolution = 0.05;    ///< largest gap between trace samples the checker needs, m
+  double passage_width = 0.1;        ///< generated cases keep a corridor at least this wide from
+                                     ///< start past the beacon to the goal (grid check), m
+};
+
+/// Throws core::InputError naming the field if a setting is out of range or the regions do not
+/// fit the world.
+void validate(const Params& params);
+
+/// The nav2d robot and world: a holonomic point robot (d = 2, p(q) = q, k = 2) in [0, W]^2 with
+/// static circular obstacles.
+///
+/// Collision queries go through a static, never-stepped Box2D world (one static body holding a
+/// circle fixture per obstacle): a state is checked by an AABB query (broad phase) followed by
+/// b2Fixture::TestPoint on every hit (narrow phase); a motion is checked exactly for a point
+/// robot — both ends valid, then a b2World::RayCast that reports any crossing (Box2D ignores
+/// shapes containing the ray origin, which the end-point test covers). Box2D computes in float,
+/// so decisions within about 1e-5 m of an obstacle boundary may go either way.
+/// Const methods do not mutate Box2D state (its queries use stack-local traversal), so they are
+/// safe from several threads at once. The beacon is a landmark, not an obstacle: it is not part of
+/// validity (the checker judges it).
+class World : public core::Environment {
+ public:
+  /// A world with the given obstacles. Throws core::InputError on invalid params or a non-finite
+  /// or non-positive obstacle.
+  World(const Params& params, std::vector<Circle> obstacles);
+  /// An obstacle-free world (the demonstrations' world).
+  explicit World(const Params& params);
+  World(const World& other);
+  World& operator=(const World& other);
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+  ~World() override;
+
+  int dim() const override { return 2; }
+  const core::Vec& lowerBounds() const override { return lower_; }
+  const core::Vec& upperBounds() const override { return upper_; }
+  int pointDim() const override { return 2; }
+  core::Vec taskPoint(const core::Vec& q) const override { return q; }
+  bool isStateValid(const core::Vec& q) const override;
+  /// Exact for a point robot (see the class comment).
+  bool isMotionValid(const core::Vec& a, const core::Vec& b) const override;
+  double motionResolution() const override { return params_.motion_resolution; }
+  /// Distance / max_speed, s.
+  double travelTime(const core::Vec& a, const core::Vec& b) const override;
+
+  /// True when q lies in the closed square [0, W]^2.
+  bool inBounds(const core::Vec& q) const;
+  /// True when q is in (or on) an obstacle (Box2D broad + narrow phase); ignores bounds.
+  bool inObstacle(const core::Vec& q) const;
+  /// True when the segment a -> b meets an obstacle, including a or b lying in one; ignores bounds.
+  bool segmentHitsObstacle(const core::Vec& a, const core::Vec& b) const;
+
+  const Params& params() const { return params_; }
+  double width() const { return params_.width; }
+  const std::vector<Circle>& obstacles() const { return obstacles_; }
+
+ private:
+  void build();
+
+  Params params_;
+  std::vector<Circle> obstacles_;
+  core::Vec lower_, upper_;
+  std::unique_ptr<b2World> world_;
+};
+
+/// The features of the task: FeatureSpec{config_dim 2, point_dim 2, use_config, landmarks {0, 1}}.
+core::FeatureSpec featureSpec();
+
+/// The synthetic demonstrator (DESIGN §8): `params.demonstrations` demonstrations, each with a
+/// beacon and a goal drawn uniformly from their regions. Each path starts at params.start,
+/// spirals in counter-clockwise to a loop of radius in [loop_radius_min, loop_radius_max] * r_b
+/// that starts and ends at the angle theta0 = (angle of goal from beacon) - 90 deg (+ noise), goes
+/// once around (radius growing by up to loop_growth, so the path crosses itself where the loop
+/// closes) and leaves tangentially for the goal. Smooth (C1) with smooth lateral noise, traversed
+/// at a per-demo nominal speed with a smooth speed modulation and gentle start and stop, sampled
+/// every demo_dt (last frame exactly at the goal), plus small per-frame noise. Points equal the
+/// configurations. A pure function of (params, seed).
+core::DemoSet makeDemonstrations(const Params& params, long seed);
+
+/// Axis-aligned description of a generated test case, for renderers and reports.
+struct Description {
+  double width = 0.0;           ///< W, m
+  double beacon_radius = 0.0;   ///< r_b, m
+  double goal_tolerance = 0.0;  ///< m
+  Vec2 start;                   ///< m
+  Region beacon_region, goal_region;
+  std::vector<Circle> obstacles;
+  Vec2 goal;           ///< m
+  Vec2 beacon_before;  ///< beacon centre before the jump, m
+  Vec2 beacon_after;   ///< beacon centre after the jump (if it has not happened yet: the
+                       ///< position it jumps to unless the robot is in the way), m
+  bool moved = false;  ///< the jump has happened
+};
+
+/// One nav2d test case (paper §V-A): 32 random circular obstacles (radius uniform in
+/// [obstacle_radius_min, obstacle_radius_max], centre uniform in the world) kept start_clearance
+/// away from the start and goal, and clear of the disc of radius jump + r_b + beacon_clearance
+/// around the initial beacon (which holds every disc the beacon may jump to, with margin); obstacle
+/// sets that leave no corridor of width passage_width from the start via the beacon to the goal
+/// are redrawn. Beacon and goal are drawn independently from their regions.
+///
+/// Scripted motion: when advance() first sees step >= jump_trigger * S, the beacon jumps
+/// jump_fraction * W in a direction drawn from the seed: the first of a seeded sequence of
+/// directions for which the new disc stays inside the world, clear of obstacles, start and goal by
+/// the margins above, and whose jump path keeps r_b + robot_jump_margin from the robot's current
+/// position (if no direction passes the robot test, the first that passes the others is used).
+///
+/// A pure function of (params, seed); one object serves one trial (advance() mutates it).
+class Nav2dScenario : public core::Scenario {
+ public:
+  Nav2dScenario(const Params& params, long seed);
+
+  std::string family() const override { return "nav2d"; }
+  long seed() const override { return seed_; }
+  const core::Environment& environment() const override { return world_; }
+  core::Vec start() const override { return params_.start; }
+  /// 2 x 2: column 0 = beacon centre (current), column 1 = goal.
+  core::Landmarks landmarks() const override;
+  void advance(const core::Vec& q, int step, int states, double time) override;
+  bool landmarksMoved() const override { return moved_; }
+
+  /// Success (DESIGN §8). Checks, in this order, reporting the first failure:
+  ///  1. in time order over the samples, "collision" (a segment between consecutive samples leaves
+  ///     the world or meets an obstacle, exact) and "entered-beacon" (a sample strictly inside the
+  ///     beacon disc of its own time, or a segment meeting the disc that held during it);
+  ///  2. "not-finished" if !trace.reached_end (or the trace is empty);
+  ///  3. "no-loop": the robot's angle about the beacon is accumulated over consecutive samples i-1,
+  ///     i as the wrapped difference of the angles of q_i - b_i and q_{i-1} - b_{i-1}, i.e. the
+  ///     winding of the relative vector; at the jump instant this treats the beacon as sliding
+  ///     straight from its old to its new centre while the robot stands, which keeps the count
+  ///     frame-independent. The task needs some stretch of the trace over which the accumulated
+  ///     angle rises by >= 2 pi (max over i <= j of A_j - A_i); the demonstrations' total is
+  ///     about 3 pi and a path that goes past the beacon without a loop gets about pi;
+  ///  4. "missed-goal": the last sample is farther than goal_tolerance from the goal.
+  /// A segment meeting the disc during the jump interval is judged against the old disc (the
+  /// robot moved while the beacon was still there) and the new sample against the new disc.
+  /// Throws std::invalid_argument if the trace's arrays differ in length.
+  core::Verdict judge(const core::ExecutedTrace& trace) const override;
+  double traceResolution() const override { return params_.trace_resolution; }
+
+  const World& world() const { return world_; }
+  const Params& params() const { return params_; }
+  Vec2 goal() const { return goal_; }
+  Vec2 beaconBefore() const { return beacon_before_; }
+  /// After the jump: where it jumped. Before: where it will jump unless the robot is in the way.
+  Vec2 beaconAfter() const { return moved_ ? beacon_now_ : nominal_after_; }
+  Vec2 beacon() const { return beacon_now_; }
+  /// Simulated time (s) and task step at which the jump happened (-1 before).
+  double jumpTime() const { return jump_time_; }
+  int jumpStep() const { return jump_step_; }
+  Description describe() const;
+
+ private:
+  bool jumpAllowed(const Vec2& to, const Vec2* robot) const;
+
+  Params params_;
+  long seed_ = 0;
+  World world_;
+  Vec2 goal_, beacon_before_, beacon_now_, nominal_after_;
+  std::vector<double> jump_directions_;  // seeded candidate angles, rad
+  bool moved_ = false;
+  double jump_time_ = -1.0;
+  int jump_step_ = -1;
+};
+
+/// A test case as the simulator sees it (a Nav2dScenario).
+std::unique_ptr<core::Scenario> makeScenario(const Params& params, long seed);
+
+/// Recommended learning settings for this task: S = 40 states (the loop then spans ~14 states,
+/// ~25 deg each) and shrinkage 1e-3 m^2 (3 cm standard deviation floor per feature).
+core::LearnSettings learnSettings();
+
+/// Signed winding angle (rad) accumulated along the samples q[i] about the centres b[i], as the
+/// checker computes it (see Nav2dScenario::judge); `max_rise` (optional) receives
+/// max over i <= j of A_j - A_i. Sizes must match.
+double windingAngle(const std::vector<Vec2>& q, const std::vector<Vec2>& b,
+                    double* max_rise = nullptr);
+
+}  // namespace strm::environments::nav2d
