@@ -11,6 +11,7 @@ namespace strm::cli {
 const std::vector<Command>& commands() {
   static const std::vector<Command> kCommands = {
       {"learn", "learn a task model from demonstrations", cmdLearn},
+      {"fk", "forward kinematics of a robot at a configuration", cmdFk},
   };
   return kCommands;
 }

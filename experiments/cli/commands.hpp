@@ -7,6 +7,7 @@
 namespace strm::cli {
 
 int cmdLearn(int argc, char** argv);
+int cmdFk(int argc, char** argv);
 
 struct Command {
   const char* name;
