@@ -24,6 +24,20 @@ class Environment {
   virtual int pointDim() const = 0;
   /// p(q): the task point whose position relative to the landmarks enters the features (DESIGN §3).
   virtual Vec taskPoint(const Vec& q) const = 0;
+  /// dp/dq (k x d). The default is a central finite difference; robots with an analytic
+  /// Jacobian override it.
+  virtual Mat taskPointJacobian(const Vec& q) const {
+    constexpr double kStep = 1e-6;
+    Mat J(pointDim(), dim());
+    Vec a = q, b = q;
+    for (int i = 0; i < dim(); ++i) {
+      a[i] = q[i] + kStep;
+      b[i] = q[i] - kStep;
+      J.col(i) = (taskPoint(a) - taskPoint(b)) / (2.0 * kStep);
+      a[i] = b[i] = q[i];
+    }
+    return J;
+  }
 
   /// True when q is inside the bounds and collision-free.
   virtual bool isStateValid(const Vec& q) const = 0;

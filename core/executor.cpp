@@ -1,0 +1,223 @@
+#include "core/executor.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace strm::core {
+namespace {
+
+/// The robot's committed motion: timed waypoints, piecewise linear; after the last one the robot
+/// holds still.
+struct Timeline {
+  struct Point {
+    double t;
+    Vec q;
+    int step;
+  };
+  std::vector<Point> points;
+
+  /// Index of the last point with time <= t (points sorted by time; -1 if none).
+  int lastAtOrBefore(double t) const {
+    auto it = std::upper_bound(points.begin(), points.end(), t,
+                               [](double x, const Point& p) { return x < p.t; });
+    return static_cast<int>(it - points.begin()) - 1;
+  }
+  /// Configuration and task step at time t.
+  std::pair<Vec, int> at(double t) const {
+    const int i = lastAtOrBefore(t);
+    if (i < 0) return {points.front().q, points.front().step};
+    if (i + 1 >= static_cast<int>(points.size())) return {points[i].q, points[i].step};
+    const Point& a = points[i];
+    const Point& b = points[i + 1];
+    const double span = b.t - a.t;
+    const double u = span > 0.0 ? (t - a.t) / span : 1.0;
+    return {a.q + u * (b.q - a.q), a.step};
+  }
+  /// Replaces the motion after `from` by: hold still until `start`, then follow `plan`.
+  void install(double from, double start, const Plan& plan, const Environment& env) {
+    auto [q0, s0] = at(from);
+    const int i = lastAtOrBefore(from);
+    points.resize(static_cast<std::size_t>(std::max(i + 1, 0)));
+    if (points.empty() || points.back().t < from) points.push_back({from, q0, s0});
+    if (start > from) points.push_back({start, q0, s0});
+    double t = start;
+    Vec prev = q0;
+    for (std::size_t k = 0; k < plan.q.size(); ++k) {
+      t += env.travelTime(prev, plan.q[k]);
+      points.push_back({t, plan.q[k], plan.step[k]});
+      prev = plan.q[k];
+    }
+  }
+  double endTime() const { return points.back().t; }
+};
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+class Simulator {
+ public:
+  Simulator(Scenario& sc, const ExecutorSettings& set, TrialResult& out, int states)
+      : sc_(sc), env_(sc.environment()), set_(set), out_(out), states_(states) {
+    timeline_.points.push_back({0.0, sc.start(), 0});
+    out_.trace.states = states;
+    record(0.0, sc.start(), 0);
+  }
+
+  /// Moves the robot along the timeline up to time t_end, recording the trace and telling the
+  /// scenario. Returns false on a collision with the true obstacles.
+  bool executeUntil(double t_end) {
+    while (now_ < t_end) {
+      const int i = timeline_.lastAtOrBefore(now_);
+      const int n = static_cast<int>(timeline_.points.size());
+      // Next event: the next waypoint or t_end.
+      double t_next = t_end;
+      if (i + 1 < n) t_next = std::min(t_end, timeline_.points[i + 1].t);
+      auto [qa, sa] = timeline_.at(now_);
+      auto [qb, sb] = timeline_.at(t_next);
+      // Reaching a waypoint also passes the zero-duration temporal edges stacked on it.
+      if (i + 1 < n && timeline_.points[i + 1].t <= t_next) {
+        int j = i + 1;
+        while (j + 1 < n && timeline_.points[j + 1].t <= t_next) ++j;
+        sb = timeline_.points[j].step;
+      }
+      if ((qb - qa).squaredNorm() > 0.0 && !env_.isMotionValid(qa, qb)) {
+        // Record up to the collision so the checker sees it.
+        sampleSegment(qa, qb, now_, t_next, sb);
+        now_ = t_next;
+        return false;
+      }
+      sampleSegment(qa, qb, now_, t_next, sb);
+      now_ = t_next;
+      if (reachedEnd()) return true;
+      if (t_next >= t_end) break;
+    }
+    return true;
+  }
+
+  bool reachedEnd() const {
+    const auto& last = timeline_.points.back();
+    return step_ == states_ - 1 && last.step == states_ - 1 && now_ >= last.t &&
+           timeline_.points.size() > 1;
+  }
+
+  std::pair<Vec, int> predict(double t) const { return timeline_.at(t); }
+  void install(double from, double start, const Plan& plan) {
+    timeline_.install(from, start, plan, env_);
+  }
+  double now() const { return now_; }
+  double timelineEnd() const { return timeline_.endTime(); }
+
+ private:
+  void sampleSegment(const Vec& qa, const Vec& qb, double ta, double tb, int step_at_end) {
+    const double len = (qb - qa).norm();
+    const int pieces = std::max(1, static_cast<int>(std::ceil(len / sc_.traceResolution())));
+    for (int k = 1; k <= pieces; ++k) {
+      const double u = static_cast<double>(k) / pieces;
+      const int step = k == pieces ? step_at_end : step_;
+      record(ta + u * (tb - ta), qa + u * (qb - qa), step);
+    }
+  }
+  void record(double t, const Vec& q, int step) {
+    step_ = std::max(step_, step);
+    sc_.advance(q, step_, states_, t);
+    out_.trace.time.push_back(t);
+    out_.trace.q.push_back(q);
+    out_.trace.step.push_back(step_);
+    out_.trace.landmarks.push_back(sc_.landmarks());
+  }
+
+  Scenario& sc_;
+  const Environment& env_;
+  const ExecutorSettings& set_;
+  TrialResult& out_;
+  int states_;
+  Timeline timeline_;
+  double now_ = 0.0;
+  int step_ = 0;
+};
+
+}  // namespace
+
+TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
+                     const ExecutorSettings& settings, Rng& rng) {
+  if (!(settings.deadline > 0.0) || !(settings.fixed_period > 0.0) || !(settings.time_cap > 0.0))
+    throw InputError("executor: deadline, fixed_period and time_cap must be positive");
+  TrialResult out;
+  const int S = planner.states();
+  Simulator sim(scenario, settings, out, S);
+  planner.initialize(scenario.start(), scenario.landmarks(), rng);
+  std::vector<std::pair<double, Plan>> all_plans;
+  bool has_plan = false;
+  out.end = "time-cap";
+  for (int cycle = 0;; ++cycle) {
+    if (cycle >= settings.max_cycles) {
+      out.end = "cycle-cap";
+      break;
+    }
+    const double t = sim.now();
+    if (t >= settings.time_cap) break;
+    double dt = 0.0;
+    if (settings.replan || !has_plan) {
+      const Landmarks sensed = scenario.landmarks();
+      const auto [q_from, s_from] = sim.predict(t + settings.deadline);
+      CycleStats stats;
+      const auto t0 = std::chrono::steady_clock::now();
+      Plan plan = planner.replan(q_from, s_from, sensed, rng, stats);
+      const double wall = msSince(t0);
+      dt = settings.clock == ClockKind::real ? wall / 1000.0 : settings.fixed_period;
+      CycleRecord rec;
+      rec.cycle = cycle;
+      rec.sim_time = t;
+      const double keep = settings.record_wall_times ? 1.0 : 0.0;
+      rec.wall_ms = keep * wall;
+      rec.expand_ms = keep * stats.expand_ms;
+      rec.reevaluate_ms = keep * stats.reevaluate_ms;
+      rec.search_ms = keep * stats.search_ms;
+      rec.settled = stats.settled;
+      rec.relaxed = stats.relaxed;
+      rec.cost_evaluations = stats.cost_evaluations;
+      rec.roadmap_vertices = stats.roadmap_vertices;
+      rec.roadmap_edges = stats.roadmap_edges;
+      rec.found = plan.found;
+      rec.plan_cost = plan.cost;
+      rec.deadline_missed = dt > settings.deadline;
+      rec.step = s_from;
+      rec.landmarks_moved = scenario.landmarksMoved();
+      if (rec.deadline_missed && cycle > 0) ++out.pauses;
+      out.cycles.push_back(rec);
+      if (plan.found) {
+        // Takes effect at the deadline, or when it arrives if that is later (a pause).
+        sim.install(t + settings.deadline, t + std::max(dt, settings.deadline), plan);
+        has_plan = true;
+        all_plans.emplace_back(t, std::move(plan));
+      }
+    }
+    if (!settings.replan && has_plan) dt = std::max(dt, sim.timelineEnd() - t + 1e-9);
+    if (!settings.replan && !has_plan && dt == 0.0) dt = settings.fixed_period;
+    const double t_end = std::min(t + dt, settings.time_cap);
+    if (!sim.executeUntil(t_end)) {
+      out.end = "collision";
+      break;
+    }
+    if (sim.reachedEnd()) {
+      out.end = "reached-end";
+      out.trace.reached_end = true;
+      break;
+    }
+    if (!settings.replan && has_plan && sim.now() >= sim.timelineEnd()) {
+      out.end = "plan-ended";  // open loop: the one plan ran out before step S-1 was reached
+      break;
+    }
+  }
+  out.sim_time = sim.now();
+  // Keep a spread of plans for pictures.
+  const std::size_t n = all_plans.size(), keep = static_cast<std::size_t>(settings.keep_plans);
+  for (std::size_t k = 0; k < std::min(n, keep); ++k)
+    out.plans.push_back(all_plans[keep >= n ? k : k * (n - 1) / (keep - 1)]);
+  out.verdict = scenario.judge(out.trace);
+  return out;
+}
+
+}  // namespace strm::core

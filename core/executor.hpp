@@ -1,0 +1,68 @@
+#pragma once
+// The closed-loop executor (paper §IV-C, Fig. 5; DESIGN §7): a simulator that owns the true world
+// (a Scenario) and drives a ReplanningPlanner cycle after cycle.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/planner.hpp"
+#include "core/scenario.hpp"
+
+namespace strm::core {
+
+enum class ClockKind {
+  real,   ///< simulated time advances by each cycle's measured wall time (the paper's setting)
+  fixed,  ///< each cycle advances `fixed_period`; deterministic for a seed
+};
+
+struct ExecutorSettings {
+  double deadline = 0.25;  ///< s, from sensing to plan hand-over (paper: 250 ms)
+  ClockKind clock = ClockKind::real;
+  double fixed_period = 0.1;      ///< s of simulated time per cycle under the fixed clock
+  double time_cap = 120.0;        ///< s of simulated time before the trial is cut off
+  int max_cycles = 20000;         ///< cap on replanning cycles
+  bool replan = true;             ///< false: open loop, one plan for the initial landmarks
+  bool record_wall_times = true;  ///< false: wall-clock fields recorded as 0 (byte-identical runs)
+  int keep_plans = 12;            ///< plans kept in the result for pictures (spread over the trial)
+};
+
+/// One replanning cycle's record (a row of cycles.csv).
+struct CycleRecord {
+  int cycle = 0;
+  double sim_time = 0.0;  ///< s, simulated time at which the cycle sensed the landmarks
+  double wall_ms = 0.0;   ///< whole cycle, ms (expand + reevaluate + search + overhead)
+  double expand_ms = 0.0, reevaluate_ms = 0.0, search_ms = 0.0;
+  std::int64_t settled = 0, relaxed = 0, cost_evaluations = 0;
+  std::int64_t roadmap_vertices = 0, roadmap_edges = 0;
+  bool found = false;
+  double plan_cost = 0.0;  ///< +inf written as "inf" when no plan
+  bool deadline_missed = false;
+  int step = 0;                  ///< task step the plan started from
+  bool landmarks_moved = false;  ///< the scripted landmark move has happened by this cycle
+};
+
+/// How a trial ended.
+struct TrialResult {
+  Verdict verdict;  ///< the scenario's checker on the executed trace
+  std::string end;  ///< "reached-end", "time-cap", "cycle-cap", "collision"
+  ExecutedTrace trace;
+  std::vector<CycleRecord> cycles;
+  int pauses = 0;         ///< cycles after the first that ended past their deadline
+  double sim_time = 0.0;  ///< s at the end of the trial
+  std::vector<std::pair<double, Plan>> plans;  ///< a few plans with the time they were made
+};
+
+/// Runs one closed-loop trial.
+///
+/// Timing model: a cycle that starts at simulated time t senses the landmarks, plans from the
+/// state the robot will be in at t + deadline on its committed motion, and the plan takes effect
+/// at t + deadline. The next cycle starts as soon as this one ends (t + dt). If dt > deadline the
+/// robot holds still from t + deadline until t + dt (a pause), then follows the new plan. The
+/// robot follows plans at its velocity limits (Environment::travelTime); its task progress is the
+/// step of the last plan point it has reached. The trial ends when the robot reaches the last point
+/// of its plan at step S-1, on the time or cycle cap, or when its motion collides with the true
+/// obstacles. The first cycle (robot at rest) is not counted as a pause.
+TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
+                     const ExecutorSettings& settings, Rng& rng);
+
+}  // namespace strm::core

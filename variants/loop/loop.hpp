@@ -1,0 +1,30 @@
+#pragma once
+// The loop axis (Fig. 9 "No Replanning"): closed-loop replanning every cycle, or open loop — one
+// plan for the initial landmark positions, then executed to its end.
+#include <string_view>
+
+#include "core/executor.hpp"
+
+namespace strm::variants {
+
+template <class L>
+concept LoopPolicy = requires(core::ExecutorSettings& s) {
+  { L::kName } -> std::convertible_to<std::string_view>;
+  {L::apply(s)};
+};
+
+/// The paper's: sense, expand, re-evaluate, search, every cycle.
+struct Replan {
+  static constexpr std::string_view kName = "replan";
+  static void apply(core::ExecutorSettings& s) { s.replan = true; }
+};
+static_assert(LoopPolicy<Replan>);
+
+/// "No Replanning": plan once, then execute.
+struct OpenLoop {
+  static constexpr std::string_view kName = "open-loop";
+  static void apply(core::ExecutorSettings& s) { s.replan = false; }
+};
+static_assert(LoopPolicy<OpenLoop>);
+
+}  // namespace strm::variants

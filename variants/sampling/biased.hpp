@@ -1,0 +1,57 @@
+#pragma once
+// Biased sampling around the guiding trajectory (the paper's, §IV-C "Expansion"; DESIGN §6):
+// a mixture over states s of N(q*_s, gamma * Sigma_s[config block]), where q* is the locally
+// optimal guiding path for the sensed landmarks.
+#include <Eigen/Cholesky>
+#include <random>
+#include <vector>
+
+#include "core/guiding_path.hpp"
+#include "core/sampler.hpp"
+
+namespace strm::variants {
+
+struct BiasedSamplingSettings {
+  double gamma = 1.0;  ///< scale of the state covariances' configuration block (> 0)
+  core::GuidingPathSettings guiding;
+};
+
+class BiasedSampler {
+ public:
+  static constexpr std::string_view kName = "biased";
+  BiasedSampler(const core::TaskModel& model, const core::Environment& env,
+                BiasedSamplingSettings settings = {})
+      : env_(env), guide_(model, env, settings.guiding) {
+    const int d = env.dim();
+    for (int s = 0; s < model.states(); ++s) {
+      // Without a configuration block in the features, fall back to an isotropic spread of one
+      // state's typical travel (1 / w).
+      core::Mat cov = model.features().use_config
+                          ? core::Mat(model.covariance(s).topLeftCorner(d, d))
+                          : core::Mat(core::Mat::Identity(d, d) /
+                                      (model.spatialWeight(s) * model.spatialWeight(s)));
+      factors_.push_back(core::Mat((settings.gamma * cov).llt().matrixL()));
+    }
+  }
+  void update(const core::Landmarks& a) { guide_.optimise(a); }
+  core::Vec draw(core::Rng& rng) const {
+    const int d = env_.dim();
+    std::uniform_int_distribution<int> pick(0, static_cast<int>(factors_.size()) - 1);
+    std::normal_distribution<double> gauss;
+    const int s = pick(rng);
+    core::Vec z(d);
+    for (int i = 0; i < d; ++i) z[i] = gauss(rng);
+    // Out-of-bounds draws are rejected by the planner like any invalid sample (clamping would
+    // pile samples onto the boundary).
+    return guide_.path()[s] + factors_[s] * z;
+  }
+  const core::GuidingPath& guidingPath() const { return guide_; }
+
+ private:
+  const core::Environment& env_;
+  core::GuidingPath guide_;
+  std::vector<core::Mat> factors_;
+};
+static_assert(core::Sampler<BiasedSampler>);
+
+}  // namespace strm::variants
