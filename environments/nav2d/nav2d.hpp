@@ -220,8 +220,9 @@ class Nav2dScenario : public core::Scenario {
   ///     winding of the relative vector; at the jump instant this treats the beacon as sliding
   ///     straight from its old to its new centre while the robot stands, which keeps the count
   ///     frame-independent. The task needs some stretch of the trace over which the accumulated
-  ///     angle rises by >= 2 pi (max over i <= j of A_j - A_i); the demonstrations' total is
-  ///     about 3 pi and a path that goes past the beacon without a loop gets about pi;
+  ///     angle rises by >= 2 pi (max over i <= j of A_j - A_i; 1e-9 rad of rounding allowed); the
+  ///     demonstrations' total is about 3 pi and a path that goes past the beacon without a loop
+  ///     gets about pi;
   ///  4. "missed-goal": the last sample is farther than goal_tolerance from the goal.
   /// A segment meeting the disc during the jump interval is judged against the old disc (the
   /// robot moved while the beacon was still there) and the new sample against the new disc.

@@ -201,5 +201,449 @@ TEST(Nav2dWorld, RejectsBadParamsAndObstaclesWithAMessage) {
   }
 }
 
+// ---------------------------------------------------------------------------------------------
+// The success checker on hand-made traces. Beacon (5, 5), goal (8.5, 8.5), start (1, 1); the loop
+// has radius 1 and starts and ends at -45 deg, where its counter-clockwise tangent points at the
+// goal.
+
+Params obstacleFree() {
+  Params p;
+  p.obstacles = 0;
+  return p;
+}
+
+struct TraceBuilder {
+  std::vector<Vec2> q, beacon;
+  Vec2 goal{8.5, 8.5};
+  // Appends a straight motion to `to` in steps of at most 0.05 m with the current beacon.
+  void lineTo(const Vec2& to, const Vec2& b) {
+    const Vec2 from = q.back();
+    const int n = std::max(1, static_cast<int>(std::ceil((to - from).norm() / 0.05)));
+    for (int i = 1; i <= n; ++i) {
+      q.push_back(from + (to - from) * (static_cast<double>(i) / n));
+      beacon.push_back(b);
+    }
+  }
+  // Appends an arc of radius r about b from angle a0 to a1 (rad; a1 < a0 goes clockwise).
+  void arc(const Vec2& b, double r, double a0, double a1) {
+    const int n = static_cast<int>(std::ceil(std::abs(a1 - a0) * r / 0.05));
+    for (int i = 1; i <= n; ++i) {
+      const double a = a0 + (a1 - a0) * (static_cast<double>(i) / n);
+      q.push_back(b + r * Vec2(std::cos(a), std::sin(a)));
+      beacon.push_back(b);
+    }
+  }
+  core::ExecutedTrace trace(bool reached_end = true) const {
+    core::ExecutedTrace t;
+    t.states = 40;
+    t.reached_end = reached_end;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      t.time.push_back(0.05 * static_cast<double>(i));
+      t.q.push_back(v2(q[i].x(), q[i].y()));
+      t.step.push_back(static_cast<int>(39 * i / std::max<std::size_t>(1, q.size() - 1)));
+      core::Landmarks a(2, 2);
+      a << beacon[i].x(), goal.x(), beacon[i].y(), goal.y();
+      t.landmarks.push_back(a);
+    }
+    return t;
+  }
+};
+
+const Vec2 kBeacon{5.0, 5.0};
+constexpr double kLoopStart = -kPi / 4.0;
+
+Vec2 onLoop(const Vec2& b, double a) { return b + Vec2(std::cos(a), std::sin(a)); }
+
+TraceBuilder approach() {
+  TraceBuilder t;
+  t.q.push_back({1.0, 1.0});
+  t.beacon.push_back(kBeacon);
+  t.lineTo(onLoop(kBeacon, kLoopStart), kBeacon);
+  return t;
+}
+
+TEST(Nav2dChecker, ACounterClockwiseLoopThatEndsAtTheGoalSucceeds) {
+  const Nav2dScenario scenario(obstacleFree(), 1);
+  TraceBuilder t = approach();
+  t.arc(kBeacon, 1.0, kLoopStart, kLoopStart + 2.0 * kPi);
+  t.lineTo(t.goal, kBeacon);
+  const core::Verdict v = scenario.judge(t.trace());
+  EXPECT_TRUE(v.success) << v.reason;
+  EXPECT_EQ(v.reason, "");
+  double rise = 0.0;
+  EXPECT_NEAR(windingAngle(t.q, t.beacon, &rise), 3.0 * kPi, 0.05);
+  EXPECT_NEAR(rise, 3.0 * kPi, 0.05);
+}
+
+TEST(Nav2dChecker, AClockwiseLoopFailsWithNoLoop) {
+  const Nav2dScenario scenario(obstacleFree(), 1);
+  TraceBuilder t = approach();
+  t.arc(kBeacon, 1.0, kLoopStart, kLoopStart - 2.0 * kPi);
+  t.lineTo(t.goal, kBeacon);
+  const core::Verdict v = scenario.judge(t.trace());
+  EXPECT_FALSE(v.success);
+  EXPECT_EQ(v.reason.rfind("no-loop: ", 0), 0u) << v.reason;
+}
+
+TEST(Nav2dChecker, GoingPastTheBeaconWithoutALoopFailsWithNoLoop) {
+  const Nav2dScenario scenario(obstacleFree(), 1);
+  TraceBuilder t = approach();
+  t.lineTo(t.goal, kBeacon);
+  const core::Verdict v = scenario.judge(t.trace());
+  EXPECT_EQ(v.reason.rfind("no-loop: ", 0), 0u) << v.reason;
+}
+
+TEST(Nav2dChecker, AClockwiseDetourThenACounterClockwiseLoopStillCountsTheLoop) {
+  // The net turn is only about pi, but a full counter-clockwise turn happened within the trace.
+  const Nav2dScenario scenario(obstacleFree(), 1);
+  TraceBuilder t;
+  t.q.push_back({1.0, 1.0});
+  t.beacon.push_back(kBeacon);
+  t.lineTo(onLoop(kBeacon, 5.0 * kPi / 4.0), kBeacon);
+  t.arc(kBeacon, 1.0, 5.0 * kPi / 4.0, kPi / 4.0);  // clockwise over the top to the north-east
+  t.arc(kBeacon, 1.0, kPi / 4.0, kPi / 4.0 + 2.0 * kPi + 0.3);
+  t.lineTo(t.goal, kBeacon);
+  double rise = 0.0;
+  const double total = windingAngle(t.q, t.beacon, &rise);
+  EXPECT_NEAR(total, kPi, 0.3);
+  EXPECT_GE(rise, 2.0 * kPi);
+  const core::Verdict v = scenario.judge(t.trace());
+  EXPECT_TRUE(v.success) << v.reason;
+}
+
+TEST(Nav2dChecker, ALoopAroundAMovingBeaconSucceeds) {
+  const Nav2dScenario scenario(obstacleFree(), 1);
+  TraceBuilder t = approach();
+  // A quarter of the way round the loop, the beacon jumps 1 m sideways of the robot; the robot
+  // moves across to the same angle about the new beacon and completes the loop about it.
+  const double at_jump = kLoopStart + kPi / 2.0;
+  t.arc(kBeacon, 1.0, kLoopStart, at_jump);
+  const Vec2 moved = kBeacon + Vec2(std::cos(at_jump + kPi / 2.0), std::sin(at_jump + kPi / 2.0));
+  t.lineTo(onLoop(moved, at_jump), moved);
+  t.arc(moved, 1.0, at_jump, kLoopStart + 2.0 * kPi);
+  t.lineTo(t.goal, moved);
+  const core::Verdict v = scenario.judge(t.trace());
+  EXPECT_TRUE(v.success) << v.reason;
+}
+
+TEST(Nav2dChecker, LoopingOnlyAroundTheOldBeaconPositionFailsWithNoLoop) {
+  // After the jump the robot finishes its circle about where the beacon used to be; the beacon
+  // has moved so far that this circle no longer goes around it.
+  const Nav2dScenario scenario(obstacleFree(), 1);
+  TraceBuilder t = approach();
+  const double at_jump = kLoopStart + kPi / 2.0;  // robot at the north-east of the old beacon
+  t.arc(kBeacon, 1.0, kLoopStart, at_jump);
+  const Vec2 moved = kBeacon + 2.2 * Vec2(std::cos(at_jump + kPi), std::sin(at_jump + kPi));
+  t.beacon.back() = moved;  // the jump happens at this sample
+  const std::size_t before = t.q.size();
+  t.arc(kBeacon, 1.0, at_jump, kLoopStart + 2.0 * kPi);
+  for (std::size_t i = before; i < t.beacon.size(); ++i) t.beacon[i] = moved;
+  t.lineTo(t.goal, moved);
+  const core::Verdict v = scenario.judge(t.trace());
+  EXPECT_EQ(v.reason.rfind("no-loop: ", 0), 0u) << v.reason;
+}
+
+TEST(Nav2dChecker, APathThroughTheBeaconFailsWithEnteredBeacon) {
+  const Nav2dScenario scenario(obstacleFree(), 1);
+  TraceBuilder t;
+  t.q.push_back({1.0, 1.0});
+  t.beacon.push_back(kBeacon);
+  t.lineTo(t.goal, kBeacon);
+  const core::Verdict v = scenario.judge(t.trace());
+  EXPECT_EQ(v.reason.rfind("entered-beacon: ", 0), 0u) << v.reason;
+}
+
+TEST(Nav2dChecker, ASegmentCuttingTheBeaconBetweenSamplesFailsWithEnteredBeacon) {
+  const Nav2dScenario scenario(obstacleFree(), 1);
+  TraceBuilder t;
+  t.q = {{4.0, 4.0}, {6.0, 6.2}, t.goal};  // no sample inside the disc, the first segment is
+  t.beacon = {kBeacon, kBeacon, kBeacon};
+  const core::Verdict v = scenario.judge(t.trace());
+  EXPECT_EQ(v.reason.rfind("entered-beacon: ", 0), 0u) << v.reason;
+}
+
+TEST(Nav2dChecker, ABeaconThatJumpsOntoTheRobotFailsWithEnteredBeacon) {
+  const Nav2dScenario scenario(obstacleFree(), 1);
+  TraceBuilder t = approach();
+  t.arc(kBeacon, 1.0, kLoopStart, kLoopStart + 0.5);
+  t.beacon.back() = t.q.back() + Vec2(0.1, 0.0);
+  const core::Verdict v = scenario.judge(t.trace());
+  EXPECT_EQ(v.reason.rfind("entered-beacon: ", 0), 0u) << v.reason;
+}
+
+TEST(Nav2dChecker, APathThroughAnObstacleFailsWithCollision) {
+  const Nav2dScenario scenario(Params{}, 3);
+  const Circle& c = scenario.world().obstacles().front();
+  TraceBuilder t;
+  t.q = {Vec2(1.0, 1.0), c.centre, Vec2(1.0, 1.0)};
+  t.beacon = {kBeacon, kBeacon, kBeacon};
+  const core::Verdict v = scenario.judge(t.trace());
+  EXPECT_EQ(v.reason.rfind("collision: ", 0), 0u) << v.reason;
+  // Two samples either side of an obstacle: only the segment between them collides.
+  const Vec2 a = c.centre + Vec2(c.radius + 0.02, 0.0), b = c.centre - Vec2(c.radius + 0.02, 0.0);
+  t.q = {a, b};
+  t.beacon = {kBeacon, kBeacon};
+  if (scenario.world().isStateValid(v2(a.x(), a.y())) &&
+      scenario.world().isStateValid(v2(b.x(), b.y()))) {
+    const core::Verdict w = scenario.judge(t.trace());
+    EXPECT_EQ(w.reason.rfind("collision: ", 0), 0u) << w.reason;
+  }
+}
+
+TEST(Nav2dChecker, LeavingTheWorldFailsWithCollision) {
+  const Nav2dScenario scenario(obstacleFree(), 1);
+  TraceBuilder t;
+  t.q = {{1.0, 1.0}, {-0.5, 1.0}, {1.0, 1.0}};
+  t.beacon = {kBeacon, kBeacon, kBeacon};
+  const core::Verdict v = scenario.judge(t.trace());
+  EXPECT_EQ(v.reason.rfind("collision: ", 0), 0u) << v.reason;
+  EXPECT_NE(v.reason.find("leaves the world"), std::string::npos) << v.reason;
+}
+
+TEST(Nav2dChecker, EndingFarFromTheGoalFailsWithMissedGoal) {
+  const Nav2dScenario scenario(obstacleFree(), 1);
+  TraceBuilder t = approach();
+  t.arc(kBeacon, 1.0, kLoopStart, kLoopStart + 2.0 * kPi);
+  t.lineTo({7.5, 8.5}, kBeacon);
+  const core::Verdict v = scenario.judge(t.trace());
+  EXPECT_EQ(v.reason.rfind("missed-goal: ", 0), 0u) << v.reason;
+  // Within the tolerance it passes.
+  t.lineTo(t.goal + Vec2(-0.4, 0.0), kBeacon);
+  EXPECT_TRUE(scenario.judge(t.trace()).success);
+}
+
+TEST(Nav2dChecker, ATraceThatDidNotReachThePlansEndFailsWithNotFinished) {
+  const Nav2dScenario scenario(obstacleFree(), 1);
+  TraceBuilder t = approach();
+  t.arc(kBeacon, 1.0, kLoopStart, kLoopStart + 2.0 * kPi);
+  t.lineTo(t.goal, kBeacon);
+  EXPECT_EQ(scenario.judge(t.trace(false)).reason.rfind("not-finished: ", 0), 0u);
+  EXPECT_EQ(scenario.judge(core::ExecutedTrace{}).reason.rfind("not-finished: ", 0), 0u);
+  core::ExecutedTrace broken = t.trace();
+  broken.time.pop_back();
+  EXPECT_THROW(scenario.judge(broken), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The demonstrator.
+
+bool segmentsCross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  auto cross = [](const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); };
+  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
+  const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
+}
+
+std::vector<Vec2> columns(const core::Mat& m) {
+  std::vector<Vec2> v;
+  for (int t = 0; t < m.cols(); ++t) v.emplace_back(m(0, t), m(1, t));
+  return v;
+}
+
+TEST(Nav2dDemonstrations, SevenDemonstrationsEachLoopCounterClockwiseOnceFromTheFixedStart) {
+  const Params params;
+  const core::DemoSet set = makeDemonstrations(params, 5);
+  ASSERT_EQ(set.demos.size(), 7u);
+  EXPECT_NO_THROW(set.validate("nav2d demos", learnSettings().states));
+  EXPECT_EQ(set.robot, "nav2d");
+  EXPECT_DOUBLE_EQ(set.dt, params.demo_dt);
+  EXPECT_EQ(set.features.landmarks, (std::vector<int>{0, 1}));
+  EXPECT_TRUE(set.features.use_config);
+  const World world(params);
+  std::vector<int> lengths;
+  for (const core::Demonstration& d : set.demos) {
+    const Vec2 beacon = d.landmarks.col(0), goal = d.landmarks.col(1);
+    EXPECT_TRUE(params.beacon_region.contains(beacon));
+    EXPECT_TRUE(params.goal_region.contains(goal));
+    EXPECT_EQ(d.points, d.configurations);
+    const std::vector<Vec2> q = columns(d.configurations);
+    EXPECT_EQ(q.front(), params.start);
+    EXPECT_EQ(q.back(), goal);
+    double closest = 1e9, fastest = 0.0;
+    for (std::size_t t = 0; t < q.size(); ++t) {
+      EXPECT_TRUE(world.isStateValid(v2(q[t].x(), q[t].y())));
+      closest = std::min(closest, (q[t] - beacon).norm());
+      if (t > 0) fastest = std::max(fastest, (q[t] - q[t - 1]).norm() / set.dt);
+    }
+    EXPECT_GT(closest, params.beacon_radius * 1.2);  // out of the disc with margin
+    EXPECT_LE(fastest, params.max_speed);
+    double rise = 0.0;
+    const double total = windingAngle(q, std::vector<Vec2>(q.size(), beacon), &rise);
+    EXPECT_GT(total, 2.0 * kPi);  // one loop plus going past the beacon ...
+    EXPECT_LT(total, 4.0 * kPi);  // ... but not two loops
+    EXPECT_GE(rise, 2.0 * kPi);
+    // The path crosses itself where the loop closes.
+    bool crosses = false;
+    for (std::size_t i = 0; i + 1 < q.size() && !crosses; ++i)
+      for (std::size_t j = i + 2; j + 1 < q.size() && !crosses; ++j)
+        crosses = segmentsCross(q[i], q[i + 1], q[j], q[j + 1]);
+    EXPECT_TRUE(crosses);
+    lengths.push_back(d.frames());
+  }
+  // Timing varies between demonstrations.
+  EXPECT_GT(*std::max_element(lengths.begin(), lengths.end()),
+            *std::min_element(lengths.begin(), lengths.end()) + 10);
+}
+
+TEST(Nav2dDemonstrations, DemonstrationsAreAPureFunctionOfTheSeed) {
+  const core::DemoSet a = makeDemonstrations(Params{}, 9), b = makeDemonstrations(Params{}, 9);
+  const core::DemoSet c = makeDemonstrations(Params{}, 10);
+  ASSERT_EQ(a.demos.size(), b.demos.size());
+  for (std::size_t i = 0; i < a.demos.size(); ++i) {
+    EXPECT_EQ(a.demos[i].configurations, b.demos[i].configurations);
+    EXPECT_EQ(a.demos[i].landmarks, b.demos[i].landmarks);
+  }
+  EXPECT_NE(a.demos[0].landmarks, c.demos[0].landmarks);
+}
+
+TEST(Nav2dDemonstrations, SavedDemonstrationsLoadBackUnchanged) {
+  const core::DemoSet set = makeDemonstrations(Params{}, 2);
+  const strm::testing::TempDir dir;
+  const std::string path = dir.file("nav2d_demos.json");
+  core::saveDemoSet(set, path);
+  const core::DemoSet back = core::loadDemoSet(path);
+  EXPECT_EQ(back.robot, "nav2d");
+  EXPECT_DOUBLE_EQ(back.dt, set.dt);
+  EXPECT_EQ(back.features.landmarks, set.features.landmarks);
+  EXPECT_EQ(back.landmark_names, set.landmark_names);
+  ASSERT_EQ(back.demos.size(), set.demos.size());
+  for (std::size_t i = 0; i < set.demos.size(); ++i) {
+    EXPECT_TRUE(back.demos[i].configurations.isApprox(set.demos[i].configurations, 1e-12));
+    EXPECT_TRUE(back.demos[i].points.isApprox(set.demos[i].points, 1e-12));
+    EXPECT_TRUE(back.demos[i].landmarks.isApprox(set.demos[i].landmarks, 1e-12));
+  }
+}
+
+TEST(Nav2dDemonstrations, ALearnedModelEndsAtTheGoalAndStartsAtTheStart) {
+  const Params params;
+  const core::DemoSet set = makeDemonstrations(params, 4);
+  core::LearnReport report;
+  const core::TaskModel model = core::learnTaskModel(set, learnSettings(), &report);
+  ASSERT_EQ(model.states(), learnSettings().states);
+  Vec2 mean_goal = Vec2::Zero();
+  for (const core::Demonstration& d : set.demos) mean_goal += d.landmarks.col(1);
+  mean_goal /= static_cast<double>(set.demos.size());
+  const Vec& last = model.mean(model.states() - 1);
+  EXPECT_LT((Vec2(last[0], last[1]) - mean_goal).norm(), 0.3);
+  EXPECT_LT(Vec2(last[4], last[5]).norm(), 0.2);  // position relative to the goal ~ 0
+  const Vec& first = model.mean(0);
+  EXPECT_LT((Vec2(first[0], first[1]) - params.start).norm(), 0.3);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Test cases.
+
+TEST(Nav2dScenarios, ACaseIsAPureFunctionOfItsSeed) {
+  const Nav2dScenario a(Params{}, 7), b(Params{}, 7), c(Params{}, 8);
+  ASSERT_EQ(a.world().obstacles().size(), b.world().obstacles().size());
+  for (std::size_t i = 0; i < a.world().obstacles().size(); ++i) {
+    EXPECT_EQ(a.world().obstacles()[i].centre, b.world().obstacles()[i].centre);
+    EXPECT_EQ(a.world().obstacles()[i].radius, b.world().obstacles()[i].radius);
+  }
+  EXPECT_EQ(a.landmarks(), b.landmarks());
+  EXPECT_EQ(a.beaconAfter(), b.beaconAfter());
+  EXPECT_NE(a.landmarks(), c.landmarks());
+  EXPECT_NE(a.world().obstacles()[0].centre, c.world().obstacles()[0].centre);
+  EXPECT_EQ(a.family(), "nav2d");
+  EXPECT_EQ(a.seed(), 7);
+}
+
+TEST(Nav2dScenarios, FifteenCasesHave32ObstaclesAndKeepStartGoalAndBeaconClear) {
+  const Params p;
+  const double jump = p.jump_fraction * p.width;
+  for (long seed = 1; seed <= 15; ++seed) {
+    const std::unique_ptr<core::Scenario> base = makeScenario(p, seed);
+    const auto& s = dynamic_cast<const Nav2dScenario&>(*base);
+    const Description d = s.describe();
+    ASSERT_EQ(d.obstacles.size(), 32u) << "seed " << seed;
+    EXPECT_TRUE(p.beacon_region.contains(d.beacon_before));
+    EXPECT_TRUE(p.goal_region.contains(d.goal));
+    EXPECT_TRUE(s.environment().isStateValid(s.start()));
+    EXPECT_TRUE(s.environment().isStateValid(v2(d.goal.x(), d.goal.y())));
+    for (const Circle& c : d.obstacles) {
+      EXPECT_GE(c.radius, p.obstacle_radius_min);
+      EXPECT_LE(c.radius, p.obstacle_radius_max);
+      EXPECT_GE((c.centre - p.start).norm() - c.radius, p.start_clearance);
+      EXPECT_GE((c.centre - d.goal).norm() - c.radius, p.start_clearance);
+      EXPECT_GE((c.centre - d.beacon_before).norm() - c.radius,
+                jump + p.beacon_radius + p.beacon_clearance);
+    }
+    const core::Landmarks a = s.landmarks();
+    EXPECT_EQ(Vec2(a.col(0)), d.beacon_before);
+    EXPECT_EQ(Vec2(a.col(1)), d.goal);
+    EXPECT_FALSE(s.landmarksMoved());
+  }
+}
+
+TEST(Nav2dScenarios, TheBeaconJumpsTenPercentOfTheWidthOnceAtAQuarterOfTheTask) {
+  const Params p;
+  for (long seed = 1; seed <= 15; ++seed) {
+    Nav2dScenario s(p, seed);
+    const Vec2 before = s.beaconBefore();
+    const Vec start = s.start();
+    s.advance(start, 0, 40, 0.0);
+    s.advance(start, 9, 40, 5.0);
+    EXPECT_FALSE(s.landmarksMoved());
+    EXPECT_EQ(Vec2(s.landmarks().col(0)), before);
+    const Vec robot = v2(before.x(), before.y() - 1.0);
+    s.advance(robot, 10, 40, 6.0);  // 10 >= 40 / 4
+    ASSERT_TRUE(s.landmarksMoved());
+    const Vec2 after = s.landmarks().col(0);
+    EXPECT_NEAR((after - before).norm(), 0.1 * p.width, 1e-12);
+    EXPECT_EQ(s.beaconAfter(), after);
+    EXPECT_EQ(s.jumpStep(), 10);
+    EXPECT_DOUBLE_EQ(s.jumpTime(), 6.0);
+    EXPECT_GT((Vec2(robot[0], robot[1]) - after).norm(), p.beacon_radius);
+    for (const Circle& c : s.world().obstacles())
+      EXPECT_GE((c.centre - after).norm() - c.radius, p.beacon_radius + p.beacon_clearance);
+    EXPECT_EQ(Vec2(s.landmarks().col(1)), s.goal());  // the goal stays
+    // Only once.
+    s.advance(robot, 20, 40, 12.0);
+    s.advance(robot, 39, 40, 20.0);
+    EXPECT_EQ(Vec2(s.landmarks().col(0)), after);
+    EXPECT_EQ(s.jumpStep(), 10);
+  }
+  // With S = 41 a quarter is 10.25: step 10 is not enough.
+  Nav2dScenario s(p, 1);
+  s.advance(s.start(), 10, 41, 1.0);
+  EXPECT_FALSE(s.landmarksMoved());
+  s.advance(s.start(), 11, 41, 2.0);
+  EXPECT_TRUE(s.landmarksMoved());
+}
+
+TEST(Nav2dScenarios, TheJumpAvoidsLandingOnTheRobot) {
+  const Params p;
+  for (long seed = 1; seed <= 15; ++seed) {
+    Nav2dScenario s(p, seed);
+    const Vec2 nominal = s.beaconAfter();
+    // The robot stands where the beacon would have gone.
+    s.advance(v2(nominal.x(), nominal.y()), 20, 40, 1.0);
+    const Vec2 after = s.landmarks().col(0);
+    EXPECT_NEAR((after - s.beaconBefore()).norm(), 0.1 * p.width, 1e-12);
+    EXPECT_GT((after - nominal).norm(), p.beacon_radius + p.robot_jump_margin) << "seed " << seed;
+  }
+}
+
+TEST(Nav2dScenarios, TheDemonstratedPathsOfAnyCaseSucceedWithoutObstaclesOrMotion) {
+  // A demonstration replayed as a trace in its own (obstacle-free, static) world passes the
+  // checker.
+  Params p = obstacleFree();
+  const core::DemoSet set = makeDemonstrations(p, 3);
+  const Nav2dScenario scenario(p, 1);
+  for (const core::Demonstration& d : set.demos) {
+    core::ExecutedTrace t;
+    t.states = 40;
+    t.reached_end = true;
+    for (int i = 0; i < d.frames(); ++i) {
+      t.time.push_back(i * set.dt);
+      t.q.push_back(d.configurations.col(i));
+      t.step.push_back(39 * i / (d.frames() - 1));
+      t.landmarks.push_back(d.landmarks);
+    }
+    const core::Verdict v = scenario.judge(t);
+    EXPECT_TRUE(v.success) << v.reason;
+  }
+}
+
 }  // namespace
 }  // namespace strm::environments::nav2d

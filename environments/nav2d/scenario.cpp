@@ -1,0 +1,295 @@
+// nav2d test cases: random obstacles, the scripted beacon jump and the success checker
+// (paper §V-A; DESIGN §8).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <queue>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+#include "environments/nav2d/detail/seeding.hpp"
+#include "environments/nav2d/nav2d.hpp"
+
+namespace strm::environments::nav2d {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr int kJumpCandidates = 64;
+constexpr int kObstacleSetAttempts = 200;
+constexpr int kObstacleDrawsPerSet = 100000;
+
+double pointSegmentDistance(const Vec2& c, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((c - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - c).norm();
+}
+
+std::string fmt(const Vec2& p) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "(%.3f, %.3f)", p.x(), p.y());
+  return buf;
+}
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
+  return buf;
+}
+
+// True when a corridor of width params.passage_width joins the start, the beacon and the goal:
+// a 4-connected flood fill over grid cells whose centres keep passage_width / 2 from every
+// obstacle. Consecutive cell centres are one cell apart, which is <= passage_width / 2, so the
+// polyline through them is itself collision-free.
+bool connected(const Params& p, const std::vector<Circle>& obstacles, const Vec2& beacon,
+               const Vec2& goal) {
+  const double half = 0.5 * p.passage_width;
+  const double h = std::max(std::min(half, p.width / 200.0), p.width / 2000.0);
+  const int n = static_cast<int>(std::ceil(p.width / h));
+  auto cellOf = [&](const Vec2& q) {
+    const int i = std::clamp(static_cast<int>(q.x() / h), 0, n - 1);
+    const int j = std::clamp(static_cast<int>(q.y() / h), 0, n - 1);
+    return j * n + i;
+  };
+  std::vector<char> free(static_cast<std::size_t>(n) * n, 1);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const Vec2 c((i + 0.5) * h, (j + 0.5) * h);
+      for (const Circle& o : obstacles)
+        if ((c - o.centre).norm() < o.radius + half) {
+          free[j * n + i] = 0;
+          break;
+        }
+    }
+  const int from = cellOf(p.start);
+  if (!free[from]) return false;
+  std::vector<char> seen(free.size(), 0);
+  std::queue<int> open;
+  open.push(from);
+  seen[from] = 1;
+  while (!open.empty()) {
+    const int c = open.front();
+    open.pop();
+    const int i = c % n, j = c / n;
+    const int next[4][2] = {{i + 1, j}, {i - 1, j}, {i, j + 1}, {i, j - 1}};
+    for (const auto& [a, b] : next) {
+      if (a < 0 || b < 0 || a >= n || b >= n) continue;
+      const int k = b * n + a;
+      if (free[k] && !seen[k]) {
+        seen[k] = 1;
+        open.push(k);
+      }
+    }
+  }
+  return seen[cellOf(beacon)] && seen[cellOf(goal)];
+}
+
+}  // namespace
+
+double windingAngle(const std::vector<Vec2>& q, const std::vector<Vec2>& b, double* max_rise) {
+  if (q.size() != b.size())
+    throw std::invalid_argument("nav2d windingAngle: " + std::to_string(q.size()) +
+                                " samples but " + std::to_string(b.size()) + " beacon positions");
+  double total = 0.0, lowest = 0.0, rise = 0.0;
+  for (std::size_t i = 1; i < q.size(); ++i) {
+    const Vec2 r0 = q[i - 1] - b[i - 1], r1 = q[i] - b[i];
+    // The signed angle from r0 to r1 in (-pi, pi]: exact for a straight relative motion that does
+    // not pass over the beacon centre.
+    const double d = std::atan2(r0.x() * r1.y() - r0.y() * r1.x(), r0.dot(r1));
+    total += d;
+    lowest = std::min(lowest, total);
+    rise = std::max(rise, total - lowest);
+  }
+  if (max_rise) *max_rise = rise;
+  return total;
+}
+
+Nav2dScenario::Nav2dScenario(const Params& params, long seed)
+    : params_(params), seed_(seed), world_(params) {
+  core::Rng rng = detail::seededRng(seed, detail::kScenarioStream);
+  beacon_before_ = params_.beacon_region.sample(rng);
+  goal_ = params_.goal_region.sample(rng);
+  beacon_now_ = beacon_before_;
+
+  const double jump = params_.jump_fraction * params_.width;
+  const double zone = jump + params_.beacon_radius + params_.beacon_clearance;
+  std::uniform_real_distribution<double> pos(0.0, params_.width);
+  std::uniform_real_distribution<double> rad(params_.obstacle_radius_min,
+                                             params_.obstacle_radius_max);
+  std::vector<Circle> obstacles;
+  bool ok = false;
+  for (int attempt = 0; attempt < kObstacleSetAttempts && !ok; ++attempt) {
+    obstacles.clear();
+    for (int draw = 0;
+         draw < kObstacleDrawsPerSet && static_cast<int>(obstacles.size()) < params_.obstacles;
+         ++draw) {
+      const Circle c{{pos(rng), pos(rng)}, rad(rng)};
+      if ((c.centre - params_.start).norm() - c.radius < params_.start_clearance) continue;
+      if ((c.centre - goal_).norm() - c.radius < params_.start_clearance) continue;
+      if ((c.centre - beacon_before_).norm() - c.radius < zone) continue;
+      obstacles.push_back(c);
+    }
+    ok = static_cast<int>(obstacles.size()) == params_.obstacles &&
+         connected(params_, obstacles, beacon_before_, goal_);
+  }
+  if (!ok)
+    throw core::InputError("nav2d scenario " + std::to_string(seed) +
+                           ": cannot place the obstacles with the required clearances and a "
+                           "free corridor; lower obstacles or the clearances");
+  world_ = World(params_, std::move(obstacles));
+
+  std::uniform_real_distribution<double> angle(0.0, 2.0 * kPi);
+  for (int i = 0; i < kJumpCandidates; ++i) jump_directions_.push_back(angle(rng));
+  bool found = false;
+  for (double a : jump_directions_) {
+    const Vec2 to = beacon_before_ + jump * Vec2(std::cos(a), std::sin(a));
+    if (jumpAllowed(to, nullptr)) {
+      nominal_after_ = to;
+      found = true;
+      break;
+    }
+  }
+  if (!found)
+    throw core::InputError("nav2d scenario " + std::to_string(seed) +
+                           ": no admissible beacon jump direction; check the regions and "
+                           "jump_fraction");
+}
+
+bool Nav2dScenario::jumpAllowed(const Vec2& to, const Vec2* robot) const {
+  const double keep = params_.beacon_radius + params_.beacon_clearance;
+  if (to.x() < keep || to.y() < keep || to.x() > params_.width - keep ||
+      to.y() > params_.width - keep)
+    return false;
+  for (const Circle& c : world_.obstacles())
+    if ((to - c.centre).norm() - c.radius < keep) return false;
+  const double away = params_.beacon_radius + params_.start_clearance;
+  if ((to - goal_).norm() < away || (to - params_.start).norm() < away) return false;
+  if (robot && pointSegmentDistance(*robot, beacon_before_, to) <
+                   params_.beacon_radius + params_.robot_jump_margin)
+    return false;
+  return true;
+}
+
+core::Landmarks Nav2dScenario::landmarks() const {
+  core::Landmarks a(2, 2);
+  a.col(0) = beacon_now_;
+  a.col(1) = goal_;
+  return a;
+}
+
+void Nav2dScenario::advance(const core::Vec& q, int step, int states, double time) {
+  if (moved_ || states <= 0 || static_cast<double>(step) < params_.jump_trigger * states) return;
+  const double jump = params_.jump_fraction * params_.width;
+  const Vec2 robot = q.size() == 2 ? Vec2(q[0], q[1]) : params_.start;
+  beacon_now_ = nominal_after_;
+  for (double a : jump_directions_) {
+    const Vec2 to = beacon_before_ + jump * Vec2(std::cos(a), std::sin(a));
+    if (jumpAllowed(to, &robot)) {
+      beacon_now_ = to;
+      break;
+    }
+  }
+  moved_ = true;
+  jump_time_ = time;
+  jump_step_ = step;
+}
+
+core::Verdict Nav2dScenario::judge(const core::ExecutedTrace& trace) const {
+  const std::size_t n = trace.q.size();
+  if (trace.time.size() != n || trace.step.size() != n || trace.landmarks.size() != n)
+    throw std::invalid_argument("nav2d judge: trace arrays differ in length (time " +
+                                std::to_string(trace.time.size()) + ", q " + std::to_string(n) +
+                                ", step " + std::to_string(trace.step.size()) + ", landmarks " +
+                                std::to_string(trace.landmarks.size()) + ")");
+  auto fail = [](const std::string& reason) { return core::Verdict{false, reason}; };
+  if (n == 0) return fail("not-finished: empty trace");
+  std::vector<Vec2> q(n), beacon(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (trace.q[i].size() != 2 || trace.landmarks[i].rows() != 2 || trace.landmarks[i].cols() < 2)
+      throw std::invalid_argument("nav2d judge: sample " + std::to_string(i) +
+                                  " needs a 2-vector configuration and 2 x 2 landmarks");
+    q[i] = Vec2(trace.q[i][0], trace.q[i][1]);
+    beacon[i] = trace.landmarks[i].col(0);
+  }
+  const double rb = params_.beacon_radius;
+  auto at = [&](std::size_t i) {
+    return " at t=" + fmt(trace.time[i]) + " s (sample " + std::to_string(i) + ")";
+  };
+
+  // 1. Safety, in time order.
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i == 0) {
+      if (!world_.isStateValid(trace.q[0]))
+        return fail("collision: first sample " + fmt(q[0]) +
+                    " is outside the world or in an "
+                    "obstacle" +
+                    at(0));
+      if ((q[0] - beacon[0]).norm() < rb)
+        return fail("entered-beacon: first sample " + fmt(q[0]) + " is inside the beacon at " +
+                    fmt(beacon[0]) + at(0));
+      continue;
+    }
+    if (!world_.isMotionValid(trace.q[i - 1], trace.q[i])) {
+      const bool out = !world_.inBounds(trace.q[i - 1]) || !world_.inBounds(trace.q[i]);
+      return fail("collision: motion " + fmt(q[i - 1]) + " -> " + fmt(q[i]) +
+                  (out ? " leaves the world" : " meets an obstacle") + at(i));
+    }
+    const double d = pointSegmentDistance(beacon[i - 1], q[i - 1], q[i]);
+    if (d < rb)
+      return fail("entered-beacon: motion " + fmt(q[i - 1]) + " -> " + fmt(q[i]) + " comes " +
+                  fmt(d) + " m from the beacon at " + fmt(beacon[i - 1]) + " (radius " + fmt(rb) +
+                  ")" + at(i));
+    if (beacon[i] != beacon[i - 1] && (q[i] - beacon[i]).norm() < rb)
+      return fail("entered-beacon: sample " + fmt(q[i]) + " is inside the moved beacon at " +
+                  fmt(beacon[i]) + at(i));
+  }
+
+  // 2. Completion.
+  if (!trace.reached_end)
+    return fail("not-finished: the trace stops at " + fmt(q.back()) + at(n - 1) + ", step " +
+                std::to_string(trace.step.back()) + " of " + std::to_string(trace.states) +
+                ", before the plan's end");
+
+  // 3. A full counter-clockwise loop about the moving beacon.
+  double rise = 0.0;
+  const double total = windingAngle(q, beacon, &rise);
+  // A hair of tolerance so that an exact single loop is not lost to rounding.
+  if (rise < 2.0 * kPi - 1e-9)
+    return fail("no-loop: the largest counter-clockwise turn about the beacon is " + fmt(rise) +
+                " rad (" + fmt(rise / (2.0 * kPi)) + " turns), need 2 pi; net turn " + fmt(total) +
+                " rad");
+
+  // 4. End at the goal.
+  const Vec2 goal = trace.landmarks.back().col(1);
+  const double miss = (q.back() - goal).norm();
+  if (miss > params_.goal_tolerance)
+    return fail("missed-goal: the trace ends at " + fmt(q.back()) + ", " + fmt(miss) +
+                " m from the goal " + fmt(goal) + " (tolerance " + fmt(params_.goal_tolerance) +
+                " m)");
+  return {true, ""};
+}
+
+Description Nav2dScenario::describe() const {
+  Description d;
+  d.width = params_.width;
+  d.beacon_radius = params_.beacon_radius;
+  d.goal_tolerance = params_.goal_tolerance;
+  d.start = params_.start;
+  d.beacon_region = params_.beacon_region;
+  d.goal_region = params_.goal_region;
+  d.obstacles = world_.obstacles();
+  d.goal = goal_;
+  d.beacon_before = beacon_before_;
+  d.beacon_after = beaconAfter();
+  d.moved = moved_;
+  return d;
+}
+
+std::unique_ptr<core::Scenario> makeScenario(const Params& params, long seed) {
+  return std::make_unique<Nav2dScenario>(params, seed);
+}
+
+}  // namespace strm::environments::nav2d
