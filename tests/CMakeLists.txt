@@ -23,3 +23,10 @@ foreach(src ${STRM_TEST_SOURCES})
   gtest_discover_tests(${target} TEST_PREFIX "${folder}." PROPERTIES LABELS "${labels}"
                        DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# analysis/ (Python): plot_run.py on a synthetic run folder built from experiments/schema.hpp.
+# The script exits 77 — reported by ctest as skipped — when /usr/bin/python3 lacks pandas or
+# matplotlib.
+add_test(NAME analysis.plot_run
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis/run_analysis_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(analysis.plot_run PROPERTIES LABELS analysis SKIP_RETURN_CODE 77 TIMEOUT 300)

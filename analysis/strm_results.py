@@ -1,0 +1,350 @@
+"""Loading, checking and aggregating strm run folders (DESIGN §9, results/README.md).
+
+A run folder holds trials.csv (a row per trial), cycles.csv (a row per replanning cycle),
+summary.md and meta.json. The column names are fixed by experiments/schema.hpp; this module
+knows which schema version it understands and which columns it needs, and refuses anything
+else with a one-line error (RunFolderError; command-line tools turn it into exit code 2).
+
+Also here: the paper's numbers (Bowen & Alterovitz, IROS 2014, §V and Fig. 9) as data, the
+per-variant aggregation and a small Markdown table writer. Only pandas is needed.
+"""
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Iterable, Sequence
+
+import pandas as pd
+
+# ---------------------------------------------------------------------------------------------
+# Schema
+
+#: The schema version (experiments/schema.hpp, kSchemaVersion) this module was written for.
+SCHEMA_VERSION = 1
+
+#: Columns of trials.csv the analysis reads. Kept in the order of kTrialColumns.
+TRIAL_COLUMNS: tuple[str, ...] = (
+    "schema_version", "variant", "scenario", "seed",
+    "success", "failure_reason", "end", "pauses",
+    "cycles", "no_plan_cycles", "update_mean_ms", "update_median_ms",
+    "update_p95_ms", "update_max_ms", "search_mean_ms", "expand_mean_ms",
+    "reevaluate_mean_ms", "settled_mean", "relaxed_mean", "cost_evaluations_mean",
+    "sim_time_s", "roadmap_vertices", "roadmap_edges", "first_plan_cost",
+    "last_plan_cost", "landmarks_moved", "search", "sampling",
+    "view", "loop", "collision", "n0",
+    "k", "eps", "states", "deadline_ms",
+    "clock", "fixed_period_ms", "time_cap_s", "initial_roadmap_ms",
+    "learn_ms", "trial_wall_s",
+)
+
+#: Columns of cycles.csv the analysis reads. Kept in the order of kCycleColumns.
+CYCLE_COLUMNS: tuple[str, ...] = (
+    "schema_version", "variant", "scenario", "seed", "n0",
+    "cycle", "sim_time_s", "wall_ms", "expand_ms",
+    "reevaluate_ms", "search_ms", "settled", "relaxed",
+    "cost_evaluations", "roadmap_vertices", "roadmap_edges", "found",
+    "plan_cost", "deadline_missed", "step", "landmarks_moved",
+)
+
+#: Text columns; everything else is numeric.
+_TRIAL_TEXT = {"variant", "scenario", "failure_reason", "end", "search", "sampling", "view",
+               "loop", "collision", "clock"}
+_CYCLE_TEXT = {"variant", "scenario"}
+
+#: Deadline used when a run folder does not say (the paper's 250 ms update deadline).
+DEFAULT_DEADLINE_MS = 250.0
+
+
+class RunFolderError(Exception):
+    """A run folder that cannot be analysed; the message is a single line."""
+
+
+@dataclass
+class Run:
+    """A loaded run folder."""
+
+    path: Path
+    trials: pd.DataFrame
+    cycles: pd.DataFrame
+    meta: dict
+    summary: str
+
+    @property
+    def scenarios(self) -> list[str]:
+        """Scenario families present, in a stable order (nav2d first, then baxter, then others)."""
+        present = set(self.trials["scenario"]) | set(self.cycles["scenario"])
+        return sorted(present, key=lambda s: (SCENARIO_ORDER.index(s)
+                                              if s in SCENARIO_ORDER else len(SCENARIO_ORDER), s))
+
+
+def _read_csv(path: Path, columns: Sequence[str], text: set[str]) -> pd.DataFrame:
+    if not path.is_file():
+        raise RunFolderError(f"{path}: file not found")
+    try:
+        # keep_default_na=False: an empty failure_reason is an empty string, not NaN.
+        df = pd.read_csv(path, dtype=str, keep_default_na=False)
+    except pd.errors.EmptyDataError:
+        raise RunFolderError(f"{path}: empty file (no header line)") from None
+    except (pd.errors.ParserError, UnicodeDecodeError) as e:
+        first = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
+        raise RunFolderError(f"{path}: cannot parse CSV: {first}") from None
+    missing = [c for c in columns if c not in df.columns]
+    if missing:
+        raise RunFolderError(f"{path}: missing column(s): {', '.join(missing)}")
+    versions = sorted(set(df["schema_version"]))
+    if versions and versions != [str(SCHEMA_VERSION)]:
+        raise RunFolderError(f"{path}: schema_version {', '.join(versions)} but this analysis "
+                             f"understands only {SCHEMA_VERSION} (see results/README.md)")
+    for c in df.columns:
+        if c in text or c not in columns:
+            continue
+        # "inf" (no plan) parses to float inf; empty cells become NaN.
+        converted = pd.to_numeric(df[c], errors="coerce")
+        bad = df[c][converted.isna() & (df[c] != "") & ~df[c].str.lower().isin(["nan"])]
+        if len(bad):
+            raise RunFolderError(f"{path}: column {c}: not a number: {bad.iloc[0]!r} "
+                                 f"(row {bad.index[0] + 2})")
+        df[c] = converted
+    return df
+
+
+def load_run(run_dir: str | Path) -> Run:
+    """Loads and checks a run folder. Raises RunFolderError with a one-line message."""
+    path = Path(run_dir)
+    if not path.is_dir():
+        raise RunFolderError(f"{path}: not a directory")
+    trials = _read_csv(path / "trials.csv", TRIAL_COLUMNS, _TRIAL_TEXT)
+    cycles = _read_csv(path / "cycles.csv", CYCLE_COLUMNS, _CYCLE_TEXT)
+    meta: dict = {}
+    meta_path = path / "meta.json"
+    if meta_path.is_file():
+        try:
+            meta = json.loads(meta_path.read_text())
+        except json.JSONDecodeError as e:
+            raise RunFolderError(f"{meta_path}: invalid JSON: {e.msg} at line {e.lineno}") from None
+    summary_path = path / "summary.md"
+    summary = summary_path.read_text() if summary_path.is_file() else ""
+    return Run(path=path, trials=trials, cycles=cycles, meta=meta, summary=summary)
+
+
+# ---------------------------------------------------------------------------------------------
+# Variants and the paper's numbers
+
+#: Display order of variants; variants not listed follow alphabetically.
+VARIANT_ORDER = ("full", "no-bidirectional", "no-obstacle-avoidance", "no-biased-sampling",
+                 "no-replanning", "no-temporal-roadmap", "tensor", "full-astar")
+
+#: Human-readable names (the paper's wording where Fig. 9 has the row).
+VARIANT_LABELS = {
+    "full": "Full method",
+    "no-bidirectional": "No bidirectional search",
+    "no-obstacle-avoidance": "No obstacle avoidance",
+    "no-biased-sampling": "No biased sampling",
+    "no-replanning": "No replanning",
+    "no-temporal-roadmap": "No temporal roadmap",
+    "tensor": "Tensor product view",
+    "full-astar": "Full, bidirectional A*",
+}
+
+SCENARIO_ORDER = ("nav2d", "baxter")
+SCENARIO_LABELS = {"nav2d": "2D navigation (nav2d)", "baxter": "Powder transfer (baxter)"}
+
+
+def variant_sort_key(name: str) -> tuple[int, str]:
+    return (VARIANT_ORDER.index(name) if name in VARIANT_ORDER else len(VARIANT_ORDER), name)
+
+
+def order_variants(names: Iterable[str]) -> list[str]:
+    return sorted(set(names), key=variant_sort_key)
+
+
+def variant_label(name: str) -> str:
+    return VARIANT_LABELS.get(name, name)
+
+
+@dataclass(frozen=True)
+class PaperRow:
+    """One row of the paper's results. None where the paper reports no value ("–")."""
+
+    variant: str
+    label: str
+    success_rate: float | None  # fraction in [0, 1]
+    pauses: float | None
+    update_ms: float | None
+    successes: int | None = None
+    trials: int | None = None
+    source: str = ""
+
+
+#: Fig. 9 (powder transfer with the Baxter robot; 10 trials per row in the paper's text).
+PAPER_FIG9: tuple[PaperRow, ...] = (
+    PaperRow("full", "Full Method", 0.80, 0, 89, 8, 10, "Fig. 9"),
+    PaperRow("no-bidirectional", "No Bidirectional Search", 0.50, 16, 174, source="Fig. 9"),
+    PaperRow("no-obstacle-avoidance", "No Obstacle Avoidance", 0.10, 0, 85, source="Fig. 9"),
+    PaperRow("no-biased-sampling", "No Biased Sampling", 0.0, None, None, source="Fig. 9"),
+    PaperRow("no-replanning", "No Replanning", 0.0, None, None, source="Fig. 9"),
+)
+
+#: §V-A, the simulated 2D navigation task: the full method succeeded in all 15 test cases.
+PAPER_NAV2D: tuple[PaperRow, ...] = (
+    PaperRow("full", "Full Method", 1.0, None, None, 15, 15, "§V-A"),
+)
+
+PAPER: dict[str, dict[str, PaperRow]] = {
+    "baxter": {r.variant: r for r in PAPER_FIG9},
+    "nav2d": {r.variant: r for r in PAPER_NAV2D},
+}
+
+
+def paper_row(scenario: str, variant: str) -> PaperRow | None:
+    return PAPER.get(scenario, {}).get(variant)
+
+
+# ---------------------------------------------------------------------------------------------
+# Aggregation
+
+def wilson_interval(successes: int, n: int, z: float = 1.96) -> tuple[float, float]:
+    """95% Wilson score interval of a success fraction (sensible at 0 and n successes)."""
+    if n == 0:
+        return (math.nan, math.nan)
+    p = successes / n
+    denom = 1 + z * z / n
+    centre = (p + z * z / (2 * n)) / denom
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / denom
+    return (max(0.0, centre - half), min(1.0, centre + half))
+
+
+def _ci95(values: pd.Series) -> float:
+    """Half-width of a normal-approximation 95% interval of the mean (NaN under 2 values)."""
+    v = values.dropna()
+    v = v[v.apply(math.isfinite)]
+    if len(v) < 2:
+        return math.nan
+    return 1.96 * float(v.std(ddof=1)) / math.sqrt(len(v))
+
+
+def _finite_mean(values: pd.Series) -> float:
+    v = values.dropna()
+    v = v[v.apply(math.isfinite)]
+    return float(v.mean()) if len(v) else math.nan
+
+
+def failure_counts(reasons: pd.Series) -> dict[str, int]:
+    """Counts of the first word of each non-empty failure_reason, most frequent first."""
+    words = [str(r).split()[0].rstrip(":;,.") for r in reasons if str(r).strip()]
+    counts = pd.Series(words, dtype=str).value_counts()
+    return {k: int(v) for k, v in counts.items()}
+
+
+def aggregate(trials: pd.DataFrame, by: Sequence[str] = ("scenario", "variant")) -> pd.DataFrame:
+    """Per-group aggregation of trials: counts, success rate (with Wilson 95% interval), mean
+    pauses and mean of the per-trial mean update period (each with a 95% half-width), and a few
+    more means. Rows are ordered by scenario and the variant display order."""
+    by = list(by)
+    rows = []
+    for key, g in trials.groupby(by, sort=False):
+        key = key if isinstance(key, tuple) else (key,)
+        n = len(g)
+        s = int(g["success"].sum())
+        lo, hi = wilson_interval(s, n)
+        row = dict(zip(by, key))
+        row.update(
+            trials=n, successes=s, success_rate=s / n if n else math.nan,
+            success_lo=lo, success_hi=hi,
+            pauses_mean=_finite_mean(g["pauses"]), pauses_ci=_ci95(g["pauses"]),
+            update_ms=_finite_mean(g["update_mean_ms"]), update_ci=_ci95(g["update_mean_ms"]),
+            update_p95_ms=_finite_mean(g["update_p95_ms"]),
+            update_max_ms=float(g["update_max_ms"].max()) if n else math.nan,
+            cycles_mean=_finite_mean(g["cycles"]),
+            no_plan_cycles_mean=_finite_mean(g["no_plan_cycles"]),
+            roadmap_vertices_mean=_finite_mean(g["roadmap_vertices"]),
+            deadline_ms=float(g["deadline_ms"].dropna().iloc[0])
+            if g["deadline_ms"].notna().any() else DEFAULT_DEADLINE_MS,
+            failures=failure_counts(g["failure_reason"]),
+        )
+        rows.append(row)
+    out = pd.DataFrame(rows)
+    if out.empty:
+        return out
+    sort_cols, keys = [], []
+    if "scenario" in by:
+        out["_s"] = out["scenario"].map(
+            lambda s: SCENARIO_ORDER.index(s) if s in SCENARIO_ORDER else len(SCENARIO_ORDER))
+        sort_cols += ["_s", "scenario"]
+    if "variant" in by:
+        out["_v"] = out["variant"].map(lambda v: variant_sort_key(v)[0])
+        sort_cols += ["_v", "variant"]
+    sort_cols += [c for c in by if c not in ("scenario", "variant")]
+    out = out.sort_values(sort_cols).drop(columns=[c for c in ("_s", "_v") if c in out.columns])
+    return out.reset_index(drop=True)
+
+
+def swept_variants(trials: pd.DataFrame, scenario: str) -> list[str]:
+    """Variants of a scenario run at two or more distinct roadmap sizes n0."""
+    t = trials[trials["scenario"] == scenario]
+    counts = t.groupby("variant")["n0"].nunique()
+    return order_variants(counts[counts >= 2].index)
+
+
+# ---------------------------------------------------------------------------------------------
+# Markdown
+
+def markdown_table(header: Sequence[str], rows: Iterable[Sequence[object]],
+                   align: Sequence[str] | None = None) -> str:
+    """A GitHub-flavoured Markdown table. align: 'l' or 'r' per column (default: first column
+    left, the rest right)."""
+    header = [str(h) for h in header]
+    align = list(align) if align else ["l"] + ["r"] * (len(header) - 1)
+    body = [[str(c).replace("|", "\\|") for c in r] for r in rows]
+    lines = ["| " + " | ".join(header) + " |",
+             "|" + "|".join(":---" if a == "l" else "---:" for a in align) + "|"]
+    lines += ["| " + " | ".join(r) + " |" for r in body]
+    return "\n".join(lines) + "\n"
+
+
+def fmt(x: float | None, digits: int = 1, unit: str = "") -> str:
+    """Formats a number for a table: '–' for missing, 'inf' for infinite."""
+    if x is None or (isinstance(x, float) and math.isnan(x)):
+        return "–"
+    if isinstance(x, float) and math.isinf(x):
+        return "inf"
+    s = f"{x:.{digits}f}" if digits >= 0 else f"{x:g}"
+    return s + (f" {unit}" if unit else "")
+
+
+def fmt_pct(x: float | None) -> str:
+    return "–" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{100 * x:.0f}%"
+
+
+def fmt_failures(counts: dict[str, int]) -> str:
+    return ", ".join(f"{k} ×{v}" for k, v in counts.items()) if counts else "–"
+
+
+def comparison_table(agg: pd.DataFrame, scenario: str) -> str:
+    """Fig. 9-style table for one scenario: ours beside the paper's, one row per variant (and
+    per n0 when a variant was run at several roadmap sizes)."""
+    a = agg[agg["scenario"] == scenario]
+    with_n0 = "n0" in a.columns
+    header = ["Variant"] + (["N0"] if with_n0 else []) + [
+        "Trials", "Success", "Success (paper)", "Avg. pauses", "Avg. pauses (paper)",
+        "Avg. update", "Avg. update (paper)", "p95 update", "No-plan cycles", "Failures"]
+    rows = []
+    for _, r in a.iterrows():
+        p = paper_row(scenario, r["variant"])
+        paper_success = "–"
+        if p is not None and p.success_rate is not None:
+            paper_success = fmt_pct(p.success_rate)
+            if p.successes is not None:
+                paper_success += f" ({p.successes}/{p.trials})"
+        rows.append([f"{variant_label(r['variant'])} (`{r['variant']}`)"]
+                    + ([fmt(r["n0"], -1)] if with_n0 else [])
+                    + [r["trials"], f"{fmt_pct(r['success_rate'])} ({r['successes']}/{r['trials']})",
+                       paper_success,
+                       fmt(r["pauses_mean"], 1), fmt(None if p is None else p.pauses, 0),
+                       fmt(r["update_ms"], 1, "ms"),
+                       fmt(None if p is None else p.update_ms, 0, "ms"),
+                       fmt(r["update_p95_ms"], 1, "ms"), fmt(r["no_plan_cycles_mean"], 1),
+                       fmt_failures(r["failures"])])
+    return markdown_table(header, rows, align=["l"] + ["r"] * (len(header) - 2) + ["l"])
