@@ -12,7 +12,7 @@
 //        |        +------+               |   yellow beacon region [3.5, 5.5] x [3.5, 5.5]
 //        |        |beacon|               |
 //        |        +------+               |
-//        |  S                            |   fixed start S = (1, 1)
+//        |   S                           |   fixed start S = (1.5, 1.5)
 //   y=0  +-------------------------------+
 //       x=0                            x=10
 //
@@ -58,7 +58,7 @@ struct Params {
   double width = 10.0;         ///< W: the world is the square [0, W]^2, m
   double max_speed = 1.0;      ///< robot speed limit, m/s (travelTime = distance / max_speed)
   double beacon_radius = 0.5;  ///< r_b: radius of the beacon disc the robot must not enter, m
-  Vec2 start{1.0, 1.0};        ///< fixed start position (lower left), m
+  Vec2 start{1.5, 1.5};        ///< fixed start position (lower left), m
   Region beacon_region{{3.5, 3.5}, {5.5, 5.5}};  ///< yellow region: beacon centres drawn here, m
   Region goal_region{{7.5, 7.5}, {9.5, 9.5}};    ///< green region: goals drawn here, m
   double motion_resolution = 0.01;  ///< step for discretised checks (ours are exact), m
@@ -107,7 +107,8 @@ void validate(const Params& params);
 /// shapes containing the ray origin, which the end-point test covers). Box2D computes in float,
 /// so decisions within about 1e-5 m of an obstacle boundary may go either way.
 /// Const methods do not mutate Box2D state (its queries use stack-local traversal), so they are
-/// safe from several threads at once. The beacon is a landmark, not an obstacle: it is not part of
+/// safe from several threads at once. Configurations must have 2 entries (else
+/// std::invalid_argument). The beacon is a landmark, not an obstacle: it is not part of
 /// validity (the checker judges it).
 class World : public core::Environment {
  public:
@@ -258,8 +259,9 @@ class Nav2dScenario : public core::Scenario {
 /// A test case as the simulator sees it (a Nav2dScenario).
 std::unique_ptr<core::Scenario> makeScenario(const Params& params, long seed);
 
-/// Recommended learning settings for this task: S = 40 states (the loop then spans ~14 states,
-/// ~25 deg each) and shrinkage 1e-3 m^2 (3 cm standard deviation floor per feature).
+/// Recommended learning settings for this task: S = 40 states (the loop then spans about states
+/// 11..27, ~20 deg each, and step S/4 falls near the start of the loop, as in the paper) and
+/// shrinkage 1e-3 m^2 (a 3 cm standard-deviation floor per feature).
 core::LearnSettings learnSettings();
 
 /// Signed winding angle (rad) accumulated along the samples q[i] about the centres b[i], as the
