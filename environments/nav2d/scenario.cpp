@@ -183,7 +183,10 @@ core::Landmarks Nav2dScenario::landmarks() const {
 void Nav2dScenario::advance(const core::Vec& q, int step, int states, double time) {
   if (moved_ || states <= 0 || static_cast<double>(step) < params_.jump_trigger * states) return;
   const double jump = params_.jump_fraction * params_.width;
-  const Vec2 robot = q.size() == 2 ? Vec2(q[0], q[1]) : params_.start;
+  if (q.size() != 2)
+    throw std::invalid_argument("nav2d advance: the configuration must have 2 entries, got " +
+                                std::to_string(q.size()));
+  const Vec2 robot(q[0], q[1]);
   beacon_now_ = nominal_after_;
   for (double a : jump_directions_) {
     const Vec2 to = beacon_before_ + jump * Vec2(std::cos(a), std::sin(a));

@@ -603,7 +603,8 @@ TEST(Nav2dScenarios, TheBeaconJumpsTenPercentOfTheWidthOnceAtAQuarterOfTheTask) 
     EXPECT_EQ(Vec2(s.landmarks().col(0)), after);
     EXPECT_EQ(s.jumpStep(), 10);
   }
-  // With S = 41 a quarter is 10.25: step 10 is not enough.
+  // With S = 41 a quarter is 10.25: step 10 is not enough. A malformed configuration is an error.
+  EXPECT_THROW(Nav2dScenario(p, 1).advance(Vec(3), 30, 40, 1.0), std::invalid_argument);
   Nav2dScenario s(p, 1);
   s.advance(s.start(), 10, 41, 1.0);
   EXPECT_FALSE(s.landmarksMoved());
