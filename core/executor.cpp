@@ -96,10 +96,15 @@ class Simulator {
     return true;
   }
 
+  /// At step S-1 with no motion left on the timeline: a plan made at the last step holds the
+  /// robot where it is (any vertex at S-1 is a goal), so later cycles only extend a hold.
   bool reachedEnd() const {
-    const auto& last = timeline_.points.back();
-    return step_ == states_ - 1 && last.step == states_ - 1 && now_ >= last.t &&
-           timeline_.points.size() > 1;
+    if (step_ != states_ - 1 || timeline_.points.size() < 2) return false;
+    const Vec here = timeline_.at(now_).first;
+    for (int i = std::max(0, timeline_.lastAtOrBefore(now_));
+         i < static_cast<int>(timeline_.points.size()); ++i)
+      if ((timeline_.points[i].q - here).squaredNorm() > 1e-18) return false;
+    return true;
   }
 
   std::pair<Vec, int> predict(double t) const { return timeline_.at(t); }
@@ -147,7 +152,9 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
   TrialResult out;
   const int S = planner.states();
   Simulator sim(scenario, settings, out, S);
+  const auto t_init = std::chrono::steady_clock::now();
   planner.initialize(scenario.start(), scenario.landmarks(), rng);
+  out.initialize_ms = settings.record_wall_times ? msSince(t_init) : 0.0;
   std::vector<std::pair<double, Plan>> all_plans;
   bool has_plan = false;
   out.end = "time-cap";

@@ -47,8 +47,9 @@ struct TrialResult {
   std::string end;  ///< "reached-end", "time-cap", "cycle-cap", "collision"
   ExecutedTrace trace;
   std::vector<CycleRecord> cycles;
-  int pauses = 0;         ///< cycles after the first that ended past their deadline
-  double sim_time = 0.0;  ///< s at the end of the trial
+  int pauses = 0;              ///< cycles after the first that ended past their deadline
+  double sim_time = 0.0;       ///< s at the end of the trial
+  double initialize_ms = 0.0;  ///< wall time of the untimed initial roadmap construction
   std::vector<std::pair<double, Plan>> plans;  ///< a few plans with the time they were made
 };
 

@@ -5,6 +5,8 @@ file(GLOB STRM_EXPERIMENTS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 list(REMOVE_ITEM STRM_EXPERIMENTS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
 add_library(strm_experiments STATIC ${STRM_EXPERIMENTS_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
 target_link_libraries(strm_experiments PUBLIC strm_variants strm_environments strm_ompl)
+# Default location of experiments/specs for `strm reproduce` (overridable with --specs).
+target_compile_definitions(strm_experiments PRIVATE STRM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 execute_process(COMMAND git rev-parse HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                 OUTPUT_VARIABLE STRM_GIT_SHA OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT STRM_GIT_SHA)

@@ -11,6 +11,11 @@ namespace strm::cli {
 const std::vector<Command>& commands() {
   static const std::vector<Command> kCommands = {
       {"learn", "learn a task model from demonstrations", cmdLearn},
+      {"run", "one closed-loop trial, summarised", cmdRun},
+      {"render", "a Fig. 6-style SVG of one trial", cmdRender},
+      {"sweep", "run an experiment spec into a run folder (resumable)", cmdSweep},
+      {"reproduce", "the paper's tables, side by side with the paper (the main job)", cmdReproduce},
+      {"variants", "list named variants, policy axes and scenario families", cmdVariants},
       {"fk", "forward kinematics of a robot at a configuration", cmdFk},
   };
   return kCommands;

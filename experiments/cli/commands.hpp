@@ -8,6 +8,11 @@ namespace strm::cli {
 
 int cmdLearn(int argc, char** argv);
 int cmdFk(int argc, char** argv);
+int cmdRun(int argc, char** argv);
+int cmdRender(int argc, char** argv);
+int cmdSweep(int argc, char** argv);
+int cmdReproduce(int argc, char** argv);
+int cmdVariants(int argc, char** argv);
 
 struct Command {
   const char* name;

@@ -1,0 +1,89 @@
+// strm run: one closed-loop trial, summarised.
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "experiments/cli/commands.hpp"
+#include "experiments/cli/trial_flags.hpp"
+
+namespace strm::cli {
+
+int cmdRun(int argc, char** argv) {
+  Args args(
+      "run", "[--scenario FAMILY] [--seed N] [--variant NAME] [options]",
+      "Runs one closed-loop trial (DESIGN §7): learns the task model from the family's\n"
+      "demonstrator, generates test case SEED, and executes it with the chosen variant while\n"
+      "the landmarks move. Prints success (or why not), cycles, pauses, update periods and\n"
+      "roadmap size; --json prints one JSON object instead, with keys:\n"
+      "  variant, scenario, seed, success (bool), failure_reason, end, cycles, pauses,\n"
+      "  no_plan_cycles, update_ms {mean, median, p95, max}, roadmap_vertices,\n"
+      "  roadmap_edges, sim_time_s, last_plan_cost, landmarks_moved (bool), initial_roadmap_ms,\n"
+      "  learn_ms, search, sampling, view, loop, collision, n0, k, eps, states, clock.");
+  addTrialFlags(args);
+  args.flag("json", "print one JSON object on stdout instead of the text summary");
+  if (!args.parse(argc, argv)) return 0;
+  PreparedTrial prep;
+  prepareTrial(args, prep);
+  const experiments::TrialSetup& s = prep.setup;
+  const experiments::TrialOutcome o = experiments::runTrial(s);
+  const core::TrialResult& r = o.result;
+  const experiments::UpdateStats u = experiments::updateStats(r.cycles);
+  int no_plan = 0;
+  double last_cost = std::numeric_limits<double>::infinity();
+  for (const auto& c : r.cycles) {
+    if (!c.found)
+      ++no_plan;
+    else
+      last_cost = c.plan_cost;
+  }
+  const core::CycleRecord last = r.cycles.empty() ? core::CycleRecord{} : r.cycles.back();
+  if (args.isSet("json")) {
+    nlohmann::json j = {
+        {"variant", s.variant.name},
+        {"scenario", s.family->name},
+        {"seed", s.seed},
+        {"success", r.verdict.success},
+        {"failure_reason", r.verdict.reason},
+        {"end", r.end},
+        {"cycles", r.cycles.size()},
+        {"pauses", r.pauses},
+        {"no_plan_cycles", no_plan},
+        {"update_ms", {{"mean", u.mean}, {"median", u.median}, {"p95", u.p95}, {"max", u.max}}},
+        {"roadmap_vertices", last.roadmap_vertices},
+        {"roadmap_edges", last.roadmap_edges},
+        {"sim_time_s", r.sim_time},
+        {"last_plan_cost", std::isinf(last_cost) ? nlohmann::json() : nlohmann::json(last_cost)},
+        {"landmarks_moved", last.landmarks_moved},
+        {"initial_roadmap_ms", r.initialize_ms},
+        {"learn_ms", s.learn_ms},
+        {"search", s.variant.search},
+        {"sampling", s.variant.sampling},
+        {"view", s.variant.view},
+        {"loop", s.variant.loop},
+        {"collision", s.variant.collision},
+        {"n0", s.planner.initial_samples},
+        {"k", s.planner.samples_per_cycle},
+        {"eps", s.planner.connection_radius},
+        {"states", s.model->states()},
+        {"clock", s.executor.clock == core::ClockKind::real ? "real" : "fixed"}};
+    std::printf("%s\n", j.dump().c_str());
+    return 0;
+  }
+  std::printf("%s seed %ld, variant %s (%s, %s, %s, %s, %s)\n", s.family->name.c_str(), s.seed,
+              s.variant.name.c_str(), s.variant.search.c_str(), s.variant.sampling.c_str(),
+              s.variant.view.c_str(), s.variant.loop.c_str(), s.variant.collision.c_str());
+  std::printf("  result:   %s%s%s (ended: %s after %.1f s simulated)\n",
+              r.verdict.success ? "SUCCESS" : "FAILURE", r.verdict.success ? "" : " — ",
+              r.verdict.reason.c_str(), r.end.c_str(), r.sim_time);
+  std::printf("  cycles:   %zu (%d without a plan), pauses %d\n", r.cycles.size(), no_plan,
+              r.pauses);
+  std::printf(
+      "  update:   mean %.1f ms, median %.1f ms, p95 %.1f ms, max %.1f ms (deadline %.0f)\n",
+      u.mean, u.median, u.p95, u.max, s.executor.deadline * 1000.0);
+  std::printf(
+      "  roadmap:  %lld vertices, %lld edges (initial build %.0f ms; model learned in %.0f ms)\n",
+      static_cast<long long>(last.roadmap_vertices), static_cast<long long>(last.roadmap_edges),
+      r.initialize_ms, s.learn_ms);
+  return 0;
+}
+
+}  // namespace strm::cli

@@ -1,0 +1,44 @@
+#include "experiments/families.hpp"
+
+#include "environments/nav2d/nav2d.hpp"
+
+namespace strm::experiments {
+namespace {
+
+Family nav2dFamily() {
+  namespace nav = environments::nav2d;
+  Family f;
+  f.name = "nav2d";
+  f.description = "point robot, loop counter-clockwise around a moving beacon, stop at the goal";
+  const nav::Params params;
+  f.demonstrations = [params](long seed) { return nav::makeDemonstrations(params, seed); };
+  f.scenario = [params](long seed) { return nav::makeScenario(params, seed); };
+  f.task_point = [](const core::Vec& q) { return q; };
+  f.learn = nav::learnSettings();
+  f.planner.initial_samples = 1500;
+  f.planner.samples_per_cycle = 5;
+  f.planner.connection_radius = 0.4;
+  f.planner.max_vertices = 4000;
+  f.planner.biased.gamma = 2.0;
+  f.executor.time_cap = 120.0;
+  for (long s = 1; s <= 15; ++s) f.default_seeds.push_back(s);
+  return f;
+}
+
+}  // namespace
+
+const std::vector<Family>& families() {
+  static const std::vector<Family> kFamilies = {nav2dFamily()};
+  return kFamilies;
+}
+
+const Family& family(const std::string& name) {
+  std::string known;
+  for (const Family& f : families()) {
+    if (f.name == name) return f;
+    known += (known.empty() ? "" : ", ") + f.name;
+  }
+  throw core::InputError("unknown scenario family '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace strm::experiments

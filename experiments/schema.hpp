@@ -1,0 +1,77 @@
+#pragma once
+// The result schema of a run folder (DESIGN §9): column names of trials.csv and cycles.csv, in
+// order. results/README.md documents every column; tests/experiments/test_schema.cpp pins them.
+#include <array>
+#include <string_view>
+
+namespace strm::experiments {
+
+/// Bumped whenever a column is added, removed, renamed or changes meaning.
+inline constexpr int kSchemaVersion = 1;
+
+inline constexpr std::array<std::string_view, 42> kTrialColumns = {"schema_version",
+                                                                   "variant",
+                                                                   "scenario",
+                                                                   "seed",
+                                                                   "success",
+                                                                   "failure_reason",
+                                                                   "end",
+                                                                   "pauses",
+                                                                   "cycles",
+                                                                   "no_plan_cycles",
+                                                                   "update_mean_ms",
+                                                                   "update_median_ms",
+                                                                   "update_p95_ms",
+                                                                   "update_max_ms",
+                                                                   "search_mean_ms",
+                                                                   "expand_mean_ms",
+                                                                   "reevaluate_mean_ms",
+                                                                   "settled_mean",
+                                                                   "relaxed_mean",
+                                                                   "cost_evaluations_mean",
+                                                                   "sim_time_s",
+                                                                   "roadmap_vertices",
+                                                                   "roadmap_edges",
+                                                                   "first_plan_cost",
+                                                                   "last_plan_cost",
+                                                                   "landmarks_moved",
+                                                                   "search",
+                                                                   "sampling",
+                                                                   "view",
+                                                                   "loop",
+                                                                   "collision",
+                                                                   "n0",
+                                                                   "k",
+                                                                   "eps",
+                                                                   "states",
+                                                                   "deadline_ms",
+                                                                   "clock",
+                                                                   "fixed_period_ms",
+                                                                   "time_cap_s",
+                                                                   "initial_roadmap_ms",
+                                                                   "learn_ms",
+                                                                   "trial_wall_s"};
+
+inline constexpr std::array<std::string_view, 21> kCycleColumns = {"schema_version",
+                                                                   "variant",
+                                                                   "scenario",
+                                                                   "seed",
+                                                                   "n0",
+                                                                   "cycle",
+                                                                   "sim_time_s",
+                                                                   "wall_ms",
+                                                                   "expand_ms",
+                                                                   "reevaluate_ms",
+                                                                   "search_ms",
+                                                                   "settled",
+                                                                   "relaxed",
+                                                                   "cost_evaluations",
+                                                                   "roadmap_vertices",
+                                                                   "roadmap_edges",
+                                                                   "found",
+                                                                   "plan_cost",
+                                                                   "deadline_missed",
+                                                                   "step",
+                                                                   "landmarks_moved"};
+
+}  // namespace strm::experiments

@@ -1,0 +1,49 @@
+#pragma once
+// Experiment specs (DESIGN §9): which scenario family, seeds, variants and parameters a sweep runs,
+// and where it writes. Parsed from JSON once, at the edge; every error names the field.
+#include <string>
+#include <vector>
+
+#include "core/executor.hpp"
+#include "core/task_model.hpp"
+#include "variants/variant.hpp"
+
+namespace strm::experiments {
+
+/// A resolved experiment. JSON fields (unknown fields are refused):
+///   name           string   label of the experiment (default: the file's stem)
+///   scenario       string   scenario family: "nav2d" | "baxter"                     (required)
+///   seeds          [int] or {"first": int, "count": int}   test-case seeds          (required)
+///   variants       [string | object]  named variants (see `strm variants`) or objects
+///                  {"name", "search", "sampling", "view", "loop", "collision"} where every axis
+///                  not given takes the value of "full"                               (required)
+///   demo_seed      int      seed of the demonstrator whose demonstrations are learned (default 0)
+///   params         object   overrides of the family's defaults, all optional:
+///       n0 (int >= 1), k (int >= 0), eps (> 0), states (int >= 2), shrinkage (> 0),
+///       gamma (> 0), smoothness (>= 0), quadrature_points (1..32), deadline_ms (> 0),
+///       clock ("real" | "fixed"), fixed_period_ms (> 0), time_cap_s (> 0), max_cycles (int >= 1)
+///   sweep          object   optional {"n0": [int, ...]}: every variant x seed is run at each n0
+///   output         string   run folder (default "results/runs/<name>")
+struct Spec {
+  std::string name;
+  std::string scenario;
+  std::vector<long> seeds;
+  std::vector<variants::VariantSpec> variants;
+  long demo_seed = 0;
+  variants::PlannerSettings planner;
+  core::LearnSettings learn;
+  core::ExecutorSettings executor;
+  std::vector<int> n0_sweep;  ///< empty: just planner.initial_samples
+  std::string output;
+  std::string source_json;  ///< the resolved spec, as written to meta.json
+};
+
+/// Parses and validates a spec. `where` names the source in errors; the family's defaults are
+/// applied before the overrides in "params".
+Spec parseSpec(const std::string& text, const std::string& where, const std::string& default_name);
+Spec loadSpec(const std::string& path);
+
+/// The resolved spec as JSON (every field explicit), for meta.json and `strm sweep --dry-run`.
+std::string specToJson(const Spec& spec);
+
+}  // namespace strm::experiments

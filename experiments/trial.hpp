@@ -1,0 +1,54 @@
+#pragma once
+// One trial of an experiment, and its rows in the result schema (experiments/schema.hpp).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/executor.hpp"
+#include "core/task_model.hpp"
+#include "experiments/families.hpp"
+#include "variants/variant.hpp"
+
+namespace strm::experiments {
+
+struct TrialSetup {
+  const Family* family = nullptr;
+  const core::TaskModel* model = nullptr;
+  variants::VariantSpec variant;
+  variants::PlannerSettings planner;
+  core::ExecutorSettings executor;
+  long seed = 0;
+  double learn_ms = 0.0;         ///< recorded in the row (the model is learned once per experiment)
+  bool capture_roadmap = false;  ///< keep the final roadmap in the outcome (for `strm render`)
+};
+
+/// Update-period statistics of a trial's cycles, ms.
+struct UpdateStats {
+  double mean = 0, median = 0, p95 = 0, max = 0;
+};
+UpdateStats updateStats(const std::vector<core::CycleRecord>& cycles);
+
+struct TrialOutcome {
+  core::TrialResult result;
+  double trial_wall_s = 0.0;
+  std::unique_ptr<core::Scenario>
+      scenario;  ///< the case as it ended (landmarks moved), for pictures
+  std::vector<core::Vec> roadmap_vertices;  ///< the final spatial roadmap (when captured)
+  std::vector<std::pair<int, int>> roadmap_edges;
+};
+
+/// Generates the scenario for the seed, composes the planner, runs the closed loop. The trial's
+/// generator is seeded from the scenario seed (and nothing else), so fixed-clock runs repeat.
+TrialOutcome runTrial(const TrialSetup& setup);
+
+/// The trials.csv row (no newline) and the cycles.csv rows (each ending in a newline).
+std::string trialRow(const TrialSetup& setup, const TrialOutcome& outcome);
+std::string cycleRows(const TrialSetup& setup, const TrialOutcome& outcome);
+/// The CSV header line for trials.csv / cycles.csv (no newline).
+std::string trialHeader();
+std::string cycleHeader();
+
+/// A number formatted for CSV: shortest round-trip form, "inf" for infinity.
+std::string csvNumber(double v);
+
+}  // namespace strm::experiments

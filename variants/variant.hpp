@@ -1,0 +1,34 @@
+#pragma once
+// A planner variant: one choice per policy axis (DESIGN §5–§7, Fig. 9), and the planner's
+// numeric settings.
+#include <string>
+#include <vector>
+
+#include "core/roadmap.hpp"
+#include "variants/sampling/biased.hpp"
+
+namespace strm::variants {
+
+/// One choice per axis, by name. Valid names are listed by the registry (variants/registry.hpp).
+struct VariantSpec {
+  std::string name = "full";              ///< label in results
+  std::string search = "bidijkstra-par";  ///< dijkstra | bidijkstra | bidijkstra-par | biastar
+  std::string sampling = "biased";        ///< biased | uniform
+  std::string view = "cartesian";         ///< cartesian | tensor | spatial-only
+  std::string loop = "replan";            ///< replan | open-loop
+  std::string collision = "checked";      ///< checked | ignored
+  friend bool operator==(const VariantSpec&, const VariantSpec&) = default;
+};
+
+/// The planner's numeric settings (paper §IV; DESIGN §4, §6).
+struct PlannerSettings {
+  int initial_samples = 2000;        ///< N0: valid samples in the initial roadmap
+  int samples_per_cycle = 30;        ///< K: valid samples added every cycle
+  double connection_radius = 1.0;    ///< eps, configuration units
+  int quadrature_points = 5;         ///< Gauss-Legendre nodes per spatial edge
+  int max_attempts_per_sample = 50;  ///< rejection-sampling cap: attempts per wanted sample
+  int max_vertices = 20000;          ///< expansion stops at this roadmap size (bounds cycle time)
+  BiasedSamplingSettings biased;     ///< gamma and the guiding-path optimiser
+};
+
+}  // namespace strm::variants
