@@ -58,13 +58,15 @@ struct Params {
   double lamp_bottom = 0.50;
 
   // --- task geometry (demonstrator and checker) ---
-  double level_tilt_deg = 25.0;      ///< deg, the spoon is "level" while its tilt is below this
-  double dump_tilt_deg = 60.0;       ///< deg, a tilt at least this large dumps the powder
-  double demo_dump_tilt_deg = 95.0;  ///< deg, how far the demonstrator tips the spoon to dump
-  double scoop_depth = 0.03;         ///< m, the tip is "inside the bucket" this far below the rim
-  double carry_height = 0.12;        ///< m, demonstrated tip height above the bowl rim when over it
-  double miss_margin = 0.10;         ///< m, a tilt within bowl radius + this is "missed-bowl",
-                                     ///< farther away it is "spilled"
+  double level_tilt_deg = 25.0;       ///< deg, the spoon is "level" while its tilt is below this
+  double dump_tilt_deg = 60.0;        ///< deg, a tilt at least this large dumps the powder
+  double demo_dump_tilt_deg = 75.0;   ///< deg, how far the demonstrator tips the spoon to dump
+  double demo_dump_lean_deg = 45.0;   ///< deg, yaw of the direction the shaft tips to (0 = +x)
+  double demo_scoop_tilt_deg = 20.0;  ///< deg, tilt of the spoon as it dips into the bucket
+  double scoop_depth = 0.03;          ///< m, the tip is "inside the bucket" this far below the rim
+  double carry_height = 0.10;  ///< m, demonstrated tip height above the bowl rim when over it
+  double miss_margin = 0.10;   ///< m, a tilt within bowl radius + this is "missed-bowl",
+                               ///< farther away it is "spilled"
 
   // --- demonstrator ---
   int demonstrations = 11;        ///< number of demonstrations (paper: 11)

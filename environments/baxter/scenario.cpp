@@ -1,0 +1,162 @@
+#include "environments/baxter/scenario.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "environments/baxter/baxter.hpp"
+
+namespace strm::environments::baxter {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// A collision-free, tool-down pose over the bowl exists (a few IK seeds).
+bool bowlReachable(const Scene& scene, const Eigen::Vector2d& bowl) {
+  const Params& p = scene.params();
+  const Eigen::Vector3d tip = bowlLandmark(p, bowl) + Eigen::Vector3d(0, 0, p.carry_height);
+  Joints seed = taskSeed();
+  for (int k = 0; k < 4; ++k) {
+    seed[0] = taskSeed()[0] + 0.25 * k;
+    const IkResult r = scene.arm().solve(IkTarget{tip, toolRotation(0.0, 0.0), true}, seed);
+    if (r.converged && !scene.firstContact(r.q)) return true;
+  }
+  return false;
+}
+
+std::string fmt(const char* f, double a, double b = 0, double c = 0) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, f, a, b, c);
+  return buf;
+}
+
+}  // namespace
+
+BaxterScenario::BaxterScenario(const Params& p, long seed) : params_(p), seed_(seed) {
+  core::Rng rng(static_cast<std::uint64_t>(seed) * 0xD1B54A32D192ED03ull + 5);
+  const double apart = p.bowl_radius + p.roll_radius + p.roll_clearance;
+  for (int attempt = 0; attempt < 200; ++attempt) {
+    const Eigen::Vector2d bowl = sampleRegion(p, rng);
+    Eigen::Vector2d roll = sampleRegion(p, rng);
+    int tries = 0;
+    while ((roll - bowl).norm() < apart && ++tries < 1000) roll = sampleRegion(p, rng);
+    Eigen::Vector2d after = sampleRegion(p, rng);
+    tries = 0;
+    while (((after - roll).norm() < apart || (after - bowl).norm() < p.bowl_min_move) &&
+           ++tries < 1000)
+      after = sampleRegion(p, rng);
+    if ((roll - bowl).norm() < apart || (after - roll).norm() < apart) continue;
+    auto scene = std::make_unique<Scene>(p, Layout{true, roll});
+    const Joints start = readyConfiguration(p, scene->arm());
+    if (!scene->isStateValid(core::Vec(start))) continue;
+    if (!bowlReachable(*scene, bowl) || !bowlReachable(*scene, after)) continue;
+    scene_ = std::move(scene);
+    start_ = start;
+    bowl_before_ = bowl;
+    bowl_after_ = after;
+    return;
+  }
+  throw core::InputError("baxter: no usable test case in 200 draws for seed " +
+                         std::to_string(seed) + "; check the region and obstacle sizes");
+}
+
+core::Landmarks BaxterScenario::landmarks() const {
+  core::Landmarks a(3, 1);
+  a.col(0) = bowlLandmark(params_, bowlNow());
+  return a;
+}
+
+void BaxterScenario::advance(const core::Vec& q, int step, int states, double time) {
+  if (moved_ || q.size() != kJoints) return;
+  if (3 * step < states) return;
+  const Eigen::Isometry3d tip = scene_->arm().tip(Joints(q));
+  if (spoonTilt(tip) >= params_.level_tilt_deg * kDeg) return;
+  if (horizontalDistance(tip.translation(), bowl_before_) > params_.bowl_radius) return;
+  moved_ = true;
+  move_time_ = time;
+}
+
+core::Verdict BaxterScenario::judge(const core::ExecutedTrace& trace) const {
+  const Params& p = params_;
+  const Scene& scene = *scene_;
+  const std::size_t n = trace.q.size();
+  auto fail = [](std::string reason) { return core::Verdict{false, std::move(reason)}; };
+  auto bowlAt = [&](std::size_t i) -> Eigen::Vector2d {
+    if (i < trace.landmarks.size() && trace.landmarks[i].rows() == 3 &&
+        trace.landmarks[i].cols() >= 1)
+      return trace.landmarks[i].col(0).head<2>();
+    return bowl_before_;
+  };
+  if (n == 0) return fail("not-finished: empty trace");
+  // 1. collisions, at the samples and between them.
+  for (std::size_t i = 0; i < n; ++i) {
+    const core::Vec& b = trace.q[i];
+    if (b.size() != kJoints) return fail("collision: sample " + std::to_string(i) + " malformed");
+    const core::Vec a = i > 0 ? trace.q[i - 1] : b;
+    const int steps =
+        std::max(1, static_cast<int>(std::ceil((b - a).norm() / p.motion_resolution)));
+    for (int k = (i > 0 ? 1 : steps); k <= steps; ++k) {
+      const Joints q(a + (b - a) * (static_cast<double>(k) / steps));
+      if (!Arm::withinLimits(q))
+        return fail("collision: joint limits exceeded at sample " + std::to_string(i));
+      auto c = scene.firstContact(q);
+      if (!c) c = scene.bowlContact(q, bowlAt(i));
+      if (c)
+        return fail("collision: link " + c->link + " with " + c->object + " at sample " +
+                    std::to_string(i));
+    }
+  }
+  // Task geometry per sample.
+  std::vector<Eigen::Vector3d> tip(n);
+  std::vector<double> tilt(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Isometry3d t = scene.arm().tip(Joints(trace.q[i]));
+    tip[i] = t.translation();
+    tilt[i] = spoonTilt(t);
+  }
+  // 2. scoop.
+  std::size_t first_in = n;
+  for (std::size_t i = 0; i < n && first_in == n; ++i)
+    if (tipInsideBucket(p, tip[i])) first_in = i;
+  if (first_in == n) return fail("no-scoop: the spoon tip never went inside the bucket");
+  // 3. the dump: the first sample after the scoop at the dump tilt.
+  std::size_t dump = n;
+  for (std::size_t i = first_in; i < n && dump == n; ++i)
+    if (tilt[i] >= p.dump_tilt_deg * kDeg && !tipInsideBucket(p, tip[i])) dump = i;
+  if (dump == n) {
+    double most = 0;
+    for (std::size_t i = first_in; i < n; ++i) most = std::max(most, tilt[i]);
+    return fail(fmt("no-dump: the largest tilt after the scoop was %.0f deg (dumping needs %.0f)",
+                    most / kDeg, p.dump_tilt_deg));
+  }
+  std::size_t last_in = first_in;
+  for (std::size_t i = first_in; i < dump; ++i)
+    if (tipInsideBucket(p, tip[i])) last_in = i;
+  // 4. level from the scoop to the dump: where did the tilt first leave "level"?
+  std::size_t onset = dump;
+  for (std::size_t i = last_in + 1; i < dump && onset == dump; ++i)
+    if (tilt[i] > p.level_tilt_deg * kDeg) onset = i;
+  const double onset_dist = horizontalDistance(tip[onset], bowlAt(onset));
+  if (onset_dist > p.bowl_radius + p.miss_margin)
+    return fail(
+        fmt("spilled: the spoon tilted %.0f deg at sample %.0f with the tip %.3f m from "
+            "the bowl",
+            tilt[onset] / kDeg, static_cast<double>(onset), onset_dist));
+  // 5. over the current bowl when dumping.
+  const double dump_dist = horizontalDistance(tip[dump], bowlAt(dump));
+  const double rim = p.table_top + p.bowl_height;
+  if (dump_dist > p.bowl_radius || onset_dist > p.bowl_radius || tip[dump].z() < rim)
+    return fail(
+        fmt("missed-bowl: dumped at sample %.0f with the tip %.3f m from the bowl "
+            "(radius %.3f)",
+            static_cast<double>(dump), dump_dist, p.bowl_radius));
+  // 6. the end.
+  if (!trace.reached_end) return fail("not-finished: the end of the task was not reached");
+  return core::Verdict{true, ""};
+}
+
+std::unique_ptr<core::Scenario> makeScenario(const Params& params, long seed) {
+  return std::make_unique<BaxterScenario>(params, seed);
+}
+
+}  // namespace strm::environments::baxter

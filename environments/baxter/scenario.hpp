@@ -1,0 +1,74 @@
+#pragma once
+// A seeded test case of the powder-transfer task (paper §V-B; DESIGN §8) and its success checker.
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+
+#include "core/scenario.hpp"
+#include "environments/baxter/params.hpp"
+#include "environments/baxter/scene.hpp"
+
+namespace strm::environments::baxter {
+
+/// One test case. The bowl and the paper-towel roll are drawn uniformly from the permissible
+/// region (the roll redrawn while it overlaps the bowl, with Params::roll_clearance); the lamp
+/// shade is fixed. The bowl's second position is drawn at construction too (in the region, clear
+/// of the roll, at least Params::bowl_min_move from the first). Both bowl positions and the
+/// start are checked to be usable: a collision-free tool-down pose over each bowl exists (IK from
+/// the task seed) and the start (readyConfiguration) is valid; otherwise the draw is repeated.
+///
+/// Scripted move (advance): once, when the task step s >= states / 3 (past the scoop), the spoon
+/// is level (tilt < level_tilt_deg) and its tip is horizontally within the bowl's radius of the
+/// bowl centre — i.e. the spoon is over the bowl and has not begun to dump — the bowl jumps to its
+/// second position.
+///
+/// Success (judge), first failure reported:
+///  1. "collision: link L with O at sample i" — every trace sample and the straight segments
+///     between samples at Params::motion_resolution, against the fixed world, and the arm links
+///     and hand (not the spoon) against the bowl at the sample's landmark position;
+///  2. "no-scoop" — the spoon tip never went inside the bucket (tipInsideBucket);
+///  3. "no-dump" — after the scoop the tilt never reached dump_tilt_deg;
+///  4. "spilled" — between the last sample inside the bucket before the dump and the dump, the
+///     spoon first tilted beyond level_tilt_deg with its tip farther than bowl radius +
+///     miss_margin from the (current) bowl;
+///  5. "missed-bowl" — the dump (first sample at dump_tilt_deg) had the tip farther than the bowl
+///     radius from the current bowl centre, or below its rim, or the tilt began within
+///     radius + miss_margin of the bowl but outside its radius;
+///  6. "not-finished" — the trace did not reach the end of the task.
+class BaxterScenario : public core::Scenario {
+ public:
+  BaxterScenario(const Params& params, long seed);
+
+  std::string family() const override { return "baxter"; }
+  long seed() const override { return seed_; }
+  const core::Environment& environment() const override { return *scene_; }
+  core::Vec start() const override { return start_; }
+  /// 3 x 1: the bowl centre at rim height.
+  core::Landmarks landmarks() const override;
+  void advance(const core::Vec& q, int step, int states, double time) override;
+  bool landmarksMoved() const override { return moved_; }
+  core::Verdict judge(const core::ExecutedTrace& trace) const override;
+  /// Params::motion_resolution (rad).
+  double traceResolution() const override { return params_.motion_resolution; }
+
+  // For renderers and tests.
+  const Scene& scene() const { return *scene_; }
+  const Params& params() const { return params_; }
+  Eigen::Vector2d bowlBefore() const { return bowl_before_; }
+  Eigen::Vector2d bowlAfter() const { return bowl_after_; }
+  Eigen::Vector2d bowlNow() const { return moved_ ? bowl_after_ : bowl_before_; }
+  Eigen::Vector2d rollXY() const { return scene_->layout().roll_xy; }
+  /// Simulated time of the bowl's move (s), or a negative number before it.
+  double moveTime() const { return move_time_; }
+
+ private:
+  Params params_;
+  long seed_;
+  std::unique_ptr<Scene> scene_;
+  core::Vec start_;
+  Eigen::Vector2d bowl_before_, bowl_after_;
+  bool moved_ = false;
+  double move_time_ = -1.0;
+};
+
+}  // namespace strm::environments::baxter
