@@ -1,0 +1,247 @@
+#pragma once
+// The one Dijkstra engine behind every search policy (DESIGN §5). A direction settles vertices in
+// key order (key = distance + potential) with lazy deletion and skips an arc before evaluating its
+// cost whenever it cannot improve the target (settled, or already labelled at or below the current
+// key: reduced costs are >= 0). Drivers: unidirectional, bidirectional alternating (optionally with
+// consistent average potentials: bidirectional A*), and bidirectional on two threads.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include "core/detail/search_state.hpp"
+#include "core/product_view.hpp"
+#include "core/search.hpp"
+
+namespace strm::core::detail {
+
+/// Potential zero: plain Dijkstra.
+struct ZeroPotential {
+  double operator()(int /*step*/) const { return 0.0; }
+};
+
+/// A potential that depends on the time step only; `sign` -1 gives the backward potential.
+struct StepPotential {
+  const double* table;
+  double sign;
+  double operator()(int step) const { return sign * table[step]; }
+};
+
+/// Best meeting found so far: mu = min over vertices labelled by both sides of d_f + d_b.
+template <bool kShared>
+struct Meeting {
+  double mu = kInf;
+  ProductVertex vertex = kNoProductVertex;
+  void offer(double cost, ProductVertex v) {
+    if (cost < mu) mu = cost, vertex = v;
+  }
+  double value() const { return mu; }
+};
+
+template <>
+struct Meeting<true> {
+  std::mutex mutex;
+  std::atomic<double> fast{kInf};  ///< == mu; read without the lock by the stopping rule
+  double mu = kInf;
+  ProductVertex vertex = kNoProductVertex;
+  void offer(double cost, ProductVertex v) {
+    if (cost >= fast.load(std::memory_order_seq_cst)) return;  // fast only decreases
+    std::lock_guard lock(mutex);
+    if (cost < mu) {
+      mu = cost;
+      vertex = v;
+      fast.store(cost, std::memory_order_seq_cst);
+    }
+  }
+  double value() const { return fast.load(std::memory_order_seq_cst); }
+};
+
+template <class Access = LocalAccess>
+void label(Frontier& f, ProductVertex w, int step, double d, double key, ProductVertex from) {
+  if (Access::own(f.dist[w]) == kInf) f.touched.push_back(w);
+  Access::store(f.dist[w], d);
+  f.parent[w] = from;
+  f.heap.push({key, w, step});
+}
+
+/// Key of the next vertex to settle (+inf if none); discards settled entries at the top.
+inline double topKey(Frontier& f) {
+  while (!f.heap.empty() && f.settled[f.heap.top().id]) f.heap.pop();
+  return f.heap.empty() ? kInf : f.heap.top().key;
+}
+
+/// Settles the top vertex of `me` (call after topKey() returned a finite key) and relaxes its
+/// out-arcs (kForward) or in-arcs. Offers meetings against `other` when given. Returns the vertex.
+template <bool kForward, class Access, ProductView V, class Pot, class Meet>
+ProductVertex settleNext(const V& view, Frontier& me, const Frontier* other, Meet* meet, Pot pot) {
+  const HeapEntry top = me.heap.top();
+  me.heap.pop();
+  const ProductVertex u = top.id;
+  me.settled[u] = 1;
+  ++me.settled_count;
+  const double du = Access::own(me.dist[u]);
+  const double ku = top.key;
+  auto visit = [&](ProductVertex w, int sw, auto&& cost) {
+    ++me.relaxed_count;
+    if (me.settled[w]) return;
+    const double dw = Access::own(me.dist[w]);
+    const double pw = pot(sw);
+    if (dw + pw <= ku) return;  // du + c + pw >= ku for any reduced cost >= 0: no improvement
+    const double nd = du + cost();
+    if (!(nd < dw)) return;
+    label<Access>(me, w, sw, nd, nd + pw, u);
+    if (other != nullptr) {
+      const double ow = Access::other(other->dist[w]);
+      if (ow != kInf) meet->offer(nd + ow, w);
+    }
+  };
+  if constexpr (kForward)
+    view.forEachOut(u, me.costs, visit);
+  else
+    view.forEachIn(u, me.costs, visit);
+  return u;
+}
+
+template <ProductView V>
+void checkQuery(const V& view, const SearchQuery& q) {
+  const std::size_t n = view.productSize() / static_cast<std::size_t>(view.states());
+  if (q.start >= n)
+    throw InputError("search: start vertex " + std::to_string(q.start) + " is not in the roadmap");
+  if (q.start_step < 0 || q.start_step >= view.states())
+    throw InputError("search: start step " + std::to_string(q.start_step) + " is not in 0.." +
+                     std::to_string(view.states() - 1));
+  if (q.goal && *q.goal >= n)
+    throw InputError("search: goal vertex " + std::to_string(*q.goal) + " is not in the roadmap");
+  if (view.productSize() >= kNoProductVertex)
+    throw std::length_error("search: product graph too large for 32-bit ids");
+}
+
+inline void finish(SearchResult& r, const SearchWorkspace& ws, bool bidirectional, int states,
+                   ProductVertex meet, double mu, std::chrono::steady_clock::time_point t0) {
+  r.settled = ws.forward.settled_count + (bidirectional ? ws.backward.settled_count : 0);
+  r.relaxed = ws.forward.relaxed_count + (bidirectional ? ws.backward.relaxed_count : 0);
+  r.cost_evaluations =
+      ws.forward.costs.evaluations + (bidirectional ? ws.backward.costs.evaluations : 0);
+  if (meet != kNoProductVertex && mu < kInf) {
+    r.found = true;
+    r.cost = mu;
+    std::vector<ProductVertex> ids;
+    for (ProductVertex x = meet; x != kNoProductVertex; x = ws.forward.parent[x]) ids.push_back(x);
+    std::reverse(ids.begin(), ids.end());
+    if (bidirectional)
+      for (ProductVertex x = ws.backward.parent[meet]; x != kNoProductVertex;
+           x = ws.backward.parent[x])
+        ids.push_back(x);
+    const auto S = static_cast<ProductVertex>(states);
+    r.path.reserve(ids.size());
+    for (ProductVertex x : ids) r.path.push_back({x / S, static_cast<int>(x % S)});
+  }
+  r.nanoseconds =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0)
+          .count();
+}
+
+/// Dijkstra from the start until the first goal vertex is settled.
+template <ProductView V>
+SearchResult runUnidirectional(const V& view, const SearchQuery& q, SearchWorkspace& ws) {
+  const auto t0 = std::chrono::steady_clock::now();
+  checkQuery(view, q);
+  Frontier& f = ws.forward;
+  f.prepare(view.productSize());
+  ws.backward.prepare(0);
+  const ProductVertex s = view.startVertex(q, f.costs);
+  label(f, s, static_cast<int>(s % view.states()), 0.0, 0.0, kNoProductVertex);
+  ProductVertex goal = kNoProductVertex;
+  double cost = kInf;
+  while (topKey(f) < kInf) {
+    const ProductVertex u = f.heap.top().id;
+    if (view.isGoal(u, q, f.costs)) {
+      f.settled[u] = 1;
+      ++f.settled_count;
+      goal = u;
+      cost = f.dist[u];
+      break;
+    }
+    settleNext<true, LocalAccess>(view, f, nullptr, static_cast<Meeting<false>*>(nullptr),
+                                  ZeroPotential{});
+  }
+  SearchResult r;
+  finish(r, ws, false, view.states(), goal, cost, t0);
+  return r;
+}
+
+/// Labels both sources; the backward sources (goals) check the forward start for a meeting.
+template <ProductView V, class Pot, class Meet>
+void initBidirectional(const V& view, const SearchQuery& q, SearchWorkspace& ws, Pot pot,
+                       Meet& meet) {
+  checkQuery(view, q);
+  ws.forward.prepare(view.productSize());
+  ws.backward.prepare(view.productSize());
+  const ProductVertex s = view.startVertex(q, ws.forward.costs);
+  const int ss = static_cast<int>(s % view.states());
+  label(ws.forward, s, ss, 0.0, pot(ss), kNoProductVertex);
+  view.forEachGoal(q, ws.backward.costs, [&](ProductVertex g) {
+    if (ws.backward.dist[g] == 0.0) return;
+    const int sg = static_cast<int>(g % view.states());
+    label(ws.backward, g, sg, 0.0, -pot(sg), kNoProductVertex);
+    if (ws.forward.dist[g] != kInf) meet.offer(ws.forward.dist[g], g);
+  });
+}
+
+/// Bidirectional search on one thread, strictly alternating sides, with forward potential `pot`
+/// (backward potential -pot: consistent average potentials, Ikeda et al. / Goldberg–Harrelson).
+/// Stops when top_f + top_b >= mu, which (keys include the potentials) is exact.
+template <ProductView V, class Pot>
+SearchResult runBidirectional(const V& view, const SearchQuery& q, SearchWorkspace& ws, Pot pot) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Meeting<false> meet;
+  initBidirectional(view, q, ws, pot, meet);
+  const auto back = [&](int step) { return -pot(step); };
+  for (bool forward_turn = true;; forward_turn = !forward_turn) {
+    const double kf = topKey(ws.forward), kb = topKey(ws.backward);
+    if (kf + kb >= meet.mu) break;  // also when either side is exhausted (+inf)
+    if (forward_turn)
+      settleNext<true, LocalAccess>(view, ws.forward, &ws.backward, &meet, pot);
+    else
+      settleNext<false, LocalAccess>(view, ws.backward, &ws.forward, &meet, back);
+  }
+  SearchResult r;
+  finish(r, ws, true, view.states(), meet.vertex, meet.mu, t0);
+  return r;
+}
+
+/// Bidirectional Dijkstra with the forward search on the calling thread and the backward search on
+/// a second thread (paper §IV-C). Each side publishes its top key (seq_cst) before settling it and
+/// stops when its top + the other's last published top >= mu. Published tops only grow, so a stale
+/// value is conservative; labels are stored and cross-read seq_cst, so for every vertex labelled
+/// by both sides at least one side records the meeting before it publishes a larger top.
+template <ProductView V>
+SearchResult runBidirectionalParallel(const V& view, const SearchQuery& q, SearchWorkspace& ws) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Meeting<true> meet;
+  initBidirectional(view, q, ws, ZeroPotential{}, meet);
+  std::atomic<double> top_f{topKey(ws.forward)}, top_b{topKey(ws.backward)};
+  std::atomic<bool> stop{false};
+  auto loop = [&]<bool kForward>(Frontier& me, Frontier& other, std::atomic<double>& my_top,
+                                 std::atomic<double>& other_top) {
+    while (!stop.load(std::memory_order_acquire)) {
+      const double k = topKey(me);
+      my_top.store(k, std::memory_order_seq_cst);
+      if (k + other_top.load(std::memory_order_seq_cst) >= meet.value()) break;
+      settleNext<kForward, SharedAccess>(view, me, &other, &meet, ZeroPotential{});
+    }
+    stop.store(true, std::memory_order_release);
+  };
+  std::thread backward(
+      [&] { loop.template operator()<false>(ws.backward, ws.forward, top_b, top_f); });
+  loop.template operator()<true>(ws.forward, ws.backward, top_f, top_b);
+  backward.join();
+  SearchResult r;
+  finish(r, ws, true, view.states(), meet.vertex, meet.mu, t0);
+  return r;
+}
+
+}  // namespace strm::core::detail

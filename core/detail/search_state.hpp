@@ -1,0 +1,113 @@
+#pragma once
+// Per-direction search state reused across searches (internal to core/search).
+#include <atomic>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "core/product_view.hpp"
+#include "core/roadmap_costs.hpp"
+
+namespace strm::core::detail {
+
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct HeapEntry {
+  double key;
+  ProductVertex id;
+  int step;
+};
+
+/// A 4-ary min-heap on key with lazy deletion (stale entries are skipped by the caller).
+class QuaternaryHeap {
+ public:
+  bool empty() const { return a_.empty(); }
+  std::size_t size() const { return a_.size(); }
+  const HeapEntry& top() const { return a_.front(); }
+  void clear() { a_.clear(); }
+  void push(const HeapEntry& e) {
+    std::size_t i = a_.size();
+    a_.push_back(e);
+    while (i > 0) {
+      const std::size_t p = (i - 1) / 4;
+      if (!(e.key < a_[p].key)) break;
+      a_[i] = a_[p];
+      i = p;
+    }
+    a_[i] = e;
+  }
+  void pop() {
+    const HeapEntry last = a_.back();
+    a_.pop_back();
+    const std::size_t n = a_.size();
+    if (n == 0) return;
+    std::size_t i = 0;
+    for (;;) {
+      const std::size_t c0 = 4 * i + 1;
+      if (c0 >= n) break;
+      std::size_t best = c0;
+      const std::size_t end = c0 + 4 < n ? c0 + 4 : n;
+      for (std::size_t c = c0 + 1; c < end; ++c)
+        if (a_[c].key < a_[best].key) best = c;
+      if (!(a_[best].key < last.key)) break;
+      a_[i] = a_[best];
+      i = best;
+    }
+    a_[i] = last;
+  }
+
+ private:
+  std::vector<HeapEntry> a_;
+};
+
+/// Labels of one search direction over product vertices. Arrays only grow; between searches only
+/// the touched entries are reset, so a search costs O(work), not O(N S).
+struct Frontier {
+  std::vector<double> dist;            ///< tentative distance; +inf = unlabelled
+  std::vector<ProductVertex> parent;   ///< predecessor in this direction (kNoProductVertex: source)
+  std::vector<std::uint8_t> settled;   ///< 1 once popped with its final label
+  std::vector<ProductVertex> touched;  ///< every id whose dist is finite
+  QuaternaryHeap heap;
+  std::uint64_t settled_count = 0, relaxed_count = 0;
+  CostCounter costs;
+
+  void prepare(std::size_t n) {
+    for (ProductVertex id : touched) {
+      dist[id] = kInf;
+      settled[id] = 0;
+    }
+    touched.clear();
+    heap.clear();
+    if (dist.size() < n) {
+      dist.resize(n, kInf);
+      parent.resize(n, kNoProductVertex);
+      settled.resize(n, 0);
+    }
+    settled_count = relaxed_count = 0;
+    costs = {};
+  }
+};
+
+/// Label access for a direction that no other thread reads.
+struct LocalAccess {
+  static double own(const double& x) { return x; }
+  static double other(const double& x) { return x; }
+  static void store(double& x, double v) { x = v; }
+};
+
+/// Label access when the opposite direction reads our labels from another thread: stores and the
+/// opposite side's loads are sequentially consistent, so of two threads that label the same vertex
+/// at least one sees the other's label (store-then-load on both sides; the meeting check).
+struct SharedAccess {
+  static double own(const double& x) {
+    return std::atomic_ref<double>(const_cast<double&>(x)).load(std::memory_order_relaxed);
+  }
+  static double other(const double& x) {
+    return std::atomic_ref<double>(const_cast<double&>(x)).load(std::memory_order_seq_cst);
+  }
+  static void store(double& x, double v) {
+    std::atomic_ref<double>(x).store(v, std::memory_order_seq_cst);
+  }
+};
+
+}  // namespace strm::core::detail

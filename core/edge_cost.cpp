@@ -1,0 +1,115 @@
+#include "core/edge_cost.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace strm::core {
+
+QuadratureRule QuadratureRule::gaussLegendre(int n) {
+  if (n < 1 || n > 32) throw std::invalid_argument("gaussLegendre: need 1 <= n <= 32");
+  QuadratureRule rule;
+  rule.nodes.resize(n);
+  rule.weights.resize(n);
+  for (int i = 0; i < n; ++i) {
+    // Root i of P_n on [-1, 1] by Newton from the Chebyshev-like initial guess.
+    double x = std::cos(std::numbers::pi * (i + 0.75) / (n + 0.5));
+    double dp = 1.0;
+    for (int it = 0; it < 100; ++it) {
+      double p0 = 1.0, p1 = x;
+      for (int k = 2; k <= n; ++k) {
+        const double p2 = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
+        p0 = p1;
+        p1 = p2;
+      }
+      dp = n * (x * p1 - p0) / (x * x - 1.0);
+      const double dx = p1 / dp;
+      x -= dx;
+      if (std::abs(dx) < 1e-16) break;
+    }
+    // Map [-1, 1] -> [0, 1]: node (1 + x) / 2, weight halved; Gauss weights 2 / ((1-x^2) P_n'^2).
+    rule.nodes[n - 1 - i] = 0.5 * (1.0 + x);
+    rule.weights[n - 1 - i] = 1.0 / ((1.0 - x * x) * dp * dp);
+  }
+  return rule;
+}
+
+void accumulateMoments(const Vec& x, double weight, double* out) {
+  const int m = static_cast<int>(x.size());
+  int k = 0;
+  for (int i = 0; i < m; ++i)
+    for (int j = i; j < m; ++j) out[k++] += weight * x[i] * x[j];
+  for (int i = 0; i < m; ++i) out[k++] += weight * x[i];
+}
+
+Vec liftedPoint(const Environment& env, const Vec& q) {
+  Vec x(env.dim() + env.pointDim());
+  x.head(env.dim()) = q;
+  x.tail(env.pointDim()) = env.taskPoint(q);
+  return x;
+}
+
+void segmentMoments(const Environment& env, const Vec& a, const Vec& b, const QuadratureRule& rule,
+                    double* out) {
+  const int size = packedMomentSize(env.dim() + env.pointDim());
+  for (int i = 0; i < size; ++i) out[i] = 0.0;
+  for (std::size_t k = 0; k < rule.nodes.size(); ++k) {
+    const Vec q = a + rule.nodes[k] * (b - a);
+    accumulateMoments(liftedPoint(env, q), rule.weights[k], out);
+  }
+}
+
+StateQuadratics::StateQuadratics(const TaskModel& model) : model_(&model) {
+  const FeatureSpec& f = model.features();
+  selection_ = f.selection();
+  m_ = f.liftedDim();
+  stride_ = packedMomentSize(m_);
+  const int S = model.states();
+  g_.resize(S);
+  for (int s = 0; s < S; ++s) g_[s] = selection_.transpose() * model.precision(s) * selection_;
+  coef_.assign(std::size_t(S) * stride_, 0.0);
+  constant_.assign(S, 0.0);
+}
+
+void StateQuadratics::setLandmarks(const Landmarks& a) {
+  if (model_ == nullptr) throw std::logic_error("StateQuadratics: no task model");
+  const Vec b = model_->features().offset(a);  // throws InputError on a bad annotation
+  const int S = model_->states();
+  for (int s = 0; s < S; ++s) {
+    const Vec r = b + model_->mean(s);
+    const Vec pr = model_->precision(s) * r;
+    const Vec h = selection_.transpose() * pr;
+    double* c = &coef_[std::size_t(s) * stride_];
+    int k = 0;
+    for (int i = 0; i < m_; ++i)
+      for (int j = i; j < m_; ++j) c[k++] = (i == j ? 0.5 : 1.0) * g_[s](i, j);
+    for (int i = 0; i < m_; ++i) c[k++] = -h[i];
+    constant_[s] = 0.5 * r.dot(pr) + 0.5 * model_->logDet(s) - model_->kMin();
+  }
+}
+
+double referenceStateCost(const TaskModel& model, const Environment& env, const Vec& q,
+                          const Landmarks& a, int s) {
+  return model.stateCost(s, model.features().phi(q, env.taskPoint(q), a));
+}
+
+double referenceLineIntegral(const TaskModel& model, const Environment& env, const Vec& qa,
+                             const Vec& qb, const Landmarks& a, int s, const QuadratureRule& rule) {
+  double integral = 0.0;
+  for (std::size_t k = 0; k < rule.nodes.size(); ++k)
+    integral +=
+        rule.weights[k] * referenceStateCost(model, env, qa + rule.nodes[k] * (qb - qa), a, s);
+  return model.spatialWeight(s) * (qb - qa).norm() * integral;
+}
+
+double referenceSpatialCost(const TaskModel& model, const Environment& env, const Vec& qa,
+                            const Vec& qb, const Landmarks& a, int s, const QuadratureRule& rule) {
+  return referenceLineIntegral(model, env, qa, qb, a, s, rule) + model.stayCost(s);
+}
+
+double referenceTemporalCost(const TaskModel& model, const Environment& env, const Vec& q,
+                             const Landmarks& a, int s) {
+  return referenceStateCost(model, env, q, a, s + 1) + model.advanceCost(s);
+}
+
+}  // namespace strm::core

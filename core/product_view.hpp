@@ -1,0 +1,132 @@
+#pragma once
+// Product graphs of the spatial roadmap and the temporal roadmap (paper §IV-A, Fig. 4; DESIGN §4),
+// walked implicitly: a view enumerates the out- and in-arcs of a product vertex on demand and never
+// materialises the graph. Concrete views live in variants/roadmap/.
+#include <concepts>
+#include <cstdint>
+#include <deque>
+#include <limits>
+#include <optional>
+#include <string_view>
+#include <tuple>
+#include <unordered_set>
+#include <vector>
+
+#include "core/roadmap.hpp"
+#include "core/roadmap_costs.hpp"
+
+namespace strm::core {
+
+/// Product vertex (v, s) packed as v * S + s (S = number of time steps), so the ids of one
+/// configuration's time steps are adjacent and growing the roadmap never renumbers.
+using ProductVertex = std::uint32_t;
+inline constexpr ProductVertex kNoProductVertex = std::numeric_limits<ProductVertex>::max();
+
+/// A product vertex unpacked: spatial roadmap vertex and time step.
+struct PathPoint {
+  VertexId vertex;
+  int step;
+  friend bool operator==(const PathPoint&, const PathPoint&) = default;
+};
+
+/// Start and goal of a search (DESIGN §3): start at (start, start_step) — (q_start, 0) for a fresh
+/// plan, the robot's current (q, s) when replanning; the view maps it to its product vertex. Goal
+/// either the given vertex at step S-1, or (no goal) any vertex at step S-1, a virtual sink.
+struct SearchQuery {
+  VertexId start = 0;
+  int start_step = 0;                           ///< 0 <= start_step < S
+  std::optional<VertexId> goal = std::nullopt;  ///< nothing = any vertex at the last step
+};
+
+namespace detail {
+/// Archetypes used only to state the concept (unevaluated).
+struct ArcVisitorArchetype {
+  /// (target product vertex, target step, thunk returning the arc cost; calling it may evaluate)
+  template <class Cost>
+  void operator()(ProductVertex, int, Cost&&) const;
+};
+struct GoalVisitorArchetype {
+  void operator()(ProductVertex) const;
+};
+struct CostThunkArchetype {
+  double operator()() const;
+};
+}  // namespace detail
+
+/// A product view: an implicit directed graph over product vertices with non-negative arc costs.
+///
+/// - `forEachOut(u, counter, f)` calls f(w, step(w), cost) for every arc u -> w; `forEachIn(u,
+///   counter, f)` calls f(w, step(w), cost) for every arc w -> u (for backward search). `cost()` is
+///   a cheap callable that returns the arc's cost, evaluating (lazily, adding to `counter`) only
+///   if it is called: searches skip arcs they cannot improve before asking.
+/// - `startVertex(query, counter)`: the product vertex where the query's search starts.
+/// - `forEachGoal(query, counter, f)`: every goal product vertex (backward sources, distance 0);
+///   `isGoal(u, query, counter)` agrees with it.
+/// - `stepLowerBound(k)`, 1 <= k < S: a lower bound on the cost of any arc that enters step k from
+///   step k-1, used for admissible potentials when `kStepMonotone` (steps never decrease along an
+///   arc and every start-to-goal path crosses each step once).
+template <class V>
+concept ProductView = requires(const V& view, ProductVertex u, int k, const SearchQuery& query,
+                               CostCounter& counter, detail::ArcVisitorArchetype arcs,
+                               detail::GoalVisitorArchetype goals) {
+  { V::kName } -> std::convertible_to<std::string_view>;
+  { V::kStepMonotone } -> std::convertible_to<bool>;
+  { view.states() } -> std::same_as<int>;
+  { view.productSize() } -> std::same_as<std::size_t>;
+  { view.startVertex(query, counter) } -> std::same_as<ProductVertex>;
+  { view.isGoal(u, query, counter) } -> std::same_as<bool>;
+  { view.stepLowerBound(k) } -> std::same_as<double>;
+  view.forEachGoal(query, counter, goals);
+  view.forEachOut(u, counter, arcs);
+  view.forEachIn(u, counter, arcs);
+};
+
+namespace detail {
+/// A declaration-only view that models ProductView, to state the search-policy concept.
+struct ProductViewArchetype {
+  static constexpr std::string_view kName = "archetype";
+  static constexpr bool kStepMonotone = true;
+  int states() const;
+  std::size_t productSize() const;
+  ProductVertex startVertex(const SearchQuery&, CostCounter&) const;
+  bool isGoal(ProductVertex, const SearchQuery&, CostCounter&) const;
+  double stepLowerBound(int) const;
+  template <class F>
+  void forEachGoal(const SearchQuery&, CostCounter&, F&&) const;
+  template <class F>
+  void forEachOut(ProductVertex, CostCounter&, F&&) const;
+  template <class F>
+  void forEachIn(ProductVertex, CostCounter&, F&&) const;
+};
+static_assert(ProductView<ProductViewArchetype>);
+}  // namespace detail
+
+/// The part of a product graph reachable from the start, materialised (for tests, --dump-graph).
+struct MaterialisedGraph {
+  ProductVertex start = kNoProductVertex;
+  std::vector<ProductVertex> vertices;  ///< reached, in breadth-first order (start first)
+  std::vector<ProductVertex> goals;     ///< reached goal vertices
+  std::vector<std::tuple<ProductVertex, ProductVertex, double>> arcs;  ///< (from, to, cost)
+};
+
+/// Breadth-first enumeration of every arc reachable from the query's start, evaluating every cost.
+template <ProductView V>
+MaterialisedGraph materialise(const V& view, const SearchQuery& query, CostCounter& counter) {
+  MaterialisedGraph g;
+  g.start = view.startVertex(query, counter);
+  std::unordered_set<ProductVertex> seen{g.start};
+  std::deque<ProductVertex> queue{g.start};
+  while (!queue.empty()) {
+    const ProductVertex u = queue.front();
+    queue.pop_front();
+    g.vertices.push_back(u);
+    if (view.isGoal(u, query, counter)) g.goals.push_back(u);
+    view.forEachOut(u, counter, [&](ProductVertex w, int, auto&& cost) {
+      g.arcs.emplace_back(u, w, cost());
+      if (seen.insert(w).second) queue.push_back(w);
+    });
+  }
+  return g;
+}
+
+}  // namespace strm::core

@@ -1,0 +1,85 @@
+#include "core/roadmap.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+namespace strm::core {
+
+Roadmap::Roadmap(const Environment& env, RoadmapSettings settings)
+    : env_(&env),
+      settings_(settings),
+      rule_(QuadratureRule::gaussLegendre(settings.quadrature_points)),
+      stride_(packedMomentSize(env.dim() + env.pointDim())),
+      tree_(env.dim()) {
+  if (!(settings.connection_radius > 0.0))
+    throw InputError("roadmap: connection_radius must be positive");
+}
+
+std::optional<VertexId> Roadmap::addVertex(const Vec& q) {
+  if (temporary_) throw std::logic_error("Roadmap::addVertex: remove the temporary vertex first");
+  if (q.size() != env_->dim()) throw InputError("roadmap: configuration has the wrong dimension");
+  if (settings_.check_validity && !env_->isStateValid(q)) return std::nullopt;
+  const VertexId v = insert(q, false);
+  tree_.insert(q, v);
+  return v;
+}
+
+VertexId Roadmap::joinTemporary(const Vec& q) {
+  if (temporary_) throw std::logic_error("Roadmap::joinTemporary: a temporary vertex exists");
+  if (q.size() != env_->dim()) throw InputError("roadmap: configuration has the wrong dimension");
+  temporary_ = insert(q, true);
+  return *temporary_;
+}
+
+VertexId Roadmap::insert(const Vec& q, bool /*temporary*/) {
+  if (configs_.size() >= std::numeric_limits<VertexId>::max() / 2)
+    throw std::length_error("roadmap: too many vertices");
+  const auto v = static_cast<VertexId>(configs_.size());
+  configs_.push_back(q);
+  lifted_.push_back(liftedPoint(*env_, q));
+  adjacency_.emplace_back();
+  vertex_moments_.resize(vertex_moments_.size() + stride_, 0.0);
+  accumulateMoments(lifted_.back(), 1.0, &vertex_moments_[std::size_t(v) * stride_]);
+
+  scratch_.clear();
+  tree_.radius(q, settings_.connection_radius, scratch_);
+  std::sort(scratch_.begin(), scratch_.end());  // deterministic edge ids
+  for (std::uint32_t u : scratch_) {
+    if (settings_.check_validity) {
+      ++motion_checks_;
+      if (!env_->isMotionValid(configs_[u], q)) continue;
+    }
+    const auto e = static_cast<EdgeId>(edges_.size());
+    edges_.push_back({u, v, (q - configs_[u]).norm()});
+    edge_moments_.resize(edge_moments_.size() + stride_);
+    segmentMoments(*env_, configs_[u], q, rule_, &edge_moments_[std::size_t(e) * stride_]);
+    adjacency_[u].push_back({v, e});
+    adjacency_[v].push_back({u, e});
+  }
+  return v;
+}
+
+void Roadmap::removeTemporary() {
+  if (!temporary_) return;
+  const VertexId t = *temporary_;
+  // Its edges are the last ones, and the last arc of each neighbour's list.
+  for (const RoadmapArc& arc : adjacency_[t]) adjacency_[arc.to].pop_back();
+  const std::size_t first_edge = adjacency_[t].empty() ? edges_.size() : adjacency_[t].front().edge;
+  edges_.resize(first_edge);
+  edge_moments_.resize(first_edge * stride_);
+  configs_.pop_back();
+  lifted_.pop_back();
+  adjacency_.pop_back();
+  vertex_moments_.resize(configs_.size() * stride_);
+  temporary_.reset();
+}
+
+std::vector<VertexId> Roadmap::near(const Vec& q, double r) const {
+  std::vector<std::uint32_t> out;
+  tree_.radius(q, r, out);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace strm::core

@@ -1,0 +1,109 @@
+#pragma once
+// The spatial roadmap (paper §IV-A, DESIGN §4): a PRM with a fixed connection radius eps that grows
+// incrementally and never needs rebuilding. Obstacles are static, so every motion is validated
+// once, at insertion, and only ever through the Environment.
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "core/edge_cost.hpp"
+#include "core/environment.hpp"
+#include "core/nearest.hpp"
+#include "core/types.hpp"
+
+namespace strm::core {
+
+using VertexId = std::uint32_t;  ///< index of a spatial roadmap vertex, dense from 0
+using EdgeId = std::uint32_t;    ///< index of an (undirected) spatial edge, dense from 0
+
+/// Settings of the spatial roadmap.
+struct RoadmapSettings {
+  double connection_radius =
+      0.1;                     ///< eps: connect pairs with |q_i - q_j| <= eps (config units), > 0
+  bool check_validity = true;  ///< false: never ask isStateValid / isMotionValid (ablation aid)
+  int quadrature_points = 5;   ///< Gauss–Legendre nodes per spatial edge (cost moments), 1..32
+};
+
+/// One direction of an edge as seen from a vertex.
+struct RoadmapArc {
+  VertexId to;
+  EdgeId edge;
+};
+
+/// An undirected straight edge.
+struct RoadmapEdge {
+  VertexId a, b;
+  double length;  ///< |q_b - q_a|, configuration units
+};
+
+/// Fixed-radius PRM over an Environment. Stores per vertex q and the lifted x = [q; p(q)] (and its
+/// packed moments), per edge its length and packed quadrature moments of x along the segment
+/// (core/edge_cost.hpp), all computed once at insertion.
+///
+/// A *temporary* vertex (the robot's current configuration, DESIGN §4) can be joined each cycle
+/// with validated edges to its neighbours within eps and removed again; it is always the last
+/// vertex and its edges the last edges. Adding a regular vertex while it exists is a logic error.
+/// Not thread-safe for mutation; const access is safe from several threads.
+class Roadmap {
+ public:
+  Roadmap(const Environment& env, RoadmapSettings settings = {});
+
+  /// Adds q as a vertex connected to every vertex within eps whose straight motion is valid.
+  /// Returns nothing (and adds nothing) if validity is checked and q is invalid.
+  /// Throws std::logic_error if a temporary vertex exists, InputError on a wrong dimension.
+  std::optional<VertexId> addVertex(const Vec& q);
+
+  /// Joins q as the temporary vertex (never rejected: the robot is there; its motions to
+  /// neighbours are still validated). Throws std::logic_error if one already exists.
+  VertexId joinTemporary(const Vec& q);
+  /// Removes the temporary vertex and its edges (no-op if there is none).
+  void removeTemporary();
+  std::optional<VertexId> temporaryVertex() const { return temporary_; }
+
+  std::size_t vertexCount() const { return configs_.size(); }
+  std::size_t edgeCount() const { return edges_.size(); }
+
+  const Vec& configuration(VertexId v) const { return configs_[v]; }
+  /// x = [q; p(q)], size d + k.
+  const Vec& lifted(VertexId v) const { return lifted_[v]; }
+  std::span<const RoadmapArc> arcs(VertexId v) const { return adjacency_[v]; }
+  const RoadmapEdge& edge(EdgeId e) const { return edges_[e]; }
+
+  /// Packed moments (core/edge_cost.hpp) of x along edge e, momentSize() doubles.
+  const double* edgeMoments(EdgeId e) const { return &edge_moments_[std::size_t(e) * stride_]; }
+  /// Packed moments of the single point x_v (weight 1), so c_s(q_v) uses the same evaluator.
+  const double* vertexMoments(VertexId v) const {
+    return &vertex_moments_[std::size_t(v) * stride_];
+  }
+  int momentSize() const { return stride_; }
+
+  /// Ids of the (non-temporary) vertices within r of q.
+  std::vector<VertexId> near(const Vec& q, double r) const;
+  /// A closest non-temporary vertex, or nothing if the roadmap is empty.
+  std::optional<VertexId> nearest(const Vec& q) const { return tree_.nearest(q); }
+
+  const Environment& environment() const { return *env_; }
+  const RoadmapSettings& settings() const { return settings_; }
+  const QuadratureRule& quadrature() const { return rule_; }
+  /// Number of isMotionValid calls so far (each pair is checked once, at insertion).
+  std::uint64_t motionChecks() const { return motion_checks_; }
+
+ private:
+  VertexId insert(const Vec& q, bool temporary);
+
+  const Environment* env_;
+  RoadmapSettings settings_;
+  QuadratureRule rule_;
+  int stride_;
+  KdTree tree_;
+  std::vector<Vec> configs_, lifted_;
+  std::vector<std::vector<RoadmapArc>> adjacency_;
+  std::vector<RoadmapEdge> edges_;
+  std::vector<double> edge_moments_, vertex_moments_;
+  std::optional<VertexId> temporary_;
+  std::uint64_t motion_checks_ = 0;
+  std::vector<std::uint32_t> scratch_;
+};
+
+}  // namespace strm::core

@@ -1,0 +1,105 @@
+#include "core/roadmap_costs.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace strm::core {
+
+CostedRoadmap::CostedRoadmap(const Environment& env, const TaskModel& model,
+                             RoadmapSettings settings)
+    : roadmap_(env, settings), model_(&model), states_(model.states()) {
+  const FeatureSpec& f = model.features();
+  if (f.config_dim != env.dim() || f.point_dim != env.pointDim())
+    throw InputError("roadmap: the task model's config_dim/point_dim (" +
+                     std::to_string(f.config_dim) + ", " + std::to_string(f.point_dim) +
+                     ") do not match the environment (" + std::to_string(env.dim()) + ", " +
+                     std::to_string(env.pointDim()) + ")");
+  if (states_ < 1) throw InputError("roadmap: the task model has no states");
+  quadratics_ = StateQuadratics(model);
+  for (int s = 0; s < states_; ++s) {
+    stay_cost_.push_back(model.stayCost(s));
+    advance_cost_.push_back(model.advanceCost(s));
+    spatial_weight_.push_back(model.spatialWeight(s));
+  }
+}
+
+void CostedRoadmap::syncSlots() {
+  // Shrinking drops the slots of removed edges/vertices; regrowing value-initialises (epoch 0).
+  edge_slots_.resize(roadmap_.edgeCount() * states_);
+  vertex_slots_.resize(roadmap_.vertexCount() * states_);
+  assign_slots_.resize(roadmap_.vertexCount());
+}
+
+std::optional<VertexId> CostedRoadmap::addVertex(const Vec& q) {
+  auto v = roadmap_.addVertex(q);
+  syncSlots();
+  return v;
+}
+
+VertexId CostedRoadmap::joinTemporary(const Vec& q) {
+  const VertexId v = roadmap_.joinTemporary(q);
+  syncSlots();
+  return v;
+}
+
+void CostedRoadmap::removeTemporary() {
+  roadmap_.removeTemporary();
+  syncSlots();
+}
+
+bool CostedRoadmap::setLandmarks(const Landmarks& a) {
+  const Vec b = model_->features().offset(a);  // validates
+  landmarks_ = a;
+  if (has_landmarks_ && b.size() == offset_.size() && b == offset_) return false;
+  offset_ = b;
+  quadratics_.setLandmarks(a);
+  if (has_landmarks_) {
+    if (++epoch_ == 0) {  // wrapped after 2^32 updates: clear every stamp once
+      for (auto* slots : {&edge_slots_, &vertex_slots_, &assign_slots_})
+        std::fill(slots->begin(), slots->end(), Slot{});
+      epoch_ = 1;
+    }
+  }
+  has_landmarks_ = true;
+  return true;
+}
+
+double CostedRoadmap::computeVertexCost(VertexId v, int s) const {
+  if (!has_landmarks_) throw std::logic_error("CostedRoadmap: setLandmarks before asking costs");
+  return std::max(0.0, quadratics_.evaluate(s, roadmap_.vertexMoments(v)));
+}
+
+double CostedRoadmap::computeLineIntegral(EdgeId e, int s) const {
+  if (!has_landmarks_) throw std::logic_error("CostedRoadmap: setLandmarks before asking costs");
+  // The mean of c_s over the segment is >= 0 exactly; clamp rounding below zero.
+  const double mean = std::max(0.0, quadratics_.evaluate(s, roadmap_.edgeMoments(e)));
+  return spatial_weight_[s] * roadmap_.edge(e).length * mean;
+}
+
+double CostedRoadmap::directLineIntegral(EdgeId e, int s) const {
+  const RoadmapEdge& edge = roadmap_.edge(e);
+  return referenceLineIntegral(*model_, roadmap_.environment(), roadmap_.configuration(edge.a),
+                               roadmap_.configuration(edge.b), landmarks_, s,
+                               roadmap_.quadrature());
+}
+
+int CostedRoadmap::assignedStep(VertexId v, CostCounter& counter) const {
+  return static_cast<int>(cached(assign_slots_[v], counter, [&] {
+    int best = 0;
+    double best_cost = vertexCost(v, 0, counter);
+    for (int s = 1; s < states_; ++s) {
+      const double c = vertexCost(v, s, counter);
+      if (c < best_cost) best_cost = c, best = s;
+    }
+    return static_cast<double>(best);
+  }));
+}
+
+std::size_t CostedRoadmap::validCachedCosts() const {
+  std::size_t n = 0;
+  for (const auto* slots : {&edge_slots_, &vertex_slots_})
+    for (const Slot& slot : *slots) n += slot.epoch == epoch_ ? 1 : 0;
+  return n;
+}
+
+}  // namespace strm::core

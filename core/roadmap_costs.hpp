@@ -1,0 +1,121 @@
+#pragma once
+// The spatial roadmap together with its lazily evaluated, epoch-cached task costs (paper §IV-B,
+// §IV-C "re-evaluation"; DESIGN §3, §5). Product views (variants/roadmap/) read costs from here.
+#include <atomic>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "core/edge_cost.hpp"
+#include "core/environment.hpp"
+#include "core/roadmap.hpp"
+#include "core/task_model.hpp"
+#include "core/types.hpp"
+
+namespace strm::core {
+
+/// Counts cost evaluations (cache misses) of one search direction. Not shared between threads.
+struct CostCounter {
+  std::uint64_t evaluations = 0;  ///< vertex costs c_s(q) and edge line integrals computed
+};
+
+/// A Roadmap plus the learned task costs of its product graphs for the current landmarks.
+///
+/// Costs are computed on first request and cached per (edge, s) and (vertex, s), stamped with the
+/// landmark epoch; setLandmarks() bumps the epoch when (and only when) a landmark that the features
+/// use moved, which invalidates every cached cost in O(1). Cached entries are read and written with
+/// atomics (acquire/release on the stamp, relaxed on the value), so any number of threads may query
+/// costs concurrently; structural changes (add/join/remove vertices) and setLandmarks must not run
+/// concurrently with queries. Every structural change goes through this class so cache slots stay
+/// in step with edge and vertex ids.
+class CostedRoadmap {
+ public:
+  /// Throws InputError if the model's feature dimensions do not match the environment.
+  CostedRoadmap(const Environment& env, const TaskModel& model, RoadmapSettings settings = {});
+
+  // ---- structure (Roadmap semantics; see core/roadmap.hpp)
+  std::optional<VertexId> addVertex(const Vec& q);
+  VertexId joinTemporary(const Vec& q);
+  void removeTemporary();
+  const Roadmap& roadmap() const { return roadmap_; }
+  const TaskModel& model() const { return *model_; }
+  int states() const { return states_; }
+
+  // ---- landmarks
+  /// Sets the sensed landmarks (k x L). Returns true if cached costs were invalidated (the first
+  /// call, or a used landmark changed). Throws InputError on a bad annotation.
+  bool setLandmarks(const Landmarks& a);
+  bool hasLandmarks() const { return has_landmarks_; }
+  const Landmarks& landmarks() const { return landmarks_; }
+  /// Landmark epoch: costs cached under another epoch are stale.
+  std::uint32_t epoch() const { return epoch_; }
+
+  // ---- lazy costs (thread-safe; each miss adds one to `counter`)
+  /// c_s(q_v) >= 0.
+  double vertexCost(VertexId v, int s, CostCounter& counter) const {
+    return cached(vertex_slots_[std::size_t(v) * states_ + s], counter,
+                  [&] { return computeVertexCost(v, s); });
+  }
+  /// w_s |q_b - q_a| integral_0^1 c_s(q(t)) dt >= 0 (by the moments fast path).
+  double lineIntegral(EdgeId e, int s, CostCounter& counter) const {
+    return cached(edge_slots_[std::size_t(e) * states_ + s], counter,
+                  [&] { return computeLineIntegral(e, s); });
+  }
+  /// Spatial edge (q_a, s) <-> (q_b, s): line integral - log a_ss (symmetric in direction).
+  double spatialCost(EdgeId e, int s, CostCounter& counter) const {
+    return lineIntegral(e, s, counter) + stay_cost_[s];
+  }
+  /// Temporal edge (q_v, s) -> (q_v, s+1), s + 1 < S: c_{s+1}(q_v) - log a_{s,s+1}.
+  double temporalCost(VertexId v, int s, CostCounter& counter) const {
+    return vertexCost(v, s + 1, counter) + advance_cost_[s];
+  }
+  /// argmin_s c_s(q_v) (smallest s on ties): the "temporal alignment" step of spatial-only views.
+  int assignedStep(VertexId v, CostCounter& counter) const;
+
+  double stayCost(int s) const { return stay_cost_[s]; }
+  double advanceCost(int s) const { return advance_cost_[s]; }
+
+  // ---- uncached evaluation and diagnostics
+  /// The moments fast path without the cache (benchmarks).
+  double computeLineIntegral(EdgeId e, int s) const;
+  double computeVertexCost(VertexId v, int s) const;
+  /// The reference path (explicit phi at every quadrature node; re-runs p(q)).
+  double directLineIntegral(EdgeId e, int s) const;
+  /// Number of cached entries (vertex and edge) valid under the current epoch. O(size).
+  std::size_t validCachedCosts() const;
+
+ private:
+  struct Slot {
+    double value = 0.0;
+    std::uint32_t epoch = 0;  ///< 0 = never computed; epochs start at 1
+    std::uint32_t unused = 0;
+  };
+  template <class F>
+  double cached(Slot& slot, CostCounter& counter, F&& compute) const {
+    std::atomic_ref<std::uint32_t> stamp(slot.epoch);
+    std::atomic_ref<double> value(slot.value);
+    if (stamp.load(std::memory_order_acquire) == epoch_)
+      return value.load(std::memory_order_relaxed);
+    const double v = compute();
+    ++counter.evaluations;
+    // Two threads may compute the same entry; both store the same bits. The release on the stamp
+    // publishes the value to any reader that acquires the stamp.
+    value.store(v, std::memory_order_relaxed);
+    stamp.store(epoch_, std::memory_order_release);
+    return v;
+  }
+  void syncSlots();
+
+  Roadmap roadmap_;
+  const TaskModel* model_;
+  int states_;
+  StateQuadratics quadratics_;
+  std::vector<double> stay_cost_, advance_cost_, spatial_weight_;
+  Landmarks landmarks_;
+  Vec offset_;  ///< b(a) of the current landmarks
+  bool has_landmarks_ = false;
+  std::uint32_t epoch_ = 1;
+  mutable std::vector<Slot> edge_slots_, vertex_slots_, assign_slots_;
+};
+
+}  // namespace strm::core

@@ -1,0 +1,193 @@
+// Edge costs (core/edge_cost.hpp, core/roadmap_costs.hpp): quadrature, hand-computed spatial and
+// temporal costs, moments fast path vs the direct evaluator, and the epoch-stamped lazy cache.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/edge_cost.hpp"
+#include "core/roadmap_costs.hpp"
+#include "environments/plane/plane.hpp"
+#include "tests/support/search_fixtures.hpp"
+
+namespace strm::core {
+namespace {
+
+Vec vec(std::initializer_list<double> v) {
+  Vec out(static_cast<Eigen::Index>(v.size()));
+  int i = 0;
+  for (double x : v) out[i++] = x;
+  return out;
+}
+
+TEST(GaussLegendre, WeightsSumToOneAndPolynomialsUpToDegree2nMinus1AreExact) {
+  for (int n = 1; n <= 12; ++n) {
+    const QuadratureRule rule = QuadratureRule::gaussLegendre(n);
+    double sum = 0.0;
+    for (double w : rule.weights) sum += w;
+    EXPECT_NEAR(sum, 1.0, 1e-14) << n;
+    for (int degree = 0; degree <= 2 * n - 1; ++degree) {
+      double integral = 0.0;
+      for (int k = 0; k < n; ++k) integral += rule.weights[k] * std::pow(rule.nodes[k], degree);
+      EXPECT_NEAR(integral, 1.0 / (degree + 1), 1e-13) << "n " << n << " degree " << degree;
+    }
+  }
+  EXPECT_THROW(QuadratureRule::gaussLegendre(0), std::invalid_argument);
+}
+
+/// S = 2, features [q; q - a0], Sigma_0 = I, Sigma_1 = 4 I, mu_0 = 0, mu_1 = [1, 0, 0.5, 0],
+/// stay 0.5 (so -log a_ss = -log a_{s,s+1} = log 2), w_s = 2, a0 = (0.5, 0).
+TaskModel handModel() {
+  FeatureSpec f{.config_dim = 2, .point_dim = 2, .use_config = true, .landmarks = {0}};
+  return TaskModel(f, {Vec::Zero(4), vec({1, 0, 0.5, 0})},
+                   {Mat::Identity(4, 4), 4.0 * Mat::Identity(4, 4)}, {0.5, 0.5}, {2.0, 2.0});
+}
+
+TEST(EdgeCost, SpatialAndTemporalCostsMatchHandComputedValues) {
+  const environments::plane::PlaneWorld world;
+  const TaskModel model = handModel();
+  CostedRoadmap g(world, model, {.connection_radius = 1.5, .quadrature_points = 2});
+  const VertexId a = *g.addVertex(vec({0, 0}));
+  const VertexId b = *g.addVertex(vec({1, 0}));
+  ASSERT_EQ(g.roadmap().edgeCount(), 1u);
+  Landmarks lm(2, 1);
+  lm << 0.5, 0.0;
+  g.setLandmarks(lm);
+  CostCounter c;
+  const double ln2 = std::log(2.0), ln4 = std::log(4.0);
+  // Along q(t) = (t, 0): phi = [t, 0, t - 0.5, 0].
+  // s = 0: c_0 = 0.5 (t^2 + (t - 0.5)^2), integral 5/24; cost 2 * 1 * 5/24 + log 2.
+  EXPECT_NEAR(g.spatialCost(0, 0, c), 5.0 / 12.0 + ln2, 1e-14);
+  // s = 1: k_min = 0, 0.5 log det (4 I) = 2 log 4; c_1 = (t - 1)^2 / 4 + 2 log 4, integral
+  // 1/12 + 2 log 4; cost 2 (1/12 + 2 log 4) + log 2.
+  EXPECT_NEAR(g.spatialCost(0, 1, c), 2.0 * (1.0 / 12.0 + 2.0 * ln4) + ln2, 1e-13);
+  // Temporal at (0,0): phi - mu_1 = [-1, 0, -1, 0], c_1 = 0.5 * 2 / 4 + 2 log 4.
+  EXPECT_NEAR(g.temporalCost(a, 0, c), 0.25 + 2.0 * ln4 + ln2, 1e-13);
+  // Temporal at (1,0): phi = mu_1, c_1 = 2 log 4.
+  EXPECT_NEAR(g.temporalCost(b, 0, c), 2.0 * ln4 + ln2, 1e-13);
+  EXPECT_NEAR(g.vertexCost(a, 0, c), 0.125, 1e-14);
+  // The reference evaluator agrees.
+  const QuadratureRule rule = QuadratureRule::gaussLegendre(2);
+  EXPECT_NEAR(referenceSpatialCost(model, world, vec({0, 0}), vec({1, 0}), lm, 0, rule),
+              5.0 / 12.0 + ln2, 1e-14);
+  EXPECT_NEAR(referenceTemporalCost(model, world, vec({0, 0}), lm, 0), 0.25 + 2.0 * ln4 + ln2,
+              1e-13);
+}
+
+TEST(EdgeCost, MomentsFastPathAgreesWithDirectQuadratureForANonlinearTaskPoint) {
+  const testing::TwoLinkArm arm;
+  for (long seed = 0; seed < 4; ++seed) {
+    Rng rng(seed);
+    // A random model over [q; p(q) - a0; p(q) - a1] (n = 6, lifted m = 4).
+    FeatureSpec f{.config_dim = 2, .point_dim = 2, .use_config = true, .landmarks = {0, 1}};
+    std::normal_distribution<double> n01(0.0, 1.0);
+    std::vector<Vec> means;
+    std::vector<Mat> covs;
+    const int S = 6;
+    for (int s = 0; s < S; ++s) {
+      Vec mu(6);
+      for (int i = 0; i < 6; ++i) mu[i] = n01(rng);
+      Mat L = Mat::Random(6, 6) * 0.3 + Mat::Identity(6, 6) * 0.5;
+      means.push_back(mu);
+      covs.push_back(L * L.transpose() + 0.01 * Mat::Identity(6, 6));
+    }
+    const TaskModel model(f, means, covs, std::vector<double>(S, 0.8), std::vector<double>(S, 1.5));
+    CostedRoadmap g(arm, model, {.connection_radius = 0.8, .quadrature_points = 5});
+    std::uniform_real_distribution<double> u(-3.0, 3.0);
+    for (int i = 0; i < 150; ++i) g.addVertex(vec({u(rng), u(rng)}));
+    ASSERT_GT(g.roadmap().edgeCount(), 100u);
+    Landmarks lm(2, 2);
+    lm << n01(rng), n01(rng), n01(rng), n01(rng);
+    g.setLandmarks(lm);
+    double worst = 0.0;
+    for (EdgeId e = 0; e < g.roadmap().edgeCount(); ++e) {
+      for (int s = 0; s < S; ++s) {
+        const double fast = g.computeLineIntegral(e, s), direct = g.directLineIntegral(e, s);
+        worst = std::max(worst, std::abs(fast - direct) / std::max(1e-300, std::abs(direct)));
+        ASSERT_TRUE(testing::relClose(fast, direct, 1e-9)) << "edge " << e << " s " << s;
+      }
+    }
+    for (VertexId v = 0; v < g.roadmap().vertexCount(); ++v)
+      for (int s = 0; s < S; ++s)
+        ASSERT_TRUE(testing::relClose(
+            g.computeVertexCost(v, s),
+            referenceStateCost(model, arm, g.roadmap().configuration(v), lm, s), 1e-9));
+    std::printf("seed %ld: worst relative moments-vs-direct difference %.2e\n", seed, worst);
+  }
+}
+
+TEST(EdgeCost, CostsAreLazyCachedAndCountedOncePerEpoch) {
+  auto inst = testing::makePlaneInstance(1, 100, 5, 0.15, 0);
+  CostedRoadmap& g = *inst.graph;
+  CostCounter c;
+  EXPECT_EQ(g.validCachedCosts(), 0u) << "nothing is evaluated before it is asked for";
+  const double first = g.spatialCost(0, 2, c);
+  EXPECT_EQ(c.evaluations, 1u);
+  EXPECT_EQ(g.spatialCost(0, 2, c), first);
+  EXPECT_EQ(c.evaluations, 1u) << "a second request is a cache hit";
+  g.temporalCost(3, 1, c);
+  EXPECT_EQ(c.evaluations, 2u);
+  EXPECT_EQ(g.validCachedCosts(), 2u);
+}
+
+TEST(EdgeCost, MovingAUsedLandmarkInvalidatesEveryCachedCostAndAnUnusedOneNone) {
+  auto inst = testing::makePlaneInstance(2, 200, 6, 0.12, 0);
+  CostedRoadmap& g = *inst.graph;
+  const Landmarks before = g.landmarks();
+  CostCounter c;
+  for (EdgeId e = 0; e < g.roadmap().edgeCount(); ++e)
+    for (int s = 0; s < g.states(); ++s) g.spatialCost(e, s, c);
+  for (VertexId v = 0; v < g.roadmap().vertexCount(); ++v)
+    for (int s = 0; s < g.states(); ++s) g.vertexCost(v, s, c);
+  const std::size_t all = g.validCachedCosts();
+  EXPECT_EQ(all, (g.roadmap().edgeCount() + g.roadmap().vertexCount()) * g.states());
+
+  // The synthetic model uses landmark 0 only: moving landmark 1 changes no cost.
+  Landmarks unused = before;
+  unused(0, 1) += 0.3;
+  EXPECT_FALSE(g.setLandmarks(unused));
+  EXPECT_EQ(g.validCachedCosts(), all);
+
+  Landmarks moved = before;
+  moved(1, 0) += 0.1;
+  const std::uint32_t epoch = g.epoch();
+  EXPECT_TRUE(g.setLandmarks(moved));
+  EXPECT_NE(g.epoch(), epoch);
+  EXPECT_EQ(g.validCachedCosts(), 0u);
+  CostCounter c2;
+  for (EdgeId e = 0; e < g.roadmap().edgeCount(); e += 7) {
+    const double v = g.lineIntegral(e, 3, c2);
+    EXPECT_TRUE(testing::relClose(v, g.directLineIntegral(e, 3))) << "recomputed for new landmarks";
+  }
+  EXPECT_GT(c2.evaluations, 0u);
+}
+
+TEST(EdgeCost, TemporaryVertexSlotsAreFreshAfterEveryJoin) {
+  auto inst = testing::makePlaneInstance(3, 150, 4, 0.15, 0);
+  CostedRoadmap& g = *inst.graph;
+  Rng rng(5);
+  std::uniform_real_distribution<double> u(0.2, 0.8);
+  for (int cycle = 0; cycle < 6; ++cycle) {
+    const VertexId t = g.joinTemporary(vec({u(rng), u(rng)}));
+    CostCounter c;
+    for (const RoadmapArc& arc : g.roadmap().arcs(t)) {
+      const double cached = g.lineIntegral(arc.edge, 1, c);
+      EXPECT_TRUE(testing::relClose(cached, g.directLineIntegral(arc.edge, 1)));
+    }
+    EXPECT_TRUE(testing::relClose(
+        g.vertexCost(t, 2, c), referenceStateCost(g.model(), g.roadmap().environment(),
+                                                  g.roadmap().configuration(t), g.landmarks(), 2)));
+    g.removeTemporary();
+  }
+}
+
+TEST(EdgeCost, RejectsAModelWhoseDimensionsDoNotMatchTheEnvironment) {
+  const testing::TwoLinkArm arm;
+  FeatureSpec f{.config_dim = 3, .point_dim = 2, .use_config = true, .landmarks = {}};
+  const TaskModel model(f, {Vec::Zero(3), Vec::Zero(3)}, {Mat::Identity(3, 3), Mat::Identity(3, 3)},
+                        {0.5, 0.5}, {1.0, 1.0});
+  EXPECT_THROW(CostedRoadmap(arm, model), InputError);
+}
+
+}  // namespace
+}  // namespace strm::core

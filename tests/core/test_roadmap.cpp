@@ -1,0 +1,140 @@
+// Spatial roadmap (core/roadmap.hpp): PRM structure against brute force, the temporary vertex,
+// and that validity is only ever asked of the environment (and not at all when disabled).
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+#include "core/roadmap.hpp"
+#include "environments/plane/plane.hpp"
+#include "tests/support/search_fixtures.hpp"
+
+namespace strm::core {
+namespace {
+
+using environments::plane::PlaneWorld;
+
+Vec point(double x, double y) {
+  Vec q(2);
+  q << x, y;
+  return q;
+}
+
+TEST(Roadmap, EdgesAreExactlyTheValidPairsWithinTheRadius) {
+  for (long seed = 0; seed < 6; ++seed) {
+    Rng rng(seed);
+    const PlaneWorld world(environments::plane::randomDiscs(rng, 12, 0.03, 0.12));
+    RoadmapSettings settings;
+    settings.connection_radius = 0.15;
+    Roadmap rm(world, settings);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int rejected = 0;
+    for (int i = 0; i < 400; ++i) {
+      const Vec q = point(u(rng), u(rng));
+      if (!rm.addVertex(q)) {
+        EXPECT_FALSE(world.isStateValid(q));
+        ++rejected;
+      }
+    }
+    EXPECT_GT(rejected, 0) << "the obstacles should reject some samples";
+    std::set<std::pair<VertexId, VertexId>> edges;
+    for (EdgeId e = 0; e < rm.edgeCount(); ++e) {
+      const RoadmapEdge& edge = rm.edge(e);
+      const Vec& a = rm.configuration(edge.a);
+      const Vec& b = rm.configuration(edge.b);
+      EXPECT_LE((a - b).norm(), settings.connection_radius);
+      EXPECT_NEAR(edge.length, (a - b).norm(), 1e-15);
+      EXPECT_TRUE(world.isMotionValid(a, b));
+      EXPECT_TRUE(edges.insert(std::minmax(edge.a, edge.b)).second) << "duplicate edge";
+    }
+    for (VertexId i = 0; i < rm.vertexCount(); ++i) {
+      EXPECT_TRUE(world.isStateValid(rm.configuration(i)));
+      for (VertexId j = i + 1; j < rm.vertexCount(); ++j) {
+        const bool want =
+            (rm.configuration(i) - rm.configuration(j)).norm() <= settings.connection_radius &&
+            world.isMotionValid(rm.configuration(i), rm.configuration(j));
+        EXPECT_EQ(edges.count({i, j}) == 1, want) << i << " " << j;
+      }
+      // Adjacency is consistent with the edge list.
+      for (const RoadmapArc& arc : rm.arcs(i)) {
+        const RoadmapEdge& edge = rm.edge(arc.edge);
+        EXPECT_TRUE((edge.a == i && edge.b == arc.to) || (edge.b == i && edge.a == arc.to));
+      }
+    }
+  }
+}
+
+TEST(Roadmap, StoresTheLiftedPointOfEveryVertex) {
+  const testing::TwoLinkArm arm;
+  Roadmap rm(arm, {.connection_radius = 0.5});
+  const Vec q = point(0.3, -1.1);
+  const VertexId v = *rm.addVertex(q);
+  ASSERT_EQ(rm.lifted(v).size(), 4);
+  EXPECT_EQ(rm.lifted(v).head(2), q);
+  EXPECT_TRUE(rm.lifted(v).tail(2).isApprox(arm.taskPoint(q)));
+}
+
+TEST(Roadmap, TemporaryVertexJoinsValidNeighboursAndLeavesNoTrace) {
+  Rng rng(7);
+  const PlaneWorld world({{0.5, 0.5, 0.1}});
+  Roadmap rm(world, {.connection_radius = 0.2});
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 300; ++i) rm.addVertex(point(u(rng), u(rng)));
+  const std::size_t n = rm.vertexCount(), m = rm.edgeCount();
+  std::vector<std::size_t> degree;
+  for (VertexId v = 0; v < n; ++v) degree.push_back(rm.arcs(v).size());
+
+  for (int cycle = 0; cycle < 5; ++cycle) {
+    const Vec q = point(0.3 + 0.05 * cycle, 0.5);
+    const VertexId t = rm.joinTemporary(q);
+    EXPECT_EQ(t, n);
+    EXPECT_EQ(rm.temporaryVertex(), t);
+    EXPECT_THROW(rm.addVertex(point(0.1, 0.1)), std::logic_error);
+    std::size_t want = 0;
+    for (VertexId v = 0; v < n; ++v)
+      if ((rm.configuration(v) - q).norm() <= 0.2 && world.isMotionValid(rm.configuration(v), q))
+        ++want;
+    EXPECT_EQ(rm.arcs(t).size(), want);
+    EXPECT_EQ(rm.edgeCount(), m + want);
+    rm.removeTemporary();
+    EXPECT_FALSE(rm.temporaryVertex().has_value());
+    EXPECT_EQ(rm.vertexCount(), n);
+    EXPECT_EQ(rm.edgeCount(), m);
+    for (VertexId v = 0; v < n; ++v) EXPECT_EQ(rm.arcs(v).size(), degree[v]);
+  }
+  EXPECT_TRUE(rm.addVertex(point(0.9, 0.9)).has_value());
+}
+
+TEST(Roadmap, AsksOnlyTheEnvironmentAndNothingWhenValidityChecksAreOff) {
+  const PlaneWorld world({{0.5, 0.5, 0.2}});
+  testing::CountingEnvironment counting(world);
+  Rng rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vec> samples;
+  for (int i = 0; i < 200; ++i) samples.push_back(point(u(rng), u(rng)));
+
+  Roadmap checked(counting, {.connection_radius = 0.2});
+  for (const Vec& q : samples) checked.addVertex(q);
+  EXPECT_EQ(counting.state_checks.load(), 200);
+  EXPECT_EQ(counting.motion_checks.load(), static_cast<long>(checked.motionChecks()));
+  EXPECT_GT(counting.motion_checks.load(), 0);
+
+  counting.state_checks = 0;
+  counting.motion_checks = 0;
+  Roadmap unchecked(counting, {.connection_radius = 0.2, .check_validity = false});
+  for (const Vec& q : samples) EXPECT_TRUE(unchecked.addVertex(q).has_value());
+  unchecked.joinTemporary(point(0.5, 0.5));
+  EXPECT_EQ(counting.state_checks.load(), 0);
+  EXPECT_EQ(counting.motion_checks.load(), 0);
+  EXPECT_GT(unchecked.edgeCount(), checked.edgeCount()) << "edges through the disc are kept";
+}
+
+TEST(Roadmap, RejectsBadSettingsAndDimensions) {
+  const PlaneWorld world;
+  EXPECT_THROW(Roadmap(world, {.connection_radius = 0.0}), InputError);
+  Roadmap rm(world);
+  EXPECT_THROW(rm.addVertex(Vec::Zero(3)), InputError);
+}
+
+}  // namespace
+}  // namespace strm::core

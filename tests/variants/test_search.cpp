@@ -1,0 +1,224 @@
+// Search policies x product views (variants/search, variants/roadmap) against an independent BGL
+// Dijkstra on the materialised product graph, on many seeded random roadmaps and task models.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <map>
+
+#include "tests/support/search_fixtures.hpp"
+#include "variants/roadmap/cartesian.hpp"
+#include "variants/roadmap/spatial_only.hpp"
+#include "variants/roadmap/tensor.hpp"
+#include "variants/search/registry.hpp"
+
+namespace strm::variants {
+namespace {
+
+using core::SearchQuery;
+using core::SearchResult;
+
+struct Case {
+  long seed;
+  int n, states;
+  double eps;
+  int obstacles;
+};
+
+void checkAgainstBgl(const core::CostedRoadmap& g, const SearchQuery& q, const std::string& view,
+                     core::SearchWorkspace& ws, const std::string& what, int* found_count) {
+  core::CostCounter counter;
+  const core::MaterialisedGraph m = materialiseView(view, g, q, counter);
+  const double want = testing::bglShortest(m);
+  for (const std::string& policy : searchPolicyNames()) {
+    const SearchResult r = runSearch(policy, view, g, q, ws);
+    const std::string where = what + " " + policy + "/" + view;
+    ASSERT_EQ(r.found, std::isfinite(want)) << where;
+    if (!r.found) {
+      EXPECT_TRUE(r.path.empty()) << where;
+      EXPECT_TRUE(std::isinf(r.cost)) << where;
+      continue;
+    }
+    ++*found_count;
+    EXPECT_TRUE(testing::relClose(r.cost, want)) << where << ": " << r.cost << " vs BGL " << want;
+    const double along = testing::pathCost(m, r.path, g.states());
+    ASSERT_FALSE(std::isnan(along)) << where << ": the returned path is not a start-to-goal path";
+    EXPECT_TRUE(testing::relClose(along, r.cost)) << where << ": path costs " << along;
+    EXPECT_TRUE(r.settled > 0 || r.cost == 0.0) << where;  // cost 0: the start is a goal
+  }
+}
+
+TEST(Search, EveryPolicyOnEveryViewReturnsTheExactOptimumOfBgl) {
+  const std::vector<Case> cases = {
+      {1, 60, 4, 0.25, 0},  {2, 120, 6, 0.18, 6}, {3, 200, 8, 0.14, 10}, {4, 80, 12, 0.2, 4},
+      {5, 250, 5, 0.1, 12}, {6, 40, 3, 0.3, 2},   {7, 150, 10, 0.16, 8}, {8, 300, 7, 0.09, 15},
+  };
+  int found = 0, queries = 0;
+  for (const Case& c : cases) {
+    for (long rep = 0; rep < 3; ++rep) {
+      auto inst = testing::makePlaneInstance(c.seed * 100 + rep, c.n, c.states, c.eps, c.obstacles);
+      const core::CostedRoadmap& g = *inst.graph;
+      const auto n = static_cast<core::VertexId>(g.roadmap().vertexCount());
+      core::Rng rng(static_cast<std::uint64_t>(c.seed * 7 + rep));
+      std::uniform_int_distribution<core::VertexId> pick(0, n - 1);
+      std::uniform_int_distribution<int> step(0, c.states - 1);
+      core::SearchWorkspace ws;  // reused: also checks that stale labels never leak
+      for (int k = 0; k < 4; ++k) {
+        SearchQuery q;
+        q.start = pick(rng);
+        q.start_step = k % 2 == 0 ? 0 : step(rng);
+        if (k >= 2) q.goal = pick(rng);
+        for (const std::string& view : productViewNames()) {
+          checkAgainstBgl(g, q, view, ws,
+                          "seed " + std::to_string(c.seed) + "/" + std::to_string(rep) + " query " +
+                              std::to_string(k),
+                          &found);
+          ++queries;
+        }
+      }
+    }
+  }
+  std::printf("%d view queries x %zu policies, %d results with a path\n", queries,
+              searchPolicyNames().size(), found);
+  EXPECT_GT(found, queries);  // most queries have a path ...
+}
+
+TEST(Search, NoPathIsReportedExactlyWhenTheGoalIsUnreachable) {
+  // Two halves separated by a wall of discs: goals on the far side are unreachable.
+  std::vector<environments::plane::Disc> wall;
+  for (int i = 0; i <= 20; ++i) wall.push_back({0.5, i / 20.0, 0.04});
+  const environments::plane::PlaneWorld world(wall);
+  core::Rng rng(11);
+  const core::TaskModel model = environments::plane::syntheticTaskModel(5, rng);
+  core::CostedRoadmap g(world, model, {.connection_radius = 0.12});
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 300; ++i) {
+    core::Vec q(2);
+    q << u(rng), u(rng);
+    g.addVertex(q);
+  }
+  core::Landmarks a(2, 1);
+  a << 0.5, 0.5;
+  g.setLandmarks(a);
+  core::SearchWorkspace ws;
+  int unreachable = 0, reachable = 0, found = 0;
+  for (core::VertexId goal = 0; goal < 40; ++goal) {
+    SearchQuery q{.start = 0, .start_step = 0, .goal = goal};
+    const bool same_side =
+        (g.roadmap().configuration(0)[0] < 0.5) == (g.roadmap().configuration(goal)[0] < 0.5);
+    for (const std::string& view : productViewNames()) {
+      checkAgainstBgl(g, q, view, ws, "goal " + std::to_string(goal), &found);
+      for (const std::string& policy : searchPolicyNames()) {
+        const SearchResult r = runSearch(policy, view, g, q, ws);
+        if (!same_side) {
+          EXPECT_FALSE(r.found) << policy << "/" << view << " crossed the wall";
+        }
+        (r.found ? reachable : unreachable)++;
+      }
+    }
+  }
+  EXPECT_GT(unreachable, 0);
+  EXPECT_GT(reachable, 0);
+}
+
+TEST(Search, ReverseArcsAreExactlyTheForwardArcsReversed) {
+  auto inst = testing::makePlaneInstance(21, 120, 6, 0.15, 5);
+  const core::CostedRoadmap& g = *inst.graph;
+  auto check = [&](const auto& view) {
+    core::CostCounter c;
+    std::map<std::pair<core::ProductVertex, core::ProductVertex>, double> out, in;
+    const auto N = static_cast<core::ProductVertex>(g.roadmap().vertexCount());
+    const auto S = static_cast<core::ProductVertex>(g.states());
+    for (core::ProductVertex v = 0; v < N; ++v) {
+      // spatial-only views only use each vertex's assigned step
+      core::ProductVertex lo = 0, hi = S;
+      if constexpr (!std::decay_t<decltype(view)>::kStepMonotone) {
+        lo = view.startVertex(SearchQuery{.start = v}, c) % S;
+        hi = lo + 1;
+      }
+      for (core::ProductVertex s = lo; s < hi; ++s) {
+        const core::ProductVertex u = v * S + s;
+        view.forEachOut(u, c, [&](core::ProductVertex w, int step, auto&& cost) {
+          EXPECT_EQ(static_cast<core::ProductVertex>(step), w % S);
+          out[{u, w}] = cost();
+        });
+        view.forEachIn(u, c, [&](core::ProductVertex w, int step, auto&& cost) {
+          EXPECT_EQ(static_cast<core::ProductVertex>(step), w % S);
+          in[{w, u}] = cost();
+        });
+      }
+    }
+    EXPECT_EQ(out, in) << std::decay_t<decltype(view)>::kName;
+    for (const auto& [arc, cost] : out) EXPECT_GE(cost, 0.0);
+  };
+  check(CartesianView(g));
+  check(TensorView(g));
+  check(SpatialOnlyView(g));
+}
+
+TEST(Search, LazyEvaluationEvaluatesFarFewerCostsThanTheProductGraphHasArcs) {
+  for (const std::string& view : productViewNames()) {
+    auto inst = testing::makePlaneInstance(31, 800, 20, 0.06, 10);
+    const core::CostedRoadmap& g = *inst.graph;
+    core::CostCounter counter;
+    const SearchQuery q{.start = 0};
+    std::size_t arcs = 0;
+    {
+      // Count arcs without evaluating (a fresh counter; materialising evaluates, so use a copy).
+      auto copy = testing::makePlaneInstance(31, 800, 20, 0.06, 10);
+      arcs = materialiseView(view, *copy.graph, q, counter).arcs.size();
+    }
+    core::SearchWorkspace ws;
+    for (const std::string& policy : searchPolicyNames()) {
+      auto fresh = testing::makePlaneInstance(31, 800, 20, 0.06, 10);
+      const SearchResult r = runSearch(policy, view, *fresh.graph, q, ws);
+      ASSERT_TRUE(r.found);
+      std::printf("%-14s %-13s: %8llu cost evaluations, %8llu relaxed, %7llu settled, %8zu arcs\n",
+                  policy.c_str(), view.c_str(), static_cast<unsigned long long>(r.cost_evaluations),
+                  static_cast<unsigned long long>(r.relaxed),
+                  static_cast<unsigned long long>(r.settled), arcs);
+      // spatial-only must compute sigma(q) = argmin_s c_s(q) (S vertex costs) for every vertex it
+      // reaches, and for every vertex when the goal is the virtual sink: printed, not compared.
+      if (view != "spatial-only") {
+        EXPECT_LT(r.cost_evaluations, arcs) << policy << "/" << view;
+      }
+    }
+    (void)g;
+  }
+}
+
+TEST(Search, BidirectionalSearchesSettleFewerVerticesThanDijkstraOnAStandardCase) {
+  auto inst = testing::makePlaneInstance(41, 1500, 20, 0.05, 12);
+  core::SearchWorkspace ws;
+  // The goal is a given vertex: the virtual sink (any vertex at S-1) starts the backward search
+  // from all N vertices of the last layer, which limits what a bidirectional search can save.
+  const core::VertexId goal = *inst.graph->roadmap().nearest(core::Vec::Constant(2, 0.2));
+  for (const SearchQuery& q : {SearchQuery{.start = 0}, SearchQuery{.start = 0, .goal = goal}}) {
+    const SearchResult uni = runSearch("dijkstra", "cartesian", *inst.graph, q, ws);
+    ASSERT_TRUE(uni.found);
+    for (const char* policy : {"bidijkstra", "bidijkstra-par", "biastar"}) {
+      const SearchResult bi = runSearch(policy, "cartesian", *inst.graph, q, ws);
+      std::printf("%s goal: %-14s settled %6llu vs dijkstra %6llu\n", q.goal ? "given" : "any  ",
+                  policy, static_cast<unsigned long long>(bi.settled),
+                  static_cast<unsigned long long>(uni.settled));
+      EXPECT_TRUE(testing::relClose(bi.cost, uni.cost));
+      if (q.goal && std::string(policy) != "bidijkstra-par") {
+        EXPECT_LT(bi.settled, uni.settled);
+      }
+    }
+  }
+}
+
+TEST(Search, UnknownNamesAndBadQueriesAreInputErrors) {
+  auto inst = testing::makePlaneInstance(51, 30, 3, 0.3, 0);
+  core::SearchWorkspace ws;
+  EXPECT_THROW(runSearch("astar", "cartesian", *inst.graph, {}, ws), core::InputError);
+  EXPECT_THROW(runSearch("dijkstra", "kron", *inst.graph, {}, ws), core::InputError);
+  EXPECT_THROW(runSearch("dijkstra", "cartesian", *inst.graph, SearchQuery{.start = 1000}, ws),
+               core::InputError);
+  EXPECT_THROW(runSearch("bidijkstra", "cartesian", *inst.graph,
+                         SearchQuery{.start = 0, .start_step = 3}, ws),
+               core::InputError);
+}
+
+}  // namespace
+}  // namespace strm::variants

@@ -1,0 +1,71 @@
+#pragma once
+// The paper's spatiotemporal roadmap (§IV-A, Fig. 4): the Cartesian product of the spatial roadmap
+// and the temporal chain 0 -> 1 -> ... -> S-1, walked implicitly.
+//   spatial arcs  (q_i, s) -> (q_j, s) for every spatial edge and every s, cost
+//                 w_s |q_j - q_i| integral c_s - log a_ss (both directions, same cost);
+//   temporal arcs (q, s) -> (q, s+1), cost c_{s+1}(q) - log a_{s,s+1}.
+#include <algorithm>
+#include <string_view>
+
+#include "core/product_view.hpp"
+#include "core/roadmap_costs.hpp"
+
+namespace strm::variants {
+
+class CartesianView {
+ public:
+  static constexpr std::string_view kName = "cartesian";
+  static constexpr bool kStepMonotone = true;
+
+  explicit CartesianView(const core::CostedRoadmap& graph)
+      : g_(&graph), S_(static_cast<core::ProductVertex>(graph.states())) {}
+
+  int states() const { return static_cast<int>(S_); }
+  std::size_t productSize() const { return g_->roadmap().vertexCount() * S_; }
+  core::ProductVertex startVertex(const core::SearchQuery& q, core::CostCounter&) const {
+    return q.start * S_ + static_cast<core::ProductVertex>(q.start_step);
+  }
+
+  template <class F>
+  void forEachGoal(const core::SearchQuery& q, core::CostCounter&, F&& f) const {
+    if (q.goal) {
+      f(*q.goal * S_ + (S_ - 1));
+      return;
+    }
+    const auto n = static_cast<core::VertexId>(g_->roadmap().vertexCount());
+    for (core::VertexId v = 0; v < n; ++v) f(v * S_ + (S_ - 1));
+  }
+  bool isGoal(core::ProductVertex u, const core::SearchQuery& q, core::CostCounter&) const {
+    return q.goal ? u == *q.goal * S_ + (S_ - 1) : u % S_ == S_ - 1;
+  }
+  /// Every arc into step k from k-1 is a temporal arc: c_k >= 0.5 log det Sigma_k - k_min.
+  double stepLowerBound(int k) const {
+    const core::TaskModel& m = g_->model();
+    return std::max(0.0, 0.5 * m.logDet(k) - m.kMin()) + m.advanceCost(k - 1);
+  }
+
+  template <class F>
+  void forEachOut(core::ProductVertex u, core::CostCounter& c, F&& f) const {
+    const core::VertexId v = u / S_;
+    const int s = static_cast<int>(u - v * S_);
+    for (const core::RoadmapArc& a : g_->roadmap().arcs(v))
+      f(a.to * S_ + s, s, [&, e = a.edge] { return g_->spatialCost(e, s, c); });
+    if (static_cast<core::ProductVertex>(s) + 1 < S_)
+      f(u + 1, s + 1, [&] { return g_->temporalCost(v, s, c); });
+  }
+  template <class F>
+  void forEachIn(core::ProductVertex u, core::CostCounter& c, F&& f) const {
+    const core::VertexId v = u / S_;
+    const int s = static_cast<int>(u - v * S_);
+    for (const core::RoadmapArc& a : g_->roadmap().arcs(v))
+      f(a.to * S_ + s, s, [&, e = a.edge] { return g_->spatialCost(e, s, c); });
+    if (s > 0) f(u - 1, s - 1, [&] { return g_->temporalCost(v, s - 1, c); });
+  }
+
+ private:
+  const core::CostedRoadmap* g_;
+  core::ProductVertex S_;
+};
+static_assert(core::ProductView<CartesianView>);
+
+}  // namespace strm::variants

@@ -1,0 +1,76 @@
+#pragma once
+// The paper's "tensor product" ablation (§IV-A, last paragraph): the Cartesian arcs plus, for every
+// spatial edge, the diagonal arcs (q_i, s) -> (q_j, s+1) — many more arcs.
+//
+// Diagonal cost (our choice, following the paper's -log P(q'|s') - log P(s'|s)): the motion is
+// scored under the state it enters, w_{s+1} |q_j - q_i| integral c_{s+1}(q(t)) dt - log a_{s,s+1},
+// i.e. the spatial line integral at s+1 with the advance transition instead of the stay.
+#include <string_view>
+
+#include "core/product_view.hpp"
+#include "core/roadmap_costs.hpp"
+
+namespace strm::variants {
+
+class TensorView {
+ public:
+  static constexpr std::string_view kName = "tensor";
+  static constexpr bool kStepMonotone = true;
+
+  explicit TensorView(const core::CostedRoadmap& graph)
+      : g_(&graph), S_(static_cast<core::ProductVertex>(graph.states())) {}
+
+  int states() const { return static_cast<int>(S_); }
+  std::size_t productSize() const { return g_->roadmap().vertexCount() * S_; }
+  core::ProductVertex startVertex(const core::SearchQuery& q, core::CostCounter&) const {
+    return q.start * S_ + static_cast<core::ProductVertex>(q.start_step);
+  }
+
+  template <class F>
+  void forEachGoal(const core::SearchQuery& q, core::CostCounter&, F&& f) const {
+    if (q.goal) {
+      f(*q.goal * S_ + (S_ - 1));
+      return;
+    }
+    const auto n = static_cast<core::VertexId>(g_->roadmap().vertexCount());
+    for (core::VertexId v = 0; v < n; ++v) f(v * S_ + (S_ - 1));
+  }
+  bool isGoal(core::ProductVertex u, const core::SearchQuery& q, core::CostCounter&) const {
+    return q.goal ? u == *q.goal * S_ + (S_ - 1) : u % S_ == S_ - 1;
+  }
+  /// A diagonal arc may be arbitrarily short, so only -log a_{k-1,k} bounds an arc into step k.
+  double stepLowerBound(int k) const { return g_->model().advanceCost(k - 1); }
+
+  template <class F>
+  void forEachOut(core::ProductVertex u, core::CostCounter& c, F&& f) const {
+    const core::VertexId v = u / S_;
+    const int s = static_cast<int>(u - v * S_);
+    const bool advance = static_cast<core::ProductVertex>(s) + 1 < S_;
+    for (const core::RoadmapArc& a : g_->roadmap().arcs(v)) {
+      f(a.to * S_ + s, s, [&, e = a.edge] { return g_->spatialCost(e, s, c); });
+      if (advance)
+        f(a.to * S_ + s + 1, s + 1,
+          [&, e = a.edge] { return g_->lineIntegral(e, s + 1, c) + g_->advanceCost(s); });
+    }
+    if (advance) f(u + 1, s + 1, [&] { return g_->temporalCost(v, s, c); });
+  }
+  template <class F>
+  void forEachIn(core::ProductVertex u, core::CostCounter& c, F&& f) const {
+    const core::VertexId v = u / S_;
+    const int s = static_cast<int>(u - v * S_);
+    for (const core::RoadmapArc& a : g_->roadmap().arcs(v)) {
+      f(a.to * S_ + s, s, [&, e = a.edge] { return g_->spatialCost(e, s, c); });
+      if (s > 0)
+        f(a.to * S_ + s - 1, s - 1,
+          [&, e = a.edge] { return g_->lineIntegral(e, s, c) + g_->advanceCost(s - 1); });
+    }
+    if (s > 0) f(u - 1, s - 1, [&] { return g_->temporalCost(v, s - 1, c); });
+  }
+
+ private:
+  const core::CostedRoadmap* g_;
+  core::ProductVertex S_;
+};
+static_assert(core::ProductView<TensorView>);
+
+}  // namespace strm::variants

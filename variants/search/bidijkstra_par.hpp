@@ -1,0 +1,22 @@
+#pragma once
+// `bidijkstra-par`: the paper's search (§IV-C) — bidirectional Dijkstra with the forward search on
+// the calling thread and the backward search on a second thread, sharing the lazy cost cache.
+// Stopping rule and memory ordering: core/detail/search_engine.hpp (runBidirectionalParallel).
+#include <string_view>
+
+#include "core/detail/search_engine.hpp"
+#include "core/search.hpp"
+
+namespace strm::variants {
+
+struct BiDijkstraParallel {
+  static constexpr std::string_view kName = "bidijkstra-par";
+  template <core::ProductView V>
+  core::SearchResult search(const V& view, const core::SearchQuery& query,
+                            core::SearchWorkspace& workspace) const {
+    return core::detail::runBidirectionalParallel(view, query, workspace);
+  }
+};
+static_assert(core::SearchPolicy<BiDijkstraParallel>);
+
+}  // namespace strm::variants

@@ -1,0 +1,28 @@
+#pragma once
+// Run-time choice of a search policy and a product view by name (the one type-erased boundary for
+// the search axis and the roadmap-product axis; STYLE §3). Explicit lists, no static registration.
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/product_view.hpp"
+#include "core/roadmap_costs.hpp"
+#include "core/search.hpp"
+
+namespace strm::variants {
+
+/// "dijkstra", "bidijkstra", "bidijkstra-par", "biastar".
+const std::vector<std::string>& searchPolicyNames();
+/// "cartesian", "tensor", "spatial-only".
+const std::vector<std::string>& productViewNames();
+
+/// Runs policy `policy` on view `view` of `graph`. Throws InputError naming an unknown name.
+core::SearchResult runSearch(std::string_view policy, std::string_view view,
+                             const core::CostedRoadmap& graph, const core::SearchQuery& query,
+                             core::SearchWorkspace& workspace);
+
+/// The part of view `view` reachable from the query's start, every cost evaluated.
+core::MaterialisedGraph materialiseView(std::string_view view, const core::CostedRoadmap& graph,
+                                        const core::SearchQuery& query, core::CostCounter& counter);
+
+}  // namespace strm::variants
