@@ -23,11 +23,33 @@ CostedRoadmap::CostedRoadmap(const Environment& env, const TaskModel& model,
   }
 }
 
+namespace {
+/// Keeps `slots` (rows of `cap` per step) able to hold `count` ids; ids in [count, old) are reset
+/// so a reused id (after removing the temporary vertex) never sees a stale stamp.
+template <class Slot>
+void fitSlots(std::vector<Slot>& slots, std::size_t rows, std::size_t& cap, std::size_t& old,
+              std::size_t count) {
+  if (count > cap) {
+    const std::size_t fresh = std::max({count, 2 * cap, std::size_t{1024}});
+    std::vector<Slot> grown(rows * fresh);
+    for (std::size_t r = 0; r < rows; ++r)
+      std::copy_n(slots.begin() + static_cast<std::ptrdiff_t>(r * cap), old,
+                  grown.begin() + static_cast<std::ptrdiff_t>(r * fresh));
+    slots.swap(grown);
+    cap = fresh;
+  }
+  for (std::size_t r = 0; r < rows; ++r)
+    for (std::size_t i = count; i < old; ++i) slots[r * cap + i] = Slot{};
+  old = count;
+}
+}  // namespace
+
 void CostedRoadmap::syncSlots() {
-  // Shrinking drops the slots of removed edges/vertices; regrowing value-initialises (epoch 0).
-  edge_slots_.resize(roadmap_.edgeCount() * states_);
-  vertex_slots_.resize(roadmap_.vertexCount() * states_);
-  assign_slots_.resize(roadmap_.vertexCount());
+  const auto S = static_cast<std::size_t>(states_);
+  fitSlots(edge_slots_, S, edge_cap_, edges_, roadmap_.edgeCount());
+  std::size_t vcap = vertex_cap_, vold = vertices_;
+  fitSlots(vertex_slots_, S, vertex_cap_, vertices_, roadmap_.vertexCount());
+  fitSlots(assign_slots_, 1, vcap, vold, roadmap_.vertexCount());
 }
 
 std::optional<VertexId> CostedRoadmap::addVertex(const Vec& q) {
@@ -97,8 +119,11 @@ int CostedRoadmap::assignedStep(VertexId v, CostCounter& counter) const {
 
 std::size_t CostedRoadmap::validCachedCosts() const {
   std::size_t n = 0;
-  for (const auto* slots : {&edge_slots_, &vertex_slots_})
-    for (const Slot& slot : *slots) n += slot.epoch == epoch_ ? 1 : 0;
+  for (int s = 0; s < states_; ++s) {
+    for (std::size_t e = 0; e < edges_; ++e) n += edge_slots_[s * edge_cap_ + e].epoch == epoch_;
+    for (std::size_t v = 0; v < vertices_; ++v)
+      n += vertex_slots_[s * vertex_cap_ + v].epoch == epoch_;
+  }
   return n;
 }
 

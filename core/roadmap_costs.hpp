@@ -53,12 +53,12 @@ class CostedRoadmap {
   // ---- lazy costs (thread-safe; each miss adds one to `counter`)
   /// c_s(q_v) >= 0.
   double vertexCost(VertexId v, int s, CostCounter& counter) const {
-    return cached(vertex_slots_[std::size_t(v) * states_ + s], counter,
+    return cached(vertex_slots_[std::size_t(s) * vertex_cap_ + v], counter,
                   [&] { return computeVertexCost(v, s); });
   }
   /// w_s |q_b - q_a| integral_0^1 c_s(q(t)) dt >= 0 (by the moments fast path).
   double lineIntegral(EdgeId e, int s, CostCounter& counter) const {
-    return cached(edge_slots_[std::size_t(e) * states_ + s], counter,
+    return cached(edge_slots_[std::size_t(s) * edge_cap_ + e], counter,
                   [&] { return computeLineIntegral(e, s); });
   }
   /// Spatial edge (q_a, s) <-> (q_b, s): line integral - log a_ss (symmetric in direction).
@@ -115,6 +115,9 @@ class CostedRoadmap {
   Vec offset_;  ///< b(a) of the current landmarks
   bool has_landmarks_ = false;
   std::uint32_t epoch_ = 1;
+  // Step-major slots, index s * capacity + id, so the arcs of one vertex at one step (edge ids
+  // inserted together are consecutive) share cache lines; capacities double (amortised O(1)).
+  std::size_t edge_cap_ = 0, vertex_cap_ = 0, edges_ = 0, vertices_ = 0;
   mutable std::vector<Slot> edge_slots_, vertex_slots_, assign_slots_;
 };
 

@@ -67,10 +67,16 @@ void label(Frontier& f, ProductVertex w, int step, double d, double key, Product
   f.heap.push({key, w, step});
 }
 
-/// Key of the next vertex to settle (+inf if none); discards settled entries at the top.
-inline double topKey(Frontier& f) {
-  while (!f.heap.empty() && f.settled[f.heap.top().id]) f.heap.pop();
-  return f.heap.empty() ? kInf : f.heap.top().key;
+/// Key of the next vertex to settle (+inf if none); discards stale entries (key above the vertex's
+/// current label + potential; the current entry's key is recomputed bit-identically) at the top.
+template <class Access = LocalAccess, class Pot = ZeroPotential>
+double topKey(Frontier& f, Pot pot = {}) {
+  while (!f.heap.empty()) {
+    const HeapEntry& e = f.heap.top();
+    if (e.key == Access::own(f.dist[e.id]) + pot(e.step)) return e.key;
+    f.heap.pop();
+  }
+  return kInf;
 }
 
 /// Settles the top vertex of `me` (call after topKey() returned a finite key) and relaxes its
@@ -80,16 +86,15 @@ ProductVertex settleNext(const V& view, Frontier& me, const Frontier* other, Mee
   const HeapEntry top = me.heap.top();
   me.heap.pop();
   const ProductVertex u = top.id;
-  me.settled[u] = 1;
   ++me.settled_count;
   const double du = Access::own(me.dist[u]);
   const double ku = top.key;
   auto visit = [&](ProductVertex w, int sw, auto&& cost) {
     ++me.relaxed_count;
-    if (me.settled[w]) return;
     const double dw = Access::own(me.dist[w]);
     const double pw = pot(sw);
-    if (dw + pw <= ku) return;  // du + c + pw >= ku for any reduced cost >= 0: no improvement
+    // du + c + pw >= ku for any reduced cost >= 0: no improvement (always true if w is settled).
+    if (dw + pw <= ku) return;
     const double nd = du + cost();
     if (!(nd < dw)) return;
     label<Access>(me, w, sw, nd, nd + pw, u);
@@ -159,7 +164,7 @@ SearchResult runUnidirectional(const V& view, const SearchQuery& q, SearchWorksp
   while (topKey(f) < kInf) {
     const ProductVertex u = f.heap.top().id;
     if (view.isGoal(u, q, f.costs)) {
-      f.settled[u] = 1;
+      f.heap.pop();
       ++f.settled_count;
       goal = u;
       cost = f.dist[u];
@@ -201,7 +206,7 @@ SearchResult runBidirectional(const V& view, const SearchQuery& q, SearchWorkspa
   initBidirectional(view, q, ws, pot, meet);
   const auto back = [&](int step) { return -pot(step); };
   for (bool forward_turn = true;; forward_turn = !forward_turn) {
-    const double kf = topKey(ws.forward), kb = topKey(ws.backward);
+    const double kf = topKey(ws.forward, pot), kb = topKey(ws.backward, back);
     if (kf + kb >= meet.mu) break;  // also when either side is exhausted (+inf)
     if (forward_turn)
       settleNext<true, LocalAccess>(view, ws.forward, &ws.backward, &meet, pot);
@@ -228,7 +233,7 @@ SearchResult runBidirectionalParallel(const V& view, const SearchQuery& q, Searc
   auto loop = [&]<bool kForward>(Frontier& me, Frontier& other, std::atomic<double>& my_top,
                                  std::atomic<double>& other_top) {
     while (!stop.load(std::memory_order_acquire)) {
-      const double k = topKey(me);
+      const double k = topKey<SharedAccess>(me);
       my_top.store(k, std::memory_order_seq_cst);
       if (k + other_top.load(std::memory_order_seq_cst) >= meet.value()) break;
       settleNext<kForward, SharedAccess>(view, me, &other, &meet, ZeroPotential{});

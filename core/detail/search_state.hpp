@@ -61,27 +61,24 @@ class QuaternaryHeap {
 };
 
 /// Labels of one search direction over product vertices. Arrays only grow; between searches only
-/// the touched entries are reset, so a search costs O(work), not O(N S).
+/// the touched entries are reset, so a search costs O(work), not O(N S). There is no "settled"
+/// flag: a heap entry is current iff key == dist + potential (labels only decrease strictly), and
+/// a settled vertex always fails the relaxation test dist + potential <= key of the popped vertex.
 struct Frontier {
   std::vector<double> dist;            ///< tentative distance; +inf = unlabelled
   std::vector<ProductVertex> parent;   ///< predecessor in this direction (kNoProductVertex: source)
-  std::vector<std::uint8_t> settled;   ///< 1 once popped with its final label
   std::vector<ProductVertex> touched;  ///< every id whose dist is finite
   QuaternaryHeap heap;
   std::uint64_t settled_count = 0, relaxed_count = 0;
   CostCounter costs;
 
   void prepare(std::size_t n) {
-    for (ProductVertex id : touched) {
-      dist[id] = kInf;
-      settled[id] = 0;
-    }
+    for (ProductVertex id : touched) dist[id] = kInf;
     touched.clear();
     heap.clear();
     if (dist.size() < n) {
       dist.resize(n, kInf);
       parent.resize(n, kNoProductVertex);
-      settled.resize(n, 0);
     }
     settled_count = relaxed_count = 0;
     costs = {};
