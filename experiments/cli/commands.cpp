@@ -16,6 +16,7 @@ const std::vector<Command>& commands() {
       {"sweep", "run an experiment spec into a run folder (resumable)", cmdSweep},
       {"reproduce", "the paper's tables, side by side with the paper (the main job)", cmdReproduce},
       {"variants", "list named variants, policy axes and scenario families", cmdVariants},
+      {"plan", "one search on a scenario roadmap; --dump-graph writes the product graph", cmdPlan},
       {"fk", "forward kinematics of a robot at a configuration", cmdFk},
   };
   return kCommands;

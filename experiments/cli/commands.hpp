@@ -13,6 +13,7 @@ int cmdRender(int argc, char** argv);
 int cmdSweep(int argc, char** argv);
 int cmdReproduce(int argc, char** argv);
 int cmdVariants(int argc, char** argv);
+int cmdPlan(int argc, char** argv);
 
 struct Command {
   const char* name;

@@ -1,0 +1,192 @@
+// strm plan: one search on a scenario's roadmap with a chosen search policy and product view
+// (DESIGN §4, §5); --dump-graph writes the materialised product graph and the query so that an
+// independent solver can check the result.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "core/demonstration.hpp"
+#include "core/roadmap_costs.hpp"
+#include "core/search.hpp"
+#include "core/task_model.hpp"
+#include "environments/nav2d/nav2d.hpp"
+#include "environments/plane/plane.hpp"
+#include "experiments/cli/args.hpp"
+#include "experiments/cli/commands.hpp"
+#include "variants/search/registry.hpp"
+
+namespace strm::cli {
+
+namespace {
+
+/// What a plan needs: world, start, landmarks and a task model (owned here).
+struct PlanProblem {
+  std::unique_ptr<core::Scenario> scenario;  ///< nav2d
+  std::unique_ptr<environments::plane::PlaneWorld> plane;
+  const core::Environment* env = nullptr;
+  core::Vec start;
+  core::Landmarks landmarks;
+  std::unique_ptr<core::TaskModel> model;
+};
+
+PlanProblem makeProblem(const std::string& family, long seed, const Args& args) {
+  PlanProblem p;
+  if (family == "nav2d") {
+    const environments::nav2d::Params params;
+    p.scenario = environments::nav2d::makeScenario(params, seed);
+    p.env = &p.scenario->environment();
+    p.start = p.scenario->start();
+    p.landmarks = p.scenario->landmarks();
+    if (args.given("model")) {
+      p.model = std::make_unique<core::TaskModel>(core::TaskModel::load(args.str("model")));
+    } else {
+      core::LearnSettings ls = environments::nav2d::learnSettings();
+      if (args.given("states")) ls.states = static_cast<int>(args.integer("states"));
+      const core::DemoSet demos =
+          environments::nav2d::makeDemonstrations(params, args.integer("demo-seed"));
+      p.model = std::make_unique<core::TaskModel>(core::learnTaskModel(demos, ls));
+    }
+  } else if (family == "plane") {
+    // The small built-in world: unit square, 12 discs, a synthetic S-state loop task.
+    core::Rng rng(static_cast<std::uint64_t>(seed));
+    p.plane = std::make_unique<environments::plane::PlaneWorld>(
+        environments::plane::randomDiscs(rng, 12, 0.02, 0.06));
+    p.env = p.plane.get();
+    const int states = args.given("states") ? static_cast<int>(args.integer("states")) : 10;
+    p.model = std::make_unique<core::TaskModel>(
+        args.given("model") ? core::TaskModel::load(args.str("model"))
+                            : environments::plane::syntheticTaskModel(states, rng));
+    p.start = core::Vec(2);
+    p.start << 0.5, 0.2;
+    p.landmarks = core::Landmarks(2, 1);
+    p.landmarks << 0.5, 0.5;
+  } else {
+    throw core::InputError("strm plan: unknown --scenario '" + family + "' (known: nav2d, plane)");
+  }
+  return p;
+}
+
+}  // namespace
+
+int cmdPlan(int argc, char** argv) {
+  Args args("plan",
+            "[--scenario nav2d|plane] [--seed N] [--policy P] [--view V] [--samples N] "
+            "[--dump-graph DIR]",
+            "Builds a roadmap of the scenario's start plus N uniform valid samples, learns (or "
+            "loads) the task model,\nand searches once from (start, 0) to the last step with the "
+            "chosen policy and product view.\n--dump-graph DIR writes DIR/edges.csv (from,to,cost: "
+            "every arc of the product graph reachable\nfrom the start, product ids v*S+s) and "
+            "DIR/query.json ({start, goals, cost, path, policy, view}).");
+  args.option("scenario", "NAME", "scenario family: nav2d, or plane (small built-in world)",
+              "nav2d")
+      .option("seed", "N", "scenario seed (world, landmarks) and roadmap sampling seed", "1")
+      .option("policy", "NAME", "search policy: dijkstra, bidijkstra, bidijkstra-par, biastar",
+              "bidijkstra-par")
+      .option("view", "NAME", "product view: cartesian, tensor, spatial-only", "cartesian")
+      .option("samples", "N", "valid uniform samples in the roadmap (besides the start)", "1000")
+      .option("radius", "EPS",
+              "connection radius eps (configuration units; default: W/12 for "
+              "nav2d, 0.08 for plane)")
+      .option("states", "S", "HMM states when learning (default: the family's)")
+      .option("model", "FILE", "a task model (strm learn) instead of learning")
+      .option("demo-seed", "N", "seed of the demonstrations the model is learned from", "1")
+      .option("goal-vertex", "ID", "plan to this roadmap vertex at step S-1 (default: any vertex)")
+      .option("dump-graph", "DIR", "write edges.csv and query.json to DIR");
+  if (!args.parse(argc, argv)) return 0;
+  const std::string family = args.str("scenario");
+  const long seed = args.integer("seed");
+  const std::string policy = args.str("policy"), view = args.str("view");
+  const long samples = args.integer("samples");
+  if (samples < 0) throw core::InputError("strm plan: --samples must be >= 0");
+  // Validate the names before any work.
+  {
+    const auto& ps = variants::searchPolicyNames();
+    const auto& vs = variants::productViewNames();
+    if (std::find(ps.begin(), ps.end(), policy) == ps.end())
+      throw core::InputError("strm plan: unknown --policy '" + policy +
+                             "' (known: dijkstra, bidijkstra, bidijkstra-par, biastar)");
+    if (std::find(vs.begin(), vs.end(), view) == vs.end())
+      throw core::InputError("strm plan: unknown --view '" + view +
+                             "' (known: cartesian, tensor, spatial-only)");
+  }
+
+  PlanProblem p = makeProblem(family, seed, args);
+  core::RoadmapSettings rs;
+  const double width = p.env->upperBounds()[0] - p.env->lowerBounds()[0];
+  rs.connection_radius =
+      args.given("radius") ? args.number("radius") : (family == "plane" ? 0.08 : width / 12.0);
+  core::CostedRoadmap graph(*p.env, *p.model, rs);
+  const auto start = graph.addVertex(p.start);
+  if (!start) throw core::InputError("strm plan: the scenario's start configuration is invalid");
+  core::Rng rng(static_cast<std::uint64_t>(seed) * 7919u + 17u);
+  const core::Vec& lo = p.env->lowerBounds();
+  const core::Vec& hi = p.env->upperBounds();
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  long added = 0;
+  for (long attempt = 0; added < samples && attempt < 100 * (samples + 1); ++attempt) {
+    core::Vec q(p.env->dim());
+    for (int k = 0; k < q.size(); ++k) q[k] = lo[k] + u(rng) * (hi[k] - lo[k]);
+    if (graph.addVertex(q)) ++added;
+  }
+  graph.setLandmarks(p.landmarks);
+  core::SearchQuery query{.start = *start};
+  if (args.given("goal-vertex")) {
+    const long g = args.integer("goal-vertex");
+    if (g < 0 || g >= static_cast<long>(graph.roadmap().vertexCount()))
+      throw core::InputError("strm plan: --goal-vertex " + std::to_string(g) +
+                             " is not a roadmap vertex (0.." +
+                             std::to_string(graph.roadmap().vertexCount() - 1) + ")");
+    query.goal = static_cast<core::VertexId>(g);
+  }
+
+  core::SearchWorkspace ws;
+  const core::SearchResult r = variants::runSearch(policy, view, graph, query, ws);
+  std::printf("%s seed %ld: roadmap %zu vertices, %zu edges (eps %.4g), S = %d\n", family.c_str(),
+              seed, graph.roadmap().vertexCount(), graph.roadmap().edgeCount(),
+              rs.connection_radius, graph.states());
+  std::printf("%s on %s: %s", policy.c_str(), view.c_str(), r.found ? "found" : "no path");
+  if (r.found) std::printf(", cost %.6f, %zu points", r.cost, r.path.size());
+  std::printf("\nsettled %llu, relaxed %llu, cost evaluations %llu, %.3f ms\n",
+              static_cast<unsigned long long>(r.settled),
+              static_cast<unsigned long long>(r.relaxed),
+              static_cast<unsigned long long>(r.cost_evaluations), r.nanoseconds * 1e-6);
+
+  if (args.given("dump-graph")) {
+    const std::filesystem::path dir = args.str("dump-graph");
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw core::InputError("strm plan: cannot create --dump-graph " + dir.string());
+    core::CostCounter counter;
+    const core::MaterialisedGraph m = variants::materialiseView(view, graph, query, counter);
+    std::ofstream edges(dir / "edges.csv");
+    if (!edges) throw core::InputError("strm plan: cannot write " + (dir / "edges.csv").string());
+    edges << "from,to,cost\n";
+    char line[96];
+    for (const auto& [from, to, cost] : m.arcs) {
+      std::snprintf(line, sizeof line, "%u,%u,%.17g\n", from, to, cost);
+      edges << line;
+    }
+    const auto S = static_cast<core::ProductVertex>(graph.states());
+    nlohmann::json j;
+    j["start"] = m.start;
+    j["goals"] = m.goals;
+    j["cost"] = r.found ? nlohmann::json(r.cost) : nlohmann::json(nullptr);
+    std::vector<core::ProductVertex> path;
+    for (const core::PathPoint& pt : r.path)
+      path.push_back(pt.vertex * S + static_cast<core::ProductVertex>(pt.step));
+    j["path"] = path;
+    j["policy"] = policy;
+    j["view"] = view;
+    j["states"] = graph.states();
+    std::ofstream(dir / "query.json") << j.dump(1) << "\n";
+    std::printf("wrote %s/edges.csv (%zu arcs) and query.json\n", dir.string().c_str(),
+                m.arcs.size());
+  }
+  return 0;
+}
+
+}  // namespace strm::cli
