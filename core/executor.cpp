@@ -157,6 +157,7 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
   out.initialize_ms = settings.record_wall_times ? msSince(t_init) : 0.0;
   std::vector<std::pair<double, Plan>> all_plans;
   bool has_plan = false;
+  double last_dt = settings.deadline;
   out.end = "time-cap";
   for (int cycle = 0;; ++cycle) {
     if (cycle >= settings.max_cycles) {
@@ -168,7 +169,13 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
     double dt = 0.0;
     if (settings.replan || !has_plan) {
       const Landmarks sensed = scenario.landmarks();
-      const auto [q_from, s_from] = sim.predict(t + settings.deadline);
+      // Hand-over horizon: when this cycle's plan is expected to arrive (see the header).
+      const double horizon =
+          settings.clock == ClockKind::fixed
+              ? std::min(settings.fixed_period, settings.deadline)
+              : std::min(settings.deadline,
+                         std::max(settings.min_horizon, settings.horizon_factor * last_dt));
+      const auto [q_from, s_from] = sim.predict(t + horizon);
       CycleStats stats;
       const auto t0 = std::chrono::steady_clock::now();
       Plan plan = planner.replan(q_from, s_from, sensed, rng, stats);
@@ -190,13 +197,14 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
       rec.found = plan.found;
       rec.plan_cost = plan.cost;
       rec.deadline_missed = dt > settings.deadline;
+      last_dt = dt;
       rec.step = s_from;
       rec.landmarks_moved = scenario.landmarksMoved();
       if (rec.deadline_missed && cycle > 0) ++out.pauses;
       out.cycles.push_back(rec);
       if (plan.found) {
-        // Takes effect at the deadline, or when it arrives if that is later (a pause).
-        sim.install(t + settings.deadline, t + std::max(dt, settings.deadline), plan);
+        // Takes effect at the horizon, or when it arrives if that is later.
+        sim.install(t + horizon, t + std::max(dt, horizon), plan);
         has_plan = true;
         all_plans.emplace_back(t, std::move(plan));
       }

@@ -23,6 +23,8 @@ struct ExecutorSettings {
   int max_cycles = 20000;         ///< cap on replanning cycles
   bool replan = true;             ///< false: open loop, one plan for the initial landmarks
   bool record_wall_times = true;  ///< false: wall-clock fields recorded as 0 (byte-identical runs)
+  double horizon_factor = 1.5;    ///< real clock: hand-over horizon / previous cycle's duration
+  double min_horizon = 0.02;      ///< s, smallest hand-over horizon under the real clock
   int keep_plans = 12;            ///< plans kept in the result for pictures (spread over the trial)
 };
 
@@ -55,14 +57,18 @@ struct TrialResult {
 
 /// Runs one closed-loop trial.
 ///
-/// Timing model: a cycle that starts at simulated time t senses the landmarks, plans from the
-/// state the robot will be in at t + deadline on its committed motion, and the plan takes effect
-/// at t + deadline. The next cycle starts as soon as this one ends (t + dt). If dt > deadline the
-/// robot holds still from t + deadline until t + dt (a pause), then follows the new plan. The
-/// robot follows plans at its velocity limits (Environment::travelTime); its task progress is the
-/// step of the last plan point it has reached. The trial ends when the robot reaches the last point
-/// of its plan at step S-1, on the time or cycle cap, or when its motion collides with the true
-/// obstacles. The first cycle (robot at rest) is not counted as a pause.
+/// Timing model: a cycle that starts at simulated time t senses the landmarks and plans from the
+/// state the robot will be in at t + h on its committed motion, where h, the hand-over horizon,
+/// is the cycle's expected duration: `fixed_period` under the fixed clock, otherwise
+/// horizon_factor x the previous cycle's duration (at least min_horizon), never more than the
+/// deadline. The plan takes effect at t + max(h, dt), dt = the cycle's duration; the next cycle
+/// starts as soon as this one ends (t + dt). A cycle with dt > deadline is a pause: the robot
+/// holds still from t + h (<= the deadline) until the plan arrives. (A cycle that ends between
+/// t + h and the deadline also holds the robot briefly; that is not counted as a pause.)
+/// The robot follows plans at its velocity limits (Environment::travelTime); its task progress is
+/// the step of the last plan point it has reached. The trial ends when the robot is at step S-1
+/// with no motion left on its plan, on the time or cycle cap, or when its motion collides with
+/// the true obstacles. The first cycle (robot at rest) is not counted as a pause.
 TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
                      const ExecutorSettings& settings, Rng& rng);
 

@@ -1,5 +1,6 @@
 #include "experiments/families.hpp"
 
+#include "environments/baxter/baxter.hpp"
 #include "environments/nav2d/nav2d.hpp"
 
 namespace strm::experiments {
@@ -16,8 +17,8 @@ Family nav2dFamily() {
   f.task_point = [](const core::Vec& q) { return q; };
   f.learn = nav::learnSettings();
   f.planner.initial_samples = 1500;
-  f.planner.samples_per_cycle = 5;
-  f.planner.connection_radius = 0.4;
+  f.planner.samples_per_cycle = 10;
+  f.planner.connection_radius = 0.5;
   f.planner.max_vertices = 4000;
   f.planner.biased.gamma = 2.0;
   f.executor.time_cap = 120.0;
@@ -25,10 +26,30 @@ Family nav2dFamily() {
   return f;
 }
 
+Family baxterFamily() {
+  namespace bx = environments::baxter;
+  Family f;
+  f.name = "baxter";
+  f.description = "Baxter's left arm scoops powder from a bucket into a bowl that moves mid-task";
+  const bx::Params params;
+  f.demonstrations = [params](long seed) { return bx::makeDemonstrations(params, seed); };
+  f.scenario = [params](long seed) { return bx::makeScenario(params, seed); };
+  auto scene = std::make_shared<bx::Scene>(params, bx::Layout{});
+  f.task_point = [scene](const core::Vec& q) { return scene->taskPoint(q); };
+  f.learn = bx::learnSettings();
+  f.planner.initial_samples = 1200;
+  f.planner.samples_per_cycle = 5;
+  f.planner.connection_radius = 0.3;
+  f.planner.max_vertices = 3000;
+  f.executor.time_cap = 90.0;
+  f.default_seeds = bx::defaultSeeds(params);
+  return f;
+}
+
 }  // namespace
 
 const std::vector<Family>& families() {
-  static const std::vector<Family> kFamilies = {nav2dFamily()};
+  static const std::vector<Family> kFamilies = {nav2dFamily(), baxterFamily()};
   return kFamilies;
 }
 

@@ -59,7 +59,19 @@ class ComposedPlanner final : public core::ReplanningPlanner {
     core::SearchQuery query;
     query.start = start;
     query.start_step = step;
-    const core::SearchResult r = runSearch(spec_.search, spec_.view, graph_, query, workspace_);
+    core::SearchResult r;
+    if (settings_.best_final_goal && spec_.view != "spatial-only") {
+      query.goal = bestFinalVertex(start);
+      r = runSearch(spec_.search, spec_.view, graph_, query, workspace_);
+    }
+    if (!r.found) {
+      const core::SearchResult first = r;
+      query.goal.reset();
+      r = runSearch(spec_.search, spec_.view, graph_, query, workspace_);
+      r.settled += first.settled;
+      r.relaxed += first.relaxed;
+      r.cost_evaluations += first.cost_evaluations;
+    }
     core::Plan plan;
     plan.found = r.found;
     plan.cost = r.cost;
@@ -105,6 +117,19 @@ class ComposedPlanner final : public core::ReplanningPlanner {
                            graph_.roadmap().vertexCount() < std::size_t(settings_.max_vertices);
          ++attempt)
       if (graph_.addVertex(sampler_.draw(rng))) ++added;
+  }
+
+  /// argmin over roadmap vertices (the robot's temporary one included) of c_{S-1}(q_v).
+  core::VertexId bestFinalVertex(core::VertexId fallback) {
+    core::CostCounter counter;
+    const int last = graph_.states() - 1;
+    core::VertexId best = fallback;
+    double best_cost = graph_.vertexCost(fallback, last, counter);
+    for (std::size_t v = 0; v < graph_.roadmap().vertexCount(); ++v) {
+      const double c = graph_.vertexCost(static_cast<core::VertexId>(v), last, counter);
+      if (c < best_cost) best_cost = c, best = static_cast<core::VertexId>(v);
+    }
+    return best;
   }
 
   VariantSpec spec_;

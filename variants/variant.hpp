@@ -27,8 +27,14 @@ struct PlannerSettings {
   double connection_radius = 1.0;    ///< eps, configuration units
   int quadrature_points = 5;         ///< Gauss-Legendre nodes per spatial edge
   int max_attempts_per_sample = 50;  ///< rejection-sampling cap: attempts per wanted sample
-  int max_vertices = 20000;          ///< expansion stops at this roadmap size (bounds cycle time)
-  BiasedSamplingSettings biased;     ///< gamma and the guiding-path optimiser
+  /// Where plans end: false = any roadmap vertex at step S-1 (a virtual sink, DESIGN §3);
+  /// true = the vertex with the lowest last-state cost c_{S-1}(q) (DESIGN's "given configuration
+  /// at step S-1", chosen afresh every cycle for the sensed landmarks), falling back to the sink
+  /// when that vertex cannot be reached. With the sink, nothing rewards moving once the last
+  /// state is entered, so the robot stops where it first enters it.
+  bool best_final_goal = true;
+  int max_vertices = 20000;       ///< expansion stops at this roadmap size (bounds cycle time)
+  BiasedSamplingSettings biased;  ///< gamma and the guiding-path optimiser
 };
 
 }  // namespace strm::variants

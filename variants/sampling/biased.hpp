@@ -13,6 +13,10 @@ namespace strm::variants {
 
 struct BiasedSamplingSettings {
   double gamma = 1.0;  ///< scale of the state covariances' configuration block (> 0)
+  /// Fraction of draws taken uniformly in the bounds instead (our choice, not the paper's: the
+  /// guiding path ignores obstacles, and a little uniform exploration connects the roadmap around
+  /// obstacles that block it). 0 reproduces the paper's pure mixture.
+  double uniform_fraction = 0.1;
   core::GuidingPathSettings guiding;
 };
 
@@ -21,7 +25,9 @@ class BiasedSampler {
   static constexpr std::string_view kName = "biased";
   BiasedSampler(const core::TaskModel& model, const core::Environment& env,
                 BiasedSamplingSettings settings = {})
-      : env_(env), guide_(model, env, settings.guiding) {
+      : env_(env),
+        guide_(model, env, settings.guiding),
+        uniform_fraction_(settings.uniform_fraction) {
     const int d = env.dim();
     for (int s = 0; s < model.states(); ++s) {
       // Without a configuration block in the features, fall back to an isotropic spread of one
@@ -36,6 +42,14 @@ class BiasedSampler {
   void update(const core::Landmarks& a) { guide_.optimise(a); }
   core::Vec draw(core::Rng& rng) const {
     const int d = env_.dim();
+    if (uniform_fraction_ > 0.0 &&
+        std::uniform_real_distribution<double>(0.0, 1.0)(rng) < uniform_fraction_) {
+      core::Vec q(d);
+      for (int i = 0; i < d; ++i)
+        q[i] = std::uniform_real_distribution<double>(env_.lowerBounds()[i],
+                                                      env_.upperBounds()[i])(rng);
+      return q;
+    }
     std::uniform_int_distribution<int> pick(0, static_cast<int>(factors_.size()) - 1);
     std::normal_distribution<double> gauss;
     const int s = pick(rng);
@@ -51,6 +65,7 @@ class BiasedSampler {
   const core::Environment& env_;
   core::GuidingPath guide_;
   std::vector<core::Mat> factors_;
+  double uniform_fraction_;
 };
 static_assert(core::Sampler<BiasedSampler>);
 

@@ -1,0 +1,104 @@
+#include "experiments/spec.hpp"
+
+#include <gtest/gtest.h>
+
+#include "experiments/schema.hpp"
+#include "experiments/trial.hpp"
+#include "variants/registry.hpp"
+
+namespace strm::experiments {
+namespace {
+
+const char* kValid = R"({"scenario": "nav2d", "seeds": [1, 2], "variants": ["full",
+  {"name": "mine", "search": "biastar", "view": "tensor"}],
+  "params": {"n0": 300, "clock": "fixed", "deadline_ms": 200}, "sweep": {"n0": [100, 200]}})";
+
+TEST(Spec, ParsesAValidSpecAndAppliesOverridesOnTheFamilyDefaults) {
+  const Spec s = parseSpec(kValid, "spec.json", "spec");
+  EXPECT_EQ(s.name, "spec");
+  EXPECT_EQ(s.seeds, (std::vector<long>{1, 2}));
+  ASSERT_EQ(s.variants.size(), 2u);
+  EXPECT_EQ(s.variants[1].search, "biastar");
+  EXPECT_EQ(s.variants[1].view, "tensor");
+  EXPECT_EQ(s.variants[1].sampling, "biased");  // unspecified axes come from "full"
+  EXPECT_EQ(s.planner.initial_samples, 300);
+  EXPECT_EQ(s.executor.clock, core::ClockKind::fixed);
+  EXPECT_DOUBLE_EQ(s.executor.deadline, 0.2);
+  EXPECT_EQ(s.n0_sweep, (std::vector<int>{100, 200}));
+  EXPECT_EQ(s.output, "results/runs/spec");
+}
+
+TEST(Spec, RefusesBadSpecsWithAMessageNamingTheField) {
+  struct Case {
+    const char* text;
+    const char* expected;
+  };
+  const Case cases[] = {
+      {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"], "bogus": 1})",
+       "unknown field 'bogus'"},
+      {R"({"scenario": "nav2d", "seeds": [1], "variants": ["fast"]})", "unknown variant 'fast'"},
+      {R"({"scenario": "mars", "seeds": [1], "variants": ["full"]})",
+       "unknown scenario family 'mars'"},
+      {R"({"scenario": "nav2d", "seeds": "1", "variants": ["full"]})", "seeds"},
+      {R"({"scenario": "nav2d", "seeds": [1, 1], "variants": ["full"]})", "twice"},
+      {R"({"scenario": "nav2d", "seeds": [1], "variants": []})", "variants"},
+      {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"], "params": {"n0": "many"}})",
+       "params.n0"},
+      {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"], "params": {"eps": -1}})",
+       "params.eps"},
+      {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"], "params": {"clock": "slow"}})",
+       "params.clock"},
+      {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"], "params": {"speed": 2}})",
+       "unknown field 'speed'"},
+      {R"({"scenario": "nav2d", "seeds": [1], "variants": [{"name": "x", "search": "bfs"}]})",
+       "unknown search 'bfs'"},
+      {R"({"scenario": "nav2d", "seeds": [1], "variants": [{"search": "dijkstra"}]})",
+       "missing field 'name'"},
+      {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full", "full"]})", "repeats"},
+      {R"({"scenario": "nav2d", "seeds": [1], )", "invalid JSON"},
+      {R"({"seeds": [1], "variants": ["full"]})", "missing field 'scenario'"},
+  };
+  for (const Case& c : cases) {
+    try {
+      parseSpec(c.text, "spec.json", "spec");
+      ADD_FAILURE() << "accepted: " << c.text;
+    } catch (const core::InputError& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find(c.expected), std::string::npos) << "got: " << msg;
+      EXPECT_NE(msg.find("spec.json"), std::string::npos) << msg;
+      EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    }
+  }
+}
+
+TEST(Schema, TheCsvHeadersArePinned) {
+  // Golden headers: changing a column must bump kSchemaVersion and update results/README.md.
+  EXPECT_EQ(kSchemaVersion, 1);
+  EXPECT_EQ(trialHeader(),
+            "schema_version,variant,scenario,seed,success,failure_reason,end,pauses,cycles,"
+            "no_plan_cycles,update_mean_ms,update_median_ms,update_p95_ms,update_max_ms,"
+            "search_mean_ms,expand_mean_ms,reevaluate_mean_ms,settled_mean,relaxed_mean,"
+            "cost_evaluations_mean,sim_time_s,roadmap_vertices,roadmap_edges,first_plan_cost,"
+            "last_plan_cost,landmarks_moved,search,sampling,view,loop,collision,n0,k,eps,states,"
+            "deadline_ms,clock,fixed_period_ms,time_cap_s,initial_roadmap_ms,learn_ms,"
+            "trial_wall_s");
+  EXPECT_EQ(cycleHeader(),
+            "schema_version,variant,scenario,seed,n0,cycle,sim_time_s,wall_ms,expand_ms,"
+            "reevaluate_ms,search_ms,settled,relaxed,cost_evaluations,roadmap_vertices,"
+            "roadmap_edges,found,plan_cost,deadline_missed,step,landmarks_moved");
+}
+
+TEST(Registry, EveryNamedVariantIsValidAndNamedUniquely) {
+  std::set<std::string> names;
+  for (const auto& v : variants::namedVariants()) {
+    EXPECT_NO_THROW(variants::validate(v.spec, v.spec.name));
+    EXPECT_TRUE(names.insert(v.spec.name).second) << v.spec.name;
+  }
+  for (const char* paper :
+       {"full", "no-bidirectional", "no-obstacle-avoidance", "no-biased-sampling", "no-replanning",
+        "no-temporal-roadmap", "tensor", "full-astar"})
+    EXPECT_TRUE(names.count(paper)) << paper;
+}
+
+}  // namespace
+}  // namespace strm::experiments

@@ -1,0 +1,136 @@
+// The experiment runner end to end on small nav2d cases: every named variant builds and plans,
+// a short fixed-clock trial succeeds and repeats byte for byte, and a sweep resumes.
+// ctest-labels: threads
+#include "experiments/sweep.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "core/json_io.hpp"
+#include "experiments/families.hpp"
+#include "experiments/trial.hpp"
+#include "tests/support/temp_dir.hpp"
+#include "variants/registry.hpp"
+
+namespace strm::experiments {
+namespace {
+
+const core::TaskModel& nav2dModel() {
+  static const core::TaskModel model = [] {
+    const Family& f = family("nav2d");
+    return core::learnTaskModel(f.demonstrations(0), f.learn);
+  }();
+  return model;
+}
+
+TrialSetup smallSetup(const std::string& variant, long seed) {
+  TrialSetup s;
+  s.family = &family("nav2d");
+  s.model = &nav2dModel();
+  s.variant = variants::namedVariant(variant);
+  s.planner = s.family->planner;
+  s.planner.initial_samples = 1200;
+  s.executor = s.family->executor;
+  s.executor.clock = core::ClockKind::fixed;
+  s.executor.fixed_period = 0.1;
+  s.executor.time_cap = 60.0;
+  s.executor.record_wall_times = false;
+  s.seed = seed;
+  return s;
+}
+
+TEST(Registry, BuildsEveryNamedVariantAndEachFindsAPlanOnANav2dCase) {
+  const Family& f = family("nav2d");
+  for (const auto& v : variants::namedVariants()) {
+    auto scenario = f.scenario(1);
+    variants::PlannerSettings settings = f.planner;
+    settings.initial_samples = 800;
+    auto planner = variants::makePlanner(v.spec, nav2dModel(), scenario->environment(), settings);
+    ASSERT_TRUE(planner) << v.spec.name;
+    core::Rng rng(1);
+    planner->initialize(scenario->start(), scenario->landmarks(), rng);
+    core::CycleStats stats;
+    const core::Plan plan =
+        planner->replan(scenario->start(), 0, scenario->landmarks(), rng, stats);
+    EXPECT_TRUE(plan.found) << v.spec.name;
+    EXPECT_GT(stats.settled, 0) << v.spec.name;
+    if (plan.found) {
+      EXPECT_EQ(plan.step.front(), 0) << v.spec.name;
+      EXPECT_LT((plan.q.front() - scenario->start()).norm(), 1e-12) << v.spec.name;
+      // Steps never decrease along a product path, except in the spatial-only view, where every
+      // configuration carries its own argmin step (the alignment heuristic).
+      if (v.spec.view != "spatial-only")
+        for (std::size_t i = 1; i < plan.step.size(); ++i)
+          EXPECT_GE(plan.step[i], plan.step[i - 1]) << v.spec.name;
+    }
+  }
+}
+
+TEST(ClosedLoop, AShortFixedClockNav2dTrialSucceeds) {
+  const TrialOutcome o = runTrial(smallSetup("full", 1));
+  EXPECT_TRUE(o.result.verdict.success) << o.result.verdict.reason;
+  EXPECT_EQ(o.result.end, "reached-end");
+  EXPECT_TRUE(o.result.cycles.back().landmarks_moved);  // the beacon jumped during the trial
+}
+
+// One search thread: bidijkstra-par's work counters (settled, relaxed, evaluations) depend on how
+// its two threads interleave, and among equal-cost optima it may meet at another vertex.
+TEST(ClosedLoop, UnderTheFixedClockATrialIsDeterministicByteForByte) {
+  const TrialSetup s = smallSetup("full-serial", 3);
+  const TrialOutcome a = runTrial(s), b = runTrial(s);
+  EXPECT_EQ(trialRow(s, a), trialRow(s, b));
+  EXPECT_EQ(cycleRows(s, a), cycleRows(s, b));
+  EXPECT_FALSE(cycleRows(s, a).empty());
+}
+
+std::map<std::string, int> countTrials(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header
+  std::map<std::string, int> count;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string v, variant, scenario, seed;
+    std::getline(ss, v, ',');
+    std::getline(ss, variant, ',');
+    std::getline(ss, scenario, ',');
+    std::getline(ss, seed, ',');
+    ++count[variant + "/" + seed];
+  }
+  return count;
+}
+
+TEST(Sweep, AnInterruptedSweepResumesWithEveryTrialExactlyOnce) {
+  testing::TempDir dir;
+  const std::string text =
+      R"({"scenario": "nav2d", "seeds": [1, 2], "variants": ["no-replanning", "full"],
+      "params": {"n0": 600, "clock": "fixed", "time_cap_s": 40}})";
+  const Spec spec = parseSpec(text, "resume.json", "resume");
+  SweepOptions opt;
+  opt.progress = false;
+  opt.output = dir.file("run");
+  opt.max_trials = 2;  // "killed" after two trials
+  SweepReport first = runSweep(spec, opt);
+  EXPECT_EQ(first.trials_run, 2);
+  // An interruption in the middle of writing leaves a cut-off line behind.
+  std::ofstream(dir.file("run/trials.csv"), std::ios::app) << "1,full,nav2d,2,1,,reach";
+  std::ofstream(dir.file("run/cycles.csv"), std::ios::app) << "1,full,nav2d,2,600,0,0\n";
+  opt.max_trials = -1;
+  SweepReport second = runSweep(spec, opt);
+  EXPECT_EQ(second.trials_skipped, 2);
+  EXPECT_EQ(second.trials_run, 2);
+  const auto counts = countTrials(dir.file("run/trials.csv"));
+  EXPECT_EQ(counts.size(), 4u);
+  for (const auto& [key, n] : counts) EXPECT_EQ(n, 1) << key;
+  for (const char* f : {"trials.csv", "cycles.csv", "summary.md", "meta.json"})
+    EXPECT_TRUE(std::filesystem::exists(dir.file(std::string("run/") + f))) << f;
+  const std::string summary = core::json_io::readFile(dir.file("run/summary.md"));
+  EXPECT_NE(summary.find("| full |"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("100%"), std::string::npos) << summary;  // the paper's 15/15 column
+}
+
+}  // namespace
+}  // namespace strm::experiments
