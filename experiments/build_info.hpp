@@ -5,10 +5,10 @@
 namespace strm::experiments {
 
 struct BuildInfo {
-  std::string_view git_sha;      ///< commit the build was configured from ("unknown" outside git)
-  std::string_view compiler;     ///< compiler id and version
-  std::string_view build_type;   ///< CMake build type (Release, RelWithDebInfo, ...)
-  std::string_view cxx_flags;    ///< CMAKE_CXX_FLAGS plus the build type's flags
+  std::string_view git_sha;     ///< commit the build was configured from ("unknown" outside git)
+  std::string_view compiler;    ///< compiler id and version
+  std::string_view build_type;  ///< CMake build type (Release, RelWithDebInfo, ...)
+  std::string_view cxx_flags;   ///< CMAKE_CXX_FLAGS plus the build type's flags
   std::string_view eigen, fcl, ompl, box2d, nlohmann_json;  ///< library versions
 };
 

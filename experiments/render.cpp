@@ -69,8 +69,15 @@ std::string renderNav2d(const TrialSetup& setup, const TrialOutcome& outcome,
   region(d.beacon_region, "#f2c500");
   region(d.goal_region, "#3cb44b");
   // Roadmap, faint.
-  o << "<g stroke='#8a8a8a' stroke-opacity='0.13' stroke-width='0.6'>\n";
-  for (const auto& [a, b] : outcome.roadmap_edges) {
+  // At most ~6000 edges (an even subsample) keep the file small; every vertex is a dot.
+  o << "<g fill='#8a8a8a' fill-opacity='0.35'>\n";
+  for (const core::Vec& p : outcome.roadmap_vertices)
+    o << fmt("<circle cx='%.1f' cy='%.1f' r='0.9'/>", c.x(p[0]), c.y(p[1]));
+  o << "\n</g>\n";
+  o << "<g stroke='#8a8a8a' stroke-opacity='0.18' stroke-width='0.6'>\n";
+  const std::size_t stride = std::max<std::size_t>(1, outcome.roadmap_edges.size() / 6000);
+  for (std::size_t k = 0; k < outcome.roadmap_edges.size(); k += stride) {
+    const auto& [a, b] = outcome.roadmap_edges[k];
     const core::Vec& p = outcome.roadmap_vertices[a];
     const core::Vec& q = outcome.roadmap_vertices[b];
     o << fmt("<line x1='%.1f' y1='%.1f' x2='%.1f' y2='%.1f'/>", c.x(p[0]), c.y(p[1]), c.x(q[0]),

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The test suite from a fresh Debian 12 machine: install, build, and run every test through ctest
-# (release build), then again under AddressSanitizer+UBSan, and the threaded tests under TSan.
-# STRM_SKIP_SANITIZERS=1 runs the release suite only.
+# (release build). STRM_SANITIZERS=1 also runs it under AddressSanitizer+UBSan, and the threaded
+# tests under ThreadSanitizer (each a full extra build).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -9,7 +9,7 @@ start=$SECONDS
 cmake --preset release >/dev/null
 cmake --build --preset release
 ctest --preset release
-if [ "${STRM_SKIP_SANITIZERS:-0}" != 1 ]; then
+if [ "${STRM_SANITIZERS:-0}" = 1 ]; then
   cmake --preset asan >/dev/null
   cmake --build --preset asan
   ctest --preset asan

@@ -60,7 +60,7 @@ class ComposedPlanner final : public core::ReplanningPlanner {
     query.start = start;
     query.start_step = step;
     core::SearchResult r;
-    if (settings_.best_final_goal && spec_.view != "spatial-only") {
+    if (settings_.best_final_goal) {
       query.goal = bestFinalVertex(start);
       r = runSearch(spec_.search, spec_.view, graph_, query, workspace_);
     }
