@@ -62,9 +62,11 @@ TEST(Registry, BuildsEveryNamedVariantAndEachFindsAPlanOnANav2dCase) {
       EXPECT_LT((plan.q.front() - scenario->start()).norm(), 1e-12) << v.spec.name;
       // Steps never decrease along a product path, except in the spatial-only view, where every
       // configuration carries its own argmin step (the alignment heuristic).
-      if (v.spec.view != "spatial-only")
-        for (std::size_t i = 1; i < plan.step.size(); ++i)
+      if (v.spec.view != "spatial-only") {
+        for (std::size_t i = 1; i < plan.step.size(); ++i) {
           EXPECT_GE(plan.step[i], plan.step[i - 1]) << v.spec.name;
+        }
+      }
     }
   }
 }
