@@ -155,6 +155,52 @@ TEST(Search, ReverseArcsAreExactlyTheForwardArcsReversed) {
   check(SpatialOnlyView(g));
 }
 
+TEST(ProductViews, ArcsCostWhatTheViewHeadersDocument) {
+  // Two vertices (0,0) and (1,0), S = 3, unit covariances, stay 0.5.
+  const environments::plane::PlaneWorld world;
+  core::FeatureSpec f{.config_dim = 2, .point_dim = 2, .use_config = true, .landmarks = {0}};
+  core::Vec m0 = core::Vec::Zero(4), m1(4), m2(4);
+  m1 << 1, 0, 0.5, 0;
+  m2 << 1, 0, 1, 0;
+  const core::TaskModel model(f, {m0, m1, m2}, std::vector<core::Mat>(3, core::Mat::Identity(4, 4)),
+                              {0.5, 0.5, 0.5}, {2.0, 2.0, 2.0});
+  core::CostedRoadmap g(world, model, {.connection_radius = 1.5, .quadrature_points = 2});
+  core::Vec q(2);
+  q << 0, 0;
+  const core::VertexId a = *g.addVertex(q);
+  q << 1, 0;
+  const core::VertexId b = *g.addVertex(q);
+  core::Landmarks lm(2, 1);
+  lm << 0.5, 0.0;
+  g.setLandmarks(lm);
+  core::CostCounter c;
+  const auto S = static_cast<core::ProductVertex>(g.states());
+  std::map<core::ProductVertex, double> out;
+  TensorView(g).forEachOut(a * S + 0, c,
+                           [&](core::ProductVertex w, int, auto&& cost) { out[w] = cost(); });
+  ASSERT_EQ(out.size(), 3u);  // spatial (b,0), diagonal (b,1), temporal (a,1)
+  EXPECT_DOUBLE_EQ(out[b * S + 0], g.spatialCost(0, 0, c));
+  EXPECT_DOUBLE_EQ(out[b * S + 1], g.lineIntegral(0, 1, c) + model.advanceCost(0));
+  EXPECT_DOUBLE_EQ(out[a * S + 1], g.temporalCost(a, 0, c));
+  // sigma = argmin_s c_s: phi(0,0) = [0,0,-0.5,0] is nearest mu_0; phi(1,0) = [1,0,0.5,0] = mu_1.
+  const int sa = g.assignedStep(a, c), sb = g.assignedStep(b, c);
+  EXPECT_EQ(sa, 0);
+  EXPECT_EQ(sb, 1);
+  out.clear();
+  SpatialOnlyView(g).forEachOut(a * S + sa, c, [&](core::ProductVertex w, int step, auto&& cost) {
+    EXPECT_EQ(step, sb);
+    out[w] = cost();
+  });
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_DOUBLE_EQ(out[b * S + sb], 0.5 * (g.spatialCost(0, sa, c) + g.spatialCost(0, sb, c)));
+  // Cartesian: spatial (b,0) and temporal (a,1) only.
+  out.clear();
+  CartesianView(g).forEachOut(a * S + 0, c,
+                              [&](core::ProductVertex w, int, auto&& cost) { out[w] = cost(); });
+  EXPECT_EQ(out.size(), 2u);
+  EXPECT_EQ(out.count(b * S + 1), 0u);
+}
+
 TEST(Search, LazyEvaluationEvaluatesFarFewerCostsThanTheProductGraphHasArcs) {
   for (const std::string& view : productViewNames()) {
     auto inst = testing::makePlaneInstance(31, 800, 20, 0.06, 10);
