@@ -12,16 +12,18 @@ foreach(src ${STRM_TEST_SOURCES})
   target_compile_definitions(${target} PRIVATE STRM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                STRM_BINARY_DIR="${PROJECT_BINARY_DIR}")
   # A test file that starts threads says so in a line "// ctest-labels: threads"; the TSan preset
-  # runs exactly those.
-  set(labels ${folder})
+  # runs exactly those. gtest_discover_tests cannot carry a two-item LABELS list (CMake 3.25
+  # splits it), so such a file is one ctest test running its whole executable.
   file(STRINGS ${src} extra REGEX "^// ctest-labels: ")
   if(extra)
     string(REGEX REPLACE "^// ctest-labels: " "" extra "${extra}")
     string(REPLACE " " ";" extra "${extra}")
-    list(APPEND labels ${extra})
+    add_test(NAME ${folder}.${name} COMMAND ${target})
+    set_tests_properties(${folder}.${name} PROPERTIES LABELS "${folder};${extra}" TIMEOUT 900)
+  else()
+    gtest_discover_tests(${target} TEST_PREFIX "${folder}." PROPERTIES LABELS ${folder}
+                         DISCOVERY_TIMEOUT 60)
   endif()
-  gtest_discover_tests(${target} TEST_PREFIX "${folder}." PROPERTIES LABELS "${labels}"
-                       DISCOVERY_TIMEOUT 60)
 endforeach()
 
 # analysis/ (Python): plot_run.py on a synthetic run folder built from experiments/schema.hpp.
