@@ -45,6 +45,8 @@ class ReplanningPlanner {
   /// `a`, and search from (q, step). A plan that does not exist is `found = false`, not an error.
   virtual Plan replan(const Vec& q, int step, const Landmarks& a, Rng& rng, CycleStats& stats) = 0;
   /// The spatial roadmap's vertices and edges (for pictures); may be empty.
+  /// The current guiding trajectory (one configuration per state), if the sampler has one.
+  virtual std::vector<Vec> guidingPath() const { return {}; }
   virtual void roadmapSnapshot(std::vector<Vec>& vertices,
                                std::vector<std::pair<int, int>>& edges) const = 0;
 };

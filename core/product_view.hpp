@@ -122,7 +122,9 @@ MaterialisedGraph materialise(const V& view, const SearchQuery& query, CostCount
     g.vertices.push_back(u);
     if (view.isGoal(u, query, counter)) g.goals.push_back(u);
     view.forEachOut(u, counter, [&](ProductVertex w, int, auto&& cost) {
-      g.arcs.emplace_back(u, w, cost());
+      const double c = cost();
+      if (c == std::numeric_limits<double>::infinity()) return;  // a blocked arc is no arc
+      g.arcs.emplace_back(u, w, c);
       if (seen.insert(w).second) queue.push_back(w);
     });
   }

@@ -1,6 +1,9 @@
 #include "core/roadmap_costs.hpp"
 
 #include <algorithm>
+#include <limits>
+
+#include <algorithm>
 #include <stdexcept>
 
 namespace strm::core {
@@ -86,13 +89,40 @@ bool CostedRoadmap::setLandmarks(const Landmarks& a) {
   return true;
 }
 
+bool CostedRoadmap::violatesClearance(VertexId a, VertexId b) const {
+  // On the chord between the endpoints' task points: exact where p is affine in q (nav2d), an
+  // approximation for an arm. Motions from the robot's own (temporary) vertex only may not go
+  // deeper than the robot already is, so a robot that a jumping landmark has landed next to can
+  // still move away.
+  const auto t = roadmap_.temporaryVertex();
+  const bool from_robot = t && (a == *t || b == *t);
+  const int k = roadmap_.environment().pointDim();
+  const Vec pa = roadmap_.lifted(a).tail(k), pb = roadmap_.lifted(b).tail(k);
+  const Vec ab = pb - pa;
+  const double len2 = ab.squaredNorm();
+  for (int l = 0; l < landmarks_.cols(); ++l) {
+    double r = model_->landmarkClearance(l);
+    if (r <= 0.0) continue;
+    const Vec c = landmarks_.col(l);
+    if (from_robot) r = std::min(r, (roadmap_.lifted(*t).tail(k) - c).norm() - 1e-9);
+    if (a == b && from_robot) continue;
+    const double u = len2 > 0.0 ? std::clamp((c - pa).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    if ((pa + u * ab - c).squaredNorm() < r * r) return true;
+  }
+  return false;
+}
+
 double CostedRoadmap::computeVertexCost(VertexId v, int s) const {
   if (!has_landmarks_) throw std::logic_error("CostedRoadmap: setLandmarks before asking costs");
+  if (model_->hasLandmarkClearance() && violatesClearance(v, v))
+    return std::numeric_limits<double>::infinity();
   return std::max(0.0, quadratics_.evaluate(s, roadmap_.vertexMoments(v)));
 }
 
 double CostedRoadmap::computeLineIntegral(EdgeId e, int s) const {
   if (!has_landmarks_) throw std::logic_error("CostedRoadmap: setLandmarks before asking costs");
+  if (model_->hasLandmarkClearance() && violatesClearance(roadmap_.edge(e).a, roadmap_.edge(e).b))
+    return std::numeric_limits<double>::infinity();
   // The mean of c_s over the segment is >= 0 exactly; clamp rounding below zero.
   const double mean = std::max(0.0, quadratics_.evaluate(s, roadmap_.edgeMoments(e)));
   return spatial_weight_[s] * roadmap_.edge(e).length * mean;

@@ -105,6 +105,8 @@ class CostedRoadmap {
     return v;
   }
   void syncSlots();
+  /// True when the task-point chord a -> b comes inside a landmark's learned keep-out radius.
+  bool violatesClearance(VertexId a, VertexId b) const;
 
   Roadmap roadmap_;
   const TaskModel* model_;

@@ -49,6 +49,13 @@ TaskModel::TaskModel(FeatureSpec features, std::vector<Vec> means, std::vector<M
   }
 }
 
+void TaskModel::setLandmarkClearance(std::vector<double> clearance) {
+  for (double c : clearance)
+    if (!(c >= 0.0) || !std::isfinite(c))
+      throw InputError("task model: landmark_clearance entries must be finite and >= 0");
+  clearance_ = std::move(clearance);
+}
+
 double TaskModel::mahalanobis2(int s, const Vec& phi) const {
   const Vec z = chol_l_[s].triangularView<Eigen::Lower>().solve(phi - means_[s]);
   return z.squaredNorm();
@@ -73,6 +80,7 @@ std::string TaskModel::toJson() const {
                       {"stay", stay_[s]},
                       {"spatial_weight", spatial_weight_[s]}});
   j["states"] = std::move(states);
+  if (!clearance_.empty()) j["landmark_clearance"] = clearance_;
   return j.dump(1);
 }
 
@@ -111,9 +119,15 @@ TaskModel TaskModel::fromJson(const std::string& text, const std::string& where)
     weight.push_back(number(field(states[s], "spatial_weight", at), at + ".spatial_weight"));
   }
   try {
-    return TaskModel(f, std::move(means), std::move(covs), std::move(stay), std::move(weight));
+    TaskModel m(f, std::move(means), std::move(covs), std::move(stay), std::move(weight));
+    if (auto it = j.find("landmark_clearance"); it != j.end()) {
+      const Vec c = vector(*it, where + ": landmark_clearance", -1);
+      m.setLandmarkClearance(std::vector<double>(c.data(), c.data() + c.size()));
+    }
+    return m;
   } catch (const InputError& e) {
-    throw InputError(where + ": " + e.what());
+    const std::string msg = e.what();
+    throw InputError(msg.rfind(where, 0) == 0 ? msg : where + ": " + msg);
   }
 }
 
@@ -198,6 +212,8 @@ TaskModel learnTaskModel(const DemoSet& demos, const LearnSettings& settings, Le
   if (!(settings.shrinkage > 0.0) || !std::isfinite(settings.shrinkage))
     throw InputError("learn: shrinkage must be a positive number");
   if (settings.max_iterations < 1) throw InputError("learn: max_iterations must be at least 1");
+  if (!(settings.clearance_factor >= 0.0 && settings.clearance_factor < 1.0))
+    throw InputError("learn: clearance_factor must be in [0, 1)");
   if (!(settings.min_stay > 0.0 && settings.min_stay <= settings.max_stay &&
         settings.max_stay < 1.0))
     throw InputError("learn: need 0 < min_stay <= max_stay < 1");
@@ -253,7 +269,19 @@ TaskModel learnTaskModel(const DemoSet& demos, const LearnSettings& settings, Le
   est = estimate(feats, seg, S, settings);
   rep.segmentation = seg;
   rep.mean_durations = est.durations;
-  return TaskModel(demos.features, est.means, est.covs, est.stay, std::vector<double>(S, w));
+  TaskModel model(demos.features, est.means, est.covs, est.stay, std::vector<double>(S, w));
+  if (settings.clearance_factor > 0.0) {
+    std::vector<double> clearance(demos.features.landmarksRequired(), 0.0);
+    for (int l : demos.features.landmarks) {
+      double closest = std::numeric_limits<double>::infinity();
+      for (const Demonstration& d : demos.demos)
+        for (int t = 0; t < d.frames(); ++t)
+          closest = std::min(closest, (d.points.col(t) - d.landmarks.col(l)).norm());
+      clearance[l] = settings.clearance_factor * closest;
+    }
+    model.setLandmarkClearance(std::move(clearance));
+  }
+  return model;
 }
 
 }  // namespace strm::core

@@ -50,6 +50,16 @@ class TaskModel {
   /// Expected number of frames spent in state s: 1 / (1 - a_ss).
   double expectedDuration(int s) const { return 1.0 / (1.0 - stay_[s]); }
 
+  /// Learned keep-out radius around landmark l (task-point distance; 0 = none): the
+  /// demonstrations never brought p(q) closer than this to the landmark (see
+  /// LearnSettings::clearance_factor). Planning treats motions that come closer as invalid.
+  double landmarkClearance(int l) const {
+    return l >= 0 && l < static_cast<int>(clearance_.size()) ? clearance_[l] : 0.0;
+  }
+  bool hasLandmarkClearance() const { return !clearance_.empty(); }
+  /// Sets the keep-out radii (one per landmark index, >= 0). Throws InputError otherwise.
+  void setLandmarkClearance(std::vector<double> clearance);
+
   /// Squared Mahalanobis distance (phi - mu_s)^T Sigma_s^-1 (phi - mu_s).
   double mahalanobis2(int s, const Vec& phi) const;
   /// c_s(phi) >= 0 as above.
@@ -60,7 +70,8 @@ class TaskModel {
   double logLikelihood(int s, const Vec& phi) const;
 
   /// JSON (`"format": "strm-task-model"`, `"version": 1`): features as in the demonstrations file,
-  /// and "states": [{"mean", "covariance" (rows), "stay", "spatial_weight"}].
+  /// "states": [{"mean", "covariance" (rows), "stay", "spatial_weight"}], and optionally
+  /// "landmark_clearance": [m per landmark index].
   std::string toJson() const;
   static TaskModel fromJson(const std::string& text, const std::string& where);
   void save(const std::string& path) const;
@@ -72,6 +83,7 @@ class TaskModel {
   std::vector<Mat> covs_, chol_l_, precision_;
   std::vector<double> log_det_, stay_, stay_cost_, advance_cost_, spatial_weight_;
   double k_min_ = 0.0;
+  std::vector<double> clearance_;
 };
 
 /// Settings of segmental k-means learning (DESIGN §3).
@@ -81,6 +93,11 @@ struct LearnSettings {
   int max_iterations = 100;  ///< cap on segment/re-estimate rounds
   double min_stay = 0.01;    ///< a_ss is clamped to [min_stay, max_stay]
   double max_stay = 0.999;
+  /// Learned landmark keep-out (our addition, not the paper's): for every landmark the features
+  /// use, clearance = factor x the smallest task-point distance to it in any demonstration frame.
+  /// 0 disables it. It turns "the demonstrator never touched the beacon" into a hard constraint
+  /// that the soft Gaussian cost alone cannot guarantee when a landmark jumps next to the robot.
+  double clearance_factor = 0.0;
 };
 
 /// What learning did.

@@ -16,10 +16,12 @@ Family nav2dFamily() {
   f.scenario = [params](long seed) { return nav::makeScenario(params, seed); };
   f.task_point = [](const core::Vec& q) { return q; };
   f.learn = nav::learnSettings();
+  f.learn.clearance_factor = 0.9;  // the beacon is "never touched" in every demonstration
   f.planner.initial_samples = 1500;
   f.planner.samples_per_cycle = 10;
   f.planner.connection_radius = 0.5;
   f.planner.max_vertices = 4000;
+  f.planner.move_samples = 600;
   f.planner.biased.gamma = 2.0;
   f.executor.time_cap = 120.0;
   for (long s = 1; s <= 15; ++s) f.default_seeds.push_back(s);

@@ -130,6 +130,16 @@ std::string renderNav2d(const TrialSetup& setup, const TrialOutcome& outcome,
     for (const core::Vec& q : plan.q) o << fmt("%.1f,%.1f ", c.x(q[0]), c.y(q[1]));
     o << "'/>\n";
   }
+  // The last guiding trajectory (obstacles ignored), one dot per state.
+  if (!outcome.guiding_path.empty()) {
+    o << "<polyline fill='none' stroke='#e07b00' stroke-width='1.4' stroke-dasharray='1,3' "
+         "stroke-linecap='round' points='";
+    for (const core::Vec& q : outcome.guiding_path) o << fmt("%.1f,%.1f ", c.x(q[0]), c.y(q[1]));
+    o << "'/>\n";
+    for (const core::Vec& q : outcome.guiding_path)
+      o << fmt("<circle cx='%.1f' cy='%.1f' r='2' fill='#e07b00'/>", c.x(q[0]), c.y(q[1]));
+    o << "\n";
+  }
   // The executed path, coloured by task step.
   const core::ExecutedTrace& tr = outcome.result.trace;
   for (std::size_t i = 1; i < tr.q.size(); ++i) {

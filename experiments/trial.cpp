@@ -75,7 +75,10 @@ TrialOutcome runTrial(const TrialSetup& setup) {
   TrialOutcome out;
   out.result = core::runTrial(*scenario, *planner, exec, rng);
   out.trial_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (setup.capture_roadmap) planner->roadmapSnapshot(out.roadmap_vertices, out.roadmap_edges);
+  if (setup.capture_roadmap) {
+    planner->roadmapSnapshot(out.roadmap_vertices, out.roadmap_edges);
+    out.guiding_path = planner->guidingPath();
+  }
   out.scenario = std::move(scenario);
   return out;
 }

@@ -35,6 +35,7 @@ struct TrialOutcome {
       scenario;  ///< the case as it ended (landmarks moved), for pictures
   std::vector<core::Vec> roadmap_vertices;  ///< the final spatial roadmap (when captured)
   std::vector<std::pair<int, int>> roadmap_edges;
+  std::vector<core::Vec> guiding_path;  ///< the sampler's last guiding trajectory (when captured)
 };
 
 /// Generates the scenario for the seed, composes the planner, runs the closed loop. The trial's

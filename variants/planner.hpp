@@ -10,6 +10,7 @@
 #include "core/roadmap_costs.hpp"
 #include "core/sampler.hpp"
 #include "core/search.hpp"
+#include "variants/sampling/uniform.hpp"
 #include "variants/search/registry.hpp"
 #include "variants/variant.hpp"
 
@@ -29,7 +30,8 @@ class ComposedPlanner final : public core::ReplanningPlanner {
         settings_(settings),
         graph_(env, model,
                core::RoadmapSettings{settings.connection_radius, true, settings.quadrature_points}),
-        sampler_(std::move(sampler)) {}
+        sampler_(std::move(sampler)),
+        explorer_(env) {}
 
   std::string name() const override { return spec_.name; }
   int states() const override { return graph_.states(); }
@@ -37,7 +39,8 @@ class ComposedPlanner final : public core::ReplanningPlanner {
   void initialize(const core::Vec&, const core::Landmarks& a, core::Rng& rng) override {
     graph_.setLandmarks(a);
     sampler_.update(a);
-    expand(settings_.initial_samples, rng);
+    expand(settings_.initial_samples, rng, true);
+    last_landmarks_ = a;
   }
 
   core::Plan replan(const core::Vec& q, int step, const core::Landmarks& a, core::Rng& rng,
@@ -49,7 +52,16 @@ class ComposedPlanner final : public core::ReplanningPlanner {
     // Expansion: K samples around the guiding path for the sensed landmarks (paper §IV-C).
     const auto t0 = Clock::now();
     sampler_.update(a);
-    expand(settings_.samples_per_cycle, rng);
+    expand(settings_.samples_per_cycle, rng, true);
+    if (last_landmarks_.size() > 0 && (last_landmarks_.rows() != a.rows() ||
+                                       last_landmarks_.cols() != a.cols() || last_landmarks_ != a))
+      burst_left_ = settings_.move_samples;
+    last_landmarks_ = a;
+    if (burst_left_ > 0) {
+      const int n = std::min(burst_left_, settings_.move_samples_per_cycle);
+      expand(n, rng, false);
+      burst_left_ -= n;
+    }
     // Re-evaluation: new landmarks invalidate every landmark-dependent cached cost.
     const auto t1 = Clock::now();
     graph_.setLandmarks(a);
@@ -60,17 +72,29 @@ class ComposedPlanner final : public core::ReplanningPlanner {
     query.start = start;
     query.start_step = step;
     core::SearchResult r;
+    double best_final_cost = 0.0;
     if (settings_.best_final_goal) {
-      query.goal = bestFinalVertex(start);
+      query.goal = bestFinalVertex(start, best_final_cost);
       r = runSearch(spec_.search, spec_.view, graph_, query, workspace_);
     }
     if (!r.found) {
+      // The best final vertex is not reachable (or not asked for): any vertex at step S-1, but
+      // with the best-final goal only if the plan ends nearly as well (otherwise the robot would
+      // "finish" the task wherever the roadmap happens to end); then explore uniformly so that
+      // the roadmap connects.
       const core::SearchResult first = r;
       query.goal.reset();
       r = runSearch(spec_.search, spec_.view, graph_, query, workspace_);
       r.settled += first.settled;
       r.relaxed += first.relaxed;
       r.cost_evaluations += first.cost_evaluations;
+      if (settings_.best_final_goal) {
+        explore_left_ = settings_.explore_samples;
+        core::CostCounter counter;
+        if (r.found && graph_.vertexCost(r.path.back().vertex, graph_.states() - 1, counter) >
+                           best_final_cost + settings_.final_cost_slack)
+          r.found = false;
+      }
     }
     core::Plan plan;
     plan.found = r.found;
@@ -80,10 +104,16 @@ class ComposedPlanner final : public core::ReplanningPlanner {
       plan.step.push_back(p.step);
     }
     graph_.removeTemporary();
+    const auto t_searched = Clock::now();
+    if (explore_left_ > 0) {  // exploration counts as expansion
+      const int n = std::min(explore_left_, settings_.move_samples_per_cycle);
+      expandWith(explorer_, n, rng);
+      explore_left_ -= n;
+    }
     const auto t3 = Clock::now();
-    stats.expand_ms = ms(t0, t1);
+    stats.expand_ms = ms(t0, t1) + ms(t_searched, t3);
     stats.reevaluate_ms = ms(t1, t2);
-    stats.search_ms = ms(t2, t3);
+    stats.search_ms = ms(t2, t_searched);
     stats.settled = static_cast<std::int64_t>(r.settled);
     stats.relaxed = static_cast<std::int64_t>(r.relaxed);
     stats.cost_evaluations = static_cast<std::int64_t>(r.cost_evaluations);
@@ -104,27 +134,43 @@ class ComposedPlanner final : public core::ReplanningPlanner {
                          rm.edge(static_cast<core::EdgeId>(e)).b);
   }
 
+  std::vector<core::Vec> guidingPath() const override {
+    if constexpr (requires { sampler_.guidingPath().path(); }) return sampler_.guidingPath().path();
+    return {};
+  }
+
   const core::CostedRoadmap& graph() const { return graph_; }
   const S& sampler() const { return sampler_; }
 
  private:
   /// Rejection sampling: adds up to `count` valid vertices, giving up after
   /// count * max_attempts_per_sample draws (a region with no valid configuration must not hang).
-  void expand(int count, core::Rng& rng) {
+  /// Uncapped rejection sampling with another sampler (exploration).
+  template <class Other>
+  void expandWith(Other& other, int count, core::Rng& rng) {
     const long cap = static_cast<long>(count) * settings_.max_attempts_per_sample;
     int added = 0;
-    for (long attempt = 0; added < count && attempt < cap &&
-                           graph_.roadmap().vertexCount() < std::size_t(settings_.max_vertices);
+    for (long attempt = 0; added < count && attempt < cap; ++attempt)
+      if (graph_.addVertex(other.draw(rng))) ++added;
+  }
+
+  /// `capped`: stop at max_vertices.
+  void expand(int count, core::Rng& rng, bool capped) {
+    const long cap = static_cast<long>(count) * settings_.max_attempts_per_sample;
+    int added = 0;
+    for (long attempt = 0;
+         added < count && attempt < cap &&
+         (!capped || graph_.roadmap().vertexCount() < std::size_t(settings_.max_vertices));
          ++attempt)
       if (graph_.addVertex(sampler_.draw(rng))) ++added;
   }
 
   /// argmin over roadmap vertices (the robot's temporary one included) of c_{S-1}(q_v).
-  core::VertexId bestFinalVertex(core::VertexId fallback) {
+  core::VertexId bestFinalVertex(core::VertexId fallback, double& best_cost) {
     core::CostCounter counter;
     const int last = graph_.states() - 1;
     core::VertexId best = fallback;
-    double best_cost = graph_.vertexCost(fallback, last, counter);
+    best_cost = graph_.vertexCost(fallback, last, counter);
     for (std::size_t v = 0; v < graph_.roadmap().vertexCount(); ++v) {
       const double c = graph_.vertexCost(static_cast<core::VertexId>(v), last, counter);
       if (c < best_cost) best_cost = c, best = static_cast<core::VertexId>(v);
@@ -139,6 +185,10 @@ class ComposedPlanner final : public core::ReplanningPlanner {
   core::CostedRoadmap graph_;
   S sampler_;
   core::SearchWorkspace workspace_;
+  UniformSampler explorer_;  ///< exploration when the goal is unreachable
+  core::Landmarks last_landmarks_;
+  int burst_left_ = 0;
+  int explore_left_ = 0;
 };
 
 }  // namespace strm::variants

@@ -33,6 +33,17 @@ struct PlannerSettings {
   /// when that vertex cannot be reached. With the sink, nothing rewards moving once the last
   /// state is entered, so the robot stops where it first enters it.
   bool best_final_goal = true;
+  /// When the sensed landmarks move, this many extra valid samples are added around the new
+  /// guiding path, at most `move_samples_per_cycle` per cycle (paper §IV-C: expansion matters most
+  /// "when the environment changes dramatically"). Not limited by max_vertices.
+  int move_samples = 0;
+  int move_samples_per_cycle = 100;  ///< cap per cycle on the move burst above
+  /// With best_final_goal: a fallback plan to any last-step vertex is accepted only if it ends at
+  /// most this much (nats of c_{S-1}) above the best final vertex; otherwise the robot holds.
+  double final_cost_slack = 10.0;
+  /// Uniform samples added (move_samples_per_cycle per cycle, not capped by max_vertices) after a
+  /// cycle in which the best final vertex was unreachable.
+  int explore_samples = 300;
   int max_vertices = 20000;       ///< expansion stops at this roadmap size (bounds cycle time)
   BiasedSamplingSettings biased;  ///< gamma and the guiding-path optimiser
 };

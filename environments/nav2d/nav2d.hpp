@@ -85,8 +85,9 @@ struct Params {
                                      ///< initial position and at every position it may jump to, m
   double jump_fraction = 0.1;        ///< beacon jump length as a fraction of W (the paper's 10%)
   double jump_trigger = 0.25;        ///< the beacon jumps when step >= jump_trigger * S; unitless
-  double robot_jump_margin = 0.1;    ///< the jumping beacon's path keeps r_b + this from the
-                                     ///< robot (so it never lands on it), m
+  double robot_jump_margin = 0.25;   ///< the jumping beacon's path keeps r_b + this from the
+                                     ///< robot, m: max_speed x the 250 ms deadline, the farthest
+                                     ///< the robot may travel before any planner can react
   double goal_tolerance = 0.5;       ///< success needs the trace to end this close to the goal, m
   double trace_resolution = 0.05;    ///< largest gap between trace samples the checker needs, m
   double passage_width = 0.1;        ///< generated cases keep a corridor at least this wide from

@@ -72,7 +72,8 @@ TEST(Registry, BuildsEveryNamedVariantAndEachFindsAPlanOnANav2dCase) {
 }
 
 TEST(ClosedLoop, AShortFixedClockNav2dTrialSucceeds) {
-  const TrialOutcome o = runTrial(smallSetup("full", 1));
+  // One search thread, so the outcome cannot depend on how two threads interleave.
+  const TrialOutcome o = runTrial(smallSetup("full-serial", 1));
   EXPECT_TRUE(o.result.verdict.success) << o.result.verdict.reason;
   EXPECT_EQ(o.result.end, "reached-end");
   EXPECT_TRUE(o.result.cycles.back().landmarks_moved);  // the beacon jumped during the trial

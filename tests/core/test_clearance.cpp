@@ -1,0 +1,111 @@
+// The learned landmark keep-out (LearnSettings::clearance_factor): learned from demonstrations,
+// saved with the model, and enforced by the costed roadmap.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/roadmap_costs.hpp"
+#include "core/task_model.hpp"
+#include "tests/support/free_plane.hpp"
+
+namespace strm::core {
+namespace {
+
+TaskModel twoStateModel(double clearance) {
+  Vec m0(4), m1(4);
+  m0 << 1, 1, 0, 0;
+  m1 << 3, 3, 0, 0;
+  TaskModel m(FeatureSpec{2, 2, true, {0}}, {m0, m1}, {Mat::Identity(4, 4), Mat::Identity(4, 4)},
+              {0.5, 0.5}, {1.0, 1.0});
+  if (clearance > 0) m.setLandmarkClearance({clearance});
+  return m;
+}
+
+TEST(Clearance, IsLearnedAsAFractionOfTheClosestDemonstratedApproach) {
+  DemoSet set;
+  set.robot = "plane";
+  set.dt = 0.1;
+  set.features = FeatureSpec{2, 2, true, {0}};
+  for (double closest : {2.0, 1.5}) {  // straight lines passing the landmark at (5, 5)
+    Demonstration d;
+    d.landmarks = Mat::Constant(2, 1, 5.0);
+    d.configurations.resize(2, 21);
+    for (int t = 0; t <= 20; ++t) d.configurations.col(t) << t * 0.5, 5.0 + closest;
+    d.points = d.configurations;
+    set.demos.push_back(d);
+  }
+  LearnSettings ls;
+  ls.states = 3;
+  ls.clearance_factor = 0.8;
+  const TaskModel m = learnTaskModel(set, ls);
+  EXPECT_NEAR(m.landmarkClearance(0), 0.8 * 1.5, 1e-12);
+  const TaskModel back = TaskModel::fromJson(m.toJson(), "m.json");
+  EXPECT_NEAR(back.landmarkClearance(0), 1.2, 1e-12);
+  ls.clearance_factor = 0.0;
+  EXPECT_FALSE(learnTaskModel(set, ls).hasLandmarkClearance());
+  ls.clearance_factor = 1.5;
+  EXPECT_THROW(learnTaskModel(set, ls), InputError);
+}
+
+struct Fixture {
+  testing::FreePlane plane{10.0};
+  TaskModel model;
+  CostedRoadmap graph;
+  explicit Fixture(double clearance)
+      : model(twoStateModel(clearance)), graph(plane, model, RoadmapSettings{3.0, true, 5}) {}
+  VertexId add(double x, double y) {
+    Vec q(2);
+    q << x, y;
+    return *graph.addVertex(q);
+  }
+  EdgeId edgeBetween(VertexId a, VertexId b) {
+    for (const RoadmapArc& arc : graph.roadmap().arcs(a))
+      if (arc.to == b) return arc.edge;
+    throw std::logic_error("no edge");
+  }
+};
+
+TEST(Clearance, BlocksEdgesAndVerticesInsideTheKeepOutOnly) {
+  Fixture f(1.0);
+  const VertexId a = f.add(2, 2), b = f.add(4, 2), c = f.add(3, 2.5);
+  Landmarks lm(2, 1);
+  lm << 3.0, 2.3;  // 0.3 below the chord a-b's midpoint and 0.2 from c
+  f.graph.setLandmarks(lm);
+  CostCounter n;
+  EXPECT_TRUE(std::isinf(f.graph.lineIntegral(f.edgeBetween(a, b), 0, n)));
+  EXPECT_TRUE(std::isinf(f.graph.vertexCost(c, 1, n)));
+  EXPECT_TRUE(std::isfinite(f.graph.vertexCost(a, 1, n)));
+  lm << 3.0, 5.0;  // far from everything: the same edge is an ordinary edge again
+  f.graph.setLandmarks(lm);
+  EXPECT_TRUE(std::isfinite(f.graph.lineIntegral(f.edgeBetween(a, b), 0, n)));
+  EXPECT_TRUE(std::isfinite(f.graph.vertexCost(c, 1, n)));
+}
+
+TEST(Clearance, LetsTheRobotMoveAwayButNotDeeper) {
+  Fixture f(1.0);
+  const VertexId away = f.add(3, 4.5), deeper = f.add(3.4, 2.6);
+  Landmarks lm(2, 1);
+  lm << 3.0, 2.0;
+  f.graph.setLandmarks(lm);
+  Vec robot(2);
+  robot << 3.0, 2.8;  // 0.8 from the landmark: already inside the 1.0 keep-out
+  const VertexId r = f.graph.joinTemporary(robot);
+  CostCounter n;
+  EXPECT_TRUE(std::isfinite(f.graph.vertexCost(r, 1, n)));
+  EXPECT_TRUE(std::isfinite(f.graph.lineIntegral(f.edgeBetween(r, away), 0, n)));
+  EXPECT_TRUE(std::isinf(f.graph.lineIntegral(f.edgeBetween(r, deeper), 0, n)));
+  f.graph.removeTemporary();
+}
+
+TEST(Clearance, IsOffWithoutALearnedRadius) {
+  Fixture f(0.0);
+  const VertexId a = f.add(2, 2), b = f.add(4, 2);
+  Landmarks lm(2, 1);
+  lm << 3.0, 2.0;  // on the edge
+  f.graph.setLandmarks(lm);
+  CostCounter n;
+  EXPECT_TRUE(std::isfinite(f.graph.lineIntegral(f.edgeBetween(a, b), 0, n)));
+}
+
+}  // namespace
+}  // namespace strm::core
