@@ -47,8 +47,8 @@ std::unique_ptr<core::Scenario> makeScenario(const Params& params, long seed);
 /// The default test cases' seeds: 0 .. Params::cases - 1.
 std::vector<long> defaultSeeds(const Params& params);
 
-/// Recommended learning settings for this task: S = 24 states; shrinkage 1e-4 (feature units are
-/// rad and m, so 1e-4 is (0.01 rad)^2 or (1 cm)^2).
+/// Recommended learning settings for this task: S = 24 states; shrinkage 1e-3 (feature units are
+/// rad and m, so 1e-3 is (0.03 rad)^2 or (3 cm)^2; see the definition for why not smaller).
 core::LearnSettings learnSettings();
 
 }  // namespace strm::environments::baxter

@@ -152,7 +152,12 @@ core::FeatureSpec featureSpec() {
 core::LearnSettings learnSettings() {
   core::LearnSettings s;
   s.states = 24;
-  s.shrinkage = 1e-4;
+  // 1e-3 ((0.03 rad)^2, (3 cm)^2), not 1e-4: the demonstrations span a 2-D family (the bowl's
+  // position) in a 10-D feature space, so with 1e-4 the states' Gaussians are ~1 cm / 0.01 rad
+  // thin across it. No 7-D roadmap of a few thousand vertices follows such a thin tube, and the
+  // cheapest plan then stacks the remaining temporal edges wherever the robot is (measured: a
+  // plan from the carry jumping from step 9 to step 23 at 0.3 m from the bowl, "no-dump").
+  s.shrinkage = 1e-3;
   return s;
 }
 

@@ -58,9 +58,13 @@ struct Params {
   double lamp_bottom = 0.50;
 
   // --- task geometry (demonstrator and checker) ---
-  double level_tilt_deg = 25.0;       ///< deg, the spoon is "level" while its tilt is below this
-  double dump_tilt_deg = 60.0;        ///< deg, a tilt at least this large dumps the powder
-  double demo_dump_tilt_deg = 75.0;   ///< deg, how far the demonstrator tips the spoon to dump
+  double level_tilt_deg = 25.0;  ///< deg, the spoon is "level" while its tilt is below this
+  double dump_tilt_deg = 60.0;   ///< deg, a tilt at least this large dumps the powder
+  /// deg, how far the demonstrator tips the spoon to dump. 82 rather than 75: a plan follows the
+  /// learned dump only as closely as the roadmap's vertices allow (~10-20 deg short at the peak
+  /// with the default roadmap), and at 75 the peak often stayed just under dump_tilt_deg. Near 90
+  /// the dump is out of reach over much of the bowl region.
+  double demo_dump_tilt_deg = 82.0;
   double demo_dump_lean_deg = 45.0;   ///< deg, yaw of the direction the shaft tips to (0 = +x)
   double demo_scoop_tilt_deg = 20.0;  ///< deg, tilt of the spoon as it dips into the bucket
   double scoop_depth = 0.03;          ///< m, the tip is "inside the bucket" this far below the rim

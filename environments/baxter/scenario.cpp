@@ -32,6 +32,27 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0) {
 
 }  // namespace
 
+bool dumpFeasible(const Scene& scene, const Eigen::Vector2d& bowl) {
+  const Params& p = scene.params();
+  const Eigen::Vector3d tip = bowlLandmark(p, bowl) + Eigen::Vector3d(0, 0, p.carry_height);
+  const double lean = p.demo_dump_lean_deg * kDeg, dump = p.demo_dump_tilt_deg * kDeg;
+  const int pieces = std::max(1, static_cast<int>(std::ceil(dump / (5 * kDeg))));
+  Joints seed = taskSeed();
+  for (int k = 0; k < 4; ++k) {
+    seed[0] = taskSeed()[0] + 0.25 * k;
+    Joints q = seed;
+    bool ok = true;
+    for (int i = 0; i <= pieces && ok; ++i) {
+      const double tilt = dump * static_cast<double>(i) / pieces;
+      const IkResult r = scene.arm().solve(IkTarget{tip, toolRotation(tilt, lean), true}, q);
+      ok = r.converged && !scene.firstContact(r.q) && !scene.bowlContact(r.q, bowl);
+      q = r.q;
+    }
+    if (ok) return true;
+  }
+  return false;
+}
+
 BaxterScenario::BaxterScenario(const Params& p, long seed) : params_(p), seed_(seed) {
   core::Rng rng(static_cast<std::uint64_t>(seed) * 0xD1B54A32D192ED03ull + 5);
   const double apart = p.bowl_radius + p.roll_radius + p.roll_clearance;
@@ -50,6 +71,7 @@ BaxterScenario::BaxterScenario(const Params& p, long seed) : params_(p), seed_(s
     const Joints start = readyConfiguration(p, scene->arm());
     if (!scene->isStateValid(core::Vec(start))) continue;
     if (!bowlReachable(*scene, bowl) || !bowlReachable(*scene, after)) continue;
+    if (!dumpFeasible(*scene, bowl) || !dumpFeasible(*scene, after)) continue;
     scene_ = std::move(scene);
     start_ = start;
     bowl_before_ = bowl;

@@ -10,12 +10,25 @@
 
 namespace strm::environments::baxter {
 
+/// The demonstrated dump is feasible over the bowl at `bowl_xy` in `scene`: from a tool-down pose
+/// at carry height the spoon tips about its tip to Params::demo_dump_tilt_deg towards
+/// Params::demo_dump_lean_deg, as the demonstrator does it, every 5 deg solved by IK from the
+/// previous solution (a few seeds), with no contact with the fixed world (roll, lamp shade, ...)
+/// nor, for the arm links, with the bowl. The learned model knows only that one dump (the
+/// demonstrations never saw the roll), so with the roll in the sweep of the tipping hand (beside
+/// the bowl, opposite the lean direction) the task cannot be done by imitation at all; the
+/// generator rejects such draws.
+bool dumpFeasible(const Scene& scene, const Eigen::Vector2d& bowl_xy);
+
 /// One test case. The bowl and the paper-towel roll are drawn uniformly from the permissible
 /// region (the roll redrawn while it overlaps the bowl, with Params::roll_clearance); the lamp
 /// shade is fixed. The bowl's second position is drawn at construction too (in the region, clear
 /// of the roll, at least Params::bowl_min_move from the first). Both bowl positions and the
 /// start are checked to be usable: a collision-free tool-down pose over each bowl exists (IK from
-/// the task seed) and the start (readyConfiguration) is valid; otherwise the draw is repeated.
+/// the task seed), the demonstrated dump (tipping the spoon about its tip to demo_dump_tilt_deg
+/// towards demo_dump_lean_deg) is collision-free over each bowl — a roll standing in the dump's
+/// sweep makes the learned task impossible, since the demonstrations know only that dump — and
+/// the start (readyConfiguration) is valid; otherwise the draw is repeated.
 ///
 /// Scripted move (advance): once, when the task step s >= states / 3 (past the scoop), the spoon
 /// is level (tilt < level_tilt_deg) and its tip is horizontally within the bowl's radius of the

@@ -116,6 +116,28 @@ TEST(BaxterScenario, IsDeterministicForASeedWithAValidStart) {
   EXPECT_NE(BaxterScenario(p, 0).bowlBefore(), BaxterScenario(p, 1).bowlBefore());
 }
 
+TEST(BaxterScenario, RejectsARollInTheSweepOfTheDemonstratedDump) {
+  const Params p;
+  const Eigen::Vector2d bowl(0.685, -0.035);
+  const double lean = p.demo_dump_lean_deg * kDeg;
+  const double apart = p.bowl_radius + p.roll_radius + p.roll_clearance + 0.005;
+  // The tip stays over the bowl while the shaft tips towards the lean direction d, so the hand
+  // swings out to -d: the roll just beside the bowl on that side is in the way, on the other not.
+  const Eigen::Vector2d d(std::cos(lean), std::sin(lean));
+  EXPECT_FALSE(dumpFeasible(Scene(p, Layout{true, Eigen::Vector2d(bowl - apart * d)}), bowl));
+  EXPECT_TRUE(dumpFeasible(Scene(p, Layout{true, Eigen::Vector2d(bowl + apart * d)}), bowl));
+  EXPECT_TRUE(dumpFeasible(Scene(p, Layout{}), bowl));
+}
+
+TEST(BaxterScenario, EveryDefaultAndFurtherCaseAllowsTheDemonstratedDumpAtBothBowls) {
+  const Params p;
+  for (long seed = 0; seed < 20; ++seed) {
+    const BaxterScenario sc(p, seed);
+    EXPECT_TRUE(dumpFeasible(sc.scene(), sc.bowlBefore())) << "seed " << seed;
+    EXPECT_TRUE(dumpFeasible(sc.scene(), sc.bowlAfter())) << "seed " << seed;
+  }
+}
+
 TEST(BaxterScenario, TheBowlMovesOnceWhenTheLevelSpoonIsOverItBeforeTheDump) {
   const Params p = clearParams();
   BaxterScenario s(p, 3);
