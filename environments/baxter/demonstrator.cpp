@@ -50,7 +50,10 @@ std::vector<Keyframe> keyframes(const Params& p, const Eigen::Vector2d& bowl, co
         (1 - f) * lift + f * over_bowl + Eigen::Vector3d(0, 0, 0.02) + jitter(0.5);
     k.push_back({w, 0.0, 0.0, false, 0.0, 0.4});
   }
-  k.push_back({over_bowl, 0.0, 0.0, true, 0.4, 0.6});
+  // A 1 s level hover over the bowl before tipping (0.4 s before): the model then keeps level
+  // states after the spoon arrives, and a plan re-aiming at a bowl moved at that moment can
+  // travel in them instead of tipping on the way (fixed clock, seeds 0..9: 8/10 vs 7/10).
+  k.push_back({over_bowl, 0.0, 0.0, true, 1.0, 0.6});
   k.push_back({over_bowl, 0.5 * dump, lean, false, 0.0, 0.5});
   k.push_back({over_bowl, dump, lean, true, 0.5, 0.5});
   k.push_back({over_bowl + Eigen::Vector3d(0, 0, 0.03), 0.0, 0.0, false, 0.0, 0.8});
