@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The test suite from a fresh Debian 12 machine: install, build, and run every test through ctest
-# (release build). STRM_SANITIZERS=1 also runs it under AddressSanitizer+UBSan, and the threaded
-# tests under ThreadSanitizer (each a full extra build).
+# on the release build, then again under AddressSanitizer+UBSan (a second full build).
+# STRM_SKIP_ASAN=1 skips the ASan pass; STRM_TSAN=1 adds the threaded tests under ThreadSanitizer.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -9,10 +9,12 @@ start=$SECONDS
 cmake --preset release >/dev/null
 cmake --build --preset release
 ctest --preset release
-if [ "${STRM_SANITIZERS:-0}" = 1 ]; then
+if [ "${STRM_SKIP_ASAN:-0}" != 1 ]; then
   cmake --preset asan >/dev/null
   cmake --build --preset asan
   ctest --preset asan
+fi
+if [ "${STRM_TSAN:-0}" = 1 ]; then
   cmake --preset tsan >/dev/null
   cmake --build --preset tsan
   ctest --preset tsan
