@@ -44,6 +44,15 @@ VertexId Roadmap::insert(const Vec& q, bool /*temporary*/) {
 
   scratch_.clear();
   tree_.radius(q, settings_.connection_radius, scratch_);
+  if (settings_.max_neighbors > 0 && scratch_.size() > std::size_t(settings_.max_neighbors)) {
+    const auto closer = [&](std::uint32_t a, std::uint32_t b) {
+      const double da = (configs_[a] - q).squaredNorm(), db = (configs_[b] - q).squaredNorm();
+      return da < db || (da == db && a < b);
+    };
+    std::nth_element(scratch_.begin(), scratch_.begin() + settings_.max_neighbors - 1,
+                     scratch_.end(), closer);
+    scratch_.resize(std::size_t(settings_.max_neighbors));
+  }
   std::sort(scratch_.begin(), scratch_.end());  // deterministic edge ids
   for (std::uint32_t u : scratch_) {
     if (settings_.check_validity) {

@@ -23,6 +23,10 @@ struct RoadmapSettings {
       0.1;                     ///< eps: connect pairs with |q_i - q_j| <= eps (config units), > 0
   bool check_validity = true;  ///< false: never ask isStateValid / isMotionValid (ablation aid)
   int quadrature_points = 5;   ///< Gauss–Legendre nodes per spatial edge (cost moments), 1..32
+  /// 0: connect to every neighbour within eps (the paper's PRM). n > 0: a new vertex connects to
+  /// at most its n nearest neighbours within eps (older vertices may end with more), which bounds
+  /// motion checks and arcs where biased samples crowd together.
+  int max_neighbors = 0;
 };
 
 /// One direction of an edge as seen from a vertex.

@@ -42,6 +42,9 @@ Family baxterFamily() {
   f.planner.initial_samples = 1200;
   f.planner.samples_per_cycle = 5;
   f.planner.connection_radius = 0.3;
+  // Biased samples crowd the task's narrow band: within 0.3 rad a vertex has 150-230 neighbours.
+  // The 80 nearest keep 9/10 of seeds 0..9 (fixed clock) while halving the update period.
+  f.planner.max_neighbors = 80;
   f.planner.max_vertices = 3000;
   f.executor.time_cap = 90.0;
   f.default_seeds = bx::defaultSeeds(params);

@@ -29,7 +29,8 @@ class ComposedPlanner final : public core::ReplanningPlanner {
         env_(env),
         settings_(settings),
         graph_(env, model,
-               core::RoadmapSettings{settings.connection_radius, true, settings.quadrature_points}),
+               core::RoadmapSettings{settings.connection_radius, true, settings.quadrature_points,
+                                     settings.max_neighbors}),
         sampler_(std::move(sampler)),
         explorer_(env) {}
 

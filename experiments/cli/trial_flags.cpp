@@ -21,6 +21,8 @@ void addTrialFlags(Args& args) {
       .option("n0", "N", "initial roadmap samples (default: the family's)")
       .option("k", "N", "samples added per cycle (default: the family's)")
       .option("eps", "R", "connection radius, configuration units (default: the family's)")
+      .option("max-neighbors", "N",
+              "connect a new vertex to at most its N nearest within eps (0: all)")
       .option("states", "S", "task model states (default: the family's)")
       .option("gamma", "G", "biased sampling covariance scale (default: the family's)")
       .option("clock", "real|fixed", "simulated time per cycle: measured wall time, or fixed",
@@ -61,6 +63,7 @@ void prepareTrial(const Args& args, PreparedTrial& out) {
   if (args.given("n0")) s.planner.initial_samples = positiveInt("n0", 1);
   if (args.given("k")) s.planner.samples_per_cycle = positiveInt("k", 0);
   if (args.given("eps")) s.planner.connection_radius = positive("eps");
+  if (args.given("max-neighbors")) s.planner.max_neighbors = positiveInt("max-neighbors", 0);
   if (args.given("states")) learn.states = positiveInt("states", 2);
   if (args.given("gamma")) s.planner.biased.gamma = positive("gamma");
   const std::string clock = args.str("clock");
