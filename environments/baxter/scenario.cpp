@@ -24,9 +24,9 @@ bool bowlReachable(const Scene& scene, const Eigen::Vector2d& bowl) {
   return false;
 }
 
-std::string fmt(const char* f, double a, double b = 0, double c = 0) {
-  char buf[200];
-  std::snprintf(buf, sizeof buf, f, a, b, c);
+std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 0, double e = 0) {
+  char buf[320];
+  std::snprintf(buf, sizeof buf, f, a, b, c, d, e);
   return buf;
 }
 
@@ -169,9 +169,9 @@ core::Verdict BaxterScenario::judge(const core::ExecutedTrace& trace) const {
   const double rim = p.table_top + p.bowl_height;
   if (dump_dist > p.bowl_radius || onset_dist > p.bowl_radius || tip[dump].z() < rim)
     return fail(
-        fmt("missed-bowl: dumped at sample %.0f with the tip %.3f m from the bowl "
-            "(radius %.3f)",
-            static_cast<double>(dump), dump_dist, p.bowl_radius));
+        fmt("missed-bowl: at the dump (sample %.0f) the tip was %.3f m from the bowl centre and "
+            "%.3f m above its rim; the tilt began %.3f m from it (radius %.3f)",
+            static_cast<double>(dump), dump_dist, tip[dump].z() - rim, onset_dist, p.bowl_radius));
   // 6. the end.
   if (!trace.reached_end) return fail("not-finished: the end of the task was not reached");
   return core::Verdict{true, ""};
