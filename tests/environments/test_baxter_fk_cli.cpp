@@ -4,24 +4,12 @@
 #include <string>
 #include <vector>
 
-#include "experiments/cli/commands.hpp"
+#include "tests/support/cli.hpp"
 
 namespace strm {
 namespace {
 
-int runCli(std::vector<std::string> args, std::string* out = nullptr, std::string* err = nullptr) {
-  args.insert(args.begin(), "strm");
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  ::testing::internal::CaptureStderr();
-  ::testing::internal::CaptureStdout();
-  const int rc = cli::run(static_cast<int>(argv.size()), argv.data());
-  const std::string e = ::testing::internal::GetCapturedStderr();
-  const std::string o = ::testing::internal::GetCapturedStdout();
-  if (err) *err = e;
-  if (out) *out = o;
-  return rc;
-}
+using testing::runCli;
 
 TEST(StrmFk, PrintsTheHandAndSpoonTipPosesAtZero) {
   std::string out;

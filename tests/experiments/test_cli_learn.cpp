@@ -4,25 +4,14 @@
 #include <filesystem>
 
 #include "core/task_model.hpp"
-#include "experiments/cli/commands.hpp"
+#include "tests/support/cli.hpp"
 #include "tests/support/hmm_data.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace strm {
 namespace {
 
-int runCli(std::vector<std::string> args, std::string* err = nullptr) {
-  args.insert(args.begin(), "strm");
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  ::testing::internal::CaptureStderr();
-  ::testing::internal::CaptureStdout();
-  const int rc = cli::run(static_cast<int>(argv.size()), argv.data());
-  const std::string e = ::testing::internal::GetCapturedStderr();
-  ::testing::internal::GetCapturedStdout();
-  if (err) *err = e;
-  return rc;
-}
+using testing::runCli;
 
 std::string writeDemos(const testing::TempDir& dir) {
   testing::KnownHmm h;
@@ -71,7 +60,7 @@ TEST(StrmLearn, BadInputGivesAnErrorAndANonZeroExit) {
   };
   for (const Case& c : cases) {
     std::string err;
-    EXPECT_EQ(runCli(c.args, &err), 2) << c.args.back();
+    EXPECT_EQ(runCli(c.args, nullptr, &err), 2) << c.args.back();
     EXPECT_NE(err.find(c.expected), std::string::npos) << "got: " << err;
     EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   }
