@@ -9,35 +9,16 @@
 
 #include "core/product_view.hpp"
 #include "core/roadmap_costs.hpp"
+#include "variants/roadmap/detail/layered_view.hpp"
 
 namespace strm::variants {
 
-class CartesianView {
+class CartesianView : public detail::LayeredView {
  public:
   static constexpr std::string_view kName = "cartesian";
   static constexpr bool kStepMonotone = true;
 
-  explicit CartesianView(const core::CostedRoadmap& graph)
-      : g_(&graph), S_(static_cast<core::ProductVertex>(graph.states())) {}
-
-  int states() const { return static_cast<int>(S_); }
-  std::size_t productSize() const { return g_->roadmap().vertexCount() * S_; }
-  core::ProductVertex startVertex(const core::SearchQuery& q, core::CostCounter&) const {
-    return q.start * S_ + static_cast<core::ProductVertex>(q.start_step);
-  }
-
-  template <class F>
-  void forEachGoal(const core::SearchQuery& q, core::CostCounter&, F&& f) const {
-    if (q.goal) {
-      f(*q.goal * S_ + (S_ - 1));
-      return;
-    }
-    const auto n = static_cast<core::VertexId>(g_->roadmap().vertexCount());
-    for (core::VertexId v = 0; v < n; ++v) f(v * S_ + (S_ - 1));
-  }
-  bool isGoal(core::ProductVertex u, const core::SearchQuery& q, core::CostCounter&) const {
-    return q.goal ? u == *q.goal * S_ + (S_ - 1) : u % S_ == S_ - 1;
-  }
+  explicit CartesianView(const core::CostedRoadmap& graph) : LayeredView(graph) {}
   /// Every arc into step k from k-1 is a temporal arc: c_k >= 0.5 log det Sigma_k - k_min.
   double stepLowerBound(int k) const {
     const core::TaskModel& m = g_->model();
@@ -61,10 +42,6 @@ class CartesianView {
       f(a.to * S_ + s, s, [&, e = a.edge] { return g_->spatialCost(e, s, c); });
     if (s > 0) f(u - 1, s - 1, [&] { return g_->temporalCost(v, s - 1, c); });
   }
-
- private:
-  const core::CostedRoadmap* g_;
-  core::ProductVertex S_;
 };
 static_assert(core::ProductView<CartesianView>);
 

@@ -9,35 +9,16 @@
 
 #include "core/product_view.hpp"
 #include "core/roadmap_costs.hpp"
+#include "variants/roadmap/detail/layered_view.hpp"
 
 namespace strm::variants {
 
-class TensorView {
+class TensorView : public detail::LayeredView {
  public:
   static constexpr std::string_view kName = "tensor";
   static constexpr bool kStepMonotone = true;
 
-  explicit TensorView(const core::CostedRoadmap& graph)
-      : g_(&graph), S_(static_cast<core::ProductVertex>(graph.states())) {}
-
-  int states() const { return static_cast<int>(S_); }
-  std::size_t productSize() const { return g_->roadmap().vertexCount() * S_; }
-  core::ProductVertex startVertex(const core::SearchQuery& q, core::CostCounter&) const {
-    return q.start * S_ + static_cast<core::ProductVertex>(q.start_step);
-  }
-
-  template <class F>
-  void forEachGoal(const core::SearchQuery& q, core::CostCounter&, F&& f) const {
-    if (q.goal) {
-      f(*q.goal * S_ + (S_ - 1));
-      return;
-    }
-    const auto n = static_cast<core::VertexId>(g_->roadmap().vertexCount());
-    for (core::VertexId v = 0; v < n; ++v) f(v * S_ + (S_ - 1));
-  }
-  bool isGoal(core::ProductVertex u, const core::SearchQuery& q, core::CostCounter&) const {
-    return q.goal ? u == *q.goal * S_ + (S_ - 1) : u % S_ == S_ - 1;
-  }
+  explicit TensorView(const core::CostedRoadmap& graph) : LayeredView(graph) {}
   /// A diagonal arc may be arbitrarily short, so only -log a_{k-1,k} bounds an arc into step k.
   double stepLowerBound(int k) const { return g_->model().advanceCost(k - 1); }
 
@@ -66,10 +47,6 @@ class TensorView {
     }
     if (s > 0) f(u - 1, s - 1, [&] { return g_->temporalCost(v, s - 1, c); });
   }
-
- private:
-  const core::CostedRoadmap* g_;
-  core::ProductVertex S_;
 };
 static_assert(core::ProductView<TensorView>);
 

@@ -1,0 +1,40 @@
+#pragma once
+// What the Cartesian and tensor views share: product vertex (v, s) = v * S + s, starts at the
+// query's (vertex, step), goals at step S-1.
+#include <cstddef>
+
+#include "core/product_view.hpp"
+#include "core/roadmap_costs.hpp"
+
+namespace strm::variants::detail {
+
+class LayeredView {
+ public:
+  explicit LayeredView(const core::CostedRoadmap& graph)
+      : g_(&graph), S_(static_cast<core::ProductVertex>(graph.states())) {}
+
+  int states() const { return static_cast<int>(S_); }
+  std::size_t productSize() const { return g_->roadmap().vertexCount() * S_; }
+  core::ProductVertex startVertex(const core::SearchQuery& q, core::CostCounter&) const {
+    return q.start * S_ + static_cast<core::ProductVertex>(q.start_step);
+  }
+
+  template <class F>
+  void forEachGoal(const core::SearchQuery& q, core::CostCounter&, F&& f) const {
+    if (q.goal) {
+      f(*q.goal * S_ + (S_ - 1));
+      return;
+    }
+    const auto n = static_cast<core::VertexId>(g_->roadmap().vertexCount());
+    for (core::VertexId v = 0; v < n; ++v) f(v * S_ + (S_ - 1));
+  }
+  bool isGoal(core::ProductVertex u, const core::SearchQuery& q, core::CostCounter&) const {
+    return q.goal ? u == *q.goal * S_ + (S_ - 1) : u % S_ == S_ - 1;
+  }
+
+ protected:
+  const core::CostedRoadmap* g_;
+  core::ProductVertex S_;
+};
+
+}  // namespace strm::variants::detail
