@@ -1,60 +1,29 @@
 #include "experiments/render.hpp"
 
-#include <cmath>
-#include <cstdio>
+#include <algorithm>
 #include <sstream>
 
 #include "environments/nav2d/nav2d.hpp"
+#include "experiments/svg.hpp"
 
 namespace strm::experiments {
 
 namespace nav = environments::nav2d;
 
-namespace {
-
-/// A perceptually ordered colour ramp (dark blue -> teal -> yellow) for task progress in [0, 1].
-std::string ramp(double u) {
-  static const double stops[5][3] = {
-      {68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
-  u = std::clamp(u, 0.0, 1.0) * 4.0;
-  const int i = std::min(3, static_cast<int>(u));
-  const double f = u - i;
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "#%02x%02x%02x",
-                static_cast<int>(stops[i][0] + f * (stops[i + 1][0] - stops[i][0])),
-                static_cast<int>(stops[i][1] + f * (stops[i + 1][1] - stops[i][1])),
-                static_cast<int>(stops[i][2] + f * (stops[i + 1][2] - stops[i][2])));
-  return buf;
-}
-
-struct Canvas {
-  double scale, margin, width;
-  double x(double wx) const { return margin + wx * scale; }
-  double y(double wy) const { return margin + (width - wy) * scale; }
-};
-
-std::string fmt(const char* f, auto... args) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf, f, args...);
-  return buf;
-}
-
-}  // namespace
+using svg::Canvas;
+using svg::fmt;
 
 std::string renderNav2d(const TrialSetup& setup, const TrialOutcome& outcome,
                         const core::DemoSet& demos) {
   const auto* sc = dynamic_cast<const nav::Nav2dScenario*>(outcome.scenario.get());
   if (!sc) throw core::InputError("render: the trial is not a nav2d scenario");
   const nav::Description d = sc->describe();
-  const Canvas c{64.0, 24.0, d.width};
-  const double side = d.width * c.scale + 2 * c.margin;
+  const double margin = 24.0;
+  const Canvas c{.scale = 64.0, .left = margin, .top = margin, .u0 = 0.0, .v1 = d.width};
+  const double side = d.width * c.scale + 2 * margin;
   const double legend_h = 92.0;
   std::ostringstream o;
-  o << fmt(
-      "<svg xmlns='http://www.w3.org/2000/svg' width='%.0f' height='%.0f' "
-      "viewBox='0 0 %.0f %.0f' font-family='Helvetica, Arial, sans-serif'>\n",
-      side, side + legend_h, side, side + legend_h);
-  o << fmt("<rect x='0' y='0' width='%.0f' height='%.0f' fill='white'/>\n", side, side + legend_h);
+  o << svg::open(side, side + legend_h);
   o << fmt(
       "<rect x='%.1f' y='%.1f' width='%.1f' height='%.1f' fill='#fafafa' stroke='#333' "
       "stroke-width='1.2'/>\n",
@@ -142,55 +111,49 @@ std::string renderNav2d(const TrialSetup& setup, const TrialOutcome& outcome,
   }
   // The executed path, coloured by task step.
   const core::ExecutedTrace& tr = outcome.result.trace;
-  for (std::size_t i = 1; i < tr.q.size(); ++i) {
-    if ((tr.q[i] - tr.q[i - 1]).squaredNorm() == 0.0) continue;
-    o << fmt(
-        "<line x1='%.1f' y1='%.1f' x2='%.1f' y2='%.1f' stroke='%s' stroke-width='3.2' "
-        "stroke-linecap='round'/>",
-        c.x(tr.q[i - 1][0]), c.y(tr.q[i - 1][1]), c.x(tr.q[i][0]), c.y(tr.q[i][1]),
-        ramp(static_cast<double>(tr.step[i]) / std::max(1, S - 1)).c_str());
-  }
-  o << "\n";
+  std::vector<Eigen::Vector2d> path;
+  for (const core::Vec& q : tr.q) path.emplace_back(q[0], q[1]);
+  svg::stepColouredPath(o, c, path, tr.step, S, 3.2);
   o << fmt("<circle cx='%.1f' cy='%.1f' r='5' fill='white' stroke='black' stroke-width='2'/>\n",
            c.x(d.start.x()), c.y(d.start.y()));
   // Legend and title.
   const core::TrialResult& r = outcome.result;
   const double ly = side + 8;
-  o << fmt(
-      "<text x='%.0f' y='%.0f' font-size='15' font-weight='bold'>nav2d seed %ld — %s: %s</text>\n",
-      c.margin, ly + 12, setup.seed, setup.variant.name.c_str(),
-      r.verdict.success ? "success" : ("failure (" + r.verdict.reason + ")").c_str());
-  o << fmt(
-      "<text x='%.0f' y='%.0f' font-size='12' fill='#444'>%zu cycles, %d pauses; roadmap "
-      "%zu vertices; executed path coloured by task step 0 → %d</text>\n",
-      c.margin, ly + 30, r.cycles.size(), r.pauses, outcome.roadmap_vertices.size(), S - 1);
-  for (int k = 0; k <= 20; ++k)
-    o << fmt("<rect x='%.1f' y='%.0f' width='9' height='10' fill='%s'/>", c.margin + k * 9.0,
-             ly + 40, ramp(k / 20.0).c_str());
-  const double lx = c.margin + 210;
-  o << fmt(
-      "<line x1='%.0f' y1='%.0f' x2='%.0f' y2='%.0f' stroke='#1f5fbf' stroke-dasharray='4,3' "
-      "stroke-width='1.5'/><text x='%.0f' y='%.0f' font-size='12'>plans</text>",
-      lx, ly + 45, lx + 24, ly + 45, lx + 30, ly + 49);
-  o << fmt(
-      "<line x1='%.0f' y1='%.0f' x2='%.0f' y2='%.0f' stroke='#6f6f9f' stroke-width='1.2'/>"
-      "<text x='%.0f' y='%.0f' font-size='12'>demonstrations</text>",
-      lx + 80, ly + 45, lx + 104, ly + 45, lx + 110, ly + 49);
-  o << fmt(
-      "<circle cx='%.0f' cy='%.0f' r='6' fill='#d64541'/><text x='%.0f' y='%.0f' "
-      "font-size='12'>obstacles</text>",
-      lx + 222, ly + 45, lx + 232, ly + 49);
-  o << fmt(
-      "<circle cx='%.0f' cy='%.0f' r='6' fill='none' stroke='#b08d00' stroke-dasharray='3,2'/>"
-      "<circle cx='%.0f' cy='%.0f' r='6' fill='#f2c500'/><text x='%.0f' y='%.0f' "
-      "font-size='12'>beacon before / after the jump</text>",
-      c.margin + 6, ly + 68, c.margin + 22, ly + 68, c.margin + 34, ly + 72);
-  o << fmt(
-      "<rect x='%.0f' y='%.0f' width='12' height='12' fill='#3cb44b' fill-opacity='0.35'/>"
-      "<text x='%.0f' y='%.0f' font-size='12'>goal (tolerance) and region</text>",
-      lx + 80, ly + 62, lx + 98, ly + 72);
-  o << "</svg>\n";
+  svg::titleLine(o, margin, ly + 12, "nav2d", setup.seed, setup.variant.name,
+                 svg::verdictText(r.verdict));
+  svg::note(o, margin, ly + 30,
+            fmt("%zu cycles, %d pauses; roadmap %zu vertices; executed path coloured by task step "
+                "0 → %d",
+                r.cycles.size(), r.pauses, outcome.roadmap_vertices.size(), S - 1));
+  svg::rampBar(o, margin, ly + 40);
+  const double lx = margin + 210;
+  svg::legendLine(o, lx, ly + 45, "stroke='#1f5fbf' stroke-dasharray='4,3' stroke-width='1.5'",
+                  "plans");
+  svg::legendLine(o, lx + 80, ly + 45, "stroke='#6f6f9f' stroke-width='1.2'", "demonstrations");
+  svg::legendSymbol(o, lx + 210, ly + 45,
+                    fmt("<circle cx='%.0f' cy='%.0f' r='6' fill='#d64541'/>", lx + 222, ly + 45),
+                    "obstacles", 22);
+  svg::legendSymbol(o, margin, ly + 68,
+                    fmt("<circle cx='%.0f' cy='%.0f' r='6' fill='none' stroke='#b08d00' "
+                        "stroke-dasharray='3,2'/><circle cx='%.0f' cy='%.0f' r='6' "
+                        "fill='#f2c500'/>",
+                        margin + 6, ly + 68, margin + 22, ly + 68),
+                    "beacon before / after the jump", 34);
+  svg::legendSymbol(o, lx + 80, ly + 68,
+                    fmt("<rect x='%.0f' y='%.0f' width='12' height='12' fill='#3cb44b' "
+                        "fill-opacity='0.35'/>",
+                        lx + 80, ly + 62),
+                    "goal (tolerance) and region", 18);
+  o << svg::close();
   return o.str();
+}
+
+std::string renderTrial(const TrialSetup& setup, const TrialOutcome& outcome,
+                        const core::DemoSet& demos) {
+  const std::string family = outcome.scenario ? outcome.scenario->family() : "";
+  if (family == "nav2d") return renderNav2d(setup, outcome, demos);
+  if (family == "baxter") return renderBaxter(setup, outcome, demos);
+  throw core::InputError("render: no picture for scenario family '" + family + "' (nav2d, baxter)");
 }
 
 }  // namespace strm::experiments

@@ -1,0 +1,137 @@
+// strm render: the Baxter picture of a short fixed-clock trial is a well-formed SVG that draws the
+// executed spoon-tip path sample by sample, the bowl, the demonstrations and the arm; a scenario
+// family without a picture is refused in one line.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/task_model.hpp"
+#include "experiments/render.hpp"
+#include "tests/support/cli.hpp"
+#include "variants/registry.hpp"
+
+namespace strm::experiments {
+namespace {
+
+/// Checks that tags nest: every `<name ...>` is closed by `</name>` in order, `<... />` closes
+/// itself. Returns the first problem, or "" when well-formed.
+std::string tagNesting(const std::string& svg) {
+  std::vector<std::string> open;
+  for (std::size_t i = svg.find('<'); i != std::string::npos; i = svg.find('<', i + 1)) {
+    const std::size_t end = svg.find('>', i);
+    if (end == std::string::npos) return "unterminated tag at " + std::to_string(i);
+    const std::string tag = svg.substr(i + 1, end - i - 1);
+    if (tag.empty()) return "empty tag at " + std::to_string(i);
+    if (tag.front() == '/') {
+      const std::string name = tag.substr(1);
+      if (open.empty() || open.back() != name) return "unexpected </" + name + ">";
+      open.pop_back();
+    } else if (tag.back() != '/') {
+      open.push_back(tag.substr(0, tag.find_first_of(" \n")));
+    }
+    i = end;
+  }
+  return open.empty() ? "" : "unclosed <" + open.back() + ">";
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t i = text.find(what); i != std::string::npos; i = text.find(what, i + 1)) ++n;
+  return n;
+}
+
+/// The number of "x,y" pairs in the points attribute of the element with this id.
+std::size_t pointsOf(const std::string& svg, const std::string& id) {
+  const std::size_t at = svg.find("id='" + id + "'");
+  if (at == std::string::npos) return 0;
+  const std::size_t from = svg.find("points='", at) + 8;
+  const std::string pts = svg.substr(from, svg.find('\'', from) - from);
+  return count(pts, ",");
+}
+
+class RenderBaxter : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const Family& fam = family("baxter");
+    demos_ = new core::DemoSet(fam.demonstrations(0));
+    model_ = new core::TaskModel(core::learnTaskModel(*demos_, fam.learn));
+  }
+  static void TearDownTestSuite() {
+    delete model_;
+    delete demos_;
+  }
+  /// A short trial: small roadmap, fixed clock, a few simulated seconds.
+  static TrialSetup shortTrial(long seed) {
+    TrialSetup s;
+    s.family = &family("baxter");
+    s.model = model_;
+    s.variant = variants::namedVariant("full");
+    s.planner = s.family->planner;
+    s.planner.initial_samples = 300;
+    s.planner.max_vertices = 400;
+    s.executor = s.family->executor;
+    s.executor.clock = core::ClockKind::fixed;
+    s.executor.record_wall_times = false;
+    s.executor.time_cap = 6.0;
+    s.seed = seed;
+    s.capture_roadmap = true;
+    return s;
+  }
+  static core::DemoSet* demos_;
+  static core::TaskModel* model_;
+};
+core::DemoSet* RenderBaxter::demos_ = nullptr;
+core::TaskModel* RenderBaxter::model_ = nullptr;
+
+TEST_F(RenderBaxter, ShortTrialIsAWellFormedSvgWithTheSpoonPathSampleBySample) {
+  const TrialSetup setup = shortTrial(0);
+  const TrialOutcome outcome = runTrial(setup);
+  const std::size_t samples = outcome.result.trace.q.size();
+  ASSERT_GT(samples, 10u);
+  const std::string svg = renderBaxter(setup, outcome, *demos_);
+
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  ASSERT_GE(svg.size(), 7u);
+  EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n");
+  EXPECT_EQ(count(svg, "<svg"), 1u);
+  EXPECT_EQ(tagNesting(svg), "");
+  // Each of the three panels draws the executed path with one point per trace sample.
+  for (const char* view : {"top", "side", "front"})
+    EXPECT_EQ(pointsOf(svg, std::string("spoon-path-") + view), samples) << view;
+  EXPECT_EQ(count(svg, "class='spoon-path'"), 3u);
+  // The bowl where it started in every panel, and where it went once it moved.
+  EXPECT_EQ(count(svg, "class='bowl-before'"), 3u);
+  EXPECT_EQ(count(svg, "class='bowl-after'"), outcome.scenario->landmarksMoved() ? 3u : 0u);
+  // Every demonstration in every panel, and the fixed scene's objects by name.
+  EXPECT_EQ(count(svg, "class='demo'"), 3 * demos_->demos.size());
+  for (const char* object : {"table", "torso_lower", "bucket_wall_0", "lamp_shade"})
+    EXPECT_EQ(count(svg, std::string("class='") + object + "'"), 3u) << object;
+  // The arm at least at the start and the end, in every panel.
+  EXPECT_GE(count(svg, "class='arm'"), 6u);
+  EXPECT_EQ(count(svg, "class='arm'") % 3, 0u);
+  EXPECT_NE(svg.find("baxter seed 0"), std::string::npos);
+}
+
+TEST_F(RenderBaxter, RefusesATrialOfAnotherFamily) {
+  TrialSetup setup = shortTrial(0);
+  TrialOutcome outcome;  // no scenario at all
+  EXPECT_THROW(renderBaxter(setup, outcome, *demos_), core::InputError);
+  EXPECT_THROW(renderTrial(setup, outcome, *demos_), core::InputError);
+}
+
+TEST(CmdRender, UnknownScenarioIsAOneLineError) {
+  const std::filesystem::path out =
+      std::filesystem::path(STRM_BINARY_DIR) / "test-output" / "render" / "never.svg";
+  std::filesystem::remove(out);
+  std::string err;
+  EXPECT_NE(testing::runCli({"render", "--scenario", "mars", "--out", out.string()}, nullptr, &err),
+            0);
+  EXPECT_EQ(count(err, "\n"), 1u) << err;
+  EXPECT_NE(err.find("mars"), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+}  // namespace
+}  // namespace strm::experiments
