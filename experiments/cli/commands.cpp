@@ -18,6 +18,8 @@ const std::vector<Command>& commands() {
       {"variants", "list named variants, policy axes and scenario families", cmdVariants},
       {"plan", "one search on a scenario roadmap; --dump-graph writes the product graph", cmdPlan},
       {"fk", "forward kinematics of a robot at a configuration", cmdFk},
+      {"baseline", "OMPL planners vs strm on the same learned cost, cost against time",
+       cmdBaseline},
   };
   return kCommands;
 }

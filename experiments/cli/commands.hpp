@@ -14,6 +14,7 @@ int cmdSweep(int argc, char** argv);
 int cmdReproduce(int argc, char** argv);
 int cmdVariants(int argc, char** argv);
 int cmdPlan(int argc, char** argv);
+int cmdBaseline(int argc, char** argv);
 
 struct Command {
   const char* name;

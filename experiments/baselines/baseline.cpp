@@ -1,0 +1,248 @@
+#include "experiments/baselines/baseline.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <set>
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/prm/LazyPRMstar.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/geometric/planners/rrt/TRRT.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
+
+#include "core/planner.hpp"
+#include "experiments/trial.hpp"
+#include "variants/registry.hpp"
+
+namespace strm::experiments::baselines {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+const std::vector<std::string>& plannerNames() {
+  static const std::vector<std::string> kNames = {"prmstar", "lazyprmstar", "bitstar", "rrtstar",
+                                                  "trrt"};
+  return kNames;
+}
+
+void validatePlanner(const std::string& name) {
+  const auto& names = plannerNames();
+  if (std::find(names.begin(), names.end(), name) != names.end()) return;
+  std::string known;
+  for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+  throw core::InputError("strm baseline: unknown planner '" + name + "' (known: " + known + ")");
+}
+
+double defaultTimeWeight(const core::TaskModel& model) { return 1.0 / model.spatialWeight(0); }
+
+PathCheck checkPath(const TimedCost& cost, const std::vector<TimedPoint>& path,
+                    const TimedPoint& start, const TimedPoint& goal, double time_weight,
+                    double tolerance) {
+  PathCheck out;
+  const auto dist = [&](const TimedPoint& a, const TimedPoint& b) {
+    return (a.q - b.q).norm() + time_weight * std::abs(a.tau - b.tau);
+  };
+  if (path.size() < 2) {
+    out.reason = "fewer than two states";
+    return out;
+  }
+  if (dist(path.front(), start) > 1e-12) {
+    out.reason = "does not start at the start state";
+    return out;
+  }
+  if (dist(path.back(), goal) > tolerance) {
+    out.reason = "does not end at the goal";
+    return out;
+  }
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    if (path[i].tau < path[i - 1].tau) {
+      out.reason = "time decreases at motion " + std::to_string(i) + " (tau " +
+                   std::to_string(path[i - 1].tau) + " -> " + std::to_string(path[i].tau) + ")";
+      return out;
+    }
+    if (!cost.isMotionValid(path[i - 1], path[i])) {
+      out.reason = "motion " + std::to_string(i) + " is invalid in the environment";
+      return out;
+    }
+  }
+  out.valid = true;
+  out.cost = cost.pathCost(path);
+  return out;
+}
+
+namespace {
+
+ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& si) {
+  if (name == "prmstar") return std::make_shared<og::PRMstar>(si);
+  if (name == "lazyprmstar") return std::make_shared<og::LazyPRMstar>(si);
+  if (name == "bitstar") return std::make_shared<og::BITstar>(si);
+  if (name == "rrtstar") return std::make_shared<og::RRTstar>(si);
+  if (name == "trrt") return std::make_shared<og::TRRT>(si);
+  validatePlanner(name);
+  return nullptr;
+}
+
+/// The cost of the path if every motion were taken forward in time (an undirected roadmap's view
+/// of it): equal to pathCost for a valid path.
+double symmetricPathCost(const TimedCost& cost, const std::vector<TimedPoint>& path) {
+  double c = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i)
+    c += path[i].tau >= path[i - 1].tau ? cost.motionCost(path[i - 1], path[i])
+                                        : cost.motionCost(path[i], path[i - 1]);
+  return c;
+}
+
+std::vector<TimedPoint> timedPath(const og::PathGeometric& path, int dim) {
+  std::vector<TimedPoint> out;
+  for (std::size_t i = 0; i < path.getStateCount(); ++i)
+    out.push_back(toTimedPoint(path.getState(static_cast<unsigned int>(i)), dim));
+  return out;
+}
+
+}  // namespace
+
+BaselineRun runOmplBaseline(const std::string& planner_name, const BaselineQuery& query,
+                            const BaselineSettings& settings) {
+  validatePlanner(planner_name);
+  if (!(settings.budget_s > 0.0) || !std::isfinite(settings.budget_s))
+    throw core::InputError("strm baseline: the time budget must be a positive number of seconds");
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const int dim = query.env->dim();
+  auto cost = std::make_shared<const TimedCost>(*query.env, *query.model, query.landmarks,
+                                                query.quadrature_points);
+  const double weight =
+      settings.time_weight > 0.0 ? settings.time_weight : defaultTimeWeight(*query.model);
+  const TimedPoint start{query.start, 0.0};
+  const TimedPoint goal{query.goal, static_cast<double>(cost->states() - 1)};
+  if (!cost->isStateValid(start.q))
+    throw core::InputError("strm baseline: the start configuration is invalid");
+  if (!cost->isStateValid(goal.q))
+    throw core::InputError("strm baseline: the goal configuration is invalid");
+
+  const ob::SpaceInformationPtr si = makeTimeSpace(cost, weight);
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<> s0(si), g0(si);
+  fromTimedPoint(start, s0.get());
+  fromTimedPoint(goal, g0.get());
+  pdef->addStartState(s0);
+  auto goal_state = std::make_shared<ob::GoalState>(si);
+  goal_state->setState(g0);
+  goal_state->setThreshold(settings.goal_tolerance);
+  pdef->setGoal(goal_state);
+  if (planner_name == "trrt")
+    pdef->setOptimizationObjective(std::make_shared<LearnedMechanicalWorkObjective>(si, cost));
+  else
+    pdef->setOptimizationObjective(std::make_shared<LearnedCostObjective>(
+        si, cost,
+        planner_name == "prmstar" || planner_name == "lazyprmstar" ? BackwardMotion::forward_cost
+                                                                   : BackwardMotion::infinite));
+
+  BaselineRun run;
+  run.planner = planner_name;
+  const ob::PlannerPtr planner = makePlanner(planner_name, si);
+  std::set<const ob::Path*> seen;
+  CostSample state;
+  double elapsed = 0.0;
+  try {
+    planner->setProblemDefinition(pdef);
+    planner->setup();
+    while (elapsed < settings.budget_s) {
+      const double slice =
+          std::min(settings.budget_s - elapsed,
+                   std::clamp(0.1 * elapsed, settings.min_slice_s, settings.max_slice_s));
+      const auto t0 = std::chrono::steady_clock::now();
+      planner->solve(ob::timedPlannerTerminationCondition(slice));
+      elapsed += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      for (const ob::PlannerSolution& sol : pdef->getSolutions()) {
+        if (!seen.insert(sol.path_.get()).second) continue;
+        const auto* geo = dynamic_cast<const og::PathGeometric*>(sol.path_.get());
+        if (geo == nullptr) continue;
+        const std::vector<TimedPoint> path = timedPath(*geo, dim);
+        const PathCheck check =
+            checkPath(*cost, path, start, goal, weight, settings.goal_tolerance);
+        if (sol.approximate_ && !check.valid) continue;  // an unfinished tree, not a claim
+        if (!sol.approximate_)
+          state.symmetric_cost = std::min(state.symmetric_cost, symmetricPathCost(*cost, path));
+        if (!check.valid) {
+          ++state.rejected_paths;
+          if (run.first_rejection.empty()) run.first_rejection = check.reason;
+          continue;
+        }
+        if (check.cost < state.best_cost) {
+          state.best_cost = check.cost;
+          run.best_path = path;
+        }
+      }
+      state.time_s = elapsed;
+      state.solved = std::isfinite(state.best_cost);
+      run.samples.push_back(state);
+      // T-RRT is not anytime: solve() returns at its first solution and further calls only add
+      // more of the same, so the run ends there.
+      if (planner_name == "trrt" && pdef->hasExactSolution()) break;
+    }
+  } catch (const ompl::Exception& e) {
+    run.error = e.what();
+  }
+  return run;
+}
+
+StrmPlan runStrmInitialPlan(const core::Scenario& scenario, const core::TaskModel& model,
+                            const variants::VariantSpec& variant,
+                            const variants::PlannerSettings& settings, long seed) {
+  using Clock = std::chrono::steady_clock;
+  variants::PlannerSettings ps = settings;
+  std::unique_ptr<core::ReplanningPlanner> planner =
+      variants::makePlanner(variant, model, scenario.environment(), ps);
+  // The trial's generator (experiments/trial.cpp), so the plan is the trial's first plan.
+  core::Rng rng(static_cast<std::uint64_t>(seed) * 0x9E3779B97F4A7C15ull + 0x5EEDull);
+  const core::Vec q0 = scenario.start();
+  const core::Landmarks a = scenario.landmarks();
+  StrmPlan out;
+  const auto t0 = Clock::now();
+  planner->initialize(q0, a, rng);
+  const auto t1 = Clock::now();
+  core::CycleStats stats;
+  const core::Plan plan = planner->replan(q0, 0, a, rng, stats);
+  const auto t2 = Clock::now();
+  out.initialize_s = std::chrono::duration<double>(t1 - t0).count();
+  out.search_s = std::chrono::duration<double>(t2 - t1).count();
+  out.roadmap_vertices = static_cast<std::size_t>(stats.roadmap_vertices);
+  out.found = plan.found;
+  out.cost = plan.cost;
+  for (std::size_t i = 0; i < plan.q.size(); ++i)
+    out.path.push_back(TimedPoint{plan.q[i], static_cast<double>(plan.step[i])});
+  if (plan.found) {
+    const TimedCost cost(scenario.environment(), model, a, settings.quadrature_points);
+    out.objective_cost = cost.pathCost(out.path);
+  }
+  return out;
+}
+
+std::string baselineHeader() {
+  return "planner,scenario,seed,time_s,best_cost,solved,symmetric_cost,rejected_paths";
+}
+
+std::string baselineRows(const BaselineRun& run, const std::string& scenario, long seed) {
+  std::string out;
+  const std::string key = run.planner + "," + scenario + "," + std::to_string(seed) + ",";
+  for (const CostSample& s : run.samples)
+    out += key + csvNumber(s.time_s) + "," + csvNumber(s.best_cost) + "," + (s.solved ? "1" : "0") +
+           "," + csvNumber(s.symmetric_cost) + "," + std::to_string(s.rejected_paths) + "\n";
+  return out;
+}
+
+std::string strmRow(const StrmPlan& plan, const std::string& scenario, long seed) {
+  return "strm," + scenario + "," + std::to_string(seed) + "," +
+         csvNumber(plan.initialize_s + plan.search_s) + "," + csvNumber(plan.objective_cost) + "," +
+         (plan.found ? "1" : "0") + "," + csvNumber(plan.cost) + ",0\n";
+}
+
+}  // namespace strm::experiments::baselines

@@ -1,0 +1,112 @@
+#pragma once
+// OMPL 1.5 baselines on strm's learned cost (DESIGN §10): PRM*, LazyPRM*, BIT*, RRT* and T-RRT
+// plan the initial query of a trial in the time-augmented space of time_space.hpp, and strm's own
+// planner plans the same query; both are sampled as cost reached against wall time.
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "core/environment.hpp"
+#include "core/scenario.hpp"
+#include "core/task_model.hpp"
+#include "experiments/baselines/time_space.hpp"
+#include "experiments/families.hpp"
+#include "variants/variant.hpp"
+
+namespace strm::experiments::baselines {
+
+/// The OMPL planners by name: prmstar, lazyprmstar, bitstar, rrtstar, trrt.
+const std::vector<std::string>& plannerNames();
+/// InputError naming the planner and the known names unless `name` is one of them.
+void validatePlanner(const std::string& name);
+
+/// How an OMPL baseline is run.
+struct BaselineSettings {
+  double budget_s = 10.0;        ///< wall-clock planning time per run, s; > 0
+  double time_weight = 0.0;      ///< distance weight of |d tau|; 0: 1 / w_0 (one step's length)
+  double goal_tolerance = 1e-6;  ///< goal reached within this OMPL distance of (q_goal, S-1)
+  double min_slice_s = 0.005;    ///< the planner is polled after slices of 10% of the elapsed
+  double max_slice_s = 0.25;     ///< time, clamped to [min_slice_s, max_slice_s]
+};
+
+/// The query: from (start, tau = 0) to (goal, tau = S-1), landmarks fixed.
+struct BaselineQuery {
+  const core::Environment* env = nullptr;
+  const core::TaskModel* model = nullptr;
+  core::Landmarks landmarks;
+  core::Vec start, goal;
+  int quadrature_points = 5;  ///< as strm's roadmap (PlannerSettings::quadrature_points)
+};
+
+/// The state of a run after one polling slice.
+struct CostSample {
+  double time_s = 0.0;  ///< cumulative wall time inside Planner::solve, s
+  /// Learned cost (TimedCost::pathCost) of the best path so far that passed checkPath; inf if none.
+  double best_cost = std::numeric_limits<double>::infinity();
+  bool solved = false;  ///< best_cost is finite
+  /// Lowest learned cost of any exact solution returned so far, valid or not, with every motion
+  /// costed forward in time (what an undirected roadmap believes it costs); inf if none.
+  double symmetric_cost = std::numeric_limits<double>::infinity();
+  int rejected_paths = 0;  ///< exact solutions so far that failed checkPath
+};
+
+/// One OMPL planner on one query.
+struct BaselineRun {
+  std::string planner;
+  std::vector<CostSample> samples;    ///< one per slice, time increasing
+  std::vector<TimedPoint> best_path;  ///< the path of samples.back().best_cost; empty if none
+  std::string first_rejection;        ///< why the first rejected path failed (empty if none)
+  std::string error;                  ///< what OMPL threw, if it did (the run stops there)
+};
+
+/// An independent check of a returned path.
+struct PathCheck {
+  bool valid = false;
+  std::string reason;                                     ///< empty when valid
+  double cost = std::numeric_limits<double>::infinity();  ///< TimedCost::pathCost when valid
+};
+/// Valid: starts at `start`, ends within `tolerance` (|dq| + time_weight |d tau|) of `goal`, every
+/// motion passes TimedCost::isMotionValid (so tau never decreases).
+PathCheck checkPath(const TimedCost& cost, const std::vector<TimedPoint>& path,
+                    const TimedPoint& start, const TimedPoint& goal, double time_weight,
+                    double tolerance);
+
+/// The default time weight of a model: 1 / w_0, the configuration length of one state's motion.
+double defaultTimeWeight(const core::TaskModel& model);
+
+/// Runs `planner` (validatePlanner) for settings.budget_s and samples its best cost. The tree
+/// planners (RRT*, BIT*) see motions backwards in time as +inf, the undirected roadmaps (PRM*,
+/// LazyPRM*) weigh every edge by its forward-in-time cost (BackwardMotion), T-RRT plans on
+/// LearnedMechanicalWorkObjective and stops at its first exact solution. OMPL's random
+/// generator is global in 1.5 (ompl::RNG::setSeed, once per process) and PRM* grows its roadmap
+/// in a second thread, so runs are not repeatable bit for bit. Throws InputError on a bad query
+/// (invalid start or goal).
+BaselineRun runOmplBaseline(const std::string& planner, const BaselineQuery& query,
+                            const BaselineSettings& settings);
+
+/// strm's planner on the same initial query: the roadmap build (initialize) and first search of a
+/// trial, exactly as runTrial does them for the seed.
+struct StrmPlan {
+  bool found = false;
+  double cost = std::numeric_limits<double>::infinity();            ///< as strm's search reports it
+  double objective_cost = std::numeric_limits<double>::infinity();  ///< TimedCost on its path
+  double initialize_s = 0.0;  ///< wall time of the initial roadmap (untimed set-up in a trial)
+  double search_s = 0.0;      ///< wall time of the first replanning cycle
+  std::size_t roadmap_vertices = 0;
+  std::vector<TimedPoint> path;  ///< (q, step) of its plan
+};
+StrmPlan runStrmInitialPlan(const core::Scenario& scenario, const core::TaskModel& model,
+                            const variants::VariantSpec& variant,
+                            const variants::PlannerSettings& settings, long seed);
+
+// ---- CSV (results/baselines/README.md documents the columns)
+
+/// "planner,scenario,seed,time_s,best_cost,solved,symmetric_cost,rejected_paths"
+std::string baselineHeader();
+/// One row per sample of an OMPL run (each ending in a newline).
+std::string baselineRows(const BaselineRun& run, const std::string& scenario, long seed);
+/// strm's row: time = initialize + first search, best_cost = objective_cost,
+/// symmetric_cost = the cost strm's search reports.
+std::string strmRow(const StrmPlan& plan, const std::string& scenario, long seed);
+
+}  // namespace strm::experiments::baselines

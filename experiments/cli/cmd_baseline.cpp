@@ -1,0 +1,153 @@
+// strm baseline: OMPL planners and strm's planner on the same initial query and learned cost,
+// cost reached against wall time (DESIGN §10; experiments/baselines/).
+#include <ompl/util/RandomNumbers.h>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "experiments/baselines/baseline.hpp"
+#include "experiments/cli/commands.hpp"
+#include "experiments/cli/trial_flags.hpp"
+#include "experiments/families.hpp"
+
+namespace strm::cli {
+
+namespace {
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+}  // namespace
+
+int cmdBaseline(int argc, char** argv) {
+  Args args(
+      "baseline",
+      "[--scenario nav2d|baxter] [--seeds 1,2,3] [--planners LIST] [--budget S] "
+      "[--out FILE [--append]] [trial options]",
+      "Plans the initial query of a trial (start at task step 0, landmarks where they start)\n"
+      "with strm's planner (roadmap build + first search, as `strm run` does) and with OMPL\n"
+      "1.5 planners in the time-augmented space (configuration x task time tau in [0, S-1],\n"
+      "tau never decreasing) on the same learned cost (experiments/baselines/time_space.hpp).\n"
+      "The OMPL goal is (q*, S-1), q* = the last configuration of strm's plan. Each OMPL\n"
+      "planner runs for --budget seconds per seed and is polled in slices; every poll is a\n"
+      "CSV row planner,scenario,seed,time_s,best_cost,solved,symmetric_cost,rejected_paths\n"
+      "(strm: one row). Paths are checked independently (start, goal, every motion valid and\n"
+      "forward in time); a path that fails is counted in rejected_paths, not in best_cost.\n"
+      "--seeds overrides --seed; without either, seeds 1,2,3.");
+  addTrialFlags(args);
+  args.option("seeds", "LIST",
+              "comma-separated test-case seeds (default: --seed if given, else 1,2,3)")
+      .option("planners", "LIST", "OMPL planners: prmstar,lazyprmstar,bitstar,rrtstar,trrt",
+              "prmstar,lazyprmstar,bitstar,rrtstar,trrt")
+      .option("budget", "S", "planning wall time per OMPL planner and seed, s", "10")
+      .option("max-slice", "S", "longest polling slice, s (slices are 10% of the elapsed time)",
+              "0.25")
+      .option("time-weight", "W", "distance weight of |d tau| (default: 1 / w_0 of the model)")
+      .option("ompl-seed", "N", "OMPL's global random seed (ompl::RNG::setSeed)", "1")
+      .option("out", "FILE", "write the CSV here (default: only the summary is printed)")
+      .flag("append", "append rows to --out without a header (combine scenarios in one file)");
+  if (!args.parse(argc, argv)) return 0;
+
+  // Validate everything before any work.
+  (void)experiments::family(args.str("scenario"));
+  const std::vector<std::string> planners = splitList(args.str("planners"));
+  if (planners.empty()) throw core::InputError("strm baseline: --planners is empty");
+  for (const std::string& p : planners) experiments::baselines::validatePlanner(p);
+  experiments::baselines::BaselineSettings settings;
+  settings.budget_s = args.number("budget");
+  if (!(settings.budget_s > 0.0) || settings.budget_s > 86400.0)
+    throw core::InputError("strm baseline: --budget must be in (0, 86400] seconds");
+  settings.max_slice_s = args.number("max-slice");
+  if (!(settings.max_slice_s >= settings.min_slice_s))
+    throw core::InputError("strm baseline: --max-slice must be at least 0.005 s");
+  if (args.given("time-weight")) {
+    settings.time_weight = args.number("time-weight");
+    if (!(settings.time_weight > 0.0))
+      throw core::InputError("strm baseline: --time-weight must be positive");
+  }
+  std::vector<long> seeds;
+  if (args.given("seeds")) {
+    for (double v : parseNumberList(args.str("seeds"), "--seeds")) {
+      if (v != std::floor(v) || std::abs(v) > 1e12)
+        throw core::InputError("strm baseline: --seeds must be integers");
+      seeds.push_back(static_cast<long>(v));
+    }
+    if (seeds.empty()) throw core::InputError("strm baseline: --seeds is empty");
+  } else if (args.given("seed")) {
+    seeds.push_back(args.integer("seed"));
+  } else {
+    seeds = {1, 2, 3};
+  }
+  if (args.isSet("append") && !args.given("out"))
+    throw core::InputError("strm baseline: --append needs --out");
+  const long ompl_seed = args.integer("ompl-seed");
+  if (ompl_seed < 1 || ompl_seed > 0xFFFFFFFFL)
+    throw core::InputError("strm baseline: --ompl-seed must be in 1..4294967295");
+  std::ofstream csv;
+  if (args.given("out")) {
+    const bool append = args.isSet("append");
+    csv.open(args.str("out"), append ? std::ios::app : std::ios::trunc);
+    if (!csv) throw core::InputError("strm baseline: cannot write --out " + args.str("out"));
+    if (!append) csv << experiments::baselines::baselineHeader() << "\n";
+  }
+  ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(ompl_seed));
+
+  PreparedTrial prep;
+  prepareTrial(args, prep);
+  const experiments::TrialSetup& s = prep.setup;
+  const std::string scenario = s.family->name;
+  std::printf("%-12s %-7s %4s %12s %12s %12s %8s  %s\n", "planner", "scenario", "seed", "first_s",
+              "first_cost", "best_cost", "rejected", "note");
+  for (long seed : seeds) {
+    const std::unique_ptr<core::Scenario> sc = s.family->scenario(seed);
+    const experiments::baselines::StrmPlan plan =
+        experiments::baselines::runStrmInitialPlan(*sc, *s.model, s.variant, s.planner, seed);
+    std::printf("%-12s %-7s %4ld %12.3f %12.4f %12.4f %8d  %s\n", "strm", scenario.c_str(), seed,
+                plan.initialize_s + plan.search_s, plan.objective_cost, plan.objective_cost, 0,
+                plan.found ? ("roadmap " + std::to_string(plan.roadmap_vertices) +
+                              " vertices; strm's own cost " + std::to_string(plan.cost))
+                                 .c_str()
+                           : "no plan");
+    if (csv.is_open()) csv << experiments::baselines::strmRow(plan, scenario, seed);
+    if (!plan.found) {
+      std::printf("  (no strm plan: the OMPL goal q* is undefined; seed %ld skipped)\n", seed);
+      continue;
+    }
+    experiments::baselines::BaselineQuery query;
+    query.env = &sc->environment();
+    query.model = s.model;
+    query.landmarks = sc->landmarks();
+    query.start = sc->start();
+    query.goal = plan.path.back().q;
+    query.quadrature_points = s.planner.quadrature_points;
+    for (const std::string& name : planners) {
+      const experiments::baselines::BaselineRun run =
+          experiments::baselines::runOmplBaseline(name, query, settings);
+      double first_s = NAN, first_cost = NAN;
+      for (const auto& smp : run.samples)
+        if (smp.solved) {
+          first_s = smp.time_s;
+          first_cost = smp.best_cost;
+          break;
+        }
+      const double best = run.samples.empty() ? INFINITY : run.samples.back().best_cost;
+      const int rejected = run.samples.empty() ? 0 : run.samples.back().rejected_paths;
+      std::string note = run.error.empty() ? "" : "OMPL error: " + run.error;
+      if (!run.first_rejection.empty()) note += (note.empty() ? "" : "; ") + run.first_rejection;
+      std::printf("%-12s %-7s %4ld %12.3f %12.4f %12.4f %8d  %s\n", name.c_str(), scenario.c_str(),
+                  seed, first_s, first_cost, best, rejected, note.c_str());
+      std::fflush(stdout);
+      if (csv.is_open()) csv << experiments::baselines::baselineRows(run, scenario, seed);
+    }
+  }
+  return 0;
+}
+
+}  // namespace strm::cli
