@@ -16,15 +16,20 @@ std::string renderNav2d(const TrialSetup& setup, const TrialOutcome& outcome,
                         const core::DemoSet& demos);
 
 /// A Baxter trial in three orthographic panels — top (x-y), side (x-z) and front (y-z), base frame,
-/// metres, 10 cm grid: every object of the scene as its projected outline (table, torso, pedestal
-/// and head, the bucket's wall panels, the paper-towel roll, the lamp shade), the bowl at its first
-/// position (dashed) and where it moved (solid), the demonstrations' spoon-tip paths (thin, as
-/// recorded, each towards its own bowl, drawn dotted in the top view), the final roadmap's tips
-/// (faint dots), the executed spoon-tip path coloured by task step, markers where the bowl moved
-/// and where the dump happened, and the arm's link chain (FK of every frame, with its collision
-/// capsules faint) at the start, the bowl's move, the dump and the end. In the SVG every panel's
-/// executed path is also one `<polyline class='spoon-path'>` with one point per trace sample, and
-/// the bowls are elements of class 'bowl-before' / 'bowl-after'.
+/// metres, 10 cm grid — and two time charts. Panels: every object of the scene as its projected
+/// outline (table, torso, pedestal and head, the bucket's wall panels, the paper-towel roll, the
+/// lamp shade), the bowl at its first position (dashed) and where it moved (solid), the
+/// demonstrations' spoon-tip paths as recorded (thin; in the top view each demonstration's own
+/// bowl dotted), the final roadmap's spoon tips (faint dots), the executed spoon-tip path coloured
+/// by task step, markers where the bowl moved and where the dump happened (the checker's dump:
+/// first sample after the scoop at Params::dump_tilt_deg), and the arm's chain of link frames
+/// (FK of every frame, its collision capsules faint) at the start, the bowl's move, the dump and
+/// the end. Charts against time: the spoon's tilt with the level and dump thresholds, and the tip's
+/// horizontal distance to the bowl's current centre with the bowl radius; the demonstrations (each
+/// against its own bowl, in its own time) thin; the time the tip is inside the bucket shaded.
+/// In the SVG each panel's executed path is also one `<polyline class='spoon-path'
+/// id='spoon-path-top|side|front'>` with one point per trace sample; the bowls are elements of
+/// class 'bowl-before' / 'bowl-after', scene objects carry their name as class.
 /// `outcome.scenario` must be a Baxter scenario; throws InputError otherwise.
 std::string renderBaxter(const TrialSetup& setup, const TrialOutcome& outcome,
                          const core::DemoSet& demos);

@@ -411,24 +411,6 @@ std::string renderBaxter(const TrialSetup& setup, const TrialOutcome& outcome,
                  grey.c_str());
       o << "\n";
     }
-    // The executed spoon-tip path: one dark polyline with every trace sample, under the path
-    // coloured by task step.
-    std::vector<Eigen::Vector2d> path;
-    for (const Eigen::Isometry3d& t : tips) path.push_back(w.project(t.translation()));
-    o << fmt("<polyline class='spoon-path' id='spoon-path-%s' fill='none' stroke='#222' "
-             "stroke-width='4.6' stroke-linejoin='round' stroke-linecap='round' points='",
-             view_ids[k])
-      << svg::points(c, path) << "'/>\n";
-    svg::stepColouredPath(o, c, path, tr.step, S, 2.8);
-    if (moved) o << diamond(c.x(path[*moved].x()), c.y(path[*moved].y()), 7, kMoveColour) << "\n";
-    if (dump) o << star(c.x(path[*dump].x()), c.y(path[*dump].y()), 9, kDumpColour) << "\n";
-    if (!path.empty()) {
-      o << startDot(c.x(path.front().x()), c.y(path.front().y()));
-      o << endSquare(c.x(path.back().x()), c.y(path.back().y())) << "\n";
-    }
-    for (const bx::SceneObject& ob : scene.objects())
-      if (ob.kind == bx::ObjectKind::kLamp)
-        o << outline(w, ob, objectStyle(ob.kind), ob.name.c_str());
     // Instant labels at the wrist, with a white halo, moved down while they would overlap one
     // already placed.
     std::vector<Eigen::Vector2d> placed;
@@ -449,6 +431,24 @@ std::string renderBaxter(const TrialSetup& setup, const TrialOutcome& outcome,
           "stroke-width='3' paint-order='stroke'>%s</text>\n",
           at.x(), at.y(), armGrey(i, poses.size()).c_str(), instants[i].label.c_str());
     }
+    // The executed spoon-tip path: one dark polyline with every trace sample, under the path
+    // coloured by task step.
+    std::vector<Eigen::Vector2d> path;
+    for (const Eigen::Isometry3d& t : tips) path.push_back(w.project(t.translation()));
+    o << fmt("<polyline class='spoon-path' id='spoon-path-%s' fill='none' stroke='#222' "
+             "stroke-width='4.6' stroke-linejoin='round' stroke-linecap='round' points='",
+             view_ids[k])
+      << svg::points(c, path) << "'/>\n";
+    svg::stepColouredPath(o, c, path, tr.step, S, 2.8);
+    if (moved) o << diamond(c.x(path[*moved].x()), c.y(path[*moved].y()), 7, kMoveColour) << "\n";
+    if (dump) o << star(c.x(path[*dump].x()), c.y(path[*dump].y()), 9, kDumpColour) << "\n";
+    if (!path.empty()) {
+      o << startDot(c.x(path.front().x()), c.y(path.front().y()));
+      o << endSquare(c.x(path.back().x()), c.y(path.back().y())) << "\n";
+    }
+    for (const bx::SceneObject& ob : scene.objects())
+      if (ob.kind == bx::ObjectKind::kLamp)
+        o << outline(w, ob, objectStyle(ob.kind), ob.name.c_str());
     o << "</g>\n";
     o << fmt(
         "<rect x='%.1f' y='%.1f' width='%.1f' height='%.1f' fill='none' stroke='#333' "
