@@ -16,6 +16,7 @@
 #include "core/roadmap_costs.hpp"
 #include "core/search.hpp"
 #include "environments/plane/plane.hpp"
+#include "experiments/bench/bench_util.hpp"
 #include "variants/search/registry.hpp"
 
 namespace {
@@ -101,20 +102,11 @@ BENCHMARK(BM_Search)
     ->Unit(benchmark::kMicrosecond)
     ->MinTime(0.1);
 
-/// Edge line integrals at every step: moments fast path (arg 0) or direct quadrature (arg 1).
+/// Edge line integrals at every step: moments fast path (arg 0) or direct quadrature (arg 1). The
+/// same loop on the learned nav2d and Baxter tasks is BM_EdgeCostTask (bench_costs.cpp).
 void BM_EdgeCost(benchmark::State& state) {
-  Instance& inst = instance(5000, 20);
-  const core::CostedRoadmap& g = *inst.graph;
-  const auto edges = static_cast<core::EdgeId>(g.roadmap().edgeCount());
-  const bool direct = state.range(0) == 1;
-  core::EdgeId e = 0;
-  int s = 0;
-  for (auto _ : state) {
-    const double c = direct ? g.directLineIntegral(e, s) : g.computeLineIntegral(e, s);
-    benchmark::DoNotOptimize(c);
-    if (++s == g.states()) s = 0, e = (e + 1) % edges;
-  }
-  state.SetLabel(direct ? "direct (3 nodes, explicit phi)" : "moments (O(m^2) dot)");
+  bench::edgeCostLoop(state, *instance(5000, 20).graph, state.range(0) == 1,
+                      "plane, 3 nodes, m = 4");
 }
 BENCHMARK(BM_EdgeCost)->ArgName("direct")->Arg(0)->Arg(1);
 

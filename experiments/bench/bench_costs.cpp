@@ -1,0 +1,102 @@
+// Learned task costs on the real tasks (DESIGN §3, §10): the state cost c_s three ways and the
+// spatial edge's line integral by moments against the direct quadrature, on nav2d (d = 2, k = 2,
+// n = 6: q, p - beacon, p - goal) and Baxter (d = 7, k = 3, n = 10) with models learned from the
+// families' demonstrators. The roadmap is the family's (connection radius, 5 quadrature nodes,
+// neighbour cap) over 1500 valid vertices drawn around the demonstrations, as biased sampling
+// places them.
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "core/edge_cost.hpp"
+#include "experiments/bench/bench_util.hpp"
+
+namespace {
+
+using namespace strm;
+
+struct CostInstance {
+  bench::FamilyCase* c = nullptr;
+  std::unique_ptr<core::CostedRoadmap> graph;
+  core::Landmarks a;
+  std::vector<core::Vec> phis;  ///< phi at every vertex, for the bare quadratic form
+};
+
+const char* kFamilyNames[2] = {"nav2d", "baxter"};
+
+CostInstance& costInstance(int family) {
+  static CostInstance instances[2];
+  CostInstance& inst = instances[family];
+  if (inst.graph) return inst;
+  inst.c = family == 0 ? &bench::familyCase("nav2d", 1) : &bench::familyCase("baxter", 0);
+  const experiments::Family& fam = *inst.c->family;
+  const core::Environment& env = inst.c->scenario->environment();
+  core::RoadmapSettings rs;
+  rs.connection_radius = fam.planner.connection_radius;
+  rs.quadrature_points = fam.planner.quadrature_points;
+  rs.max_neighbors = fam.planner.max_neighbors;
+  inst.graph = std::make_unique<core::CostedRoadmap>(env, *inst.c->model, rs);
+  const core::DemoSet demos = fam.demonstrations(0);
+  core::Rng rng(11 + family);
+  std::normal_distribution<double> noise(0.0, family == 0 ? 0.3 : 0.08);
+  for (int added = 0, tries = 0; added < 1500 && tries < 100000; ++tries) {
+    const core::Demonstration& d = demos.demos[rng() % demos.demos.size()];
+    core::Vec q = d.configurations.col(static_cast<Eigen::Index>(rng() % d.frames()));
+    for (Eigen::Index i = 0; i < q.size(); ++i) q[i] += noise(rng);
+    if (inst.graph->addVertex(q)) ++added;
+  }
+  inst.a = inst.c->scenario->landmarks();
+  inst.graph->setLandmarks(inst.a);
+  const core::Roadmap& r = inst.graph->roadmap();
+  for (core::VertexId v = 0; v < static_cast<core::VertexId>(r.vertexCount()); ++v) {
+    const core::Vec& q = r.configuration(v);
+    inst.phis.push_back(inst.c->model->features().phi(q, env.taskPoint(q), inst.a));
+  }
+  return inst;
+}
+
+/// c_s at one vertex, every step in turn, then the next vertex. Path 0: the bare quadratic form
+/// c_s(phi) on a precomputed phi; 1: by the vertex's moments (what the planner does, no FK);
+/// 2: direct, p(q) (FK for Baxter), phi and the quadratic form.
+void BM_StateCost(benchmark::State& state) {
+  CostInstance& inst = costInstance(static_cast<int>(state.range(0)));
+  const int path = static_cast<int>(state.range(1));
+  const core::TaskModel& model = *inst.c->model;
+  const core::Environment& env = inst.c->scenario->environment();
+  const core::CostedRoadmap& g = *inst.graph;
+  const auto vertices = static_cast<core::VertexId>(inst.phis.size());
+  core::VertexId v = 0;
+  int s = 0;
+  for (auto _ : state) {
+    double c = 0;
+    if (path == 0)
+      c = model.stateCost(s, inst.phis[v]);
+    else if (path == 1)
+      c = g.computeVertexCost(v, s);
+    else
+      c = core::referenceStateCost(model, env, g.roadmap().configuration(v), inst.a, s);
+    benchmark::DoNotOptimize(c);
+    if (++s == model.states()) s = 0, v = (v + 1) % vertices;
+  }
+  state.SetItemsProcessed(state.iterations());
+  static const char* kPaths[3] = {"quadratic form on phi", "moments (no FK)",
+                                  "direct: p(q), phi, quadratic form"};
+  state.SetLabel(std::string(kFamilyNames[state.range(0)]) +
+                 ", n = " + std::to_string(model.featureDim()) + ": " + kPaths[path]);
+}
+BENCHMARK(BM_StateCost)->ArgNames({"family", "path"})->ArgsProduct({{0, 1}, {0, 1, 2}});
+
+/// The spatial edge's line integral on the learned tasks (bench_search's BM_EdgeCost is the
+/// same loop on the synthetic plane task).
+void BM_EdgeCostTask(benchmark::State& state) {
+  CostInstance& inst = costInstance(static_cast<int>(state.range(0)));
+  const core::CostedRoadmap& g = *inst.graph;
+  bench::edgeCostLoop(state, g, state.range(1) == 1,
+                      std::string(kFamilyNames[state.range(0)]) + ", " +
+                          std::to_string(g.roadmap().edgeCount()) + " edges, m = " +
+                          std::to_string(inst.c->scenario->environment().dim() +
+                                         inst.c->scenario->environment().pointDim()));
+}
+BENCHMARK(BM_EdgeCostTask)->ArgNames({"family", "direct"})->ArgsProduct({{0, 1}, {0, 1}});
+
+}  // namespace

@@ -1,0 +1,80 @@
+// One whole replanning cycle of the full planner (DESIGN §7, §10): expand (K samples around the
+// guiding path), re-evaluate for the sensed landmarks, search from the robot's state to the end of
+// the task. The planner is the registry's "full" variant composed by makePlanner on a family's
+// test case with the family's settings (nav2d case 1, Baxter case 0), initialised once (untimed),
+// warmed up for 3 cycles, then timed for a fixed number of cycles from the start configuration at
+// step 0 (the longest search of a trial).
+//
+// Arguments: family (0 = nav2d, 1 = baxter); moving (0 = the landmarks stay, costs stay cached;
+// 1 = the first landmark alternates between two positions 0.05 apart in x every cycle, so every
+// cycle re-evaluates all costs it touches, as in the cycle after the bowl or the beacon moved).
+// With moving landmarks the family's move burst (PlannerSettings::move_samples) is off: in a trial
+// it follows the one scripted move, here it would grow the roadmap by up to 100 vertices per cycle.
+#include <benchmark/benchmark.h>
+
+#include "experiments/bench/bench_util.hpp"
+#include "variants/registry.hpp"
+
+namespace {
+
+using namespace strm;
+
+void BM_ReplanCycle(benchmark::State& state) {
+  const int family = static_cast<int>(state.range(0));
+  const bool moving = state.range(1) == 1;
+  bench::FamilyCase& c =
+      family == 0 ? bench::familyCase("nav2d", 1) : bench::familyCase("baxter", 0);
+  const std::unique_ptr<core::Scenario> scenario = c.family->scenario(c.scenario->seed());
+  variants::PlannerSettings settings = c.family->planner;
+  if (moving) settings.move_samples = 0;
+  const std::unique_ptr<core::ReplanningPlanner> planner = variants::makePlanner(
+      variants::namedVariant("full"), *c.model, scenario->environment(), settings);
+  core::Rng rng(5);
+  const core::Vec start = scenario->start();
+  const core::Landmarks a = scenario->landmarks();
+  core::Landmarks b = a;
+  b(0, 0) += 0.05;  // m for Baxter; nav2d world units
+  planner->initialize(start, a, rng);
+  for (int i = 0; i < 3; ++i) {
+    core::CycleStats warm;
+    planner->replan(start, 0, a, rng, warm);
+  }
+  double expand = 0, reevaluate = 0, search = 0, relaxed = 0, settled = 0, evals = 0, found = 0;
+  core::CycleStats last;
+  bool flip = false;
+  for (auto _ : state) {
+    core::CycleStats stats;
+    const core::Plan plan = planner->replan(start, 0, moving && (flip = !flip) ? b : a, rng, stats);
+    benchmark::DoNotOptimize(plan.cost);
+    expand += stats.expand_ms;
+    reevaluate += stats.reevaluate_ms;
+    search += stats.search_ms;
+    relaxed += static_cast<double>(stats.relaxed);
+    settled += static_cast<double>(stats.settled);
+    evals += static_cast<double>(stats.cost_evaluations);
+    found += plan.found ? 1.0 : 0.0;
+    last = stats;
+  }
+  using C = benchmark::Counter;
+  state.counters["expand_ms"] = C(expand, C::kAvgIterations);
+  state.counters["reeval_us"] = C(reevaluate * 1e3, C::kAvgIterations);
+  state.counters["search_ms"] = C(search, C::kAvgIterations);
+  state.counters["relaxed"] = C(relaxed, C::kAvgIterations);
+  state.counters["settled"] = C(settled, C::kAvgIterations);
+  state.counters["evals"] = C(evals, C::kAvgIterations);
+  state.counters["ns_per_arc"] = relaxed > 0 ? search * 1e6 / relaxed : 0.0;
+  state.counters["found"] = C(found, C::kAvgIterations);
+  state.counters["vertices"] = static_cast<double>(last.roadmap_vertices);
+  state.counters["edges"] = static_cast<double>(last.roadmap_edges);
+  state.SetItemsProcessed(state.iterations());
+  state.SetLabel(std::string(family == 0 ? "nav2d" : "baxter") +
+                 ", S = " + std::to_string(planner->states()) +
+                 (moving ? ", landmarks move every cycle" : ", landmarks still"));
+}
+BENCHMARK(BM_ReplanCycle)
+    ->ArgNames({"family", "moving"})
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->Iterations(40)
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
