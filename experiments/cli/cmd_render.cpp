@@ -19,7 +19,8 @@ int cmdRender(int argc, char** argv) {
       "lamp shade, torso; the bowl dashed where it started, solid where it moved), the\n"
       "demonstrations' spoon-tip paths, the executed spoon-tip path coloured by task step with\n"
       "markers where the bowl moved and where the dump happened, and the arm's links at the\n"
-      "start, the bowl's move, the dump and the end.");
+      "start, the bowl's move, the dump and the end; below, the spoon's tilt and the tip's\n"
+      "distance to the bowl against time, with the demonstrations' for comparison.");
   addTrialFlags(args);
   args.option("out", "FILE", "SVG file to write", std::nullopt, true);
   if (!args.parse(argc, argv)) return 0;
