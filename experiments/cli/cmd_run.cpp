@@ -1,11 +1,40 @@
 // strm run: one closed-loop trial, summarised.
 #include <cstdio>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "experiments/cli/commands.hpp"
 #include "experiments/cli/trial_flags.hpp"
 
 namespace strm::cli {
+
+namespace {
+
+void writeTrace(std::ofstream& out, const std::string& path, const core::ExecutedTrace& t,
+                const core::Environment& env) {
+  const int d = env.dim(), k = env.pointDim();
+  out << "time_s,step";
+  for (int i = 0; i < d; ++i) out << ",q" << i;
+  for (int i = 0; i < k; ++i) out << ",p" << i;
+  const core::Landmarks& a0 = t.landmarks.empty() ? core::Landmarks() : t.landmarks.front();
+  for (int l = 0; l < a0.cols(); ++l)
+    for (int i = 0; i < a0.rows(); ++i) out << ",a" << l << "_" << i;
+  out << "\n";
+  out.precision(9);
+  for (std::size_t n = 0; n < t.q.size(); ++n) {
+    out << t.time[n] << "," << t.step[n];
+    for (int i = 0; i < d; ++i) out << "," << t.q[n][i];
+    const core::Vec p = env.taskPoint(t.q[n]);
+    for (int i = 0; i < k; ++i) out << "," << p[i];
+    if (n < t.landmarks.size() && t.landmarks[n].size() == a0.size())
+      for (int l = 0; l < a0.cols(); ++l)
+        for (int i = 0; i < a0.rows(); ++i) out << "," << t.landmarks[n](i, l);
+    out << "\n";
+  }
+  if (!out) throw core::InputError("strm run: writing the trace to '" + path + "' failed");
+}
+
+}  // namespace
 
 int cmdRun(int argc, char** argv) {
   Args args(
@@ -20,10 +49,19 @@ int cmdRun(int argc, char** argv) {
       "  learn_ms, search, sampling, view, loop, collision, n0, k, eps, states, clock.");
   addTrialFlags(args);
   args.flag("json", "print one JSON object on stdout instead of the text summary");
+  args.option("trace", "FILE",
+              "also write the executed trajectory as CSV: time_s, step, q0.., p0.. (the task "
+              "point p(q)), then every landmark coordinate a<l>_<i>; one row per trace sample");
   if (!args.parse(argc, argv)) return 0;
   PreparedTrial prep;
   prepareTrial(args, prep);
   const experiments::TrialSetup& s = prep.setup;
+  std::ofstream trace;  // opened first: an unwritable path fails before the trial runs
+  if (args.given("trace")) {
+    trace.open(args.str("trace"));
+    if (!trace)
+      throw core::InputError("strm run: cannot write the trace to '" + args.str("trace") + "'");
+  }
   const experiments::TrialOutcome o = experiments::runTrial(s);
   const core::TrialResult& r = o.result;
   const experiments::UpdateStats u = experiments::updateStats(r.cycles);
@@ -36,6 +74,7 @@ int cmdRun(int argc, char** argv) {
       last_cost = c.plan_cost;
   }
   const core::CycleRecord last = r.cycles.empty() ? core::CycleRecord{} : r.cycles.back();
+  if (args.given("trace")) writeTrace(trace, args.str("trace"), r.trace, o.scenario->environment());
   if (args.isSet("json")) {
     nlohmann::json j = {
         {"variant", s.variant.name},
