@@ -33,8 +33,11 @@ double GuidingPath::optimise(const Landmarks& a) {
   }
   const Mat A = f.selection();
   const Mat Aq = A.leftCols(d), Ap = A.rightCols(f.point_dim);
-  const int iterations = warm_ ? settings_.warm_iterations : settings_.max_iterations;
+  const bool same = warm_ && last_landmarks_.rows() == a.rows() &&
+                    last_landmarks_.cols() == a.cols() && last_landmarks_ == a;
+  const int iterations = same ? settings_.warm_iterations : settings_.max_iterations;
   warm_ = true;
+  last_landmarks_ = a;
 
   double F = objective(path_, a);
   double lambda = settings_.initial_damping;

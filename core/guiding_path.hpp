@@ -9,9 +9,11 @@
 namespace strm::core {
 
 struct GuidingPathSettings {
-  double smoothness = 1.0;        ///< beta = smoothness * w^2 (w: the model's spatial weight), >= 0
-  int max_iterations = 30;        ///< Levenberg-Marquardt iterations per optimise() call
-  int warm_iterations = 5;        ///< iterations when warm-started from the previous solution
+  double smoothness = 1.0;  ///< beta = smoothness * w^2 (w: the model's spatial weight), >= 0
+  int max_iterations = 30;  ///< Levenberg-Marquardt iterations per optimise() call
+  /// Iterations when warm-started from the previous solution for the same landmarks; a call with
+  /// other landmarks than the last one runs max_iterations (a moved landmark is not a small step).
+  int warm_iterations = 5;
   double initial_damping = 1e-3;  ///< LM damping lambda, relative to the normal matrix diagonal
   double tolerance = 1e-9;  ///< stop when the relative decrease of the objective is below this
 };
@@ -25,7 +27,8 @@ class GuidingPath {
   GuidingPath(const TaskModel& model, const Environment& env, GuidingPathSettings settings = {});
 
   /// Optimises for landmarks `a`: from the configuration part of the means the first time (or if
-  /// the model has no configuration block, from the bounds' centre), warm-started afterwards.
+  /// the model has no configuration block, from the bounds' centre), warm-started afterwards
+  /// (warm_iterations while `a` stays the same, max_iterations when it changed).
   /// Returns the objective F.
   double optimise(const Landmarks& a);
   /// The current trajectory, one configuration per state.
@@ -42,6 +45,7 @@ class GuidingPath {
   double beta_;
   std::vector<Vec> path_;
   bool warm_ = false;
+  Landmarks last_landmarks_;
   int iterations_ = 0;
 };
 

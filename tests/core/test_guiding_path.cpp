@@ -8,33 +8,7 @@
 namespace strm::core {
 namespace {
 
-/// A 5-state task over x = [q ; q - a]: the configuration block pulls toward the demonstrated
-/// positions and the landmark block toward fixed offsets from the landmark.
-TaskModel landmarkTask(Rng& rng) {
-  DemoSet set;
-  set.robot = "plane";
-  set.dt = 0.1;
-  set.features = FeatureSpec{2, 2, true, {0}};
-  std::normal_distribution<double> noise(0.0, 0.05);
-  std::uniform_real_distribution<double> lm(3.0, 7.0);
-  for (int i = 0; i < 8; ++i) {
-    Demonstration d;
-    d.landmarks = Mat(2, 1);
-    d.landmarks << lm(rng), lm(rng);
-    d.configurations.resize(2, 50);
-    for (int t = 0; t < 50; ++t) {
-      const double u = t / 49.0;
-      d.configurations(0, t) = d.landmarks(0, 0) + 2.0 * std::cos(3.0 * u) + noise(rng);
-      d.configurations(1, t) = d.landmarks(1, 0) + 2.0 * std::sin(3.0 * u) + noise(rng);
-    }
-    d.points = d.configurations;
-    set.demos.push_back(d);
-  }
-  LearnSettings ls;
-  ls.states = 5;
-  ls.shrinkage = 1e-3;
-  return learnTaskModel(set, ls);
-}
+using testing::landmarkTask;
 
 TEST(GuidingPath, LowersTheObjectiveItMinimisesFromTheMeansStart) {
   Rng rng(4);
@@ -91,6 +65,31 @@ TEST(GuidingPath, FollowsTheLandmark) {
   for (int s = 0; s < model.states(); ++s) shift += (gb.path()[s] - ga.path()[s]) / model.states();
   EXPECT_NEAR(shift[0], 1.0, 0.35);
   EXPECT_NEAR(shift[1], 0.5, 0.35);
+}
+
+TEST(GuidingPath, AMovedLandmarkGetsTheFullOptimisationNotAWarmStep) {
+  Rng rng(7);
+  const TaskModel model = landmarkTask(rng);
+  testing::FreePlane plane;
+  Landmarks a(2, 1), b(2, 1);
+  a << 4.0, 4.0;
+  b << 6.0, 5.5;
+  GuidingPathSettings settings;
+  settings.warm_iterations = 1;
+  GuidingPath moved(model, plane, settings), cold(model, plane, settings);
+  moved.optimise(a);
+  moved.optimise(a);
+  EXPECT_LE(moved.iterationsRun(), 1);  // same landmarks: a warm step
+  const double f_moved = moved.optimise(b);
+  EXPECT_GT(moved.iterationsRun(), 1);  // moved: up to max_iterations
+  const double f_cold = cold.optimise(b);
+  // Both reach the same optimum; one warm iteration from the old path would not.
+  EXPECT_NEAR(f_moved, f_cold, 1e-4 * (1.0 + f_cold));
+  GuidingPathSettings capped = settings;
+  capped.max_iterations = 1;
+  GuidingPath capped_guide(model, plane, capped);
+  capped_guide.optimise(a);
+  EXPECT_GT(capped_guide.optimise(b), f_cold + 1e-3);
 }
 
 }  // namespace

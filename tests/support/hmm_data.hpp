@@ -2,10 +2,12 @@
 // Synthetic demonstrations drawn from a known left-to-right HMM, for tests that need data with a
 // known answer.
 #include <Eigen/Cholesky>
+#include <cmath>
 #include <random>
 #include <vector>
 
 #include "core/demonstration.hpp"
+#include "core/task_model.hpp"
 
 namespace strm::testing {
 
@@ -46,6 +48,34 @@ inline core::DemoSet sampleDemos(const KnownHmm& hmm, int count, core::Rng& rng)
     set.demos.push_back(std::move(demo));
   }
   return set;
+}
+
+/// A 5-state task over x = [q ; q - a]: the configuration block pulls toward the demonstrated
+/// positions and the landmark block toward fixed offsets from the landmark.
+inline core::TaskModel landmarkTask(core::Rng& rng) {
+  core::DemoSet set;
+  set.robot = "plane";
+  set.dt = 0.1;
+  set.features = core::FeatureSpec{2, 2, true, {0}};
+  std::normal_distribution<double> noise(0.0, 0.05);
+  std::uniform_real_distribution<double> lm(3.0, 7.0);
+  for (int i = 0; i < 8; ++i) {
+    core::Demonstration d;
+    d.landmarks = core::Mat(2, 1);
+    d.landmarks << lm(rng), lm(rng);
+    d.configurations.resize(2, 50);
+    for (int t = 0; t < 50; ++t) {
+      const double u = t / 49.0;
+      d.configurations(0, t) = d.landmarks(0, 0) + 2.0 * std::cos(3.0 * u) + noise(rng);
+      d.configurations(1, t) = d.landmarks(1, 0) + 2.0 * std::sin(3.0 * u) + noise(rng);
+    }
+    d.points = d.configurations;
+    set.demos.push_back(d);
+  }
+  core::LearnSettings ls;
+  ls.states = 5;
+  ls.shrinkage = 1e-3;
+  return core::learnTaskModel(set, ls);
 }
 
 }  // namespace strm::testing
