@@ -46,6 +46,7 @@ Family baxterFamily() {
   // The 80 nearest keep 9/10 of seeds 0..9 (fixed clock) while halving the update period.
   f.planner.max_neighbors = 80;
   f.planner.max_vertices = 3000;
+  f.planner.guide_vertices = true;
   f.executor.time_cap = 90.0;
   f.default_seeds = bx::defaultSeeds(params);
   return f;

@@ -122,14 +122,21 @@ Spec parseSpec(const std::string& text, const std::string& where, const std::str
     const Json& p = j["params"];
     const std::string at = where + ": params";
     if (!p.is_object()) throw InputError(at + ": expected an object");
-    refuseUnknown(
-        p,
-        {"n0", "k", "eps", "states", "shrinkage", "gamma", "smoothness", "quadrature_points",
-         "deadline_ms", "clock", "fixed_period_ms", "time_cap_s", "max_cycles"},
-        at);
+    refuseUnknown(p,
+                  {"n0", "k", "eps", "states", "shrinkage", "gamma", "smoothness",
+                   "quadrature_points", "deadline_ms", "clock", "fixed_period_ms", "time_cap_s",
+                   "max_cycles", "max_neighbors", "guide_vertices"},
+                  at);
     if (p.contains("n0")) spec.planner.initial_samples = intAtLeast(p["n0"], at + ".n0", 1);
     if (p.contains("k")) spec.planner.samples_per_cycle = intAtLeast(p["k"], at + ".k", 0);
     if (p.contains("eps")) spec.planner.connection_radius = positive(p["eps"], at + ".eps");
+    if (p.contains("max_neighbors"))
+      spec.planner.max_neighbors = intAtLeast(p["max_neighbors"], at + ".max_neighbors", 0);
+    if (p.contains("guide_vertices")) {
+      if (!p["guide_vertices"].is_boolean())
+        throw InputError(at + ".guide_vertices: expected true or false");
+      spec.planner.guide_vertices = p["guide_vertices"].get<bool>();
+    }
     if (p.contains("states")) spec.learn.states = intAtLeast(p["states"], at + ".states", 2);
     if (p.contains("shrinkage")) spec.learn.shrinkage = positive(p["shrinkage"], at + ".shrinkage");
     if (p.contains("gamma")) spec.planner.biased.gamma = positive(p["gamma"], at + ".gamma");
@@ -194,6 +201,8 @@ std::string specToJson(const Spec& spec) {
   j["params"] = {{"n0", spec.planner.initial_samples},
                  {"k", spec.planner.samples_per_cycle},
                  {"eps", spec.planner.connection_radius},
+                 {"max_neighbors", spec.planner.max_neighbors},
+                 {"guide_vertices", spec.planner.guide_vertices},
                  {"states", spec.learn.states},
                  {"shrinkage", spec.learn.shrinkage},
                  {"gamma", spec.planner.biased.gamma},

@@ -21,7 +21,8 @@ namespace strm::experiments {
 ///   params         object   overrides of the family's defaults, all optional:
 ///       n0 (int >= 1), k (int >= 0), eps (> 0), states (int >= 2), shrinkage (> 0),
 ///       gamma (> 0), smoothness (>= 0), quadrature_points (1..32), deadline_ms (> 0),
-///       clock ("real" | "fixed"), fixed_period_ms (> 0), time_cap_s (> 0), max_cycles (int >= 1)
+///       clock ("real" | "fixed"), fixed_period_ms (> 0), time_cap_s (> 0), max_cycles (int >= 1),
+///       max_neighbors (int >= 0, 0 = every neighbour within eps), guide_vertices (bool)
 ///   sweep          object   optional {"n0": [int, ...]}: every variant x seed is run at each n0
 ///   output         string   run folder (default "results/runs/<name>")
 struct Spec {

@@ -4,6 +4,7 @@
 // (static dispatch on the expansion loop); search policy and view are chosen by name through
 // variants/search/registry.hpp, whose dispatch happens once per search.
 #include <chrono>
+#include <cmath>
 #include <memory>
 
 #include "core/planner.hpp"
@@ -41,6 +42,7 @@ class ComposedPlanner final : public core::ReplanningPlanner {
     graph_.setLandmarks(a);
     sampler_.update(a);
     expand(settings_.initial_samples, rng, true);
+    addGuideVertices();
     last_landmarks_ = a;
   }
 
@@ -54,9 +56,12 @@ class ComposedPlanner final : public core::ReplanningPlanner {
     const auto t0 = Clock::now();
     sampler_.update(a);
     expand(settings_.samples_per_cycle, rng, true);
-    if (last_landmarks_.size() > 0 && (last_landmarks_.rows() != a.rows() ||
-                                       last_landmarks_.cols() != a.cols() || last_landmarks_ != a))
+    if (last_landmarks_.size() > 0 &&
+        (last_landmarks_.rows() != a.rows() || last_landmarks_.cols() != a.cols() ||
+         last_landmarks_ != a)) {
       burst_left_ = settings_.move_samples;
+      addGuideVertices();
+    }
     last_landmarks_ = a;
     if (burst_left_ > 0) {
       const int n = std::min(burst_left_, settings_.move_samples_per_cycle);
@@ -164,6 +169,23 @@ class ComposedPlanner final : public core::ReplanningPlanner {
          (!capped || graph_.roadmap().vertexCount() < std::size_t(settings_.max_vertices));
          ++attempt)
       if (graph_.addVertex(sampler_.draw(rng))) ++added;
+  }
+
+  /// PlannerSettings::guide_vertices: the guiding path, densified to eps/2, into the roadmap.
+  void addGuideVertices() {
+    if constexpr (requires { sampler_.guidingPath().path(); }) {
+      if (!settings_.guide_vertices) return;
+      const std::vector<core::Vec>& path = sampler_.guidingPath().path();
+      const double spacing = 0.5 * settings_.connection_radius;
+      for (std::size_t s = 0; s < path.size(); ++s) {
+        graph_.addVertex(path[s]);
+        if (s + 1 == path.size()) break;
+        const core::Vec delta = path[s + 1] - path[s];
+        const int pieces = static_cast<int>(std::ceil(delta.norm() / spacing));
+        for (int i = 1; i < pieces; ++i)
+          graph_.addVertex(path[s] + delta * (static_cast<double>(i) / pieces));
+      }
+    }
   }
 
   /// argmin over roadmap vertices (the robot's temporary one included) of c_{S-1}(q_v).

@@ -45,7 +45,14 @@ struct PlannerSettings {
   /// Uniform samples added (move_samples_per_cycle per cycle, not capped by max_vertices) after a
   /// cycle in which the best final vertex was unreachable.
   int explore_samples = 300;
-  int max_vertices = 20000;       ///< expansion stops at this roadmap size (bounds cycle time)
+  int max_vertices = 20000;  ///< expansion stops at this roadmap size (bounds cycle time)
+  /// With a guiding path (biased sampling): when the sensed landmarks change (and at the start),
+  /// the guiding path itself joins the roadmap, its states' points and points between them at
+  /// most eps/2 apart, the valid ones as vertices (not limited by max_vertices). Our addition: the
+  /// path is the biased mixture's modes, the cheapest configurations the task model knows for
+  /// these landmarks, and a few thousand random draws around it in 7-D rarely land as close to
+  /// the narrow parts of a task (the dump of the powder, Baxter) as the path itself.
+  bool guide_vertices = false;
   BiasedSamplingSettings biased;  ///< gamma and the guiding-path optimiser
 };
 

@@ -23,6 +23,9 @@ void addTrialFlags(Args& args) {
       .option("eps", "R", "connection radius, configuration units (default: the family's)")
       .option("max-neighbors", "N",
               "connect a new vertex to at most its N nearest within eps (0: all)")
+      .option("guide-vertices", "on|off",
+              "add the guiding path to the roadmap when the landmarks move (default: the "
+              "family's; PlannerSettings::guide_vertices)")
       .option("states", "S", "task model states (default: the family's)")
       .option("gamma", "G", "biased sampling covariance scale (default: the family's)")
       .option("clock", "real|fixed", "simulated time per cycle: measured wall time, or fixed",
@@ -64,6 +67,12 @@ void prepareTrial(const Args& args, PreparedTrial& out) {
   if (args.given("k")) s.planner.samples_per_cycle = positiveInt("k", 0);
   if (args.given("eps")) s.planner.connection_radius = positive("eps");
   if (args.given("max-neighbors")) s.planner.max_neighbors = positiveInt("max-neighbors", 0);
+  if (args.given("guide-vertices")) {
+    const std::string g = args.str("guide-vertices");
+    if (g != "on" && g != "off")
+      throw InputError("strm: --guide-vertices must be on or off, got '" + g + "'");
+    s.planner.guide_vertices = g == "on";
+  }
   if (args.given("states")) learn.states = positiveInt("states", 2);
   if (args.given("gamma")) s.planner.biased.gamma = positive("gamma");
   const std::string clock = args.str("clock");

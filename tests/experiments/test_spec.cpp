@@ -11,7 +11,8 @@ namespace {
 
 const char* kValid = R"({"scenario": "nav2d", "seeds": [1, 2], "variants": ["full",
   {"name": "mine", "search": "biastar", "view": "tensor"}],
-  "params": {"n0": 300, "clock": "fixed", "deadline_ms": 200}, "sweep": {"n0": [100, 200]}})";
+  "params": {"n0": 300, "clock": "fixed", "deadline_ms": 200, "max_neighbors": 12,
+             "guide_vertices": true}, "sweep": {"n0": [100, 200]}})";
 
 TEST(Spec, ParsesAValidSpecAndAppliesOverridesOnTheFamilyDefaults) {
   const Spec s = parseSpec(kValid, "spec.json", "spec");
@@ -22,6 +23,12 @@ TEST(Spec, ParsesAValidSpecAndAppliesOverridesOnTheFamilyDefaults) {
   EXPECT_EQ(s.variants[1].view, "tensor");
   EXPECT_EQ(s.variants[1].sampling, "biased");  // unspecified axes come from "full"
   EXPECT_EQ(s.planner.initial_samples, 300);
+  EXPECT_EQ(s.planner.max_neighbors, 12);
+  EXPECT_TRUE(s.planner.guide_vertices);  // nav2d's default is off
+  // The resolved spec (meta.json) carries both, and reads back the same.
+  const Spec again = parseSpec(s.source_json, "meta.json", "spec");
+  EXPECT_EQ(again.planner.max_neighbors, 12);
+  EXPECT_TRUE(again.planner.guide_vertices);
   EXPECT_EQ(s.executor.clock, core::ClockKind::fixed);
   EXPECT_DOUBLE_EQ(s.executor.deadline, 0.2);
   EXPECT_EQ(s.n0_sweep, (std::vector<int>{100, 200}));
@@ -48,6 +55,11 @@ TEST(Spec, RefusesBadSpecsWithAMessageNamingTheField) {
        "params.eps"},
       {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"], "params": {"clock": "slow"}})",
        "params.clock"},
+      {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"],
+          "params": {"guide_vertices": 1}})",
+       "params.guide_vertices"},
+      {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"], "params": {"max_neighbors": -1}})",
+       "params.max_neighbors"},
       {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"], "params": {"speed": 2}})",
        "unknown field 'speed'"},
       {R"({"scenario": "nav2d", "seeds": [1], "variants": [{"name": "x", "search": "bfs"}]})",

@@ -1,0 +1,110 @@
+// The composed planner's expansion: the guiding path joining the roadmap (guide_vertices).
+#include "variants/planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tests/support/free_plane.hpp"
+#include "tests/support/hmm_data.hpp"
+#include "variants/sampling/biased.hpp"
+
+namespace strm::variants {
+namespace {
+
+using Planner = ComposedPlanner<BiasedSampler>;
+
+std::unique_ptr<Planner> makeBiased(const core::TaskModel& model, const core::Environment& env,
+                                    bool guide_vertices) {
+  PlannerSettings settings;
+  settings.initial_samples = 30;
+  settings.samples_per_cycle = 0;
+  settings.connection_radius = 1.0;
+  settings.guide_vertices = guide_vertices;
+  VariantSpec spec;
+  spec.name = "test";
+  return std::make_unique<Planner>(spec, model, env, nullptr, settings,
+                                   BiasedSampler(model, env, settings.biased));
+}
+
+/// Distance from q to the nearest roadmap vertex.
+double nearestVertex(const Planner& planner, const core::Vec& q) {
+  double best = std::numeric_limits<double>::infinity();
+  const core::Roadmap& rm = planner.graph().roadmap();
+  for (std::size_t v = 0; v < rm.vertexCount(); ++v)
+    best = std::min(best, (rm.configuration(static_cast<core::VertexId>(v)) - q).norm());
+  return best;
+}
+
+/// Every point of the guiding path, and every point along it, is within eps/4 of a vertex:
+/// the path's points are vertices, and the points between them are at most eps/2 apart.
+void expectGuideInRoadmap(const Planner& planner, double eps) {
+  const std::vector<core::Vec>& path = planner.sampler().guidingPath().path();
+  for (std::size_t s = 0; s < path.size(); ++s) {
+    EXPECT_LT(nearestVertex(planner, path[s]), 1e-12) << "state " << s;
+    if (s + 1 < path.size())
+      for (double u : {0.1, 0.25, 0.5, 0.75, 0.9}) {
+        const core::Vec q = path[s] + u * (path[s + 1] - path[s]);
+        EXPECT_LE(nearestVertex(planner, q), 0.25 * eps + 1e-12) << "state " << s << " u " << u;
+      }
+  }
+}
+
+TEST(GuideVertices, TheGuidingPathJoinsTheRoadmapAtTheStartAndWhenTheLandmarksMove) {
+  core::Rng data(3);
+  const core::TaskModel model = testing::landmarkTask(data);
+  testing::FreePlane plane;
+  auto planner = makeBiased(model, plane, true);
+  core::Landmarks a(2, 1), b(2, 1);
+  a << 4.0, 4.0;
+  b << 6.0, 5.0;
+  core::Rng rng(1);
+  planner->initialize(core::Vec::Constant(2, 5.0), a, rng);
+  expectGuideInRoadmap(*planner, 1.0);
+  const std::size_t before = planner->graph().roadmap().vertexCount();
+  core::CycleStats stats;
+  planner->replan(core::Vec::Constant(2, 5.0), 0, a, rng, stats);
+  // Same landmarks: nothing is added (K = 0 and no burst).
+  EXPECT_EQ(planner->graph().roadmap().vertexCount(), before);
+  planner->replan(core::Vec::Constant(2, 5.0), 0, b, rng, stats);
+  expectGuideInRoadmap(*planner, 1.0);  // the new path, for b
+  EXPECT_GT(planner->graph().roadmap().vertexCount(), before);
+}
+
+TEST(GuideVertices, OffByDefaultTheRoadmapHasOnlyItsSamples) {
+  core::Rng data(3);
+  const core::TaskModel model = testing::landmarkTask(data);
+  testing::FreePlane plane;
+  auto planner = makeBiased(model, plane, false);
+  core::Landmarks a(2, 1);
+  a << 4.0, 4.0;
+  core::Rng rng(1);
+  planner->initialize(core::Vec::Constant(2, 5.0), a, rng);
+  EXPECT_EQ(planner->graph().roadmap().vertexCount(), 30u);
+  const std::vector<core::Vec>& path = planner->sampler().guidingPath().path();
+  int on_path = 0;
+  for (const core::Vec& q : path) on_path += nearestVertex(*planner, q) < 1e-12;
+  EXPECT_EQ(on_path, 0);
+}
+
+TEST(GuideVertices, InvalidPointsOfThePathAreLeftOut) {
+  core::Rng data(3);
+  const core::TaskModel model = testing::landmarkTask(data);
+  core::Landmarks a(2, 1);
+  a << 4.0, 4.0;
+  // Where the path goes without obstacles; then a disc over its middle state.
+  testing::FreePlane free_plane;
+  auto probe = makeBiased(model, free_plane, true);
+  core::Rng rng(1);
+  probe->initialize(core::Vec::Constant(2, 5.0), a, rng);
+  const core::Vec middle = probe->sampler().guidingPath().path()[2];
+  testing::FreePlane blocked(10.0, 1.0, {{middle, 0.5}});
+  auto planner = makeBiased(model, blocked, true);
+  core::Rng rng2(1);
+  planner->initialize(core::Vec::Constant(2, 5.0), a, rng2);
+  const core::Roadmap& rm = planner->graph().roadmap();
+  for (std::size_t v = 0; v < rm.vertexCount(); ++v)
+    EXPECT_TRUE(blocked.isStateValid(rm.configuration(static_cast<core::VertexId>(v))));
+  EXPECT_GT(nearestVertex(*planner, middle), 0.5 - 1e-12);
+}
+
+}  // namespace
+}  // namespace strm::variants
