@@ -8,7 +8,6 @@
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
-#include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/prm/LazyPRMstar.h>
@@ -41,14 +40,23 @@ void validatePlanner(const std::string& name) {
   throw core::InputError("strm baseline: unknown planner '" + name + "' (known: " + known + ")");
 }
 
+double goalRadius(const BaselineSettings& settings, const core::Environment& env) {
+  return settings.goal_radius > 0.0 ? settings.goal_radius
+                                    : 1e-3 * (env.upperBounds() - env.lowerBounds()).norm();
+}
+
 double defaultTimeWeight(const core::TaskModel& model) { return 1.0 / model.spatialWeight(0); }
 
 PathCheck checkPath(const TimedCost& cost, const std::vector<TimedPoint>& path,
-                    const TimedPoint& start, const TimedPoint& goal, double time_weight,
-                    double tolerance) {
+                    const TimedPoint& start, const TimedPoint& goal, double goal_radius,
+                    double time_weight, double tolerance) {
   PathCheck out;
   const auto dist = [&](const TimedPoint& a, const TimedPoint& b) {
     return (a.q - b.q).norm() + time_weight * std::abs(a.tau - b.tau);
+  };
+  const auto goal_dist = [&](const TimedPoint& a) {
+    return std::max(0.0, (a.q - goal.q).norm() - goal_radius) +
+           time_weight * std::abs(a.tau - goal.tau);
   };
   if (path.size() < 2) {
     out.reason = "fewer than two states";
@@ -58,7 +66,7 @@ PathCheck checkPath(const TimedCost& cost, const std::vector<TimedPoint>& path,
     out.reason = "does not start at the start state";
     return out;
   }
-  if (dist(path.back(), goal) > tolerance) {
+  if (goal_dist(path.back()) > tolerance) {
     out.reason = "does not end at the goal";
     return out;
   }
@@ -129,14 +137,14 @@ BaselineRun runOmplBaseline(const std::string& planner_name, const BaselineQuery
 
   const ob::SpaceInformationPtr si = makeTimeSpace(cost, weight);
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  ob::ScopedState<> s0(si), g0(si);
+  ob::ScopedState<> s0(si);
   fromTimedPoint(start, s0.get());
-  fromTimedPoint(goal, g0.get());
   pdef->addStartState(s0);
-  auto goal_state = std::make_shared<ob::GoalState>(si);
-  goal_state->setState(g0);
-  goal_state->setThreshold(settings.goal_tolerance);
-  pdef->setGoal(goal_state);
+  const double radius = goalRadius(settings, *query.env);
+  auto goal_region =
+      std::make_shared<TimedGoalRegion>(si, query.goal, cost->states(), radius, weight);
+  goal_region->setThreshold(settings.goal_tolerance);
+  pdef->setGoal(goal_region);
   if (planner_name == "trrt")
     pdef->setOptimizationObjective(std::make_shared<LearnedMechanicalWorkObjective>(si, cost));
   else
@@ -167,7 +175,7 @@ BaselineRun runOmplBaseline(const std::string& planner_name, const BaselineQuery
         if (geo == nullptr) continue;
         const std::vector<TimedPoint> path = timedPath(*geo, dim);
         const PathCheck check =
-            checkPath(*cost, path, start, goal, weight, settings.goal_tolerance);
+            checkPath(*cost, path, start, goal, radius, weight, settings.goal_tolerance);
         if (sol.approximate_ && !check.valid) continue;  // an unfinished tree, not a claim
         if (!sol.approximate_)
           state.symmetric_cost = std::min(state.symmetric_cost, symmetricPathCost(*cost, path));

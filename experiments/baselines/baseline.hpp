@@ -24,9 +24,12 @@ void validatePlanner(const std::string& name);
 struct BaselineSettings {
   double budget_s = 10.0;        ///< wall-clock planning time per run, s; > 0
   double time_weight = 0.0;      ///< distance weight of |d tau|; 0: 1 / w_0 (one step's length)
-  double goal_tolerance = 1e-6;  ///< goal reached within this OMPL distance of (q_goal, S-1)
-  double min_slice_s = 0.005;    ///< the planner is polled after slices of 10% of the elapsed
-  double max_slice_s = 0.25;     ///< time, clamped to [min_slice_s, max_slice_s]
+  double goal_tolerance = 1e-6;  ///< goal reached within this distance of the goal region
+  /// Radius of the goal ball around q_goal at step S-1, configuration units; 0: 1e-3 x the
+  /// diagonal of the configuration bounds (TimedGoalRegion).
+  double goal_radius = 0.0;
+  double min_slice_s = 0.005;  ///< the planner is polled after slices of 10% of the elapsed
+  double max_slice_s = 0.25;   ///< time, clamped to [min_slice_s, max_slice_s]
 };
 
 /// The query: from (start, tau = 0) to (goal, tau = S-1), landmarks fixed.
@@ -65,11 +68,14 @@ struct PathCheck {
   std::string reason;                                     ///< empty when valid
   double cost = std::numeric_limits<double>::infinity();  ///< TimedCost::pathCost when valid
 };
-/// Valid: starts at `start`, ends within `tolerance` (|dq| + time_weight |d tau|) of `goal`, every
-/// motion passes TimedCost::isMotionValid (so tau never decreases).
+/// Valid: starts at `start`, ends within `tolerance` of the goal region (max(0, |q - goal.q| -
+/// goal_radius) + time_weight |tau - goal.tau|), every motion passes TimedCost::isMotionValid (so
+/// tau never decreases).
 PathCheck checkPath(const TimedCost& cost, const std::vector<TimedPoint>& path,
-                    const TimedPoint& start, const TimedPoint& goal, double time_weight,
-                    double tolerance);
+                    const TimedPoint& start, const TimedPoint& goal, double goal_radius,
+                    double time_weight, double tolerance);
+/// settings.goal_radius, or its default for the environment.
+double goalRadius(const BaselineSettings& settings, const core::Environment& env);
 
 /// The default time weight of a model: 1 / w_0, the configuration length of one state's motion.
 double defaultTimeWeight(const core::TaskModel& model);

@@ -175,6 +175,31 @@ bool TimeMonotoneMotionValidator::checkMotion(const ob::State* s1, const ob::Sta
   return false;
 }
 
+TimedGoalRegion::TimedGoalRegion(const ob::SpaceInformationPtr& si, core::Vec q_goal, int states,
+                                 double radius, double time_weight, unsigned int max_samples)
+    : ob::GoalSampleableRegion(si),
+      q_goal_(std::move(q_goal)),
+      tau_goal_(static_cast<double>(states - 1)),
+      radius_(radius),
+      time_weight_(time_weight),
+      max_samples_(max_samples) {}
+
+double TimedGoalRegion::distanceGoal(const ob::State* st) const {
+  const TimedPoint p = toTimedPoint(st, static_cast<int>(q_goal_.size()));
+  return std::max(0.0, (p.q - q_goal_).norm() - radius_) +
+         time_weight_ * std::abs(p.tau - tau_goal_);
+}
+
+void TimedGoalRegion::sampleGoal(ob::State* st) const {
+  std::vector<double> offset(q_goal_.size());
+  rng_.uniformInBall(radius_, offset);
+  TimedPoint p{q_goal_, tau_goal_};
+  for (std::size_t i = 0; i < offset.size(); ++i) p.q[static_cast<int>(i)] += offset[i];
+  fromTimedPoint(p, st);
+}
+
+unsigned int TimedGoalRegion::maxSampleCount() const { return max_samples_; }
+
 LearnedCostObjective::LearnedCostObjective(const ob::SpaceInformationPtr& si,
                                            std::shared_ptr<const TimedCost> cost,
                                            BackwardMotion backward)

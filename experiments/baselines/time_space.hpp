@@ -23,7 +23,9 @@
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/objectives/MechanicalWorkOptimizationObjective.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include "core/edge_cost.hpp"
 #include "core/environment.hpp"
@@ -118,6 +120,29 @@ enum class BackwardMotion {
   /// valid: an undirected roadmap (PRM*, LazyPRM*) stores one weight per edge and would otherwise
   /// store +inf for every edge it happened to insert from the later end
   forward_cost,
+};
+
+/// The goal: the final step near a goal configuration, {(q, S-1) : |q - q_goal| <= radius}.
+/// distanceGoal = max(0, |q - q_goal| - radius) + time_weight |tau - (S-1)|; sampling draws q
+/// uniformly in the ball (valid samples only are used by the planners) at tau = S-1, and offers
+/// planners `max_samples` goal states (BIT* in OMPL 1.5 pulls goal states until none are left,
+/// so the count must be finite). A region rather than one state because OMPL 1.5's PRM connects a
+/// new milestone only by motions *from* its older neighbours: a goal state inserted at the start,
+/// at the latest time S-1, would never gain an edge, whereas every later goal sample can be reached
+/// from older milestones.
+class TimedGoalRegion : public ompl::base::GoalSampleableRegion {
+ public:
+  TimedGoalRegion(const ompl::base::SpaceInformationPtr& si, core::Vec q_goal, int states,
+                  double radius, double time_weight, unsigned int max_samples = 100);
+  double distanceGoal(const ompl::base::State* st) const override;
+  void sampleGoal(ompl::base::State* st) const override;
+  unsigned int maxSampleCount() const override;
+
+ private:
+  core::Vec q_goal_;
+  double tau_goal_, radius_, time_weight_;
+  unsigned int max_samples_;
+  mutable ompl::RNG rng_;  ///< OMPL's sampleGoal is const; one planner thread samples goals
 };
 
 /// The learned cost as an OMPL objective: motionCost = TimedCost::motionCost (asymmetric),

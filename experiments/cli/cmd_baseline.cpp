@@ -35,7 +35,8 @@ int cmdBaseline(int argc, char** argv) {
       "with strm's planner (roadmap build + first search, as `strm run` does) and with OMPL\n"
       "1.5 planners in the time-augmented space (configuration x task time tau in [0, S-1],\n"
       "tau never decreasing) on the same learned cost (experiments/baselines/time_space.hpp).\n"
-      "The OMPL goal is (q*, S-1), q* = the last configuration of strm's plan. Each OMPL\n"
+      "The OMPL goal is step S-1 within --goal-radius of q*, the last configuration of strm's\n"
+      "plan. Each OMPL\n"
       "planner runs for --budget seconds per seed and is polled in slices; every poll is a\n"
       "CSV row planner,scenario,seed,time_s,best_cost,solved,symmetric_cost,rejected_paths\n"
       "(strm: one row). Paths are checked independently (start, goal, every motion valid and\n"
@@ -50,6 +51,8 @@ int cmdBaseline(int argc, char** argv) {
       .option("max-slice", "S", "longest polling slice, s (slices are 10% of the elapsed time)",
               "0.25")
       .option("time-weight", "W", "distance weight of |d tau| (default: 1 / w_0 of the model)")
+      .option("goal-radius", "R",
+              "goal ball around q* at step S-1 (default: 1e-3 x the bounds' diagonal)")
       .option("ompl-seed", "N", "OMPL's global random seed (ompl::RNG::setSeed)", "1")
       .option("out", "FILE", "write the CSV here (default: only the summary is printed)")
       .flag("append", "append rows to --out without a header (combine scenarios in one file)");
@@ -67,6 +70,11 @@ int cmdBaseline(int argc, char** argv) {
   settings.max_slice_s = args.number("max-slice");
   if (!(settings.max_slice_s >= settings.min_slice_s))
     throw core::InputError("strm baseline: --max-slice must be at least 0.005 s");
+  if (args.given("goal-radius")) {
+    settings.goal_radius = args.number("goal-radius");
+    if (!(settings.goal_radius > 0.0))
+      throw core::InputError("strm baseline: --goal-radius must be positive");
+  }
   if (args.given("time-weight")) {
     settings.time_weight = args.number("time-weight");
     if (!(settings.time_weight > 0.0))

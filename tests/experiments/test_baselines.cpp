@@ -218,8 +218,11 @@ TEST_F(Nav2dBaseline, EveryPlannerReturnsACheckedForwardInTimePathOrNone) {
     for (std::size_t i = 1; i < run.best_path.size(); ++i)
       EXPECT_GE(run.best_path[i].tau, run.best_path[i - 1].tau);
     EXPECT_EQ(run.best_path.front().tau, 0.0);
-    const PathCheck check = checkPath(cost, run.best_path, {query.start, 0.0},
-                                      {query.goal, cost.states() - 1.0}, weight, 1e-6);
+    const PathCheck check =
+        checkPath(cost, run.best_path, {query.start, 0.0}, {query.goal, cost.states() - 1.0},
+                  goalRadius(settings, env()), weight, 1e-6);
+    EXPECT_LE((run.best_path.back().q - query.goal).norm(), goalRadius(settings, env()) + 1e-6);
+    EXPECT_NEAR(run.best_path.back().tau, cost.states() - 1.0, 1e-6);
     EXPECT_TRUE(check.valid) << check.reason;
     EXPECT_TRUE(relClose(check.cost, last.best_cost, 1e-12));
     EXPECT_LE(last.symmetric_cost, last.best_cost);
