@@ -1,0 +1,173 @@
+#!/usr/bin/python3
+"""Cost reached against wall time: OMPL baselines beside strm's planner (`strm baseline`).
+
+usage: /usr/bin/python3 analysis/plot_baselines.py CSV [CSV ...] [--out DIR]
+
+Reads the CSV(s) `strm baseline --out` writes (results/baselines/README.md documents the
+columns) and writes to DIR (default: the first CSV's folder):
+  baselines.{png,svg}  one panel per scenario: each planner's best learned cost so far divided by
+                       strm's plan cost on the same seed, against wall time (log-log); thin lines
+                       one per seed, thick line the median over seeds (drawn where every seed
+                       has a solution); strm's plans are the markers at ratio 1
+  summary.md           per scenario and planner: seeds solved, time to the first valid solution,
+                       cost at the budget (median over seeds, and as a ratio to strm's), paths
+                       rejected by the independent check
+Exit code 2 (and a one-line message) if a file is missing or lacks a column.
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+
+COLUMNS = ["planner", "scenario", "seed", "time_s", "best_cost", "solved", "symmetric_cost",
+           "rejected_paths"]
+#: Okabe–Ito colours, one per planner, the same in every panel.
+COLOURS = {"strm": "#000000", "prmstar": "#E69F00", "lazyprmstar": "#56B4E9",
+           "bitstar": "#009E73", "rrtstar": "#0072B2", "trrt": "#D55E00"}
+LABELS = {"strm": "strm (roadmap + search)", "prmstar": "PRM*", "lazyprmstar": "LazyPRM*",
+          "bitstar": "BIT*", "rrtstar": "RRT*", "trrt": "T-RRT"}
+
+
+def order(planner: str) -> int:
+    return list(COLOURS).index(planner) if planner in COLOURS else len(COLOURS)
+
+
+def load(paths: list[Path]) -> pd.DataFrame:
+    frames = []
+    for p in paths:
+        if not p.is_file():
+            raise SystemExit(f"plot_baselines: no such file {p}")
+        df = pd.read_csv(p)
+        missing = [c for c in COLUMNS if c not in df.columns]
+        if missing:
+            raise SystemExit(f"plot_baselines: {p} lacks column(s) {', '.join(missing)}")
+        frames.append(df)
+    df = pd.concat(frames, ignore_index=True)
+    for c in ("time_s", "best_cost", "symmetric_cost"):
+        df[c] = pd.to_numeric(df[c].replace({"inf": math.inf}), errors="coerce")
+    return df
+
+
+def ratio_curves(df: pd.DataFrame, strm: pd.Series):
+    """{planner: {seed: (times, ratios)}} with the last sample carried to the budget."""
+    out: dict[str, dict[int, tuple[np.ndarray, np.ndarray]]] = {}
+    for (planner, seed), g in df[df.planner != "strm"].groupby(["planner", "seed"]):
+        if seed not in strm.index or not math.isfinite(strm[seed]):
+            continue
+        g = g.sort_values("time_s")
+        out.setdefault(planner, {})[seed] = (g.time_s.to_numpy(), g.best_cost.to_numpy() / strm[seed])
+    return out
+
+
+def step_value(times: np.ndarray, values: np.ndarray, t: float) -> float:
+    i = np.searchsorted(times, t, side="right") - 1
+    return values[i] if i >= 0 else math.inf
+
+
+def plot(df: pd.DataFrame, out: Path) -> None:
+    scenarios = list(dict.fromkeys(df.scenario))
+    fig, axes = plt.subplots(1, len(scenarios), figsize=(6.2 * len(scenarios), 4.6), squeeze=False)
+    for ax, scenario in zip(axes[0], scenarios):
+        d = df[df.scenario == scenario]
+        strm_rows = d[d.planner == "strm"].set_index("seed")
+        strm_cost = strm_rows.best_cost
+        curves = ratio_curves(d, strm_cost)
+        budget = d[d.planner != "strm"].time_s.max()
+        for planner, seeds in sorted(curves.items(), key=lambda kv: order(kv[0])):
+            colour = COLOURS.get(planner, "#999999")
+            for times, ratios in seeds.values():
+                t = np.append(times, budget)
+                r = np.append(ratios, ratios[-1])
+                ax.step(t, r, where="post", color=colour, lw=0.7, alpha=0.35)
+            grid = np.geomspace(max(1e-3, d.time_s[d.time_s > 0].min()), budget, 200)
+            med = []
+            for t in grid:
+                vals = [step_value(times, ratios, t) for times, ratios in seeds.values()]
+                med.append(np.median(vals) if all(math.isfinite(v) for v in vals) else np.nan)
+            solved = sum(math.isfinite(r[-1]) for _, r in seeds.values())
+            ax.plot(grid, med, color=colour, lw=2.2,
+                    label=f"{LABELS.get(planner, planner)} ({solved}/{len(seeds)} solved)")
+        ok = strm_rows[strm_rows.solved == 1]
+        ax.scatter(ok.time_s, np.ones(len(ok)), marker="*", s=140, color=COLOURS["strm"],
+                   zorder=5, label=f"{LABELS['strm']} ({len(ok)}/{len(strm_rows)} solved)")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.axhline(1.0, color="#000000", lw=0.6, ls=":")
+        ax.set_xlabel("wall time, s (log)")
+        ax.set_ylabel("best learned cost / strm's plan cost (log)")
+        seeds = sorted(d.seed.unique())
+        ax.set_title(f"{scenario}: initial query, seeds {', '.join(map(str, seeds))}")
+        ax.grid(True, which="both", lw=0.3, alpha=0.5)
+        ax.legend(fontsize=8, loc="best")
+    fig.tight_layout()
+    for ext in ("png", "svg"):
+        fig.savefig(out / f"baselines.{ext}", dpi=130)
+    plt.close(fig)
+
+
+def fmt(v: float, digits: int = 3) -> str:
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return "—"
+    return f"{v:.{digits}g}"
+
+
+def summary(df: pd.DataFrame) -> str:
+    lines = ["| scenario | planner | solved | first solution, s (median) | cost at budget (median) "
+             "| cost / strm (median) | rejected paths (total) |",
+             "|---|---|---|---|---|---|---|"]
+    for scenario in dict.fromkeys(df.scenario):
+        d = df[df.scenario == scenario]
+        strm = d[d.planner == "strm"].set_index("seed").best_cost
+        for planner in sorted(dict.fromkeys(d.planner), key=order):
+            g = d[d.planner == planner]
+            firsts, finals, ratios, rejected, n, solved = [], [], [], 0, 0, 0
+            for seed, s in g.groupby("seed"):
+                s = s.sort_values("time_s")
+                n += 1
+                ok = s[s.solved == 1]
+                final = s.best_cost.iloc[-1]
+                rejected += int(s.rejected_paths.iloc[-1])
+                if len(ok):
+                    solved += 1
+                    firsts.append(ok.time_s.iloc[0])
+                    finals.append(final)
+                    if seed in strm.index and math.isfinite(strm[seed]):
+                        ratios.append(final / strm[seed])
+            med = lambda v: float(np.median(v)) if v else math.inf  # noqa: E731
+            lines.append(f"| {scenario} | {LABELS.get(planner, planner)} | {solved}/{n} | "
+                         f"{fmt(med(firsts))} | {fmt(med(finals), 5)} | {fmt(med(ratios))} | "
+                         f"{rejected} |")
+    return "\n".join(lines) + "\n"
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("csv", nargs="+", type=Path)
+    ap.add_argument("--out", type=Path)
+    a = ap.parse_args()
+    try:
+        df = load(a.csv)
+    except SystemExit as e:
+        print(e, file=sys.stderr)
+        return 2
+    out = a.out or a.csv[0].parent
+    out.mkdir(parents=True, exist_ok=True)
+    plot(df, out)
+    table = summary(df)
+    (out / "summary.md").write_text(table)
+    print(table, end="")
+    print(f"wrote {out / 'baselines.png'}, {out / 'baselines.svg'}, {out / 'summary.md'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
