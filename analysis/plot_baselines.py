@@ -9,9 +9,9 @@ columns) and writes to DIR (default: the first CSV's folder):
                        strm's plan cost on the same seed, against wall time (log-log); thin lines
                        one per seed, thick line the median over seeds (drawn where every seed
                        has a solution); strm's plans are the markers at ratio 1
-  summary.md           per scenario and planner: seeds solved, time to the first valid solution,
-                       cost at the budget (median over seeds, and as a ratio to strm's), paths
-                       rejected by the independent check
+  summary.md           per scenario and planner: seeds solved, time to the first valid solution
+                       and cost at the budget (medians over the seeds solved; the cost also as a
+                       ratio to strm's on the same seed), paths rejected by the independent check
 Exit code 2 (and a one-line message) if a file is missing or lacks a column.
 """
 from __future__ import annotations
@@ -31,7 +31,7 @@ import pandas as pd  # noqa: E402
 COLUMNS = ["planner", "scenario", "seed", "time_s", "best_cost", "solved", "symmetric_cost",
            "rejected_paths"]
 #: Okabe–Ito colours, one per planner, the same in every panel.
-COLOURS = {"strm": "#000000", "prmstar": "#E69F00", "lazyprmstar": "#56B4E9",
+COLOURS = {"strm": "#000000", "prmstar": "#CC79A7", "lazyprmstar": "#56B4E9",
            "bitstar": "#009E73", "rrtstar": "#0072B2", "trrt": "#D55E00"}
 LABELS = {"strm": "strm (roadmap + search)", "prmstar": "PRM*", "lazyprmstar": "LazyPRM*",
           "bitstar": "BIT*", "rrtstar": "RRT*", "trrt": "T-RRT"}
