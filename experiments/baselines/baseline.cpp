@@ -202,36 +202,51 @@ BaselineRun runOmplBaseline(const std::string& planner_name, const BaselineQuery
   return run;
 }
 
-StrmPlan runStrmInitialPlan(const core::Scenario& scenario, const core::TaskModel& model,
-                            const variants::VariantSpec& variant,
-                            const variants::PlannerSettings& settings, long seed) {
+std::vector<StrmPlan> runStrmPlans(const core::Scenario& scenario, const core::TaskModel& model,
+                                   const variants::VariantSpec& variant,
+                                   const variants::PlannerSettings& settings, long seed,
+                                   double budget_s) {
   using Clock = std::chrono::steady_clock;
+  const auto seconds = [](Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+  };
   variants::PlannerSettings ps = settings;
   std::unique_ptr<core::ReplanningPlanner> planner =
       variants::makePlanner(variant, model, scenario.environment(), ps);
-  // The trial's generator (experiments/trial.cpp), so the plan is the trial's first plan.
+  // The trial's generator (experiments/trial.cpp), so the first plan is the trial's first plan.
   core::Rng rng(static_cast<std::uint64_t>(seed) * 0x9E3779B97F4A7C15ull + 0x5EEDull);
   const core::Vec q0 = scenario.start();
   const core::Landmarks a = scenario.landmarks();
-  StrmPlan out;
+  const TimedCost cost(scenario.environment(), model, a, settings.quadrature_points);
   const auto t0 = Clock::now();
   planner->initialize(q0, a, rng);
-  const auto t1 = Clock::now();
-  core::CycleStats stats;
-  const core::Plan plan = planner->replan(q0, 0, a, rng, stats);
-  const auto t2 = Clock::now();
-  out.initialize_s = std::chrono::duration<double>(t1 - t0).count();
-  out.search_s = std::chrono::duration<double>(t2 - t1).count();
-  out.roadmap_vertices = static_cast<std::size_t>(stats.roadmap_vertices);
-  out.found = plan.found;
-  out.cost = plan.cost;
-  for (std::size_t i = 0; i < plan.q.size(); ++i)
-    out.path.push_back(TimedPoint{plan.q[i], static_cast<double>(plan.step[i])});
-  if (plan.found) {
-    const TimedCost cost(scenario.environment(), model, a, settings.quadrature_points);
-    out.objective_cost = cost.pathCost(out.path);
-  }
+  const double initialize_s = seconds(t0, Clock::now());
+  std::vector<StrmPlan> out;
+  double elapsed = initialize_s;
+  do {
+    const auto t1 = Clock::now();
+    core::CycleStats stats;
+    const core::Plan plan = planner->replan(q0, 0, a, rng, stats);
+    StrmPlan p;
+    p.search_s = seconds(t1, Clock::now());
+    elapsed += p.search_s;
+    p.time_s = elapsed;
+    p.initialize_s = initialize_s;
+    p.roadmap_vertices = static_cast<std::size_t>(stats.roadmap_vertices);
+    p.found = plan.found;
+    p.cost = plan.cost;
+    for (std::size_t i = 0; i < plan.q.size(); ++i)
+      p.path.push_back(TimedPoint{plan.q[i], static_cast<double>(plan.step[i])});
+    if (plan.found) p.objective_cost = cost.pathCost(p.path);
+    out.push_back(std::move(p));
+  } while (elapsed < budget_s);
   return out;
+}
+
+StrmPlan runStrmInitialPlan(const core::Scenario& scenario, const core::TaskModel& model,
+                            const variants::VariantSpec& variant,
+                            const variants::PlannerSettings& settings, long seed) {
+  return runStrmPlans(scenario, model, variant, settings, seed, 0.0).front();
 }
 
 std::string baselineHeader() {
@@ -247,10 +262,21 @@ std::string baselineRows(const BaselineRun& run, const std::string& scenario, lo
   return out;
 }
 
-std::string strmRow(const StrmPlan& plan, const std::string& scenario, long seed) {
-  return "strm," + scenario + "," + std::to_string(seed) + "," +
-         csvNumber(plan.initialize_s + plan.search_s) + "," + csvNumber(plan.objective_cost) + "," +
-         (plan.found ? "1" : "0") + "," + csvNumber(plan.cost) + ",0\n";
+std::string strmRows(const std::vector<StrmPlan>& plans, const std::string& scenario, long seed,
+                     double goal_radius) {
+  std::string out;
+  if (plans.empty()) return out;
+  const bool have_goal = plans.front().found;
+  const core::Vec goal = have_goal ? plans.front().path.back().q : core::Vec();
+  double best = std::numeric_limits<double>::infinity();
+  for (const StrmPlan& p : plans) {
+    if (p.found && have_goal && (p.path.back().q - goal).norm() <= goal_radius)
+      best = std::min(best, p.objective_cost);
+    out += "strm," + scenario + "," + std::to_string(seed) + "," + csvNumber(p.time_s) + "," +
+           csvNumber(best) + "," + (std::isfinite(best) ? "1" : "0") + "," + csvNumber(p.cost) +
+           ",0\n";
+  }
+  return out;
 }
 
 }  // namespace strm::experiments::baselines

@@ -90,17 +90,28 @@ double defaultTimeWeight(const core::TaskModel& model);
 BaselineRun runOmplBaseline(const std::string& planner, const BaselineQuery& query,
                             const BaselineSettings& settings);
 
-/// strm's planner on the same initial query: the roadmap build (initialize) and first search of a
-/// trial, exactly as runTrial does them for the seed.
+/// One plan of strm's planner on the initial query.
 struct StrmPlan {
   bool found = false;
   double cost = std::numeric_limits<double>::infinity();            ///< as strm's search reports it
   double objective_cost = std::numeric_limits<double>::infinity();  ///< TimedCost on its path
+  double time_s = 0.0;        ///< cumulative wall time: initialize + every replan up to this one, s
   double initialize_s = 0.0;  ///< wall time of the initial roadmap (untimed set-up in a trial)
-  double search_s = 0.0;      ///< wall time of the first replanning cycle
+  double search_s = 0.0;      ///< wall time of this replanning cycle (expand + search)
   std::size_t roadmap_vertices = 0;
   std::vector<TimedPoint> path;  ///< (q, step) of its plan
 };
+
+/// strm's planner on the initial query: the roadmap build (initialize) and first replanning cycle
+/// of a trial, exactly as runTrial does them for the seed (the same generator), then further
+/// cycles from the same state with the same landmarks (each adds K samples around the guiding
+/// path and searches again) until `budget_s` of cumulative wall time is spent. The first element
+/// is the initial plan; there is always one.
+std::vector<StrmPlan> runStrmPlans(const core::Scenario& scenario, const core::TaskModel& model,
+                                   const variants::VariantSpec& variant,
+                                   const variants::PlannerSettings& settings, long seed,
+                                   double budget_s);
+/// The initial plan only (runStrmPlans with no budget for further cycles).
 StrmPlan runStrmInitialPlan(const core::Scenario& scenario, const core::TaskModel& model,
                             const variants::VariantSpec& variant,
                             const variants::PlannerSettings& settings, long seed);
@@ -111,8 +122,11 @@ StrmPlan runStrmInitialPlan(const core::Scenario& scenario, const core::TaskMode
 std::string baselineHeader();
 /// One row per sample of an OMPL run (each ending in a newline).
 std::string baselineRows(const BaselineRun& run, const std::string& scenario, long seed);
-/// strm's row: time = initialize + first search, best_cost = objective_cost,
-/// symmetric_cost = the cost strm's search reports.
-std::string strmRow(const StrmPlan& plan, const std::string& scenario, long seed);
+/// strm's rows, one per plan: time_s = StrmPlan::time_s; best_cost = the lowest objective_cost so
+/// far among the plans that end within `goal_radius` of the first plan's last configuration (the
+/// OMPL planners' goal; strm re-chooses its best final vertex every cycle, and a plan to another
+/// one answers another query); symmetric_cost = the cost strm's search reports for this plan.
+std::string strmRows(const std::vector<StrmPlan>& plans, const std::string& scenario, long seed,
+                     double goal_radius);
 
 }  // namespace strm::experiments::baselines

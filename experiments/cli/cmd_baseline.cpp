@@ -1,6 +1,7 @@
 // strm baseline: OMPL planners and strm's planner on the same initial query and learned cost,
 // cost reached against wall time (DESIGN §10; experiments/baselines/).
 #include <ompl/util/RandomNumbers.h>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -32,15 +33,17 @@ int cmdBaseline(int argc, char** argv) {
       "[--scenario nav2d|baxter] [--seeds 1,2,3] [--planners LIST] [--budget S] "
       "[--out FILE [--append]] [trial options]",
       "Plans the initial query of a trial (start at task step 0, landmarks where they start)\n"
-      "with strm's planner (roadmap build + first search, as `strm run` does) and with OMPL\n"
+      "with strm's planner (roadmap build + first search, as `strm run` does, then further\n"
+      "cycles from the start until --strm-budget) and with OMPL\n"
       "1.5 planners in the time-augmented space (configuration x task time tau in [0, S-1],\n"
       "tau never decreasing) on the same learned cost (experiments/baselines/time_space.hpp).\n"
       "The OMPL goal is step S-1 within --goal-radius of q*, the last configuration of strm's\n"
-      "plan. Each OMPL\n"
-      "planner runs for --budget seconds per seed and is polled in slices; every poll is a\n"
-      "CSV row planner,scenario,seed,time_s,best_cost,solved,symmetric_cost,rejected_paths\n"
-      "(strm: one row). Paths are checked independently (start, goal, every motion valid and\n"
-      "forward in time); a path that fails is counted in rejected_paths, not in best_cost.\n"
+      "plan. Each OMPL planner runs for --budget seconds per seed and is polled in slices;\n"
+      "every poll is a CSV row\n"
+      "  planner,scenario,seed,time_s,best_cost,solved,symmetric_cost,rejected_paths\n"
+      "(strm: one row per plan). Paths are checked independently (start, goal, every motion\n"
+      "valid and forward in time); a path that fails counts in rejected_paths, never in\n"
+      "best_cost. results/baselines/README.md documents the columns.\n"
       "--seeds overrides --seed; without either, seeds 1,2,3.");
   addTrialFlags(args);
   args.option("seeds", "LIST",
@@ -48,6 +51,9 @@ int cmdBaseline(int argc, char** argv) {
       .option("planners", "LIST", "OMPL planners: prmstar,lazyprmstar,bitstar,rrtstar,trrt",
               "prmstar,lazyprmstar,bitstar,rrtstar,trrt")
       .option("budget", "S", "planning wall time per OMPL planner and seed, s", "10")
+      .option("strm-budget", "S",
+              "wall time for strm: its initial plan, then further cycles from the start with the "
+              "same landmarks until S (default: --budget; 0: the initial plan only)")
       .option("max-slice", "S", "longest polling slice, s (slices are 10% of the elapsed time)",
               "0.25")
       .option("time-weight", "W", "distance weight of |d tau| (default: 1 / w_0 of the model)")
@@ -67,6 +73,10 @@ int cmdBaseline(int argc, char** argv) {
   settings.budget_s = args.number("budget");
   if (!(settings.budget_s > 0.0) || settings.budget_s > 86400.0)
     throw core::InputError("strm baseline: --budget must be in (0, 86400] seconds");
+  const double strm_budget =
+      args.given("strm-budget") ? args.number("strm-budget") : settings.budget_s;
+  if (!(strm_budget >= 0.0) || strm_budget > 86400.0)
+    throw core::InputError("strm baseline: --strm-budget must be in [0, 86400] seconds");
   settings.max_slice_s = args.number("max-slice");
   if (!(settings.max_slice_s >= settings.min_slice_s))
     throw core::InputError("strm baseline: --max-slice must be at least 0.005 s");
@@ -115,15 +125,27 @@ int cmdBaseline(int argc, char** argv) {
               "first_cost", "best_cost", "rejected", "note");
   for (long seed : seeds) {
     const std::unique_ptr<core::Scenario> sc = s.family->scenario(seed);
-    const experiments::baselines::StrmPlan plan =
-        experiments::baselines::runStrmInitialPlan(*sc, *s.model, s.variant, s.planner, seed);
+    const std::vector<experiments::baselines::StrmPlan> plans =
+        experiments::baselines::runStrmPlans(*sc, *s.model, s.variant, s.planner, seed,
+                                             strm_budget);
+    const experiments::baselines::StrmPlan& plan = plans.front();
+    const double radius = experiments::baselines::goalRadius(settings, sc->environment());
+    double strm_best = plan.objective_cost;
+    int to_goal = 0;
+    for (const auto& p : plans)
+      if (p.found && plan.found && (p.path.back().q - plan.path.back().q).norm() <= radius) {
+        ++to_goal;
+        strm_best = std::min(strm_best, p.objective_cost);
+      }
+    const std::string note =
+        plan.found
+            ? "roadmap " + std::to_string(plan.roadmap_vertices) + " vertices; strm's own cost " +
+                  std::to_string(plan.cost) + "; " + std::to_string(plans.size()) + " plans in " +
+                  std::to_string(plans.back().time_s) + " s, " + std::to_string(to_goal) + " to q*"
+            : "no plan";
     std::printf("%-12s %-7s %4ld %12.3f %12.4f %12.4f %8d  %s\n", "strm", scenario.c_str(), seed,
-                plan.initialize_s + plan.search_s, plan.objective_cost, plan.objective_cost, 0,
-                plan.found ? ("roadmap " + std::to_string(plan.roadmap_vertices) +
-                              " vertices; strm's own cost " + std::to_string(plan.cost))
-                                 .c_str()
-                           : "no plan");
-    if (csv.is_open()) csv << experiments::baselines::strmRow(plan, scenario, seed);
+                plan.time_s, plan.objective_cost, strm_best, 0, note.c_str());
+    if (csv.is_open()) csv << experiments::baselines::strmRows(plans, scenario, seed, radius);
     if (!plan.found) {
       std::printf("  (no strm plan: the OMPL goal q* is undefined; seed %ld skipped)\n", seed);
       continue;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <memory>
 #include <random>
+#include <sstream>
 
 #include "core/roadmap_costs.hpp"
 #include "core/search.hpp"
@@ -128,6 +129,34 @@ TEST_F(Nav2dBaseline, StrmPlanScoredByTheObjectiveIsStrmsOwnCost) {
   ASSERT_TRUE(plan_->found);
   EXPECT_TRUE(relClose(plan_->objective_cost, plan_->cost, 1e-6))
       << plan_->objective_cost << " vs " << plan_->cost;
+}
+
+TEST_F(Nav2dBaseline, FurtherStrmCyclesStartFromTheInitialPlanAndOnlyImproveOnItsGoal) {
+  const Family& fam = family("nav2d");
+  const std::vector<StrmPlan> plans =
+      runStrmPlans(*scenario_, *model_, variants::namedVariant("full"), fam.planner, 1, 0.5);
+  ASSERT_FALSE(plans.empty());
+  EXPECT_DOUBLE_EQ(plans.front().cost, plan_->cost);  // the same generator: the trial's plan
+  for (std::size_t i = 1; i < plans.size(); ++i) EXPECT_GE(plans[i].time_s, plans[i - 1].time_s);
+  // Rows: best_cost never rises, and starts at the initial plan's objective cost.
+  const std::string rows = strmRows(plans, "nav2d", 1, 0.01);
+  std::istringstream in(rows);
+  std::string line;
+  double previous = INFINITY;
+  int n = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ls(line);
+    for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
+    ASSERT_EQ(f.size(), 8u) << line;
+    EXPECT_EQ(f[0], "strm");
+    const double best = std::stod(f[4]);
+    if (n == 0) EXPECT_TRUE(relClose(best, plans.front().objective_cost, 1e-12));
+    EXPECT_LE(best, previous);
+    previous = best;
+    ++n;
+  }
+  EXPECT_EQ(n, static_cast<int>(plans.size()));
 }
 
 TEST_F(Nav2dBaseline, ADiagonalMotionCostsItsPiecesSplitAtIntegerTimes) {
