@@ -6,12 +6,14 @@ usage: /usr/bin/python3 analysis/plot_baselines.py CSV [CSV ...] [--out DIR]
 Reads the CSV(s) `strm baseline --out` writes (results/baselines/README.md documents the
 columns) and writes to DIR (default: the first CSV's folder):
   baselines.{png,svg}  one panel per scenario: each planner's best learned cost so far divided by
-                       strm's plan cost on the same seed, against wall time (log-log); thin lines
-                       one per seed, thick line the median over seeds (drawn where every seed
-                       has a solution); strm's plans are the markers at ratio 1
+                       the cost of strm's initial plan on the same seed, against wall time
+                       (log-log); thin lines one per seed, thick line the median over seeds (drawn
+                       where every seed has a solution); strm's initial plans are the stars at
+                       ratio 1, its further cycles (if any) the black line
   summary.md           per scenario and planner: seeds solved, time to the first valid solution
                        and cost at the budget (medians over the seeds solved; the cost also as a
-                       ratio to strm's on the same seed), paths rejected by the independent check
+                       ratio to strm's initial plan on the same seed), paths rejected by the
+                       independent check
 Exit code 2 (and a one-line message) if a file is missing or lacks a column.
 """
 from __future__ import annotations
@@ -60,7 +62,7 @@ def load(paths: list[Path]) -> pd.DataFrame:
 def ratio_curves(df: pd.DataFrame, strm: pd.Series):
     """{planner: {seed: (times, ratios)}} with the last sample carried to the budget."""
     out: dict[str, dict[int, tuple[np.ndarray, np.ndarray]]] = {}
-    for (planner, seed), g in df[df.planner != "strm"].groupby(["planner", "seed"]):
+    for (planner, seed), g in df.groupby(["planner", "seed"]):
         if seed not in strm.index or not math.isfinite(strm[seed]):
             continue
         g = g.sort_values("time_s")
@@ -78,10 +80,10 @@ def plot(df: pd.DataFrame, out: Path) -> None:
     fig, axes = plt.subplots(1, len(scenarios), figsize=(6.2 * len(scenarios), 4.6), squeeze=False)
     for ax, scenario in zip(axes[0], scenarios):
         d = df[df.scenario == scenario]
-        strm_rows = d[d.planner == "strm"].set_index("seed")
+        strm_rows = d[d.planner == "strm"].sort_values("time_s").groupby("seed").first()
         strm_cost = strm_rows.best_cost
         curves = ratio_curves(d, strm_cost)
-        budget = d[d.planner != "strm"].time_s.max()
+        budget = d.time_s.max()
         for planner, seeds in sorted(curves.items(), key=lambda kv: order(kv[0])):
             colour = COLOURS.get(planner, "#999999")
             for times, ratios in seeds.values():
@@ -94,18 +96,19 @@ def plot(df: pd.DataFrame, out: Path) -> None:
                 vals = [step_value(times, ratios, t) for times, ratios in seeds.values()]
                 med.append(np.median(vals) if all(math.isfinite(v) for v in vals) else np.nan)
             solved = sum(math.isfinite(r[-1]) for _, r in seeds.values())
-            ax.plot(grid, med, color=colour, lw=2.2,
-                    label=f"{LABELS.get(planner, planner)} ({solved}/{len(seeds)} solved)")
+            label = (f"{LABELS.get(planner, planner)} ({solved}/{len(seeds)} solved)"
+                     if planner != "strm" else "strm, further cycles (median)")
+            ax.plot(grid, med, color=colour, lw=2.2 if planner != "strm" else 1.4, label=label)
         ok = strm_rows[strm_rows.solved == 1]
         ax.scatter(ok.time_s, np.ones(len(ok)), marker="*", s=140, color=COLOURS["strm"],
-                   zorder=5, label=f"{LABELS['strm']} ({len(ok)}/{len(strm_rows)} solved)")
+                   zorder=5, label=f"strm initial plan ({len(ok)}/{len(strm_rows)} solved)")
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.axhline(1.0, color="#000000", lw=0.6, ls=":")
         ax.set_xlabel("wall time, s (log)")
-        ax.set_ylabel("best learned cost / strm's plan cost (log)")
+        ax.set_ylabel("best learned cost / strm's initial plan cost (log)")
         seeds = sorted(d.seed.unique())
-        ax.set_title(f"{scenario}: initial query, seeds {', '.join(map(str, seeds))}")
+        ax.set_title(f"{scenario}: initial query, seed{'s' if len(seeds) > 1 else ''} {', '.join(map(str, seeds))}")
         ax.grid(True, which="both", lw=0.3, alpha=0.5)
         ax.legend(fontsize=8, loc="best")
     fig.tight_layout()
@@ -122,11 +125,11 @@ def fmt(v: float, digits: int = 3) -> str:
 
 def summary(df: pd.DataFrame) -> str:
     lines = ["| scenario | planner | solved | first solution, s (median) | cost at budget (median) "
-             "| cost / strm (median) | rejected paths (total) |",
+             "| cost / strm's initial plan (median) | rejected paths (total) |",
              "|---|---|---|---|---|---|---|"]
     for scenario in dict.fromkeys(df.scenario):
         d = df[df.scenario == scenario]
-        strm = d[d.planner == "strm"].set_index("seed").best_cost
+        strm = d[d.planner == "strm"].sort_values("time_s").groupby("seed").first().best_cost
         for planner in sorted(dict.fromkeys(d.planner), key=order):
             g = d[d.planner == planner]
             firsts, finals, ratios, rejected, n, solved = [], [], [], 0, 0, 0
