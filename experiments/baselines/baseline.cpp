@@ -199,6 +199,9 @@ BaselineRun runOmplBaseline(const std::string& planner_name, const BaselineQuery
   } catch (const ompl::Exception& e) {
     run.error = e.what();
   }
+  // Free the planner's states now: OMPL 1.5's LazyPRM leaves them allocated when it is destroyed
+  // without clear() (LeakSanitizer: ~40 kB of cloned states per run).
+  planner->clear();
   return run;
 }
 
