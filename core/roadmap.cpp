@@ -69,6 +69,15 @@ VertexId Roadmap::insert(const Vec& q, bool /*temporary*/) {
   return v;
 }
 
+void Roadmap::reserve(std::size_t vertices, std::size_t edges) {
+  configs_.reserve(vertices);
+  lifted_.reserve(vertices);
+  adjacency_.reserve(vertices);
+  vertex_moments_.reserve(vertices * stride_);
+  edges_.reserve(edges);
+  edge_moments_.reserve(edges * stride_);
+}
+
 void Roadmap::removeTemporary() {
   if (!temporary_) return;
   const VertexId t = *temporary_;

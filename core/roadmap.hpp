@@ -67,6 +67,9 @@ class Roadmap {
 
   std::size_t vertexCount() const { return configs_.size(); }
   std::size_t edgeCount() const { return edges_.size(); }
+  /// Room for this many vertices and edges without reallocating (the edge moments are ~0.5 kB per
+  /// edge in 7-D: growing them by doubling mid-run costs one cycle hundreds of milliseconds).
+  void reserve(std::size_t vertices, std::size_t edges);
 
   const Vec& configuration(VertexId v) const { return configs_[v]; }
   /// x = [q; p(q)], size d + k.

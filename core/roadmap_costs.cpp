@@ -29,18 +29,23 @@ CostedRoadmap::CostedRoadmap(const Environment& env, const TaskModel& model,
 namespace {
 /// Keeps `slots` (rows of `cap` per step) able to hold `count` ids; ids in [count, old) are reset
 /// so a reused id (after removing the temporary vertex) never sees a stale stamp.
+/// Re-lays `slots` (rows of `cap` per step, the first `used` of each row in use) with rows of
+/// `fresh` >= used.
+template <class Slot>
+void relayout(std::vector<Slot>& slots, std::size_t rows, std::size_t& cap, std::size_t used,
+              std::size_t fresh) {
+  std::vector<Slot> grown(rows * fresh);
+  for (std::size_t r = 0; r < rows; ++r)
+    std::copy_n(slots.begin() + static_cast<std::ptrdiff_t>(r * cap), used,
+                grown.begin() + static_cast<std::ptrdiff_t>(r * fresh));
+  slots.swap(grown);
+  cap = fresh;
+}
+
 template <class Slot>
 void fitSlots(std::vector<Slot>& slots, std::size_t rows, std::size_t& cap, std::size_t& old,
               std::size_t count) {
-  if (count > cap) {
-    const std::size_t fresh = std::max({count, 2 * cap, std::size_t{1024}});
-    std::vector<Slot> grown(rows * fresh);
-    for (std::size_t r = 0; r < rows; ++r)
-      std::copy_n(slots.begin() + static_cast<std::ptrdiff_t>(r * cap), old,
-                  grown.begin() + static_cast<std::ptrdiff_t>(r * fresh));
-    slots.swap(grown);
-    cap = fresh;
-  }
+  if (count > cap) relayout(slots, rows, cap, old, std::max({count, 2 * cap, std::size_t{1024}}));
   for (std::size_t r = 0; r < rows; ++r)
     for (std::size_t i = count; i < old; ++i) slots[r * cap + i] = Slot{};
   old = count;
@@ -53,6 +58,17 @@ void CostedRoadmap::syncSlots() {
   std::size_t vcap = vertex_cap_, vold = vertices_;
   fitSlots(vertex_slots_, S, vertex_cap_, vertices_, roadmap_.vertexCount());
   fitSlots(assign_slots_, 1, vcap, vold, roadmap_.vertexCount());
+}
+
+void CostedRoadmap::reserve(std::size_t vertices, std::size_t edges) {
+  roadmap_.reserve(vertices, edges);
+  const auto S = static_cast<std::size_t>(states_);
+  if (edges > edge_cap_) relayout(edge_slots_, S, edge_cap_, edges_, edges);
+  if (vertices > vertex_cap_) {
+    std::size_t vcap = vertex_cap_;
+    relayout(vertex_slots_, S, vertex_cap_, vertices_, vertices);
+    relayout(assign_slots_, 1, vcap, vertices_, vertices);
+  }
 }
 
 std::optional<VertexId> CostedRoadmap::addVertex(const Vec& q) {

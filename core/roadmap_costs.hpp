@@ -37,6 +37,8 @@ class CostedRoadmap {
   std::optional<VertexId> addVertex(const Vec& q);
   VertexId joinTemporary(const Vec& q);
   void removeTemporary();
+  /// Room for this many vertices and edges (structure and cost caches) without reallocating.
+  void reserve(std::size_t vertices, std::size_t edges);
   const Roadmap& roadmap() const { return roadmap_; }
   const TaskModel& model() const { return *model_; }
   int states() const { return states_; }

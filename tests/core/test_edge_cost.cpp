@@ -130,6 +130,41 @@ TEST(EdgeCost, CostsAreLazyCachedAndCountedOncePerEpoch) {
   EXPECT_EQ(g.validCachedCosts(), 2u);
 }
 
+TEST(EdgeCost, ReservingKeepsEveryCachedCostAndTheStructure) {
+  // Two copies of one roadmap; one reserves room mid-way, after costs were cached, and again
+  // below its size (a no-op). Structure, cached entries and values must not change.
+  auto a = testing::makePlaneInstance(3, 150, 5, 0.15, 0);
+  auto b = testing::makePlaneInstance(3, 150, 5, 0.15, 0);
+  CostedRoadmap& ga = *a.graph;
+  CostedRoadmap& gb = *b.graph;
+  CostCounter c;
+  for (EdgeId e = 0; e < ga.roadmap().edgeCount(); e += 3) ga.spatialCost(e, 1, c);
+  for (VertexId v = 0; v < ga.roadmap().vertexCount(); v += 2) ga.temporalCost(v, 2, c);
+  const std::size_t cached = ga.validCachedCosts();
+  ga.reserve(4 * ga.roadmap().vertexCount(), 4 * ga.roadmap().edgeCount());
+  EXPECT_EQ(ga.validCachedCosts(), cached);
+  ga.reserve(1, 1);
+  EXPECT_EQ(ga.validCachedCosts(), cached);
+  Rng rng(9);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 100; ++i) {
+    const Vec q = vec({u(rng), u(rng)});
+    EXPECT_EQ(ga.addVertex(q).has_value(), gb.addVertex(q).has_value());
+  }
+  ASSERT_EQ(ga.roadmap().vertexCount(), gb.roadmap().vertexCount());
+  ASSERT_EQ(ga.roadmap().edgeCount(), gb.roadmap().edgeCount());
+  CostCounter ca, cb;
+  for (EdgeId e = 0; e < ga.roadmap().edgeCount(); ++e)
+    for (int s = 0; s < ga.states(); ++s)
+      ASSERT_EQ(ga.spatialCost(e, s, ca), gb.spatialCost(e, s, cb))
+          << "edge " << e << " step " << s;
+  for (VertexId v = 0; v < ga.roadmap().vertexCount(); ++v)
+    for (int s = 0; s + 1 < ga.states(); ++s)
+      ASSERT_EQ(ga.temporalCost(v, s, ca), gb.temporalCost(v, s, cb));
+  // The entries cached before the reserve were hits: a evaluated that many fewer.
+  EXPECT_EQ(ca.evaluations + cached, cb.evaluations);
+}
+
 TEST(EdgeCost, MovingAUsedLandmarkInvalidatesEveryCachedCostAndAnUnusedOneNone) {
   auto inst = testing::makePlaneInstance(2, 200, 6, 0.12, 0);
   CostedRoadmap& g = *inst.graph;
