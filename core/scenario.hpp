@@ -37,10 +37,14 @@ class Scenario {
   virtual std::string family() const = 0;
   virtual long seed() const = 0;
 
-  /// The true world: robot, bounds and static obstacles. The planner's 'checked' collision
-  /// variant plans in it; the 'ignored' variant wraps it and skips obstacles.
+  /// The true world: robot, bounds and static obstacles; the executor and the checker use it.
   virtual const Environment& environment() const = 0;
-  /// Start configuration (valid in environment()).
+  /// The world the planner validates against: the true one, or one with a safety margin around
+  /// the obstacles where motions are checked at discrete samples (a sampled check can step over a
+  /// graze that the executor's check of a sub-segment then finds). The 'checked' collision
+  /// variant plans in it; 'ignored' wraps it and skips obstacles.
+  virtual const Environment& planningEnvironment() const { return environment(); }
+  /// Start configuration (valid in environment() and planningEnvironment()).
   virtual Vec start() const = 0;
 
   /// Landmark positions now (what the sensor reports), k x L.

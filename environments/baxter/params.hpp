@@ -14,6 +14,15 @@ struct Params {
   double joint_speed = 1.0;         ///< rad/s, planning velocity of every joint (<= URDF limit)
   double motion_resolution = 0.02;  ///< rad, Euclidean joint-space step of motion checks
   bool self_collision = true;       ///< check shoulder/upper-arm capsules against wrist/hand/spoon
+  /// m, padding around the paper-towel roll, the lamp shade and the robot's body (not the table
+  /// and the bucket, which the spoon works next to and inside). The true scene uses 0; the
+  /// planner's scene uses planning_margin.
+  double collision_margin = 0.0;
+  /// m, the planner's collision_margin. Motions are checked every motion_resolution rad, and a
+  /// link 1 m from the shoulder moves 2 cm between samples: without a margin the executor, which
+  /// checks other sub-segments of the same motions, found grazes of the lamp shade and the roll
+  /// in 2 of 40 real-clock trials.
+  double planning_margin = 0.003;
 
   // --- table (a box whose top face is the working surface) ---
   double table_top = -0.155;      ///< m, z of the table top

@@ -68,11 +68,16 @@ BaxterScenario::BaxterScenario(const Params& p, long seed) : params_(p), seed_(s
       after = sampleRegion(p, rng);
     if ((roll - bowl).norm() < apart || (after - roll).norm() < apart) continue;
     auto scene = std::make_unique<Scene>(p, Layout{true, roll});
+    Params padded = p;
+    padded.collision_margin = p.planning_margin;
+    auto planning_scene = std::make_unique<Scene>(padded, Layout{true, roll});
     const Joints start = readyConfiguration(p, scene->arm());
-    if (!scene->isStateValid(core::Vec(start))) continue;
+    if (!scene->isStateValid(core::Vec(start)) || !planning_scene->isStateValid(core::Vec(start)))
+      continue;
     if (!bowlReachable(*scene, bowl) || !bowlReachable(*scene, after)) continue;
     if (!dumpFeasible(*scene, bowl) || !dumpFeasible(*scene, after)) continue;
     scene_ = std::move(scene);
+    planning_scene_ = std::move(planning_scene);
     start_ = start;
     bowl_before_ = bowl;
     bowl_after_ = after;

@@ -55,6 +55,8 @@ class BaxterScenario : public core::Scenario {
   std::string family() const override { return "baxter"; }
   long seed() const override { return seed_; }
   const core::Environment& environment() const override { return *scene_; }
+  /// The same scene with Params::planning_margin around the arm's capsules.
+  const core::Environment& planningEnvironment() const override { return *planning_scene_; }
   core::Vec start() const override { return start_; }
   /// 3 x 1: the bowl centre at rim height.
   core::Landmarks landmarks() const override;
@@ -77,7 +79,7 @@ class BaxterScenario : public core::Scenario {
  private:
   Params params_;
   long seed_;
-  std::unique_ptr<Scene> scene_;
+  std::unique_ptr<Scene> scene_, planning_scene_;
   core::Vec start_;
   Eigen::Vector2d bowl_before_, bowl_after_;
   bool moved_ = false;

@@ -178,6 +178,8 @@ Scene::Scene(const Params& p, const Layout& layout)
   if (!(p.motion_resolution > 0.0) || !(p.joint_speed > 0.0))
     throw core::InputError("baxter: motion_resolution and joint_speed must be positive");
   if (p.bucket_segments < 6) throw core::InputError("baxter: bucket_segments must be >= 6");
+  if (!(p.collision_margin >= 0.0) || !(p.planning_margin >= 0.0))
+    throw core::InputError("baxter: collision_margin and planning_margin must be >= 0");
   // The robot's body (reference/baxter.md).
   objects_.push_back(box("torso_lower", ObjectKind::kBody, -0.22, 0.20, -0.34, 0.34, -0.06, 0.30));
   objects_.push_back(box("torso_upper", ObjectKind::kBody, -0.22, 0.12, -0.23, 0.23, 0.30, 0.60));
@@ -211,6 +213,25 @@ Scene::Scene(const Params& p, const Layout& layout)
                                 p.table_top, p.roll_radius, p.roll_height));
   objects_.push_back(cylinder("lamp_shade", ObjectKind::kLamp, p.lamp_x, p.lamp_y, p.lamp_bottom,
                               p.lamp_radius, p.lamp_height));
+
+  // The safety margin (Params::collision_margin) pads the obstacles the task keeps away from; the
+  // table and the bucket, which the spoon works next to and inside, stay exact.
+  for (SceneObject& o : objects_) {
+    if (o.kind != ObjectKind::kRoll && o.kind != ObjectKind::kLamp && o.kind != ObjectKind::kBody)
+      continue;
+    const double m = p.collision_margin;
+    switch (o.shape) {
+      case SceneObject::Shape::kBox:
+        o.size += Eigen::Vector3d::Constant(2 * m);
+        break;
+      case SceneObject::Shape::kCylinder:
+        o.size += Eigen::Vector3d(m, m, 2 * m);
+        break;
+      case SceneObject::Shape::kSphere:
+        o.size += Eigen::Vector3d::Constant(m);
+        break;
+    }
+  }
 
   manager_ = std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>();
   for (std::size_t i = 0; i < objects_.size(); ++i) {

@@ -5,6 +5,7 @@
 #include <thread>
 #include <vector>
 
+#include "environments/baxter/scenario.hpp"
 #include "environments/baxter/scene.hpp"
 
 namespace strm::environments::baxter {
@@ -58,6 +59,40 @@ TEST(BaxterScene, TheRollBlocksTheSpoonOnlyWhenItIsPresent) {
   // Next to the roll (0.15 m away) the same pose is free again.
   const Scene beside(Params{}, Layout{true, {0.72, 0.20}});
   EXPECT_EQ(contactOf(beside, q), "free");
+}
+
+TEST(BaxterScene, TheMarginPadsTheRollButNotTheTable) {
+  Params padded;
+  padded.collision_margin = 0.01;
+  const Params exact;
+  const Eigen::Vector2d roll(0.72, 0.05);
+  const Scene true_scene(exact, Layout{true, roll});
+  const Scene planning(padded, Layout{true, roll});
+  // Tool down, tip 1 cm above the table, stepped away from the roll's axis 1 mm at a time: the
+  // padded scene frees the pose 1 cm (the margin, to within a step) after the true one does.
+  const double z = exact.table_top + exact.spoon_radius + 0.01;
+  double free_true = -1, free_padded = -1;
+  for (double dy = 0.0; dy < 0.3 && free_padded < 0; dy += 0.001) {
+    const Joints q = toolDownAt(true_scene.arm(), Eigen::Vector3d(0.72, 0.05 + dy, z));
+    if (free_true < 0 && contactOf(true_scene, q) == "free") free_true = dy;
+    if (contactOf(planning, q) == "free") free_padded = dy;
+  }
+  ASSERT_GT(free_true, 0.0);
+  ASSERT_GT(free_padded, 0.0);
+  EXPECT_NEAR(free_padded - free_true, 0.01, 0.0025);
+  // Away from the roll, 1 cm above the table is free in both: the table is not padded.
+  const Scene no_roll(padded, Layout{});
+  EXPECT_EQ(contactOf(no_roll, toolDownAt(no_roll.arm(), Eigen::Vector3d(0.72, 0.05, z))), "free");
+  Params bad;
+  bad.collision_margin = -0.01;
+  EXPECT_THROW(Scene(bad, Layout{}), core::InputError);
+}
+
+TEST(BaxterScene, TheScenarioPlansInThePaddedSceneAndJudgesInTheTrueOne) {
+  const BaxterScenario sc(Params{}, 0);
+  EXPECT_NE(&sc.planningEnvironment(), &sc.environment());
+  EXPECT_TRUE(sc.planningEnvironment().isStateValid(sc.start()));
+  EXPECT_TRUE(sc.environment().isStateValid(sc.start()));
 }
 
 TEST(BaxterScene, TheToolInsideTheTorsoCollidesWithTheBody) {
