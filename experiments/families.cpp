@@ -47,6 +47,8 @@ Family baxterFamily() {
   f.planner.max_neighbors = 80;
   f.planner.max_vertices = 3000;
   f.planner.guide_vertices = true;
+  f.planner.move_samples = 300;
+  f.planner.move_samples_per_cycle = 10;
   f.executor.time_cap = 90.0;
   f.default_seeds = bx::defaultSeeds(params);
   return f;

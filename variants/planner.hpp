@@ -3,6 +3,7 @@
 // policy, searched in a product view by a search policy. The sampler is a template parameter
 // (static dispatch on the expansion loop); search policy and view are chosen by name through
 // variants/search/registry.hpp, whose dispatch happens once per search.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -42,7 +43,9 @@ class ComposedPlanner final : public core::ReplanningPlanner {
     graph_.setLandmarks(a);
     sampler_.update(a);
     expand(settings_.initial_samples, rng, true);
-    addGuideVertices();
+    queueGuideVertices(0);
+    insertGuideVertices(guide_queue_.size());
+    reserveForGrowth();
     last_landmarks_ = a;
   }
 
@@ -60,9 +63,10 @@ class ComposedPlanner final : public core::ReplanningPlanner {
         (last_landmarks_.rows() != a.rows() || last_landmarks_.cols() != a.cols() ||
          last_landmarks_ != a)) {
       burst_left_ = settings_.move_samples;
-      addGuideVertices();
+      queueGuideVertices(step);
     }
     last_landmarks_ = a;
+    insertGuideVertices(static_cast<std::size_t>(settings_.guide_vertices_per_cycle));
     if (burst_left_ > 0) {
       const int n = std::min(burst_left_, settings_.move_samples_per_cycle);
       expand(n, rng, false);
@@ -171,21 +175,49 @@ class ComposedPlanner final : public core::ReplanningPlanner {
       if (graph_.addVertex(sampler_.draw(rng))) ++added;
   }
 
-  /// PlannerSettings::guide_vertices: the guiding path, densified to eps/2, into the roadmap.
-  void addGuideVertices() {
+  /// Reserves the roadmap's arrays for the size it is expected to grow to, so that no cycle pays
+  /// for a reallocation (measured on Baxter: the one cycle whose edges crossed 65,536 took
+  /// 250-300 ms against ~30 ms, every trial). Vertices: max_vertices plus the uncapped move and
+  /// exploration samples; edges: twice the initial edges per vertex (density grows as vertices
+  /// are added within the same radius), at most max_neighbors per new vertex, and never more
+  /// than 2^22 (beyond the reservation the arrays still grow by doubling).
+  void reserveForGrowth() {
+    const core::Roadmap& rm = graph_.roadmap();
+    const double v0 = static_cast<double>(std::max<std::size_t>(1, rm.vertexCount()));
+    const double e0 = static_cast<double>(rm.edgeCount());
+    const double v = std::max(v0, static_cast<double>(settings_.max_vertices) +
+                                      settings_.move_samples + settings_.explore_samples);
+    double e = 2.0 * (e0 / v0) * v;
+    if (settings_.max_neighbors > 0) e = std::min(e, e0 + (v - v0) * settings_.max_neighbors);
+    e = std::min(e, 4194304.0);
+    graph_.reserve(static_cast<std::size_t>(v), static_cast<std::size_t>(e));
+  }
+
+  /// PlannerSettings::guide_vertices: queues the guiding path from state `from` on (the robot's
+  /// step: the states behind it are never visited again), densified to eps/2, nearest states
+  /// first; a queue from an earlier landmark position is dropped.
+  void queueGuideVertices(int from) {
+    guide_queue_.clear();
+    guide_next_ = 0;
     if constexpr (requires { sampler_.guidingPath().path(); }) {
       if (!settings_.guide_vertices) return;
       const std::vector<core::Vec>& path = sampler_.guidingPath().path();
       const double spacing = 0.5 * settings_.connection_radius;
-      for (std::size_t s = 0; s < path.size(); ++s) {
-        graph_.addVertex(path[s]);
+      for (std::size_t s = static_cast<std::size_t>(std::max(from, 0)); s < path.size(); ++s) {
+        guide_queue_.push_back(path[s]);
         if (s + 1 == path.size()) break;
         const core::Vec delta = path[s + 1] - path[s];
         const int pieces = static_cast<int>(std::ceil(delta.norm() / spacing));
         for (int i = 1; i < pieces; ++i)
-          graph_.addVertex(path[s] + delta * (static_cast<double>(i) / pieces));
+          guide_queue_.push_back(path[s] + delta * (static_cast<double>(i) / pieces));
       }
     }
+  }
+
+  /// Adds up to `count` queued guide points as vertices (the invalid ones are dropped).
+  void insertGuideVertices(std::size_t count) {
+    for (std::size_t n = 0; n < count && guide_next_ < guide_queue_.size(); ++n)
+      graph_.addVertex(guide_queue_[guide_next_++]);
   }
 
   /// argmin over roadmap vertices (the robot's temporary one included) of c_{S-1}(q_v).
@@ -211,6 +243,8 @@ class ComposedPlanner final : public core::ReplanningPlanner {
   UniformSampler explorer_;  ///< exploration when the goal is unreachable
   core::Landmarks last_landmarks_;
   int burst_left_ = 0;
+  std::vector<core::Vec> guide_queue_;  ///< guide points still to insert (guide_vertices)
+  std::size_t guide_next_ = 0;
   int explore_left_ = 0;
 };
 

@@ -46,13 +46,15 @@ struct PlannerSettings {
   /// cycle in which the best final vertex was unreachable.
   int explore_samples = 300;
   int max_vertices = 20000;  ///< expansion stops at this roadmap size (bounds cycle time)
-  /// With a guiding path (biased sampling): when the sensed landmarks change (and at the start),
+  /// With a guiding path (biased sampling): at the start and when the sensed landmarks change,
   /// the guiding path itself joins the roadmap, its states' points and points between them at
-  /// most eps/2 apart, the valid ones as vertices (not limited by max_vertices). Our addition: the
-  /// path is the biased mixture's modes, the cheapest configurations the task model knows for
-  /// these landmarks, and a few thousand random draws around it in 7-D rarely land as close to
-  /// the narrow parts of a task (the dump of the powder, Baxter) as the path itself.
+  /// most eps/2 apart, the valid ones as vertices (not limited by max_vertices); after a change
+  /// only the states from the robot's step on, at most guide_vertices_per_cycle per cycle. Our
+  /// addition: the path is the biased mixture's modes, the cheapest configurations the task
+  /// model knows for these landmarks, and a few thousand random draws around it in 7-D rarely
+  /// land as close to the narrow parts of a task (the dump of the powder, Baxter) as the path.
   bool guide_vertices = false;
+  int guide_vertices_per_cycle = 20;
   BiasedSamplingSettings biased;  ///< gamma and the guiding-path optimiser
 };
 

@@ -34,10 +34,9 @@ double nearestVertex(const Planner& planner, const core::Vec& q) {
   return best;
 }
 
-/// Every point of the guiding path, and every point along it, is within eps/4 of a vertex:
-/// the path's points are vertices, and the points between them are at most eps/2 apart.
-void expectGuideInRoadmap(const Planner& planner, double eps) {
-  const std::vector<core::Vec>& path = planner.sampler().guidingPath().path();
+/// Every point of `path`, and every point along it, is within eps/4 of a vertex: the path's
+/// points are vertices, and the points between them are at most eps/2 apart.
+void expectGuideInRoadmap(const Planner& planner, const std::vector<core::Vec>& path, double eps) {
   for (std::size_t s = 0; s < path.size(); ++s) {
     EXPECT_LT(nearestVertex(planner, path[s]), 1e-12) << "state " << s;
     if (s + 1 < path.size())
@@ -58,15 +57,46 @@ TEST(GuideVertices, TheGuidingPathJoinsTheRoadmapAtTheStartAndWhenTheLandmarksMo
   b << 6.0, 5.0;
   core::Rng rng(1);
   planner->initialize(core::Vec::Constant(2, 5.0), a, rng);
-  expectGuideInRoadmap(*planner, 1.0);
+  expectGuideInRoadmap(*planner, planner->sampler().guidingPath().path(), 1.0);
   const std::size_t before = planner->graph().roadmap().vertexCount();
   core::CycleStats stats;
   planner->replan(core::Vec::Constant(2, 5.0), 0, a, rng, stats);
   // Same landmarks: nothing is added (K = 0 and no burst).
   EXPECT_EQ(planner->graph().roadmap().vertexCount(), before);
+  // Moved: the new path (for b) goes in at most guide_vertices_per_cycle points a cycle.
   planner->replan(core::Vec::Constant(2, 5.0), 0, b, rng, stats);
-  expectGuideInRoadmap(*planner, 1.0);  // the new path, for b
-  EXPECT_GT(planner->graph().roadmap().vertexCount(), before);
+  // The path as optimised for b in that cycle (later cycles refine it a little).
+  const std::vector<core::Vec> moved = planner->sampler().guidingPath().path();
+  const std::size_t first = planner->graph().roadmap().vertexCount() - before;
+  EXPECT_GT(first, 0u);
+  EXPECT_LE(first, std::size_t(PlannerSettings{}.guide_vertices_per_cycle));
+  for (int cycle = 0; cycle < 20; ++cycle)
+    planner->replan(core::Vec::Constant(2, 5.0), 0, b, rng, stats);
+  expectGuideInRoadmap(*planner, moved, 1.0);
+}
+
+TEST(GuideVertices, AfterAMoveOnlyTheStatesFromTheRobotsStepOnJoin) {
+  core::Rng data(3);
+  const core::TaskModel model = testing::landmarkTask(data);
+  testing::FreePlane plane;
+  auto planner = makeBiased(model, plane, true);
+  core::Landmarks a(2, 1), b(2, 1);
+  a << 4.0, 4.0;
+  b << 6.0, 5.0;
+  core::Rng rng(1);
+  planner->initialize(core::Vec::Constant(2, 5.0), a, rng);
+  core::CycleStats stats;
+  planner->replan(core::Vec::Constant(2, 5.0), 3, b, rng, stats);
+  const std::vector<core::Vec> path = planner->sampler().guidingPath().path();
+  for (int cycle = 0; cycle < 20; ++cycle)
+    planner->replan(core::Vec::Constant(2, 5.0), 3, b, rng, stats);
+  for (int s = 0; s < model.states(); ++s) {
+    const double d = nearestVertex(*planner, path[s]);
+    if (s >= 3)
+      EXPECT_LT(d, 1e-12) << "state " << s;
+    else
+      EXPECT_GT(d, 1e-9) << "state " << s << " is behind the robot and was added anyway";
+  }
 }
 
 TEST(GuideVertices, OffByDefaultTheRoadmapHasOnlyItsSamples) {
