@@ -176,20 +176,22 @@ class ComposedPlanner final : public core::ReplanningPlanner {
   }
 
   /// Reserves the roadmap's arrays for the size it is expected to grow to, so that no cycle pays
-  /// for a reallocation (measured on Baxter: the one cycle whose edges crossed 65,536 took
-  /// 250-300 ms against ~30 ms, every trial). Vertices: max_vertices plus the uncapped move and
-  /// exploration samples; edges: twice the initial edges per vertex (density grows as vertices
-  /// are added within the same radius), at most max_neighbors per new vertex, and never more
-  /// than 2^22 (beyond the reservation the arrays still grow by doubling).
+  /// for a reallocation: growing the cost caches by doubling mid-run copied and page-faulted
+  /// 100-250 MB in one cycle (measured: Baxter's cycle whose edges crossed 2^16 took 250-300 ms,
+  /// nav2d's crossing 2^18 took 800-990 ms, against ~30 ms). Vertices: max_vertices plus the
+  /// uncapped move and exploration samples; edges: the initial density grown quadratically with
+  /// the vertex count (every neighbour within eps), or by at most max_neighbors per new vertex.
+  /// Both are capped at 16 times the initial roadmap (beyond, the arrays still grow by doubling).
   void reserveForGrowth() {
     const core::Roadmap& rm = graph_.roadmap();
     const double v0 = static_cast<double>(std::max<std::size_t>(1, rm.vertexCount()));
     const double e0 = static_cast<double>(rm.edgeCount());
-    const double v = std::max(v0, static_cast<double>(settings_.max_vertices) +
-                                      settings_.move_samples + settings_.explore_samples);
-    double e = 2.0 * (e0 / v0) * v;
+    double v = static_cast<double>(settings_.max_vertices) + settings_.move_samples +
+               settings_.explore_samples;
+    v = std::clamp(v, v0, 16.0 * v0);
+    double e = e0 * (v / v0) * (v / v0);
     if (settings_.max_neighbors > 0) e = std::min(e, e0 + (v - v0) * settings_.max_neighbors);
-    e = std::min(e, 4194304.0);
+    e = std::min(1.1 * e, 16.0 * e0);
     graph_.reserve(static_cast<std::size_t>(v), static_cast<std::size_t>(e));
   }
 

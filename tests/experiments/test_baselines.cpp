@@ -151,7 +151,9 @@ TEST_F(Nav2dBaseline, FurtherStrmCyclesStartFromTheInitialPlanAndOnlyImproveOnIt
     ASSERT_EQ(f.size(), 8u) << line;
     EXPECT_EQ(f[0], "strm");
     const double best = std::stod(f[4]);
-    if (n == 0) EXPECT_TRUE(relClose(best, plans.front().objective_cost, 1e-12));
+    if (n == 0) {
+      EXPECT_TRUE(relClose(best, plans.front().objective_cost, 1e-12));
+    }
     EXPECT_LE(best, previous);
     previous = best;
     ++n;
