@@ -3,15 +3,19 @@
 file(GLOB STRM_EXPERIMENTS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/baselines/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 list(REMOVE_ITEM STRM_EXPERIMENTS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
-add_library(strm_experiments STATIC ${STRM_EXPERIMENTS_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
+add_library(strm_experiments STATIC ${STRM_EXPERIMENTS_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp
+                                    ${CMAKE_CURRENT_BINARY_DIR}/git_sha.cpp)
 target_link_libraries(strm_experiments PUBLIC strm_variants strm_environments strm_ompl)
 # Default location of experiments/specs for `strm reproduce` (overridable with --specs).
 target_compile_definitions(strm_experiments PRIVATE STRM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-execute_process(COMMAND git rev-parse HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE STRM_GIT_SHA OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT STRM_GIT_SHA)
-  set(STRM_GIT_SHA unknown)
-endif()
+# The commit is read at every build, not at configure time (meta.json must name the commit the
+# binary was built from); everything else in build_info.cpp is fixed at configure time.
+add_custom_target(strm_git_sha
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/git_sha.cpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/git_sha.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/git_sha.cpp
+  COMMENT "Recording the git commit")
+add_dependencies(strm_experiments strm_git_sha)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
 set(STRM_BUILD_TYPE_FLAGS "${CMAKE_CXX_FLAGS_${_bt}}")
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/build_info.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp @ONLY)

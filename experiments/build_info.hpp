@@ -5,7 +5,9 @@
 namespace strm::experiments {
 
 struct BuildInfo {
-  std::string_view git_sha;     ///< commit the build was configured from ("unknown" outside git)
+  /// Commit HEAD pointed at when the binary was built, "+dirty" when tracked files differed from
+  /// it; "unknown" outside git.
+  std::string_view git_sha;
   std::string_view compiler;    ///< compiler id and version
   std::string_view build_type;  ///< CMake build type (Release, RelWithDebInfo, ...)
   std::string_view cxx_flags;   ///< CMAKE_CXX_FLAGS plus the build type's flags

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "experiments/build_info.hpp"
 #include "experiments/schema.hpp"
 #include "experiments/trial.hpp"
 #include "variants/registry.hpp"
@@ -81,6 +82,16 @@ TEST(Spec, RefusesBadSpecsWithAMessageNamingTheField) {
       EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
     }
   }
+}
+
+TEST(BuildInfo, TheCommitIsAFullShaWithADirtyMarkOrUnknown) {
+  // Read at build time (experiments/git_sha.cmake), so meta.json names the binary's commit.
+  const std::string sha(buildInfo().git_sha);
+  if (sha == "unknown") GTEST_SKIP() << "built outside a git checkout";
+  const std::string head = sha.substr(0, 40);
+  EXPECT_EQ(head.find_first_not_of("0123456789abcdef"), std::string::npos) << sha;
+  EXPECT_EQ(head.size(), 40u) << sha;
+  EXPECT_TRUE(sha.size() == 40 || sha.substr(40) == "+dirty") << sha;
 }
 
 TEST(Schema, TheCsvHeadersArePinned) {
