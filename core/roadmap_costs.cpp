@@ -27,8 +27,6 @@ CostedRoadmap::CostedRoadmap(const Environment& env, const TaskModel& model,
 }
 
 namespace {
-/// Keeps `slots` (rows of `cap` per step) able to hold `count` ids; ids in [count, old) are reset
-/// so a reused id (after removing the temporary vertex) never sees a stale stamp.
 /// Re-lays `slots` (rows of `cap` per step, the first `used` of each row in use) with rows of
 /// `fresh` >= used.
 template <class Slot>
@@ -42,6 +40,8 @@ void relayout(std::vector<Slot>& slots, std::size_t rows, std::size_t& cap, std:
   cap = fresh;
 }
 
+/// Keeps `slots` (rows of `cap` per step) able to hold `count` ids; ids in [count, old) are reset
+/// so a reused id (after removing the temporary vertex) never sees a stale stamp.
 template <class Slot>
 void fitSlots(std::vector<Slot>& slots, std::size_t rows, std::size_t& cap, std::size_t& old,
               std::size_t count) {

@@ -206,7 +206,8 @@ class ComposedPlanner final : public core::ReplanningPlanner {
       const std::vector<core::Vec>& path = sampler_.guidingPath().path();
       const double spacing = 0.5 * settings_.connection_radius;
       for (std::size_t s = static_cast<std::size_t>(std::max(from, 0)); s < path.size(); ++s) {
-        guide_queue_.push_back(path[s]);
+        if (guide_queue_.empty() || guide_queue_.back() != path[s])  // equal states: one vertex
+          guide_queue_.push_back(path[s]);
         if (s + 1 == path.size()) break;
         const core::Vec delta = path[s + 1] - path[s];
         const int pieces = static_cast<int>(std::ceil(delta.norm() / spacing));

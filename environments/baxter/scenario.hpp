@@ -55,7 +55,8 @@ class BaxterScenario : public core::Scenario {
   std::string family() const override { return "baxter"; }
   long seed() const override { return seed_; }
   const core::Environment& environment() const override { return *scene_; }
-  /// The same scene with Params::planning_margin around the arm's capsules.
+  /// The same scene with Params::planning_margin of padding around the roll, the lamp shade and
+  /// the robot's body (the planner validates in it; the executor and the checker use scene()).
   const core::Environment& planningEnvironment() const override { return *planning_scene_; }
   core::Vec start() const override { return start_; }
   /// 3 x 1: the bowl centre at rim height.

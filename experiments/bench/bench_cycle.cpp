@@ -28,7 +28,7 @@ void BM_ReplanCycle(benchmark::State& state) {
   variants::PlannerSettings settings = c.family->planner;
   if (moving) settings.move_samples = 0;
   const std::unique_ptr<core::ReplanningPlanner> planner = variants::makePlanner(
-      variants::namedVariant("full"), *c.model, scenario->environment(), settings);
+      variants::namedVariant("full"), *c.model, scenario->planningEnvironment(), settings);
   core::Rng rng(5);
   const core::Vec start = scenario->start();
   const core::Landmarks a = scenario->landmarks();

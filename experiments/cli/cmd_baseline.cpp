@@ -151,7 +151,7 @@ int cmdBaseline(int argc, char** argv) {
       continue;
     }
     experiments::baselines::BaselineQuery query;
-    query.env = &sc->environment();
+    query.env = &sc->planningEnvironment();  // what strm's planner validates against
     query.model = s.model;
     query.landmarks = sc->landmarks();
     query.start = sc->start();

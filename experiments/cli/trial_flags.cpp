@@ -24,8 +24,8 @@ void addTrialFlags(Args& args) {
       .option("max-neighbors", "N",
               "connect a new vertex to at most its N nearest within eps (0: all)")
       .option("guide-vertices", "on|off",
-              "add the guiding path to the roadmap when the landmarks move (default: the "
-              "family's; PlannerSettings::guide_vertices)")
+              "add the guiding path to the roadmap at the start and when the landmarks move "
+              "(default: the family's; PlannerSettings::guide_vertices)")
       .option("states", "S", "task model states (default: the family's)")
       .option("gamma", "G", "biased sampling covariance scale (default: the family's)")
       .option("clock", "real|fixed", "simulated time per cycle: measured wall time, or fixed",

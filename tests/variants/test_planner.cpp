@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "tests/support/free_plane.hpp"
 #include "tests/support/hmm_data.hpp"
 #include "variants/sampling/biased.hpp"
