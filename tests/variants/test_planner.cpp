@@ -49,49 +49,47 @@ void expectGuideInRoadmap(const Planner& planner, const std::vector<core::Vec>& 
   }
 }
 
-TEST(GuideVertices, TheGuidingPathJoinsTheRoadmapAtTheStartAndWhenTheLandmarksMove) {
-  core::Rng data(3);
+core::Landmarks landmark(double x, double y) {
+  core::Landmarks l(2, 1);
+  l << x, y;
+  return l;
+}
+
+/// A guide-vertex planner on the free plane, initialised for landmark a; b is where it moves.
+struct MovedLandmark : ::testing::Test {
+  core::Rng data{3};
   const core::TaskModel model = testing::landmarkTask(data);
   testing::FreePlane plane;
-  auto planner = makeBiased(model, plane, true);
-  core::Landmarks a(2, 1), b(2, 1);
-  a << 4.0, 4.0;
-  b << 6.0, 5.0;
-  core::Rng rng(1);
-  planner->initialize(core::Vec::Constant(2, 5.0), a, rng);
-  expectGuideInRoadmap(*planner, planner->sampler().guidingPath().path(), 1.0);
-  const std::size_t before = planner->graph().roadmap().vertexCount();
+  std::unique_ptr<Planner> planner = makeBiased(model, plane, true);
+  const core::Landmarks a = landmark(4.0, 4.0), b = landmark(6.0, 5.0);
+  core::Rng rng{1};
   core::CycleStats stats;
-  planner->replan(core::Vec::Constant(2, 5.0), 0, a, rng, stats);
+  const core::Vec robot = core::Vec::Constant(2, 5.0);
+
+  void SetUp() override { planner->initialize(robot, a, rng); }
+  std::size_t vertices() const { return planner->graph().roadmap().vertexCount(); }
+};
+
+TEST_F(MovedLandmark, TheGuidingPathJoinsTheRoadmapAtTheStartAndAfterTheMove) {
+  expectGuideInRoadmap(*planner, planner->sampler().guidingPath().path(), 1.0);
+  const std::size_t before = vertices();
+  planner->replan(robot, 0, a, rng, stats);
   // Same landmarks: nothing is added (K = 0 and no burst).
-  EXPECT_EQ(planner->graph().roadmap().vertexCount(), before);
+  EXPECT_EQ(vertices(), before);
   // Moved: the new path (for b) goes in at most guide_vertices_per_cycle points a cycle.
-  planner->replan(core::Vec::Constant(2, 5.0), 0, b, rng, stats);
+  planner->replan(robot, 0, b, rng, stats);
   // The path as optimised for b in that cycle (later cycles refine it a little).
   const std::vector<core::Vec> moved = planner->sampler().guidingPath().path();
-  const std::size_t first = planner->graph().roadmap().vertexCount() - before;
-  EXPECT_GT(first, 0u);
-  EXPECT_LE(first, std::size_t(PlannerSettings{}.guide_vertices_per_cycle));
-  for (int cycle = 0; cycle < 20; ++cycle)
-    planner->replan(core::Vec::Constant(2, 5.0), 0, b, rng, stats);
+  EXPECT_GT(vertices() - before, 0u);
+  EXPECT_LE(vertices() - before, std::size_t(PlannerSettings{}.guide_vertices_per_cycle));
+  for (int cycle = 0; cycle < 20; ++cycle) planner->replan(robot, 0, b, rng, stats);
   expectGuideInRoadmap(*planner, moved, 1.0);
 }
 
-TEST(GuideVertices, AfterAMoveOnlyTheStatesFromTheRobotsStepOnJoin) {
-  core::Rng data(3);
-  const core::TaskModel model = testing::landmarkTask(data);
-  testing::FreePlane plane;
-  auto planner = makeBiased(model, plane, true);
-  core::Landmarks a(2, 1), b(2, 1);
-  a << 4.0, 4.0;
-  b << 6.0, 5.0;
-  core::Rng rng(1);
-  planner->initialize(core::Vec::Constant(2, 5.0), a, rng);
-  core::CycleStats stats;
-  planner->replan(core::Vec::Constant(2, 5.0), 3, b, rng, stats);
+TEST_F(MovedLandmark, OnlyTheStatesFromTheRobotsStepOnJoin) {
+  planner->replan(robot, 3, b, rng, stats);
   const std::vector<core::Vec> path = planner->sampler().guidingPath().path();
-  for (int cycle = 0; cycle < 20; ++cycle)
-    planner->replan(core::Vec::Constant(2, 5.0), 3, b, rng, stats);
+  for (int cycle = 0; cycle < 20; ++cycle) planner->replan(robot, 3, b, rng, stats);
   for (int s = 0; s < model.states(); ++s) {
     const double d = nearestVertex(*planner, path[s]);
     if (s >= 3)
