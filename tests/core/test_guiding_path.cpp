@@ -54,9 +54,7 @@ TEST(GuidingPath, FollowsTheLandmark) {
   Rng rng(6);
   const TaskModel model = landmarkTask(rng);
   testing::FreePlane plane;
-  Landmarks a(2, 1), b(2, 1);
-  a << 4.0, 4.0;
-  b << 5.0, 4.5;
+  const Landmarks a = testing::landmark(4.0, 4.0), b = testing::landmark(5.0, 4.5);
   GuidingPath ga(model, plane), gb(model, plane);
   ga.optimise(a);
   gb.optimise(b);
@@ -71,9 +69,7 @@ TEST(GuidingPath, AMovedLandmarkGetsTheFullOptimisationNotAWarmStep) {
   Rng rng(7);
   const TaskModel model = landmarkTask(rng);
   testing::FreePlane plane;
-  Landmarks a(2, 1), b(2, 1);
-  a << 4.0, 4.0;
-  b << 6.0, 5.5;
+  const Landmarks a = testing::landmark(4.0, 4.0), b = testing::landmark(6.0, 5.5);
   GuidingPathSettings settings;
   settings.warm_iterations = 1;
   GuidingPath moved(model, plane, settings), cold(model, plane, settings);

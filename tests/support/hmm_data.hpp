@@ -50,6 +50,13 @@ inline core::DemoSet sampleDemos(const KnownHmm& hmm, int count, core::Rng& rng)
   return set;
 }
 
+/// One 2-D landmark at (x, y), as a 2 x 1 Landmarks matrix.
+inline core::Landmarks landmark(double x, double y) {
+  core::Landmarks l(2, 1);
+  l << x, y;
+  return l;
+}
+
 /// A 5-state task over x = [q ; q - a]: the configuration block pulls toward the demonstrated
 /// positions and the landmark block toward fixed offsets from the landmark.
 inline core::TaskModel landmarkTask(core::Rng& rng) {

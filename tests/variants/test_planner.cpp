@@ -49,19 +49,13 @@ void expectGuideInRoadmap(const Planner& planner, const std::vector<core::Vec>& 
   }
 }
 
-core::Landmarks landmark(double x, double y) {
-  core::Landmarks l(2, 1);
-  l << x, y;
-  return l;
-}
-
 /// A guide-vertex planner on the free plane, initialised for landmark a; b is where it moves.
 struct MovedLandmark : ::testing::Test {
   core::Rng data{3};
   const core::TaskModel model = testing::landmarkTask(data);
   testing::FreePlane plane;
   std::unique_ptr<Planner> planner = makeBiased(model, plane, true);
-  const core::Landmarks a = landmark(4.0, 4.0), b = landmark(6.0, 5.0);
+  const core::Landmarks a = testing::landmark(4.0, 4.0), b = testing::landmark(6.0, 5.0);
   core::Rng rng{1};
   core::CycleStats stats;
   const core::Vec robot = core::Vec::Constant(2, 5.0);
