@@ -22,7 +22,7 @@ import pandas as pd
 # Schema
 
 #: The schema version (experiments/schema.hpp, kSchemaVersion) this module was written for.
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2
 
 #: Columns of trials.csv the analysis reads. Kept in the order of kTrialColumns.
 TRIAL_COLUMNS: tuple[str, ...] = (
@@ -33,7 +33,7 @@ TRIAL_COLUMNS: tuple[str, ...] = (
     "reevaluate_mean_ms", "settled_mean", "relaxed_mean", "cost_evaluations_mean",
     "sim_time_s", "roadmap_vertices", "roadmap_edges", "first_plan_cost",
     "last_plan_cost", "landmarks_moved", "search", "sampling",
-    "view", "loop", "collision", "n0",
+    "view", "loop", "collision", "validity", "backend", "n0",
     "k", "eps", "states", "deadline_ms",
     "clock", "fixed_period_ms", "time_cap_s", "initial_roadmap_ms",
     "learn_ms", "trial_wall_s",
@@ -50,8 +50,11 @@ CYCLE_COLUMNS: tuple[str, ...] = (
 
 #: Text columns; everything else is numeric.
 _TRIAL_TEXT = {"variant", "scenario", "failure_reason", "end", "search", "sampling", "view",
-               "loop", "collision", "clock"}
+               "loop", "collision", "validity", "backend", "clock"}
 _CYCLE_TEXT = {"variant", "scenario"}
+
+#: Columns added in schema version 2, with the value every version-1 row implies.
+_ADDED_IN_2 = {"validity": "eager", "backend": "reference"}
 
 #: Deadline used when a run folder does not say (the paper's 250 ms update deadline).
 DEFAULT_DEADLINE_MS = 250.0
@@ -90,6 +93,13 @@ def _read_csv(path: Path, columns: Sequence[str], text: set[str]) -> pd.DataFram
     except (pd.errors.ParserError, UnicodeDecodeError) as e:
         first = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
         raise RunFolderError(f"{path}: cannot parse CSV: {first}") from None
+    if "schema_version" in df.columns and set(df["schema_version"]) == {"1"}:
+        # Version 1 had no validity/backend columns: every planner then was eager and used the
+        # reference checker. Read such a folder as version 2.
+        for c, v in _ADDED_IN_2.items():
+            if c in columns and c not in df.columns:
+                df[c] = v
+        df["schema_version"] = str(SCHEMA_VERSION)
     missing = [c for c in columns if c not in df.columns]
     if missing:
         raise RunFolderError(f"{path}: missing column(s): {', '.join(missing)}")

@@ -44,6 +44,11 @@ class Environment {
   /// True when the straight motion a -> b is valid: checked exactly where the robot allows it,
   /// otherwise at motionResolution() in configuration-space distance. Both ends must be valid.
   virtual bool isMotionValid(const Vec& a, const Vec& b) const = 0;
+  /// isMotionValid for a motion whose two ends are already known to be valid (roadmap vertices):
+  /// implementations may skip re-checking the ends. The default is isMotionValid.
+  virtual bool isMotionValidBetweenValid(const Vec& a, const Vec& b) const {
+    return isMotionValid(a, b);
+  }
   /// Configuration-space step used by discretised motion checks.
   virtual double motionResolution() const = 0;
 

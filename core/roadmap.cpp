@@ -28,14 +28,29 @@ std::optional<VertexId> Roadmap::addVertex(const Vec& q) {
 VertexId Roadmap::joinTemporary(const Vec& q) {
   if (temporary_) throw std::logic_error("Roadmap::joinTemporary: a temporary vertex exists");
   if (q.size() != env_->dim()) throw InputError("roadmap: configuration has the wrong dimension");
-  temporary_ = insert(q, true);
-  return *temporary_;
+  return insert(q, true);
 }
 
-VertexId Roadmap::insert(const Vec& q, bool /*temporary*/) {
+bool Roadmap::motionValid(VertexId a, VertexId b) const {
+  motion_checks_.fetch_add(1, std::memory_order_relaxed);
+  // Regular vertices passed isStateValid when they were added; the robot's vertex did not.
+  if (temporary_ && (a == *temporary_ || b == *temporary_))
+    return env_->isMotionValid(configs_[a], configs_[b]);
+  return env_->isMotionValidBetweenValid(configs_[a], configs_[b]);
+}
+
+bool Roadmap::checkEdge(EdgeId e) const {
+  const bool ok = motionValid(edges_[e].a, edges_[e].b);
+  std::atomic_ref<std::uint8_t>(edge_state_[e])
+      .store(ok ? kValid : kInvalid, std::memory_order_release);
+  return ok;
+}
+
+VertexId Roadmap::insert(const Vec& q, bool temporary) {
   if (configs_.size() >= std::numeric_limits<VertexId>::max() / 2)
     throw std::length_error("roadmap: too many vertices");
   const auto v = static_cast<VertexId>(configs_.size());
+  if (temporary) temporary_ = v;  // before its edges are checked: its end is rechecked
   configs_.push_back(q);
   lifted_.push_back(liftedPoint(*env_, q));
   adjacency_.emplace_back();
@@ -54,13 +69,18 @@ VertexId Roadmap::insert(const Vec& q, bool /*temporary*/) {
     scratch_.resize(std::size_t(settings_.max_neighbors));
   }
   std::sort(scratch_.begin(), scratch_.end());  // deterministic edge ids
+  const bool lazy = settings_.validity == EdgeValidity::kLazy;
   for (std::uint32_t u : scratch_) {
+    std::uint8_t state = kValid;
     if (settings_.check_validity) {
-      ++motion_checks_;
-      if (!env_->isMotionValid(configs_[u], q)) continue;
+      if (lazy)
+        state = kUnknown;
+      else if (!motionValid(u, v))
+        continue;
     }
     const auto e = static_cast<EdgeId>(edges_.size());
     edges_.push_back({u, v, (q - configs_[u]).norm()});
+    edge_state_.push_back(state);
     edge_moments_.resize(edge_moments_.size() + stride_);
     segmentMoments(*env_, configs_[u], q, rule_, &edge_moments_[std::size_t(e) * stride_]);
     adjacency_[u].push_back({v, e});
@@ -75,6 +95,7 @@ void Roadmap::reserve(std::size_t vertices, std::size_t edges) {
   adjacency_.reserve(vertices);
   vertex_moments_.reserve(vertices * stride_);
   edges_.reserve(edges);
+  edge_state_.reserve(edges);
   edge_moments_.reserve(edges * stride_);
 }
 
@@ -85,6 +106,7 @@ void Roadmap::removeTemporary() {
   for (const RoadmapArc& arc : adjacency_[t]) adjacency_[arc.to].pop_back();
   const std::size_t first_edge = adjacency_[t].empty() ? edges_.size() : adjacency_[t].front().edge;
   edges_.resize(first_edge);
+  edge_state_.resize(first_edge);
   edge_moments_.resize(first_edge * stride_);
   configs_.pop_back();
   lifted_.pop_back();

@@ -1,7 +1,9 @@
 #pragma once
 // The spatial roadmap (paper §IV-A, DESIGN §4): a PRM with a fixed connection radius eps that grows
 // incrementally and never needs rebuilding. Obstacles are static, so every motion is validated
-// once, at insertion, and only ever through the Environment.
+// at most once, through the Environment: at insertion (eager, the paper's PRM) or when a search
+// first asks for the edge's cost (lazy; DESIGN §14), the answer memoised for the roadmap's life.
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -17,6 +19,13 @@ namespace strm::core {
 using VertexId = std::uint32_t;  ///< index of a spatial roadmap vertex, dense from 0
 using EdgeId = std::uint32_t;    ///< index of an (undirected) spatial edge, dense from 0
 
+/// When a new edge's motion is validated (a policy axis; DESIGN §14).
+enum class EdgeValidity {
+  kEager,  ///< at insertion: only valid motions become edges (the paper's PRM)
+  kLazy,   ///< every pair within eps becomes an edge of unknown validity, checked once when a
+           ///< search first needs its cost (Roadmap::edgeValid), then remembered
+};
+
 /// Settings of the spatial roadmap.
 struct RoadmapSettings {
   double connection_radius =
@@ -27,6 +36,7 @@ struct RoadmapSettings {
   /// at most its n nearest neighbours within eps (older vertices may end with more), which bounds
   /// motion checks and arcs where biased samples crowd together.
   int max_neighbors = 0;
+  EdgeValidity validity = EdgeValidity::kEager;  ///< when edges are validated
 };
 
 /// One direction of an edge as seen from a vertex.
@@ -53,13 +63,15 @@ class Roadmap {
  public:
   Roadmap(const Environment& env, RoadmapSettings settings = {});
 
-  /// Adds q as a vertex connected to every vertex within eps whose straight motion is valid.
-  /// Returns nothing (and adds nothing) if validity is checked and q is invalid.
+  /// Adds q as a vertex connected to every vertex within eps (up to max_neighbors) whose straight
+  /// motion is valid (eager) or of unknown validity (lazy). Returns nothing (and adds nothing) if
+  /// validity is checked and q is invalid.
   /// Throws std::logic_error if a temporary vertex exists, InputError on a wrong dimension.
   std::optional<VertexId> addVertex(const Vec& q);
 
   /// Joins q as the temporary vertex (never rejected: the robot is there; its motions to
-  /// neighbours are still validated). Throws std::logic_error if one already exists.
+  /// neighbours are still validated, under the same policy as other edges, and q itself is
+  /// checked as one of their ends). Throws std::logic_error if one already exists.
   VertexId joinTemporary(const Vec& q);
   /// Removes the temporary vertex and its edges (no-op if there is none).
   void removeTemporary();
@@ -76,6 +88,20 @@ class Roadmap {
   const Vec& lifted(VertexId v) const { return lifted_[v]; }
   std::span<const RoadmapArc> arcs(VertexId v) const { return adjacency_[v]; }
   const RoadmapEdge& edge(EdgeId e) const { return edges_[e]; }
+  /// Whether edge e's motion is valid (always true when validity is not checked). Under the lazy
+  /// policy the first call checks it through the Environment and remembers the answer; safe to
+  /// call from several threads at once (two may check the same edge; both store the same answer).
+  bool edgeValid(EdgeId e) const {
+    const std::uint8_t state =
+        std::atomic_ref<std::uint8_t>(edge_state_[e]).load(std::memory_order_acquire);
+    if (state != kUnknown) return state == kValid;
+    return checkEdge(e);
+  }
+  /// Whether edge e's validity is known yet (always, under the eager policy).
+  bool edgeChecked(EdgeId e) const {
+    return std::atomic_ref<std::uint8_t>(edge_state_[e]).load(std::memory_order_acquire) !=
+           kUnknown;
+  }
 
   /// Packed moments (core/edge_cost.hpp) of x along edge e, momentSize() doubles.
   const double* edgeMoments(EdgeId e) const { return &edge_moments_[std::size_t(e) * stride_]; }
@@ -93,11 +119,15 @@ class Roadmap {
   const Environment& environment() const { return *env_; }
   const RoadmapSettings& settings() const { return settings_; }
   const QuadratureRule& quadrature() const { return rule_; }
-  /// Number of isMotionValid calls so far (each pair is checked once, at insertion).
-  std::uint64_t motionChecks() const { return motion_checks_; }
+  /// Number of motion checks so far (each edge is checked at most once; all threads).
+  std::uint64_t motionChecks() const { return motion_checks_.load(std::memory_order_relaxed); }
 
  private:
+  static constexpr std::uint8_t kUnknown = 0, kValid = 1, kInvalid = 2;
   VertexId insert(const Vec& q, bool temporary);
+  /// Checks a motion between vertex a and vertex b; only the temporary vertex's end is rechecked.
+  bool motionValid(VertexId a, VertexId b) const;
+  bool checkEdge(EdgeId e) const;
 
   const Environment* env_;
   RoadmapSettings settings_;
@@ -107,9 +137,10 @@ class Roadmap {
   std::vector<Vec> configs_, lifted_;
   std::vector<std::vector<RoadmapArc>> adjacency_;
   std::vector<RoadmapEdge> edges_;
+  mutable std::vector<std::uint8_t> edge_state_;  ///< kUnknown / kValid / kInvalid, per edge
   std::vector<double> edge_moments_, vertex_moments_;
   std::optional<VertexId> temporary_;
-  std::uint64_t motion_checks_ = 0;
+  mutable std::atomic<std::uint64_t> motion_checks_{0};
   std::vector<std::uint32_t> scratch_;
 };
 

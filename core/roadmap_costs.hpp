@@ -3,6 +3,7 @@
 // §IV-C "re-evaluation"; DESIGN §3, §5). Product views (variants/roadmap/) read costs from here.
 #include <atomic>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -58,8 +59,10 @@ class CostedRoadmap {
     return cached(vertex_slots_[std::size_t(s) * vertex_cap_ + v], counter,
                   [&] { return computeVertexCost(v, s); });
   }
-  /// w_s |q_b - q_a| integral_0^1 c_s(q(t)) dt >= 0 (by the moments fast path).
+  /// w_s |q_b - q_a| integral_0^1 c_s(q(t)) dt >= 0 (by the moments fast path); +inf when the
+  /// edge's motion is invalid (under lazy validity, the first request checks it).
   double lineIntegral(EdgeId e, int s, CostCounter& counter) const {
+    if (!roadmap_.edgeValid(e)) return std::numeric_limits<double>::infinity();
     return cached(edge_slots_[std::size_t(s) * edge_cap_ + e], counter,
                   [&] { return computeLineIntegral(e, s); });
   }

@@ -7,9 +7,9 @@
 namespace strm::experiments {
 
 /// Bumped whenever a column is added, removed, renamed or changes meaning.
-inline constexpr int kSchemaVersion = 1;
+inline constexpr int kSchemaVersion = 2;
 
-inline constexpr std::array<std::string_view, 42> kTrialColumns = {"schema_version",
+inline constexpr std::array<std::string_view, 44> kTrialColumns = {"schema_version",
                                                                    "variant",
                                                                    "scenario",
                                                                    "seed",
@@ -40,6 +40,8 @@ inline constexpr std::array<std::string_view, 42> kTrialColumns = {"schema_versi
                                                                    "view",
                                                                    "loop",
                                                                    "collision",
+                                                                   "validity",
+                                                                   "backend",
                                                                    "n0",
                                                                    "k",
                                                                    "eps",

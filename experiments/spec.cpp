@@ -47,7 +47,8 @@ double positive(const Json& j, const std::string& where, bool allow_zero = false
 variants::VariantSpec parseVariant(const Json& j, const std::string& where) {
   if (j.is_string()) return variants::namedVariant(j.get<std::string>());
   if (!j.is_object()) throw InputError(where + ": expected a variant name or object");
-  refuseUnknown(j, {"name", "search", "sampling", "view", "loop", "collision"}, where);
+  refuseUnknown(j, {"name", "search", "sampling", "view", "loop", "collision", "validity", "backend"},
+                where);
   variants::VariantSpec v = variants::namedVariant("full");
   v.name = string(jio::field(j, "name", where), where + ".name");
   if (j.contains("search")) v.search = string(j["search"], where + ".search");
@@ -55,6 +56,8 @@ variants::VariantSpec parseVariant(const Json& j, const std::string& where) {
   if (j.contains("view")) v.view = string(j["view"], where + ".view");
   if (j.contains("loop")) v.loop = string(j["loop"], where + ".loop");
   if (j.contains("collision")) v.collision = string(j["collision"], where + ".collision");
+  if (j.contains("validity")) v.validity = string(j["validity"], where + ".validity");
+  if (j.contains("backend")) v.backend = string(j["backend"], where + ".backend");
   variants::validate(v, where);
   return v;
 }
@@ -195,7 +198,9 @@ std::string specToJson(const Spec& spec) {
                     {"sampling", v.sampling},
                     {"view", v.view},
                     {"loop", v.loop},
-                    {"collision", v.collision}});
+                    {"collision", v.collision},
+                    {"validity", v.validity},
+                    {"backend", v.backend}});
   j["variants"] = vars;
   j["demo_seed"] = spec.demo_seed;
   j["params"] = {{"n0", spec.planner.initial_samples},

@@ -134,6 +134,8 @@ std::string trialRow(const TrialSetup& s, const TrialOutcome& o) {
       s.variant.view,
       s.variant.loop,
       s.variant.collision,
+      s.variant.validity,
+      s.variant.backend,
       std::to_string(s.planner.initial_samples),
       std::to_string(s.planner.samples_per_cycle),
       csvNumber(s.planner.connection_radius),
@@ -145,7 +147,7 @@ std::string trialRow(const TrialSetup& s, const TrialOutcome& o) {
       csvNumber(r.initialize_ms),
       csvNumber(s.learn_ms),
       csvNumber(s.executor.record_wall_times ? o.trial_wall_s : 0.0)};
-  static_assert(kTrialColumns.size() == 42);
+  static_assert(kTrialColumns.size() == 44);
   return join(f.begin(), f.end());
 }
 

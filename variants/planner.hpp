@@ -32,7 +32,9 @@ class ComposedPlanner final : public core::ReplanningPlanner {
         settings_(settings),
         graph_(env, model,
                core::RoadmapSettings{settings.connection_radius, true, settings.quadrature_points,
-                                     settings.max_neighbors}),
+                                     settings.max_neighbors,
+                                     spec_.validity == "lazy" ? core::EdgeValidity::kLazy
+                                                              : core::EdgeValidity::kEager}),
         sampler_(std::move(sampler)),
         explorer_(env) {}
 

@@ -59,6 +59,14 @@ const std::vector<std::string>& collisionPolicies() {
   static const std::vector<std::string> k = {"checked", "ignored"};
   return k;
 }
+const std::vector<std::string>& validityPolicies() {
+  static const std::vector<std::string> k = {"eager", "lazy"};
+  return k;
+}
+const std::vector<std::string>& collisionBackends() {
+  static const std::vector<std::string> k = {"reference", "analytic"};
+  return k;
+}
 
 namespace {
 void check(const std::string& value, const std::vector<std::string>& valid, const char* axis,
@@ -76,6 +84,8 @@ void validate(const VariantSpec& spec, const std::string& where) {
   check(spec.view, productViews(), "view", where);
   check(spec.loop, loopPolicies(), "loop", where);
   check(spec.collision, collisionPolicies(), "collision", where);
+  check(spec.validity, validityPolicies(), "validity", where);
+  check(spec.backend, collisionBackends(), "backend", where);
 }
 
 std::unique_ptr<core::ReplanningPlanner> makePlanner(const VariantSpec& spec,

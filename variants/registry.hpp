@@ -28,6 +28,8 @@ const std::vector<std::string>& samplingPolicies();
 const std::vector<std::string>& productViews();
 const std::vector<std::string>& loopPolicies();
 const std::vector<std::string>& collisionPolicies();
+const std::vector<std::string>& validityPolicies();
+const std::vector<std::string>& collisionBackends();
 
 /// Throws InputError naming `where`, the axis and the valid choices if any axis is unknown.
 void validate(const VariantSpec& spec, const std::string& where);

@@ -17,6 +17,10 @@ struct VariantSpec {
   std::string view = "cartesian";         ///< cartesian | tensor | spatial-only
   std::string loop = "replan";            ///< replan | open-loop
   std::string collision = "checked";      ///< checked | ignored
+  std::string validity = "eager";         ///< eager | lazy: when an edge's motion is checked
+  /// reference | analytic: the collision checker the planner validates with (the scenario's
+  /// reference library — FCL for Baxter, Box2D for nav2d — or its closed-form kernel)
+  std::string backend = "reference";
   friend bool operator==(const VariantSpec&, const VariantSpec&) = default;
 };
 

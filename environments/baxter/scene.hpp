@@ -86,6 +86,8 @@ class Scene : public core::Environment {
   /// Samples the straight joint-space segment every motionResolution() rad (Euclidean), ends
   /// included, in bisection order so that collisions are found early.
   bool isMotionValid(const core::Vec& a, const core::Vec& b) const override;
+  /// The interior samples of isMotionValid only (the ends are known valid).
+  bool isMotionValidBetweenValid(const core::Vec& a, const core::Vec& b) const override;
   double motionResolution() const override { return params_.motion_resolution; }
   /// max_i |b_i - a_i| / joint_speed (s).
   double travelTime(const core::Vec& a, const core::Vec& b) const override;

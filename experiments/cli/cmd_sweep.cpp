@@ -46,11 +46,12 @@ int cmdVariants(int argc, char** argv) {
   Args args("variants", "",
             "Lists the named variants, the choices on every axis, and the families.");
   if (!args.parse(argc, argv)) return 0;
-  std::printf("named variants (search, sampling, view, loop, collision):\n");
+  std::printf("named variants (search, sampling, view, loop, collision, validity, backend):\n");
   for (const auto& v : variants::namedVariants())
-    std::printf("  %-22s %s, %s, %s, %s, %s\n  %-22s   %s\n", v.spec.name.c_str(),
+    std::printf("  %-22s %s, %s, %s, %s, %s, %s, %s\n  %-22s   %s\n", v.spec.name.c_str(),
                 v.spec.search.c_str(), v.spec.sampling.c_str(), v.spec.view.c_str(),
-                v.spec.loop.c_str(), v.spec.collision.c_str(), "", v.description.c_str());
+                v.spec.loop.c_str(), v.spec.collision.c_str(), v.spec.validity.c_str(),
+                v.spec.backend.c_str(), "", v.description.c_str());
   const auto list = [](const char* axis, const std::vector<std::string>& names) {
     std::printf("%-10s", axis);
     for (const auto& n : names) std::printf(" %s", n.c_str());
@@ -62,6 +63,8 @@ int cmdVariants(int argc, char** argv) {
   list("view", variants::productViews());
   list("loop", variants::loopPolicies());
   list("collision", variants::collisionPolicies());
+  list("validity", variants::validityPolicies());
+  list("backend", variants::collisionBackends());
   std::printf("\nscenario families:\n");
   for (const auto& f : experiments::families())
     std::printf("  %-8s %s (%zu default seeds)\n", f.name.c_str(), f.description.c_str(),

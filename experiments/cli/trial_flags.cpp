@@ -18,6 +18,8 @@ void addTrialFlags(Args& args) {
       .option("view", "VIEW", "override: cartesian | tensor | spatial-only")
       .option("loop", "POLICY", "override: replan | open-loop")
       .option("collision", "POLICY", "override: checked | ignored")
+      .option("validity", "POLICY", "override: eager | lazy (when an edge's motion is checked)")
+      .option("backend", "CHECKER", "override: reference | analytic (the planner's collision checker)")
       .option("n0", "N", "initial roadmap samples (default: the family's)")
       .option("k", "N", "samples added per cycle (default: the family's)")
       .option("eps", "R", "connection radius, configuration units (default: the family's)")
@@ -48,6 +50,8 @@ void prepareTrial(const Args& args, PreparedTrial& out) {
   if (args.given("view")) s.variant.view = args.str("view");
   if (args.given("loop")) s.variant.loop = args.str("loop");
   if (args.given("collision")) s.variant.collision = args.str("collision");
+  if (args.given("validity")) s.variant.validity = args.str("validity");
+  if (args.given("backend")) s.variant.backend = args.str("backend");
   variants::validate(s.variant, "strm");
   s.planner = fam.planner;
   s.executor = fam.executor;

@@ -100,6 +100,7 @@ def trial(rng: random.Random, version: int, scenario: str, variant: str, seed: i
         "sampling": "uniform" if variant == "no-biased-sampling" else "biased",
         "view": "cartesian", "loop": "open-loop" if open_loop else "replan",
         "collision": "ignored" if variant == "no-obstacle-avoidance" else "checked",
+        "validity": "eager", "backend": "reference",
         "n0": n0, "k": 50, "eps": 0.35 if scenario == "baxter" else 0.08, "states": 40,
         "deadline_ms": 250, "clock": "real", "fixed_period_ms": 0, "time_cap_s": 120,
         "initial_roadmap_ms": round(rng.uniform(500, 3000), 3), "learn_ms": 40.0,
