@@ -27,6 +27,7 @@ struct SearchResult {
 /// Labels and heaps reused across searches (one per planner; not shared by concurrent searches).
 struct SearchWorkspace {
   detail::Frontier forward, backward;
+  detail::IncrementalState incremental;  ///< kept between searches by `incremental`
 };
 
 /// A search policy: `search(view, query, workspace)` returns the exact minimum-cost path of the

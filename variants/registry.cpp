@@ -32,6 +32,8 @@ const std::vector<NamedVariant>& namedVariants() {
        "ours: bidirectional A* with a task-derived admissible heuristic (the paper's future work)"},
       {{"full-serial", "bidijkstra", "biased", "cartesian", "replan", "checked"},
        "ours: bidirectional Dijkstra on one thread (isolates the gain of the second core)"},
+      {{"fast", "incremental", "biased", "cartesian", "replan", "checked", "lazy", "reference"},
+       "ours: the fast cycle: incremental search, lazy edge validity, the analytic checker"},
   };
   return kVariants;
 }

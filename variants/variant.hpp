@@ -12,7 +12,8 @@ namespace strm::variants {
 /// One choice per axis, by name. Valid names are listed by the registry (variants/registry.hpp).
 struct VariantSpec {
   std::string name = "full";              ///< label in results
-  std::string search = "bidijkstra-par";  ///< dijkstra | bidijkstra | bidijkstra-par | biastar
+  /// dijkstra | bidijkstra | bidijkstra-par | biastar | incremental
+  std::string search = "bidijkstra-par";
   std::string sampling = "biased";        ///< biased | uniform
   std::string view = "cartesian";         ///< cartesian | tensor | spatial-only
   std::string loop = "replan";            ///< replan | open-loop

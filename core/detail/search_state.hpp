@@ -3,6 +3,8 @@
 #include <atomic>
 #include <cstdint>
 #include <limits>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include "core/product_view.hpp"
@@ -83,6 +85,30 @@ struct Frontier {
     settled_count = relaxed_count = 0;
     costs = {};
   }
+};
+
+/// What the `incremental` search keeps between searches (core/detail/incremental_engine.hpp):
+/// goal-rooted backward labels over the regular roadmap vertices' product vertices, valid for
+/// one (roadmap, view, landmark epoch, goal), and a per-search overlay for the robot's temporary
+/// vertex, cleared after every search.
+struct IncrementalState {
+  // What the persistent labels are for; any change resets them.
+  const void* graph = nullptr;
+  std::string_view view;
+  std::uint32_t epoch = 0;
+  std::optional<VertexId> goal;
+  int states = 0;
+  bool valid = false;
+  std::size_t known_vertices = 0;  ///< regular vertices whose product vertices are labelled
+  std::vector<double> dist;          ///< distance to the goal set; +inf = unlabelled
+  std::vector<ProductVertex> next;   ///< next product vertex towards the goal
+  std::vector<ProductVertex> touched;
+  QuaternaryHeap heap;               ///< vertices whose label fell since they were last scanned
+  // Overlay: labels lowered through the robot's temporary vertex in this search only.
+  std::vector<double> odist;
+  std::vector<ProductVertex> onext, otouched;
+  QuaternaryHeap oheap;
+  std::uint64_t resets = 0;  ///< times the persistent labels were rebuilt (diagnostics)
 };
 
 /// Label access for a direction that no other thread reads.

@@ -13,7 +13,7 @@ void addTrialFlags(Args& args) {
   args.option("scenario", "FAMILY", "scenario family: nav2d | baxter", "nav2d")
       .option("seed", "N", "test-case seed", "1")
       .option("variant", "NAME", "named variant (strm variants lists them)", "full")
-      .option("search", "POLICY", "override: dijkstra | bidijkstra | bidijkstra-par | biastar")
+      .option("search", "POLICY", "override: dijkstra | bidijkstra | bidijkstra-par | biastar | incremental")
       .option("sampling", "POLICY", "override: biased | uniform")
       .option("view", "VIEW", "override: cartesian | tensor | spatial-only")
       .option("loop", "POLICY", "override: replan | open-loop")

@@ -25,6 +25,7 @@ class SpatialOnlyView {
       : g_(&graph), S_(static_cast<core::ProductVertex>(graph.states())) {}
 
   int states() const { return static_cast<int>(S_); }
+  const core::CostedRoadmap& graph() const { return *g_; }
   std::size_t productSize() const { return g_->roadmap().vertexCount() * S_; }
   /// The query's start_step is ignored: a vertex's step is its assignment.
   core::ProductVertex startVertex(const core::SearchQuery& q, core::CostCounter& c) const {

@@ -7,6 +7,7 @@
 #include "variants/search/bidijkstra.hpp"
 #include "variants/search/bidijkstra_par.hpp"
 #include "variants/search/dijkstra.hpp"
+#include "variants/search/incremental.hpp"
 
 namespace strm::variants {
 
@@ -27,15 +28,17 @@ core::SearchResult withPolicy(std::string_view name, const V& view, const core::
   if (name == BiDijkstra::kName) return BiDijkstra{}.search(view, q, ws);
   if (name == BiDijkstraParallel::kName) return BiDijkstraParallel{}.search(view, q, ws);
   if (name == BiAStar::kName) return BiAStar{}.search(view, q, ws);
+  if (name == Incremental::kName) return Incremental{}.search(view, q, ws);
   throw core::InputError("unknown search policy '" + std::string(name) +
-                         "' (known: dijkstra, bidijkstra, bidijkstra-par, biastar)");
+                         "' (known: dijkstra, bidijkstra, bidijkstra-par, biastar, incremental)");
 }
 }  // namespace
 
 const std::vector<std::string>& searchPolicyNames() {
   static const std::vector<std::string> kNames = {
       std::string(Dijkstra::kName), std::string(BiDijkstra::kName),
-      std::string(BiDijkstraParallel::kName), std::string(BiAStar::kName)};
+      std::string(BiDijkstraParallel::kName), std::string(BiAStar::kName),
+      std::string(Incremental::kName)};
   return kNames;
 }
 

@@ -14,6 +14,7 @@ class LayeredView {
       : g_(&graph), S_(static_cast<core::ProductVertex>(graph.states())) {}
 
   int states() const { return static_cast<int>(S_); }
+  const core::CostedRoadmap& graph() const { return *g_; }
   std::size_t productSize() const { return g_->roadmap().vertexCount() * S_; }
   core::ProductVertex startVertex(const core::SearchQuery& q, core::CostCounter&) const {
     return q.start * S_ + static_cast<core::ProductVertex>(q.start_step);

@@ -1,0 +1,230 @@
+#pragma once
+// The `incremental` search (DESIGN §14; our addition, beyond the paper): goal-rooted backward
+// Dijkstra labels kept between replanning cycles and repaired instead of recomputed.
+//
+// Between landmark moves the product graph only grows (new roadmap vertices and their edges; an
+// edge's validity never changes) and the goal stays put, so distances to the goal only fall. The
+// labels are kept as a label-correcting Dijkstra: a heap holds every vertex whose label fell
+// since it was last scanned, and the labels below the heap's top key are exact. A cycle then
+//  1. labels each new vertex's product vertices from their out-arcs (the new edges all touch a
+//     new vertex; their in-arcs are relaxed when the new vertex is scanned),
+//  2. scans from the heap until its top key reaches an upper bound of the start's distance,
+//  3. handles the robot's temporary vertex t (joined for this cycle only) in an overlay: t's
+//     product vertices are labelled from their neighbours, and every label that falls through t
+//     (a path that leaves the robot's configuration and comes back to it later in the task) is
+//     propagated in a second heap whose labels are dropped after the search,
+//  4. reads the path along the `next` pointers.
+// Landmark moves (a new cost epoch), another goal, view or roadmap reset the labels; the first
+// search after a reset is a unidirectional backward Dijkstra. Exact: every label below the
+// heap's top key is a shortest distance (the decrease-only argument of dynamic SSSP), which the
+// tests check cycle by cycle against a from-scratch Dijkstra and Boost Graph Library.
+#include <chrono>
+
+#include "core/detail/search_engine.hpp"
+#include "core/detail/search_state.hpp"
+#include "core/product_view.hpp"
+#include "core/roadmap_costs.hpp"
+#include "core/search.hpp"
+
+namespace strm::core::detail {
+
+/// A view that exposes the costed roadmap it walks (for the epoch, vertex counts and the
+/// temporary vertex); product vertex (v, s) must be v * S + s.
+template <class V>
+concept GraphBackedView = ProductView<V> && requires(const V& view) {
+  { view.graph() } -> std::same_as<const CostedRoadmap&>;
+};
+
+template <GraphBackedView V>
+SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace& ws) {
+  const auto t0 = std::chrono::steady_clock::now();
+  checkQuery(view, q);
+  const CostedRoadmap& g = view.graph();
+  const auto S = static_cast<ProductVertex>(view.states());
+  const std::optional<VertexId> temp = g.roadmap().temporaryVertex();
+  // A goal at the robot's own vertex lives for one cycle: nothing to keep.
+  if (q.goal && temp && *q.goal == *temp) return runBidirectional(view, q, ws, ZeroPotential{});
+  IncrementalState& st = ws.incremental;
+  const std::size_t regular = temp ? *temp : g.roadmap().vertexCount();  // t is the last vertex
+  const auto isTemp = [&](ProductVertex x) { return temp && x / S == *temp; };
+  SearchResult r;
+  CostCounter costs;
+  std::uint64_t settled = 0, relaxed = 0;
+  // The product vertices a roadmap vertex has in this view, in decreasing step (every step in a
+  // layered view; the assigned one in spatial-only), found through the view's own start mapping.
+  std::vector<ProductVertex> nodes;
+  const auto nodesOf = [&](VertexId v) {
+    nodes.clear();
+    for (int s = static_cast<int>(S); s-- > 0;) {
+      const ProductVertex x = view.startVertex(SearchQuery{v, s, std::nullopt}, costs);
+      if (std::find(nodes.begin(), nodes.end(), x) == nodes.end()) nodes.push_back(x);
+    }
+    return nodes;
+  };
+
+  const std::size_t n = view.productSize();
+  if (st.dist.size() < n) {
+    st.dist.resize(n, kInf);
+    st.next.resize(n, kNoProductVertex);
+    st.odist.resize(n, kInf);
+    st.onext.resize(n, kNoProductVertex);
+  }
+  const auto label = [&](ProductVertex x, double d, ProductVertex via) {
+    if (st.dist[x] == kInf) st.touched.push_back(x);
+    st.dist[x] = d;
+    st.next[x] = via;
+    st.heap.push({d, x, static_cast<int>(x % S)});
+  };
+
+  const bool reset = !st.valid || st.graph != &g || st.view != V::kName || st.epoch != g.epoch() ||
+                     st.goal != q.goal || st.states != static_cast<int>(S) ||
+                     regular < st.known_vertices;
+  if (reset) {
+    for (ProductVertex x : st.touched) st.dist[x] = kInf, st.next[x] = kNoProductVertex;
+    st.touched.clear();
+    st.heap.clear();
+    st.graph = &g;
+    st.view = V::kName;
+    st.epoch = g.epoch();
+    st.goal = q.goal;
+    st.states = static_cast<int>(S);
+    st.valid = true;
+    ++st.resets;
+    view.forEachGoal(q, costs, [&](ProductVertex x) {
+      if (!isTemp(x) && st.dist[x] != 0.0) label(x, 0.0, kNoProductVertex);
+    });
+  } else {
+    // 1. New vertices: their product vertices from their out-arcs (into labelled vertices).
+    for (std::size_t v = st.known_vertices; v < regular; ++v) {
+      for (const ProductVertex x : nodesOf(static_cast<VertexId>(v))) {
+        if (view.isGoal(x, q, costs)) {
+          if (st.dist[x] != 0.0) label(x, 0.0, kNoProductVertex);
+          continue;
+        }
+        double best = st.dist[x];
+        ProductVertex via = kNoProductVertex;
+        view.forEachOut(x, costs, [&](ProductVertex w, int, auto&& cost) {
+          ++relaxed;
+          if (isTemp(w) || !(st.dist[w] < best)) return;
+          const double d = st.dist[w] + cost();
+          if (d < best) best = d, via = w;
+        });
+        if (via != kNoProductVertex) label(x, best, via);
+      }
+    }
+  }
+  st.known_vertices = regular;
+
+  // 2. Scan the persistent heap up to an upper bound of the start's distance.
+  const auto topKeyP = [&] {
+    while (!st.heap.empty()) {
+      const HeapEntry& e = st.heap.top();
+      if (e.key == st.dist[e.id]) return e.key;
+      st.heap.pop();
+    }
+    return kInf;
+  };
+  const auto scanP = [&] {
+    const HeapEntry top = st.heap.top();
+    st.heap.pop();
+    ++settled;
+    const ProductVertex x = top.id;
+    const double dx = st.dist[x];
+    view.forEachIn(x, costs, [&](ProductVertex y, int, auto&& cost) {
+      ++relaxed;
+      if (isTemp(y) || st.dist[y] <= dx) return;  // costs >= 0: no improvement
+      const double d = dx + cost();
+      if (d < st.dist[y]) label(y, d, x);
+    });
+  };
+  const ProductVertex start = view.startVertex(q, costs);
+  // Upper bound of the start's distance in the graph with t: its persistent label, or for the
+  // robot's vertex the best chain of t's own arcs (t's product vertices in decreasing step, which
+  // is a topological order of arcs between them in step-monotone views; other arcs between t's
+  // vertices are left out, which keeps it an upper bound).
+  std::vector<double> chain;
+  const auto startBound = [&] {
+    if (!isTemp(start)) return st.dist[start];
+    chain.assign(S, kInf);
+    for (const ProductVertex x : nodesOf(*temp)) {
+      const ProductVertex s = x % S;
+      double best = view.isGoal(x, q, costs) ? 0.0 : kInf;
+      view.forEachOut(x, costs, [&](ProductVertex w, int, auto&& cost) {
+        const double dw = isTemp(w) ? (w % S > s ? chain[w % S] : kInf) : st.dist[w];
+        if (!(dw < best)) return;
+        const double d = dw + cost();
+        if (d < best) best = d;
+      });
+      chain[s] = best;
+    }
+    return chain[start % S];
+  };
+  // Between bound updates (each costs a pass over t's arcs), batches of scans that double.
+  for (long batch = 256;; batch *= 2) {
+    const double bound = startBound();
+    if (topKeyP() >= bound) break;
+    for (long i = 0; i < batch && topKeyP() < bound; ++i) scanP();
+  }
+
+  // 3. The overlay: labels that fall through the robot's vertex, for this search only.
+  const auto dist = [&](ProductVertex x) { return std::min(st.odist[x], st.dist[x]); };
+  const auto olabel = [&](ProductVertex x, double d, ProductVertex via) {
+    if (st.odist[x] == kInf) st.otouched.push_back(x);
+    st.odist[x] = d;
+    st.onext[x] = via;
+    st.oheap.push({d, x, static_cast<int>(x % S)});
+  };
+  if (temp) {
+    for (const ProductVertex x : nodesOf(*temp)) {
+      double best = view.isGoal(x, q, costs) ? 0.0 : kInf;
+      ProductVertex via = kNoProductVertex;
+      view.forEachOut(x, costs, [&](ProductVertex w, int, auto&& cost) {
+        ++relaxed;
+        if (isTemp(w) || !(st.dist[w] < best)) return;
+        const double d = st.dist[w] + cost();
+        if (d < best) best = d, via = w;
+      });
+      if (best < kInf) olabel(x, best, via);
+    }
+    for (;;) {
+      while (!st.oheap.empty() && st.oheap.top().key != st.odist[st.oheap.top().id]) st.oheap.pop();
+      if (st.oheap.empty() || st.oheap.top().key >= dist(start)) break;
+      const HeapEntry top = st.oheap.top();
+      st.oheap.pop();
+      ++settled;
+      const ProductVertex x = top.id;
+      const double dx = st.odist[x];
+      view.forEachIn(x, costs, [&](ProductVertex y, int, auto&& cost) {
+        ++relaxed;
+        if (dist(y) <= dx) return;
+        const double d = dx + cost();
+        if (d < dist(y)) olabel(y, d, x);
+      });
+    }
+  }
+
+  // 4. The path, along the next pointers (the overlay's where it is lower).
+  const double cost = dist(start);
+  if (cost < kInf) {
+    r.found = true;
+    r.cost = cost;
+    ProductVertex x = start;
+    for (std::size_t guard = 0; x != kNoProductVertex && guard <= n; ++guard) {
+      r.path.push_back({x / S, static_cast<int>(x % S)});
+      x = st.odist[x] < st.dist[x] ? st.onext[x] : st.next[x];
+    }
+    if (x != kNoProductVertex) throw std::logic_error("incremental search: a cycle of next pointers");
+  }
+  for (ProductVertex x : st.otouched) st.odist[x] = kInf, st.onext[x] = kNoProductVertex;
+  st.otouched.clear();
+  st.oheap.clear();
+  r.settled = settled;
+  r.relaxed = relaxed;
+  r.cost_evaluations = costs.evaluations;
+  r.nanoseconds =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0)
+          .count();
+  return r;
+}
+
+}  // namespace strm::core::detail

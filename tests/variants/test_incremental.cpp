@@ -1,0 +1,123 @@
+// The `incremental` search across replanning cycles: its labels are kept while the roadmap grows,
+// the robot's temporary vertex comes and goes, the goal changes and the landmarks move. Every
+// cycle's result is compared with a from-scratch Dijkstra and with Boost Graph Library on the
+// materialised product graph, on eager and lazy roadmaps.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "tests/support/search_fixtures.hpp"
+#include "variants/search/registry.hpp"
+
+namespace strm::variants {
+namespace {
+
+struct Replay {
+  long seed;
+  core::EdgeValidity validity;
+  const char* view;
+};
+
+/// Cycles of: grow the roadmap, join the robot at a point near the previous plan, search with the
+/// kept workspace and with a fresh one, compare, remove the robot.
+void replay(const Replay& c, int* compared, int* kept_cycles) {
+  core::Rng rng(static_cast<std::uint64_t>(c.seed));
+  const environments::plane::PlaneWorld world(environments::plane::randomDiscs(rng, 8, 0.03, 0.1));
+  const int S = 6;
+  const core::TaskModel model = environments::plane::syntheticTaskModel(S, rng);
+  core::RoadmapSettings rs;
+  rs.connection_radius = 0.16;
+  rs.quadrature_points = 3;
+  rs.validity = c.validity;
+  core::CostedRoadmap g(world, model, rs);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const auto sample = [&] {
+    core::Vec q(2);
+    q << u(rng), u(rng);
+    return q;
+  };
+  for (int i = 0; i < 120; ++i) g.addVertex(sample());
+  core::Landmarks a(2, 2);
+  a << 0.5, 0.2, 0.5, 0.8;
+  g.setLandmarks(a);
+  core::SearchWorkspace kept;
+  core::Vec robot = sample();
+  int step = 0;
+  std::optional<core::VertexId> goal;
+  const std::string where0 = "seed " + std::to_string(c.seed) + " " + c.view +
+                             (c.validity == core::EdgeValidity::kLazy ? " lazy" : " eager");
+  for (int cycle = 0; cycle < 40; ++cycle) {
+    const std::string where = where0 + " cycle " + std::to_string(cycle);
+    for (int i = 0; i < 4; ++i) g.addVertex(sample());
+    if (cycle % 13 == 12) {  // a landmark moves
+      a(0, 0) = 0.3 + 0.4 * u(rng);
+      g.setLandmarks(a);
+    }
+    if (cycle % 7 == 3)  // the goal changes: a given vertex, or back to the sink
+      goal = goal ? std::nullopt
+                  : std::optional<core::VertexId>(
+                        static_cast<core::VertexId>(g.roadmap().vertexCount() / 2));
+    const core::VertexId t = g.joinTemporary(robot);
+    core::SearchQuery q;
+    q.start = t;
+    q.start_step = step;
+    q.goal = goal;
+    const std::uint64_t resets = kept.incremental.resets;
+    const core::SearchResult inc = runSearch("incremental", c.view, g, q, kept);
+    if (kept.incremental.resets == resets) ++*kept_cycles;
+    core::SearchWorkspace fresh;
+    const core::SearchResult ref = runSearch("dijkstra", c.view, g, q, fresh);
+    core::CostCounter counter;
+    const core::MaterialisedGraph m = materialiseView(c.view, g, q, counter);
+    const double bgl = testing::bglShortest(m);
+    ASSERT_EQ(inc.found, ref.found) << where;
+    ASSERT_EQ(inc.found, std::isfinite(bgl)) << where;
+    if (inc.found) {
+      ++*compared;
+      EXPECT_NEAR(inc.cost, ref.cost, 1e-9 * std::max(1.0, ref.cost)) << where;
+      EXPECT_NEAR(inc.cost, bgl, 1e-9 * std::max(1.0, bgl)) << where;
+      const double along = testing::pathCost(m, inc.path, S);
+      ASSERT_FALSE(std::isnan(along)) << where << ": not a start-to-goal path";
+      EXPECT_NEAR(along, inc.cost, 1e-9 * std::max(1.0, along)) << where;
+      // The robot moves a little along its plan, and progresses in the task now and then.
+      const core::Vec& next = g.roadmap().configuration(inc.path[std::min<std::size_t>(1, inc.path.size() - 1)].vertex);
+      robot = robot + 0.5 * (next - robot);
+      step = std::min(S - 1, inc.path[std::min<std::size_t>(1, inc.path.size() - 1)].step);
+    } else {
+      robot = sample();
+    }
+    g.removeTemporary();
+  }
+}
+
+TEST(Incremental, EveryCycleEqualsAFromScratchDijkstraAndBgl) {
+  int compared = 0, kept = 0;
+  for (long seed = 1; seed <= 6; ++seed)
+    for (auto validity : {core::EdgeValidity::kEager, core::EdgeValidity::kLazy})
+      for (const char* view : {"cartesian", "tensor", "spatial-only"})
+        replay({seed, validity, view}, &compared, &kept);
+  std::printf("%d cycles with a path compared, %d searched on kept labels\n", compared, kept);
+  EXPECT_GT(compared, 300);
+  EXPECT_GT(kept, 300);  // most cycles reuse the labels: the test exercises the repair
+}
+
+TEST(Incremental, AGoalAtTheRobotsOwnVertexIsSearchedFromScratch) {
+  auto inst = testing::makePlaneInstance(11, 80, 4, 0.25, 0);
+  core::CostedRoadmap& g = *inst.graph;
+  core::Vec q(2);
+  q << 0.5, 0.5;
+  const core::VertexId t = g.joinTemporary(q);
+  core::SearchQuery query;
+  query.start = t;
+  query.start_step = 0;
+  query.goal = t;
+  core::SearchWorkspace ws, fresh;
+  const core::SearchResult inc = runSearch("incremental", "cartesian", g, query, ws);
+  const core::SearchResult ref = runSearch("dijkstra", "cartesian", g, query, fresh);
+  ASSERT_EQ(inc.found, ref.found);
+  EXPECT_NEAR(inc.cost, ref.cost, 1e-9 * std::max(1.0, ref.cost));
+  EXPECT_EQ(ws.incremental.resets, 0u);  // nothing was kept for a one-cycle goal
+}
+
+}  // namespace
+}  // namespace strm::variants
