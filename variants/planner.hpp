@@ -87,6 +87,16 @@ class ComposedPlanner final : public core::ReplanningPlanner {
     double best_final_cost = 0.0;
     if (settings_.best_final_goal) {
       query.goal = bestFinalVertex(start, best_final_cost);
+      // The incremental search keeps its labels only for one goal: keep the previous goal while
+      // it is within goal_hysteresis nats of the best (and the landmarks have not moved).
+      if (spec_.search == "incremental" && goal_ && goal_epoch_ == graph_.epoch()) {
+        core::CostCounter counter;
+        if (graph_.vertexCost(*goal_, graph_.states() - 1, counter) <=
+            best_final_cost + settings_.goal_hysteresis)
+          query.goal = goal_;
+      }
+      goal_ = query.goal != start ? query.goal : std::nullopt;  // the robot's vertex goes
+      goal_epoch_ = graph_.epoch();
       r = runSearch(spec_.search, spec_.view, graph_, query, workspace_);
     }
     if (!r.found) {
@@ -251,6 +261,8 @@ class ComposedPlanner final : public core::ReplanningPlanner {
   std::vector<core::Vec> guide_queue_;  ///< guide points still to insert (guide_vertices)
   std::size_t guide_next_ = 0;
   int explore_left_ = 0;
+  std::optional<core::VertexId> goal_;  ///< the last cycle's goal vertex (incremental search)
+  std::uint32_t goal_epoch_ = 0;
 };
 
 }  // namespace strm::variants

@@ -59,6 +59,11 @@ struct PlannerSettings {
   /// model knows for these landmarks, and a few thousand random draws around it in 7-D rarely
   /// land as close to the narrow parts of a task (the dump of the powder, Baxter) as the path.
   bool guide_vertices = false;
+  /// With the `incremental` search only: the planner keeps the previous cycle's goal vertex while
+  /// its last-state cost is within this many nats of the best final vertex and the landmarks have
+  /// not moved, since a new goal resets the search's kept labels (a new best final vertex appears
+  /// in about one cycle in seven on nav2d). Other searches re-choose the goal every cycle.
+  double goal_hysteresis = 1.0;
   int guide_vertices_per_cycle = 20;
   BiasedSamplingSettings biased;  ///< gamma and the guiding-path optimiser
 };
