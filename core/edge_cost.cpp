@@ -51,11 +51,15 @@ Vec liftedPoint(const Environment& env, const Vec& q) {
 
 void segmentMoments(const Environment& env, const Vec& a, const Vec& b, const QuadratureRule& rule,
                     double* out) {
-  const int size = packedMomentSize(env.dim() + env.pointDim());
+  const int d = env.dim(), size = packedMomentSize(d + env.pointDim());
   for (int i = 0; i < size; ++i) out[i] = 0.0;
+  // One configuration and one lifted point for all nodes (only taskPoint allocates).
+  Vec q(d), x(d + env.pointDim());
   for (std::size_t k = 0; k < rule.nodes.size(); ++k) {
-    const Vec q = a + rule.nodes[k] * (b - a);
-    accumulateMoments(liftedPoint(env, q), rule.weights[k], out);
+    q.noalias() = a + rule.nodes[k] * (b - a);
+    x.head(d) = q;
+    x.tail(env.pointDim()) = env.taskPoint(q);
+    accumulateMoments(x, rule.weights[k], out);
   }
 }
 

@@ -18,6 +18,9 @@ CostedRoadmap::CostedRoadmap(const Environment& env, const TaskModel& model,
                      ") do not match the environment (" + std::to_string(env.dim()) + ", " +
                      std::to_string(env.pointDim()) + ")");
   if (states_ < 1) throw InputError("roadmap: the task model has no states");
+  if (env.pointDim() > 8)  // violatesClearance keeps task points on the stack
+    throw InputError("roadmap: task points have at most 8 coordinates, not " +
+                     std::to_string(env.pointDim()));
   quadratics_ = StateQuadratics(model);
   for (int s = 0; s < states_; ++s) {
     stay_cost_.push_back(model.stayCost(s));
@@ -113,13 +116,15 @@ bool CostedRoadmap::violatesClearance(VertexId a, VertexId b) const {
   const auto t = roadmap_.temporaryVertex();
   const bool from_robot = t && (a == *t || b == *t);
   const int k = roadmap_.environment().pointDim();
-  const Vec pa = roadmap_.lifted(a).tail(k), pb = roadmap_.lifted(b).tail(k);
-  const Vec ab = pb - pa;
+  // Task points have at most 8 coordinates: stack vectors, no allocation per cost-cache miss.
+  using Point = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 8, 1>;
+  const Point pa = roadmap_.lifted(a).tail(k), pb = roadmap_.lifted(b).tail(k);
+  const Point ab = pb - pa;
   const double len2 = ab.squaredNorm();
   for (int l = 0; l < landmarks_.cols(); ++l) {
     double r = model_->landmarkClearance(l);
     if (r <= 0.0) continue;
-    const Vec c = landmarks_.col(l);
+    const Point c = landmarks_.col(l);
     if (from_robot) r = std::min(r, (roadmap_.lifted(*t).tail(k) - c).norm() - 1e-9);
     if (a == b && from_robot) continue;
     const double u = len2 > 0.0 ? std::clamp((c - pa).dot(ab) / len2, 0.0, 1.0) : 0.0;

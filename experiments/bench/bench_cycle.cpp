@@ -1,4 +1,4 @@
-// One whole replanning cycle of the full planner (DESIGN §7, §10): expand (K samples around the
+// One whole replanning cycle of the full planner or of `fast` (DESIGN §7, §10, §14): expand (K samples around the
 // guiding path), re-evaluate for the sensed landmarks, search from the robot's state to the end of
 // the task. The planner is the registry's "full" variant composed by makePlanner on a family's
 // test case with the family's settings (nav2d case 1, Baxter case 0), initialised once (untimed),
@@ -10,6 +10,9 @@
 // cycle re-evaluates all costs it touches, as in the cycle after the bowl or the beacon moved).
 // With moving landmarks the family's move burst (PlannerSettings::move_samples) is off: in a trial
 // it follows the one scripted move, here it would grow the roadmap by up to 100 vertices per cycle.
+// variant: 0 = `full` (the paper's policies), 1 = `fast` (incremental search, lazy validity,
+// analytic checker); with still landmarks `fast` repairs its kept labels every cycle, with moving
+// ones it rebuilds them (a new cost epoch every cycle: its worst case).
 #include <benchmark/benchmark.h>
 
 #include "experiments/bench/bench_util.hpp"
@@ -22,13 +25,14 @@ using namespace strm;
 void BM_ReplanCycle(benchmark::State& state) {
   const int family = static_cast<int>(state.range(0));
   const bool moving = state.range(1) == 1;
+  const char* variant = state.range(2) == 0 ? "full" : "fast";
   bench::FamilyCase& c =
       family == 0 ? bench::familyCase("nav2d", 1) : bench::familyCase("baxter", 0);
   const std::unique_ptr<core::Scenario> scenario = c.family->scenario(c.scenario->seed());
   variants::PlannerSettings settings = c.family->planner;
   if (moving) settings.move_samples = 0;
   const std::unique_ptr<core::ReplanningPlanner> planner = variants::makePlanner(
-      variants::namedVariant("full"), *c.model, scenario->planningEnvironment(), settings);
+      variants::namedVariant(variant), *c.model, scenario->planningEnvironment(), settings);
   core::Rng rng(5);
   const core::Vec start = scenario->start();
   const core::Landmarks a = scenario->landmarks();
@@ -67,13 +71,13 @@ void BM_ReplanCycle(benchmark::State& state) {
   state.counters["vertices"] = static_cast<double>(last.roadmap_vertices);
   state.counters["edges"] = static_cast<double>(last.roadmap_edges);
   state.SetItemsProcessed(state.iterations());
-  state.SetLabel(std::string(family == 0 ? "nav2d" : "baxter") +
+  state.SetLabel(std::string(variant) + ", " + (family == 0 ? "nav2d" : "baxter") +
                  ", S = " + std::to_string(planner->states()) +
                  (moving ? ", landmarks move every cycle" : ", landmarks still"));
 }
 BENCHMARK(BM_ReplanCycle)
-    ->ArgNames({"family", "moving"})
-    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->ArgNames({"family", "moving", "variant"})
+    ->ArgsProduct({{0, 1}, {0, 1}, {0, 1}})
     ->Iterations(40)
     ->Unit(benchmark::kMillisecond);
 

@@ -44,7 +44,7 @@ TEST(Spec, RefusesBadSpecsWithAMessageNamingTheField) {
   const Case cases[] = {
       {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"], "bogus": 1})",
        "unknown field 'bogus'"},
-      {R"({"scenario": "nav2d", "seeds": [1], "variants": ["fast"]})", "unknown variant 'fast'"},
+      {R"({"scenario": "nav2d", "seeds": [1], "variants": ["fastest"]})", "unknown variant 'fastest'"},
       {R"({"scenario": "mars", "seeds": [1], "variants": ["full"]})",
        "unknown scenario family 'mars'"},
       {R"({"scenario": "nav2d", "seeds": "1", "variants": ["full"]})", "seeds"},
