@@ -28,6 +28,7 @@ struct SearchResult {
 struct SearchWorkspace {
   detail::Frontier forward, backward;
   detail::IncrementalState incremental;  ///< kept between searches by `incremental`
+  detail::Worker worker;                 ///< the second thread of `bidijkstra-par`
 };
 
 /// A search policy: `search(view, query, workspace)` returns the exact minimum-cost path of the

@@ -219,7 +219,7 @@ SearchResult runBidirectional(const V& view, const SearchQuery& q, SearchWorkspa
 }
 
 /// Bidirectional Dijkstra with the forward search on the calling thread and the backward search on
-/// a second thread (paper §IV-C). Each side publishes its top key (seq_cst) before settling it and
+/// a second thread (paper §IV-C), the workspace's kept Worker. Each side publishes its top key (seq_cst) before settling it and
 /// stops when its top + the other's last published top >= mu. Published tops only grow, so a stale
 /// value is conservative; labels are stored and cross-read seq_cst, so for every vertex labelled
 /// by both sides at least one side records the meeting before it publishes a larger top.
@@ -240,10 +240,9 @@ SearchResult runBidirectionalParallel(const V& view, const SearchQuery& q, Searc
     }
     stop.store(true, std::memory_order_release);
   };
-  std::thread backward(
-      [&] { loop.template operator()<false>(ws.backward, ws.forward, top_b, top_f); });
+  ws.worker.run([&] { loop.template operator()<false>(ws.backward, ws.forward, top_b, top_f); });
   loop.template operator()<true>(ws.forward, ws.backward, top_f, top_b);
-  backward.join();
+  ws.worker.wait();
   SearchResult r;
   finish(r, ws, true, view.states(), meet.vertex, meet.mu, t0);
   return r;

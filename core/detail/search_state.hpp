@@ -1,7 +1,11 @@
 #pragma once
 // Per-direction search state reused across searches (internal to core/search).
 #include <atomic>
+#include <condition_variable>
 #include <cstdint>
+#include <functional>
+#include <mutex>
+#include <thread>
 #include <limits>
 #include <optional>
 #include <string_view>
@@ -109,6 +113,59 @@ struct IncrementalState {
   std::vector<ProductVertex> onext, otouched;
   QuaternaryHeap oheap;
   std::uint64_t resets = 0;  ///< times the persistent labels were rebuilt (diagnostics)
+};
+
+/// A kept second thread for the parallel bidirectional search: starting a thread per search costs
+/// tens of microseconds, a hand-over through a condition variable a few. run() hands `job` to the
+/// thread; wait() returns when it has finished. One job at a time; not copyable.
+class Worker {
+ public:
+  Worker() = default;
+  Worker(const Worker&) = delete;
+  Worker& operator=(const Worker&) = delete;
+  ~Worker() {
+    if (!thread_.joinable()) return;
+    {
+      std::lock_guard lock(mutex_);
+      quit_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+  }
+  void run(std::function<void()> job) {
+    if (!thread_.joinable()) thread_ = std::thread([this] { loop(); });
+    {
+      std::lock_guard lock(mutex_);
+      job_ = std::move(job);
+      busy_ = true;
+    }
+    wake_.notify_all();
+  }
+  void wait() {
+    std::unique_lock lock(mutex_);
+    done_.wait(lock, [&] { return !busy_; });
+  }
+
+ private:
+  void loop() {
+    std::unique_lock lock(mutex_);
+    for (;;) {
+      wake_.wait(lock, [&] { return quit_ || (busy_ && job_); });
+      if (quit_) return;
+      std::function<void()> job = std::move(job_);
+      job_ = nullptr;
+      lock.unlock();
+      job();
+      lock.lock();
+      busy_ = false;
+      done_.notify_all();
+    }
+  }
+  std::mutex mutex_;
+  std::condition_variable wake_, done_;
+  std::function<void()> job_;
+  bool busy_ = false, quit_ = false;
+  std::thread thread_;
 };
 
 /// Label access for a direction that no other thread reads.
