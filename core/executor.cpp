@@ -149,13 +149,20 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
                      const ExecutorSettings& settings, Rng& rng) {
   if (!(settings.deadline > 0.0) || !(settings.fixed_period > 0.0) || !(settings.time_cap > 0.0))
     throw InputError("executor: deadline, fixed_period and time_cap must be positive");
+  if (!(settings.min_period >= 0.0))
+    throw InputError("executor: min_period must be >= 0");
   TrialResult out;
   const int S = planner.states();
   Simulator sim(scenario, settings, out, S);
   const auto t_init = std::chrono::steady_clock::now();
   planner.initialize(scenario.start(), scenario.landmarks(), rng);
   out.initialize_ms = settings.record_wall_times ? msSince(t_init) : 0.0;
-  std::vector<std::pair<double, Plan>> all_plans;
+  // Plans for pictures: every `stride`-th plan, at most 2 keep_plans of them (the stride doubles
+  // when full), and the last one (at most 2 keep_plans + 1 plans in memory); the kept ones are spread over the trial at the end.
+  std::vector<std::pair<double, Plan>> sampled_plans;
+  std::pair<double, Plan> last_plan;
+  std::size_t plan_count = 0, plan_stride = 1;
+  const std::size_t plans_kept = static_cast<std::size_t>(std::max(settings.keep_plans, 0));
   bool has_plan = false;
   double last_dt = settings.deadline;
   out.end = "time-cap";
@@ -206,12 +213,25 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
         // Takes effect at the horizon, or when it arrives if that is later.
         sim.install(t + horizon, t + std::max(dt, horizon), plan);
         has_plan = true;
-        all_plans.emplace_back(t, std::move(plan));
+        if (plans_kept > 0 && plan_count % plan_stride == 0) {
+          sampled_plans.emplace_back(t, plan);
+          if (sampled_plans.size() > 2 * plans_kept) {
+            std::size_t w = 0;
+            for (std::size_t r = 0; r < sampled_plans.size(); r += 2, ++w)
+              if (w != r) sampled_plans[w] = std::move(sampled_plans[r]);
+            sampled_plans.resize(w);
+            plan_stride *= 2;
+          }
+        }
+        ++plan_count;
+        last_plan = {t, std::move(plan)};
       }
     }
     if (!settings.replan && has_plan) dt = std::max(dt, sim.timelineEnd() - t + 1e-9);
     if (!settings.replan && !has_plan && dt == 0.0) dt = settings.fixed_period;
-    const double t_end = std::min(t + dt, settings.time_cap);
+    const double t_end =
+        std::min(t + (settings.clock == ClockKind::real ? std::max(dt, settings.min_period) : dt),
+                 settings.time_cap);
     if (!sim.executeUntil(t_end)) {
       out.end = "collision";
       break;
@@ -227,10 +247,13 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
     }
   }
   out.sim_time = sim.now();
-  // Keep a spread of plans for pictures.
-  const std::size_t n = all_plans.size(), keep = static_cast<std::size_t>(settings.keep_plans);
+  // Keep a spread of plans for pictures, the first and the last among them.
+  const std::size_t keep = plans_kept;
+  if (keep > 0 && plan_count > 0 && (plan_count - 1) % plan_stride != 0)
+    sampled_plans.push_back(std::move(last_plan));
+  const std::size_t n = sampled_plans.size();
   for (std::size_t k = 0; k < std::min(n, keep); ++k)
-    out.plans.push_back(all_plans[keep >= n ? k : k * (n - 1) / (keep - 1)]);
+    out.plans.push_back(sampled_plans[keep >= n ? k : keep == 1 ? 0 : k * (n - 1) / (keep - 1)]);
   out.verdict = scenario.judge(out.trace);
   return out;
 }

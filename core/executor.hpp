@@ -20,7 +20,13 @@ struct ExecutorSettings {
   ClockKind clock = ClockKind::real;
   double fixed_period = 0.1;      ///< s of simulated time per cycle under the fixed clock
   double time_cap = 120.0;        ///< s of simulated time before the trial is cut off
-  int max_cycles = 20000;         ///< cap on replanning cycles
+  /// Cap on replanning cycles. A fast planner replans back to back thousands of times a second
+  /// under the real clock (nav2d's 18 s task at 0.3 ms a cycle is 60,000 cycles).
+  int max_cycles = 1000000;
+  /// s: under the real clock, a cycle starts no sooner than this after the previous one started
+  /// (a sensor's rate; the update period recorded is still the cycle's own wall time). 0: back
+  /// to back, the paper's setting.
+  double min_period = 0.0;
   bool replan = true;             ///< false: open loop, one plan for the initial landmarks
   bool record_wall_times = true;  ///< false: wall-clock fields recorded as 0 (byte-identical runs)
   double horizon_factor = 1.5;    ///< real clock: hand-over horizon / previous cycle's duration
