@@ -1,5 +1,6 @@
 #include "experiments/spec.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
@@ -125,9 +126,11 @@ Spec parseSpec(const std::string& text, const std::string& where, const std::str
     refuseUnknown(p,
                   {"n0", "k", "eps", "states", "shrinkage", "gamma", "smoothness",
                    "quadrature_points", "deadline_ms", "clock", "fixed_period_ms", "time_cap_s",
-                   "max_cycles", "max_neighbors", "guide_vertices"},
+                   "max_cycles", "max_neighbors", "guide_vertices", "max_vertices"},
                   at);
     if (p.contains("n0")) spec.planner.initial_samples = intAtLeast(p["n0"], at + ".n0", 1);
+    if (p.contains("max_vertices"))
+      spec.planner.max_vertices = intAtLeast(p["max_vertices"], at + ".max_vertices", 1);
     if (p.contains("k")) spec.planner.samples_per_cycle = intAtLeast(p["k"], at + ".k", 0);
     if (p.contains("eps")) spec.planner.connection_radius = positive(p["eps"], at + ".eps");
     if (p.contains("max_neighbors"))
@@ -170,9 +173,20 @@ Spec parseSpec(const std::string& text, const std::string& where, const std::str
     refuseUnknown(s, {"n0"}, at);
     const Json& n0 = jio::field(s, "n0", at);
     if (!n0.is_array() || n0.empty()) throw InputError(at + ".n0: expected a non-empty array");
-    for (std::size_t i = 0; i < n0.size(); ++i)
-      spec.n0_sweep.push_back(intAtLeast(n0[i], at + ".n0[" + std::to_string(i) + "]", 1));
+    for (std::size_t i = 0; i < n0.size(); ++i) {
+      const std::string ati = at + ".n0[" + std::to_string(i) + "]";
+      spec.n0_sweep.push_back(intAtLeast(n0[i], ati, 1));
+      if (std::count(spec.n0_sweep.begin(), spec.n0_sweep.end(), spec.n0_sweep.back()) > 1)
+        throw InputError(ati + ": " + std::to_string(spec.n0_sweep.back()) + " is listed twice");
+    }
   }
+  // The initial build stops at max_vertices: an n0 above it would silently run at the cap.
+  for (int n0 :
+       spec.n0_sweep.empty() ? std::vector<int>{spec.planner.initial_samples} : spec.n0_sweep)
+    if (n0 > spec.planner.max_vertices)
+      throw InputError(where + ": n0 " + std::to_string(n0) + " is above max_vertices " +
+                       std::to_string(spec.planner.max_vertices) +
+                       " (the roadmap stops growing there); raise params.max_vertices");
   spec.output =
       j.contains("output") ? string(j["output"], where + ": output") : "results/runs/" + spec.name;
   spec.source_json = specToJson(spec);
@@ -202,6 +216,7 @@ std::string specToJson(const Spec& spec) {
                  {"k", spec.planner.samples_per_cycle},
                  {"eps", spec.planner.connection_radius},
                  {"max_neighbors", spec.planner.max_neighbors},
+                 {"max_vertices", spec.planner.max_vertices},
                  {"guide_vertices", spec.planner.guide_vertices},
                  {"states", spec.learn.states},
                  {"shrinkage", spec.learn.shrinkage},

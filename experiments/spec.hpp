@@ -22,7 +22,8 @@ namespace strm::experiments {
 ///       n0 (int >= 1), k (int >= 0), eps (> 0), states (int >= 2), shrinkage (> 0),
 ///       gamma (> 0), smoothness (>= 0), quadrature_points (1..32), deadline_ms (> 0),
 ///       clock ("real" | "fixed"), fixed_period_ms (> 0), time_cap_s (> 0), max_cycles (int >= 1),
-///       max_neighbors (int >= 0, 0 = every neighbour within eps), guide_vertices (bool)
+///       max_neighbors (int >= 0, 0 = every neighbour within eps), guide_vertices (bool),
+///       max_vertices (int >= 1; the roadmap stops growing there, so every n0 must be <= it)
 ///   sweep          object   optional {"n0": [int, ...]}: every variant x seed is run at each n0
 ///   output         string   run folder (default "results/runs/<name>")
 struct Spec {

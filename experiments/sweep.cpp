@@ -1,19 +1,28 @@
 #include "experiments/sweep.hpp"
 
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <csignal>
+#include <cstdint>
 #include <cstdio>
-#include <ctime>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "core/json_io.hpp"
-#include "experiments/build_info.hpp"
 #include "experiments/paper.hpp"
 #include "experiments/schema.hpp"
 #include "experiments/trial.hpp"
@@ -25,129 +34,195 @@ using core::InputError;
 
 namespace {
 
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) out.push_back(cell);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
+// --- signals ------------------------------------------------------------------------------------
 
-/// Complete lines of a file (a last line without its newline — cut by an interruption — dropped).
-std::vector<std::string> completeLines(const std::string& path) {
-  std::vector<std::string> lines;
-  if (!fs::exists(path)) return lines;
-  const std::string text = core::json_io::readFile(path);
-  std::size_t start = 0;
-  for (std::size_t i = 0; i < text.size(); ++i)
-    if (text[i] == '\n') {
-      lines.push_back(text.substr(start, i - start));
-      start = i + 1;
-    }
-  return lines;
-}
+volatile std::sig_atomic_t g_stop = 0;
 
-std::string trialKey(const std::string& variant, const std::string& scenario, long seed, int n0) {
-  return variant + "|" + scenario + "|" + std::to_string(seed) + "|" + std::to_string(n0);
-}
-
-struct Column {
-  std::map<std::string, int> index;
-  explicit Column(const std::string& header) {
-    const auto names = splitCsv(header);
-    for (std::size_t i = 0; i < names.size(); ++i) index[names[i]] = static_cast<int>(i);
+extern "C" void onStopSignal(int sig) {
+  if (g_stop != 0) {
+    static const char msg[] = "strm sweep: second signal: the trial in progress is dropped\n";
+    [[maybe_unused]] const ssize_t n = ::write(2, msg, sizeof msg - 1);
+    ::_exit(128 + sig);
   }
-  const std::string& get(const std::vector<std::string>& row, const std::string& name) const {
-    return row.at(static_cast<std::size_t>(index.at(name)));
+  g_stop = sig;
+  static const char msg[] =
+      "strm sweep: stopping after the trial in progress (a second signal drops it)\n";
+  [[maybe_unused]] const ssize_t n = ::write(2, msg, sizeof msg - 1);
+}
+
+/// Installs the stop handler for SIGINT and SIGTERM (no SA_RESTART: a waiting poll() wakes up),
+/// restoring the previous handlers at the end.
+class StopSignals {
+ public:
+  explicit StopSignals(bool active) : active_(active) {
+    if (!active_) return;
+    g_stop = 0;
+    struct sigaction sa {};
+    sa.sa_handler = onStopSignal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
   }
+  ~StopSignals() {
+    if (!active_) return;
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+
+ private:
+  bool active_;
+  struct sigaction old_int_ {
+  }, old_term_{};
 };
 
-/// Reads trials.csv, checks its header and drops a cut-off last line; rewrites cycles.csv keeping
-/// only the rows of finished trials. Returns the keys of finished trials.
-std::set<std::string> prepareFolder(const std::string& folder) {
-  const std::string trials = folder + "/trials.csv", cycles = folder + "/cycles.csv";
-  std::set<std::string> done;
-  std::vector<std::string> lines = completeLines(trials);
-  if (lines.empty()) {
-    core::json_io::writeFile(trials, trialHeader() + "\n");
-    core::json_io::writeFile(cycles, cycleHeader() + "\n");
-    return done;
+// --- one trial ----------------------------------------------------------------------------------
+
+/// What a finished trial leaves: its rows and what the progress line shows.
+struct TrialRows {
+  std::string trial, cycles, reason;
+  bool success = false;
+  double update_mean_ms = 0.0;
+};
+
+TrialRows runOne(const Spec& spec, const Family& fam, const core::TaskModel& model, double learn_ms,
+                 const GridTrial& t) {
+  TrialSetup setup;
+  setup.family = &fam;
+  setup.model = &model;
+  setup.variant = *t.variant;
+  setup.planner = spec.planner;
+  setup.planner.initial_samples = t.n0;
+  setup.executor = spec.executor;
+  setup.seed = t.seed;
+  setup.learn_ms = learn_ms;
+  const TrialOutcome outcome = runTrial(setup);
+  TrialRows rows;
+  rows.trial = trialRow(setup, outcome) + "\n";
+  rows.cycles = cycleRows(setup, outcome);
+  rows.success = outcome.result.verdict.success;
+  rows.reason = outcome.result.verdict.reason;
+  rows.update_mean_ms = updateStats(outcome.result.cycles).mean;
+  return rows;
+}
+
+// --- worker processes (--jobs) ------------------------------------------------------------------
+
+bool writeFd(int fd, const void* data, std::size_t n) {
+  const char* p = static_cast<const char*>(data);
+  while (n > 0) {
+    const ssize_t w = ::write(fd, p, n);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return false;
+    p += w;
+    n -= static_cast<std::size_t>(w);
   }
-  if (lines[0] != trialHeader())
-    throw InputError(trials + ": written with another schema (header differs from schema version " +
-                     std::to_string(kSchemaVersion) + "); use a fresh output folder");
-  const Column col(lines[0]);
-  std::string kept = lines[0] + "\n";
-  for (std::size_t i = 1; i < lines.size(); ++i) {
-    const auto row = splitCsv(lines[i]);
-    if (row.size() != kTrialColumns.size()) continue;  // damaged row: run that trial again
-    done.insert(trialKey(col.get(row, "variant"), col.get(row, "scenario"),
-                         std::stol(col.get(row, "seed")), std::stoi(col.get(row, "n0"))));
-    kept += lines[i] + "\n";
+  return true;
+}
+
+/// Reads exactly n bytes; false on end of file or error (EINTR retried unless `stop` is set).
+bool readFd(int fd, void* data, std::size_t n) {
+  char* p = static_cast<char*>(data);
+  while (n > 0) {
+    const ssize_t r = ::read(fd, p, n);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) return false;
+    p += r;
+    n -= static_cast<std::size_t>(r);
   }
-  core::json_io::writeFile(trials, kept);
-  std::vector<std::string> clines = completeLines(cycles);
-  std::string ckept = cycleHeader() + "\n";
-  if (!clines.empty() && clines[0] != cycleHeader())
-    throw InputError(cycles + ": written with another schema; use a fresh output folder");
-  if (!clines.empty()) {
-    const Column ccol(clines[0]);
-    for (std::size_t i = 1; i < clines.size(); ++i) {
-      const auto row = splitCsv(clines[i]);
-      if (row.size() != kCycleColumns.size()) continue;
-      if (done.count(trialKey(ccol.get(row, "variant"), ccol.get(row, "scenario"),
-                              std::stol(ccol.get(row, "seed")), std::stoi(ccol.get(row, "n0")))))
-        ckept += clines[i] + "\n";
+  return true;
+}
+
+bool writeString(int fd, const std::string& s) {
+  const std::uint64_t n = s.size();
+  return writeFd(fd, &n, sizeof n) && writeFd(fd, s.data(), s.size());
+}
+
+bool readString(int fd, std::string& s) {
+  std::uint64_t n = 0;
+  if (!readFd(fd, &n, sizeof n) || n > (1ull << 34)) return false;
+  s.resize(n);
+  return readFd(fd, s.data(), n);
+}
+
+/// A forked worker: reads grid indices from `cmd`, answers each with 'R' + its rows (or 'E' + a
+/// message) on `res`; ends at end of file. Never returns.
+[[noreturn]] void workerMain(int cmd, int res, const Spec& spec, const Family& fam,
+                             const core::TaskModel& model, double learn_ms,
+                             const std::vector<GridTrial>& grid) {
+  ::signal(SIGINT, SIG_IGN);  // the parent decides when to stop
+  ::signal(SIGTERM, SIG_IGN);
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  std::uint64_t idx = 0;
+  while (readFd(cmd, &idx, sizeof idx)) {
+    std::string reply;
+    char kind = 'R';
+    TrialRows rows;
+    try {
+      rows = runOne(spec, fam, model, learn_ms, grid.at(idx));
+    } catch (const std::exception& e) {
+      kind = 'E';
+      rows.reason = e.what();
+    }
+    const char ok = rows.success ? 1 : 0;
+    if (!writeFd(res, &kind, 1) || !writeFd(res, &idx, sizeof idx) || !writeFd(res, &ok, 1) ||
+        !writeString(res, rows.trial) || !writeString(res, rows.cycles) ||
+        !writeString(res, rows.reason) ||
+        !writeFd(res, &rows.update_mean_ms, sizeof rows.update_mean_ms))
+      ::_exit(3);
+  }
+  ::_exit(0);
+}
+
+struct Worker {
+  pid_t pid = -1;
+  int cmd = -1, res = -1;
+  bool busy = false;
+};
+
+/// J forked workers; the destructor ends them (closing their input, then SIGKILL if `abort`).
+class WorkerPool {
+ public:
+  WorkerPool(int jobs, int lock_fd, const Spec& spec, const Family& fam,
+             const core::TaskModel& model, double learn_ms, const std::vector<GridTrial>& grid) {
+    std::fflush(nullptr);
+    for (int j = 0; j < jobs; ++j) {
+      int c[2], r[2];
+      if (::pipe2(c, O_CLOEXEC) != 0 || ::pipe2(r, O_CLOEXEC) != 0)
+        throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+      const pid_t pid = ::fork();
+      if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+      if (pid == 0) {
+        ::close(lock_fd);
+        for (const Worker& w : workers_) {
+          ::close(w.cmd);
+          ::close(w.res);
+        }
+        ::close(c[1]);
+        ::close(r[0]);
+        workerMain(c[0], r[1], spec, fam, model, learn_ms, grid);
+      }
+      ::close(c[0]);
+      ::close(r[1]);
+      workers_.push_back({pid, c[1], r[0], false});
     }
   }
-  core::json_io::writeFile(cycles, ckept);
-  return done;
-}
+  ~WorkerPool() {
+    for (Worker& w : workers_) {
+      ::close(w.cmd);
+      ::close(w.res);
+      if (abort_) ::kill(w.pid, SIGKILL);
+    }
+    for (Worker& w : workers_) ::waitpid(w.pid, nullptr, 0);
+  }
+  std::vector<Worker>& workers() { return workers_; }
+  void setAbort(bool a) { abort_ = a; }
 
-void appendAndSync(const std::string& path, const std::string& text) {
-  std::FILE* f = std::fopen(path.c_str(), "ab");
-  if (!f) throw InputError(path + ": cannot append");
-  std::fwrite(text.data(), 1, text.size(), f);
-  std::fflush(f);
-  std::fclose(f);
-}
+ private:
+  std::vector<Worker> workers_;
+  bool abort_ = true;
+};
 
-std::string cpuModel() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-  return "unknown";
-}
-
-std::string isoDate() {
-  const std::time_t t = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return buf;
-}
-
-void writeMeta(const std::string& folder, const Spec& spec, double learn_ms) {
-  const BuildInfo& b = buildInfo();
-  nlohmann::json j;
-  j["schema_version"] = kSchemaVersion;
-  j["git_sha"] = b.git_sha;
-  j["compiler"] = b.compiler;
-  j["build_type"] = b.build_type;
-  j["cxx_flags"] = b.cxx_flags;
-  j["libraries"] = {{"eigen", b.eigen},
-                    {"fcl", b.fcl},
-                    {"ompl", b.ompl},
-                    {"box2d", b.box2d},
-                    {"nlohmann_json", b.nlohmann_json}};
-  j["cpu"] = cpuModel();
-  j["hardware_threads"] = std::thread::hardware_concurrency();
-  j["date"] = isoDate();
-  j["learn_ms"] = learn_ms;
-  j["spec"] = nlohmann::json::parse(spec.source_json);
-  core::json_io::writeFile(folder + "/meta.json", j.dump(1) + "\n");
-}
+// --- progress -----------------------------------------------------------------------------------
 
 std::string duration(double s) {
   char buf[32];
@@ -160,13 +235,69 @@ std::string duration(double s) {
   return buf;
 }
 
+void refuseNameWithLineBreak(const Spec& spec) {
+  for (const auto& v : spec.variants)
+    if (v.name.find_first_of("\n\r") != std::string::npos)
+      throw InputError("variant name '" + v.name +
+                       "' holds a line break (not allowed in CSV rows)");
+}
+
 }  // namespace
 
 SweepReport runSweep(const Spec& spec, const SweepOptions& options) {
   SweepReport report;
   report.folder = options.output.empty() ? spec.output : options.output;
-  fs::create_directories(report.folder);
-  const std::set<std::string> done = prepareFolder(report.folder);
+  if (options.jobs < 1) throw InputError("--jobs must be at least 1");
+  if (options.max_trials < -1) throw InputError("max_trials must be >= 0 (or -1 for all)");
+  refuseNameWithLineBreak(spec);
+  const int threads = threadsPerTrial(spec);
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (options.jobs > 1 && spec.executor.clock == core::ClockKind::real &&
+      options.jobs * threads > cores)
+    throw InputError("--jobs " + std::to_string(options.jobs) + ": a real-clock sweep's timings " +
+                     "need a core per search thread (" + std::to_string(threads) +
+                     " per trial), and this machine has " + std::to_string(cores) +
+                     " cores; use --jobs " + std::to_string(std::max(1, cores / threads)) +
+                     " or less, or the fixed clock");
+  {
+    std::error_code ec;
+    fs::create_directories(report.folder, ec);
+    if (ec)
+      throw InputError(report.folder + ": cannot create the run folder (" + ec.message() + ")");
+  }
+  const RunFolderLock lock(report.folder, options.progress);
+
+  // Which spec and build wrote this folder: resume only into the same.
+  const std::optional<RunMeta> meta = readMeta(report.folder);
+  if (meta) {
+    const auto diff = fingerprintDifferences(meta->fingerprint, fingerprint(spec));
+    if (!diff.empty()) {
+      std::string list;
+      for (const std::string& d : diff) list += (list.empty() ? "" : "; ") + d;
+      throw InputError(report.folder + ": written by another spec or build (" + list +
+                       "); use a fresh output folder");
+    }
+    if (meta->shard.count != options.shard.count || meta->shard.index != options.shard.index)
+      throw InputError(report.folder + ": holds shard " + std::to_string(meta->shard.index) + "/" +
+                       std::to_string(meta->shard.count) + ", not " +
+                       std::to_string(options.shard.index) + "/" +
+                       std::to_string(options.shard.count));
+  }
+  const FolderRows rows = readFolderRows(report.folder, spec, options.shard);
+  if (!meta && !rows.done.empty())
+    throw InputError(report.folder + ": trials.csv has rows but there is no meta.json; " +
+                     "use a fresh output folder");
+  // Keep the finished trials' rows, drop cut lines and the cycles of unfinished trials.
+  if (!rows.has_files || rows.cut_lines > 0 || rows.unfinished_cycle_rows > 0) {
+    std::string trials = trialHeader() + "\n", cycles = cycleHeader() + "\n";
+    for (std::size_t idx : rows.done) {
+      trials += rows.trial_line.at(idx) + "\n";
+      cycles += rows.cycle_lines.count(idx) ? rows.cycle_lines.at(idx) : "";
+    }
+    writeFileDurably(report.folder + "/cycles.csv", cycles);
+    writeFileDurably(report.folder + "/trials.csv", trials);
+  }
+  const std::set<std::size_t> done(rows.done.begin(), rows.done.end());
 
   const Family& fam = family(spec.scenario);
   const auto t_learn = std::chrono::steady_clock::now();
@@ -174,94 +305,142 @@ SweepReport runSweep(const Spec& spec, const SweepOptions& options) {
       core::learnTaskModel(fam.demonstrations(spec.demo_seed), spec.learn);
   const double learn_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_learn).count();
-  writeMeta(report.folder, spec, learn_ms);
+  if (!meta)
+    writeFileDurably(report.folder + "/meta.json", metaJson(spec, options.shard, learn_ms));
 
-  const std::vector<int> n0s =
-      spec.n0_sweep.empty() ? std::vector<int>{spec.planner.initial_samples} : spec.n0_sweep;
-  struct Job {
-    const variants::VariantSpec* variant;
-    int n0;
-    long seed;
-  };
-  std::vector<Job> todo;
-  for (const auto& v : spec.variants)
-    for (int n0 : n0s)
-      for (long seed : spec.seeds) {
-        ++report.trials_total;
-        if (done.count(trialKey(v.name, fam.name, seed, n0))) {
-          ++report.trials_skipped;
-          continue;
-        }
-        todo.push_back({&v, n0, seed});
-      }
+  const std::vector<GridTrial> grid = expandGrid(spec);
+  std::vector<std::size_t> todo;
+  for (const GridTrial& t : grid) {
+    if (!options.shard.holds(t.index)) continue;
+    ++report.trials_total;
+    if (done.count(t.index))
+      ++report.trials_skipped;
+    else
+      todo.push_back(t.index);
+  }
+  if (options.max_trials >= 0 && todo.size() > static_cast<std::size_t>(options.max_trials))
+    todo.resize(static_cast<std::size_t>(options.max_trials));
   if (report.trials_skipped > 0 && options.progress)
     std::fprintf(stderr, "sweep: resuming %s: %d of %d trials already done\n",
                  report.folder.c_str(), report.trials_skipped, report.trials_total);
 
+  const StopSignals signals(options.handle_signals);
   const auto t_start = std::chrono::steady_clock::now();
   int successes = 0;
-  for (std::size_t i = 0; i < todo.size(); ++i) {
-    if (options.max_trials >= 0 && report.trials_run >= options.max_trials) break;
-    TrialSetup setup;
-    setup.family = &fam;
-    setup.model = &model;
-    setup.variant = *todo[i].variant;
-    setup.planner = spec.planner;
-    setup.planner.initial_samples = todo[i].n0;
-    setup.executor = spec.executor;
-    setup.seed = todo[i].seed;
-    setup.learn_ms = learn_ms;
-    const TrialOutcome outcome = runTrial(setup);
-    // Cycles first, then the trial row: a trial is finished exactly when its row is there.
-    appendAndSync(report.folder + "/cycles.csv", cycleRows(setup, outcome));
-    appendAndSync(report.folder + "/trials.csv", trialRow(setup, outcome) + "\n");
+  const auto record = [&](std::size_t idx, const TrialRows& r) {
+    appendTrialDurably(report.folder, r.cycles, r.trial);
     ++report.trials_run;
-    if (outcome.result.verdict.success) ++successes;
-    if (options.progress) {
-      const double elapsed =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-      const double left = elapsed / report.trials_run * static_cast<double>(todo.size() - i - 1);
-      const int width = 24;
-      const int done_now = report.trials_skipped + report.trials_run;
-      const int filled = width * done_now / std::max(1, report.trials_total);
-      const UpdateStats u = updateStats(outcome.result.cycles);
-      std::fprintf(
-          stderr, "[%s%s] %d/%d  %s seed %ld n0 %d: %s%s  (%d/%d ok, %.0f ms/update, %s left)\n",
-          std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(), done_now,
-          report.trials_total, setup.variant.name.c_str(), setup.seed, todo[i].n0,
-          outcome.result.verdict.success ? "success" : "fail",
-          outcome.result.verdict.success ? ""
-                                         : (" (" + outcome.result.verdict.reason + ")").c_str(),
-          successes, report.trials_run, u.mean, duration(left).c_str());
+    if (r.success) ++successes;
+    if (!options.progress) return;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    const double left =
+        elapsed / report.trials_run *
+        static_cast<double>(todo.size() - static_cast<std::size_t>(report.trials_run));
+    const int width = 24;
+    const int done_now = report.trials_skipped + report.trials_run;
+    const int filled = width * done_now / std::max(1, report.trials_total);
+    std::fprintf(stderr, "[%s%s] %d/%d  %s: %s%s  (%d/%d ok, %.0f ms/update, %s left)\n",
+                 std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
+                 done_now, report.trials_total, trialName(grid[idx]).c_str(),
+                 r.success ? "success" : "fail", r.success ? "" : (" (" + r.reason + ")").c_str(),
+                 successes, report.trials_run, r.update_mean_ms, duration(left).c_str());
+  };
+
+  if (options.jobs == 1 || todo.size() <= 1) {
+    for (std::size_t idx : todo) {
+      if (g_stop && options.handle_signals) break;
+      record(idx, runOne(spec, fam, model, learn_ms, grid[idx]));
     }
+  } else {
+    // Workers run trials in any order; rows are written in grid order (a finished trial waits
+    // for the ones before it), so the files are those a one-process sweep writes.
+    WorkerPool pool(std::min<int>(options.jobs, static_cast<int>(todo.size())), lock.fd(), spec,
+                    fam, model, learn_ms, grid);
+    std::size_t next_dispatch = 0, next_write = 0;
+    std::map<std::size_t, TrialRows> finished;  // by position in todo
+    std::map<std::size_t, std::size_t> position;
+    for (std::size_t p = 0; p < todo.size(); ++p) position[todo[p]] = p;
+    while (next_write < todo.size()) {
+      const bool stopping = options.handle_signals && g_stop;
+      std::vector<pollfd> fds;
+      std::vector<Worker*> polled;
+      for (Worker& w : pool.workers()) {
+        if (!w.busy && !stopping && next_dispatch < todo.size()) {
+          const std::uint64_t idx = todo[next_dispatch++];
+          if (!writeFd(w.cmd, &idx, sizeof idx))
+            throw std::runtime_error("sweep worker " + std::to_string(w.pid) + " is gone");
+          w.busy = true;
+        }
+        if (w.busy) {
+          fds.push_back({w.res, POLLIN, 0});
+          polled.push_back(&w);
+        }
+      }
+      if (fds.empty()) break;  // stopping, nothing in progress
+      if (::poll(fds.data(), fds.size(), -1) < 0) {
+        if (errno == EINTR) continue;
+        throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
+      }
+      for (std::size_t i = 0; i < fds.size(); ++i) {
+        if (!fds[i].revents) continue;
+        Worker& w = *polled[i];
+        char kind = 0, ok = 0;
+        std::uint64_t idx = 0;
+        TrialRows r;
+        if (!readFd(w.res, &kind, 1) || !readFd(w.res, &idx, sizeof idx) ||
+            !readFd(w.res, &ok, 1) || !readString(w.res, r.trial) || !readString(w.res, r.cycles) ||
+            !readString(w.res, r.reason) ||
+            !readFd(w.res, &r.update_mean_ms, sizeof r.update_mean_ms) || !position.count(idx))
+          throw std::runtime_error("sweep worker " + std::to_string(w.pid) +
+                                   " ended in the middle of a trial");
+        if (kind == 'E')
+          throw std::runtime_error("trial '" + trialName(grid[idx]) + "': " + r.reason);
+        r.success = ok != 0;
+        w.busy = false;
+        finished[position.at(idx)] = std::move(r);
+      }
+      while (finished.count(next_write)) {
+        record(todo[next_write], finished.at(next_write));
+        finished.erase(next_write++);
+      }
+    }
+    pool.setAbort(false);
   }
+  if (options.handle_signals) report.stopped_by = g_stop;
   writeSummary(report.folder, spec);
   return report;
 }
 
 std::string writeSummary(const std::string& folder, const Spec& spec) {
-  const std::vector<std::string> lines = completeLines(folder + "/trials.csv");
-  if (lines.empty()) throw InputError(folder + "/trials.csv: missing or empty");
-  const Column col(lines[0]);
+  const std::vector<GridTrial> grid = expandGrid(spec);
+  const std::optional<RunMeta> meta = readMeta(folder);
+  const FolderRows rows = readFolderRows(folder, spec, meta ? meta->shard : Shard{});
+  if (!rows.has_files) throw InputError(folder + "/trials.csv: missing");
   struct Agg {
     int n = 0, ok = 0;
     double pauses = 0, update = 0, p95 = 0, vertices = 0, settled = 0;
   };
   std::map<std::string, Agg> agg;  // key: variant|n0
-  std::vector<std::string> order;
-  for (std::size_t i = 1; i < lines.size(); ++i) {
-    const auto row = splitCsv(lines[i]);
-    if (row.size() != kTrialColumns.size()) continue;
-    const std::string key = col.get(row, "variant") + "|" + col.get(row, "n0");
-    if (!agg.count(key)) order.push_back(key);
+  std::vector<std::pair<std::string, int>> order;
+  const auto get = [](const std::vector<std::string>& row, std::string_view name) {
+    for (std::size_t i = 0; i < kTrialColumns.size(); ++i)
+      if (kTrialColumns[i] == name) return std::stod(row[i]);
+    throw std::logic_error("no column " + std::string(name));
+  };
+  for (const GridTrial& t : grid) {
+    if (!rows.trial_line.count(t.index)) continue;
+    const auto row = *splitCsv(rows.trial_line.at(t.index));
+    const std::string key = t.variant->name + "|" + std::to_string(t.n0);
+    if (!agg.count(key)) order.emplace_back(t.variant->name, t.n0);
     Agg& a = agg[key];
     ++a.n;
-    a.ok += col.get(row, "success") == "1";
-    a.pauses += std::stod(col.get(row, "pauses"));
-    a.update += std::stod(col.get(row, "update_mean_ms"));
-    a.p95 += std::stod(col.get(row, "update_p95_ms"));
-    a.vertices += std::stod(col.get(row, "roadmap_vertices"));
-    a.settled += std::stod(col.get(row, "settled_mean"));
+    a.ok += rows.success.at(t.index);
+    a.pauses += get(row, "pauses");
+    a.update += get(row, "update_mean_ms");
+    a.p95 += get(row, "update_p95_ms");
+    a.vertices += get(row, "roadmap_vertices");
+    a.settled += get(row, "settled_mean");
   }
   std::ostringstream md;
   char buf[512];
@@ -274,10 +453,8 @@ std::string writeSummary(const std::string& folder, const Spec& spec) {
         "(mean) "
         "| paper update ms | update ms (p95) | settled/search | roadmap size |\n";
   md << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (const std::string& key : order) {
-    const Agg& a = agg[key];
-    const std::string variant = key.substr(0, key.find('|'));
-    const std::string n0 = key.substr(key.find('|') + 1);
+  for (const auto& [variant, n0] : order) {
+    const Agg& a = agg[variant + "|" + std::to_string(n0)];
     const auto paper = paperRow(spec.scenario, variant);
     const std::string ps =
         paper ? std::to_string(int(std::lround(paper->success_rate * 100))) + "%" : "";
@@ -286,15 +463,174 @@ std::string writeSummary(const std::string& folder, const Spec& spec) {
         paper && paper->update_ms ? csvNumber(*paper->update_ms) : (paper ? "–" : "");
     std::snprintf(
         buf, sizeof buf,
-        "| %s | %s | %d | %d/%d (%.0f%%) | %s | %.1f | %s | %.1f | %s | %.1f | %.0f | %.0f |\n",
-        variant.c_str(), n0.c_str(), a.n, a.ok, a.n, 100.0 * a.ok / a.n, ps.c_str(), a.pauses / a.n,
+        "| %s | %d | %d | %d/%d (%.0f%%) | %s | %.1f | %s | %.1f | %s | %.1f | %.0f | %.0f |\n",
+        variant.c_str(), n0, a.n, a.ok, a.n, 100.0 * a.ok / a.n, ps.c_str(), a.pauses / a.n,
         pp.c_str(), a.update / a.n, pu.c_str(), a.p95 / a.n, a.settled / a.n, a.vertices / a.n);
     md << buf;
   }
   md << "\nReproduce: `strm sweep " << spec.name << ".json` (resolved spec in meta.json).\n";
   const std::string text = md.str();
-  core::json_io::writeFile(folder + "/summary.md", text);
+  writeFileDurably(folder + "/summary.md", text);
   return text;
+}
+
+// --- merge and status ---------------------------------------------------------------------------
+
+namespace {
+
+Spec specOfMeta(const RunMeta& meta, const std::string& folder) {
+  return parseSpec(meta.spec_json, folder + "/meta.json: spec", "merged");
+}
+
+std::string nameList(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size() && i < 8; ++i) out += (i ? ", " : "") + names[i];
+  if (names.size() > 8) out += ", and " + std::to_string(names.size() - 8) + " more";
+  return out;
+}
+
+}  // namespace
+
+MergeReport mergeRuns(const std::string& out, const std::vector<std::string>& folders) {
+  if (folders.empty()) throw InputError("merge: no shard folder given");
+  struct Part {
+    std::string folder;
+    RunMeta meta;
+    FolderRows rows;
+  };
+  std::vector<Part> parts;
+  std::optional<Spec> spec;
+  for (const std::string& f : folders) {
+    if (!fs::is_directory(f)) throw InputError(f + ": not a folder");
+    const std::optional<RunMeta> meta = readMeta(f);
+    if (!meta) throw InputError(f + ": no meta.json (not a run folder)");
+    if (!spec) spec = specOfMeta(*meta, f);
+    const auto diff = fingerprintDifferences(
+        parts.empty() ? meta->fingerprint : parts.front().meta.fingerprint, meta->fingerprint);
+    if (!diff.empty())
+      throw InputError(f + ": another spec or build than " + parts.front().folder + " (" +
+                       nameList(diff) + "); refusing to merge");
+    if (const long pid = lockHolder(f))
+      throw InputError(f + ": still being written (pid " + std::to_string(pid) + ")");
+    parts.push_back({f, *meta, readFolderRows(f, *spec, meta->shard)});
+  }
+  // This build must be the shards' too: the merged meta.json names one build. (The spec part is
+  // the shards' own, taken as recorded.)
+  {
+    std::vector<std::string> diff;
+    for (const std::string& d :
+         fingerprintDifferences(parts.front().meta.fingerprint, fingerprint(*spec)))
+      if (d.rfind("spec.", 0) != 0) diff.push_back(d);
+    if (!diff.empty())
+      throw InputError(parts.front().folder + ": written by another build than this strm (" +
+                       nameList(diff) + "); merge with the strm that ran the shards");
+  }
+  const std::vector<GridTrial> grid = expandGrid(*spec);
+  std::map<std::size_t, const Part*> owner;
+  std::vector<std::string> duplicates, missing;
+  for (const Part& p : parts)
+    for (std::size_t idx : p.rows.done)
+      if (!owner.emplace(idx, &p).second)
+        duplicates.push_back(trialName(grid[idx]) + " (" + owner.at(idx)->folder + " and " +
+                             p.folder + ")");
+  if (!duplicates.empty())
+    throw InputError("merge: " + std::to_string(duplicates.size()) +
+                     " trials appear in two folders: " + nameList(duplicates));
+  std::set<std::string> absent_shards;
+  for (const GridTrial& t : grid)
+    if (!owner.count(t.index)) {
+      missing.push_back(trialName(t));
+      bool covered = false;
+      for (const Part& p : parts) covered = covered || p.meta.shard.holds(t.index);
+      if (!covered) {
+        const int n = parts.front().meta.shard.count;
+        absent_shards.insert(std::to_string(t.index % static_cast<std::size_t>(n)) + "/" +
+                             std::to_string(n));
+      }
+    }
+  if (!missing.empty()) {
+    std::string why;
+    for (const std::string& s : absent_shards) why += (why.empty() ? "" : ", ") + s;
+    throw InputError(
+        "merge: " + std::to_string(missing.size()) + " trials missing: " + nameList(missing) +
+        (why.empty() ? " (their shards are unfinished)" : " (no folder holds shard " + why + ")"));
+  }
+  {
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (ec) throw InputError(out + ": cannot create the run folder (" + ec.message() + ")");
+  }
+  const RunFolderLock lock(out);
+  for (const char* f : {"trials.csv", "cycles.csv", "meta.json"})
+    if (fs::exists(out + "/" + f))
+      throw InputError(out + ": holds a run already (" + f + "); merge into a fresh folder");
+  std::string trials = trialHeader() + "\n", cycles = cycleHeader() + "\n";
+  for (const GridTrial& t : grid) {
+    const Part& p = *owner.at(t.index);
+    trials += p.rows.trial_line.at(t.index) + "\n";
+    if (p.rows.cycle_lines.count(t.index)) cycles += p.rows.cycle_lines.at(t.index);
+  }
+  nlohmann::json extra, from = nlohmann::json::array();
+  for (const Part& p : parts) {
+    const nlohmann::json m = nlohmann::json::parse(p.meta.json);
+    from.push_back({{"folder", fs::absolute(p.folder).string()},
+                    {"shard", m["shard"]},
+                    {"cpu", m.value("cpu", "")},
+                    {"hardware_threads", m.value("hardware_threads", 0)},
+                    {"date", m.value("date", "")},
+                    {"learn_ms", m.value("learn_ms", 0.0)}});
+  }
+  extra["merged_from"] = from;
+  extra["fingerprint"] = nlohmann::json::parse(parts.front().meta.fingerprint);
+  extra["spec"] = nlohmann::json::parse(parts.front().meta.spec_json);
+  const nlohmann::json first = nlohmann::json::parse(parts.front().meta.json);
+  writeFileDurably(out + "/cycles.csv", cycles);
+  writeFileDurably(out + "/trials.csv", trials);
+  writeFileDurably(out + "/meta.json",
+                   metaJson(*spec, Shard{}, first.value("learn_ms", 0.0), extra.dump()));
+  writeSummary(out, *spec);
+  return {static_cast<int>(grid.size()), static_cast<int>(parts.size())};
+}
+
+std::string runStatus(const std::vector<std::string>& folders) {
+  std::ostringstream o;
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "%-40s %7s %8s %6s %9s  %s\n", "folder", "shard", "finished",
+                "failed", "remaining", "state");
+  o << buf;
+  int total_done = 0, total_failed = 0, total_left = 0;
+  for (const std::string& f : folders) {
+    if (fs::exists(f) && !fs::is_directory(f)) throw InputError(f + ": not a folder");
+    const std::optional<RunMeta> meta = fs::exists(f) ? readMeta(f) : std::nullopt;
+    if (!meta) {  // a shard whose sweep has not started (or not learned its model) yet
+      std::snprintf(buf, sizeof buf, "%-40s %7s %8s %6s %9s  %s\n", f.c_str(), "?", "0", "0", "?",
+                    "not started");
+      o << buf;
+      continue;
+    }
+    const Spec spec = specOfMeta(*meta, f);
+    const FolderRows rows = readFolderRows(f, spec, meta->shard);
+    int expected = 0;
+    for (const GridTrial& t : expandGrid(spec)) expected += meta->shard.holds(t.index);
+    int failed = 0;
+    for (const auto& [idx, ok] : rows.success) failed += !ok;
+    const int finished = static_cast<int>(rows.done.size());
+    const long pid = lockHolder(f);
+    const std::string state = pid ? "running (pid " + std::to_string(pid) + ")"
+                                  : (finished == expected ? "complete" : "stopped");
+    std::snprintf(
+        buf, sizeof buf, "%-40s %7s %8d %6d %9d  %s\n", f.c_str(),
+        (std::to_string(meta->shard.index) + "/" + std::to_string(meta->shard.count)).c_str(),
+        finished, failed, expected - finished, state.c_str());
+    o << buf;
+    total_done += finished;
+    total_failed += failed;
+    total_left += expected - finished;
+  }
+  std::snprintf(buf, sizeof buf, "%-40s %7s %8d %6d %9d\n", "total", "", total_done, total_failed,
+                total_left);
+  o << buf;
+  return o.str();
 }
 
 }  // namespace strm::experiments

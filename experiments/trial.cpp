@@ -41,6 +41,13 @@ double mean(const std::vector<double>& v) {
 
 }  // namespace
 
+std::string csvQuoted(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
 std::string trialHeader() { return join(kTrialColumns.begin(), kTrialColumns.end()); }
 std::string cycleHeader() { return join(kCycleColumns.begin(), kCycleColumns.end()); }
 
@@ -104,7 +111,7 @@ std::string trialRow(const TrialSetup& s, const TrialOutcome& o) {
   const core::CycleRecord last = r.cycles.empty() ? core::CycleRecord{} : r.cycles.back();
   const std::vector<std::string> f = {
       std::to_string(kSchemaVersion),
-      csvText(s.variant.name),
+      csvQuoted(s.variant.name),
       s.family->name,
       std::to_string(s.seed),
       r.verdict.success ? "1" : "0",
@@ -151,7 +158,7 @@ std::string trialRow(const TrialSetup& s, const TrialOutcome& o) {
 
 std::string cycleRows(const TrialSetup& s, const TrialOutcome& o) {
   std::string out;
-  const std::string key = std::to_string(kSchemaVersion) + "," + csvText(s.variant.name) + "," +
+  const std::string key = std::to_string(kSchemaVersion) + "," + csvQuoted(s.variant.name) + "," +
                           s.family->name + "," + std::to_string(s.seed) + "," +
                           std::to_string(s.planner.initial_samples) + ",";
   for (const auto& c : o.result.cycles) {

@@ -1,4 +1,5 @@
-// strm sweep, strm reproduce, strm variants: the experiment runner.
+// strm sweep, merge, status, reproduce, variants: the experiment runner.
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 
@@ -13,32 +14,89 @@
 namespace strm::cli {
 
 int cmdSweep(int argc, char** argv) {
-  Args args("sweep", "SPEC.json [--output DIR] [--max-trials N] [--dry-run]",
-            "Runs an experiment spec (format: experiments/spec.hpp, README 'Experiment specs'):\n"
-            "every variant x n0 x seed, one trial after another, into a run folder with\n"
-            "trials.csv, cycles.csv, summary.md and meta.json (schema: results/README.md).\n"
-            "Run again on the same folder, it resumes: finished trials are kept and skipped.");
+  Args args(
+      "sweep", "SPEC.json [--output DIR] [--shard I/N] [--jobs J] [--max-trials N] [--dry-run]",
+      "Runs an experiment spec (format: experiments/spec.hpp, README 'Experiment specs'):\n"
+      "every variant x n0 x seed into a run folder with trials.csv, cycles.csv, summary.md\n"
+      "and meta.json (schema: results/README.md). Run again on the same folder, it resumes:\n"
+      "finished trials are kept and skipped; a folder of another spec or build is refused.\n"
+      "SIGINT/SIGTERM stop it after the trial in progress (a second signal drops that trial);\n"
+      "the exit code is then 128 + the signal.");
   args.positional("SPEC.json", "the experiment spec", 1, 1)
       .option("output", "DIR", "run folder (default: the spec's output field)")
+      .option("shard", "I/N",
+              "run only the trials whose index in the expanded grid is I mod N (0 <= I < N); "
+              "`strm merge` joins the shard folders")
+      .option("jobs", "J",
+              "J worker processes on this machine; a real-clock sweep allows at most cores / "
+              "threads per trial",
+              "1")
       .option("max-trials", "N", "stop after N new trials (the rest run on the next call)")
       .flag("dry-run", "print the resolved spec and the number of trials, run nothing")
-      .flag("quiet", "no progress bar");
+      .flag("quiet", "no progress lines");
   if (!args.parse(argc, argv)) return 0;
-  const experiments::Spec spec = experiments::loadSpec(args.positionals()[0]);
-  if (args.isSet("dry-run")) {
-    const std::size_t n0s = spec.n0_sweep.empty() ? 1 : spec.n0_sweep.size();
-    std::printf("%s\n%zu trials\n", spec.source_json.c_str(),
-                spec.variants.size() * n0s * spec.seeds.size());
-    return 0;
-  }
   experiments::SweepOptions opt;
   opt.progress = !args.isSet("quiet");
+  opt.handle_signals = true;
   if (args.given("output")) opt.output = args.str("output");
-  if (args.given("max-trials")) opt.max_trials = static_cast<int>(args.integer("max-trials"));
+  if (args.given("shard")) opt.shard = experiments::parseShard(args.str("shard"));
+  const long jobs = args.integer("jobs");
+  if (jobs < 1 || jobs > 1024)
+    throw core::InputError("strm sweep: --jobs must be in [1, 1024], got " + args.str("jobs"));
+  opt.jobs = static_cast<int>(jobs);
+  if (args.given("max-trials")) {
+    const long n = args.integer("max-trials");
+    if (n < 0 || n > 1000000000)
+      throw core::InputError("strm sweep: --max-trials must be >= 0, got " +
+                             args.str("max-trials"));
+    opt.max_trials = static_cast<int>(n);
+  }
+  const experiments::Spec spec = experiments::loadSpec(args.positionals()[0]);
+  if (args.isSet("dry-run")) {
+    std::size_t n = 0;
+    for (const auto& t : experiments::expandGrid(spec)) n += opt.shard.holds(t.index);
+    std::printf("%s\n%zu trials\n", spec.source_json.c_str(), n);
+    return 0;
+  }
   const experiments::SweepReport rep = experiments::runSweep(spec, opt);
-  std::printf("%s", core::json_io::readFile(rep.folder + "/summary.md").c_str());
-  std::printf("\n%d trials run, %d resumed; run folder: %s\n", rep.trials_run, rep.trials_skipped,
-              rep.folder.c_str());
+  if (rep.stopped_by != 0) {
+    std::fprintf(stderr,
+                 "strm sweep: stopped by %s: %d trials run now, %d of %d done; run the same "
+                 "command again to resume\n",
+                 rep.stopped_by == SIGINT ? "SIGINT" : "SIGTERM", rep.trials_run,
+                 rep.trials_run + rep.trials_skipped, rep.trials_total);
+    return 128 + rep.stopped_by;
+  }
+  if (opt.progress) std::printf("%s", core::json_io::readFile(rep.folder + "/summary.md").c_str());
+  std::printf("%s%d trials run, %d resumed; run folder: %s\n", opt.progress ? "\n" : "",
+              rep.trials_run, rep.trials_skipped, rep.folder.c_str());
+  return 0;
+}
+
+int cmdMerge(int argc, char** argv) {
+  Args args("merge", "OUT DIR...",
+            "Merges the run folders of a sharded sweep (strm sweep --shard I/N) into OUT, which\n"
+            "then holds what one whole sweep would have written (trials.csv and cycles.csv in\n"
+            "grid order, meta.json, summary.md). Refuses folders of another spec or build (the\n"
+            "fingerprint in meta.json), folders still being written, and names every trial that\n"
+            "appears twice or is missing.");
+  args.positional("OUT DIR...", "the merged run folder (new), then the shard folders", 2, -1);
+  if (!args.parse(argc, argv)) return 0;
+  const auto& p = args.positionals();
+  const std::vector<std::string> dirs(p.begin() + 1, p.end());
+  const experiments::MergeReport rep = experiments::mergeRuns(p[0], dirs);
+  std::printf("merged %d trials from %d folders into %s\n", rep.trials, rep.shards, p[0].c_str());
+  return 0;
+}
+
+int cmdStatus(int argc, char** argv) {
+  Args args("status", "DIR...",
+            "Progress of run folders (a whole sweep or the shards of one): per folder its shard,\n"
+            "the trials finished (and of those, failed: success 0), the trials remaining, and\n"
+            "whether a sweep holds the folder now; then the totals.");
+  args.positional("DIR...", "run folders", 1, -1);
+  if (!args.parse(argc, argv)) return 0;
+  std::printf("%s", experiments::runStatus(args.positionals()).c_str());
   return 0;
 }
 

@@ -1,0 +1,522 @@
+#include "experiments/run_folder.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+#include <tuple>
+
+#include "core/json_io.hpp"
+#include "experiments/build_info.hpp"
+#include "experiments/families.hpp"
+#include "experiments/schema.hpp"
+#include "experiments/trial.hpp"
+
+namespace strm::experiments {
+
+namespace fs = std::filesystem;
+using core::InputError;
+using nlohmann::json;
+
+std::vector<GridTrial> expandGrid(const Spec& spec) {
+  const std::vector<int> n0s =
+      spec.n0_sweep.empty() ? std::vector<int>{spec.planner.initial_samples} : spec.n0_sweep;
+  std::vector<GridTrial> grid;
+  for (const auto& v : spec.variants)
+    for (int n0 : n0s)
+      for (long seed : spec.seeds) grid.push_back({grid.size(), &v, n0, seed});
+  return grid;
+}
+
+std::string trialName(const GridTrial& t) {
+  return t.variant->name + " seed " + std::to_string(t.seed) + " n0 " + std::to_string(t.n0);
+}
+
+int threadsPerTrial(const Spec& spec) {
+  int threads = 1;
+  for (const auto& v : spec.variants)
+    if (v.search == "bidijkstra-par") threads = 2;
+  return threads;
+}
+
+Shard parseShard(const std::string& text) {
+  const auto slash = text.find('/');
+  const auto bad = [&] {
+    return InputError("--shard: expected I/N with 0 <= I < N (e.g. 0/4), got '" + text + "'");
+  };
+  if (slash == std::string::npos) throw bad();
+  const auto num = [&](const std::string& s) {
+    if (s.empty() || s.size() > 6 || s.find_first_not_of("0123456789") != std::string::npos)
+      throw bad();
+    return std::stoi(s);
+  };
+  Shard sh{num(text.substr(0, slash)), num(text.substr(slash + 1))};
+  if (sh.count < 1 || sh.index >= sh.count) throw bad();
+  return sh;
+}
+
+namespace {
+
+std::string sysError(const std::string& path, const std::string& what) {
+  return path + ": " + what + " failed (" + std::strerror(errno) + ")";
+}
+
+json buildJson() {
+  const BuildInfo& b = buildInfo();
+  return {{"git_sha", b.git_sha},
+          {"compiler", b.compiler},
+          {"build_type", b.build_type},
+          {"cxx_flags", b.cxx_flags},
+          {"libraries",
+           {{"eigen", b.eigen},
+            {"fcl", b.fcl},
+            {"ompl", b.ompl},
+            {"box2d", b.box2d},
+            {"nlohmann_json", b.nlohmann_json}}}};
+}
+
+void flatten(const json& j, const std::string& prefix, std::map<std::string, std::string>& out) {
+  if (j.is_object() && !j.empty()) {
+    for (auto it = j.begin(); it != j.end(); ++it)
+      flatten(it.value(), prefix.empty() ? it.key() : prefix + "." + it.key(), out);
+  } else {
+    out[prefix] = j.dump();
+  }
+}
+
+std::string cpuModel() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  return "unknown";
+}
+
+std::string isoDate() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+}  // namespace
+
+std::string fingerprint(const Spec& spec) {
+  json s = json::parse(spec.source_json);
+  s.erase("output");
+  json fp = buildJson();
+  fp["schema_version"] = kSchemaVersion;
+  fp["spec"] = s;
+  return fp.dump();
+}
+
+std::vector<std::string> fingerprintDifferences(const std::string& recorded,
+                                                const std::string& current) {
+  std::map<std::string, std::string> a, b;
+  flatten(json::parse(recorded), "", a);
+  flatten(json::parse(current), "", b);
+  std::vector<std::string> out;
+  std::set<std::string> keys;
+  for (const auto& [k, v] : a) keys.insert(k);
+  for (const auto& [k, v] : b) keys.insert(k);
+  for (const std::string& k : keys) {
+    const auto ia = a.find(k), ib = b.find(k);
+    const std::string va = ia == a.end() ? "(none)" : ia->second;
+    const std::string vb = ib == b.end() ? "(none)" : ib->second;
+    if (va == vb) continue;
+    out.push_back(va.size() + vb.size() <= 60 ? k + ": " + va + " -> " + vb : k);
+  }
+  return out;
+}
+
+std::optional<RunMeta> readMeta(const std::string& folder) {
+  const std::string path = folder + "/meta.json";
+  if (!fs::exists(path)) return std::nullopt;
+  const std::string text = core::json_io::readFile(path);
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::exception&) {
+    throw InputError(path + ": not valid JSON (damaged?)");
+  }
+  if (!j.is_object() || !j.contains("fingerprint") || !j.contains("spec") || !j.contains("shard"))
+    throw InputError(path + ": has no fingerprint (written by an older strm); use a fresh folder");
+  RunMeta m;
+  try {
+    m.fingerprint = j["fingerprint"].dump();
+    m.spec_json = j["spec"].dump();
+    m.shard.index = j["shard"].at("index").get<int>();
+    m.shard.count = j["shard"].at("count").get<int>();
+  } catch (const json::exception&) {
+    throw InputError(path + ": fingerprint, spec or shard malformed (damaged?)");
+  }
+  if (m.shard.count < 1 || m.shard.index < 0 || m.shard.index >= m.shard.count)
+    throw InputError(path + ": shard malformed (damaged?)");
+  m.json = text;
+  return m;
+}
+
+std::string metaJson(const Spec& spec, const Shard& shard, double learn_ms,
+                     const std::string& extra) {
+  json j = buildJson();
+  j["schema_version"] = kSchemaVersion;
+  j["cpu"] = cpuModel();
+  j["hardware_threads"] = std::thread::hardware_concurrency();
+  j["date"] = isoDate();
+  j["learn_ms"] = learn_ms;
+  j["shard"] = {{"index", shard.index}, {"count", shard.count}};
+  j["fingerprint"] = json::parse(fingerprint(spec));
+  j["spec"] = json::parse(spec.source_json);
+  if (!extra.empty()) j.update(json::parse(extra));
+  return j.dump(1) + "\n";
+}
+
+// --- lock ---------------------------------------------------------------------------------------
+
+namespace {
+long readPid(int fd) {
+  char buf[32] = {0};
+  const ssize_t n = ::pread(fd, buf, sizeof buf - 1, 0);
+  return n > 0 ? std::strtol(buf, nullptr, 10) : 0;
+}
+}  // namespace
+
+RunFolderLock::RunFolderLock(const std::string& folder, bool verbose) {
+  const std::string path = folder + "/lock";
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw InputError(sysError(path, "opening the lock"));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    const long pid = readPid(fd_);
+    ::close(fd_);
+    if (err == EWOULDBLOCK)
+      throw InputError(folder + ": in use by another sweep (pid " + std::to_string(pid) +
+                       " holds " + path + ")");
+    errno = err;
+    throw InputError(sysError(path, "locking"));
+  }
+  const long old = readPid(fd_);
+  if (verbose && old > 0 && old != static_cast<long>(::getpid()))
+    std::fprintf(stderr, "sweep: %s: taking over the lock of pid %ld (no longer running)\n",
+                 folder.c_str(), old);
+  const std::string pid = std::to_string(::getpid()) + "\n";
+  if (::ftruncate(fd_, 0) != 0 ||
+      ::pwrite(fd_, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {
+    const std::string msg = sysError(path, "writing the pid to the lock");
+    ::close(fd_);
+    throw InputError(msg);
+  }
+}
+
+RunFolderLock::~RunFolderLock() {
+  if (fd_ < 0) return;
+  // Emptied on a clean release: a pid found in the file later is one of a process that died.
+  [[maybe_unused]] const int rc = ::ftruncate(fd_, 0);
+  ::close(fd_);  // releases the flock
+}
+
+long lockHolder(const std::string& folder) {
+  const std::string path = folder + "/lock";
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return 0;
+  long holder = 0;
+  if (::flock(fd, LOCK_SH | LOCK_NB) != 0)
+    holder = readPid(fd);
+  else
+    ::flock(fd, LOCK_UN);
+  ::close(fd);
+  return holder;
+}
+
+// --- CSV ----------------------------------------------------------------------------------------
+
+std::optional<std::vector<std::string>> splitCsv(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  bool quoted = false, was_quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cell += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cell += c;
+      }
+    } else if (c == '"' && cell.empty() && !was_quoted) {
+      quoted = was_quoted = true;
+    } else if (c == ',') {
+      out.push_back(std::move(cell));
+      cell.clear();
+      was_quoted = false;
+    } else {
+      cell += c;
+    }
+  }
+  if (quoted) return std::nullopt;
+  out.push_back(std::move(cell));
+  return out;
+}
+
+// --- durable writes -----------------------------------------------------------------------------
+
+namespace {
+
+void writeAll(int fd, const std::string& text, const std::string& path) {
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw InputError(sysError(path, "write"));
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+void syncFolder(const std::string& path) {
+  const std::string dir = fs::path(path).parent_path().string();
+  const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) throw InputError(sysError(dir, "opening the folder"));
+  const int rc = ::fsync(fd);
+  ::close(fd);
+  if (rc != 0) throw InputError(sysError(dir, "fsync"));
+}
+
+/// SIGINT and SIGTERM held for the lifetime of the object (delivered when it ends).
+class SignalHold {
+ public:
+  SignalHold() {
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGINT);
+    sigaddset(&set, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &set, &old_);
+  }
+  ~SignalHold() { pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
+
+ private:
+  sigset_t old_;
+};
+
+}  // namespace
+
+void writeFileDurably(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw InputError(sysError(tmp, "creating"));
+  try {
+    writeAll(fd, text, path);
+    if (::fsync(fd) != 0) throw InputError(sysError(path, "fsync"));
+  } catch (...) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw;
+  }
+  if (::close(fd) != 0) {
+    const std::string msg = sysError(path, "close");
+    ::unlink(tmp.c_str());
+    throw InputError(msg);
+  }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string msg = sysError(path, "rename from " + tmp);
+    ::unlink(tmp.c_str());
+    throw InputError(msg);
+  }
+  syncFolder(path);
+}
+
+void appendTrialDurably(const std::string& folder, const std::string& cycles,
+                        const std::string& trial) {
+  SignalHold hold;
+  const std::string cpath = folder + "/cycles.csv", tpath = folder + "/trials.csv";
+  const int cfd = ::open(cpath.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (cfd < 0) throw InputError(sysError(cpath, "opening"));
+  const int tfd = ::open(tpath.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (tfd < 0) {
+    const std::string msg = sysError(tpath, "opening");
+    ::close(cfd);
+    throw InputError(msg);
+  }
+  struct stat cst {
+  }, tst{};
+  ::fstat(cfd, &cst);
+  ::fstat(tfd, &tst);
+  try {
+    // Cycles first, then the trial row: a trial is finished exactly when its row is there.
+    writeAll(cfd, cycles, cpath);
+    if (::fsync(cfd) != 0) throw InputError(sysError(cpath, "fsync"));
+    writeAll(tfd, trial, tpath);
+    if (::fsync(tfd) != 0) throw InputError(sysError(tpath, "fsync"));
+  } catch (...) {
+    // No partial row stays behind: both files back to where this trial began.
+    if (::ftruncate(cfd, cst.st_size) == 0) ::fsync(cfd);
+    if (::ftruncate(tfd, tst.st_size) == 0) ::fsync(tfd);
+    ::close(cfd);
+    ::close(tfd);
+    throw;
+  }
+  const bool cok = ::close(cfd) == 0;
+  const std::string cmsg = cok ? "" : sysError(cpath, "close");
+  if (::close(tfd) != 0) throw InputError(sysError(tpath, "close"));
+  if (!cok) throw InputError(cmsg);
+}
+
+// --- reading ------------------------------------------------------------------------------------
+
+namespace {
+
+/// Complete lines of a file; `cut` is set when the last line has no newline (it is not returned).
+std::vector<std::string> completeLines(const std::string& path, bool& cut) {
+  std::vector<std::string> lines;
+  cut = false;
+  const std::string text = core::json_io::readFile(path);
+  std::size_t start = 0;
+  for (std::size_t i = 0; i < text.size(); ++i)
+    if (text[i] == '\n') {
+      lines.push_back(text.substr(start, i - start));
+      start = i + 1;
+    }
+  cut = start < text.size();
+  return lines;
+}
+
+constexpr int column(std::string_view name) {
+  for (std::size_t i = 0; i < kTrialColumns.size(); ++i)
+    if (kTrialColumns[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+bool isInteger(const std::string& s) {
+  if (s.empty() || s.size() > 19) return false;
+  const std::size_t first = s[0] == '-' ? 1 : 0;
+  return first < s.size() && s.find_first_not_of("0123456789", first) == std::string::npos;
+}
+
+bool isNumber(const std::string& s) {
+  if (s == "inf" || s == "-inf" || s == "nan") return true;
+  if (s.empty() || s.find_first_not_of("0123456789+-.eE") != std::string::npos) return false;
+  char* end = nullptr;
+  std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size();
+}
+
+const std::set<std::string_view> kTrialText = {"variant",   "scenario", "failure_reason", "end",
+                                               "search",    "sampling", "view",           "loop",
+                                               "collision", "clock"};
+
+}  // namespace
+
+FolderRows readFolderRows(const std::string& folder, const Spec& spec, const Shard& shard) {
+  FolderRows out;
+  const std::string tpath = folder + "/trials.csv", cpath = folder + "/cycles.csv";
+  if (!fs::exists(tpath)) return out;
+  out.has_files = true;
+  const std::vector<GridTrial> grid = expandGrid(spec);
+  std::map<std::tuple<std::string, long, int>, std::size_t> index;
+  for (const GridTrial& t : grid) index[{t.variant->name, t.seed, t.n0}] = t.index;
+  const auto at = [](const std::string& path, std::size_t line) {
+    return path + " line " + std::to_string(line + 1) + ": ";
+  };
+  const auto lookup = [&](const std::string& where, const std::string& variant,
+                          const std::string& scenario, const std::string& seed,
+                          const std::string& n0) {
+    if (!isInteger(seed)) throw InputError(where + "seed '" + seed + "' is not an integer");
+    if (!isInteger(n0)) throw InputError(where + "n0 '" + n0 + "' is not an integer");
+    if (scenario != spec.scenario)
+      throw InputError(where + "scenario '" + scenario + "' is not the spec's " + spec.scenario);
+    const auto it = index.find({variant, std::stol(seed), std::stoi(n0)});
+    if (it == index.end() || !shard.holds(it->second))
+      throw InputError(where + "trial '" + variant + " seed " + seed + " n0 " + n0 +
+                       "' is not in this spec" + (shard.count > 1 ? "'s shard" : ""));
+    return it->second;
+  };
+
+  bool cut = false;
+  const std::vector<std::string> lines = completeLines(tpath, cut);
+  out.cut_lines += cut;
+  if (lines.empty()) {
+    if (cut) throw InputError(tpath + ": header cut off (damaged); use a fresh output folder");
+    return out;
+  }
+  if (lines[0] != trialHeader())
+    throw InputError(tpath + ": written with another schema (header differs from schema version " +
+                     std::to_string(kSchemaVersion) + "); use a fresh output folder");
+  std::map<std::size_t, long> cycles_expected;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const std::string where = at(tpath, i);
+    const auto row = splitCsv(lines[i]);
+    if (!row) throw InputError(where + "a quote is left open (damaged row)");
+    if (row->size() != kTrialColumns.size())
+      throw InputError(where + std::to_string(row->size()) + " columns, the schema has " +
+                       std::to_string(kTrialColumns.size()) + " (damaged row)");
+    const auto& r = *row;
+    for (std::size_t c = 0; c < kTrialColumns.size(); ++c)
+      if (!kTrialText.count(kTrialColumns[c]) && !isNumber(r[c]))
+        throw InputError(where + std::string(kTrialColumns[c]) + " '" + r[c] +
+                         "' is not a number (damaged row)");
+    if (r[0] != std::to_string(kSchemaVersion))
+      throw InputError(where + "schema_version " + r[0] + " is not " +
+                       std::to_string(kSchemaVersion));
+    const std::string& success = r[column("success")];
+    if (success != "0" && success != "1")
+      throw InputError(where + "success '" + success + "' is not 0 or 1 (damaged row)");
+    if (!isInteger(r[column("cycles")]))
+      throw InputError(where + "cycles '" + r[column("cycles")] + "' is not an integer");
+    const std::size_t idx = lookup(where, r[column("variant")], r[column("scenario")],
+                                   r[column("seed")], r[column("n0")]);
+    if (out.trial_line.count(idx))
+      throw InputError(where + "trial '" + trialName(grid[idx]) + "' appears twice");
+    out.done.push_back(idx);
+    out.trial_line[idx] = lines[i];
+    out.success[idx] = success == "1";
+    cycles_expected[idx] = std::stol(r[column("cycles")]);
+  }
+
+  if (!fs::exists(cpath)) throw InputError(cpath + ": missing (trials.csv is there)");
+  const std::vector<std::string> clines = completeLines(cpath, cut);
+  out.cut_lines += cut;
+  if (clines.empty() || clines[0] != cycleHeader())
+    throw InputError(cpath + ": written with another schema (header differs from schema version " +
+                     std::to_string(kSchemaVersion) + "); use a fresh output folder");
+  std::map<std::size_t, long> cycles_found;
+  for (std::size_t i = 1; i < clines.size(); ++i) {
+    const std::string where = at(cpath, i);
+    const auto row = splitCsv(clines[i]);
+    if (!row) throw InputError(where + "a quote is left open (damaged row)");
+    if (row->size() != kCycleColumns.size())
+      throw InputError(where + std::to_string(row->size()) + " columns, the schema has " +
+                       std::to_string(kCycleColumns.size()) + " (damaged row)");
+    for (std::size_t c = 5; c < kCycleColumns.size(); ++c)
+      if (!isNumber((*row)[c]))
+        throw InputError(where + std::string(kCycleColumns[c]) + " '" + (*row)[c] +
+                         "' is not a number (damaged row)");
+    const std::size_t idx = lookup(where, (*row)[1], (*row)[2], (*row)[3], (*row)[4]);
+    if (!out.trial_line.count(idx)) {
+      ++out.unfinished_cycle_rows;  // its trial was cut short: it runs again
+      continue;
+    }
+    out.cycle_lines[idx] += clines[i] + "\n";
+    ++cycles_found[idx];
+  }
+  for (const auto& [idx, n] : cycles_expected)
+    if (cycles_found[idx] != n)
+      throw InputError(cpath + ": " + std::to_string(cycles_found[idx]) + " rows of trial '" +
+                       trialName(grid[idx]) + "', its trials.csv row says " + std::to_string(n) +
+                       " cycles (damaged)");
+  return out;
+}
+
+}  // namespace strm::experiments
