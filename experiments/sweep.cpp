@@ -250,6 +250,7 @@ SweepReport runSweep(const Spec& spec, const SweepOptions& options) {
   if (options.jobs < 1) throw InputError("--jobs must be at least 1");
   if (options.max_trials < -1) throw InputError("max_trials must be >= 0 (or -1 for all)");
   refuseNameWithLineBreak(spec);
+  const StopSignals signals(options.handle_signals);  // from the start: a signal never kills mid-write
   const int threads = threadsPerTrial(spec);
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (options.jobs > 1 && spec.executor.clock == core::ClockKind::real &&
@@ -324,7 +325,6 @@ SweepReport runSweep(const Spec& spec, const SweepOptions& options) {
     std::fprintf(stderr, "sweep: resuming %s: %d of %d trials already done\n",
                  report.folder.c_str(), report.trials_skipped, report.trials_total);
 
-  const StopSignals signals(options.handle_signals);
   const auto t_start = std::chrono::steady_clock::now();
   int successes = 0;
   const auto record = [&](std::size_t idx, const TrialRows& r) {

@@ -1,0 +1,270 @@
+// The run folder's guarantees (results/README.md): resume only into the same spec and build, one
+// sweep per folder, damaged rows named, quoted variant names, shards merged into what one sweep
+// writes, and the spec checks that keep a grid honest.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "core/json_io.hpp"
+#include "experiments/run_folder.hpp"
+#include "experiments/schema.hpp"
+#include "experiments/sweep.hpp"
+#include "tests/support/cli.hpp"
+#include "tests/support/temp_dir.hpp"
+
+namespace strm::experiments {
+namespace {
+
+// Open-loop trials on one search thread: a few cycles each, and every row repeats exactly.
+std::string specText(const std::string& params = R"("n0": 300, "clock": "fixed")") {
+  return R"({"name": "folder", "scenario": "nav2d", "seeds": [1, 2, 3],
+    "variants": [{"name": "open,serial", "search": "bidijkstra", "loop": "open-loop"}],
+    "params": {)" +
+         params + "}}";
+}
+
+SweepOptions quiet(const std::string& folder, int max_trials = -1) {
+  SweepOptions o;
+  o.progress = false;
+  o.output = folder;
+  o.max_trials = max_trials;
+  return o;
+}
+
+/// CSV lines with every wall-time column blanked (the rest must repeat exactly).
+template <std::size_t N>
+std::string withoutWallTimes(const std::string& lines,
+                             const std::array<std::string_view, N>& columns) {
+  static const std::set<std::string_view> wall = {"update_mean_ms",
+                                                  "update_median_ms",
+                                                  "update_p95_ms",
+                                                  "update_max_ms",
+                                                  "search_mean_ms",
+                                                  "expand_mean_ms",
+                                                  "reevaluate_mean_ms",
+                                                  "initial_roadmap_ms",
+                                                  "learn_ms",
+                                                  "trial_wall_s",
+                                                  "wall_ms",
+                                                  "expand_ms",
+                                                  "reevaluate_ms",
+                                                  "search_ms"};
+  std::string out, line;
+  std::istringstream in(lines);
+  while (std::getline(in, line)) {
+    const auto cells = *splitCsv(line);
+    for (std::size_t i = 0; i < cells.size(); ++i)
+      out += (i ? "," : "") + (wall.count(columns.at(i)) ? std::string() : cells[i]);
+    out += "\n";
+  }
+  return out;
+}
+
+std::string read(const std::string& path) { return core::json_io::readFile(path); }
+
+/// The message of the InputError `f` throws ("" if none).
+template <class F>
+std::string errorOf(F&& f) {
+  try {
+    f();
+  } catch (const core::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RunFolder, ResumingWithAnotherSpecIsRefusedNamingTheFieldAndMetaJsonIsKept) {
+  testing::TempDir dir;
+  const std::string run = dir.file("run");
+  runSweep(parseSpec(specText(), "a.json", "folder"), quiet(run, 1));
+  const std::string meta = read(run + "/meta.json");
+  const Spec other =
+      parseSpec(specText(R"("n0": 300, "clock": "fixed", "eps": 0.75)"), "b.json", "folder");
+  const std::string msg = errorOf([&] { runSweep(other, quiet(run)); });
+  EXPECT_NE(msg.find("spec.params.eps"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  EXPECT_EQ(read(run + "/meta.json"), meta);
+}
+
+TEST(RunFolder, AShardFolderIsNotResumedAsAnotherShard) {
+  testing::TempDir dir;
+  const Spec spec = parseSpec(specText(), "a.json", "folder");
+  SweepOptions o = quiet(dir.file("run"), 0);
+  o.shard = {0, 2};
+  runSweep(spec, o);
+  o.shard = {1, 2};
+  EXPECT_NE(errorOf([&] { runSweep(spec, o); }).find("holds shard 0/2"), std::string::npos);
+}
+
+TEST(RunFolder, AVariantNameWithACommaIsQuotedAndMatchesOnResume) {
+  testing::TempDir dir;
+  const std::string run = dir.file("run");
+  const Spec spec = parseSpec(specText(), "a.json", "folder");
+  EXPECT_EQ(runSweep(spec, quiet(run, 1)).trials_run, 1);
+  const SweepReport second = runSweep(spec, quiet(run));
+  EXPECT_EQ(second.trials_skipped, 1);
+  EXPECT_EQ(second.trials_run, 2);
+  const FolderRows rows = readFolderRows(run, spec, Shard{});
+  EXPECT_EQ(rows.done.size(), 3u);
+  EXPECT_NE(rows.trial_line.at(0).find(",\"open,serial\",nav2d,1,"), std::string::npos)
+      << rows.trial_line.at(0);
+}
+
+TEST(RunFolder, ASecondSweepOnAFolderIsRefusedNamingTheHoldersPid) {
+  testing::TempDir dir;
+  const std::string run = dir.file("run");
+  std::filesystem::create_directories(run);
+  const RunFolderLock held(run);
+  const std::string msg =
+      errorOf([&] { runSweep(parseSpec(specText(), "a.json", "folder"), quiet(run)); });
+  EXPECT_NE(msg.find("pid " + std::to_string(::getpid())), std::string::npos) << msg;
+  EXPECT_EQ(lockHolder(run), static_cast<long>(::getpid()));
+}
+
+TEST(RunFolder, TheLockOfAProcessThatDiedIsTakenOver) {
+  testing::TempDir dir;
+  const std::string run = dir.file("run");
+  std::filesystem::create_directories(run);
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ::waitpid(child, nullptr, 0);
+  std::ofstream(run + "/lock") << child << "\n";  // what a sweep killed by SIGKILL leaves
+  EXPECT_EQ(lockHolder(run), 0);
+  EXPECT_EQ(runSweep(parseSpec(specText(), "a.json", "folder"), quiet(run, 1)).trials_run, 1);
+}
+
+TEST(RunFolder, ADamagedRowWithTheRightColumnCountIsAOneLineErrorNamingTheLine) {
+  testing::TempDir dir;
+  const std::string run = dir.file("run");
+  const Spec spec = parseSpec(specText(), "a.json", "folder");
+  runSweep(spec, quiet(run, 2));
+  std::string trials = read(run + "/trials.csv");
+  const std::size_t line2 = trials.find('\n') + 1;
+  const std::size_t seed_at = trials.find(",nav2d,", line2) + 7;
+  trials.replace(seed_at, 1, "x");  // seed 1 -> x: same number of columns
+  core::json_io::writeFile(run + "/trials.csv", trials);
+  const std::string msg = errorOf([&] { runSweep(spec, quiet(run)); });
+  EXPECT_NE(msg.find("trials.csv line 2: seed 'x' is not a number"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find('\n'), std::string::npos);
+  // Garbage in a number column too.
+  trials.replace(seed_at, 1, "1");
+  const std::string good = trials;
+  std::string garbage = good;
+  const std::size_t end_line2 = garbage.find('\n', line2);
+  const std::size_t last_comma = garbage.rfind(',', end_line2);
+  garbage.replace(last_comma + 1, end_line2 - last_comma - 1, "12abc");
+  core::json_io::writeFile(run + "/trials.csv", garbage);
+  const std::string msg2 = errorOf([&] { runSweep(spec, quiet(run)); });
+  EXPECT_NE(msg2.find("line 2: trial_wall_s '12abc' is not a number"), std::string::npos) << msg2;
+  core::json_io::writeFile(run + "/trials.csv", good);
+  EXPECT_EQ(runSweep(spec, quiet(run)).trials_run, 1);
+}
+
+TEST(RunFolder, MaxTrialsBelowZeroIsRefused) {
+  std::string err;
+  EXPECT_EQ(testing::runCli({"sweep", "x.json", "--max-trials", "-5"}, nullptr, &err), 2);
+  EXPECT_NE(err.find("--max-trials must be >= 0"), std::string::npos) << err;
+  EXPECT_EQ(testing::runCli({"sweep", "x.json", "--jobs", "0"}, nullptr, &err), 2);
+  EXPECT_EQ(testing::runCli({"sweep", "x.json", "--shard", "4/4"}, nullptr, &err), 2);
+  EXPECT_NE(err.find("--shard: expected I/N"), std::string::npos) << err;
+}
+
+TEST(RunFolder, ARealClockSweepWithMoreJobsThanCoresIsRefusedWithTheReason) {
+  testing::TempDir dir;
+  const Spec spec = parseSpec(specText(R"("n0": 300, "clock": "real")"), "a.json", "folder");
+  SweepOptions o = quiet(dir.file("run"));
+  o.jobs = 4096;
+  EXPECT_NE(errorOf([&] { runSweep(spec, o); }).find("a real-clock sweep's timings"),
+            std::string::npos);
+}
+
+TEST(Spec, DuplicateN0ValuesAndN0AboveMaxVerticesAreRefused) {
+  const auto spec = [](const std::string& extra) {
+    return R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"], )" + extra + "}";
+  };
+  EXPECT_NE(errorOf([&] {
+              parseSpec(spec(R"("sweep": {"n0": [500, 900, 500]})"), "s", "s");
+            }).find("sweep.n0[2]: 500 is listed twice"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] {
+              parseSpec(spec(R"("sweep": {"n0": [500, 6000]})"), "s", "s");
+            }).find("n0 6000 is above max_vertices 4000"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] {
+              parseSpec(spec(R"("params": {"n0": 5000})"), "s", "s");
+            }).find("above max_vertices"),
+            std::string::npos);
+  const Spec raised =
+      parseSpec(spec(R"("params": {"max_vertices": 8000}, "sweep": {"n0": [6000]})"), "s", "s");
+  EXPECT_EQ(raised.planner.max_vertices, 8000);
+  EXPECT_NE(raised.source_json.find("\"max_vertices\": 8000"), std::string::npos);
+}
+
+TEST(Merge, ShardsMergeIntoWhatOneSweepWritesAndTheJobsRunnerWritesTheSame) {
+  testing::TempDir dir;
+  const Spec spec = parseSpec(specText(), "a.json", "folder");
+  SweepOptions whole = quiet(dir.file("whole"));
+  whole.jobs = 2;
+  runSweep(spec, whole);
+  for (int i = 0; i < 2; ++i) {
+    SweepOptions o = quiet(dir.file("s" + std::to_string(i)));
+    o.shard = {i, 2};
+    runSweep(spec, o);
+  }
+  const MergeReport rep = mergeRuns(dir.file("merged"), {dir.file("s1"), dir.file("s0")});
+  EXPECT_EQ(rep.trials, 3);
+  const FolderRows a = readFolderRows(dir.file("whole"), spec, Shard{});
+  const FolderRows b = readFolderRows(dir.file("merged"), spec, Shard{});
+  ASSERT_EQ(a.done, b.done);
+  EXPECT_EQ(a.done, (std::vector<std::size_t>{0, 1, 2}));  // grid order in both
+  // Equal but for the wall-time columns.
+  for (std::size_t idx : a.done) {
+    EXPECT_EQ(withoutWallTimes(a.trial_line.at(idx), kTrialColumns),
+              withoutWallTimes(b.trial_line.at(idx), kTrialColumns))
+        << idx;
+    EXPECT_FALSE(a.cycle_lines.at(idx).empty());
+    EXPECT_EQ(withoutWallTimes(a.cycle_lines.at(idx), kCycleColumns),
+              withoutWallTimes(b.cycle_lines.at(idx), kCycleColumns))
+        << idx;
+  }
+  for (const char* f : {"summary.md", "meta.json"})
+    EXPECT_TRUE(std::filesystem::exists(dir.file(std::string("merged/") + f))) << f;
+  EXPECT_NE(read(dir.file("merged/meta.json")).find("merged_from"), std::string::npos);
+  EXPECT_NE(runStatus({dir.file("merged")}).find("complete"), std::string::npos);
+}
+
+TEST(Merge, AMissingShardADuplicateAndAnotherSpecAreRefusedByName) {
+  testing::TempDir dir;
+  const Spec spec = parseSpec(specText(), "a.json", "folder");
+  for (int i = 0; i < 2; ++i) {
+    SweepOptions o = quiet(dir.file("s" + std::to_string(i)));
+    o.shard = {i, 2};
+    runSweep(spec, o);
+  }
+  const std::string missing = errorOf([&] { mergeRuns(dir.file("m1"), {dir.file("s0")}); });
+  EXPECT_NE(missing.find("1 trials missing: open,serial seed 2 n0 300 (no folder holds shard 1/2)"),
+            std::string::npos)
+      << missing;
+  const std::string dup = errorOf([&] {
+    mergeRuns(dir.file("m2"), {dir.file("s0"), dir.file("s1"), dir.file("s0")});
+  });
+  EXPECT_NE(dup.find("appear in two folders: open,serial seed 1 n0 300"), std::string::npos) << dup;
+  SweepOptions o = quiet(dir.file("other"));
+  o.shard = {1, 2};
+  runSweep(parseSpec(specText(R"("n0": 300, "clock": "fixed", "k": 7)"), "b.json", "folder"), o);
+  const std::string other = errorOf([&] {
+    mergeRuns(dir.file("m3"), {dir.file("s0"), dir.file("other")});
+  });
+  EXPECT_NE(other.find("spec.params.k: 10 -> 7"), std::string::npos) << other;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("m1/trials.csv")));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("m3/trials.csv")));
+}
+
+}  // namespace
+}  // namespace strm::experiments
