@@ -8,6 +8,7 @@ packages=(
   libboost-dev libboost-graph-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   python3 python3-pandas python3-matplotlib
+  slurm-wlm munge
 )
 missing=()
 for p in "${packages[@]}"; do

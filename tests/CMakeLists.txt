@@ -32,3 +32,11 @@ endforeach()
 add_test(NAME analysis.plot_run
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis/run_analysis_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(analysis.plot_run PROPERTIES LABELS analysis SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# slurm/: a single-node Slurm (munged, slurmctld, slurmd started by the script as root, stopped by
+# pid) runs a 4-shard fixed-clock sweep with `strm slurm --submit`; the merged folder must equal a
+# one-process sweep except the wall-time columns. It fails, naming the reason, where a daemon
+# cannot start (not root, packages missing). scripts/test.sh runs it on the release build only.
+add_test(NAME slurm.sharded_sweep
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/run_slurm_test.sh $<TARGET_FILE:strm>)
+set_tests_properties(slurm.sharded_sweep PROPERTIES LABELS slurm TIMEOUT 900 RUN_SERIAL TRUE)

@@ -35,14 +35,14 @@ mkdir -p "$M"
 if [ -r /etc/munge/munge.key ]; then cp /etc/munge/munge.key "$M/munge.key"
 else dd if=/dev/urandom of="$M/munge.key" bs=1024 count=1 status=none; fi
 chown -R munge:munge "$M"
-chmod 700 "$M"
+chmod 711 "$M"  # the socket must be reachable by every user
 chmod 400 "$M/munge.key"
 setpriv --reuid=munge --regid=munge --init-groups munged -F --socket="$M/munge.socket" \
   --key-file="$M/munge.key" --pid-file="$M/munged.pid" --log-file="$M/munged.log" \
-  --seed-file="$M/munged.seed" &
+  --seed-file="$M/munged.seed" 2>"$M/munged.err" &
 pids+=($!)
 for _ in $(seq 50); do [ -S "$M/munge.socket" ] && break; kill -0 "${pids[0]}" 2>/dev/null || break; sleep 0.2; done
-[ -S "$M/munge.socket" ] || { logtail "$M/munged.log"; fail "munged did not start (log above)"; }
+[ -S "$M/munge.socket" ] || { logtail "$M/munged.log"; logtail "$M/munged.err"; fail "munged did not start (log above)"; }
 munge -S "$M/munge.socket" -n | unmunge -S "$M/munge.socket" >/dev/null ||
   fail "munge does not round-trip a credential through $M/munge.socket"
 
