@@ -101,27 +101,35 @@ std::string rowsWithoutWallTimes(const std::string& folder) {
   return out;
 }
 
+/// The uninterrupted run every fault is compared with, made once for the suite.
 class SweepFaults : public ::testing::Test {
  protected:
-  void SetUp() override {
-    spec_ = dir_.write("faults.json", kSpec);
+  static void SetUpTestSuite() {
+    shared_ = new testing::TempDir;
+    spec_ = shared_->write("faults.json", kSpec);
     const auto t0 = std::chrono::steady_clock::now();
-    ASSERT_EQ(wait(start(spec_, dir_.file("ref"), dir_.file("ref.err"))), 0)
-        << read(dir_.file("ref.err"));
+    ref_code_ = wait(start(spec_, shared_->file("ref"), shared_->file("ref.err")));
     ref_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    reference_ = rowsWithoutWallTimes(dir_.file("ref"));
+    if (ref_code_ == 0) reference_ = rowsWithoutWallTimes(shared_->file("ref"));
+    learn_s_ =
+        1e-3 *
+        nlohmann::json::parse(read(shared_->file("ref/meta.json")))["learn_ms"].get<double>();
   }
+  static void TearDownTestSuite() { delete shared_; }
+  void SetUp() override { ASSERT_EQ(ref_code_, 0) << read(shared_->file("ref.err")); }
+
   testing::TempDir dir_;
-  std::string spec_, reference_;
-  double ref_seconds_ = 0;
+  static inline testing::TempDir* shared_ = nullptr;
+  static inline std::string spec_, reference_;
+  static inline double ref_seconds_ = 0, learn_s_ = 0;
+  static inline int ref_code_ = -1;
 };
 
 TEST_F(SweepFaults, SigkillAtTwentySeededMomentsThenResumeGivesTheUninterruptedRows) {
   std::mt19937 rng(20141014);
   const std::string run = dir_.file("run");
   // A moment within the run that starts: learning, then the trials still to run.
-  const double learn_s =
-      1e-3 * nlohmann::json::parse(read(dir_.file("ref/meta.json")))["learn_ms"].get<double>();
+  const double learn_s = learn_s_;
   const auto moment = [&] {
     int left = 6;
     if (std::filesystem::exists(run + "/trials.csv")) {
@@ -177,7 +185,7 @@ TEST_F(SweepFaults, SigtermEndsTheSweepCleanlyAndTheRunResumes) {
 TEST_F(SweepFaults, AFileSizeLimitGivesAOneLineErrorAndNoDamagedRow) {
   const std::string run = dir_.file("run");
   const auto limit =
-      static_cast<rlim_t>(std::filesystem::file_size(dir_.file("ref/cycles.csv")) / 2);
+      static_cast<rlim_t>(std::filesystem::file_size(shared_->file("ref/cycles.csv")) / 2);
   EXPECT_EQ(wait(start(spec_, run, dir_.file("fsize.err"), limit)), 2);
   const std::string err = read(dir_.file("fsize.err"));
   EXPECT_NE(err.find("cycles.csv: write failed (File too large)"), std::string::npos) << err;

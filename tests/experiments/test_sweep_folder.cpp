@@ -268,3 +268,48 @@ TEST(Merge, AMissingShardADuplicateAndAnotherSpecAreRefusedByName) {
 
 }  // namespace
 }  // namespace strm::experiments
+
+namespace strm::experiments {
+namespace {
+
+TEST(Slurm, TheArrayAsksForTheThreadsOfARealClockTrialAndTheMergeWaitsForIt) {
+  testing::TempDir dir;
+  const std::string real = dir.write(
+      "real.json", R"({"name": "r", "scenario": "nav2d", "seeds": [1, 2, 3], "variants": ["full"],
+                      "params": {"clock": "real"}})");
+  ASSERT_EQ(testing::runCli({"slurm", real, "--out", dir.file("job"), "--shards", "3",
+                             "--partition", "short", "--time", "1:00:00"}),
+            0);
+  const std::string array = read(dir.file("job/array.sbatch"));
+  for (const char* line :
+       {"#SBATCH --array=0-2\n", "#SBATCH --cpus-per-task=2\n", "#SBATCH --partition=short\n",
+        "#SBATCH --time=1:00:00\n", "--shard \"$SLURM_ARRAY_TASK_ID/3\"", "/logs/shard-%a.log\n"})
+    EXPECT_NE(array.find(line), std::string::npos) << line << "\n" << array;
+  const std::string merge = read(dir.file("job/merge.sbatch"));
+  EXPECT_NE(merge.find(" merge '" + dir.file("job/merged") + "' '" + dir.file("job/shards/0") +
+                       "' '" + dir.file("job/shards/1") + "' '" + dir.file("job/shards/2") + "'"),
+            std::string::npos)
+      << merge;
+  EXPECT_NE(read(dir.file("job/submit.sh")).find("--dependency=afterok:$array"), std::string::npos);
+  // The spec the tasks run is the resolved one, and another spec into the folder is refused.
+  EXPECT_EQ(parseSpec(read(dir.file("job/spec.json")), "spec.json", "r").source_json,
+            parseSpec(read(real), "real.json", "r").source_json);
+  const std::string fixed = dir.write(
+      "fixed.json", R"({"name": "f", "scenario": "nav2d", "seeds": [1, 2], "variants": ["full"],
+                       "params": {"clock": "fixed"}})");
+  std::string err;
+  EXPECT_EQ(
+      testing::runCli({"slurm", fixed, "--out", dir.file("job"), "--shards", "2"}, nullptr, &err),
+      2);
+  EXPECT_NE(err.find("holds the job of another spec"), std::string::npos) << err;
+  EXPECT_EQ(
+      testing::runCli({"slurm", fixed, "--out", dir.file("job2"), "--shards", "3"}, nullptr, &err),
+      2);
+  EXPECT_NE(err.find("--shards must be in [1, 2]"), std::string::npos) << err;
+  ASSERT_EQ(testing::runCli({"slurm", fixed, "--out", dir.file("job3"), "--shards", "2"}), 0);
+  EXPECT_NE(read(dir.file("job3/array.sbatch")).find("#SBATCH --cpus-per-task=1\n"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace strm::experiments
