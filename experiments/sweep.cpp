@@ -250,7 +250,8 @@ SweepReport runSweep(const Spec& spec, const SweepOptions& options) {
   if (options.jobs < 1) throw InputError("--jobs must be at least 1");
   if (options.max_trials < -1) throw InputError("max_trials must be >= 0 (or -1 for all)");
   refuseNameWithLineBreak(spec);
-  const StopSignals signals(options.handle_signals);  // from the start: a signal never kills mid-write
+  const StopSignals signals(
+      options.handle_signals);  // from the start: a signal never kills mid-write
   const int threads = threadsPerTrial(spec);
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (options.jobs > 1 && spec.executor.clock == core::ClockKind::real &&
