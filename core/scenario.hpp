@@ -29,6 +29,11 @@ struct Verdict {
   std::string reason;  ///< empty on success
 };
 
+/// Which collision checker a planning environment uses: the reference (FCL, Box2D: the general
+/// libraries the paper's setting assumes) or a family's closed-form kernel over the same world
+/// (command-line names "reference" and "analytic").
+enum class CollisionBackend { kReference, kAnalytic };
+
 class Scenario {
  public:
   virtual ~Scenario() = default;
@@ -44,6 +49,12 @@ class Scenario {
   /// graze that the executor's check of a sub-segment then finds). The 'checked' collision
   /// variant plans in it; 'ignored' wraps it and skips obstacles.
   virtual const Environment& planningEnvironment() const { return environment(); }
+  /// planningEnvironment() checked by `backend`: the same world, margins and motion sampling.
+  /// kReference is planningEnvironment(); a family without an analytic kernel throws InputError.
+  virtual const Environment& planningEnvironment(CollisionBackend backend) const {
+    if (backend == CollisionBackend::kReference) return planningEnvironment();
+    throw InputError(family() + ": no analytic collision backend");
+  }
   /// Start configuration (valid in environment() and planningEnvironment()).
   virtual Vec start() const = 0;
 

@@ -167,6 +167,59 @@ std::array<Capsule, kCapsules> Arm::capsules(const ArmFrames& frames) const {
   return out;
 }
 
+std::array<Capsule, kCapsules> Arm::capsulesAt(const Joints& q) const {
+  // R, p: the running frame; joint i's frame is (R_{i-1} O_i.R Rz(q_i), p_{i-1} + R_{i-1} O_i.t).
+  std::array<Eigen::Matrix3d, kJoints> rot;
+  std::array<Eigen::Vector3d, kJoints> pos;
+  Eigen::Matrix3d r = mount_.linear();
+  Eigen::Vector3d p = mount_.translation();
+  for (int i = 0; i < kJoints; ++i) {
+    p += r * origin_[i].translation();
+    r = r * origin_[i].linear();
+    if (i < kJoints - 1) {
+      const double c = std::cos(q[i]), s = std::sin(q[i]);
+      const Eigen::Vector3d x = r.col(0), y = r.col(1);
+      r.col(0) = c * x + s * y;
+      r.col(1) = -s * x + c * y;
+    }
+    rot[i] = r;
+    pos[i] = p;
+  }
+  // Capsule carriers as (origin, z axis), in capsule order (see capsuleSpecs()).
+  const Eigen::Vector3d hand_z = rot[6] * hand_offset_.linear().col(2);
+  const Eigen::Vector3d hand_p = pos[6] + rot[6] * hand_offset_.translation();
+  const std::array<Eigen::Vector3d, kCapsules> origin = {
+      pos[0],
+      pos[1],
+      pos[2],
+      pos[1] + rot[1] * elbow_visual_.translation(),
+      pos[3],
+      pos[4],
+      pos[3] + rot[3] * forearm_visual_.translation(),
+      pos[5],
+      pos[6],
+      hand_p,
+      hand_p};
+  const std::array<Eigen::Vector3d, kCapsules> axis = {rot[0].col(2),
+                                                       rot[1].col(2),
+                                                       rot[2].col(2),
+                                                       rot[1] * elbow_visual_.linear().col(2),
+                                                       rot[3].col(2),
+                                                       rot[4].col(2),
+                                                       rot[3] * forearm_visual_.linear().col(2),
+                                                       rot[5].col(2),
+                                                       rot[6].col(2),
+                                                       hand_z,
+                                                       hand_z};
+  std::array<Capsule, kCapsules> out;
+  for (int i = 0; i < kCapsules; ++i) {
+    const Eigen::Vector3d c = origin[i] + specs_[i].center * axis[i];
+    const Eigen::Vector3d half = 0.5 * specs_[i].length * axis[i];
+    out[i] = Capsule{c - half, c + half, specs_[i].radius};
+  }
+  return out;
+}
+
 IkResult Arm::solve(const IkTarget& target, const Joints& seed, const IkSettings& s) const {
   IkResult best;
   best.q = clamp(seed);

@@ -116,6 +116,10 @@ class Arm {
   std::array<Eigen::Isometry3d, kCapsules> capsulePoses(const ArmFrames& frames) const;
   /// Capsules as segments in base.
   std::array<Capsule, kCapsules> capsules(const ArmFrames& frames) const;
+  /// The same capsules straight from q, by one FK pass that forms only what the capsules need
+  /// (no isometry products; w2 is skipped, since every capsule past it is symmetric about its
+  /// axis). Equal to capsules(forward(q)) up to rounding; the hot path of CapsuleScene.
+  std::array<Capsule, kCapsules> capsulesAt(const Joints& q) const;
 
   /// Damped-least-squares IK for the spoon tip from `seed`; joint limits are respected by
   /// clamping after every step. Deterministic.

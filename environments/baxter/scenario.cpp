@@ -78,6 +78,7 @@ BaxterScenario::BaxterScenario(const Params& p, long seed) : params_(p), seed_(s
     if (!dumpFeasible(*scene, bowl) || !dumpFeasible(*scene, after)) continue;
     scene_ = std::move(scene);
     planning_scene_ = std::move(planning_scene);
+    analytic_scene_ = std::make_unique<CapsuleScene>(*planning_scene_);
     start_ = start;
     bowl_before_ = bowl;
     bowl_after_ = after;
@@ -85,6 +86,11 @@ BaxterScenario::BaxterScenario(const Params& p, long seed) : params_(p), seed_(s
   }
   throw core::InputError("baxter: no usable test case in 200 draws for seed " +
                          std::to_string(seed) + "; check the region and obstacle sizes");
+}
+
+const core::Environment& BaxterScenario::planningEnvironment(core::CollisionBackend backend) const {
+  if (backend == core::CollisionBackend::kAnalytic) return *analytic_scene_;
+  return *planning_scene_;
 }
 
 core::Landmarks BaxterScenario::landmarks() const {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/scenario.hpp"
+#include "environments/baxter/capsule_scene.hpp"
 #include "environments/baxter/params.hpp"
 #include "environments/baxter/scene.hpp"
 
@@ -58,6 +59,9 @@ class BaxterScenario : public core::Scenario {
   /// The same scene with Params::planning_margin of padding around the roll, the lamp shade and
   /// the robot's body (the planner validates in it; the executor and the checker use scene()).
   const core::Environment& planningEnvironment() const override { return *planning_scene_; }
+  /// kReference: the FCL planning scene above; kAnalytic: a CapsuleScene over it (same padded
+  /// objects, closed-form tests).
+  const core::Environment& planningEnvironment(core::CollisionBackend backend) const override;
   core::Vec start() const override { return start_; }
   /// 3 x 1: the bowl centre at rim height.
   core::Landmarks landmarks() const override;
@@ -81,6 +85,7 @@ class BaxterScenario : public core::Scenario {
   Params params_;
   long seed_;
   std::unique_ptr<Scene> scene_, planning_scene_;
+  std::unique_ptr<CapsuleScene> analytic_scene_;  ///< over *planning_scene_
   core::Vec start_;
   Eigen::Vector2d bowl_before_, bowl_after_;
   bool moved_ = false;

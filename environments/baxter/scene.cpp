@@ -10,56 +10,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "environments/baxter/capsule_geometry.hpp"
+
 namespace strm::environments::baxter {
 
 namespace {
 
 constexpr unsigned bit(ObjectKind k) { return 1u << static_cast<unsigned>(k); }
-
-// Squared distance between segments [p0,p1] and [q0,q1] (closest points by clamped parameters).
-double segmentDistance2(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
-                        const Eigen::Vector3d& q0, const Eigen::Vector3d& q1) {
-  const Eigen::Vector3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
-  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
-  double s = 0.0, t = 0.0;
-  if (a <= 1e-16 && e <= 1e-16) return r.squaredNorm();
-  if (a <= 1e-16) {
-    t = std::clamp(f / e, 0.0, 1.0);
-  } else {
-    const double c = d1.dot(r);
-    if (e <= 1e-16) {
-      s = std::clamp(-c / a, 0.0, 1.0);
-    } else {
-      const double b = d1.dot(d2), denom = a * e - b * b;
-      s = denom > 1e-16 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
-      t = (b * s + f) / e;
-      if (t < 0.0) {
-        t = 0.0;
-        s = std::clamp(-c / a, 0.0, 1.0);
-      } else if (t > 1.0) {
-        t = 1.0;
-        s = std::clamp((b - c) / a, 0.0, 1.0);
-      }
-    }
-  }
-  return (p0 + s * d1 - q0 - t * d2).squaredNorm();
-}
-
-// Self-collision pairs (capsule indices), see scene.hpp.
-constexpr std::array<std::pair<int, int>, 14> kSelfPairs = {{{0, 8},
-                                                             {0, 9},
-                                                             {0, 10},
-                                                             {1, 8},
-                                                             {1, 9},
-                                                             {1, 10},
-                                                             {2, 8},
-                                                             {2, 9},
-                                                             {2, 10},
-                                                             {3, 8},
-                                                             {3, 9},
-                                                             {3, 10},
-                                                             {0, 7},
-                                                             {1, 7}}};
 
 Eigen::Isometry3d at(double x, double y, double z, double yaw = 0.0) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
@@ -243,9 +200,10 @@ Scene::Scene(const Params& p, const Layout& layout)
   }
   manager_->setup();
 
-  const unsigned world = bit(ObjectKind::kTable) | bit(ObjectKind::kBucket) |
-                         bit(ObjectKind::kRoll) | bit(ObjectKind::kLamp);
-  for (int i = 0; i < kCapsules; ++i) masks_[i] = world | (i >= 3 ? bit(ObjectKind::kBody) : 0u);
+  for (int i = 0; i < kCapsules; ++i)
+    for (const ObjectKind k : {ObjectKind::kBody, ObjectKind::kTable, ObjectKind::kBucket,
+                               ObjectKind::kRoll, ObjectKind::kLamp, ObjectKind::kBowl})
+      if (testsAgainst(i, k)) masks_[i] |= bit(k);
 }
 
 Scene::~Scene() = default;
@@ -267,9 +225,9 @@ std::optional<Contact> Scene::query(const Joints& q, const Eigen::Vector2d* bowl
   const auto poses = arm_.capsulePoses(frames);
   if (!bowl_xy && params_.self_collision) {
     const auto caps = arm_.capsules(frames);
-    for (const auto& [i, j] : kSelfPairs) {
+    for (const auto& [i, j] : kSelfCollisionPairs) {
       const double r = caps[i].radius + caps[j].radius;
-      if (segmentDistance2(caps[i].a, caps[i].b, caps[j].a, caps[j].b) < r * r)
+      if (geometry::segmentSegmentDistance2(caps[i].a, caps[i].b, caps[j].a, caps[j].b) < r * r)
         return Contact{arm_.capsuleSpecs()[i].name, arm_.capsuleSpecs()[j].name};
     }
   }

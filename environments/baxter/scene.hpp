@@ -22,6 +22,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/environment.hpp"
@@ -39,6 +40,41 @@ namespace strm::environments::baxter {
 
 /// What a scene object is, for collision filtering and for renderers.
 enum class ObjectKind { kBody, kTable, kBucket, kRoll, kLamp, kBowl };
+
+/// Self-collision pairs (capsule indices, see Arm::capsuleSpecs()) that the scenes test: the
+/// shoulder and upper-elbow capsules (0-3) against wrist, hand and spoon (8-10), and the shoulders
+/// (0-1) against the lower forearm (7).
+inline constexpr std::array<std::pair<int, int>, 14> kSelfCollisionPairs = {{{0, 8},
+                                                                             {0, 9},
+                                                                             {0, 10},
+                                                                             {1, 8},
+                                                                             {1, 9},
+                                                                             {1, 10},
+                                                                             {2, 8},
+                                                                             {2, 9},
+                                                                             {2, 10},
+                                                                             {3, 8},
+                                                                             {3, 9},
+                                                                             {3, 10},
+                                                                             {0, 7},
+                                                                             {1, 7}}};
+
+/// True when the scenes test arm capsule `capsule` against fixed objects of kind `kind` (see the
+/// file comment; the bowl is tested only by Scene::bowlContact).
+constexpr bool testsAgainst(int capsule, ObjectKind kind) {
+  switch (kind) {
+    case ObjectKind::kTable:
+    case ObjectKind::kBucket:
+    case ObjectKind::kRoll:
+    case ObjectKind::kLamp:
+      return true;
+    case ObjectKind::kBody:
+      return capsule >= 3;
+    case ObjectKind::kBowl:
+      return false;
+  }
+  return false;
+}
 
 /// A primitive of the scene, enough to draw it.
 struct SceneObject {

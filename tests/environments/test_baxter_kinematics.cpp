@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "environments/baxter/kinematics.hpp"
 
@@ -109,6 +110,25 @@ TEST(BaxterKinematics, CapsulesFollowTheirLinkFrames) {
   // The spoon capsule starts at the hand and its far cap ends exactly at the tip.
   EXPECT_LT((caps[10].a - f.hand.translation()).norm(), 1e-12);
   EXPECT_NEAR((caps[10].b - f.tip.translation()).norm(), 0.012, 1e-12);
+}
+
+TEST(BaxterKinematics, CapsulesAtQEqualTheCapsulesOfTheFullForwardPass) {
+  for (const Side side : {Side::kLeft, Side::kRight}) {
+    const Arm arm(side, 0.15, 0.012);
+    core::Rng rng(11);
+    for (int n = 0; n < 200; ++n) {
+      Joints q;
+      for (int i = 0; i < kJoints; ++i)
+        q[i] = std::uniform_real_distribution<double>(Arm::lower()[i], Arm::upper()[i])(rng);
+      const auto want = arm.capsules(arm.forward(q));
+      const auto got = arm.capsulesAt(q);
+      for (int c = 0; c < kCapsules; ++c) {
+        EXPECT_LT((got[c].a - want[c].a).norm(), 1e-14) << arm.capsuleSpecs()[c].name;
+        EXPECT_LT((got[c].b - want[c].b).norm(), 1e-14) << arm.capsuleSpecs()[c].name;
+        EXPECT_EQ(got[c].radius, want[c].radius);
+      }
+    }
+  }
 }
 
 TEST(BaxterKinematics, IkReachesTheReferenceScoopAndBowlPointsFromANeutralSeed) {
