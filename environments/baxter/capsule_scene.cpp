@@ -95,6 +95,11 @@ bool CapsuleScene::capsulesTouch(const std::array<Capsule, kCapsules>& caps) con
   if (params_.self_collision) {
     for (const auto& [i, j] : kSelfCollisionPairs) {
       const double r = caps[i].radius + caps[j].radius;
+      // Bounding spheres about the segments' midpoints first: most pairs are far apart.
+      const double reach =
+          0.5 * ((caps[i].b - caps[i].a).norm() + (caps[j].b - caps[j].a).norm()) + r;
+      if ((caps[i].a + caps[i].b - caps[j].a - caps[j].b).squaredNorm() > 4.0 * reach * reach)
+        continue;
       if (geometry::segmentSegmentDistance2(caps[i].a, caps[i].b, caps[j].a, caps[j].b) < r * r)
         return true;
     }

@@ -1,6 +1,7 @@
 // Robot and world queries (DESIGN §10): Baxter forward kinematics (every link frame; the spoon tip;
-// the tip Jacobian) and state and motion validity in the Baxter FCL scene and the nav2d Box2D
-// world, each on a pool of seeded configurations that are known to be free or colliding.
+// the tip Jacobian) and state and motion validity in the Baxter FCL scene, the same scene through
+// the analytic capsule kernel, and the nav2d Box2D world, each on a pool of seeded configurations
+// that are known to be free or colliding.
 //
 // Validity arguments: free (0) = valid states / valid motions; colliding (1) = invalid states /
 // motions between two valid ends that cross an obstacle. Motions are straight segments of at
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "environments/baxter/baxter.hpp"
+#include "environments/baxter/capsule_scene.hpp"
 #include "experiments/bench/bench_util.hpp"
 
 namespace {
@@ -121,6 +123,49 @@ void BM_MotionValidity(benchmark::State& state) {
 }
 BENCHMARK(BM_MotionValidity)->ArgNames({"family", "colliding"})->ArgsProduct({{0, 1}, {0, 1}});
 
+// ---- Baxter: the analytic backend (CapsuleScene) on the same scene and pools as the FCL rows
+// above (BM_StateValidity / BM_MotionValidity with family:1), so the two can be divided.
+
+const bx::CapsuleScene& capsuleScene() {
+  static const bx::CapsuleScene scene(*world(1).scene);
+  return scene;
+}
+
+void BM_BaxterCapsuleStateValidity(benchmark::State& state) {
+  const World& w = world(1);
+  const bx::CapsuleScene& scene = capsuleScene();
+  const bool colliding = state.range(0) == 1;
+  const auto& pool = colliding ? w.pools.colliding_states : w.pools.free_states;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(scene.isStateValid(pool[i]));
+    if (++i == pool.size()) i = 0;
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.SetLabel(std::string("baxter capsule kernel") + (colliding ? "/colliding" : "/free"));
+}
+BENCHMARK(BM_BaxterCapsuleStateValidity)->ArgNames({"colliding"})->Arg(0)->Arg(1);
+
+void BM_BaxterCapsuleMotionValidity(benchmark::State& state) {
+  const World& w = world(1);
+  const bx::CapsuleScene& scene = capsuleScene();
+  const bool colliding = state.range(0) == 1;
+  const auto& pool = colliding ? w.pools.colliding_motions : w.pools.free_motions;
+  if (pool.empty()) {
+    state.SkipWithError("no such motions in the pool");
+    return;
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(scene.isMotionValid(pool[i].first, pool[i].second));
+    if (++i == pool.size()) i = 0;
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.SetLabel(std::string("baxter capsule kernel") + (colliding ? "/colliding" : "/free") +
+                 " (" + std::to_string(pool.size()) + " motions)");
+}
+BENCHMARK(BM_BaxterCapsuleMotionValidity)->ArgNames({"colliding"})->Arg(0)->Arg(1);
+
 // ---- Baxter kinematics
 
 std::vector<bx::Joints> jointPool() {
@@ -159,6 +204,14 @@ void BM_BaxterFkCapsules(benchmark::State& state) {
   });
 }
 BENCHMARK(BM_BaxterFkCapsules);
+
+void BM_BaxterCapsulesAt(benchmark::State& state) {
+  armLoop(state, [](const bx::Arm& arm, const bx::Joints& q) {
+    auto caps = arm.capsulesAt(q);
+    benchmark::DoNotOptimize(caps);
+  });
+}
+BENCHMARK(BM_BaxterCapsulesAt);
 
 void BM_BaxterSpoonTip(benchmark::State& state) {
   armLoop(state, [](const bx::Arm& arm, const bx::Joints& q) {
