@@ -156,6 +156,47 @@ class World : public core::Environment {
   std::unique_ptr<b2World> world_;
 };
 
+/// The analytic collision backend of a World: the same bounds, obstacles and settings, checked in
+/// closed form in double precision (a state: squared distance to every obstacle centre against its
+/// squared radius; a motion: both ends in bounds, then the point-segment distance from every
+/// centre, exact for a point robot). No Box2D, no broad phase: with 32 discs a linear scan is
+/// faster than the tree. Agrees with World wherever Box2D's float arithmetic is not within
+/// 1e-4 m of deciding otherwise (tests/environments/test_nav2d.cpp). Immutable and thread-safe.
+class AnalyticWorld : public core::Environment {
+ public:
+  /// The robot and world of `world` (copied; `world` need not outlive this object).
+  explicit AnalyticWorld(const World& world);
+
+  int dim() const override { return 2; }
+  const core::Vec& lowerBounds() const override { return lower_; }
+  const core::Vec& upperBounds() const override { return upper_; }
+  int pointDim() const override { return 2; }
+  core::Vec taskPoint(const core::Vec& q) const override { return q; }
+  /// In the closed square and outside every closed disc. Throws std::invalid_argument unless q
+  /// has 2 entries, as World.
+  bool isStateValid(const core::Vec& q) const override;
+  /// Both ends in the square and the segment meets no closed disc (exact).
+  bool isMotionValid(const core::Vec& a, const core::Vec& b) const override;
+  double motionResolution() const override { return params_.motion_resolution; }
+  /// Distance / max_speed, s.
+  double travelTime(const core::Vec& a, const core::Vec& b) const override;
+
+  /// Least signed distance (m) from q to the obstacle boundaries and the world's edges: negative
+  /// inside an obstacle or outside the square. For tests.
+  double clearance(const core::Vec& q) const;
+  /// Least distance (m) from the segment a -> b to an obstacle's boundary, signed: negative when
+  /// the segment enters an obstacle (minus the deepest the segment's closest point goes). For
+  /// tests.
+  double segmentClearance(const core::Vec& a, const core::Vec& b) const;
+
+ private:
+  bool inBounds(const core::Vec& q) const;
+
+  Params params_;
+  std::vector<Circle> obstacles_;
+  core::Vec lower_, upper_;
+};
+
 /// The features of the task: FeatureSpec{config_dim 2, point_dim 2, use_config, landmarks {0, 1}}.
 core::FeatureSpec featureSpec();
 
@@ -206,6 +247,13 @@ class Nav2dScenario : public core::Scenario {
   std::string family() const override { return "nav2d"; }
   long seed() const override { return seed_; }
   const core::Environment& environment() const override { return world_; }
+  using core::Scenario::planningEnvironment;
+  /// kReference: the Box2D world (= planningEnvironment(), no margin); kAnalytic: an
+  /// AnalyticWorld over it.
+  const core::Environment& planningEnvironment(core::CollisionBackend backend) const override {
+    if (backend == core::CollisionBackend::kAnalytic) return analytic_;
+    return planningEnvironment();
+  }
   core::Vec start() const override { return params_.start; }
   /// 2 x 2: column 0 = beacon centre (current), column 1 = goal.
   core::Landmarks landmarks() const override;
@@ -250,6 +298,7 @@ class Nav2dScenario : public core::Scenario {
   Params params_;
   long seed_ = 0;
   World world_;
+  AnalyticWorld analytic_;  ///< over world_
   Vec2 goal_, beacon_before_, beacon_now_, nominal_after_;
   std::vector<double> jump_directions_;  // seeded candidate angles, rad
   bool moved_ = false;

@@ -108,7 +108,7 @@ double windingAngle(const std::vector<Vec2>& q, const std::vector<Vec2>& b, doub
 }
 
 Nav2dScenario::Nav2dScenario(const Params& params, long seed)
-    : params_(params), seed_(seed), world_(params) {
+    : params_(params), seed_(seed), world_(params), analytic_(world_) {
   core::Rng rng = detail::seededRng(seed, detail::kScenarioStream);
   beacon_before_ = params_.beacon_region.sample(rng);
   goal_ = params_.goal_region.sample(rng);
@@ -140,6 +140,7 @@ Nav2dScenario::Nav2dScenario(const Params& params, long seed)
                            ": cannot place the obstacles with the required clearances and a "
                            "free corridor; lower obstacles or the clearances");
   world_ = World(params_, std::move(obstacles));
+  analytic_ = AnalyticWorld(world_);
 
   std::uniform_real_distribution<double> angle(0.0, 2.0 * kPi);
   for (int i = 0; i < kJumpCandidates; ++i) jump_directions_.push_back(angle(rng));

@@ -13,6 +13,7 @@
 
 #include "environments/baxter/baxter.hpp"
 #include "environments/baxter/capsule_scene.hpp"
+#include "environments/nav2d/nav2d.hpp"
 #include "experiments/bench/bench_util.hpp"
 
 namespace {
@@ -165,6 +166,33 @@ void BM_BaxterCapsuleMotionValidity(benchmark::State& state) {
                  " (" + std::to_string(pool.size()) + " motions)");
 }
 BENCHMARK(BM_BaxterCapsuleMotionValidity)->ArgNames({"colliding"})->Arg(0)->Arg(1);
+
+// ---- nav2d: the analytic backend (AnalyticWorld) on the Box2D rows' world and pools (family:0).
+
+void BM_Nav2dAnalyticValidity(benchmark::State& state) {
+  const World& w = world(0);
+  static const environments::nav2d::AnalyticWorld analytic(
+      dynamic_cast<const environments::nav2d::World&>(*w.env));
+  const bool motion = state.range(0) == 1, colliding = state.range(1) == 1;
+  const auto& states = colliding ? w.pools.colliding_states : w.pools.free_states;
+  const auto& motions = colliding ? w.pools.colliding_motions : w.pools.free_motions;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    if (motion) {
+      benchmark::DoNotOptimize(analytic.isMotionValid(motions[i].first, motions[i].second));
+      if (++i == motions.size()) i = 0;
+    } else {
+      benchmark::DoNotOptimize(analytic.isStateValid(states[i]));
+      if (++i == states.size()) i = 0;
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.SetLabel(std::string("nav2d analytic ") + (motion ? "motion" : "state") +
+                 (colliding ? "/colliding" : "/free"));
+}
+BENCHMARK(BM_Nav2dAnalyticValidity)
+    ->ArgNames({"motion", "colliding"})
+    ->ArgsProduct({{0, 1}, {0, 1}});
 
 // ---- Baxter kinematics
 

@@ -19,9 +19,12 @@
 
 #include "environments/baxter/baxter.hpp"
 #include "environments/baxter/capsule_scene.hpp"
+#include "environments/plane/plane.hpp"
 
 namespace strm::environments::baxter {
 namespace {
+
+namespace plane = environments::plane;
 
 /// m: |clearance| below which the backends may decide differently.
 constexpr double kBand = 1e-6;
@@ -265,6 +268,34 @@ TEST(CapsuleScene, HonoursThePlanningMarginOfThePaddedScene) {
     padded_only += p && !t;
   }
   EXPECT_GT(padded_only, 0);
+}
+
+// A family that has no analytic kernel keeps the reference and names itself when asked for one.
+class PlainScenario : public core::Scenario {
+ public:
+  std::string family() const override { return "plain"; }
+  long seed() const override { return 0; }
+  const core::Environment& environment() const override { return world_; }
+  core::Vec start() const override { return core::Vec::Constant(2, 0.5); }
+  core::Landmarks landmarks() const override { return core::Landmarks::Zero(2, 1); }
+  void advance(const core::Vec&, int, int, double) override {}
+  bool landmarksMoved() const override { return false; }
+  core::Verdict judge(const core::ExecutedTrace&) const override { return {true, ""}; }
+  double traceResolution() const override { return 0.01; }
+
+ private:
+  plane::PlaneWorld world_;
+};
+
+TEST(CollisionBackend, AFamilyWithoutAnAnalyticKernelKeepsTheReferenceAndSaysSo) {
+  const PlainScenario sc;
+  EXPECT_EQ(&sc.planningEnvironment(core::CollisionBackend::kReference), &sc.environment());
+  try {
+    sc.planningEnvironment(core::CollisionBackend::kAnalytic);
+    ADD_FAILURE() << "no exception";
+  } catch (const core::InputError& e) {
+    EXPECT_STREQ(e.what(), "plain: no analytic collision backend");
+  }
 }
 
 TEST(CapsuleScene, IsSafeToQueryFromSeveralThreads) {

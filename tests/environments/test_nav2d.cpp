@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <numbers>
 #include <random>
@@ -107,6 +108,75 @@ TEST(Nav2dWorld, MotionValidityMatchesAnExactSegmentTestOnRandomSegments) {
   EXPECT_GT(valid, 2000);
   EXPECT_LT(valid, compared - 2000);
   EXPECT_GT(start_inside, 500);  // segments starting inside an obstacle were among them
+}
+
+// The analytic backend against Box2D on the worlds of seeded scenarios: uniform points and
+// segments, and points and segment ends placed 1e-7 to 1e-2 m (log-uniform) inside or outside an
+// obstacle's boundary. They must agree wherever the exact clearance is at least kBand.
+TEST(Nav2dAnalyticWorld, AgreesWithBox2dOutsideTheFloatBand) {
+  long states = 0, motions = 0, near = 0, in_band = 0;
+  for (const long seed : {0L, 1L, 2L}) {
+    const Nav2dScenario sc(Params{}, seed);
+    const World& box2d = sc.world();
+    const auto& analytic = dynamic_cast<const AnalyticWorld&>(
+        sc.planningEnvironment(core::CollisionBackend::kAnalytic));
+    EXPECT_EQ(&sc.planningEnvironment(core::CollisionBackend::kReference), &sc.environment());
+    core::Rng rng(static_cast<std::uint64_t>(seed) + 40);
+    const double w = sc.params().width;
+    std::uniform_real_distribution<double> u(-0.2, w + 0.2), angle(0.0, 2 * kPi), exp(-7.0, -2.0);
+    auto nearBoundary = [&] {
+      const Circle& c = box2d.obstacles()[rng() % box2d.obstacles().size()];
+      const double th = angle(rng), dr = std::pow(10.0, exp(rng)) * (rng() % 2 ? 1.0 : -1.0);
+      return Vec2(c.centre + (c.radius + dr) * Vec2(std::cos(th), std::sin(th)));
+    };
+    for (int i = 0; i < 20000; ++i) {
+      const Vec2 p = i % 2 ? Vec2(u(rng), u(rng)) : nearBoundary();
+      const Vec q = v2(p.x(), p.y());
+      ++states;
+      near += i % 2 == 0;
+      if (box2d.isStateValid(q) == analytic.isStateValid(q)) continue;
+      ++in_band;
+      EXPECT_LT(std::abs(analytic.clearance(q)), kBand) << "at (" << p.x() << ", " << p.y() << ")";
+    }
+    std::uniform_real_distribution<double> step(-1.0, 1.0);
+    for (int i = 0; i < 20000; ++i) {
+      const Vec2 a = i % 2 ? Vec2(u(rng), u(rng)) : nearBoundary();
+      const Vec2 b = i % 4 == 0 ? nearBoundary() : Vec2(a + Vec2(step(rng), step(rng)));
+      const Vec qa = v2(a.x(), a.y()), qb = v2(b.x(), b.y());
+      ++motions;
+      if (box2d.isMotionValid(qa, qb) == analytic.isMotionValid(qa, qb)) continue;
+      ++in_band;
+      const double m =
+          std::min({std::abs(analytic.segmentClearance(qa, qb)), std::abs(analytic.clearance(qa)),
+                    std::abs(analytic.clearance(qb))});
+      EXPECT_LT(m, kBand) << "segment (" << a.x() << ", " << a.y() << ") -> (" << b.x() << ", "
+                          << b.y() << ")";
+    }
+  }
+  std::printf(
+      "%ld states (%ld near a boundary), %ld motions: %ld decided differently, all within "
+      "%.0e m\n",
+      states, near, motions, in_band, kBand);
+  EXPECT_GT(in_band, 0) << "the near-boundary draws reach Box2D's float resolution";
+}
+
+TEST(Nav2dAnalyticWorld, HasTheWorldsBoundsSettingsAndSizeChecks) {
+  const Nav2dScenario sc(Params{}, 3);
+  const core::Environment& a = sc.planningEnvironment(core::CollisionBackend::kAnalytic);
+  const World& w = sc.world();
+  EXPECT_EQ(a.lowerBounds(), w.lowerBounds());
+  EXPECT_EQ(a.upperBounds(), w.upperBounds());
+  EXPECT_EQ(a.motionResolution(), w.motionResolution());
+  EXPECT_EQ(a.travelTime(v2(1, 1), v2(4, 5)), w.travelTime(v2(1, 1), v2(4, 5)));
+  EXPECT_EQ(a.taskPoint(v2(2, 3)), v2(2, 3));
+  EXPECT_FALSE(a.isStateValid(v2(-0.01, 5)));
+  EXPECT_FALSE(a.isMotionValid(v2(1, 1), v2(10.01, 5)));
+  EXPECT_THROW(a.isStateValid(Vec::Zero(3)), std::invalid_argument);
+  // Just inside and just outside an obstacle.
+  const Circle& c = w.obstacles().front();
+  EXPECT_FALSE(a.isStateValid(v2(c.centre.x() + 0.999999 * c.radius, c.centre.y())));
+  EXPECT_EQ(a.isStateValid(v2(c.centre.x() + 1.000001 * c.radius, c.centre.y())),
+            w.isStateValid(v2(c.centre.x() + 1.000001 * c.radius, c.centre.y())));
 }
 
 TEST(Nav2dWorld, SegmentCasesThatRayCastsAloneWouldGetWrong) {
