@@ -48,6 +48,13 @@ CapsuleScene::CapsuleScene(const Scene& scene)
       arm_(scene.arm()),
       lower_(scene.lowerBounds()),
       upper_(scene.upperBounds()) {
+  // (2 x the largest midpoint distance at which a self-collision pair can touch)^2.
+  for (std::size_t k = 0; k < kSelfCollisionPairs.size(); ++k) {
+    const CapsuleSpec& a = arm_.capsuleSpecs()[kSelfCollisionPairs[k].first];
+    const CapsuleSpec& b = arm_.capsuleSpecs()[kSelfCollisionPairs[k].second];
+    const double reach = 0.5 * (a.length + b.length) + a.radius + b.radius;
+    self_reach2_[k] = 4.0 * reach * reach * (1.0 + 1e-9);
+  }
   // Group the objects by kind so that a capsule far from, say, the bucket skips its 16 panels
   // with one bounds test.
   for (const ObjectKind kind : {ObjectKind::kTable, ObjectKind::kBucket, ObjectKind::kRoll,
@@ -93,13 +100,11 @@ core::Vec CapsuleScene::taskPoint(const core::Vec& q) const {
 
 bool CapsuleScene::capsulesTouch(const std::array<Capsule, kCapsules>& caps) const {
   if (params_.self_collision) {
-    for (const auto& [i, j] : kSelfCollisionPairs) {
-      const double r = caps[i].radius + caps[j].radius;
+    for (std::size_t k = 0; k < kSelfCollisionPairs.size(); ++k) {
+      const auto [i, j] = kSelfCollisionPairs[k];
       // Bounding spheres about the segments' midpoints first: most pairs are far apart.
-      const double reach =
-          0.5 * ((caps[i].b - caps[i].a).norm() + (caps[j].b - caps[j].a).norm()) + r;
-      if ((caps[i].a + caps[i].b - caps[j].a - caps[j].b).squaredNorm() > 4.0 * reach * reach)
-        continue;
+      if ((caps[i].a + caps[i].b - caps[j].a - caps[j].b).squaredNorm() > self_reach2_[k]) continue;
+      const double r = caps[i].radius + caps[j].radius;
       if (geometry::segmentSegmentDistance2(caps[i].a, caps[i].b, caps[j].a, caps[j].b) < r * r)
         return true;
     }

@@ -3,7 +3,7 @@
 // primitives by closed-form distance tests (capsule_geometry.hpp), without FCL. It answers the
 // same questions as Scene — same collision model (Scene's objects with their margins, the same
 // capsule-vs-kind filter and self-collision pairs, see scene.hpp), same bounds, task point, travel
-// time and motion sampling — about 20 times faster (see README, "Choices").
+// time and motion sampling — 6 to 11 times faster (strm_bench, README "choices").
 //
 // Exactness: capsule-box, capsule-sphere and capsule-capsule tests are exact distance tests;
 // capsule-cylinder tests bound the distance to within 1e-10 m and count a capsule closer than
@@ -80,6 +80,7 @@ class CapsuleScene : public core::Environment {
   std::vector<Group> groups_;
   std::array<std::vector<int>, kCapsules>
       groups_of_;  ///< per capsule, the groups it is tested with
+  std::array<double, kSelfCollisionPairs.size()> self_reach2_{};  ///< m^2, see the constructor
 };
 
 }  // namespace strm::environments::baxter
