@@ -75,7 +75,8 @@ TrialOutcome runTrial(const TrialSetup& setup) {
   std::unique_ptr<core::Scenario> scenario = setup.family->scenario(setup.seed);
   variants::PlannerSettings planner_settings = setup.planner;
   std::unique_ptr<core::ReplanningPlanner> planner = variants::makePlanner(
-      setup.variant, *setup.model, scenario->planningEnvironment(), planner_settings);
+      setup.variant, *setup.model,
+      scenario->planningEnvironment(variants::collisionBackend(setup.variant)), planner_settings);
   core::ExecutorSettings exec = setup.executor;
   exec.replan = setup.variant.loop != "open-loop";
   core::Rng rng(static_cast<std::uint64_t>(setup.seed) * 0x9E3779B97F4A7C15ull + 0x5EEDull);

@@ -32,7 +32,7 @@ const std::vector<NamedVariant>& namedVariants() {
        "ours: bidirectional A* with a task-derived admissible heuristic (the paper's future work)"},
       {{"full-serial", "bidijkstra", "biased", "cartesian", "replan", "checked"},
        "ours: bidirectional Dijkstra on one thread (isolates the gain of the second core)"},
-      {{"fast", "incremental", "biased", "cartesian", "replan", "checked", "lazy", "reference"},
+      {{"fast", "incremental", "biased", "cartesian", "replan", "checked", "lazy", "analytic"},
        "ours: the fast cycle: incremental search, lazy edge validity, the analytic checker"},
   };
   return kVariants;
@@ -79,6 +79,12 @@ void check(const std::string& value, const std::vector<std::string>& valid, cons
   throw InputError(where + ": unknown " + axis + " '" + value + "' (known: " + list + ")");
 }
 }  // namespace
+
+core::CollisionBackend collisionBackend(const VariantSpec& spec) {
+  validate(spec, "variant '" + spec.name + "'");
+  return spec.backend == "analytic" ? core::CollisionBackend::kAnalytic
+                                    : core::CollisionBackend::kReference;
+}
 
 void validate(const VariantSpec& spec, const std::string& where) {
   check(spec.search, searchPolicies(), "search", where);

@@ -7,6 +7,7 @@
 
 #include "core/environment.hpp"
 #include "core/planner.hpp"
+#include "core/scenario.hpp"
 #include "core/task_model.hpp"
 #include "variants/variant.hpp"
 
@@ -30,6 +31,9 @@ const std::vector<std::string>& loopPolicies();
 const std::vector<std::string>& collisionPolicies();
 const std::vector<std::string>& validityPolicies();
 const std::vector<std::string>& collisionBackends();
+
+/// The backend axis as the scenario's enum ("reference" or "analytic").
+core::CollisionBackend collisionBackend(const VariantSpec& spec);
 
 /// Throws InputError naming `where`, the axis and the valid choices if any axis is unknown.
 void validate(const VariantSpec& spec, const std::string& where);

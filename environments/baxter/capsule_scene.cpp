@@ -190,6 +190,11 @@ bool CapsuleScene::isStateValid(const core::Vec& q) const {
 
 bool CapsuleScene::isMotionValid(const core::Vec& a, const core::Vec& b) const {
   if (!isStateValid(b) || !isStateValid(a)) return false;
+  return isMotionValidBetweenValid(a, b);
+}
+
+bool CapsuleScene::isMotionValidBetweenValid(const core::Vec& a, const core::Vec& b) const {
+  // The joint-limit box is convex: a segment between configurations inside it stays inside.
   const double len = (b - a).norm();
   const int steps = static_cast<int>(std::ceil(len / params_.motion_resolution));
   if (steps <= 1) return true;

@@ -39,6 +39,8 @@ class CapsuleScene : public core::Environment {
   /// Samples the straight segment as Scene::isMotionValid does (ends, then the interior every
   /// motionResolution() rad in bisection order).
   bool isMotionValid(const core::Vec& a, const core::Vec& b) const override;
+  /// The interior samples of isMotionValid only (the ends are known valid).
+  bool isMotionValidBetweenValid(const core::Vec& a, const core::Vec& b) const override;
   double motionResolution() const override { return params_.motion_resolution; }
   /// max_i |b_i - a_i| / joint_speed (s).
   double travelTime(const core::Vec& a, const core::Vec& b) const override;

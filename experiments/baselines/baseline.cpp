@@ -215,7 +215,8 @@ std::vector<StrmPlan> runStrmPlans(const core::Scenario& scenario, const core::T
   };
   variants::PlannerSettings ps = settings;
   std::unique_ptr<core::ReplanningPlanner> planner =
-      variants::makePlanner(variant, model, scenario.planningEnvironment(), ps);
+      variants::makePlanner(variant, model,
+                            scenario.planningEnvironment(variants::collisionBackend(variant)), ps);
   // The trial's generator (experiments/trial.cpp), so the first plan is the trial's first plan.
   core::Rng rng(static_cast<std::uint64_t>(seed) * 0x9E3779B97F4A7C15ull + 0x5EEDull);
   const core::Vec q0 = scenario.start();

@@ -32,7 +32,9 @@ void BM_ReplanCycle(benchmark::State& state) {
   variants::PlannerSettings settings = c.family->planner;
   if (moving) settings.move_samples = 0;
   const std::unique_ptr<core::ReplanningPlanner> planner = variants::makePlanner(
-      variants::namedVariant(variant), *c.model, scenario->planningEnvironment(), settings);
+      variants::namedVariant(variant), *c.model,
+      scenario->planningEnvironment(variants::collisionBackend(variants::namedVariant(variant))),
+      settings);
   core::Rng rng(5);
   const core::Vec start = scenario->start();
   const core::Landmarks a = scenario->landmarks();
