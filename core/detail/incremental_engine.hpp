@@ -14,8 +14,11 @@
 //     (a path that leaves the robot's configuration and comes back to it later in the task) is
 //     propagated in a second heap whose labels are dropped after the search,
 //  4. reads the path along the `next` pointers.
-// Landmark moves (a new cost epoch), another goal, view or roadmap reset the labels; the first
-// search after a reset is a unidirectional backward Dijkstra. Exact: every label below the
+// Landmark moves (a new cost epoch), another goal, view or roadmap reset the labels. Rebuilding
+// them is a unidirectional backward Dijkstra over everything nearer the goal than the robot, which
+// after a landmark move evaluates every arc's new cost (nav2d: 10 M arcs, 1.6 s in one cycle);
+// so a rebuild is spread over cycles, IncrementalState::rebuild_budget arc relaxations each, and until it covers
+// the start each search is answered by the parallel bidirectional search from scratch. Exact: every label below the
 // heap's top key is a shortest distance (the decrease-only argument of dynamic SSSP), which the
 // tests check cycle by cycle against a from-scratch Dijkstra and Boost Graph Library.
 #include <chrono>
@@ -89,6 +92,7 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
     st.goal = q.goal;
     st.states = static_cast<int>(S);
     st.valid = true;
+    st.building = true;
     ++st.resets;
     view.forEachGoal(q, costs, [&](ProductVertex x) {
       if (!isTemp(x) && st.dist[x] != 0.0) label(x, 0.0, kNoProductVertex);
@@ -159,12 +163,30 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
     }
     return chain[start % S];
   };
-  // Between bound updates (each costs a pass over t's arcs), batches of scans that double.
+  // Between bound updates (each costs a pass over t's arcs), batches of scans that double; while
+  // rebuilding, only up to the budget.
+  bool covered = false;
   for (long batch = 256;; batch *= 2) {
     const double bound = startBound();
-    if (topKeyP() >= bound) break;
+    if (topKeyP() >= bound) {
+      covered = true;
+      break;
+    }
+    if (st.building && relaxed >= st.rebuild_budget) break;
     for (long i = 0; i < batch && topKeyP() < bound; ++i) scanP();
   }
+  if (!covered) {  // still rebuilding: this cycle's answer from scratch
+    ++st.from_scratch;
+    SearchResult b = runBidirectionalParallel(view, q, ws);
+    b.settled += settled;
+    b.relaxed += relaxed;
+    b.cost_evaluations += costs.evaluations;
+    b.nanoseconds = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                        std::chrono::steady_clock::now() - t0)
+                        .count();
+    return b;
+  }
+  st.building = false;
 
   // 3. The overlay: labels that fall through the robot's vertex, for this search only.
   const auto dist = [&](ProductVertex x) { return std::min(st.odist[x], st.dist[x]); };

@@ -113,6 +113,11 @@ struct IncrementalState {
   std::vector<ProductVertex> onext, otouched;
   QuaternaryHeap oheap;
   std::uint64_t resets = 0;  ///< times the persistent labels were rebuilt (diagnostics)
+  /// After a reset the labels are rebuilt over several searches, a budget of arc relaxations
+  /// each, while a from-scratch bidirectional search answers; false once they cover the start.
+  bool building = false;
+  std::uint64_t rebuild_budget = 200000;  ///< arcs relaxed per search while rebuilding
+  std::uint64_t from_scratch = 0;  ///< searches answered from scratch while rebuilding
 };
 
 /// A kept second thread for the parallel bidirectional search: starting a thread per search costs

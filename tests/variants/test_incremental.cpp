@@ -16,11 +16,12 @@ struct Replay {
   long seed;
   core::EdgeValidity validity;
   const char* view;
+  std::uint64_t rebuild_budget;  ///< small: rebuilds span cycles answered from scratch meanwhile
 };
 
 /// Cycles of: grow the roadmap, join the robot at a point near the previous plan, search with the
 /// kept workspace and with a fresh one, compare, remove the robot.
-void replay(const Replay& c, int* compared, int* kept_cycles) {
+void replay(const Replay& c, int* compared, int* kept_cycles, int* from_scratch) {
   core::Rng rng(static_cast<std::uint64_t>(c.seed));
   const environments::plane::PlaneWorld world(environments::plane::randomDiscs(rng, 8, 0.03, 0.1));
   const int S = 6;
@@ -41,6 +42,7 @@ void replay(const Replay& c, int* compared, int* kept_cycles) {
   a << 0.5, 0.2, 0.5, 0.8;
   g.setLandmarks(a);
   core::SearchWorkspace kept;
+  kept.incremental.rebuild_budget = c.rebuild_budget;
   core::Vec robot = sample();
   int step = 0;
   std::optional<core::VertexId> goal;
@@ -88,15 +90,20 @@ void replay(const Replay& c, int* compared, int* kept_cycles) {
     }
     g.removeTemporary();
   }
+  *from_scratch += static_cast<int>(kept.incremental.from_scratch);
 }
 
 TEST(Incremental, EveryCycleEqualsAFromScratchDijkstraAndBgl) {
-  int compared = 0, kept = 0;
+  int compared = 0, kept = 0, from_scratch = 0;
   for (long seed = 1; seed <= 6; ++seed)
     for (auto validity : {core::EdgeValidity::kEager, core::EdgeValidity::kLazy})
       for (const char* view : {"cartesian", "tensor", "spatial-only"})
-        replay({seed, validity, view}, &compared, &kept);
-  std::printf("%d cycles with a path compared, %d searched on kept labels\n", compared, kept);
+        for (std::uint64_t budget : {std::uint64_t{1} << 40, std::uint64_t{300}})
+          replay({seed, validity, view, budget}, &compared, &kept, &from_scratch);
+  std::printf("%d cycles with a path compared, %d searched on kept labels, %d answered from scratch "
+              "while rebuilding\n",
+              compared, kept, from_scratch);
+  EXPECT_GT(from_scratch, 50);  // the small budget spreads rebuilds over cycles
   EXPECT_GT(compared, 300);
   EXPECT_GT(kept, 300);  // most cycles reuse the labels: the test exercises the repair
 }
