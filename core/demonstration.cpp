@@ -30,6 +30,10 @@ void DemoSet::validate(const std::string& where, int min_frames) const {
                        std::to_string(k));
     if (!demo.configurations.allFinite() || !demo.points.allFinite() || !demo.landmarks.allFinite())
       throw InputError(at + ": contains a non-finite number");
+    // A demonstration that never moves has no path length, so no spatial weight and no task.
+    if (demo.frames() > 0 &&
+        (demo.configurations.colwise() - demo.configurations.col(0)).cwiseAbs().maxCoeff() == 0.0)
+      throw InputError(at + ": never moves (every frame has the same configuration)");
   }
 }
 
@@ -49,15 +53,17 @@ DemoSet parseDemoSet(const std::string& text, const std::string& where,
   const Json& fmt = field(j, "format", where);
   if (!fmt.is_string() || fmt.get<std::string>() != "strm-demos")
     throw InputError(where + ": field 'format' must be \"strm-demos\"");
-  if (integer(field(j, "version", where), where + ": version") != 1)
+  if (integer(field(j, "version", where), where + ": version", 0, 1000000) != 1)
     throw InputError(where + ": unsupported version (this build reads version 1)");
   DemoSet set;
   const Json& robot = field(j, "robot", where);
   if (!robot.is_string()) throw InputError(where + ": field 'robot' must be a string");
   set.robot = robot.get<std::string>();
   set.dt = number(field(j, "dt", where), where + ": dt");
-  set.features.config_dim = integer(field(j, "config_dim", where), where + ": config_dim");
-  set.features.point_dim = integer(field(j, "point_dim", where), where + ": point_dim");
+  set.features.config_dim = static_cast<int>(integer(
+      field(j, "config_dim", where), where + ": config_dim", 1, FeatureSpec::kMaxDimension));
+  set.features.point_dim = static_cast<int>(
+      integer(field(j, "point_dim", where), where + ": point_dim", 1, FeatureSpec::kMaxDimension));
   const Json& feats = field(j, "features", where);
   const Json& use_config = field(feats, "config", where + ": features");
   if (!use_config.is_boolean()) throw InputError(where + ": features.config must be true or false");
@@ -66,7 +72,8 @@ DemoSet parseDemoSet(const std::string& text, const std::string& where,
   if (!lms.is_array()) throw InputError(where + ": features.landmarks must be an array");
   for (std::size_t i = 0; i < lms.size(); ++i)
     set.features.landmarks.push_back(
-        integer(lms[i], where + ": features.landmarks[" + std::to_string(i) + "]"));
+        static_cast<int>(integer(lms[i], where + ": features.landmarks[" + std::to_string(i) + "]",
+                                 0, FeatureSpec::kMaxDimension)));
   set.features.validate(where + ": features");
   if (auto it = j.find("landmark_names"); it != j.end()) {
     if (!it->is_array()) throw InputError(where + ": landmark_names must be an array of strings");

@@ -11,6 +11,8 @@ namespace strm::core {
 /// phi = A x - b(a), with A a 0/1 selection matrix and b the stacked used landmarks. The planner
 /// relies on this to re-evaluate costs for new landmarks without touching configurations again.
 struct FeatureSpec {
+  /// Largest configuration or task-point dimension, and landmark index, a file may declare.
+  static constexpr int kMaxDimension = 1000;
   int config_dim = 0;          ///< d, configuration dimension
   int point_dim = 0;           ///< k, task point dimension
   bool use_config = true;      ///< include the configuration block q

@@ -1,15 +1,35 @@
 #include "core/json_io.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
+#include <vector>
 
 namespace strm::core::json_io {
 
 Json parse(const std::string& text, const std::string& where) {
+  // Every object being read keeps the keys seen so far; a repeat is refused (nlohmann's parser
+  // would keep the last one silently).
+  std::vector<std::set<std::string>> open_objects;
+  const Json::parser_callback_t refuse_duplicates = [&](int, Json::parse_event_t event,
+                                                        Json& parsed) {
+    if (event == Json::parse_event_t::object_start) {
+      open_objects.emplace_back();
+    } else if (event == Json::parse_event_t::object_end) {
+      if (!open_objects.empty()) open_objects.pop_back();
+    } else if (event == Json::parse_event_t::key && !open_objects.empty()) {
+      const std::string& key = parsed.get_ref<const std::string&>();
+      if (!open_objects.back().insert(key).second)
+        throw InputError(where + ": duplicate key '" + key + "' in a JSON object");
+    }
+    return true;
+  };
   try {
-    return Json::parse(text);
+    return Json::parse(text, refuse_duplicates);
   } catch (const Json::exception& e) {  // parse_error, or out_of_range for 1e999
     std::string msg = e.what();
     if (auto pos = msg.find("] "); pos != std::string::npos) msg = msg.substr(pos + 2);
@@ -18,23 +38,34 @@ Json parse(const std::string& text, const std::string& where) {
 }
 
 std::string readFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path + ": is a folder, expected a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file");
   std::ostringstream s;
   s << in.rdbuf();
+  if (in.bad()) throw InputError(path + ": cannot read file");
   return s.str();
 }
 
 void writeFile(const std::string& path, const std::string& text) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path + ": is a folder, expected a file");
   const std::string tmp = path + ".tmp";
+  const auto fail = [&](const std::string& what) {
+    std::remove(tmp.c_str());
+    throw InputError(path + ": " + what);
+  };
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw InputError(path + ": cannot write file");
     out << text;
-    if (!out) throw InputError(path + ": write failed");
+    out.close();
+    if (!out) fail("write failed");
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw InputError(path + ": cannot rename " + tmp);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) fail("cannot rename " + tmp + " onto it");
 }
 
 const Json& field(const Json& j, const std::string& key, const std::string& where) {
@@ -51,10 +82,33 @@ double number(const Json& j, const std::string& where) {
   return v;
 }
 
-int integer(const Json& j, const std::string& where) {
-  if (!j.is_number_integer() && !(j.is_number() && std::floor(j.get<double>()) == j.get<double>()))
-    throw InputError(where + ": expected an integer");
-  return j.get<int>();
+long long integer(const Json& j, const std::string& where, long long lo, long long hi) {
+  const auto refuse = [&]() -> long long {
+    throw InputError(where + ": must be an integer in [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "], got " + j.dump());
+  };
+  // Each representation is compared with the bounds in its own type before it is converted.
+  if (j.is_number_unsigned()) {
+    const auto v = j.get<std::uint64_t>();
+    if (hi < 0 || v > static_cast<std::uint64_t>(hi) ||
+        (lo > 0 && v < static_cast<std::uint64_t>(lo)))
+      return refuse();
+    return static_cast<long long>(v);
+  }
+  if (j.is_number_integer()) {
+    const auto v = j.get<std::int64_t>();
+    if (v < lo || v > hi) return refuse();
+    return static_cast<long long>(v);
+  }
+  if (j.is_number_float()) {
+    const double v = j.get<double>();
+    // [lo, hi] as doubles: the bounds used here are far below 2^53, so they are exact.
+    if (!std::isfinite(v) || v != std::floor(v) || v < static_cast<double>(lo) ||
+        v > static_cast<double>(hi))
+      return refuse();
+    return static_cast<long long>(v);
+  }
+  return refuse();
 }
 
 Vec vector(const Json& j, const std::string& where, int size) {

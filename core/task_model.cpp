@@ -90,11 +90,13 @@ TaskModel TaskModel::fromJson(const std::string& text, const std::string& where)
   const Json& fmt = field(j, "format", where);
   if (!fmt.is_string() || fmt.get<std::string>() != "strm-task-model")
     throw InputError(where + ": field 'format' must be \"strm-task-model\"");
-  if (integer(field(j, "version", where), where + ": version") != 1)
+  if (integer(field(j, "version", where), where + ": version", 0, 1000000) != 1)
     throw InputError(where + ": unsupported version (this build reads version 1)");
   FeatureSpec f;
-  f.config_dim = integer(field(j, "config_dim", where), where + ": config_dim");
-  f.point_dim = integer(field(j, "point_dim", where), where + ": point_dim");
+  f.config_dim = static_cast<int>(integer(field(j, "config_dim", where), where + ": config_dim", 1,
+                                          FeatureSpec::kMaxDimension));
+  f.point_dim = static_cast<int>(
+      integer(field(j, "point_dim", where), where + ": point_dim", 1, FeatureSpec::kMaxDimension));
   const Json& feats = field(j, "features", where);
   const Json& use_config = field(feats, "config", where + ": features");
   if (!use_config.is_boolean()) throw InputError(where + ": features.config must be true or false");
@@ -103,7 +105,8 @@ TaskModel TaskModel::fromJson(const std::string& text, const std::string& where)
   if (!lms.is_array()) throw InputError(where + ": features.landmarks must be an array");
   for (std::size_t i = 0; i < lms.size(); ++i)
     f.landmarks.push_back(
-        integer(lms[i], where + ": features.landmarks[" + std::to_string(i) + "]"));
+        static_cast<int>(integer(lms[i], where + ": features.landmarks[" + std::to_string(i) + "]",
+                                 0, FeatureSpec::kMaxDimension)));
   f.validate(where + ": features");
   const int n = f.dim();
   const Json& states = field(j, "states", where);

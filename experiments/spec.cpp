@@ -1,10 +1,12 @@
 #include "experiments/spec.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
 #include "core/json_io.hpp"
 #include "experiments/families.hpp"
+#include "experiments/params.hpp"
 #include "variants/registry.hpp"
 
 namespace strm::experiments {
@@ -29,32 +31,19 @@ std::string string(const Json& j, const std::string& where) {
   return j.get<std::string>();
 }
 
-int intAtLeast(const Json& j, const std::string& where, int lo, int hi = 1 << 30) {
-  const int v = jio::integer(j, where);
-  if (v < lo || v > hi)
-    throw InputError(where + ": must be in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                     "], got " + std::to_string(v));
-  return v;
-}
-
-double positive(const Json& j, const std::string& where, bool allow_zero = false) {
-  const double v = jio::number(j, where);
-  if (allow_zero ? v < 0.0 : v <= 0.0)
-    throw InputError(where + (allow_zero ? ": must be >= 0" : ": must be > 0"));
-  return v;
-}
-
 variants::VariantSpec parseVariant(const Json& j, const std::string& where) {
   if (j.is_string()) return variants::namedVariant(j.get<std::string>());
   if (!j.is_object()) throw InputError(where + ": expected a variant name or object");
-  refuseUnknown(j, {"name", "search", "sampling", "view", "loop", "collision"}, where);
+  std::set<std::string> known = {"name"};
+  for (const VariantAxis& axis : variantAxes()) known.insert(axis.name);
+  refuseUnknown(j, known, where);
   variants::VariantSpec v = variants::namedVariant("full");
   v.name = string(jio::field(j, "name", where), where + ".name");
-  if (j.contains("search")) v.search = string(j["search"], where + ".search");
-  if (j.contains("sampling")) v.sampling = string(j["sampling"], where + ".sampling");
-  if (j.contains("view")) v.view = string(j["view"], where + ".view");
-  if (j.contains("loop")) v.loop = string(j["loop"], where + ".loop");
-  if (j.contains("collision")) v.collision = string(j["collision"], where + ".collision");
+  // A name is a CSV field and a resume key: no separator, quote or line break in it.
+  if (v.name.empty() || v.name.find_first_of(",\"\n\r") != std::string::npos)
+    throw InputError(where + ".name: must be non-empty, without commas, quotes or line breaks");
+  for (const VariantAxis& axis : variantAxes())
+    if (j.contains(axis.name)) v.*axis.member = string(j[axis.name], where + "." + axis.name);
   variants::validate(v, where);
   return v;
 }
@@ -84,14 +73,19 @@ Spec parseSpec(const std::string& text, const std::string& where, const std::str
   const Json& seeds = jio::field(j, "seeds", where);
   if (seeds.is_array()) {
     for (std::size_t i = 0; i < seeds.size(); ++i)
-      spec.seeds.push_back(jio::integer(seeds[i], where + ": seeds[" + std::to_string(i) + "]"));
+      spec.seeds.push_back(static_cast<long>(
+          jio::integer(seeds[i], where + ": seeds[" + std::to_string(i) + "]", 0, kMaxSeed)));
   } else if (seeds.is_object()) {
     refuseUnknown(seeds, {"first", "count"}, where + ": seeds");
-    const int first =
-        jio::integer(jio::field(seeds, "first", where + ": seeds"), where + ": seeds.first");
-    const int count =
-        intAtLeast(jio::field(seeds, "count", where + ": seeds"), where + ": seeds.count", 1);
-    for (int i = 0; i < count; ++i) spec.seeds.push_back(first + i);
+    const long long first = jio::integer(jio::field(seeds, "first", where + ": seeds"),
+                                         where + ": seeds.first", 0, kMaxSeed);
+    const long long count = jio::integer(jio::field(seeds, "count", where + ": seeds"),
+                                         where + ": seeds.count", 1, kMaxSeedCount);
+    if (first > kMaxSeed - (count - 1))
+      throw InputError(where + ": seeds: first + count - 1 = " + std::to_string(first) + " + " +
+                       std::to_string(count - 1) + " exceeds the largest seed " +
+                       std::to_string(kMaxSeed));
+    for (long long i = 0; i < count; ++i) spec.seeds.push_back(static_cast<long>(first + i));
   } else {
     throw InputError(where + ": seeds: expected an array of integers or {\"first\", \"count\"}");
   }
@@ -116,53 +110,29 @@ Spec parseSpec(const std::string& text, const std::string& where, const std::str
       throw InputError(at + ": variant name '" + v.name + "' repeats");
     spec.variants.push_back(v);
   }
-  if (j.contains("demo_seed")) spec.demo_seed = jio::integer(j["demo_seed"], where + ": demo_seed");
+  if (j.contains("demo_seed"))
+    spec.demo_seed =
+        static_cast<long>(jio::integer(j["demo_seed"], where + ": demo_seed", 0, kMaxSeed));
 
+  TrialSettings settings{spec.planner, spec.learn, spec.executor};
   if (j.contains("params")) {
     const Json& p = j["params"];
     const std::string at = where + ": params";
     if (!p.is_object()) throw InputError(at + ": expected an object");
-    refuseUnknown(p,
-                  {"n0", "k", "eps", "states", "shrinkage", "gamma", "smoothness",
-                   "quadrature_points", "deadline_ms", "clock", "fixed_period_ms", "time_cap_s",
-                   "max_cycles", "max_neighbors", "guide_vertices"},
-                  at);
-    if (p.contains("n0")) spec.planner.initial_samples = intAtLeast(p["n0"], at + ".n0", 1);
-    if (p.contains("k")) spec.planner.samples_per_cycle = intAtLeast(p["k"], at + ".k", 0);
-    if (p.contains("eps")) spec.planner.connection_radius = positive(p["eps"], at + ".eps");
-    if (p.contains("max_neighbors"))
-      spec.planner.max_neighbors = intAtLeast(p["max_neighbors"], at + ".max_neighbors", 0);
-    if (p.contains("guide_vertices")) {
-      if (!p["guide_vertices"].is_boolean())
-        throw InputError(at + ".guide_vertices: expected true or false");
-      spec.planner.guide_vertices = p["guide_vertices"].get<bool>();
+    for (auto it = p.begin(); it != p.end(); ++it) {
+      const Param* param = findParam(it.key());
+      if (!param) {
+        std::string list;
+        for (const Param& q : params()) list += (list.empty() ? "" : ", ") + q.name;
+        throw InputError(at + ": unknown field '" + it.key() + "' (known: " + list + ")");
+      }
+      param->set(settings, readParam(*param, it.value(), at + "." + it.key()));
     }
-    if (p.contains("states")) spec.learn.states = intAtLeast(p["states"], at + ".states", 2);
-    if (p.contains("shrinkage")) spec.learn.shrinkage = positive(p["shrinkage"], at + ".shrinkage");
-    if (p.contains("gamma")) spec.planner.biased.gamma = positive(p["gamma"], at + ".gamma");
-    if (p.contains("smoothness"))
-      spec.planner.biased.guiding.smoothness = positive(p["smoothness"], at + ".smoothness", true);
-    if (p.contains("quadrature_points"))
-      spec.planner.quadrature_points =
-          intAtLeast(p["quadrature_points"], at + ".quadrature_points", 1, 32);
-    if (p.contains("deadline_ms"))
-      spec.executor.deadline = positive(p["deadline_ms"], at + ".deadline_ms") / 1000.0;
-    if (p.contains("clock")) {
-      const std::string c = string(p["clock"], at + ".clock");
-      if (c == "real")
-        spec.executor.clock = core::ClockKind::real;
-      else if (c == "fixed")
-        spec.executor.clock = core::ClockKind::fixed;
-      else
-        throw InputError(at + ".clock: must be \"real\" or \"fixed\", got \"" + c + "\"");
-    }
-    if (p.contains("fixed_period_ms"))
-      spec.executor.fixed_period = positive(p["fixed_period_ms"], at + ".fixed_period_ms") / 1000.0;
-    if (p.contains("time_cap_s"))
-      spec.executor.time_cap = positive(p["time_cap_s"], at + ".time_cap_s");
-    if (p.contains("max_cycles"))
-      spec.executor.max_cycles = intAtLeast(p["max_cycles"], at + ".max_cycles", 1);
   }
+  checkParams(settings, where + ": params");
+  spec.planner = settings.planner;
+  spec.learn = settings.learn;
+  spec.executor = settings.executor;
   if (j.contains("sweep")) {
     const Json& s = j["sweep"];
     const std::string at = where + ": sweep";
@@ -170,8 +140,18 @@ Spec parseSpec(const std::string& text, const std::string& where, const std::str
     refuseUnknown(s, {"n0"}, at);
     const Json& n0 = jio::field(s, "n0", at);
     if (!n0.is_array() || n0.empty()) throw InputError(at + ".n0: expected a non-empty array");
-    for (std::size_t i = 0; i < n0.size(); ++i)
-      spec.n0_sweep.push_back(intAtLeast(n0[i], at + ".n0[" + std::to_string(i) + "]", 1));
+    const Param& n0_param = *findParam("n0");
+    for (std::size_t i = 0; i < n0.size(); ++i) {
+      const std::string at_i = at + ".n0[" + std::to_string(i) + "]";
+      TrialSettings point = settings;
+      n0_param.set(point, readParam(n0_param, n0[i], at_i));
+      checkParams(point, at_i);
+      if (std::find(spec.n0_sweep.begin(), spec.n0_sweep.end(), point.planner.initial_samples) !=
+          spec.n0_sweep.end())
+        throw InputError(at_i + ": n0 " + std::to_string(point.planner.initial_samples) +
+                         " is listed twice");
+      spec.n0_sweep.push_back(point.planner.initial_samples);
+    }
   }
   spec.output =
       j.contains("output") ? string(j["output"], where + ": output") : "results/runs/" + spec.name;
@@ -189,30 +169,17 @@ std::string specToJson(const Spec& spec) {
   j["scenario"] = spec.scenario;
   j["seeds"] = spec.seeds;
   Json vars = Json::array();
-  for (const auto& v : spec.variants)
-    vars.push_back({{"name", v.name},
-                    {"search", v.search},
-                    {"sampling", v.sampling},
-                    {"view", v.view},
-                    {"loop", v.loop},
-                    {"collision", v.collision}});
+  for (const auto& v : spec.variants) {
+    Json var = {{"name", v.name}};
+    for (const VariantAxis& axis : variantAxes()) var[axis.name] = v.*axis.member;
+    vars.push_back(var);
+  }
   j["variants"] = vars;
   j["demo_seed"] = spec.demo_seed;
-  j["params"] = {{"n0", spec.planner.initial_samples},
-                 {"k", spec.planner.samples_per_cycle},
-                 {"eps", spec.planner.connection_radius},
-                 {"max_neighbors", spec.planner.max_neighbors},
-                 {"guide_vertices", spec.planner.guide_vertices},
-                 {"states", spec.learn.states},
-                 {"shrinkage", spec.learn.shrinkage},
-                 {"gamma", spec.planner.biased.gamma},
-                 {"smoothness", spec.planner.biased.guiding.smoothness},
-                 {"quadrature_points", spec.planner.quadrature_points},
-                 {"deadline_ms", spec.executor.deadline * 1000.0},
-                 {"clock", spec.executor.clock == core::ClockKind::real ? "real" : "fixed"},
-                 {"fixed_period_ms", spec.executor.fixed_period * 1000.0},
-                 {"time_cap_s", spec.executor.time_cap},
-                 {"max_cycles", spec.executor.max_cycles}};
+  const TrialSettings settings{spec.planner, spec.learn, spec.executor};
+  Json p = Json::object();
+  for (const Param& param : params()) p[param.name] = paramToJson(param, settings);
+  j["params"] = p;
   if (!spec.n0_sweep.empty()) j["sweep"] = {{"n0", spec.n0_sweep}};
   j["output"] = spec.output;
   return j.dump(1);

@@ -1,8 +1,13 @@
 #include "experiments/cli/args.hpp"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
+
+#include "core/json_io.hpp"
 
 namespace strm::cli {
 
@@ -48,31 +53,29 @@ bool Args::parse(int argc, char** argv) {
         inline_value = true;
       }
       auto it = specs_.find(name);
-      if (it == specs_.end())
-        throw InputError("strm " + command_ + ": unknown option '--" + name + "' (see --help)");
+      if (it == specs_.end()) throw InputError("unknown option '--" + name + "' (see --help)");
       if (it->second.is_flag) {
-        if (inline_value) throw InputError("strm " + command_ + ": --" + name + " takes no value");
-        values_[name] = "1";
+        if (inline_value) throw InputError("--" + name + " takes no value");
+        if (!values_.emplace(name, "1").second) throw InputError("--" + name + " is given twice");
         continue;
       }
       if (!inline_value) {
-        if (i + 1 >= argc) throw InputError("strm " + command_ + ": --" + name + " needs a value");
+        if (i + 1 >= argc) throw InputError("--" + name + " needs a value");
         value = argv[++i];
       }
-      values_[name] = value;
+      if (!values_.emplace(name, value).second) throw InputError("--" + name + " is given twice");
     } else {
       positional_values_.push_back(a);
     }
   }
   const int np = static_cast<int>(positional_values_.size());
-  if (np < positional_min_)
-    throw InputError("strm " + command_ + ": missing " + positional_meta_ + " (see --help)");
+  if (np < positional_min_) throw InputError("missing " + positional_meta_ + " (see --help)");
   if (positional_max_ >= 0 && np > positional_max_)
-    throw InputError("strm " + command_ + ": unexpected argument '" +
-                     positional_values_[positional_max_] + "' (see --help)");
+    throw InputError("unexpected argument '" + positional_values_[positional_max_] +
+                     "' (see --help)");
   for (const auto& [name, spec] : specs_)
     if (spec.required && !values_.count(name))
-      throw InputError("strm " + command_ + ": missing required option --" + name);
+      throw InputError("missing required option --" + name);
   return true;
 }
 
@@ -88,7 +91,7 @@ std::string Args::str(const std::string& name) const {
   if (auto it = values_.find(name); it != values_.end()) return it->second;
   auto it = specs_.find(name);
   if (it != specs_.end() && it->second.default_value) return *it->second.default_value;
-  throw InputError("strm " + command_ + ": missing option --" + name);
+  throw InputError("missing option --" + name);
 }
 
 double Args::number(const std::string& name) const {
@@ -101,22 +104,27 @@ double Args::number(const std::string& name) const {
     used = 0;
   }
   if (used != s.size() || s.empty() || !std::isfinite(v))
-    throw InputError("strm " + command_ + ": --" + name + " expects a number, got '" + s + "'");
+    throw InputError("--" + name + " expects a number, got '" + s + "'");
   return v;
 }
 
-long Args::integer(const std::string& name) const {
-  const std::string s = str(name);
-  std::size_t used = 0;
-  long v = 0;
+long long Args::integer(const std::string& name, long long lo, long long hi) const {
+  return parseInteger(str(name), "--" + name, lo, hi);
+}
+
+long long parseInteger(const std::string& text, const std::string& what, long long lo,
+                       long long hi) {
+  // Read as a JSON number so that flags and files share one range check (json_io::integer).
+  core::json_io::Json value;
   try {
-    v = std::stol(s, &used);
-  } catch (...) {
-    used = 0;
+    value = core::json_io::Json::parse(text);
+  } catch (const core::json_io::Json::exception&) {
+    value = core::json_io::Json(text);
   }
-  if (used != s.size() || s.empty())
-    throw InputError("strm " + command_ + ": --" + name + " expects an integer, got '" + s + "'");
-  return v;
+  if (!value.is_number())
+    throw InputError(what + ": must be an integer in [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "], got '" + text + "'");
+  return core::json_io::integer(value, what, lo, hi);
 }
 
 bool Args::isSet(const std::string& name) const { return given(name); }
@@ -136,6 +144,38 @@ std::string Args::help() const {
   }
   o << "  --help\n      print this help and exit\n";
   return o.str();
+}
+
+void checkWritable(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (path.empty()) throw InputError("an output file name is empty");
+  if (fs::is_directory(path, ec)) throw InputError(path + ": is a folder, expected a file");
+  const fs::path parent =
+      fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+  if (!fs::is_directory(parent, ec))
+    throw InputError(path + ": folder '" + parent.string() + "' does not exist");
+  if (fs::exists(path, ec) ? ::access(path.c_str(), W_OK) != 0
+                           : ::access(parent.c_str(), W_OK) != 0)
+    throw InputError(path + ": not writable");
+}
+
+void checkFolder(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (path.empty()) throw InputError("an output folder name is empty");
+  if (fs::is_directory(path, ec)) {
+    if (::access(path.c_str(), W_OK) != 0) throw InputError(path + ": folder is not writable");
+    return;
+  }
+  if (fs::exists(path, ec)) throw InputError(path + ": is a file, expected a folder");
+  // The nearest existing ancestor must be a writable folder.
+  fs::path up = fs::path(path).parent_path();
+  while (!up.empty() && !fs::exists(up, ec)) up = up.parent_path();
+  if (up.empty()) up = ".";
+  if (!fs::is_directory(up, ec)) throw InputError(path + ": '" + up.string() + "' is not a folder");
+  if (::access(up.c_str(), W_OK) != 0)
+    throw InputError(path + ": '" + up.string() + "' is not writable");
 }
 
 std::vector<double> parseNumberList(const std::string& text, const std::string& what) {

@@ -1,6 +1,7 @@
 #pragma once
 // A small, strict command-line parser: every flag is declared with a help line; an unknown flag,
-// a missing value or a malformed number is an InputError naming the flag.
+// a missing value or a malformed number is an InputError naming the flag. Messages carry no
+// "strm COMMAND:" prefix; cli::run() adds it once.
 #include <map>
 #include <optional>
 #include <string>
@@ -30,8 +31,10 @@ class Args {
   bool given(const std::string& name) const;  ///< given explicitly
   std::string str(const std::string& name) const;
   double number(const std::string& name) const;  ///< finite number, else InputError
-  long integer(const std::string& name) const;   ///< integer, else InputError
-  bool isSet(const std::string& name) const;     ///< boolean flag
+  /// An integer in [lo, hi], range-checked before conversion (json_io::integer's rules): text
+  /// that is not an integer, or out of range, is an InputError naming the flag and the range.
+  long long integer(const std::string& name, long long lo, long long hi) const;
+  bool isSet(const std::string& name) const;  ///< boolean flag
   const std::vector<std::string>& positionals() const { return positional_values_; }
 
   std::string help() const;
@@ -53,5 +56,16 @@ class Args {
 
 /// Parses "a,b,c" into numbers; an InputError names `what` if any entry is not a finite number.
 std::vector<double> parseNumberList(const std::string& text, const std::string& what);
+/// Refuses, before any work, an output file that cannot be written: a folder, a missing or
+/// unwritable parent folder, an existing read-only file. InputError names the path.
+void checkWritable(const std::string& path);
+
+/// Refuses, before any work, an output folder that cannot be made: an existing file of that name,
+/// a parent that is not a folder or not writable.
+void checkFolder(const std::string& path);
+
+/// Text read as one integer in [lo, hi]; an InputError names `what` and the range otherwise.
+long long parseInteger(const std::string& text, const std::string& what, long long lo,
+                       long long hi);
 
 }  // namespace strm::cli

@@ -11,6 +11,7 @@
 #include "experiments/cli/commands.hpp"
 #include "experiments/cli/trial_flags.hpp"
 #include "experiments/families.hpp"
+#include "experiments/params.hpp"
 
 namespace strm::cli {
 
@@ -67,58 +68,54 @@ int cmdBaseline(int argc, char** argv) {
   // Validate everything before any work.
   (void)experiments::family(args.str("scenario"));
   const std::vector<std::string> planners = splitList(args.str("planners"));
-  if (planners.empty()) throw core::InputError("strm baseline: --planners is empty");
+  if (planners.empty()) throw core::InputError("--planners is empty");
   for (const std::string& p : planners) experiments::baselines::validatePlanner(p);
   experiments::baselines::BaselineSettings settings;
   settings.budget_s = args.number("budget");
   if (!(settings.budget_s > 0.0) || settings.budget_s > 86400.0)
-    throw core::InputError("strm baseline: --budget must be in (0, 86400] seconds");
+    throw core::InputError("--budget must be in (0, 86400] seconds");
   const double strm_budget =
       args.given("strm-budget") ? args.number("strm-budget") : settings.budget_s;
   if (!(strm_budget >= 0.0) || strm_budget > 86400.0)
-    throw core::InputError("strm baseline: --strm-budget must be in [0, 86400] seconds");
+    throw core::InputError("--strm-budget must be in [0, 86400] seconds");
   settings.max_slice_s = args.number("max-slice");
   if (!(settings.max_slice_s >= settings.min_slice_s))
-    throw core::InputError("strm baseline: --max-slice must be at least 0.005 s");
+    throw core::InputError("--max-slice must be at least 0.005 s");
   if (args.given("goal-radius")) {
     settings.goal_radius = args.number("goal-radius");
-    if (!(settings.goal_radius > 0.0))
-      throw core::InputError("strm baseline: --goal-radius must be positive");
+    if (!(settings.goal_radius > 0.0)) throw core::InputError("--goal-radius must be positive");
   }
   if (args.given("time-weight")) {
     settings.time_weight = args.number("time-weight");
-    if (!(settings.time_weight > 0.0))
-      throw core::InputError("strm baseline: --time-weight must be positive");
+    if (!(settings.time_weight > 0.0)) throw core::InputError("--time-weight must be positive");
   }
   std::vector<long> seeds;
   if (args.given("seeds")) {
-    for (double v : parseNumberList(args.str("seeds"), "--seeds")) {
-      if (v != std::floor(v) || std::abs(v) > 1e12)
-        throw core::InputError("strm baseline: --seeds must be integers");
-      seeds.push_back(static_cast<long>(v));
-    }
-    if (seeds.empty()) throw core::InputError("strm baseline: --seeds is empty");
+    std::stringstream in(args.str("seeds"));
+    for (std::string item; std::getline(in, item, ',');)
+      seeds.push_back(static_cast<long>(parseInteger(item, "--seeds", 0, experiments::kMaxSeed)));
+    if (seeds.empty()) throw core::InputError("--seeds is empty");
   } else if (args.given("seed")) {
-    seeds.push_back(args.integer("seed"));
+    seeds.push_back(static_cast<long>(args.integer("seed", 0, experiments::kMaxSeed)));
   } else {
     seeds = {1, 2, 3};
   }
-  if (args.isSet("append") && !args.given("out"))
-    throw core::InputError("strm baseline: --append needs --out");
-  const long ompl_seed = args.integer("ompl-seed");
-  if (ompl_seed < 1 || ompl_seed > 0xFFFFFFFFL)
-    throw core::InputError("strm baseline: --ompl-seed must be in 1..4294967295");
+  if (args.isSet("append") && !args.given("out")) throw core::InputError("--append needs --out");
+  const long long ompl_seed = args.integer("ompl-seed", 1, 0xFFFFFFFFLL);
+  if (args.given("out")) checkWritable(args.str("out"));
+  // The trial flags and the model are checked (and learned) before --out is opened, so a bad flag
+  // leaves no file behind.
+  PreparedTrial prep;
+  prepareTrial(args, prep);
   std::ofstream csv;
   if (args.given("out")) {
     const bool append = args.isSet("append");
     csv.open(args.str("out"), append ? std::ios::app : std::ios::trunc);
-    if (!csv) throw core::InputError("strm baseline: cannot write --out " + args.str("out"));
+    if (!csv) throw core::InputError("cannot write --out " + args.str("out"));
     if (!append) csv << experiments::baselines::baselineHeader() << "\n";
   }
   ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(ompl_seed));
 
-  PreparedTrial prep;
-  prepareTrial(args, prep);
   const experiments::TrialSetup& s = prep.setup;
   const std::string scenario = s.family->name;
   std::printf("%-12s %-7s %4s %12s %12s %12s %8s  %s\n", "planner", "scenario", "seed", "first_s",

@@ -32,22 +32,22 @@ int cmdFk(int argc, char** argv) {
       .option("spoon-length", "M", "spoon tip offset along the hand's z axis (m)", "0.15");
   if (!args.parse(argc, argv)) return 0;
   if (args.str("robot") != "baxter")
-    throw core::InputError("strm fk: unknown --robot '" + args.str("robot") + "' (known: baxter)");
+    throw core::InputError("unknown --robot '" + args.str("robot") + "' (known: baxter)");
   const std::string side = args.str("arm");
   if (side != "left" && side != "right")
-    throw core::InputError("strm fk: --arm must be left or right, not '" + side + "'");
+    throw core::InputError("--arm must be left or right, not '" + side + "'");
   const double spoon = args.number("spoon-length");
-  if (!(spoon >= 0.0)) throw core::InputError("strm fk: --spoon-length must be >= 0");
+  if (!(spoon >= 0.0)) throw core::InputError("--spoon-length must be >= 0");
   const std::vector<double> values = parseNumberList(args.str("q"), "--q");
   if (static_cast<int>(values.size()) != bx::kJoints)
-    throw core::InputError("strm fk: --q needs " + std::to_string(bx::kJoints) +
-                           " joint angles, got " + std::to_string(values.size()));
+    throw core::InputError("--q needs " + std::to_string(bx::kJoints) + " joint angles, got " +
+                           std::to_string(values.size()));
   bx::Joints q;
   for (int i = 0; i < bx::kJoints; ++i) {
     q[i] = values[i];
     if (!std::isfinite(q[i]) || q[i] < bx::Arm::lower()[i] || q[i] > bx::Arm::upper()[i]) {
       char buf[160];
-      std::snprintf(buf, sizeof buf, "strm fk: --q joint %s = %g is outside its limits [%g, %g]",
+      std::snprintf(buf, sizeof buf, "--q joint %s = %g is outside its limits [%g, %g]",
                     bx::Arm::jointNames()[i], q[i], bx::Arm::lower()[i], bx::Arm::upper()[i]);
       throw core::InputError(buf);
     }

@@ -6,6 +6,7 @@
 #include "core/task_model.hpp"
 #include "experiments/cli/args.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/cli/trial_flags.hpp"
 #include "experiments/families.hpp"
 
 namespace strm::cli {
@@ -20,29 +21,34 @@ int cmdLearn(int argc, char** argv) {
       .option("task", "NAME", "a scenario family's demonstrator: nav2d | baxter")
       .option("demo-seed", "N", "seed of the family's demonstrations (with --task)", "0")
       .option("save-demos", "FILE", "also write the demonstrations used (strm-demos JSON)")
-      .option("out", "FILE", "where to write the learned model", std::nullopt, true)
-      .option("states", "S", "number of HMM states (default: 20, or the family's)")
-      .option("shrinkage", "LAMBDA",
-              "added to each covariance diagonal, feature units^2 (default: 1e-4, or the family's)")
-      .option("max-iterations", "N", "cap on segmental k-means rounds", "100");
+      .option("out", "FILE", "where to write the learned model", std::nullopt, true);
+  addParamFlags(args, true);  // without --task the defaults are core::LearnSettings'
   if (!args.parse(argc, argv)) return 0;
   if (args.given("demos") == args.given("task"))
-    throw core::InputError("strm learn: give exactly one of --demos FILE and --task NAME");
+    throw core::InputError("give exactly one of --demos FILE and --task NAME");
+  if (args.given("demo-seed") && !args.given("task"))
+    throw core::InputError("--demo-seed needs --task");
+  const long demo_seed = static_cast<long>(args.integer("demo-seed", 0, experiments::kMaxSeed));
+  experiments::TrialSettings settings;
   core::DemoSet demos;
-  core::LearnSettings settings;
   if (args.given("task")) {
     const experiments::Family& family = experiments::family(args.str("task"));
-    demos = family.demonstrations(args.integer("demo-seed"));
-    settings = family.learn;
+    settings.learn = family.learn;
+    applyParamFlags(args, settings, true);
+    demos = family.demonstrations(demo_seed);
   } else {
+    applyParamFlags(args, settings, true);
     demos = core::loadDemoSet(args.str("demos"));
   }
-  if (args.given("states")) settings.states = static_cast<int>(args.integer("states"));
-  if (args.given("shrinkage")) settings.shrinkage = args.number("shrinkage");
-  settings.max_iterations = static_cast<int>(args.integer("max-iterations"));
-  if (args.given("save-demos")) core::saveDemoSet(demos, args.str("save-demos"));
+  // Everything is validated and learned before the first file is written.
   core::LearnReport report;
-  const core::TaskModel model = core::learnTaskModel(demos, settings, &report);
+  const core::TaskModel model = core::learnTaskModel(demos, settings.learn, &report);
+  std::vector<std::string> outputs = {args.str("out")};
+  if (args.given("save-demos")) outputs.push_back(args.str("save-demos"));
+  if (outputs.size() == 2 && outputs[0] == outputs[1])
+    throw core::InputError("--out and --save-demos name the same file");
+  for (const std::string& path : outputs) checkWritable(path);
+  if (args.given("save-demos")) core::saveDemoSet(demos, args.str("save-demos"));
   model.save(args.str("out"));
   std::printf("learned %d states over %d features from %zu demonstrations (%s)\n", model.states(),
               model.featureDim(), demos.demos.size(), demos.robot.c_str());

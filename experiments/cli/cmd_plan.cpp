@@ -17,6 +17,7 @@
 #include "environments/plane/plane.hpp"
 #include "experiments/cli/args.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/params.hpp"
 #include "variants/search/registry.hpp"
 
 namespace strm::cli {
@@ -45,9 +46,9 @@ PlanProblem makeProblem(const std::string& family, long seed, const Args& args) 
       p.model = std::make_unique<core::TaskModel>(core::TaskModel::load(args.str("model")));
     } else {
       core::LearnSettings ls = environments::nav2d::learnSettings();
-      if (args.given("states")) ls.states = static_cast<int>(args.integer("states"));
-      const core::DemoSet demos =
-          environments::nav2d::makeDemonstrations(params, args.integer("demo-seed"));
+      if (args.given("states")) ls.states = static_cast<int>(args.integer("states", 2, 10000));
+      const core::DemoSet demos = environments::nav2d::makeDemonstrations(
+          params, static_cast<long>(args.integer("demo-seed", 0, experiments::kMaxSeed)));
       p.model = std::make_unique<core::TaskModel>(core::learnTaskModel(demos, ls));
     }
   } else if (family == "plane") {
@@ -56,7 +57,8 @@ PlanProblem makeProblem(const std::string& family, long seed, const Args& args) 
     p.plane = std::make_unique<environments::plane::PlaneWorld>(
         environments::plane::randomDiscs(rng, 12, 0.02, 0.06));
     p.env = p.plane.get();
-    const int states = args.given("states") ? static_cast<int>(args.integer("states")) : 10;
+    const int states =
+        args.given("states") ? static_cast<int>(args.integer("states", 2, 10000)) : 10;
     p.model = std::make_unique<core::TaskModel>(
         args.given("model") ? core::TaskModel::load(args.str("model"))
                             : environments::plane::syntheticTaskModel(states, rng));
@@ -65,7 +67,7 @@ PlanProblem makeProblem(const std::string& family, long seed, const Args& args) 
     p.landmarks = core::Landmarks(2, 1);
     p.landmarks << 0.5, 0.5;
   } else {
-    throw core::InputError("strm plan: unknown --scenario '" + family + "' (known: nav2d, plane)");
+    throw core::InputError("unknown --scenario '" + family + "' (known: nav2d, plane)");
   }
   return p;
 }
@@ -98,19 +100,23 @@ int cmdPlan(int argc, char** argv) {
       .option("dump-graph", "DIR", "write edges.csv and query.json to DIR");
   if (!args.parse(argc, argv)) return 0;
   const std::string family = args.str("scenario");
-  const long seed = args.integer("seed");
+  const long seed = static_cast<long>(args.integer("seed", 0, experiments::kMaxSeed));
   const std::string policy = args.str("policy"), view = args.str("view");
-  const long samples = args.integer("samples");
-  if (samples < 0) throw core::InputError("strm plan: --samples must be >= 0");
+  const long samples = static_cast<long>(args.integer("samples", 0, 10000000));
+  if (args.given("states")) (void)args.integer("states", 2, 10000);
+  if (args.given("demo-seed")) (void)args.integer("demo-seed", 0, experiments::kMaxSeed);
+  if (args.given("radius") && !(args.number("radius") > 0.0))
+    throw core::InputError("--radius must be positive, got " + args.str("radius"));
+  if (args.given("dump-graph")) checkFolder(args.str("dump-graph"));
   // Validate the names before any work.
   {
     const auto& ps = variants::searchPolicyNames();
     const auto& vs = variants::productViewNames();
     if (std::find(ps.begin(), ps.end(), policy) == ps.end())
-      throw core::InputError("strm plan: unknown --policy '" + policy +
+      throw core::InputError("unknown --policy '" + policy +
                              "' (known: dijkstra, bidijkstra, bidijkstra-par, biastar)");
     if (std::find(vs.begin(), vs.end(), view) == vs.end())
-      throw core::InputError("strm plan: unknown --view '" + view +
+      throw core::InputError("unknown --view '" + view +
                              "' (known: cartesian, tensor, spatial-only)");
   }
 
@@ -119,9 +125,15 @@ int cmdPlan(int argc, char** argv) {
   const double width = p.env->upperBounds()[0] - p.env->lowerBounds()[0];
   rs.connection_radius =
       args.given("radius") ? args.number("radius") : (family == "plane" ? 0.08 : width / 12.0);
+  // Product vertices are 32-bit ids v*S+s: refuse a roadmap too large for them as bad input.
+  if (static_cast<std::uint64_t>(samples + 1) * static_cast<std::uint64_t>(p.model->states()) >
+      std::uint64_t{0xFFFFFFFFu})
+    throw core::InputError("--samples " + std::to_string(samples) + " x " +
+                           std::to_string(p.model->states()) +
+                           " states is more product vertices than 32-bit ids hold (4294967295)");
   core::CostedRoadmap graph(*p.env, *p.model, rs);
   const auto start = graph.addVertex(p.start);
-  if (!start) throw core::InputError("strm plan: the scenario's start configuration is invalid");
+  if (!start) throw core::InputError("the scenario's start configuration is invalid");
   core::Rng rng(static_cast<std::uint64_t>(seed) * 7919u + 17u);
   const core::Vec& lo = p.env->lowerBounds();
   const core::Vec& hi = p.env->upperBounds();
@@ -135,9 +147,9 @@ int cmdPlan(int argc, char** argv) {
   graph.setLandmarks(p.landmarks);
   core::SearchQuery query{.start = *start};
   if (args.given("goal-vertex")) {
-    const long g = args.integer("goal-vertex");
+    const long g = static_cast<long>(args.integer("goal-vertex", 0, 0xFFFFFFFFL));
     if (g < 0 || g >= static_cast<long>(graph.roadmap().vertexCount()))
-      throw core::InputError("strm plan: --goal-vertex " + std::to_string(g) +
+      throw core::InputError("--goal-vertex " + std::to_string(g) +
                              " is not a roadmap vertex (0.." +
                              std::to_string(graph.roadmap().vertexCount() - 1) + ")");
     query.goal = static_cast<core::VertexId>(g);
@@ -159,11 +171,11 @@ int cmdPlan(int argc, char** argv) {
     const std::filesystem::path dir = args.str("dump-graph");
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
-    if (ec) throw core::InputError("strm plan: cannot create --dump-graph " + dir.string());
+    if (ec) throw core::InputError("cannot create --dump-graph " + dir.string());
     core::CostCounter counter;
     const core::MaterialisedGraph m = variants::materialiseView(view, graph, query, counter);
     std::ofstream edges(dir / "edges.csv");
-    if (!edges) throw core::InputError("strm plan: cannot write " + (dir / "edges.csv").string());
+    if (!edges) throw core::InputError("cannot write " + (dir / "edges.csv").string());
     edges << "from,to,cost\n";
     char line[96];
     for (const auto& [from, to, cost] : m.arcs) {

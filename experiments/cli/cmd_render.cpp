@@ -26,9 +26,11 @@ int cmdRender(int argc, char** argv) {
   if (!args.parse(argc, argv)) return 0;
   PreparedTrial prep;
   prepareTrial(args, prep);
+  checkWritable(args.str("out"));
   prep.setup.capture_roadmap = true;
   const experiments::TrialOutcome o = experiments::runTrial(prep.setup);
-  const core::DemoSet demos = prep.setup.family->demonstrations(args.integer("demo-seed"));
+  const core::DemoSet demos = prep.setup.family->demonstrations(
+      static_cast<long>(args.integer("demo-seed", 0, experiments::kMaxSeed)));
   core::json_io::writeFile(args.str("out"), experiments::renderTrial(prep.setup, o, demos));
   std::printf("%s: %s%s; wrote %s\n", prep.setup.variant.name.c_str(),
               o.result.verdict.success ? "success" : "failure: ", o.result.verdict.reason.c_str(),

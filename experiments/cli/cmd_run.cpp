@@ -31,7 +31,7 @@ void writeTrace(std::ofstream& out, const std::string& path, const core::Execute
         for (int i = 0; i < a0.rows(); ++i) out << "," << t.landmarks[n](i, l);
     out << "\n";
   }
-  if (!out) throw core::InputError("strm run: writing the trace to '" + path + "' failed");
+  if (!out) throw core::InputError("writing the trace to '" + path + "' failed");
 }
 
 }  // namespace
@@ -53,14 +53,14 @@ int cmdRun(int argc, char** argv) {
               "also write the executed trajectory as CSV: time_s, step, q0.., p0.. (the task "
               "point p(q)), then every landmark coordinate a<l>_<i>; one row per trace sample");
   if (!args.parse(argc, argv)) return 0;
+  if (args.given("trace")) checkWritable(args.str("trace"));
   PreparedTrial prep;
   prepareTrial(args, prep);
   const experiments::TrialSetup& s = prep.setup;
   std::ofstream trace;  // opened first: an unwritable path fails before the trial runs
   if (args.given("trace")) {
     trace.open(args.str("trace"));
-    if (!trace)
-      throw core::InputError("strm run: cannot write the trace to '" + args.str("trace") + "'");
+    if (!trace) throw core::InputError("cannot write the trace to '" + args.str("trace") + "'");
   }
   const experiments::TrialOutcome o = experiments::runTrial(s);
   const core::TrialResult& r = o.result;

@@ -6,6 +6,7 @@
 #include "experiments/cli/args.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/families.hpp"
+#include "experiments/params.hpp"
 #include "experiments/spec.hpp"
 #include "experiments/sweep.hpp"
 #include "variants/registry.hpp"
@@ -17,7 +18,9 @@ int cmdSweep(int argc, char** argv) {
             "Runs an experiment spec (format: experiments/spec.hpp, README 'Experiment specs'):\n"
             "every variant x n0 x seed, one trial after another, into a run folder with\n"
             "trials.csv, cycles.csv, summary.md and meta.json (schema: results/README.md).\n"
-            "Run again on the same folder, it resumes: finished trials are kept and skipped.");
+            "Run again on the same folder, it resumes: finished trials are kept and skipped.\n\n"
+            "A spec's \"params\" object takes (all optional; defaults are the family's):\n" +
+                experiments::paramsHelp());
   args.positional("SPEC.json", "the experiment spec", 1, 1)
       .option("output", "DIR", "run folder (default: the spec's output field)")
       .option("max-trials", "N", "stop after N new trials (the rest run on the next call)")
@@ -34,7 +37,8 @@ int cmdSweep(int argc, char** argv) {
   experiments::SweepOptions opt;
   opt.progress = !args.isSet("quiet");
   if (args.given("output")) opt.output = args.str("output");
-  if (args.given("max-trials")) opt.max_trials = static_cast<int>(args.integer("max-trials"));
+  if (args.given("max-trials"))
+    opt.max_trials = static_cast<int>(args.integer("max-trials", 1, 1000000000));
   const experiments::SweepReport rep = experiments::runSweep(spec, opt);
   std::printf("%s", core::json_io::readFile(rep.folder + "/summary.md").c_str());
   std::printf("\n%d trials run, %d resumed; run folder: %s\n", rep.trials_run, rep.trials_skipped,
@@ -84,17 +88,14 @@ int cmdReproduce(int argc, char** argv) {
   const std::vector<std::string> names =
       args.isSet("full") ? std::vector<std::string>{"nav2d", "fig9"}
                          : std::vector<std::string>{"quick-nav2d", "quick-fig9"};
-  std::vector<std::string> summaries;
+  // Every spec is read and validated before the first trial runs.
+  std::vector<std::pair<std::string, experiments::Spec>> specs;
   for (const std::string& name : names) {
     const std::string path = dir + "/" + name + ".json";
-    experiments::Spec spec = experiments::loadSpec(path);
-    bool known = true;
-    try {
-      experiments::family(spec.scenario);
-    } catch (const core::InputError&) {
-      known = false;
-    }
-    if (!known) continue;
+    specs.emplace_back(path, experiments::loadSpec(path));
+  }
+  std::vector<std::string> summaries;
+  for (const auto& [path, spec] : specs) {
     experiments::SweepOptions opt;
     opt.output = args.str("output") + "/" + spec.name;
     std::fprintf(stderr, "reproduce: %s (%s) -> %s\n", spec.name.c_str(), path.c_str(),

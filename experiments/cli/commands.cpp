@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <filesystem>
+#include <string>
 
 #include "core/types.hpp"
 
@@ -16,6 +18,7 @@ const std::vector<Command>& commands() {
       {"sweep", "run an experiment spec into a run folder (resumable)", cmdSweep},
       {"reproduce", "the paper's tables, side by side with the paper (the main job)", cmdReproduce},
       {"variants", "list named variants, policy axes and scenario families", cmdVariants},
+      {"params", "list the trial parameters (spec keys, flags, ranges, defaults)", cmdParams},
       {"plan", "one search on a scenario roadmap; --dump-graph writes the product graph", cmdPlan},
       {"fk", "forward kinematics of a robot at a configuration", cmdFk},
       {"baseline", "OMPL planners vs strm on the same learned cost, cost against time",
@@ -34,6 +37,15 @@ void printUsage(std::FILE* out) {
 }
 }  // namespace
 
+std::string errorLine(const std::string& command, std::string message) {
+  // Messages thrown deeper may already carry a prefix; print exactly one.
+  for (const std::string& prefix : {"strm " + command + ": ", std::string("strm: ")})
+    while (message.rfind(prefix, 0) == 0) message.erase(0, prefix.size());
+  for (char& c : message)
+    if (c == '\n' || c == '\r') c = ' ';
+  return "strm " + command + ": " + message;
+}
+
 int run(int argc, char** argv) {
   if (argc < 2) {
     printUsage(stderr);
@@ -49,10 +61,16 @@ int run(int argc, char** argv) {
     try {
       return c.run(argc - 1, argv + 1);
     } catch (const core::InputError& e) {
-      std::fprintf(stderr, "strm: %s\n", e.what());
+      std::fprintf(stderr, "%s\n", errorLine(name, e.what()).c_str());
+      return 2;
+    } catch (const std::filesystem::filesystem_error& e) {
+      // A path the user named cannot be created, read or written: bad input, not a bug.
+      std::fprintf(stderr, "%s\n",
+                   errorLine(name, e.path1().string() + ": " + e.code().message()).c_str());
       return 2;
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "strm %s: internal error: %s\n", name, e.what());
+      std::fprintf(stderr, "%s\n",
+                   errorLine(name, std::string("internal error: ") + e.what()).c_str());
       return 3;
     }
   }

@@ -13,6 +13,7 @@ int cmdRender(int argc, char** argv);
 int cmdSweep(int argc, char** argv);
 int cmdReproduce(int argc, char** argv);
 int cmdVariants(int argc, char** argv);
+int cmdParams(int argc, char** argv);
 int cmdPlan(int argc, char** argv);
 int cmdBaseline(int argc, char** argv);
 
@@ -25,7 +26,11 @@ struct Command {
 /// Every subcommand, in the order `strm --help` lists them (explicit, no static registration).
 const std::vector<Command>& commands();
 
-/// Entry point: dispatches argv[1]; turns InputError into "strm: <message>" and exit code 2.
+/// Entry point: dispatches argv[1]; turns InputError (and a filesystem error on a path the user
+/// gave) into one line "strm COMMAND: <message>" and exit code 2, anything else into exit 3.
 int run(int argc, char** argv);
+/// The one-line message run() prints: "strm COMMAND: " once, then `message` without any prefix
+/// of its own and with line breaks turned into spaces.
+std::string errorLine(const std::string& command, std::string message);
 
 }  // namespace strm::cli

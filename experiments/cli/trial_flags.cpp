@@ -3,37 +3,55 @@
 #include <chrono>
 
 #include "experiments/families.hpp"
+#include "experiments/params.hpp"
 #include "variants/registry.hpp"
 
 namespace strm::cli {
 
 using core::InputError;
 
+namespace {
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : " | ") + n;
+  return s;
+}
+
+}  // namespace
+
+void addParamFlags(Args& args, bool learn_only) {
+  for (const experiments::Param& p : experiments::params()) {
+    if (learn_only && p.group != experiments::ParamGroup::learn) continue;
+    const std::string meta = p.kind == experiments::ParamKind::boolean
+                                 ? "on|off"
+                                 : (p.kind == experiments::ParamKind::choice ? "NAME" : "X");
+    const std::string unit = p.unit.empty() ? "" : ", " + p.unit;
+    args.option(p.flag, meta,
+                p.doc + "; " + experiments::rangeText(p) + unit + " (spec: params." + p.name +
+                    "; default: " + experiments::familyDefaults(p) + ")");
+  }
+}
+
+void applyParamFlags(const Args& args, experiments::TrialSettings& s, bool learn_only) {
+  for (const experiments::Param& p : experiments::params()) {
+    if (learn_only && p.group != experiments::ParamGroup::learn) continue;
+    if (args.given(p.flag))
+      p.set(s, experiments::parseParamText(p, args.str(p.flag), "--" + p.flag));
+  }
+}
+
 void addTrialFlags(Args& args) {
-  args.option("scenario", "FAMILY", "scenario family: nav2d | baxter", "nav2d")
-      .option("seed", "N", "test-case seed", "1")
-      .option("variant", "NAME", "named variant (strm variants lists them)", "full")
-      .option("search", "POLICY", "override: dijkstra | bidijkstra | bidijkstra-par | biastar")
-      .option("sampling", "POLICY", "override: biased | uniform")
-      .option("view", "VIEW", "override: cartesian | tensor | spatial-only")
-      .option("loop", "POLICY", "override: replan | open-loop")
-      .option("collision", "POLICY", "override: checked | ignored")
-      .option("n0", "N", "initial roadmap samples (default: the family's)")
-      .option("k", "N", "samples added per cycle (default: the family's)")
-      .option("eps", "R", "connection radius, configuration units (default: the family's)")
-      .option("max-neighbors", "N",
-              "connect a new vertex to at most its N nearest within eps (0: all)")
-      .option("guide-vertices", "on|off",
-              "add the guiding path to the roadmap at the start and when the landmarks move "
-              "(default: the family's; PlannerSettings::guide_vertices)")
-      .option("states", "S", "task model states (default: the family's)")
-      .option("gamma", "G", "biased sampling covariance scale (default: the family's)")
-      .option("clock", "real|fixed", "simulated time per cycle: measured wall time, or fixed",
-              "real")
-      .option("fixed-period-ms", "MS", "cycle period under --clock fixed", "100")
-      .option("deadline-ms", "MS", "replanning deadline", "250")
-      .option("time-cap", "S", "simulated seconds before the trial is cut off (default: family's)")
-      .option("demo-seed", "N", "seed of the demonstrations the model is learned from", "0")
+  std::string families;
+  for (const auto& f : experiments::families())
+    families += (families.empty() ? "" : " | ") + f.name;
+  args.option("scenario", "FAMILY", "scenario family: " + families, "nav2d")
+      .option("seed", "N", "test-case seed, 0.." + std::to_string(experiments::kMaxSeed), "1")
+      .option("variant", "NAME", "named variant (strm variants lists them)", "full");
+  for (const experiments::VariantAxis& axis : experiments::variantAxes())
+    args.option(axis.name, "POLICY", "override: " + joined(axis.choices()));
+  addParamFlags(args, false);
+  args.option("demo-seed", "N", "seed of the demonstrations the model is learned from", "0")
       .option("model", "FILE", "use this learned model (strm learn) instead of learning one");
 }
 
@@ -41,55 +59,22 @@ void prepareTrial(const Args& args, PreparedTrial& out) {
   const experiments::Family& fam = experiments::family(args.str("scenario"));
   experiments::TrialSetup& s = out.setup;
   s.family = &fam;
-  s.seed = args.integer("seed");
+  s.seed = static_cast<long>(args.integer("seed", 0, experiments::kMaxSeed));
+  const long demo_seed = static_cast<long>(args.integer("demo-seed", 0, experiments::kMaxSeed));
   s.variant = variants::namedVariant(args.str("variant"));
-  if (args.given("search")) s.variant.search = args.str("search");
-  if (args.given("sampling")) s.variant.sampling = args.str("sampling");
-  if (args.given("view")) s.variant.view = args.str("view");
-  if (args.given("loop")) s.variant.loop = args.str("loop");
-  if (args.given("collision")) s.variant.collision = args.str("collision");
-  variants::validate(s.variant, "strm");
-  s.planner = fam.planner;
-  s.executor = fam.executor;
-  core::LearnSettings learn = fam.learn;
-  const auto positiveInt = [&](const char* name, long lo) {
-    const long v = args.integer(name);
-    if (v < lo)
-      throw InputError("strm: --" + std::string(name) + " must be at least " + std::to_string(lo));
-    return static_cast<int>(v);
-  };
-  const auto positive = [&](const char* name) {
-    const double v = args.number(name);
-    if (!(v > 0.0)) throw InputError("strm: --" + std::string(name) + " must be positive");
-    return v;
-  };
-  if (args.given("n0")) s.planner.initial_samples = positiveInt("n0", 1);
-  if (args.given("k")) s.planner.samples_per_cycle = positiveInt("k", 0);
-  if (args.given("eps")) s.planner.connection_radius = positive("eps");
-  if (args.given("max-neighbors")) s.planner.max_neighbors = positiveInt("max-neighbors", 0);
-  if (args.given("guide-vertices")) {
-    const std::string g = args.str("guide-vertices");
-    if (g != "on" && g != "off")
-      throw InputError("strm: --guide-vertices must be on or off, got '" + g + "'");
-    s.planner.guide_vertices = g == "on";
-  }
-  if (args.given("states")) learn.states = positiveInt("states", 2);
-  if (args.given("gamma")) s.planner.biased.gamma = positive("gamma");
-  const std::string clock = args.str("clock");
-  if (clock == "real")
-    s.executor.clock = core::ClockKind::real;
-  else if (clock == "fixed")
-    s.executor.clock = core::ClockKind::fixed;
-  else
-    throw InputError("strm: --clock must be real or fixed, got '" + clock + "'");
-  s.executor.fixed_period = positive("fixed-period-ms") / 1000.0;
-  s.executor.deadline = positive("deadline-ms") / 1000.0;
-  if (args.given("time-cap")) s.executor.time_cap = positive("time-cap");
+  for (const experiments::VariantAxis& axis : experiments::variantAxes())
+    if (args.given(axis.name)) s.variant.*axis.member = args.str(axis.name);
+  variants::validate(s.variant, "--variant");
+  experiments::TrialSettings settings{fam.planner, fam.learn, fam.executor};
+  applyParamFlags(args, settings, false);
+  experiments::checkParams(settings, "trial settings");
+  s.planner = settings.planner;
+  s.executor = settings.executor;
   const auto t0 = std::chrono::steady_clock::now();
   if (args.given("model")) {
     out.model = core::TaskModel::load(args.str("model"));
   } else {
-    out.model = core::learnTaskModel(fam.demonstrations(args.integer("demo-seed")), learn);
+    out.model = core::learnTaskModel(fam.demonstrations(demo_seed), settings.learn);
   }
   s.learn_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -88,7 +88,8 @@ TEST(DemoFile, EveryBadInputGivesAOneLineErrorNamingTheFileAndField) {
          j["features"]["landmarks"] = {0, 1};
        },
        "landmarks"},
-      {"negative landmark index", [](json& j) { j["features"]["landmarks"] = {-1}; }, "negative"},
+      {"negative landmark index", [](json& j) { j["features"]["landmarks"] = {-1}; },
+       "landmarks[0]: must be an integer in [0, 1000], got -1"},
       {"no feature block",
        [](json& j) {
          j["features"]["config"] = false;
@@ -101,6 +102,17 @@ TEST(DemoFile, EveryBadInputGivesAOneLineErrorNamingTheFileAndField) {
        },
        "points"},
       {"unsupported version", [](json& j) { j["version"] = 2; }, "version"},
+      // Integers are range-checked before conversion: 2^32 + 2 used to become 2.
+      {"dimension 2^32 + 2", [](json& j) { j["config_dim"] = 4294967298ULL; },
+       "config_dim: must be an integer in [1, 1000], got 4294967298"},
+      {"dimension 2.5", [](json& j) { j["config_dim"] = 2.5; },
+       "config_dim: must be an integer in [1, 1000], got 2.5"},
+      {"dimension 1e300", [](json& j) { j["point_dim"] = 1e300; }, "point_dim: must be an integer"},
+      {"a demonstration that never moves",
+       [](json& j) {
+         for (auto& q : j["demonstrations"][1]["configurations"]) q = {0.5, 0.5};
+       },
+       "demonstrations[1]: never moves"},
   };
   for (const BadCase& c : cases) {
     json j = validFile();

@@ -79,7 +79,9 @@ TEST(Learning, SingularDataStillGivesAPositiveDefiniteModel) {
   set.features = FeatureSpec{2, 2, true, {0}};
   for (int i = 0; i < 3; ++i) {
     Demonstration d;
-    d.configurations = Mat::Zero(2, 12);  // the robot never moves: zero variance everywhere
+    // The robot moves along x only: zero variance in y, in its point and in y - landmark.
+    d.configurations = Mat::Zero(2, 12);
+    d.configurations.row(0) = Eigen::RowVectorXd::LinSpaced(12, 0.0, 1.0);
     d.points = d.configurations;
     d.landmarks = Mat::Ones(2, 1);
     set.demos.push_back(d);

@@ -135,7 +135,7 @@ TEST(StrmRun, WritesTheExecutedTraceAsCsv) {
                     dir.file("no/such/dir/t.csv")},
                    nullptr, &err),
             2);
-  EXPECT_NE(err.find("cannot write the trace"), std::string::npos) << err;
+  EXPECT_NE(err.find("does not exist"), std::string::npos) << err;
 }
 
 TEST(StrmLearn, HelpExitsZero) { EXPECT_EQ(runCli({"learn", "--help"}), 0); }

@@ -1,0 +1,328 @@
+#include "experiments/params.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <sstream>
+#include <type_traits>
+
+#include "experiments/families.hpp"
+#include "variants/registry.hpp"
+
+namespace strm::experiments {
+
+using core::InputError;
+using core::json_io::Json;
+namespace jio = core::json_io;
+
+namespace {
+
+/// Shortest text of a bound or default: 1500, 0.5, 1e+06.
+std::string num(double v) {
+  if (v == std::floor(v) && std::abs(v) < 1e15) return std::to_string(static_cast<long long>(v));
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+/// One declaration: the member path Ms... from TrialSettings to the setting (a fold over .*),
+/// and `per_unit` = shown value / stored value (1000 for a setting stored in s and shown in ms).
+template <auto... Ms>
+Param bind(Param p, double per_unit = 1.0) {
+  p.get = [per_unit](const TrialSettings& s) {
+    const auto& m = (s.*....*Ms);
+    using T = std::remove_cvref_t<decltype(m)>;
+    if constexpr (std::is_enum_v<T>)
+      return static_cast<double>(static_cast<int>(m));
+    else
+      return static_cast<double>(m) * per_unit;
+  };
+  p.set = [per_unit](TrialSettings& s, double v) {
+    auto& m = (s.*....*Ms);
+    using T = std::remove_cvref_t<decltype(m)>;
+    if constexpr (std::is_enum_v<T>)
+      m = static_cast<T>(static_cast<int>(v));
+    else if constexpr (std::is_same_v<T, bool>)
+      m = v != 0.0;
+    else if constexpr (std::is_integral_v<T>)
+      m = static_cast<T>(v);
+    else
+      m = v / per_unit;
+  };
+  return p;
+}
+
+Param make(std::string name, std::string flag, ParamKind kind, ParamGroup g, std::string unit,
+           std::string doc) {
+  Param p;
+  p.name = std::move(name);
+  p.flag = std::move(flag);
+  p.kind = kind;
+  p.group = g;
+  p.unit = std::move(unit);
+  p.doc = std::move(doc);
+  return p;
+}
+
+Param integer(std::string name, std::string flag, ParamGroup g, double lo, double hi,
+              std::string doc) {
+  Param p = make(std::move(name), std::move(flag), ParamKind::integer, g, "", std::move(doc));
+  p.lo = lo;
+  p.hi = hi;
+  return p;
+}
+
+Param number(std::string name, std::string flag, ParamGroup g, std::string unit, double lo,
+             bool lo_open, double hi, std::string doc) {
+  Param p =
+      make(std::move(name), std::move(flag), ParamKind::number, g, std::move(unit), std::move(doc));
+  p.lo = lo;
+  p.lo_open = lo_open;
+  p.hi = hi;
+  return p;
+}
+
+Param boolean(std::string name, std::string flag, ParamGroup g, std::string doc) {
+  Param p = make(std::move(name), std::move(flag), ParamKind::boolean, g, "", std::move(doc));
+  p.hi = 1;
+  return p;
+}
+
+Param choice(std::string name, std::string flag, ParamGroup g, std::vector<std::string> choices,
+             std::string doc) {
+  Param p = make(std::move(name), std::move(flag), ParamKind::choice, g, "", std::move(doc));
+  p.choices = std::move(choices);
+  p.hi = static_cast<double>(p.choices.size()) - 1;
+  return p;
+}
+
+using TS = TrialSettings;
+using PS = variants::PlannerSettings;
+using LS = core::LearnSettings;
+using ES = core::ExecutorSettings;
+using BS = variants::BiasedSamplingSettings;
+using GS = core::GuidingPathSettings;
+constexpr ParamGroup kLearn = ParamGroup::learn, kPlanner = ParamGroup::planner,
+                     kExecutor = ParamGroup::executor;
+
+static_assert(static_cast<int>(core::ClockKind::real) == 0 &&
+                  static_cast<int>(core::ClockKind::fixed) == 1,
+              "the clock parameter's choices are listed in ClockKind's order");
+
+std::vector<Param> makeParams() {
+  return {
+      bind<&TS::learn, &LS::states>(
+          integer("states", "states", kLearn, 2, 10000, "S, task model states (HMM time steps)")),
+      bind<&TS::learn, &LS::shrinkage>(number("shrinkage", "shrinkage", kLearn, "feature units^2",
+                                              0, true, 1e6,
+                                              "lambda added to every covariance diagonal")),
+      bind<&TS::learn, &LS::max_iterations>(integer("learn_iterations", "max-iterations", kLearn, 1,
+                                                    1e6, "cap on segmental k-means rounds")),
+      bind<&TS::learn, &LS::clearance_factor>(
+          number("clearance_factor", "clearance-factor", kLearn, "", 0, false, 1e3,
+                 "landmark keep-out: factor x the smallest demonstrated distance (0: off)")),
+      bind<&TS::planner, &PS::initial_samples>(
+          integer("n0", "n0", kPlanner, 1, 1e7,
+                  "N0, valid samples in the initial roadmap (at most max_vertices)")),
+      bind<&TS::planner, &PS::samples_per_cycle>(
+          integer("k", "k", kPlanner, 0, 1e6, "K, valid samples added every cycle")),
+      bind<&TS::planner, &PS::connection_radius>(number("eps", "eps", kPlanner,
+                                                        "configuration units", 0, true, 1e6,
+                                                        "connection radius of the roadmap")),
+      bind<&TS::planner, &PS::max_neighbors>(
+          integer("max_neighbors", "max-neighbors", kPlanner, 0, 1e6,
+                  "a new vertex joins at most its N nearest within eps (0: all)")),
+      bind<&TS::planner, &PS::max_vertices>(
+          integer("max_vertices", "max-vertices", kPlanner, 1, 1e7,
+                  "expansion stops at this roadmap size (the initial build included)")),
+      bind<&TS::planner, &PS::move_samples>(
+          integer("move_samples", "move-samples", kPlanner, 0, 1e7,
+                  "extra samples around the guiding path after a landmark move")),
+      bind<&TS::planner, &PS::move_samples_per_cycle>(
+          integer("move_samples_per_cycle", "move-samples-per-cycle", kPlanner, 1, 1e6,
+                  "at most this many of the move's samples per cycle")),
+      bind<&TS::planner, &PS::guide_vertices>(
+          boolean("guide_vertices", "guide-vertices", kPlanner,
+                  "the guiding path joins the roadmap at the start and after a landmark move")),
+      bind<&TS::planner, &PS::quadrature_points>(integer("quadrature_points", "quadrature-points",
+                                                         kPlanner, 1, 32,
+                                                         "Gauss-Legendre nodes per spatial edge")),
+      bind<&TS::planner, &PS::biased, &BS::gamma>(number("gamma", "gamma", kPlanner, "", 0, true,
+                                                         1e6, "biased sampling: covariance scale")),
+      bind<&TS::planner, &PS::biased, &BS::uniform_fraction>(
+          number("uniform_fraction", "uniform-fraction", kPlanner, "", 0, false, 1,
+                 "biased sampling: fraction of draws taken uniformly")),
+      bind<&TS::planner, &PS::biased, &BS::guiding, &GS::smoothness>(
+          number("smoothness", "smoothness", kPlanner, "", 0, false, 1e6,
+                 "guiding path: beta = smoothness x w^2")),
+      bind<&TS::executor, &ES::deadline>(number("deadline_ms", "deadline-ms", kExecutor, "ms", 0,
+                                                true, 1e7, "replanning deadline"),
+                                         1000.0),
+      bind<&TS::executor, &ES::clock>(
+          choice("clock", "clock", kExecutor, {"real", "fixed"},
+                 "simulated time per cycle: measured wall time, or fixed_period_ms")),
+      bind<&TS::executor, &ES::fixed_period>(
+          number("fixed_period_ms", "fixed-period-ms", kExecutor, "ms", 0, true, 1e7,
+                 "cycle period under the fixed clock"),
+          1000.0),
+      bind<&TS::executor, &ES::time_cap>(number("time_cap_s", "time-cap", kExecutor, "s", 0, true,
+                                                1e7, "simulated time before the trial is cut off")),
+      bind<&TS::executor, &ES::max_cycles>(
+          integer("max_cycles", "max-cycles", kExecutor, 1, 1e8, "cap on replanning cycles")),
+  };
+}
+
+}  // namespace
+
+const std::vector<Param>& params() {
+  static const std::vector<Param> kParams = makeParams();
+  return kParams;
+}
+
+const std::vector<VariantAxis>& variantAxes() {
+  using VS = variants::VariantSpec;
+  static const std::vector<VariantAxis> kAxes = {
+      {"search", &VS::search, &variants::searchPolicies},
+      {"sampling", &VS::sampling, &variants::samplingPolicies},
+      {"view", &VS::view, &variants::productViews},
+      {"loop", &VS::loop, &variants::loopPolicies},
+      {"collision", &VS::collision, &variants::collisionPolicies},
+  };
+  return kAxes;
+}
+
+const Param* findParam(std::string_view name) {
+  for (const Param& p : params())
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+std::string rangeText(const Param& p) {
+  switch (p.kind) {
+    case ParamKind::integer:
+      return "integer in [" + num(p.lo) + ", " + num(p.hi) + "]";
+    case ParamKind::number:
+      return "number in " + std::string(p.lo_open ? "(" : "[") + num(p.lo) + ", " + num(p.hi) + "]";
+    case ParamKind::boolean:
+      return "true | false";
+    case ParamKind::choice: {
+      std::string s;
+      for (const std::string& c : p.choices) s += (s.empty() ? "" : " | ") + c;
+      return s;
+    }
+  }
+  return "";
+}
+
+double readParam(const Param& p, const Json& value, const std::string& where) {
+  switch (p.kind) {
+    case ParamKind::integer:
+      return static_cast<double>(
+          jio::integer(value, where, static_cast<long long>(p.lo), static_cast<long long>(p.hi)));
+    case ParamKind::number: {
+      const double v = jio::number(value, where);
+      if (v < p.lo || (p.lo_open && v == p.lo) || v > p.hi)
+        throw InputError(where + ": must be a " + rangeText(p) + ", got " + value.dump());
+      return v;
+    }
+    case ParamKind::boolean:
+      if (!value.is_boolean()) throw InputError(where + ": expected true or false");
+      return value.get<bool>() ? 1.0 : 0.0;
+    case ParamKind::choice:
+      if (value.is_string())
+        for (std::size_t i = 0; i < p.choices.size(); ++i)
+          if (value.get_ref<const std::string&>() == p.choices[i]) return static_cast<double>(i);
+      throw InputError(where + ": must be one of " + rangeText(p) + ", got " + value.dump());
+  }
+  return 0.0;
+}
+
+double parseParamText(const Param& p, const std::string& text, const std::string& where) {
+  switch (p.kind) {
+    case ParamKind::boolean:
+      if (text == "on" || text == "true") return 1.0;
+      if (text == "off" || text == "false") return 0.0;
+      throw InputError(where + ": must be on or off, got '" + text + "'");
+    case ParamKind::choice:
+      return readParam(p, Json(text), where);
+    default: {
+      // The text is read as a JSON number, so the command line and specs share one range check.
+      Json value;
+      try {
+        value = Json::parse(text);
+      } catch (const Json::exception&) {
+        value = Json(text);  // not a number: refused below, with the text quoted
+      }
+      if (!value.is_number())
+        throw InputError(where + ": must be a " + rangeText(p) + ", got '" + text + "'");
+      return readParam(p, value, where);
+    }
+  }
+}
+
+Json paramToJson(const Param& p, const TrialSettings& s) {
+  const double v = p.get(s);
+  switch (p.kind) {
+    case ParamKind::integer:
+      return Json(static_cast<std::int64_t>(v));
+    case ParamKind::number:
+      return Json(v);
+    case ParamKind::boolean:
+      return Json(v != 0.0);
+    case ParamKind::choice:
+      return Json(p.choices.at(static_cast<std::size_t>(v)));
+  }
+  return Json();
+}
+
+std::string familyDefaults(const Param& p) {
+  std::vector<std::pair<std::string, std::string>> values;
+  for (const Family& f : families()) {
+    const TrialSettings s{f.planner, f.learn, f.executor};
+    values.emplace_back(f.name, paramToJson(p, s).dump());
+  }
+  bool same = true;
+  for (const auto& v : values) same = same && v.second == values.front().second;
+  if (same) return values.front().second;
+  std::string out;
+  for (const auto& [family, value] : values)
+    out += (out.empty() ? "" : ", ") + family + " " + value;
+  return out;
+}
+
+void checkParams(const TrialSettings& s, const std::string& where) {
+  const auto& pl = s.planner;
+  if (pl.initial_samples > pl.max_vertices)
+    throw InputError(where + ": n0 (" + std::to_string(pl.initial_samples) +
+                     ") exceeds max_vertices (" + std::to_string(pl.max_vertices) +
+                     "); the initial roadmap would stop at max_vertices");
+  const auto product =
+      static_cast<std::uint64_t>(pl.max_vertices) * static_cast<std::uint64_t>(s.learn.states);
+  if (product > std::uint64_t{0xFFFFFFFFu})
+    throw InputError(where + ": max_vertices x states = " + std::to_string(product) +
+                     " product vertices, more than 32-bit ids hold (4294967295)");
+}
+
+std::string paramsMarkdown() {
+  std::string o = "| parameter | flag | accepted | default | meaning |\n|---|---|---|---|---|\n";
+  for (const Param& p : params()) {
+    const std::string unit = p.unit.empty() ? "" : ", " + p.unit;
+    std::string range = rangeText(p);  // "a | b" would split the cell
+    for (std::size_t at; (at = range.find(" | ")) != std::string::npos;)
+      range.replace(at, 3, " or ");
+    o += "| `" + p.name + "` | `--" + p.flag + "` | " + range + unit + " | " + familyDefaults(p) +
+         " | " + p.doc + " |\n";
+  }
+  return o;
+}
+
+std::string paramsHelp() {
+  std::string o;
+  for (const Param& p : params()) {
+    const std::string unit = p.unit.empty() ? "" : ", " + p.unit;
+    o += "  " + p.name + ": " + rangeText(p) + unit + " (default: " + familyDefaults(p) +
+         ")\n      " + p.doc + "\n";
+  }
+  return o;
+}
+
+}  // namespace strm::experiments

@@ -1,0 +1,145 @@
+// The one declaration per trial parameter (experiments/params.hpp) drives the spec parser, the
+// command-line flags, --help, the README's table and the resolved spec; these tests hold them to
+// it.
+#include "experiments/params.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "core/json_io.hpp"
+#include "experiments/cli/trial_flags.hpp"
+#include "experiments/families.hpp"
+#include "experiments/spec.hpp"
+#include "tests/support/cli.hpp"
+
+namespace strm::experiments {
+namespace {
+
+using core::InputError;
+using core::json_io::Json;
+
+/// A value inside p's range that differs from the nav2d default, as spec JSON.
+Json otherValue(const Param& p) {
+  const TrialSettings d{family("nav2d").planner, family("nav2d").learn, family("nav2d").executor};
+  const double v = p.get(d);
+  switch (p.kind) {
+    case ParamKind::integer:
+      return Json(static_cast<long long>(v == p.lo ? p.lo + 1 : p.lo));
+    case ParamKind::number:
+      return Json(v == p.hi ? p.hi / 2 : (p.lo_open ? p.lo : v) + (p.hi - p.lo) * 1e-7 + 1e-3);
+    case ParamKind::boolean:
+      return Json(v == 0.0);
+    case ParamKind::choice:
+      return Json(p.choices.at(v == 0.0 ? 1 : 0));
+  }
+  return Json();
+}
+
+std::string specWith(const std::string& key, const Json& value) {
+  Json j = {{"scenario", "nav2d"}, {"seeds", {1}}, {"variants", {"full"}}};
+  j["params"][key] = value;
+  if (key == "n0") j["params"]["max_vertices"] = 10000000;  // n0 may not exceed it
+  if (key == "max_vertices") j["params"]["n0"] = 1;
+  return j.dump();
+}
+
+TEST(Params, EverySpecKeyAndItsFlagSetTheSameSetting) {
+  for (const Param& p : params()) {
+    const Json value = otherValue(p);
+    const Spec spec = parseSpec(specWith(p.name, value), "s.json", "s");
+    const TrialSettings from_spec{spec.planner, spec.learn, spec.executor};
+    EXPECT_EQ(paramToJson(p, from_spec), value) << p.name;
+
+    cli::Args args("run", "", "");
+    cli::addTrialFlags(args);
+    std::string text = value.is_string() ? value.get<std::string>() : value.dump();
+    if (value.is_boolean()) text = value.get<bool>() ? "on" : "off";
+    std::vector<std::string> argv = {"run", "--" + p.flag, text};
+    std::vector<char*> ptrs;
+    for (std::string& a : argv) ptrs.push_back(a.data());
+    ASSERT_TRUE(args.parse(static_cast<int>(ptrs.size()), ptrs.data()));
+    TrialSettings from_flags{family("nav2d").planner, family("nav2d").learn,
+                             family("nav2d").executor};
+    cli::applyParamFlags(args, from_flags, false);
+    EXPECT_EQ(paramToJson(p, from_flags), value) << "--" << p.flag;
+  }
+}
+
+TEST(Params, OutOfRangeValuesAreRefusedNamingTheFieldAndTheRange) {
+  for (const Param& p : params()) {
+    if (p.kind == ParamKind::boolean) continue;
+    const Json bad = p.kind == ParamKind::choice ? Json("no-such-choice") : Json(p.hi * 10 + 1);
+    try {
+      parseSpec(specWith(p.name, bad), "s.json", "s");
+      ADD_FAILURE() << p.name << " accepted " << bad.dump();
+    } catch (const InputError& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find("s.json: params." + p.name), std::string::npos) << msg;
+      EXPECT_NE(msg.find(rangeText(p)), std::string::npos) << msg;
+    }
+    EXPECT_THROW(parseParamText(p, bad.is_string() ? "no-such-choice" : bad.dump(), "--" + p.flag),
+                 InputError)
+        << p.flag;
+  }
+}
+
+TEST(Params, TheResolvedSpecListsEveryParameter) {
+  const Spec spec =
+      parseSpec(R"({"scenario": "baxter", "seeds": [1], "variants": ["full"]})", "s.json", "s");
+  const Json resolved = Json::parse(spec.source_json);
+  ASSERT_EQ(resolved["params"].size(), params().size());
+  const TrialSettings d{family("baxter").planner, family("baxter").learn,
+                        family("baxter").executor};
+  for (const Param& p : params())
+    EXPECT_EQ(resolved["params"][p.name], paramToJson(p, d)) << p.name;
+}
+
+TEST(Params, N0AboveMaxVerticesIsRefusedNotClamped) {
+  try {
+    parseSpec(R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"],
+                  "params": {"n0": 6000, "max_vertices": 4000}})",
+              "s.json", "s");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("n0 (6000) exceeds max_vertices (4000)"),
+              std::string::npos)
+        << e.what();
+  }
+  // The sweep's points are checked too, and may not repeat.
+  EXPECT_THROW(parseSpec(R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"],
+                             "sweep": {"n0": [500, 6000]}})",
+                         "s.json", "s"),
+               InputError);
+  EXPECT_THROW(parseSpec(R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"],
+                             "sweep": {"n0": [500, 500]}})",
+                         "s.json", "s"),
+               InputError);
+}
+
+TEST(Params, TheReadmeCarriesExactlyTheGeneratedTable) {
+  std::ifstream in(std::string(STRM_SOURCE_DIR) + "/README.md");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string readme = text.str();
+  const std::string begin = "<!-- params-table:begin -->\n", end = "<!-- params-table:end -->";
+  const auto b = readme.find(begin), e = readme.find(end);
+  ASSERT_NE(b, std::string::npos);
+  ASSERT_NE(e, std::string::npos);
+  EXPECT_EQ(readme.substr(b + begin.size(), e - b - begin.size()), paramsMarkdown())
+      << "regenerate with: strm params --markdown";
+}
+
+TEST(Params, RunAndSweepHelpListEveryParameter) {
+  std::string run_help, sweep_help;
+  ASSERT_EQ(testing::runCli({"run", "--help"}, &run_help), 0);
+  ASSERT_EQ(testing::runCli({"sweep", "--help"}, &sweep_help), 0);
+  for (const Param& p : params()) {
+    EXPECT_NE(run_help.find("--" + p.flag + " "), std::string::npos) << p.flag;
+    EXPECT_NE(sweep_help.find("  " + p.name + ": " + rangeText(p)), std::string::npos) << p.name;
+  }
+}
+
+}  // namespace
+}  // namespace strm::experiments
