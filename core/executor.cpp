@@ -229,8 +229,8 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
   out.sim_time = sim.now();
   // Keep a spread of plans for pictures.
   const std::size_t n = all_plans.size(), keep = static_cast<std::size_t>(settings.keep_plans);
-  for (std::size_t k = 0; k < std::min(n, keep); ++k)
-    out.plans.push_back(all_plans[keep >= n ? k : k * (n - 1) / (keep - 1)]);
+  for (std::size_t k = 0; k < std::min(n, keep); ++k)  // keep == 1: the first plan (no k/(keep-1))
+    out.plans.push_back(all_plans[keep >= n ? k : keep == 1 ? 0 : k * (n - 1) / (keep - 1)]);
   out.verdict = scenario.judge(out.trace);
   return out;
 }

@@ -70,7 +70,8 @@ double GuidingPath::optimise(const Landmarks& a) {
       // Solve (H + lambda diag(H)) step = -g, H block tridiagonal with off-diagonal -c I:
       // forward elimination, then back substitution.
       Mat Dk;
-      for (int s = 0; s < S; ++s) {
+      bool factored = true;
+      for (int s = 0; s < S && factored; ++s) {
         Dk = D[s];
         Dk.diagonal() *= (1.0 + lambda);
         Dk.diagonal().array() += 1e-12;
@@ -81,8 +82,17 @@ double GuidingPath::optimise(const Landmarks& a) {
           rhs += c * y[s - 1];
         }
         Eigen::LLT<Mat> llt(Dk);
+        // A block that is not numerically positive definite (or not finite) gives no step: the
+        // attempt is rejected like an uphill one, with more damping.
+        factored = llt.info() == Eigen::Success;
+        if (!factored) break;
         Lc[s] = llt.solve(Mat::Identity(d, d));  // inverse of the eliminated block
         y[s] = Lc[s] * rhs;
+        factored = Lc[s].allFinite() && y[s].allFinite();
+      }
+      if (!factored) {
+        lambda *= 4.0;
+        continue;
       }
       step[S - 1] = y[S - 1];
       for (int s = S - 2; s >= 0; --s) step[s] = y[s] + c * Lc[s] * step[s + 1];

@@ -57,6 +57,33 @@ void stepColouredPath(std::ostream& o, const Canvas& c, const std::vector<Eigen:
   o << "\n";
 }
 
+std::string escape(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
 std::string verdictText(const core::Verdict& v) {
   return v.success ? "success" : "failure (" + v.reason + ")";
 }
@@ -65,11 +92,12 @@ void titleLine(std::ostream& o, double x, double y, const std::string& family, l
                const std::string& variant, const std::string& verdict) {
   o << fmt(
       "<text x='%.0f' y='%.0f' font-size='15' font-weight='bold'>%s seed %ld — %s: %s</text>\n", x,
-      y, family.c_str(), seed, variant.c_str(), verdict.c_str());
+      y, escape(family).c_str(), seed, escape(variant).c_str(), escape(verdict).c_str());
 }
 
 void note(std::ostream& o, double x, double y, const std::string& text) {
-  o << fmt("<text x='%.0f' y='%.0f' font-size='12' fill='#444'>%s</text>\n", x, y, text.c_str());
+  o << fmt("<text x='%.0f' y='%.0f' font-size='12' fill='#444'>%s</text>\n", x, y,
+           escape(text).c_str());
 }
 
 void rampBar(std::ostream& o, double x, double y) {
@@ -84,14 +112,14 @@ void legendLine(std::ostream& o, double x, double y, const std::string& stroke_a
   o << fmt(
       "<line x1='%.0f' y1='%.0f' x2='%.0f' y2='%.0f' %s/><text x='%.0f' y='%.0f' "
       "font-size='12'>%s</text>\n",
-      x, y, x + 24, y, stroke_attrs.c_str(), x + 30, y + 4, label.c_str());
+      x, y, x + 24, y, stroke_attrs.c_str(), x + 30, y + 4, escape(label).c_str());
 }
 
 void legendSymbol(std::ostream& o, double x, double y, const std::string& symbol,
                   const std::string& label, double label_dx) {
   o << symbol
     << fmt("<text x='%.0f' y='%.0f' font-size='12'>%s</text>\n", x + label_dx, y + 4,
-           label.c_str());
+           escape(label).c_str());
 }
 
 }  // namespace strm::experiments::svg

@@ -50,6 +50,10 @@ void stepColouredPath(std::ostream& o, const Canvas& c, const std::vector<Eigen:
                       const std::vector<int>& step, int states, double width);
 
 /// "success" or "failure (reason)".
+/// Text with XML's special characters (< > & ' ") as entities, for element content and
+/// attributes. titleLine, note, legendLine and legendSymbol escape their text themselves.
+std::string escape(const std::string& text);
+
 std::string verdictText(const core::Verdict& v);
 
 /// A bold title line at (x, y): "<family> seed <seed> — <variant>: <verdict>".

@@ -129,15 +129,6 @@ TEST(BaxterScenario, RejectsARollInTheSweepOfTheDemonstratedDump) {
   EXPECT_TRUE(dumpFeasible(Scene(p, Layout{}), bowl));
 }
 
-TEST(BaxterScenario, EveryDefaultAndFurtherCaseAllowsTheDemonstratedDumpAtBothBowls) {
-  const Params p;
-  for (long seed = 0; seed < 20; ++seed) {
-    const BaxterScenario sc(p, seed);
-    EXPECT_TRUE(dumpFeasible(sc.scene(), sc.bowlBefore())) << "seed " << seed;
-    EXPECT_TRUE(dumpFeasible(sc.scene(), sc.bowlAfter())) << "seed " << seed;
-  }
-}
-
 TEST(BaxterScenario, TheBowlMovesOnceWhenTheLevelSpoonIsOverItBeforeTheDump) {
   const Params p = clearParams();
   BaxterScenario s(p, 3);

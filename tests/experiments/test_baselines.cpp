@@ -230,6 +230,7 @@ TEST_F(Nav2dBaseline, EveryPlannerReturnsACheckedForwardInTimePathOrNone) {
   settings.budget_s = 0.5;
   const TimedCost cost = timedCost();
   const double weight = defaultTimeWeight(*model_);
+  int solved = 0;  // the path checks below must run for some planner, or the test says nothing
   for (const std::string& name : plannerNames()) {
     SCOPED_TRACE(name);
     const BaselineRun run = runOmplBaseline(name, query, settings);
@@ -245,6 +246,7 @@ TEST_F(Nav2dBaseline, EveryPlannerReturnsACheckedForwardInTimePathOrNone) {
       EXPECT_TRUE(run.best_path.empty());
       continue;
     }
+    ++solved;
     ASSERT_GE(run.best_path.size(), 2u);
     for (std::size_t i = 1; i < run.best_path.size(); ++i)
       EXPECT_GE(run.best_path[i].tau, run.best_path[i - 1].tau);
@@ -258,6 +260,7 @@ TEST_F(Nav2dBaseline, EveryPlannerReturnsACheckedForwardInTimePathOrNone) {
     EXPECT_TRUE(relClose(check.cost, last.best_cost, 1e-12));
     EXPECT_LE(last.symmetric_cost, last.best_cost);
   }
+  EXPECT_GE(solved, 1) << "no planner solved the query in its budget";
 }
 
 TEST(Baselines, UnknownPlannerIsAnInputError) {

@@ -114,6 +114,24 @@ TEST_F(RenderBaxter, ShortTrialIsAWellFormedSvgWithTheSpoonPathSampleBySample) {
   EXPECT_NE(svg.find("baxter seed 0"), std::string::npos);
 }
 
+TEST_F(RenderBaxter, NamesWithXmlCharactersAreEscaped) {
+  TrialSetup setup = shortTrial(0);
+  setup.variant.name = "a<b & 'c'";  // legal in a spec's variant object
+  setup.executor.time_cap = 1.0;
+  const std::string svg = renderBaxter(setup, runTrial(setup), *demos_);
+  EXPECT_EQ(svg.find("a<b"), std::string::npos);
+  EXPECT_NE(svg.find("a&lt;b &amp; &apos;c&apos;"), std::string::npos);
+  EXPECT_EQ(tagNesting(svg), "");
+}
+
+TEST_F(RenderBaxter, KeepingOnePlanKeepsTheFirst) {
+  TrialSetup setup = shortTrial(0);
+  setup.executor.keep_plans = 1;  // divided by keep_plans - 1 = 0 before
+  const TrialOutcome outcome = runTrial(setup);
+  ASSERT_GT(outcome.result.cycles.size(), 1u);
+  ASSERT_EQ(outcome.result.plans.size(), 1u);
+}
+
 TEST_F(RenderBaxter, RefusesATrialOfAnotherFamily) {
   TrialSetup setup = shortTrial(0);
   TrialOutcome outcome;  // no scenario at all
