@@ -32,3 +32,13 @@ endforeach()
 add_test(NAME analysis.plot_run
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis/run_analysis_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(analysis.plot_run PROPERTIES LABELS analysis SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# The error catalogue: 60+ bad inputs through the real strm binary, each exit 2 with one line on
+# stderr naming the problem and no file written (tests/experiments/error_catalogue.py).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME experiments.error_catalogue
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/experiments/error_catalogue.py
+                   $<TARGET_FILE:strm>)
+  set_tests_properties(experiments.error_catalogue PROPERTIES LABELS experiments TIMEOUT 600)
+endif()

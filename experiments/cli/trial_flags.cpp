@@ -64,7 +64,7 @@ void prepareTrial(const Args& args, PreparedTrial& out) {
   s.variant = variants::namedVariant(args.str("variant"));
   for (const experiments::VariantAxis& axis : experiments::variantAxes())
     if (args.given(axis.name)) s.variant.*axis.member = args.str(axis.name);
-  variants::validate(s.variant, "--variant");
+  variants::validate(s.variant, "variant '" + s.variant.name + "'");
   experiments::TrialSettings settings{fam.planner, fam.learn, fam.executor};
   applyParamFlags(args, settings, false);
   experiments::checkParams(settings, "trial settings");

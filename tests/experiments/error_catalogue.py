@@ -1,0 +1,286 @@
+#!/usr/bin/env python3
+"""The error catalogue: bad inputs to every strm command and file format, each run through the real
+`strm` binary. Every one must exit 2 with exactly one line on stderr that names the problem (a key
+word is checked), without a crash or a hang, and without writing or overwriting any file.
+
+usage: error_catalogue.py STRM_BINARY [--print]   (--print lists input -> message)
+"""
+import hashlib
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+STRM = os.path.abspath(sys.argv[1])
+PRINT = "--print" in sys.argv
+
+
+def demos(frames=None, **top):
+    """A small valid demonstrations file (2-D point robot, one landmark), as a dict."""
+    qs = frames or [[0.0, 0.0], [0.5, 0.1], [1.0, 0.2], [1.5, 0.3]]
+    d1 = {"landmarks": [[1.0, 1.0]], "configurations": qs}
+    d2 = {"landmarks": [[1.0, 1.0]], "configurations": [qs[0], [0.4, 0.2]] + qs[2:]}
+    j = {"format": "strm-demos", "version": 1, "robot": "point", "dt": 0.1, "config_dim": 2,
+         "point_dim": 2, "features": {"config": True, "landmarks": [0]},
+         "demonstrations": [d1, d2]}
+    j.update(top)
+    for d in j["demonstrations"]:
+        d["points"] = d["configurations"]
+    return j
+
+
+def spec(**over):
+    j = {"scenario": "nav2d", "seeds": [1], "variants": ["full"]}
+    j.update(over)
+    return j
+
+
+def params(**p):
+    return spec(params=p)
+
+
+# (name, files {name: text or dict}, argv (after "strm"), key word of the message)
+CASES = []
+
+
+def case(name, argv, word, files=None):
+    CASES.append((name, files or {}, argv, word))
+
+
+def spec_case(name, body, word):
+    text = body if isinstance(body, str) else json.dumps(body)
+    case("spec: " + name, ["sweep", "s.json", "--output", "out", "--quiet"], word, {"s.json": text})
+
+
+spec_case("not JSON", "{", "invalid JSON")
+spec_case("top level is an array", "[]", "expected a JSON object")
+spec_case("unknown field", spec(bogus=1), "unknown field 'bogus'")
+spec_case("no scenario", {"seeds": [1], "variants": ["full"]}, "missing field 'scenario'")
+spec_case("unknown scenario", spec(scenario="mars"), "mars")
+spec_case("seeds a string", spec(seeds="1"), "seeds")
+spec_case("a seed twice", spec(seeds=[1, 1]), "twice")
+spec_case("seed 2^63", '{"scenario": "nav2d", "seeds": [9223372036854775808], "variants": ["full"]}',
+          "seeds[0]: must be an integer")
+spec_case("seed -1", spec(seeds=[-1]), "seeds[0]: must be an integer")
+spec_case("seed 2.5", spec(seeds=[2.5]), "seeds[0]: must be an integer")
+spec_case("seeds.count 0", spec(seeds={"first": 1, "count": 0}), "seeds.count")
+spec_case("seeds.count 1e300", '{"scenario": "nav2d", "seeds": {"first": 1, "count": 1e300}, '
+          '"variants": ["full"]}', "seeds.count")
+spec_case("seeds.first + count overflows", spec(seeds={"first": 2**53 - 1, "count": 2}),
+          "exceeds the largest seed")
+spec_case("no variants", spec(variants=[]), "variants")
+spec_case("unknown variant", spec(variants=["fast"]), "unknown variant 'fast'")
+spec_case("unknown search policy", spec(variants=[{"name": "x", "search": "fast"}]), "unknown search")
+spec_case("variant object without a name", spec(variants=[{"search": "dijkstra"}]),
+          "missing field 'name'")
+spec_case("variant name with a comma", spec(variants=[{"name": "a,b"}]), "commas")
+spec_case("variant name repeated", spec(variants=["full", {"name": "full"}]), "repeats")
+spec_case("n0 2^32 + 100", params(n0=2**32 + 100), "params.n0: must be an integer")
+spec_case("n0 1e9", params(n0=1e9), "params.n0: must be an integer")
+spec_case("n0 above max_vertices", params(n0=6000), "exceeds max_vertices")
+spec_case("k negative", params(k=-1), "params.k")
+spec_case("states 2.5", params(states=2.5), "params.states")
+spec_case("states 2^32 + 2", params(states=2**32 + 2), "params.states")
+spec_case("eps 0", params(eps=0), "params.eps")
+spec_case("clock unknown", params(clock="slow"), "params.clock")
+spec_case("guide_vertices a string", params(guide_vertices="yes"), "guide_vertices")
+spec_case("quadrature_points 33", params(quadrature_points=33), "quadrature_points")
+spec_case("unknown parameter", params(bogus=1), "unknown field 'bogus'")
+spec_case("product graph beyond 32-bit ids", params(max_vertices=10000000, states=10000), "32-bit")
+spec_case("demo_seed 1e300", '{"scenario": "nav2d", "seeds": [1], "variants": ["full"], '
+          '"demo_seed": 1e300}', "demo_seed")
+spec_case("duplicate key", '{"scenario": "nav2d", "seeds": [1], "seeds": [2], "variants": ["full"]}',
+          "duplicate key 'seeds'")
+spec_case("sweep.n0 repeated", spec(sweep={"n0": [500, 500]}), "listed twice")
+spec_case("sweep.n0 empty", spec(sweep={"n0": []}), "sweep.n0")
+spec_case("sweep.n0 above max_vertices", spec(sweep={"n0": [500, 6000]}), "exceeds max_vertices")
+spec_case("number 1e999", '{"scenario": "nav2d", "seeds": [1e999], "variants": ["full"]}',
+          "invalid JSON")
+case("spec: a folder", ["sweep", "adir", "--output", "out"], "is a folder", {"adir/": None})
+case("spec: missing file", ["sweep", "nope.json", "--output", "out"], "cannot open")
+case("reproduce: second spec malformed", ["reproduce", "--specs", "specs", "--output", "runs"],
+     "quick-fig9.json", {"specs/quick-nav2d.json": spec(name="q"),
+                         "specs/quick-fig9.json": params(n0=-3)})
+
+
+def demo_case(name, body, word, extra=()):
+    text = body if isinstance(body, str) else json.dumps(body)
+    case("demos: " + name, ["learn", "--demos", "d.json", "--out", "m.json", "--states", "2"]
+         + list(extra), word, {"d.json": text})
+
+
+demo_case("wrong format", demos(format="other"), "format")
+demo_case("config_dim 2^32 + 2", demos(config_dim=2**32 + 2), "config_dim: must be an integer")
+demo_case("config_dim 2.5", demos(config_dim=2.5), "config_dim: must be an integer")
+demo_case("version 2^64", demos(version=2**64), "version")
+d = demos(); d["demonstrations"] = d["demonstrations"][:1]
+demo_case("one demonstration", d, "at least two")
+d = demos(); d["demonstrations"][1]["configurations"] = [[0.5, 0.5]] * 4
+d["demonstrations"][1]["points"] = [[0.5, 0.5]] * 4
+demo_case("a demonstration that never moves", d, "never moves")
+d = demos(); d["demonstrations"][0]["configurations"][2] = [1.0, 2.0, 3.0]
+demo_case("a frame of the wrong dimension", d, "configurations[2]")
+demo_case("negative landmark index", demos(features={"config": True, "landmarks": [-1]}),
+          "landmarks[0]")
+demo_case("duplicate key", json.dumps(demos()).replace('"dt": 0.1', '"dt": 0.1, "dt": 0.2'),
+          "duplicate key 'dt'")
+demo_case("infinite number", json.dumps(demos()).replace('"dt": 0.1', '"dt": 1e999'), "invalid JSON")
+case("demos: fewer frames than states", ["learn", "--demos", "d.json", "--out", "m.json",
+     "--states", "10"], "frames", {"d.json": demos()})
+case("demos: a folder", ["learn", "--demos", "adir", "--out", "m.json"], "is a folder", {"adir/": None})
+case("demos: empty file", ["learn", "--demos", "e.json", "--out", "m.json"], "invalid JSON",
+     {"e.json": ""})
+
+
+def model_case(name, mutate, word):
+    case("task model: " + name, ["run", "--model", "m.json", "--clock", "fixed", "--time-cap", "1"],
+         word, {"m.json": ("MODEL", mutate)})
+
+
+def set_stay(m): m["states"][0]["stay"] = 1.5
+def not_pd(m): m["states"][0]["covariance"] = [[1.0, 2.0, 0, 0], [2.0, 1.0, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]
+def states_obj(m): m["states"] = {"a": 1}
+def point_dim(m): m["point_dim"] = 2**32 + 2
+def fmt(m): m["format"] = "strm-demos"
+def dup(m): return json.dumps(m).replace('"version": 1', '"version": 1, "version": 1')
+
+model_case("stay 1.5", set_stay, "stay")
+model_case("covariance not positive definite", not_pd, "positive definite")
+model_case("states not an array", states_obj, "states")
+model_case("point_dim 2^32 + 2", point_dim, "point_dim: must be an integer")
+model_case("wrong format", fmt, "format")
+model_case("duplicate key", dup, "duplicate key 'version'")
+case("task model: another robot's model", ["run", "--scenario", "baxter", "--model", "m.json",
+     "--clock", "fixed", "--time-cap", "1"], "dimension", {"m.json": ("MODEL", None)})
+
+for name, argv, word in [
+    ("--n0 4294967298", ["run", "--n0", "4294967298"], "--n0: must be an integer"),
+    ("--states 4294967298", ["run", "--states", "4294967298"], "--states: must be an integer"),
+    ("--seed 2^63", ["run", "--seed", "9223372036854775808"], "--seed: must be an integer"),
+    ("--seed -1", ["run", "--seed", "-1"], "--seed"),
+    ("--k 2.5", ["run", "--k", "2.5"], "--k: must be an integer"),
+    ("--eps nan", ["run", "--eps", "nan"], "--eps"),
+    ("--deadline-ms 0", ["run", "--deadline-ms", "0"], "--deadline-ms"),
+    ("--clock slow", ["run", "--clock", "slow"], "--clock"),
+    ("--guide-vertices maybe", ["run", "--guide-vertices", "maybe"], "--guide-vertices"),
+    ("--max-vertices below n0", ["run", "--max-vertices", "100"], "exceeds max_vertices"),
+    ("unknown flag", ["run", "--bogus", "1"], "unknown option '--bogus'"),
+    ("flag without a value", ["run", "--n0"], "needs a value"),
+    ("flag given twice", ["run", "--n0", "5", "--n0", "6"], "given twice"),
+    ("unknown variant", ["run", "--variant", "fast"], "unknown variant 'fast'"),
+    ("unknown search override", ["run", "--search", "fast"], "unknown search"),
+    ("unknown scenario", ["run", "--scenario", "moon"], "moon"),
+    ("unknown command", ["frobnicate"], "unknown command"),
+    ("learn: both --demos and --task", ["learn", "--demos", "a", "--task", "nav2d", "--out", "m.json"],
+     "exactly one"),
+    ("learn: --demo-seed 1e300", ["learn", "--task", "nav2d", "--demo-seed", "1e300", "--out", "m.json"],
+     "--demo-seed"),
+    ("baseline: --ompl-seed 0", ["baseline", "--ompl-seed", "0", "--out", "b.csv"], "--ompl-seed"),
+    ("baseline: --seeds 1,2.5", ["baseline", "--seeds", "1,2.5", "--out", "b.csv"], "--seeds"),
+    ("baseline: bad trial flag", ["baseline", "--n0", "-1", "--out", "b.csv"], "--n0"),
+    ("plan: --samples -1", ["plan", "--samples", "-1"], "--samples"),
+    ("plan: --goal-vertex 2^40", ["plan", "--goal-vertex", str(2**40)], "--goal-vertex"),
+    ("fk: --q of 2 numbers", ["fk", "--q", "1,2"], "7 joint angles"),
+    ("fk: --q not numbers", ["fk", "--q", "a,b,c,d,e,f,g"], "not a finite number"),
+    ("fk: --q nan", ["fk", "--q", "nan,0,0,0,0,0,0"], "not a finite number"),
+    ("fk: --q outside the limits", ["fk", "--q", "9,0,0,0,0,0,0"], "outside its limits"),
+    ("fk: --q empty entry", ["fk", "--q", "0,,0,0,0,0,0"], "not a finite number"),
+]:
+    case("flags: " + name, argv, word)
+
+case("flags: sweep --max-trials -5", ["sweep", "s.json", "--output", "out", "--max-trials", "-5"],
+     "--max-trials", {"s.json": spec()})
+
+for name, argv, word, files in [
+    ("learn --out a folder", ["learn", "--demos", "d.json", "--states", "2", "--out", "adir"],
+     "is a folder", {"d.json": demos(), "adir/": None}),
+    ("learn --out in a missing folder", ["learn", "--demos", "d.json", "--states", "2", "--out",
+     "no/such/m.json"], "does not exist", {"d.json": demos()}),
+    ("learn --save-demos a folder (and --out fine)", ["learn", "--demos", "d.json", "--states", "2",
+     "--out", "m.json", "--save-demos", "adir"], "is a folder", {"d.json": demos(), "adir/": None}),
+    ("learn --out = --save-demos", ["learn", "--demos", "d.json", "--states", "2", "--out", "x.json",
+     "--save-demos", "x.json"], "same file", {"d.json": demos()}),
+    ("learn --out under a regular file", ["learn", "--demos", "d.json", "--states", "2", "--out",
+     "d.json/m.json"], "does not exist", {"d.json": demos()}),
+    ("run --trace a folder", ["run", "--trace", "adir", "--clock", "fixed"], "is a folder",
+     {"adir/": None}),
+    ("baseline --out a folder", ["baseline", "--out", "adir"], "is a folder", {"adir/": None}),
+    ("plan --dump-graph a regular file", ["plan", "--dump-graph", "f.txt"], "is a file",
+     {"f.txt": "keep"}),
+    ("sweep --output under a regular file", ["sweep", "s.json", "--output", "f.txt/run", "--quiet"],
+     "f.txt", {"s.json": spec(), "f.txt": "keep"}),
+]:
+    case("output: " + name, argv, word, files)
+
+
+def snapshot(root):
+    out = {}
+    for dirpath, dirnames, filenames in os.walk(root):
+        for d in dirnames:
+            out[os.path.relpath(os.path.join(dirpath, d), root) + "/"] = ""
+        for f in filenames:
+            p = os.path.join(dirpath, f)
+            with open(p, "rb") as fh:
+                out[os.path.relpath(p, root)] = hashlib.sha256(fh.read()).hexdigest()
+    return out
+
+
+def main():
+    failures = []
+    with tempfile.TemporaryDirectory() as base:
+        # A valid task model for the 2-D point robot (nav2d's dimensions), learned once.
+        seed_dir = os.path.join(base, "seed")
+        os.makedirs(seed_dir)
+        with open(os.path.join(seed_dir, "d.json"), "w") as fh:
+            json.dump(demos(), fh)
+        subprocess.run([STRM, "learn", "--demos", "d.json", "--states", "2", "--out", "m.json"],
+                       cwd=seed_dir, check=True, capture_output=True, timeout=60)
+        with open(os.path.join(seed_dir, "m.json")) as fh:
+            model = json.load(fh)
+        for i, (name, files, argv, word) in enumerate(CASES):
+            cwd = os.path.join(base, "case%03d" % i)
+            os.makedirs(cwd)
+            for fname, body in files.items():
+                path = os.path.join(cwd, fname)
+                os.makedirs(os.path.dirname(path), exist_ok=True)
+                if fname.endswith("/"):
+                    continue
+                if isinstance(body, tuple):  # a model, mutated
+                    m = json.loads(json.dumps(model))
+                    r = body[1](m) if body[1] else None
+                    body = r if isinstance(r, str) else m
+                with open(path, "w") as fh:
+                    fh.write(body if isinstance(body, str) else json.dumps(body))
+            before = snapshot(cwd)
+            try:
+                p = subprocess.run([STRM] + argv, cwd=cwd, capture_output=True, text=True, timeout=120)
+                rc, err = p.returncode, p.stderr
+            except subprocess.TimeoutExpired:
+                rc, err = "timeout", ""
+            after = snapshot(cwd)
+            problems = []
+            if rc != 2:
+                problems.append("exit %s" % rc)
+            if err.count("\n") != 1 or not err.endswith("\n"):
+                problems.append("%d lines on stderr" % err.count("\n"))
+            if word not in err:
+                problems.append("no '%s' in the message" % word)
+            if err.count("strm") > 1 and "strm: strm" in err:
+                problems.append("prefix repeated")
+            if before != after:
+                changed = sorted(set(before.items()) ^ set(after.items()))
+                problems.append("files changed: %s" % sorted({k for k, _ in changed}))
+            line = err.strip()
+            if PRINT:
+                print("%-55s -> %s" % (name, line))
+            if problems:
+                failures.append("%s: %s (stderr: %r)" % (name, "; ".join(problems), err))
+    print("error catalogue: %d inputs, %d failed" % (len(CASES), len(failures)))
+    for f in failures:
+        print("FAIL " + f)
+    return 1 if failures or len(CASES) < 60 else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
