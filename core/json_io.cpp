@@ -85,7 +85,8 @@ double number(const Json& j, const std::string& where) {
 long long integer(const Json& j, const std::string& where, long long lo, long long hi) {
   const auto refuse = [&]() -> long long {
     throw InputError(where + ": must be an integer in [" + std::to_string(lo) + ", " +
-                     std::to_string(hi) + "], got " + j.dump());
+                     std::to_string(hi) + "], got " +
+                     j.dump(-1, ' ', false, Json::error_handler_t::replace));
   };
   // Each representation is compared with the bounds in its own type before it is converted.
   if (j.is_number_unsigned()) {

@@ -24,6 +24,12 @@ std::string num(double v) {
   return o.str();
 }
 
+/// A value as JSON text for an error message; invalid UTF-8 (from the command line) is replaced,
+/// not thrown on (found by tests/fuzz/fuzz_args).
+std::string shown(const Json& value) {
+  return value.dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
 /// One declaration: the member path Ms... from TrialSettings to the setting (a fold over .*),
 /// and `per_unit` = shown value / stored value (1000 for a setting stored in s and shown in ms).
 template <auto... Ms>
@@ -221,7 +227,7 @@ double readParam(const Param& p, const Json& value, const std::string& where) {
     case ParamKind::number: {
       const double v = jio::number(value, where);
       if (v < p.lo || (p.lo_open && v == p.lo) || v > p.hi)
-        throw InputError(where + ": must be a " + rangeText(p) + ", got " + value.dump());
+        throw InputError(where + ": must be a " + rangeText(p) + ", got " + shown(value));
       return v;
     }
     case ParamKind::boolean:
@@ -231,7 +237,7 @@ double readParam(const Param& p, const Json& value, const std::string& where) {
       if (value.is_string())
         for (std::size_t i = 0; i < p.choices.size(); ++i)
           if (value.get_ref<const std::string&>() == p.choices[i]) return static_cast<double>(i);
-      throw InputError(where + ": must be one of " + rangeText(p) + ", got " + value.dump());
+      throw InputError(where + ": must be one of " + rangeText(p) + ", got " + shown(value));
   }
   return 0.0;
 }

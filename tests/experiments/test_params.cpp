@@ -85,6 +85,15 @@ TEST(Params, OutOfRangeValuesAreRefusedNamingTheFieldAndTheRange) {
   }
 }
 
+TEST(Params, InvalidUtf8OnTheCommandLineIsAnInputErrorNotACrash) {
+  // Found by tests/fuzz/fuzz_args: the message's JSON dump threw nlohmann's type_error.
+  const std::string bad =
+      "\xff\xff\xff\xff"
+      "d";
+  EXPECT_THROW(parseParamText(*findParam("clock"), bad, "--clock"), InputError);
+  EXPECT_THROW(parseParamText(*findParam("n0"), bad, "--n0"), InputError);
+}
+
 TEST(Params, TheResolvedSpecListsEveryParameter) {
   const Spec spec =
       parseSpec(R"({"scenario": "baxter", "seeds": [1], "variants": ["full"]})", "s.json", "s");

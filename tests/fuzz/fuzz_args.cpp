@@ -17,7 +17,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string cur;
   for (std::size_t i = 0; i < size; ++i) {
     const char c = static_cast<char>(data[i]);
-    if (c == '\n') {
+    if (c == '\n' || c == '\0') {  // a NUL would end the C string argv hands on
       words.push_back(cur);
       cur.clear();
     } else {
