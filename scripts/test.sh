@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # The test suite from a fresh Debian 12 machine: install, build, and run every test through ctest
-# on the release build, then again under AddressSanitizer+UBSan (a second full build).
-# STRM_SKIP_ASAN=1 skips the ASan pass; STRM_TSAN=1 adds the threaded tests under ThreadSanitizer.
-# The Slurm test (label slurm: a single-node cluster started as root) runs once, on the release
-# build; the asan preset excludes it.
+# on the release build (the Slurm test, label slurm, included: a single-node cluster started as
+# root), a bounded run of each libFuzzer target (clang-14; fails on any crash), then under
+# AddressSanitizer+UBSan (a second full build; the asan preset excludes slurm) and the threaded
+# tests (label threads) under ThreadSanitizer (only their targets are built).
+# STRM_SKIP_FUZZ=1, STRM_SKIP_ASAN=1 and STRM_SKIP_TSAN=1 skip those passes; STRM_FUZZ_SECONDS
+# sets each fuzz target's time (default 20).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -11,14 +13,31 @@ start=$SECONDS
 cmake --preset release >/dev/null
 cmake --build --preset release
 ctest --preset release
+if [ "${STRM_SKIP_FUZZ:-0}" != 1 ]; then
+  cmake --preset fuzz >/dev/null
+  cmake --build --preset fuzz
+  for target in spec demos task_model args; do
+    corpus=$(mktemp -d)
+    cp tests/fuzz/"$target"/* "$corpus"/
+    # A crash, leak or sanitizer report makes the fuzzer exit non-zero (and set -e stops here).
+    build/fuzz/fuzz_"$target" -max_total_time="${STRM_FUZZ_SECONDS:-20}" -max_len=4096 \
+      -artifact_prefix="build/fuzz/crash-$target-" "$corpus" 2>&1 | tail -n 3
+    rm -rf "$corpus"
+  done
+fi
 if [ "${STRM_SKIP_ASAN:-0}" != 1 ]; then
   cmake --preset asan >/dev/null
   cmake --build --preset asan
   ctest --preset asan
 fi
-if [ "${STRM_TSAN:-0}" = 1 ]; then
+if [ "${STRM_SKIP_TSAN:-0}" != 1 ]; then
   cmake --preset tsan >/dev/null
-  cmake --build --preset tsan
+  # The test files marked "// ctest-labels: ... threads" are what the tsan preset runs.
+  targets=()
+  for src in $(grep -rl '^// ctest-labels: .*threads' tests --include='test_*.cpp'); do
+    targets+=(--target "$(basename "$(dirname "$src")")_$(basename "$src" .cpp)")
+  done
+  cmake --build --preset tsan "${targets[@]}"
   ctest --preset tsan
 fi
 echo "test.sh: finished in $((SECONDS - start)) s" >&2

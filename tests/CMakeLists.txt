@@ -40,3 +40,11 @@ set_tests_properties(analysis.plot_run PROPERTIES LABELS analysis SKIP_RETURN_CO
 add_test(NAME slurm.sharded_sweep
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/run_slurm_test.sh $<TARGET_FILE:strm>)
 set_tests_properties(slurm.sharded_sweep PROPERTIES LABELS slurm TIMEOUT 900 RUN_SERIAL TRUE)
+
+# The error catalogue: 60+ bad inputs through the real strm binary, each exit 2 with one line on
+# stderr naming the problem and no file written (tests/experiments/error_catalogue.py).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME experiments.error_catalogue
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/experiments/error_catalogue.py
+                 $<TARGET_FILE:strm>)
+set_tests_properties(experiments.error_catalogue PROPERTIES LABELS experiments TIMEOUT 600)

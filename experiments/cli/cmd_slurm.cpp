@@ -68,8 +68,8 @@ int cmdSlurm(int argc, char** argv) {
   if (!args.parse(argc, argv)) return 0;
   const experiments::Spec spec = experiments::loadSpec(args.positionals()[0]);
   const long trials = static_cast<long>(experiments::expandGrid(spec).size());
-  const long shards = args.integer("shards");
-  if (shards < 1 || shards > trials)
+  const long shards = static_cast<long>(args.integer("shards", 1, 1000000));
+  if (shards > trials)
     throw InputError("strm slurm: --shards must be in [1, " + std::to_string(trials) +
                      "] (the spec has " + std::to_string(trials) + " trials), got " +
                      args.str("shards"));

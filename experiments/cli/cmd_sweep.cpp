@@ -7,6 +7,7 @@
 #include "experiments/cli/args.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/families.hpp"
+#include "experiments/params.hpp"
 #include "experiments/spec.hpp"
 #include "experiments/sweep.hpp"
 #include "variants/registry.hpp"
@@ -21,7 +22,9 @@ int cmdSweep(int argc, char** argv) {
       "and meta.json (schema: results/README.md). Run again on the same folder, it resumes:\n"
       "finished trials are kept and skipped; a folder of another spec or build is refused.\n"
       "SIGINT/SIGTERM stop it after the trial in progress (a second signal drops that trial);\n"
-      "the exit code is then 128 + the signal.");
+      "the exit code is then 128 + the signal.\n\n"
+      "A spec's \"params\" object takes (all optional; defaults are the family's):\n" +
+          experiments::paramsHelp());
   args.positional("SPEC.json", "the experiment spec", 1, 1)
       .option("output", "DIR", "run folder (default: the spec's output field)")
       .option("shard", "I/N",
@@ -40,17 +43,9 @@ int cmdSweep(int argc, char** argv) {
   opt.handle_signals = true;
   if (args.given("output")) opt.output = args.str("output");
   if (args.given("shard")) opt.shard = experiments::parseShard(args.str("shard"));
-  const long jobs = args.integer("jobs");
-  if (jobs < 1 || jobs > 1024)
-    throw core::InputError("strm sweep: --jobs must be in [1, 1024], got " + args.str("jobs"));
-  opt.jobs = static_cast<int>(jobs);
-  if (args.given("max-trials")) {
-    const long n = args.integer("max-trials");
-    if (n < 0 || n > 1000000000)
-      throw core::InputError("strm sweep: --max-trials must be >= 0, got " +
-                             args.str("max-trials"));
-    opt.max_trials = static_cast<int>(n);
-  }
+  opt.jobs = static_cast<int>(args.integer("jobs", 1, 1024));
+  if (args.given("max-trials"))
+    opt.max_trials = static_cast<int>(args.integer("max-trials", 0, 1000000000));
   const experiments::Spec spec = experiments::loadSpec(args.positionals()[0]);
   if (args.isSet("dry-run")) {
     std::size_t n = 0;
@@ -145,17 +140,14 @@ int cmdReproduce(int argc, char** argv) {
   const std::vector<std::string> names =
       args.isSet("full") ? std::vector<std::string>{"nav2d", "fig9"}
                          : std::vector<std::string>{"quick-nav2d", "quick-fig9"};
-  std::vector<std::string> summaries;
+  // Every spec is read and validated before the first trial runs.
+  std::vector<std::pair<std::string, experiments::Spec>> specs;
   for (const std::string& name : names) {
     const std::string path = dir + "/" + name + ".json";
-    experiments::Spec spec = experiments::loadSpec(path);
-    bool known = true;
-    try {
-      experiments::family(spec.scenario);
-    } catch (const core::InputError&) {
-      known = false;
-    }
-    if (!known) continue;
+    specs.emplace_back(path, experiments::loadSpec(path));
+  }
+  std::vector<std::string> summaries;
+  for (const auto& [path, spec] : specs) {
     experiments::SweepOptions opt;
     opt.output = args.str("output") + "/" + spec.name;
     std::fprintf(stderr, "reproduce: %s (%s) -> %s\n", spec.name.c_str(), path.c_str(),

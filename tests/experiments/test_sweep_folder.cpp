@@ -169,7 +169,7 @@ TEST(RunFolder, ADamagedRowWithTheRightColumnCountIsAOneLineErrorNamingTheLine) 
 TEST(RunFolder, MaxTrialsBelowZeroIsRefused) {
   std::string err;
   EXPECT_EQ(testing::runCli({"sweep", "x.json", "--max-trials", "-5"}, nullptr, &err), 2);
-  EXPECT_NE(err.find("--max-trials must be >= 0"), std::string::npos) << err;
+  EXPECT_NE(err.find("--max-trials: must be an integer in [0, "), std::string::npos) << err;
   EXPECT_EQ(testing::runCli({"sweep", "x.json", "--jobs", "0"}, nullptr, &err), 2);
   EXPECT_EQ(testing::runCli({"sweep", "x.json", "--shard", "4/4"}, nullptr, &err), 2);
   EXPECT_NE(err.find("--shard: expected I/N"), std::string::npos) << err;
@@ -190,15 +190,15 @@ TEST(Spec, DuplicateN0ValuesAndN0AboveMaxVerticesAreRefused) {
   };
   EXPECT_NE(errorOf([&] {
               parseSpec(spec(R"("sweep": {"n0": [500, 900, 500]})"), "s", "s");
-            }).find("sweep.n0[2]: 500 is listed twice"),
+            }).find("sweep.n0[2]: n0 500 is listed twice"),
             std::string::npos);
   EXPECT_NE(errorOf([&] {
               parseSpec(spec(R"("sweep": {"n0": [500, 6000]})"), "s", "s");
-            }).find("n0 6000 is above max_vertices 4000"),
+            }).find("n0 (6000) exceeds max_vertices (4000)"),
             std::string::npos);
   EXPECT_NE(errorOf([&] {
               parseSpec(spec(R"("params": {"n0": 5000})"), "s", "s");
-            }).find("above max_vertices"),
+            }).find("exceeds max_vertices"),
             std::string::npos);
   const Spec raised =
       parseSpec(spec(R"("params": {"max_vertices": 8000}, "sweep": {"n0": [6000]})"), "s", "s");
