@@ -149,8 +149,7 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
                      const ExecutorSettings& settings, Rng& rng) {
   if (!(settings.deadline > 0.0) || !(settings.fixed_period > 0.0) || !(settings.time_cap > 0.0))
     throw InputError("executor: deadline, fixed_period and time_cap must be positive");
-  if (!(settings.min_period >= 0.0))
-    throw InputError("executor: min_period must be >= 0");
+  if (!(settings.min_period >= 0.0)) throw InputError("executor: min_period must be >= 0");
   TrialResult out;
   const int S = planner.states();
   Simulator sim(scenario, settings, out, S);
@@ -158,7 +157,8 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
   planner.initialize(scenario.start(), scenario.landmarks(), rng);
   out.initialize_ms = settings.record_wall_times ? msSince(t_init) : 0.0;
   // Plans for pictures: every `stride`-th plan, at most 2 keep_plans of them (the stride doubles
-  // when full), and the last one (at most 2 keep_plans + 1 plans in memory); the kept ones are spread over the trial at the end.
+  // when full), and the last one (at most 2 keep_plans + 1 plans in memory); the kept ones are
+  // spread over the trial at the end.
   std::vector<std::pair<double, Plan>> sampled_plans;
   std::pair<double, Plan> last_plan;
   std::size_t plan_count = 0, plan_stride = 1;

@@ -415,7 +415,7 @@ bool isNumber(const std::string& s) {
 
 const std::set<std::string_view> kTrialText = {"variant",   "scenario", "failure_reason", "end",
                                                "search",    "sampling", "view",           "loop",
-                                               "collision", "validity", "backend", "clock"};
+                                               "collision", "validity", "backend",        "clock"};
 
 }  // namespace
 

@@ -76,4 +76,11 @@ inline constexpr std::array<std::string_view, 21> kCycleColumns = {"schema_versi
                                                                    "step",
                                                                    "landmarks_moved"};
 
+/// The columns of either file that hold wall-clock times: the only ones that differ between two
+/// runs of the same fixed-clock sweep (tests compare everything else).
+inline constexpr std::array<std::string_view, 14> kWallTimeColumns = {
+    "update_mean_ms", "update_median_ms",   "update_p95_ms",      "update_max_ms", "search_mean_ms",
+    "expand_mean_ms", "reevaluate_mean_ms", "initial_roadmap_ms", "learn_ms",      "trial_wall_s",
+    "wall_ms",        "expand_ms",          "reevaluate_ms",      "search_ms"};
+
 }  // namespace strm::experiments

@@ -11,14 +11,14 @@ namespace strm::variants {
 
 /// One choice per axis, by name. Valid names are listed by the registry (variants/registry.hpp).
 struct VariantSpec {
-  std::string name = "full";              ///< label in results
+  std::string name = "full";  ///< label in results
   /// dijkstra | bidijkstra | bidijkstra-par | biastar | incremental
   std::string search = "bidijkstra-par";
-  std::string sampling = "biased";        ///< biased | uniform
-  std::string view = "cartesian";         ///< cartesian | tensor | spatial-only
-  std::string loop = "replan";            ///< replan | open-loop
-  std::string collision = "checked";      ///< checked | ignored
-  std::string validity = "eager";         ///< eager | lazy: when an edge's motion is checked
+  std::string sampling = "biased";    ///< biased | uniform
+  std::string view = "cartesian";     ///< cartesian | tensor | spatial-only
+  std::string loop = "replan";        ///< replan | open-loop
+  std::string collision = "checked";  ///< checked | ignored
+  std::string validity = "eager";     ///< eager | lazy: when an edge's motion is checked
   /// reference | analytic: the collision checker the planner validates with (the scenario's
   /// reference library — FCL for Baxter, Box2D for nav2d — or its closed-form kernel)
   std::string backend = "reference";

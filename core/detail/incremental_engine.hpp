@@ -17,11 +17,14 @@
 // Landmark moves (a new cost epoch), another goal, view or roadmap reset the labels. Rebuilding
 // them is a unidirectional backward Dijkstra over everything nearer the goal than the robot, which
 // after a landmark move evaluates every arc's new cost (nav2d: 10 M arcs, 1.6 s in one cycle);
-// so a rebuild is spread over cycles, IncrementalState::rebuild_budget arc relaxations each, and until it covers
-// the start each search is answered by the parallel bidirectional search from scratch. Exact: every label below the
-// heap's top key is a shortest distance (the decrease-only argument of dynamic SSSP), which the
-// tests check cycle by cycle against a from-scratch Dijkstra and Boost Graph Library.
+// so a rebuild is spread over cycles, IncrementalState::rebuild_budget arc relaxations each, and
+// until it covers the start each search is answered by the parallel bidirectional search from
+// scratch. Exact: every label below the heap's top key is a shortest distance (the decrease-only
+// argument of dynamic SSSP), which the tests check cycle by cycle against a from-scratch Dijkstra
+// and Boost Graph Library.
+#include <algorithm>
 #include <chrono>
+#include <utility>
 
 #include "core/detail/search_engine.hpp"
 #include "core/detail/search_state.hpp"
@@ -72,6 +75,20 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
     st.odist.resize(n, kInf);
     st.onext.resize(n, kNoProductVertex);
   }
+  // The best out-arc of x into vertices labelled by `distOf` (+inf: not labelled), starting from
+  // `best`; costs are evaluated only for arcs that could improve it. Returns (distance, via).
+  const auto bestOut = [&](ProductVertex x, double best, auto&& distOf) {
+    ProductVertex via = kNoProductVertex;
+    view.forEachOut(x, costs, [&](ProductVertex w, int, auto&& cost) {
+      ++relaxed;
+      const double dw = distOf(w);
+      if (!(dw < best)) return;
+      const double d = dw + cost();
+      if (d < best) best = d, via = w;
+    });
+    return std::pair{best, via};
+  };
+  const auto persistent = [&](ProductVertex w) { return isTemp(w) ? kInf : st.dist[w]; };
   const auto label = [&](ProductVertex x, double d, ProductVertex via) {
     if (st.dist[x] == kInf) st.touched.push_back(x);
     st.dist[x] = d;
@@ -105,14 +122,7 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
           if (st.dist[x] != 0.0) label(x, 0.0, kNoProductVertex);
           continue;
         }
-        double best = st.dist[x];
-        ProductVertex via = kNoProductVertex;
-        view.forEachOut(x, costs, [&](ProductVertex w, int, auto&& cost) {
-          ++relaxed;
-          if (isTemp(w) || !(st.dist[w] < best)) return;
-          const double d = st.dist[w] + cost();
-          if (d < best) best = d, via = w;
-        });
+        const auto [best, via] = bestOut(x, st.dist[x], persistent);
         if (via != kNoProductVertex) label(x, best, via);
       }
     }
@@ -152,14 +162,9 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
     chain.assign(S, kInf);
     for (const ProductVertex x : nodesOf(*temp)) {
       const ProductVertex s = x % S;
-      double best = view.isGoal(x, q, costs) ? 0.0 : kInf;
-      view.forEachOut(x, costs, [&](ProductVertex w, int, auto&& cost) {
-        const double dw = isTemp(w) ? (w % S > s ? chain[w % S] : kInf) : st.dist[w];
-        if (!(dw < best)) return;
-        const double d = dw + cost();
-        if (d < best) best = d;
-      });
-      chain[s] = best;
+      chain[s] = bestOut(x, view.isGoal(x, q, costs) ? 0.0 : kInf, [&](ProductVertex w) {
+                   return isTemp(w) ? (w % S > s ? chain[w % S] : kInf) : st.dist[w];
+                 }).first;
     }
     return chain[start % S];
   };
@@ -181,9 +186,9 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
     b.settled += settled;
     b.relaxed += relaxed;
     b.cost_evaluations += costs.evaluations;
-    b.nanoseconds = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                        std::chrono::steady_clock::now() - t0)
-                        .count();
+    b.nanoseconds =
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0)
+            .count();
     return b;
   }
   st.building = false;
@@ -198,14 +203,7 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
   };
   if (temp) {
     for (const ProductVertex x : nodesOf(*temp)) {
-      double best = view.isGoal(x, q, costs) ? 0.0 : kInf;
-      ProductVertex via = kNoProductVertex;
-      view.forEachOut(x, costs, [&](ProductVertex w, int, auto&& cost) {
-        ++relaxed;
-        if (isTemp(w) || !(st.dist[w] < best)) return;
-        const double d = st.dist[w] + cost();
-        if (d < best) best = d, via = w;
-      });
+      const auto [best, via] = bestOut(x, view.isGoal(x, q, costs) ? 0.0 : kInf, persistent);
       if (best < kInf) olabel(x, best, via);
     }
     for (;;) {
@@ -235,7 +233,8 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
       r.path.push_back({x / S, static_cast<int>(x % S)});
       x = st.odist[x] < st.dist[x] ? st.onext[x] : st.next[x];
     }
-    if (x != kNoProductVertex) throw std::logic_error("incremental search: a cycle of next pointers");
+    if (x != kNoProductVertex)
+      throw std::logic_error("incremental search: a cycle of next pointers");
   }
   for (ProductVertex x : st.otouched) st.odist[x] = kInf, st.onext[x] = kNoProductVertex;
   st.otouched.clear();

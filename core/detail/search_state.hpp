@@ -4,11 +4,11 @@
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
-#include <mutex>
-#include <thread>
 #include <limits>
+#include <mutex>
 #include <optional>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 #include "core/product_view.hpp"
@@ -103,11 +103,11 @@ struct IncrementalState {
   std::optional<VertexId> goal;
   int states = 0;
   bool valid = false;
-  std::size_t known_vertices = 0;  ///< regular vertices whose product vertices are labelled
-  std::vector<double> dist;          ///< distance to the goal set; +inf = unlabelled
-  std::vector<ProductVertex> next;   ///< next product vertex towards the goal
+  std::size_t known_vertices = 0;   ///< regular vertices whose product vertices are labelled
+  std::vector<double> dist;         ///< distance to the goal set; +inf = unlabelled
+  std::vector<ProductVertex> next;  ///< next product vertex towards the goal
   std::vector<ProductVertex> touched;
-  QuaternaryHeap heap;               ///< vertices whose label fell since they were last scanned
+  QuaternaryHeap heap;  ///< vertices whose label fell since they were last scanned
   // Overlay: labels lowered through the robot's temporary vertex in this search only.
   std::vector<double> odist;
   std::vector<ProductVertex> onext, otouched;
@@ -117,7 +117,7 @@ struct IncrementalState {
   /// each, while a from-scratch bidirectional search answers; false once they cover the start.
   bool building = false;
   std::uint64_t rebuild_budget = 200000;  ///< arcs relaxed per search while rebuilding
-  std::uint64_t from_scratch = 0;  ///< searches answered from scratch while rebuilding
+  std::uint64_t from_scratch = 0;         ///< searches answered from scratch while rebuilding
 };
 
 /// A kept second thread for the parallel bidirectional search: starting a thread per search costs

@@ -214,9 +214,8 @@ std::vector<StrmPlan> runStrmPlans(const core::Scenario& scenario, const core::T
     return std::chrono::duration<double>(b - a).count();
   };
   variants::PlannerSettings ps = settings;
-  std::unique_ptr<core::ReplanningPlanner> planner =
-      variants::makePlanner(variant, model,
-                            scenario.planningEnvironment(variants::collisionBackend(variant)), ps);
+  std::unique_ptr<core::ReplanningPlanner> planner = variants::makePlanner(
+      variant, model, scenario.planningEnvironment(variants::collisionBackend(variant)), ps);
   // The trial's generator (experiments/trial.cpp), so the first plan is the trial's first plan.
   core::Rng rng(static_cast<std::uint64_t>(seed) * 0x9E3779B97F4A7C15ull + 0x5EEDull);
   const core::Vec q0 = scenario.start();

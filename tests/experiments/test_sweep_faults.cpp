@@ -73,20 +73,8 @@ std::string read(const std::string& path) { return core::json_io::readFile(path)
 
 /// A run folder's rows with every wall-time column blanked.
 std::string rowsWithoutWallTimes(const std::string& folder) {
-  static const std::set<std::string> wall = {"update_mean_ms",
-                                             "update_median_ms",
-                                             "update_p95_ms",
-                                             "update_max_ms",
-                                             "search_mean_ms",
-                                             "expand_mean_ms",
-                                             "reevaluate_mean_ms",
-                                             "initial_roadmap_ms",
-                                             "learn_ms",
-                                             "trial_wall_s",
-                                             "wall_ms",
-                                             "expand_ms",
-                                             "reevaluate_ms",
-                                             "search_ms"};
+  static const std::set<std::string> wall(experiments::kWallTimeColumns.begin(),
+                                          experiments::kWallTimeColumns.end());
   std::string out;
   for (const char* f : {"trials.csv", "cycles.csv"}) {
     std::istringstream in(read(folder + "/" + f));

@@ -41,20 +41,8 @@ SweepOptions quiet(const std::string& folder, int max_trials = -1) {
 template <std::size_t N>
 std::string withoutWallTimes(const std::string& lines,
                              const std::array<std::string_view, N>& columns) {
-  static const std::set<std::string_view> wall = {"update_mean_ms",
-                                                  "update_median_ms",
-                                                  "update_p95_ms",
-                                                  "update_max_ms",
-                                                  "search_mean_ms",
-                                                  "expand_mean_ms",
-                                                  "reevaluate_mean_ms",
-                                                  "initial_roadmap_ms",
-                                                  "learn_ms",
-                                                  "trial_wall_s",
-                                                  "wall_ms",
-                                                  "expand_ms",
-                                                  "reevaluate_ms",
-                                                  "search_ms"};
+  static const std::set<std::string_view> wall(experiments::kWallTimeColumns.begin(),
+                                               experiments::kWallTimeColumns.end());
   std::string out, line;
   std::istringstream in(lines);
   while (std::getline(in, line)) {

@@ -82,7 +82,8 @@ void replay(const Replay& c, int* compared, int* kept_cycles, int* from_scratch)
       ASSERT_FALSE(std::isnan(along)) << where << ": not a start-to-goal path";
       EXPECT_NEAR(along, inc.cost, 1e-9 * std::max(1.0, along)) << where;
       // The robot moves a little along its plan, and progresses in the task now and then.
-      const core::Vec& next = g.roadmap().configuration(inc.path[std::min<std::size_t>(1, inc.path.size() - 1)].vertex);
+      const core::Vec& next =
+          g.roadmap().configuration(inc.path[std::min<std::size_t>(1, inc.path.size() - 1)].vertex);
       robot = robot + 0.5 * (next - robot);
       step = std::min(S - 1, inc.path[std::min<std::size_t>(1, inc.path.size() - 1)].step);
     } else {
@@ -100,9 +101,10 @@ TEST(Incremental, EveryCycleEqualsAFromScratchDijkstraAndBgl) {
       for (const char* view : {"cartesian", "tensor", "spatial-only"})
         for (std::uint64_t budget : {std::uint64_t{1} << 40, std::uint64_t{300}})
           replay({seed, validity, view, budget}, &compared, &kept, &from_scratch);
-  std::printf("%d cycles with a path compared, %d searched on kept labels, %d answered from scratch "
-              "while rebuilding\n",
-              compared, kept, from_scratch);
+  std::printf(
+      "%d cycles with a path compared, %d searched on kept labels, %d answered from scratch "
+      "while rebuilding\n",
+      compared, kept, from_scratch);
   EXPECT_GT(from_scratch, 50);  // the small budget spreads rebuilds over cycles
   EXPECT_GT(compared, 300);
   EXPECT_GT(kept, 300);  // most cycles reuse the labels: the test exercises the repair
