@@ -47,4 +47,4 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME experiments.error_catalogue
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/experiments/error_catalogue.py
                  $<TARGET_FILE:strm>)
-set_tests_properties(experiments.error_catalogue PROPERTIES LABELS experiments TIMEOUT 600)
+set_tests_properties(experiments.error_catalogue PROPERTIES LABELS "experiments;catalogue" TIMEOUT 600)
