@@ -121,7 +121,9 @@ void checkQuery(const V& view, const SearchQuery& q) {
   if (q.goal && *q.goal >= n)
     throw InputError("search: goal vertex " + std::to_string(*q.goal) + " is not in the roadmap");
   if (view.productSize() >= kNoProductVertex)
-    throw std::length_error("search: product graph too large for 32-bit ids");
+    throw InputError("search: the product graph has " + std::to_string(view.productSize()) +
+                     " vertices (roadmap x states), more than 32-bit ids hold; lower max_vertices "
+                     "or states");
 }
 
 inline void finish(SearchResult& r, const SearchWorkspace& ws, bool bidirectional, int states,
@@ -219,10 +221,11 @@ SearchResult runBidirectional(const V& view, const SearchQuery& q, SearchWorkspa
 }
 
 /// Bidirectional Dijkstra with the forward search on the calling thread and the backward search on
-/// a second thread (paper §IV-C), the workspace's kept Worker. Each side publishes its top key (seq_cst) before settling it and
-/// stops when its top + the other's last published top >= mu. Published tops only grow, so a stale
-/// value is conservative; labels are stored and cross-read seq_cst, so for every vertex labelled
-/// by both sides at least one side records the meeting before it publishes a larger top.
+/// a second thread (paper §IV-C), the workspace's kept Worker. Each side publishes its top key
+/// (seq_cst) before settling it and stops when its top + the other's last published top >= mu.
+/// Published tops only grow, so a stale value is conservative; labels are stored and cross-read
+/// seq_cst, so for every vertex labelled by both sides at least one side records the meeting before
+/// it publishes a larger top.
 template <ProductView V>
 SearchResult runBidirectionalParallel(const V& view, const SearchQuery& q, SearchWorkspace& ws) {
   const auto t0 = std::chrono::steady_clock::now();

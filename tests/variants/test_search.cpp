@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 
+#include "core/detail/search_engine.hpp"
 #include "tests/support/search_fixtures.hpp"
 #include "variants/roadmap/cartesian.hpp"
 #include "variants/roadmap/spatial_only.hpp"
@@ -264,6 +265,42 @@ TEST(Search, UnknownNamesAndBadQueriesAreInputErrors) {
   EXPECT_THROW(runSearch("bidijkstra", "cartesian", *inst.graph,
                          SearchQuery{.start = 0, .start_step = 3}, ws),
                core::InputError);
+}
+
+}  // namespace
+}  // namespace strm::variants
+
+namespace strm::variants {
+namespace {
+
+/// A view whose product graph is 2^32 vertices: too large for the 32-bit product ids.
+struct HugeView {
+  static constexpr std::string_view kName = "huge";
+  static constexpr bool kStepMonotone = true;
+  int states() const { return 2; }
+  std::size_t productSize() const { return std::size_t{1} << 32; }
+  core::ProductVertex startVertex(const core::SearchQuery&, core::CostCounter&) const { return 0; }
+  bool isGoal(core::ProductVertex, const core::SearchQuery&, core::CostCounter&) const {
+    return false;
+  }
+  double stepLowerBound(int) const { return 0.0; }
+  template <class F>
+  void forEachGoal(const core::SearchQuery&, core::CostCounter&, F&&) const {}
+  template <class F>
+  void forEachOut(core::ProductVertex, core::CostCounter&, F&&) const {}
+  template <class F>
+  void forEachIn(core::ProductVertex, core::CostCounter&, F&&) const {}
+};
+static_assert(core::ProductView<HugeView>);
+
+TEST(Search, AProductGraphBeyond32BitIdsIsAnInputErrorNamingItsSize) {
+  core::SearchWorkspace ws;
+  try {
+    core::detail::runUnidirectional(HugeView{}, core::SearchQuery{}, ws);
+    FAIL() << "accepted a product graph of 2^32 vertices";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("4294967296 vertices"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
