@@ -15,8 +15,8 @@ namespace strm::experiments {
 ///   scenario       string   scenario family: "nav2d" | "baxter"                     (required)
 ///   seeds          [int] or {"first": int, "count": int}   test-case seeds          (required)
 ///   variants       [string | object]  named variants (see `strm variants`) or objects
-///                  {"name", "search", "sampling", "view", "loop", "collision", "validity", "backend"} where every axis
-///                  not given takes the value of "full"                               (required)
+///                  {"name", "search", "sampling", "view", "loop", "collision", "validity",
+///                  "backend"} where every axis not given takes the value of "full" (required)
 ///   demo_seed      int      seed of the demonstrator whose demonstrations are learned (default 0)
 ///   params         object   overrides of the family's defaults, all optional:
 ///       n0 (int >= 1), k (int >= 0), eps (> 0), states (int >= 2), shrinkage (> 0),

@@ -195,18 +195,8 @@ bool CapsuleScene::isMotionValid(const core::Vec& a, const core::Vec& b) const {
 
 bool CapsuleScene::isMotionValidBetweenValid(const core::Vec& a, const core::Vec& b) const {
   // The joint-limit box is convex: a segment between configurations inside it stays inside.
-  const double len = (b - a).norm();
-  const int steps = static_cast<int>(std::ceil(len / params_.motion_resolution));
-  if (steps <= 1) return true;
-  const Joints ja(a), delta(b - a);
-  // Interior samples k/steps, k = 1..steps-1, coarse to fine (midpoint first), as Scene.
-  for (int stride = 1 << static_cast<int>(std::ceil(std::log2(steps))); stride >= 1; stride /= 2) {
-    for (int k = stride; k < steps; k += 2 * stride) {
-      const Joints q = ja + delta * (static_cast<double>(k) / steps);
-      if (inContact(q)) return false;
-    }
-  }
-  return true;
+  return interiorSamplesFree(a, b, params_.motion_resolution,
+                             [&](const Joints& q) { return inContact(q); });
 }
 
 double CapsuleScene::travelTime(const core::Vec& a, const core::Vec& b) const {

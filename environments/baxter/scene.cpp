@@ -285,17 +285,8 @@ bool Scene::isMotionValid(const core::Vec& a, const core::Vec& b) const {
 
 bool Scene::isMotionValidBetweenValid(const core::Vec& a, const core::Vec& b) const {
   // The joint-limit box is convex: a segment between configurations inside it stays inside.
-  const double len = (b - a).norm();
-  const int steps = static_cast<int>(std::ceil(len / params_.motion_resolution));
-  if (steps <= 1) return true;
-  // Interior samples k/steps, k = 1..steps-1, coarse to fine (midpoint first).
-  for (int stride = 1 << static_cast<int>(std::ceil(std::log2(steps))); stride >= 1; stride /= 2) {
-    for (int k = stride; k < steps; k += 2 * stride) {
-      const core::Vec q = a + (b - a) * (static_cast<double>(k) / steps);
-      if (firstContact(Joints(q)).has_value()) return false;
-    }
-  }
-  return true;
+  return interiorSamplesFree(a, b, params_.motion_resolution,
+                             [&](const Joints& q) { return firstContact(q).has_value(); });
 }
 
 double Scene::travelTime(const core::Vec& a, const core::Vec& b) const {

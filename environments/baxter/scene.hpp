@@ -18,6 +18,7 @@
 //    spoon, which may dip below the rim) against a bowl at a given position, for the checker.
 #include <Eigen/Geometry>
 #include <array>
+#include <cmath>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -103,6 +104,21 @@ struct Contact {
 /// Arm + FCL scene as a core::Environment: d = 7 joint angles (rad), task point = spoon tip
 /// (k = 3, base frame). Const methods are thread-safe: the FCL world is read-only after
 /// construction and every query leases its own arm collision objects from a small pool.
+/// The interior samples of the straight joint-space segment a -> b, every `resolution` rad
+/// (Euclidean), coarse to fine (midpoint first) so that collisions are found early: true when
+/// `inContact(q)` is false at every one. Both backends' motion checks sample through it.
+template <class InContact>
+bool interiorSamplesFree(const core::Vec& a, const core::Vec& b, double resolution,
+                         InContact&& inContact) {
+  const int steps = static_cast<int>(std::ceil((b - a).norm() / resolution));
+  if (steps <= 1) return true;
+  const Joints ja(a), delta(b - a);
+  for (int stride = 1 << static_cast<int>(std::ceil(std::log2(steps))); stride >= 1; stride /= 2)
+    for (int k = stride; k < steps; k += 2 * stride)
+      if (inContact(Joints(ja + delta * (static_cast<double>(k) / steps)))) return false;
+  return true;
+}
+
 class Scene : public core::Environment {
  public:
   Scene(const Params& params, const Layout& layout);
