@@ -11,9 +11,14 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 start=$SECONDS
+# Each pass's wall time goes to stderr as it ends, so CI's log shows where the time went.
+phase_start=$SECONDS
+phase() { echo "test.sh: $1 took $((SECONDS - phase_start)) s" >&2; phase_start=$SECONDS; }
 cmake --preset release >/dev/null
 cmake --build --preset release
+phase "release build"
 ctest --preset release
+phase "release tests"
 if [ "${STRM_SKIP_FUZZ:-0}" != 1 ]; then
   cmake --preset fuzz >/dev/null
   cmake --build --preset fuzz
@@ -25,11 +30,14 @@ if [ "${STRM_SKIP_FUZZ:-0}" != 1 ]; then
       -artifact_prefix="build/fuzz/crash-$target-" "$corpus" 2>&1 | tail -n 3
     rm -rf "$corpus"
   done
+  phase "fuzz build and runs"
 fi
 if [ "${STRM_SKIP_ASAN:-0}" != 1 ]; then
   cmake --preset asan >/dev/null
   cmake --build --preset asan
+  phase "asan build"
   ctest --preset asan
+  phase "asan tests"
 fi
 if [ "${STRM_SKIP_TSAN:-0}" != 1 ]; then
   cmake --preset tsan >/dev/null
@@ -39,6 +47,8 @@ if [ "${STRM_SKIP_TSAN:-0}" != 1 ]; then
     targets+=(--target "$(basename "$(dirname "$src")")_$(basename "$src" .cpp)")
   done
   cmake --build --preset tsan "${targets[@]}"
+  phase "tsan build"
   ctest --preset tsan
+  phase "tsan tests"
 fi
 echo "test.sh: finished in $((SECONDS - start)) s" >&2

@@ -13,17 +13,18 @@ foreach(src ${STRM_TEST_SOURCES})
                                                STRM_BINARY_DIR="${PROJECT_BINARY_DIR}")
   # A test file that starts threads says so in a line "// ctest-labels: threads"; the TSan preset
   # runs exactly those. gtest_discover_tests cannot carry a two-item LABELS list (CMake 3.25
-  # splits it), so such a file is one ctest test running its whole executable.
+  # splits it), so such a file's tests carry its one label instead of the folder's (the folder
+  # is still the name's prefix: ctest -R '^experiments\.').
   file(STRINGS ${src} extra REGEX "^// ctest-labels: ")
+  set(labels ${folder})
   if(extra)
-    string(REGEX REPLACE "^// ctest-labels: " "" extra "${extra}")
-    string(REPLACE " " ";" extra "${extra}")
-    add_test(NAME ${folder}.${name} COMMAND ${target})
-    set_tests_properties(${folder}.${name} PROPERTIES LABELS "${folder};${extra}" TIMEOUT 900)
-  else()
-    gtest_discover_tests(${target} TEST_PREFIX "${folder}." PROPERTIES LABELS ${folder}
-                         DISCOVERY_TIMEOUT 60)
+    string(REGEX REPLACE "^// ctest-labels: " "" labels "${extra}")
+    if(labels MATCHES " ")
+      message(FATAL_ERROR "${src}: one label per ctest-labels line (got '${labels}')")
+    endif()
   endif()
+  gtest_discover_tests(${target} TEST_PREFIX "${folder}." PROPERTIES LABELS ${labels}
+                       DISCOVERY_TIMEOUT 60)
 endforeach()
 
 # analysis/ (Python): plot_run.py on a synthetic run folder built from experiments/schema.hpp.

@@ -1,8 +1,9 @@
 // strm run: one closed-loop trial, summarised.
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
+#include "core/json_io.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/cli/trial_flags.hpp"
 
@@ -10,8 +11,9 @@ namespace strm::cli {
 
 namespace {
 
-void writeTrace(std::ofstream& out, const std::string& path, const core::ExecutedTrace& t,
-                const core::Environment& env) {
+// The executed trajectory as CSV text (see --trace).
+std::string traceCsv(const core::ExecutedTrace& t, const core::Environment& env) {
+  std::ostringstream out;
   const int d = env.dim(), k = env.pointDim();
   out << "time_s,step";
   for (int i = 0; i < d; ++i) out << ",q" << i;
@@ -31,7 +33,7 @@ void writeTrace(std::ofstream& out, const std::string& path, const core::Execute
         for (int i = 0; i < a0.rows(); ++i) out << "," << t.landmarks[n](i, l);
     out << "\n";
   }
-  if (!out) throw core::InputError("writing the trace to '" + path + "' failed");
+  return out.str();
 }
 
 }  // namespace
@@ -57,11 +59,6 @@ int cmdRun(int argc, char** argv) {
   PreparedTrial prep;
   prepareTrial(args, prep);
   const experiments::TrialSetup& s = prep.setup;
-  std::ofstream trace;  // opened first: an unwritable path fails before the trial runs
-  if (args.given("trace")) {
-    trace.open(args.str("trace"));
-    if (!trace) throw core::InputError("cannot write the trace to '" + args.str("trace") + "'");
-  }
   const experiments::TrialOutcome o = experiments::runTrial(s);
   const core::TrialResult& r = o.result;
   const experiments::UpdateStats u = experiments::updateStats(r.cycles);
@@ -74,7 +71,9 @@ int cmdRun(int argc, char** argv) {
       last_cost = c.plan_cost;
   }
   const core::CycleRecord last = r.cycles.empty() ? core::CycleRecord{} : r.cycles.back();
-  if (args.given("trace")) writeTrace(trace, args.str("trace"), r.trace, o.scenario->environment());
+  // Written whole after the trial (temp file + rename): a trial that fails leaves no trace file.
+  if (args.given("trace"))
+    core::json_io::writeFile(args.str("trace"), traceCsv(r.trace, o.scenario->environment()));
   if (args.isSet("json")) {
     nlohmann::json j = {
         {"variant", s.variant.name},

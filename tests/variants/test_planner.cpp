@@ -130,5 +130,17 @@ TEST(GuideVertices, InvalidPointsOfThePathAreLeftOut) {
   EXPECT_GT(nearestVertex(*planner, middle), 0.5 - 1e-12);
 }
 
+TEST(BiasedSampling, AGammaThatLeavesNoCovarianceFactorIsAnInputError) {
+  core::Rng data(3);
+  const core::TaskModel model = testing::landmarkTask(data);
+  testing::FreePlane plane;
+  BiasedSamplingSettings settings;
+  // > 0, as the params table asks, but gamma x Sigma underflows to 0.
+  settings.gamma = std::numeric_limits<double>::denorm_min();
+  EXPECT_THROW(BiasedSampler(model, plane, settings), core::InputError);
+  settings.gamma = 1.0;
+  EXPECT_NO_THROW(BiasedSampler(model, plane, settings));
+}
+
 }  // namespace
 }  // namespace strm::variants

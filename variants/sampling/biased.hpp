@@ -3,7 +3,9 @@
 // a mixture over states s of N(q*_s, gamma * Sigma_s[config block]), where q* is the locally
 // optimal guiding path for the sensed landmarks.
 #include <Eigen/Cholesky>
+#include <cstdio>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "core/guiding_path.hpp"
@@ -19,6 +21,14 @@ struct BiasedSamplingSettings {
   double uniform_fraction = 0.1;
   core::GuidingPathSettings guiding;
 };
+
+namespace detail {
+inline std::string shortNumber(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", x);
+  return text;
+}
+}  // namespace detail
 
 class BiasedSampler {
  public:
@@ -36,7 +46,16 @@ class BiasedSampler {
                           ? core::Mat(model.covariance(s).topLeftCorner(d, d))
                           : core::Mat(core::Mat::Identity(d, d) /
                                       (model.spatialWeight(s) * model.spatialWeight(s)));
-      factors_.push_back(core::Mat((settings.gamma * cov).llt().matrixL()));
+      // The task model's covariances are positive definite, but gamma scales them: a gamma so
+      // small (or large) that the product under- or overflows leaves no factor to draw with.
+      const Eigen::LLT<core::Mat> llt(settings.gamma * cov);
+      const core::Mat factor = llt.matrixL();
+      if (llt.info() != Eigen::Success || !factor.allFinite() ||
+          factor.diagonal().minCoeff() <= 0.0)
+        throw core::InputError("biased sampling: gamma x the covariance of state " +
+                               std::to_string(s) + " is not positive definite (gamma " +
+                               detail::shortNumber(settings.gamma) + ")");
+      factors_.push_back(factor);
     }
   }
   void update(const core::Landmarks& a) { guide_.optimise(a); }
