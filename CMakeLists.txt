@@ -47,6 +47,7 @@ if(STRM_FUZZ)
   return()
 endif()
 add_subdirectory(experiments)
+include(cmake/install.cmake)  # cmake --install: headers, libraries, strm, strmConfig.cmake
 
 if(STRM_BUILD_TESTS)
   enable_testing()

@@ -5,7 +5,10 @@ file(GLOB STRM_EXPERIMENTS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 list(REMOVE_ITEM STRM_EXPERIMENTS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
 add_library(strm_experiments STATIC ${STRM_EXPERIMENTS_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp
                                     ${CMAKE_CURRENT_BINARY_DIR}/git_sha.cpp)
-target_link_libraries(strm_experiments PUBLIC strm_variants strm_environments strm_ompl)
+# OMPL 1.5.2 exports variables, not a target: strm_ompl wraps them here, and the installed
+# package's strmConfig.cmake makes the same target, strm::ompl, from the consumer's find_package.
+target_link_libraries(strm_experiments PUBLIC strm_variants strm_environments
+                      $<BUILD_INTERFACE:strm_ompl> $<INSTALL_INTERFACE:strm::ompl>)
 # Default location of experiments/specs for `strm reproduce` (overridable with --specs).
 target_compile_definitions(strm_experiments PRIVATE STRM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The commit is read at every build, not at configure time (meta.json must name the commit the
@@ -28,7 +31,7 @@ if(STRM_BUILD_BENCH)
   file(GLOB STRM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
   if(STRM_BENCH_SOURCES)
     add_executable(strm_bench ${STRM_BENCH_SOURCES})
-    target_link_libraries(strm_bench PRIVATE strm_experiments benchmark::benchmark benchmark::benchmark_main)
+    target_link_libraries(strm_bench PRIVATE strm_experiments benchmark::benchmark)  # main: bench_main.cpp
     set_target_properties(strm_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
   endif()
 endif()

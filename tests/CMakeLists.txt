@@ -48,3 +48,17 @@ add_test(NAME experiments.error_catalogue
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/experiments/error_catalogue.py
                  $<TARGET_FILE:strm>)
 set_tests_properties(experiments.error_catalogue PROPERTIES LABELS "experiments;catalogue" TIMEOUT 600)
+
+# package/: the installed package used as a library. Installs this build to a temporary prefix,
+# builds tests/package/consumer (learn a model from a demonstrations file, plan one nav2d query;
+# its cost must be finite and equal `strm plan`'s) and tests/package/components (strm::core
+# without FCL, Box2D or OMPL; the CLI from the installed strm::experiments running an OMPL planner)
+# outside the tree against it, and runs them. Needs the whole build (every installed target); not
+# in sanitized builds (the consumer would need their link flags).
+if(NOT STRM_SANITIZE)
+  add_test(NAME package.consumer
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/run_package_test.sh ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_BINARY_DIR} ${CMAKE_COMMAND} "${CMAKE_GENERATOR}" ${CMAKE_CXX_COMPILER}
+                   "${CMAKE_CXX_COMPILER_LAUNCHER}")
+  set_tests_properties(package.consumer PROPERTIES LABELS package TIMEOUT 600)
+endif()
