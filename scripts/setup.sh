@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libfcl-dev libompl-dev libbox2d-dev nlohmann-json3-dev
   libboost-dev libboost-graph-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
+  libbenchmark-tools python3-scipy  # Google Benchmark's compare.py (scripts/bench.sh compare)
   clang-14 libclang-rt-14-dev
   python3 python3-pandas python3-matplotlib
   slurm-wlm munge

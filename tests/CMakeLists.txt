@@ -62,3 +62,13 @@ if(NOT STRM_SANITIZE)
                    "${CMAKE_CXX_COMPILER_LAUNCHER}")
   set_tests_properties(package.consumer PROPERTIES LABELS package TIMEOUT 600)
 endif()
+
+# bench/: scripts/bench.sh writes strm_bench's JSON (with strm's build in its context) and
+# Google Benchmark's compare.py reads it back; one cheap benchmark, no timing checked. Skipped
+# (exit 77) without libbenchmark-tools and python3-scipy.
+if(TARGET strm_bench)
+  add_test(NAME bench.json_compare
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/run_bench_test.sh ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:strm_bench>)
+  set_tests_properties(bench.json_compare PROPERTIES LABELS bench SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
