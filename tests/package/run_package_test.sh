@@ -65,9 +65,11 @@ states=$(sed -n 's/^learned \([0-9]*\) states.*/\1/p' "$tmp/consumer.out")
 [[ $out == "model: $states states, "* ]] || fail "strm_core_only read '$out', the consumer learned $states states"
 run "$tmp/baseline.log" "$tmp/components/strm_cli" baseline --scenario nav2d --seeds 1 \
   --planners rrtstar --budget 0.3 --strm-budget 0 --out "$tmp/baseline.csv"
-for planner in strm rrtstar; do
-  grep -q "^$planner,nav2d,1,[^,]*,[^,]*,1," "$tmp/baseline.csv" \
-    || { cat "$tmp/baseline.log"; fail "strm_cli baseline: no solved $planner row"; }
-done
+# strm's initial plan has no time limit (--strm-budget 0): it must be solved. RRT* runs for 0.3 s
+# of wall time, so only its rows are required, not a solution.
+grep -q '^strm,nav2d,1,[^,]*,[^,]*,1,' "$tmp/baseline.csv" \
+  || { cat "$tmp/baseline.log"; fail "strm_cli baseline: strm's plan is not solved"; }
+grep -q '^rrtstar,nav2d,1,' "$tmp/baseline.csv" \
+  || { cat "$tmp/baseline.log"; fail "strm_cli baseline: no rrtstar row"; }
 echo "strm_cli baseline: $(($(wc -l <"$tmp/baseline.csv") - 1)) rows (strm, rrtstar)"
 echo "PASS"
