@@ -88,16 +88,6 @@ PathCheck checkPath(const TimedCost& cost, const std::vector<TimedPoint>& path,
 
 namespace {
 
-ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& si) {
-  if (name == "prmstar") return std::make_shared<og::PRMstar>(si);
-  if (name == "lazyprmstar") return std::make_shared<og::LazyPRMstar>(si);
-  if (name == "bitstar") return std::make_shared<og::BITstar>(si);
-  if (name == "rrtstar") return std::make_shared<og::RRTstar>(si);
-  if (name == "trrt") return std::make_shared<og::TRRT>(si);
-  validatePlanner(name);
-  return nullptr;
-}
-
 /// The cost of the path if every motion were taken forward in time (an undirected roadmap's view
 /// of it): equal to pathCost for a valid path.
 double symmetricPathCost(const TimedCost& cost, const std::vector<TimedPoint>& path) {
@@ -108,6 +98,8 @@ double symmetricPathCost(const TimedCost& cost, const std::vector<TimedPoint>& p
   return c;
 }
 
+}  // namespace
+
 std::vector<TimedPoint> timedPath(const og::PathGeometric& path, int dim) {
   std::vector<TimedPoint> out;
   for (std::size_t i = 0; i < path.getStateCount(); ++i)
@@ -115,47 +107,70 @@ std::vector<TimedPoint> timedPath(const og::PathGeometric& path, int dim) {
   return out;
 }
 
-}  // namespace
+ob::PlannerPtr makeOmplPlanner(const std::string& name, const ob::SpaceInformationPtr& si) {
+  if (name == "prmstar") return std::make_shared<og::PRMstar>(si);
+  if (name == "lazyprmstar") return std::make_shared<og::LazyPRMstar>(si);
+  if (name == "bitstar") return std::make_shared<og::BITstar>(si);
+  if (name == "rrtstar") return std::make_shared<og::RRTstar>(si);
+  if (name == "trrt") return std::make_shared<og::TRRT>(si);
+  validatePlanner(name);
+  return nullptr;
+}
+
+TimedProblem makeTimedProblem(const BaselineQuery& query, const BaselineSettings& settings) {
+  if (!(settings.budget_s > 0.0) || !std::isfinite(settings.budget_s))
+    throw core::InputError("strm baseline: the time budget must be a positive number of seconds");
+  TimedProblem p;
+  p.cost = std::make_shared<const TimedCost>(*query.env, *query.model, query.landmarks,
+                                             query.quadrature_points);
+  p.time_weight =
+      settings.time_weight > 0.0 ? settings.time_weight : defaultTimeWeight(*query.model);
+  p.start = TimedPoint{query.start, 0.0};
+  p.goal = TimedPoint{query.goal, static_cast<double>(p.cost->states() - 1)};
+  if (!p.cost->isStateValid(p.start.q))
+    throw core::InputError("strm baseline: the start configuration is invalid");
+  if (!p.cost->isStateValid(p.goal.q))
+    throw core::InputError("strm baseline: the goal configuration is invalid");
+  p.si = makeTimeSpace(p.cost, p.time_weight);
+  p.goal_radius = goalRadius(settings, *query.env);
+  p.goal_region = std::make_shared<TimedGoalRegion>(p.si, query.goal, p.cost->states(),
+                                                    p.goal_radius, p.time_weight);
+  p.goal_region->setThreshold(settings.goal_tolerance);
+  return p;
+}
+
+ob::OptimizationObjectivePtr plannerObjective(const std::string& planner,
+                                              const TimedProblem& problem) {
+  if (planner == "trrt")
+    return std::make_shared<LearnedMechanicalWorkObjective>(problem.si, problem.cost);
+  return std::make_shared<LearnedCostObjective>(problem.si, problem.cost,
+                                                planner == "prmstar" || planner == "lazyprmstar"
+                                                    ? BackwardMotion::forward_cost
+                                                    : BackwardMotion::infinite);
+}
 
 BaselineRun runOmplBaseline(const std::string& planner_name, const BaselineQuery& query,
                             const BaselineSettings& settings) {
   validatePlanner(planner_name);
-  if (!(settings.budget_s > 0.0) || !std::isfinite(settings.budget_s))
-    throw core::InputError("strm baseline: the time budget must be a positive number of seconds");
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const TimedProblem problem = makeTimedProblem(query, settings);
   const int dim = query.env->dim();
-  auto cost = std::make_shared<const TimedCost>(*query.env, *query.model, query.landmarks,
-                                                query.quadrature_points);
-  const double weight =
-      settings.time_weight > 0.0 ? settings.time_weight : defaultTimeWeight(*query.model);
-  const TimedPoint start{query.start, 0.0};
-  const TimedPoint goal{query.goal, static_cast<double>(cost->states() - 1)};
-  if (!cost->isStateValid(start.q))
-    throw core::InputError("strm baseline: the start configuration is invalid");
-  if (!cost->isStateValid(goal.q))
-    throw core::InputError("strm baseline: the goal configuration is invalid");
-
-  const ob::SpaceInformationPtr si = makeTimeSpace(cost, weight);
+  const TimedCost& cost = *problem.cost;
+  const ob::SpaceInformationPtr& si = problem.si;
+  const TimedPoint& start = problem.start;
+  const TimedPoint& goal = problem.goal;
+  const double weight = problem.time_weight;
+  const double radius = problem.goal_radius;
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   ob::ScopedState<> s0(si);
   fromTimedPoint(start, s0.get());
   pdef->addStartState(s0);
-  const double radius = goalRadius(settings, *query.env);
-  auto goal_region =
-      std::make_shared<TimedGoalRegion>(si, query.goal, cost->states(), radius, weight);
-  goal_region->setThreshold(settings.goal_tolerance);
-  pdef->setGoal(goal_region);
-  if (planner_name == "trrt")
-    pdef->setOptimizationObjective(std::make_shared<LearnedMechanicalWorkObjective>(si, cost));
-  else
-    pdef->setOptimizationObjective(std::make_shared<LearnedCostObjective>(
-        si, cost,
-        planner_name == "prmstar" || planner_name == "lazyprmstar" ? BackwardMotion::forward_cost
-                                                                   : BackwardMotion::infinite));
+  pdef->setGoal(problem.goal_region);
+  pdef->setOptimizationObjective(plannerObjective(planner_name, problem));
 
   BaselineRun run;
   run.planner = planner_name;
-  const ob::PlannerPtr planner = makePlanner(planner_name, si);
+  const ob::PlannerPtr planner = makeOmplPlanner(planner_name, si);
   std::set<const ob::Path*> seen;
   CostSample state;
   double elapsed = 0.0;
@@ -175,10 +190,10 @@ BaselineRun runOmplBaseline(const std::string& planner_name, const BaselineQuery
         if (geo == nullptr) continue;
         const std::vector<TimedPoint> path = timedPath(*geo, dim);
         const PathCheck check =
-            checkPath(*cost, path, start, goal, radius, weight, settings.goal_tolerance);
+            checkPath(cost, path, start, goal, radius, weight, settings.goal_tolerance);
         if (sol.approximate_ && !check.valid) continue;  // an unfinished tree, not a claim
         if (!sol.approximate_)
-          state.symmetric_cost = std::min(state.symmetric_cost, symmetricPathCost(*cost, path));
+          state.symmetric_cost = std::min(state.symmetric_cost, symmetricPathCost(cost, path));
         if (!check.valid) {
           ++state.rejected_paths;
           if (run.first_rejection.empty()) run.first_rejection = check.reason;
@@ -205,44 +220,66 @@ BaselineRun runOmplBaseline(const std::string& planner_name, const BaselineQuery
   return run;
 }
 
+namespace {
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+}  // namespace
+
+StrmSession::StrmSession(const core::Scenario& scenario, const core::TaskModel& model,
+                         const variants::VariantSpec& variant,
+                         const variants::PlannerSettings& settings, long seed,
+                         const core::Vec* start)
+    : settings_(settings),
+      planner_(variants::makePlanner(
+          variant, model, scenario.planningEnvironment(variants::collisionBackend(variant)),
+          settings_)),
+      // The trial's generator (experiments/trial.cpp), so the first plan is the trial's first plan.
+      rng_(static_cast<std::uint64_t>(seed) * 0x9E3779B97F4A7C15ull + 0x5EEDull),
+      start_(start != nullptr ? *start : scenario.start()),
+      landmarks_(scenario.landmarks()),
+      cost_(std::make_shared<const TimedCost>(scenario.environment(), model, landmarks_,
+                                              settings.quadrature_points)) {}
+
+StrmSession::~StrmSession() = default;
+
+double StrmSession::initialize() {
+  const auto t0 = Clock::now();
+  planner_->initialize(start_, landmarks_, rng_);
+  initialize_s_ = secondsSince(t0);
+  elapsed_s_ += initialize_s_;
+  return initialize_s_;
+}
+
+StrmPlan StrmSession::cycle() {
+  const auto t0 = Clock::now();
+  core::CycleStats stats;
+  const core::Plan plan = planner_->replan(start_, 0, landmarks_, rng_, stats);
+  StrmPlan p;
+  p.search_s = secondsSince(t0);
+  elapsed_s_ += p.search_s;
+  p.time_s = elapsed_s_;
+  p.initialize_s = initialize_s_;
+  p.roadmap_vertices = static_cast<std::size_t>(stats.roadmap_vertices);
+  p.found = plan.found;
+  p.cost = plan.cost;
+  for (std::size_t i = 0; i < plan.q.size(); ++i)
+    p.path.push_back(TimedPoint{plan.q[i], static_cast<double>(plan.step[i])});
+  if (plan.found) p.objective_cost = cost_->pathCost(p.path);
+  return p;
+}
+
 std::vector<StrmPlan> runStrmPlans(const core::Scenario& scenario, const core::TaskModel& model,
                                    const variants::VariantSpec& variant,
                                    const variants::PlannerSettings& settings, long seed,
                                    double budget_s) {
-  using Clock = std::chrono::steady_clock;
-  const auto seconds = [](Clock::time_point a, Clock::time_point b) {
-    return std::chrono::duration<double>(b - a).count();
-  };
-  variants::PlannerSettings ps = settings;
-  std::unique_ptr<core::ReplanningPlanner> planner = variants::makePlanner(
-      variant, model, scenario.planningEnvironment(variants::collisionBackend(variant)), ps);
-  // The trial's generator (experiments/trial.cpp), so the first plan is the trial's first plan.
-  core::Rng rng(static_cast<std::uint64_t>(seed) * 0x9E3779B97F4A7C15ull + 0x5EEDull);
-  const core::Vec q0 = scenario.start();
-  const core::Landmarks a = scenario.landmarks();
-  const TimedCost cost(scenario.environment(), model, a, settings.quadrature_points);
-  const auto t0 = Clock::now();
-  planner->initialize(q0, a, rng);
-  const double initialize_s = seconds(t0, Clock::now());
+  StrmSession session(scenario, model, variant, settings, seed);
+  session.initialize();
   std::vector<StrmPlan> out;
-  double elapsed = initialize_s;
   do {
-    const auto t1 = Clock::now();
-    core::CycleStats stats;
-    const core::Plan plan = planner->replan(q0, 0, a, rng, stats);
-    StrmPlan p;
-    p.search_s = seconds(t1, Clock::now());
-    elapsed += p.search_s;
-    p.time_s = elapsed;
-    p.initialize_s = initialize_s;
-    p.roadmap_vertices = static_cast<std::size_t>(stats.roadmap_vertices);
-    p.found = plan.found;
-    p.cost = plan.cost;
-    for (std::size_t i = 0; i < plan.q.size(); ++i)
-      p.path.push_back(TimedPoint{plan.q[i], static_cast<double>(plan.step[i])});
-    if (plan.found) p.objective_cost = cost.pathCost(p.path);
-    out.push_back(std::move(p));
-  } while (elapsed < budget_s);
+    out.push_back(session.cycle());
+  } while (session.elapsed_s() < budget_s);
   return out;
 }
 

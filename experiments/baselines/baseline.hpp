@@ -3,10 +3,15 @@
 // plan the initial query of a trial in the time-augmented space of time_space.hpp, and strm's own
 // planner plans the same query; both are sampled as cost reached against wall time.
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include <ompl/base/Planner.h>
+#include <ompl/geometric/PathGeometric.h>
+
 #include "core/environment.hpp"
+#include "core/planner.hpp"
 #include "core/scenario.hpp"
 #include "core/task_model.hpp"
 #include "experiments/baselines/time_space.hpp"
@@ -74,11 +79,36 @@ struct PathCheck {
 PathCheck checkPath(const TimedCost& cost, const std::vector<TimedPoint>& path,
                     const TimedPoint& start, const TimedPoint& goal, double goal_radius,
                     double time_weight, double tolerance);
+/// The (q, tau) points of an OMPL path in makeTimeSpace's space (configuration dimension `dim`).
+std::vector<TimedPoint> timedPath(const ompl::geometric::PathGeometric& path, int dim);
+
 /// settings.goal_radius, or its default for the environment.
 double goalRadius(const BaselineSettings& settings, const core::Environment& env);
 
 /// The default time weight of a model: 1 / w_0, the configuration length of one state's motion.
 double defaultTimeWeight(const core::TaskModel& model);
+
+/// The OMPL side of a query: the time-augmented space, start, goal region and learned cost, as
+/// runOmplBaseline and the benchmark (ompl_benchmark.hpp) give them to every planner.
+struct TimedProblem {
+  std::shared_ptr<const TimedCost> cost;         ///< on query.env, query.landmarks
+  double time_weight = 0.0;                      ///< the distance weight of |d tau| in use
+  double goal_radius = 0.0;                      ///< goalRadius(settings, *query.env)
+  TimedPoint start, goal;                        ///< (query.start, 0) and (query.goal, S-1)
+  ompl::base::SpaceInformationPtr si;            ///< makeTimeSpace(cost, time_weight)
+  std::shared_ptr<TimedGoalRegion> goal_region;  ///< its threshold settings.goal_tolerance
+};
+/// Builds the problem of `query`; InputError when the budget is not a positive number of seconds
+/// or the start or goal configuration is invalid.
+TimedProblem makeTimedProblem(const BaselineQuery& query, const BaselineSettings& settings);
+/// A new OMPL planner by name (validatePlanner) on `si`, OMPL's default parameters.
+ompl::base::PlannerPtr makeOmplPlanner(const std::string& name,
+                                       const ompl::base::SpaceInformationPtr& si);
+/// The objective `planner` plans on (see runOmplBaseline): LearnedMechanicalWorkObjective for
+/// trrt, LearnedCostObjective with BackwardMotion::forward_cost for the undirected roadmaps
+/// (prmstar, lazyprmstar), LearnedCostObjective with BackwardMotion::infinite otherwise.
+ompl::base::OptimizationObjectivePtr plannerObjective(const std::string& planner,
+                                                      const TimedProblem& problem);
 
 /// Runs `planner` (validatePlanner) for settings.budget_s and samples its best cost. The tree
 /// planners (RRT*, BIT*) see motions backwards in time as +inf, the undirected roadmaps (PRM*,
@@ -100,6 +130,42 @@ struct StrmPlan {
   double search_s = 0.0;      ///< wall time of this replanning cycle (expand + search)
   std::size_t roadmap_vertices = 0;
   std::vector<TimedPoint> path;  ///< (q, step) of its plan
+};
+
+/// strm's planner on the initial query, one step at a time: the roadmap build (initialize) and
+/// then replanning cycles from the start configuration at step 0 with the scenario's starting
+/// landmarks, as a trial's first cycle makes them (the trial's generator for the seed, so the
+/// first plan is the trial's first plan). runStrmPlans and StrmPlanner (strm_planner.hpp) drive
+/// it. `scenario` and `model` must outlive it.
+class StrmSession {
+ public:
+  /// `start` = the scenario's start configuration unless given.
+  StrmSession(const core::Scenario& scenario, const core::TaskModel& model,
+              const variants::VariantSpec& variant, const variants::PlannerSettings& settings,
+              long seed, const core::Vec* start = nullptr);
+  ~StrmSession();
+  StrmSession(const StrmSession&) = delete;
+  StrmSession& operator=(const StrmSession&) = delete;
+
+  /// Builds the initial roadmap (N0 samples); returns its wall time, s. Call once, first.
+  double initialize();
+  /// One replanning cycle from the start (expand + search): the plan, its TimedCost, and
+  /// time_s = the cumulative wall time of initialize and every cycle so far.
+  StrmPlan cycle();
+  /// The learned cost on the scenario's environment and starting landmarks.
+  const TimedCost& cost() const { return *cost_; }
+  std::shared_ptr<const TimedCost> sharedCost() const { return cost_; }
+  double elapsed_s() const { return elapsed_s_; }
+
+ private:
+  variants::PlannerSettings settings_;  ///< kept: the planner may refer to it
+  std::unique_ptr<core::ReplanningPlanner> planner_;
+  core::Rng rng_;
+  core::Vec start_;
+  core::Landmarks landmarks_;
+  std::shared_ptr<const TimedCost> cost_;
+  double initialize_s_ = 0.0;
+  double elapsed_s_ = 0.0;
 };
 
 /// strm's planner on the initial query: the roadmap build (initialize) and first replanning cycle

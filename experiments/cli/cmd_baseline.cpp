@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "experiments/baselines/baseline.hpp"
+#include "experiments/baselines/ompl_benchmark.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/cli/trial_flags.hpp"
 #include "experiments/families.hpp"
@@ -32,7 +33,7 @@ int cmdBaseline(int argc, char** argv) {
   Args args(
       "baseline",
       "[--scenario nav2d|baxter] [--seeds 1,2,3] [--planners LIST] [--budget S] "
-      "[--out FILE [--append]] [trial options]",
+      "[--out FILE [--append]] [--ompl-log FILE [--ompl-runs N]] [trial options]",
       "Plans the initial query of a trial (start at task step 0, landmarks where they start)\n"
       "with strm's planner (roadmap build + first search, as `strm run` does, then further\n"
       "cycles from the start until --strm-budget) and with OMPL\n"
@@ -45,6 +46,10 @@ int cmdBaseline(int argc, char** argv) {
       "(strm: one row per plan). Paths are checked independently (start, goal, every motion\n"
       "valid and forward in time); a path that fails counts in rejected_paths, never in\n"
       "best_cost. results/baselines/README.md documents the columns.\n"
+      "With --ompl-log, strm's planner (as an ompl::base::Planner) and the --planners then run\n"
+      "--ompl-runs times each for --budget seconds through ompl::tools::Benchmark on the same\n"
+      "query, and the experiment is written in OMPL's benchmark log format (what\n"
+      "ompl_benchmark_statistics.py and Planner Arena read), the learned cost as the objective.\n"
       "--seeds overrides --seed; without either, seeds 1,2,3.");
   addTrialFlags(args);
   args.option("seeds", "LIST",
@@ -62,7 +67,11 @@ int cmdBaseline(int argc, char** argv) {
               "goal ball around q* at step S-1 (default: 1e-3 x the bounds' diagonal)")
       .option("ompl-seed", "N", "OMPL's global random seed (ompl::RNG::setSeed)", "1")
       .option("out", "FILE", "write the CSV here (default: only the summary is printed)")
-      .flag("append", "append rows to --out without a header (combine scenarios in one file)");
+      .flag("append", "append rows to --out without a header (combine scenarios in one file)")
+      .option("ompl-log", "FILE",
+              "also benchmark strm and --planners through ompl::tools::Benchmark and write OMPL's "
+              "benchmark log here; with several seeds FILE must contain {seed} (one log each)")
+      .option("ompl-runs", "N", "runs per planner in the --ompl-log benchmark (1..10000)", "3");
   if (!args.parse(argc, argv)) return 0;
 
   // Validate everything before any work.
@@ -103,6 +112,30 @@ int cmdBaseline(int argc, char** argv) {
   if (args.isSet("append") && !args.given("out")) throw core::InputError("--append needs --out");
   const long long ompl_seed = args.integer("ompl-seed", 1, 0xFFFFFFFFLL);
   if (args.given("out")) checkWritable(args.str("out"));
+  // One OMPL log per seed: FILE, or FILE with {seed} replaced.
+  const auto omplLogPath = [&](long seed) {
+    std::string path = args.str("ompl-log");
+    for (std::size_t at; (at = path.find("{seed}")) != std::string::npos;)
+      path.replace(at, 6, std::to_string(seed));
+    return path;
+  };
+  const bool ompl_log = args.given("ompl-log");
+  const unsigned int ompl_runs = static_cast<unsigned int>(args.integer("ompl-runs", 1, 10000));
+  if (args.given("ompl-runs") && !ompl_log) throw core::InputError("--ompl-runs needs --ompl-log");
+  if (ompl_log) {
+    if (seeds.size() > 1 && args.str("ompl-log").find("{seed}") == std::string::npos)
+      throw core::InputError("--ompl-log " + args.str("ompl-log") +
+                             ": with several seeds the name must contain {seed}");
+    for (long seed : seeds) {
+      try {
+        checkWritable(omplLogPath(seed));
+      } catch (const core::InputError& e) {
+        throw core::InputError(std::string("--ompl-log ") + e.what());
+      }
+      if (args.given("out") && omplLogPath(seed) == args.str("out"))
+        throw core::InputError("--ompl-log and --out name the same file");
+    }
+  }
   // The trial flags and the model are checked (and learned) before --out is opened, so a bad flag
   // leaves no file behind.
   PreparedTrial prep;
@@ -172,6 +205,29 @@ int cmdBaseline(int argc, char** argv) {
                   seed, first_s, first_cost, best, rejected, note.c_str());
       std::fflush(stdout);
       if (csv.is_open()) csv << experiments::baselines::baselineRows(run, scenario, seed);
+    }
+    if (ompl_log) {
+      experiments::baselines::StrmPlannerConfig strm;
+      strm.scenario = sc.get();
+      strm.variant = s.variant;
+      strm.settings = s.planner;
+      strm.seed = seed;
+      experiments::baselines::OmplBenchmarkSettings bench;
+      bench.experiment = "strm_baseline_" + scenario + "_seed" + std::to_string(seed);
+      bench.runs = ompl_runs;
+      std::ostringstream log;
+      const std::vector<experiments::baselines::OmplBenchmarkPlanner> summary =
+          experiments::baselines::runOmplBenchmark(log, planners, query, settings, strm, bench);
+      const std::string path = omplLogPath(seed);
+      std::ofstream out(path, std::ios::trunc);
+      out << log.str();
+      if (!out.flush()) throw core::InputError("cannot write --ompl-log " + path);
+      std::printf("OMPL benchmark log %s (%s, seed %ld): %u runs of %.3g s per planner\n",
+                  path.c_str(), scenario.c_str(), seed, ompl_runs, settings.budget_s);
+      for (const auto& p : summary)
+        std::printf("  %-22s runs %3d  solved %3d  valid %3d  best valid cost %12.4f\n",
+                    p.name.c_str(), p.runs, p.solved, p.valid, p.best_valid_cost);
+      std::fflush(stdout);
     }
   }
   return 0;
