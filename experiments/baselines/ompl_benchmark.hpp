@@ -52,7 +52,9 @@ struct OmplBenchmarkPlanner {
 /// of the reported solution; inf when it runs back in time; only when there is a solution, like
 /// OMPL's other solution properties), "best valid cost REAL" (the lowest learned cost of any exact
 /// solution of the run that passes checkPath; inf if none) and "rejected paths INTEGER". strm's
-/// runs carry StrmPlanner's properties too. Throws InputError on a bad query (makeTimedProblem).
+/// runs carry StrmPlanner's properties too. The log is OMPL's text, except that an empty version
+/// on its first line (Debian's libompl 1.5.2 defines OMPL_VERSION as "") is completed from
+/// OMPL_MAJOR/MINOR/PATCH_VERSION. Throws InputError on a bad query (makeTimedProblem).
 std::vector<OmplBenchmarkPlanner> runOmplBenchmark(std::ostream& log,
                                                    const std::vector<std::string>& planners,
                                                    const BaselineQuery& query,
