@@ -8,6 +8,9 @@
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Exception.h>
 #include <ompl/util/RandomNumbers.h>
 #include <cmath>
@@ -189,6 +192,37 @@ TEST_F(StrmPlannerTest, ASpaceThatIsNotTheTimeSpaceIsRefused) {
   EXPECT_THROW(StrmPlanner(si, *scenario_, *model_, variants::namedVariant("full"),
                            family("nav2d").planner, 1),
                ompl::Exception);
+}
+
+TEST_F(StrmPlannerTest, StandsNextToAnOmplPlannerInAUsersOwnBenchmark) {
+  // The snippet of results/baselines/README.md, with a short request.
+  const Family& fam = family("nav2d");
+  const core::Vec q_star = plan_->path.back().q;
+  auto cost =
+      std::make_shared<const TimedCost>(scenario_->planningEnvironment(), *model_,
+                                        scenario_->landmarks(), fam.planner.quadrature_points);
+  const double w = defaultTimeWeight(*model_);
+  auto si = makeTimeSpace(cost, w);
+  ompl::geometric::SimpleSetup ss(si);
+  ob::ScopedState<> start(si);
+  fromTimedPoint({scenario_->start(), 0.0}, start.get());
+  ss.setStartState(start);
+  ss.setGoal(std::make_shared<TimedGoalRegion>(si, q_star, model_->states(), 0.01, w));
+  ss.setOptimizationObjective(std::make_shared<LearnedCostObjective>(si, cost));
+  ompl::tools::Benchmark b(ss, "mine");
+  b.addPlanner(std::make_shared<StrmPlanner>(si, *scenario_, *model_,
+                                             variants::namedVariant("full"), fam.planner, 1));
+  b.addPlanner(std::make_shared<ompl::geometric::RRTstar>(si));
+  ompl::tools::Benchmark::Request request(0.3, 4096.0, 1);
+  request.displayProgress = false;
+  request.saveConsoleOutput = false;
+  b.benchmark(request);
+  const auto& planners = b.getRecordedExperimentData().planners;
+  ASSERT_EQ(planners.size(), 2u);
+  EXPECT_EQ(planners[0].name, "geometric_strm");
+  ASSERT_EQ(planners[0].runs.size(), 1u);
+  EXPECT_EQ(planners[0].runs[0].at("solved BOOLEAN"), "1");
+  EXPECT_TRUE(relClose(std::stod(planners[0].runs[0].at("best cost REAL")), plan_->cost, 1e-6));
 }
 
 // ---- The benchmark log, read back by a parser of OMPL's documented grammar.
