@@ -417,6 +417,8 @@ def write_tables(run: sr.Run, out_dir: Path, figures: dict[str, list[str]]) -> P
               "IROS 2014 — Fig. 9 for the powder transfer task (baxter), §V-A for the 2D "
               "navigation task (nav2d, 15/15 successes; no pauses or update periods reported). "
               "'–' means no value.", ""]
+    lines += [sr.seed_set_note(sr.seed_set_of(m)) + " Success: k/n with its 95% Wilson score "
+              "interval (the paper's likewise, 10 trials per Fig. 9 row).", ""]
     if run.trials.empty:
         lines += ["No trials in this run folder yet.", ""]
     for scenario in run.scenarios:

@@ -22,7 +22,7 @@ import pandas as pd
 # Schema
 
 #: The schema version (experiments/schema.hpp, kSchemaVersion) this module was written for.
-SCHEMA_VERSION = 2
+SCHEMA_VERSION = 3
 
 #: Columns of trials.csv the analysis reads. Kept in the order of kTrialColumns.
 TRIAL_COLUMNS: tuple[str, ...] = (
@@ -32,7 +32,7 @@ TRIAL_COLUMNS: tuple[str, ...] = (
     "update_p95_ms", "update_max_ms", "search_mean_ms", "expand_mean_ms",
     "reevaluate_mean_ms", "settled_mean", "relaxed_mean", "cost_evaluations_mean",
     "sim_time_s", "roadmap_vertices", "roadmap_edges", "first_plan_cost",
-    "last_plan_cost", "landmarks_moved", "search", "sampling",
+    "last_plan_cost", "landmarks_moved", "homotopy_changed", "search", "sampling",
     "view", "loop", "collision", "validity", "backend", "n0",
     "k", "eps", "states", "deadline_ms",
     "clock", "fixed_period_ms", "time_cap_s", "initial_roadmap_ms",
@@ -55,6 +55,9 @@ _CYCLE_TEXT = {"variant", "scenario"}
 
 #: Columns added in schema version 2, with the value every version-1 row implies.
 _ADDED_IN_2 = {"validity": "eager", "backend": "reference"}
+#: Columns added in schema version 3 (trials.csv only), with the value older rows imply: empty
+#: (not computed; older nav2d runs also used the clear-loop obstacle placement, see meta.json).
+_ADDED_IN_3 = {"homotopy_changed": ""}
 
 #: Deadline used when a run folder does not say (the paper's 250 ms update deadline).
 DEFAULT_DEADLINE_MS = 250.0
@@ -97,6 +100,12 @@ def _read_csv(path: Path, columns: Sequence[str], text: set[str]) -> pd.DataFram
         # Version 1 had no validity/backend columns: every planner then was eager and used the
         # reference checker. Read such a folder as version 2.
         for c, v in _ADDED_IN_2.items():
+            if c in columns and c not in df.columns:
+                df[c] = v
+        df["schema_version"] = "2"
+    if "schema_version" in df.columns and set(df["schema_version"]) == {"2"}:
+        # Version 2 had no homotopy_changed column. Read such a folder as version 3.
+        for c, v in _ADDED_IN_3.items():
             if c in columns and c not in df.columns:
                 df[c] = v
         df["schema_version"] = str(SCHEMA_VERSION)
@@ -191,10 +200,10 @@ class PaperRow:
 #: Fig. 9 (powder transfer with the Baxter robot; 10 trials per row in the paper's text).
 PAPER_FIG9: tuple[PaperRow, ...] = (
     PaperRow("full", "Full Method", 0.80, 0, 89, 8, 10, "Fig. 9"),
-    PaperRow("no-bidirectional", "No Bidirectional Search", 0.50, 16, 174, source="Fig. 9"),
-    PaperRow("no-obstacle-avoidance", "No Obstacle Avoidance", 0.10, 0, 85, source="Fig. 9"),
-    PaperRow("no-biased-sampling", "No Biased Sampling", 0.0, None, None, source="Fig. 9"),
-    PaperRow("no-replanning", "No Replanning", 0.0, None, None, source="Fig. 9"),
+    PaperRow("no-bidirectional", "No Bidirectional Search", 0.50, 16, 174, 5, 10, "Fig. 9"),
+    PaperRow("no-obstacle-avoidance", "No Obstacle Avoidance", 0.10, 0, 85, 1, 10, "Fig. 9"),
+    PaperRow("no-biased-sampling", "No Biased Sampling", 0.0, None, None, 0, 10, "Fig. 9"),
+    PaperRow("no-replanning", "No Replanning", 0.0, None, None, 0, 10, "Fig. 9"),
 )
 
 #: §V-A, the simulated 2D navigation task: the full method succeeded in all 15 test cases.
@@ -274,6 +283,9 @@ def aggregate(trials: pd.DataFrame, by: Sequence[str] = ("scenario", "variant"))
             if g["deadline_ms"].notna().any() else DEFAULT_DEADLINE_MS,
             failures=failure_counts(g["failure_reason"]),
         )
+        if "homotopy_changed" in g.columns:
+            h = g["homotopy_changed"].dropna()
+            row.update(homotopy_known=int(len(h)), homotopy_changed=int((h == 1).sum()))
         rows.append(row)
     out = pd.DataFrame(rows)
     if out.empty:
@@ -332,14 +344,52 @@ def fmt_failures(counts: dict[str, int]) -> str:
     return ", ".join(f"{k} ×{v}" for k, v in counts.items()) if counts else "–"
 
 
+def fmt_success(successes: int, n: int) -> str:
+    """'8/10 (80%, 95% CI 49–94%)': a count with its rate and 95% Wilson interval."""
+    if not n:
+        return "–"
+    lo, hi = wilson_interval(successes, n)
+    return f"{successes}/{n} ({100 * successes / n:.0f}%, 95% CI {100 * lo:.0f}–{100 * hi:.0f}%)"
+
+
+def seed_set_of(meta: dict) -> str:
+    """The run's seed set (DESIGN §12) from meta.json: 'report', 'development' or 'mixed';
+    older folders, whose specs did not say, are judged by their seeds (report >= 100000,
+    development < 1000)."""
+    spec = meta.get("spec", {}) if isinstance(meta, dict) else {}
+    if isinstance(spec, dict) and spec.get("seed_set") in ("report", "development"):
+        return spec["seed_set"]
+    seeds = spec.get("seeds") if isinstance(spec, dict) else None
+    if isinstance(seeds, list) and seeds and all(isinstance(s, int) for s in seeds):
+        if min(seeds) >= 100000:
+            return "report"
+        if max(seeds) < 1000:
+            return "development"
+    return "mixed"
+
+
+def seed_set_note(seed_set: str) -> str:
+    """One line saying which seeds a table comes from; development results are labelled."""
+    if seed_set == "report":
+        return "Seeds: report seeds (100000 on), none of which any setting was tuned on."
+    if seed_set == "development":
+        return ("Seeds: **development seeds** (0–999, the seeds settings were tuned on) — "
+                "not report results.")
+    return "Seeds: **neither report nor development seeds** (or unknown)."
+
+
 def comparison_table(agg: pd.DataFrame, scenario: str) -> str:
     """Fig. 9-style table for one scenario: ours beside the paper's, one row per variant (and
-    per n0 when a variant was run at several roadmap sizes)."""
+    per n0 when a variant was run at several roadmap sizes). Success is k/n with its 95% Wilson
+    interval, the paper's likewise."""
     a = agg[agg["scenario"] == scenario]
     with_n0 = "n0" in a.columns
     header = ["Variant"] + (["N0"] if with_n0 else []) + [
         "Trials", "Success", "Success (paper)", "Avg. pauses", "Avg. pauses (paper)",
-        "Avg. update", "Avg. update (paper)", "p95 update", "No-plan cycles", "Failures"]
+        "Avg. update", "Avg. update (paper)", "p95 update", "No-plan cycles"] + (
+        ["Homotopy changed"] if "homotopy_known" in a.columns and
+        a["homotopy_known"].fillna(0).sum() > 0 else []) + ["Failures"]
+    with_h = "Homotopy changed" in header
     rows = []
     for _, r in a.iterrows():
         p = paper_row(scenario, r["variant"])
@@ -347,14 +397,16 @@ def comparison_table(agg: pd.DataFrame, scenario: str) -> str:
         if p is not None and p.success_rate is not None:
             paper_success = fmt_pct(p.success_rate)
             if p.successes is not None:
-                paper_success += f" ({p.successes}/{p.trials})"
+                paper_success = fmt_success(p.successes, p.trials)
         rows.append([f"{variant_label(r['variant'])} (`{r['variant']}`)"]
                     + ([fmt(r["n0"], -1)] if with_n0 else [])
-                    + [r["trials"], f"{fmt_pct(r['success_rate'])} ({r['successes']}/{r['trials']})",
+                    + [r["trials"], fmt_success(r["successes"], r["trials"]),
                        paper_success,
                        fmt(r["pauses_mean"], 1), fmt(None if p is None else p.pauses, 0),
                        fmt(r["update_ms"], 1, "ms"),
                        fmt(None if p is None else p.update_ms, 0, "ms"),
-                       fmt(r["update_p95_ms"], 1, "ms"), fmt(r["no_plan_cycles_mean"], 1),
-                       fmt_failures(r["failures"])])
+                       fmt(r["update_p95_ms"], 1, "ms"), fmt(r["no_plan_cycles_mean"], 1)]
+                    + ([f"{int(r['homotopy_changed'])} of {int(r['homotopy_known'])}"
+                        if r.get("homotopy_known", 0) else "–"] if with_h else [])
+                    + [fmt_failures(r["failures"])])
     return markdown_table(header, rows, align=["l"] + ["r"] * (len(header) - 2) + ["l"])

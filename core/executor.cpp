@@ -127,6 +127,13 @@ class Simulator {
   void record(double t, const Vec& q, int step) {
     step_ = std::max(step_, step);
     sc_.advance(q, step_, states_, t);
+    if (out_.move_sample < 0 && sc_.landmarksMoved()) {
+      out_.move_sample = static_cast<int>(out_.trace.q.size());
+      out_.committed_at_move.push_back(q);
+      for (std::size_t i = static_cast<std::size_t>(std::max(timeline_.lastAtOrBefore(t) + 1, 0));
+           i < timeline_.points.size(); ++i)
+        out_.committed_at_move.push_back(timeline_.points[i].q);
+    }
     out_.trace.time.push_back(t);
     out_.trace.q.push_back(q);
     out_.trace.step.push_back(step_);

@@ -59,6 +59,13 @@ struct TrialResult {
   double sim_time = 0.0;       ///< s at the end of the trial
   double initialize_ms = 0.0;  ///< wall time of the untimed initial roadmap construction
   std::vector<std::pair<double, Plan>> plans;  ///< a few plans with the time they were made
+  /// The trace sample at which the scenario first reported its landmarks moved (-1: never).
+  int move_sample = -1;
+  /// The motion the robot was committed to at that sample: its configuration there, then the
+  /// remaining waypoints of the plan it was following (empty if the landmarks never moved). The
+  /// executed path after the move is trace.q[move_sample..]; comparing the two tells whether the
+  /// replanner changed homotopy class (nav2d's homotopy_changed column).
+  std::vector<Vec> committed_at_move;
 };
 
 /// Runs one closed-loop trial.

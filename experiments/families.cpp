@@ -13,7 +13,12 @@ Family nav2dFamily() {
   f.description = "point robot, loop counter-clockwise around a moving beacon, stop at the goal";
   const nav::Params params;
   f.demonstrations = [params](long seed) { return nav::makeDemonstrations(params, seed); };
-  f.scenario = [params](long seed) { return nav::makeScenario(params, seed); };
+  f.scenario = [params](long seed, const ScenarioSettings& s) {
+    nav::Params p = params;
+    p.placement = s.nav2d_placement == Nav2dPlacement::paper ? nav::Placement::paper
+                                                             : nav::Placement::clear_loop;
+    return nav::makeScenario(p, seed);
+  };
   f.task_point = [](const core::Vec& q) { return q; };
   f.learn = nav::learnSettings();
   f.learn.clearance_factor = 0.9;  // the beacon is "never touched" in every demonstration
@@ -35,7 +40,9 @@ Family baxterFamily() {
   f.description = "Baxter's left arm scoops powder from a bucket into a bowl that moves mid-task";
   const bx::Params params;
   f.demonstrations = [params](long seed) { return bx::makeDemonstrations(params, seed); };
-  f.scenario = [params](long seed) { return bx::makeScenario(params, seed); };
+  f.scenario = [params](long seed, const ScenarioSettings&) {
+    return bx::makeScenario(params, seed);
+  };
   auto scene = std::make_shared<bx::Scene>(params, bx::Layout{});
   f.task_point = [scene](const core::Vec& q) { return scene->taskPoint(q); };
   f.learn = bx::learnSettings();

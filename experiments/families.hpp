@@ -14,16 +14,31 @@
 
 namespace strm::experiments {
 
+/// nav2d's obstacle placement (environments::nav2d::Placement), named as in specs.
+enum class Nav2dPlacement {
+  paper,       ///< "paper": obstacles anywhere but over the start, the goal and the beacon disc
+  clear_loop,  ///< "clear-loop": no obstacle within ~2.1 m of the beacon (the whole loop)
+};
+
+/// The settings of a family's test-case generator that a spec may set (parameters of group
+/// `scenario`; each names the one family it applies to). Defaults are the benchmark's.
+struct ScenarioSettings {
+  Nav2dPlacement nav2d_placement = Nav2dPlacement::paper;  ///< nav2d only
+};
+
 struct Family {
   std::string name;
   std::string description;
   std::function<core::DemoSet(long seed)> demonstrations;
-  std::function<std::unique_ptr<core::Scenario>(long seed)> scenario;
+  /// The test case of a seed, generated with `settings` (the fields of other families ignored).
+  std::function<std::unique_ptr<core::Scenario>(long seed, const ScenarioSettings& settings)>
+      scenario;
   /// p(q) of the family's robot, for demonstration files without task points.
   std::function<core::Vec(const core::Vec&)> task_point;
   core::LearnSettings learn;
   variants::PlannerSettings planner;
   core::ExecutorSettings executor;
+  ScenarioSettings scenario_settings;
   std::vector<long> default_seeds;
 };
 

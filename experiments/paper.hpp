@@ -13,6 +13,19 @@ struct PaperRow {
   int trials;                       ///< trials behind the figure
 };
 
+/// A closed interval of a fraction, [lo, hi] in [0, 1].
+struct Interval {
+  double lo = 0.0, hi = 0.0;
+};
+
+/// The Wilson score interval of a success fraction k / n (z = 1.96: 95%), sensible at k = 0 and
+/// k = n: centre (p + z^2 / 2n) / (1 + z^2 / n), half-width
+/// z sqrt(p (1 - p) / n + z^2 / 4n^2) / (1 + z^2 / n). n = 0 gives [0, 1].
+Interval wilsonInterval(int successes, int n, double z = 1.959963984540054);
+
+/// "8/10 (80%, 95% CI 49-94%)": a success count with its percentage and Wilson interval.
+std::string successText(int successes, int n);
+
 /// The paper's row for a variant in a scenario family, if it reports one: Fig. 9 for "baxter",
 /// the 2D experiment's 15/15 for "nav2d" (full method only).
 std::optional<PaperRow> paperRow(const std::string& family, const std::string& variant);

@@ -107,12 +107,21 @@ using LS = core::LearnSettings;
 using ES = core::ExecutorSettings;
 using BS = variants::BiasedSamplingSettings;
 using GS = core::GuidingPathSettings;
+using SS = ScenarioSettings;
 constexpr ParamGroup kLearn = ParamGroup::learn, kPlanner = ParamGroup::planner,
-                     kExecutor = ParamGroup::executor;
+                     kExecutor = ParamGroup::executor, kScenario = ParamGroup::scenario;
+
+Param only(Param p, std::string family) {
+  p.family = std::move(family);
+  return p;
+}
 
 static_assert(static_cast<int>(core::ClockKind::real) == 0 &&
                   static_cast<int>(core::ClockKind::fixed) == 1,
               "the clock parameter's choices are listed in ClockKind's order");
+static_assert(static_cast<int>(Nav2dPlacement::paper) == 0 &&
+                  static_cast<int>(Nav2dPlacement::clear_loop) == 1,
+              "the placement parameter's choices are listed in Nav2dPlacement's order");
 
 std::vector<Param> makeParams() {
   return {
@@ -182,6 +191,11 @@ std::vector<Param> makeParams() {
       bind<&TS::planner, &PS::goal_hysteresis>(
           number("goal_hysteresis", "goal-hysteresis", kPlanner, "nats", 0, false, 1e9,
                  "incremental search: keep the last goal vertex while within this of the best")),
+      bind<&TS::scenario, &SS::nav2d_placement>(only(
+          choice("placement", "placement", kScenario, {"paper", "clear-loop"},
+                 "nav2d obstacles: anywhere but over start, goal and beacon disc (paper §V-A), "
+                 "or none within ~2.1 m of the beacon (the loop kept clear)"),
+          "nav2d")),
   };
 }
 
@@ -290,14 +304,21 @@ Json paramToJson(const Param& p, const TrialSettings& s) {
   return Json();
 }
 
+bool appliesTo(const Param& p, const std::string& family) {
+  return p.family.empty() || p.family == family;
+}
+
 std::string familyDefaults(const Param& p) {
   std::vector<std::pair<std::string, std::string>> values;
   for (const Family& f : families()) {
-    const TrialSettings s{f.planner, f.learn, f.executor};
+    if (!appliesTo(p, f.name)) continue;
+    const TrialSettings s{f.planner, f.learn, f.executor, f.scenario_settings};
     values.emplace_back(f.name, paramToJson(p, s).dump());
   }
   bool same = true;
   for (const auto& v : values) same = same && v.second == values.front().second;
+  if (same && values.size() == 1 && !p.family.empty())
+    return p.family + " " + values.front().second;
   if (same) return values.front().second;
   std::string out;
   for (const auto& [family, value] : values)

@@ -12,6 +12,7 @@
 #include "core/executor.hpp"
 #include "core/json_io.hpp"
 #include "core/task_model.hpp"
+#include "experiments/families.hpp"
 #include "variants/variant.hpp"
 
 namespace strm::experiments {
@@ -27,6 +28,7 @@ struct TrialSettings {
   variants::PlannerSettings planner;
   core::LearnSettings learn;
   core::ExecutorSettings executor;
+  ScenarioSettings scenario;
 };
 
 enum class ParamKind {
@@ -37,7 +39,7 @@ enum class ParamKind {
 };
 
 /// Which settings a parameter lands in (strm learn takes only the `learn` ones).
-enum class ParamGroup { learn, planner, executor };
+enum class ParamGroup { learn, planner, executor, scenario };
 
 struct Param {
   std::string name;  ///< key in a spec's "params" object and in meta.json
@@ -49,6 +51,7 @@ struct Param {
   double lo = 0.0, hi = 0.0;  ///< accepted range, inclusive, in the unit shown (integer, number)
   bool lo_open = false;       ///< number: lo itself is refused (> lo)
   std::vector<std::string> choices;  ///< choice: the names; the value is the index
+  std::string family;                ///< the one scenario family it applies to ("" = every family)
   /// The value in the unit shown (integer, number; boolean 0/1; choice the index).
   std::function<double(const TrialSettings&)> get;
   /// Stores a value already range-checked by readParam / parseParamText.
@@ -68,6 +71,8 @@ double parseParamText(const Param& p, const std::string& text, const std::string
 core::json_io::Json paramToJson(const Param& p, const TrialSettings& s);
 /// "integer in [1, 1000000]", "number > 0", "real | fixed", "true | false".
 std::string rangeText(const Param& p);
+/// True when `p` applies to the family called `family` (Param::family empty or equal).
+bool appliesTo(const Param& p, const std::string& family);
 /// The value of `p` in every family's defaults: "nav2d 1500, baxter 1200" (or "1500" if equal).
 std::string familyDefaults(const Param& p);
 

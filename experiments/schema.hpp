@@ -7,9 +7,9 @@
 namespace strm::experiments {
 
 /// Bumped whenever a column is added, removed, renamed or changes meaning.
-inline constexpr int kSchemaVersion = 2;
+inline constexpr int kSchemaVersion = 3;
 
-inline constexpr std::array<std::string_view, 44> kTrialColumns = {"schema_version",
+inline constexpr std::array<std::string_view, 45> kTrialColumns = {"schema_version",
                                                                    "variant",
                                                                    "scenario",
                                                                    "seed",
@@ -35,6 +35,7 @@ inline constexpr std::array<std::string_view, 44> kTrialColumns = {"schema_versi
                                                                    "first_plan_cost",
                                                                    "last_plan_cost",
                                                                    "landmarks_moved",
+                                                                   "homotopy_changed",
                                                                    "search",
                                                                    "sampling",
                                                                    "view",

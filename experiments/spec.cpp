@@ -54,7 +54,8 @@ Spec parseSpec(const std::string& text, const std::string& where, const std::str
   const Json j = jio::parse(text, where);
   if (!j.is_object()) throw InputError(where + ": expected a JSON object");
   refuseUnknown(j,
-                {"name", "scenario", "seeds", "variants", "demo_seed", "params", "sweep", "output"},
+                {"name", "scenario", "seeds", "seed_set", "variants", "demo_seed", "params",
+                 "sweep", "output"},
                 where);
   Spec spec;
   spec.name = j.contains("name") ? string(j["name"], where + ": name") : default_name;
@@ -69,6 +70,7 @@ Spec parseSpec(const std::string& text, const std::string& where, const std::str
   spec.planner = fam.planner;
   spec.learn = fam.learn;
   spec.executor = fam.executor;
+  spec.scenario_settings = fam.scenario_settings;
 
   const Json& seeds = jio::field(j, "seeds", where);
   if (seeds.is_array()) {
@@ -92,6 +94,28 @@ Spec parseSpec(const std::string& text, const std::string& where, const std::str
   if (spec.seeds.empty()) throw InputError(where + ": seeds: no seed given");
   if (std::set<long>(spec.seeds.begin(), spec.seeds.end()).size() != spec.seeds.size())
     throw InputError(where + ": seeds: a seed is listed twice");
+  {
+    const auto [lo, hi] = std::minmax_element(spec.seeds.begin(), spec.seeds.end());
+    const std::string inferred = *lo >= kFirstReportSeed     ? "report"
+                                 : *hi < kDevelopmentSeedEnd ? "development"
+                                                             : "mixed";
+    if (j.contains("seed_set")) {
+      spec.seed_set = string(j["seed_set"], where + ": seed_set");
+      if (spec.seed_set == "report" && *lo < kFirstReportSeed)
+        throw InputError(where + ": seed_set \"report\" needs every seed >= " +
+                         std::to_string(kFirstReportSeed) + " (DESIGN §12), but seed " +
+                         std::to_string(*lo) + " is listed");
+      if (spec.seed_set == "development" && *hi >= kDevelopmentSeedEnd)
+        throw InputError(where + ": seed_set \"development\" needs every seed < " +
+                         std::to_string(kDevelopmentSeedEnd) + " (DESIGN §12), but seed " +
+                         std::to_string(*hi) + " is listed");
+      if (spec.seed_set != "report" && spec.seed_set != "development")
+        throw InputError(where + ": seed_set: must be \"report\" or \"development\", got \"" +
+                         spec.seed_set + "\"");
+    } else {
+      spec.seed_set = inferred;
+    }
+  }
 
   const Json& vars = jio::field(j, "variants", where);
   if (!vars.is_array() || vars.empty())
@@ -114,7 +138,7 @@ Spec parseSpec(const std::string& text, const std::string& where, const std::str
     spec.demo_seed =
         static_cast<long>(jio::integer(j["demo_seed"], where + ": demo_seed", 0, kMaxSeed));
 
-  TrialSettings settings{spec.planner, spec.learn, spec.executor};
+  TrialSettings settings{spec.planner, spec.learn, spec.executor, spec.scenario_settings};
   if (j.contains("params")) {
     const Json& p = j["params"];
     const std::string at = where + ": params";
@@ -126,6 +150,9 @@ Spec parseSpec(const std::string& text, const std::string& where, const std::str
         for (const Param& q : params()) list += (list.empty() ? "" : ", ") + q.name;
         throw InputError(at + ": unknown field '" + it.key() + "' (known: " + list + ")");
       }
+      if (!appliesTo(*param, spec.scenario))
+        throw InputError(at + "." + it.key() + ": applies to the " + param->family +
+                         " family only, not " + spec.scenario);
       param->set(settings, readParam(*param, it.value(), at + "." + it.key()));
     }
   }
@@ -133,6 +160,7 @@ Spec parseSpec(const std::string& text, const std::string& where, const std::str
   spec.planner = settings.planner;
   spec.learn = settings.learn;
   spec.executor = settings.executor;
+  spec.scenario_settings = settings.scenario;
   if (j.contains("sweep")) {
     const Json& s = j["sweep"];
     const std::string at = where + ": sweep";
@@ -168,6 +196,7 @@ std::string specToJson(const Spec& spec) {
   j["name"] = spec.name;
   j["scenario"] = spec.scenario;
   j["seeds"] = spec.seeds;
+  if (spec.seed_set != "mixed") j["seed_set"] = spec.seed_set;  // "mixed" is re-inferred
   Json vars = Json::array();
   for (const auto& v : spec.variants) {
     Json var = {{"name", v.name}};
@@ -176,9 +205,10 @@ std::string specToJson(const Spec& spec) {
   }
   j["variants"] = vars;
   j["demo_seed"] = spec.demo_seed;
-  const TrialSettings settings{spec.planner, spec.learn, spec.executor};
+  const TrialSettings settings{spec.planner, spec.learn, spec.executor, spec.scenario_settings};
   Json p = Json::object();
-  for (const Param& param : params()) p[param.name] = paramToJson(param, settings);
+  for (const Param& param : params())
+    if (appliesTo(param, spec.scenario)) p[param.name] = paramToJson(param, settings);
   j["params"] = p;
   if (!spec.n0_sweep.empty()) j["sweep"] = {{"n0", spec.n0_sweep}};
   j["output"] = spec.output;

@@ -6,6 +6,7 @@
 
 #include "core/executor.hpp"
 #include "core/task_model.hpp"
+#include "experiments/families.hpp"
 #include "variants/variant.hpp"
 
 namespace strm::experiments {
@@ -17,24 +18,35 @@ namespace strm::experiments {
 ///   variants       [string | object]  named variants (see `strm variants`) or objects
 ///                  {"name", "search", "sampling", "view", "loop", "collision", "validity",
 ///                  "backend"} where every axis not given takes the value of "full" (required)
+///   seed_set       string   "report" (every seed >= kFirstReportSeed: seeds no setting was tuned
+///                  on, DESIGN §12) or "development" (every seed < kDevelopmentSeedEnd); when
+///                  absent it is inferred from the seeds ("mixed" if they are of neither set)
 ///   demo_seed      int      seed of the demonstrator whose demonstrations are learned (default 0)
 ///   params         object   overrides of the family's defaults, all optional:
 ///       n0 (int >= 1), k (int >= 0), eps (> 0), states (int >= 2), shrinkage (> 0),
 ///       gamma (> 0), smoothness (>= 0), quadrature_points (1..32), deadline_ms (> 0),
 ///       clock ("real" | "fixed"), fixed_period_ms (> 0), time_cap_s (> 0), max_cycles (int >= 1),
 ///       max_neighbors (int >= 0, 0 = every neighbour within eps), guide_vertices (bool),
-///       max_vertices (int >= 1; the roadmap stops growing there, so every n0 must be <= it)
+///       max_vertices (int >= 1; the roadmap stops growing there, so every n0 must be <= it),
+///       placement (nav2d only: "paper" | "clear-loop"); `strm params` lists them all
 ///   sweep          object   optional {"n0": [int, ...]}: every variant x seed is run at each n0
 ///   output         string   run folder (default "results/runs/<name>")
+/// DESIGN §12: settings are tuned on development seeds [0, kDevelopmentSeedEnd); reported figures
+/// come from report seeds [kFirstReportSeed, ...).
+inline constexpr long kDevelopmentSeedEnd = 1000;
+inline constexpr long kFirstReportSeed = 100000;
+
 struct Spec {
   std::string name;
   std::string scenario;
   std::vector<long> seeds;
+  std::string seed_set;  ///< "report", "development" or (inferred only) "mixed"
   std::vector<variants::VariantSpec> variants;
   long demo_seed = 0;
   variants::PlannerSettings planner;
   core::LearnSettings learn;
   core::ExecutorSettings executor;
+  ScenarioSettings scenario_settings;
   std::vector<int> n0_sweep;  ///< empty: just planner.initial_samples
   std::string output;
   std::string source_json;  ///< the resolved spec, as written to meta.json

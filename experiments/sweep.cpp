@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -93,6 +94,7 @@ TrialRows runOne(const Spec& spec, const Family& fam, const core::TaskModel& mod
   setup.planner = spec.planner;
   setup.planner.initial_samples = t.n0;
   setup.executor = spec.executor;
+  setup.scenario = spec.scenario_settings;
   setup.seed = t.seed;
   setup.learn_ms = learn_ms;
   const TrialOutcome outcome = runTrial(setup);
@@ -419,15 +421,19 @@ std::string writeSummary(const std::string& folder, const Spec& spec) {
   const FolderRows rows = readFolderRows(folder, spec, meta ? meta->shard : Shard{});
   if (!rows.has_files) throw InputError(folder + "/trials.csv: missing");
   struct Agg {
-    int n = 0, ok = 0;
+    int n = 0, ok = 0, homotopy_known = 0, homotopy_changed = 0;
     double pauses = 0, update = 0, p95 = 0, vertices = 0, settled = 0;
   };
   std::map<std::string, Agg> agg;  // key: variant|n0
   std::vector<std::pair<std::string, int>> order;
-  const auto get = [](const std::vector<std::string>& row, std::string_view name) {
+  const auto text = [](const std::vector<std::string>& row,
+                       std::string_view name) -> const std::string& {
     for (std::size_t i = 0; i < kTrialColumns.size(); ++i)
-      if (kTrialColumns[i] == name) return std::stod(row[i]);
+      if (kTrialColumns[i] == name) return row.at(i);
     throw std::logic_error("no column " + std::string(name));
+  };
+  const auto get = [&](const std::vector<std::string>& row, std::string_view name) {
+    return std::stod(text(row, name));
   };
   for (const GridTrial& t : grid) {
     if (!rows.trial_line.count(t.index)) continue;
@@ -442,6 +448,11 @@ std::string writeSummary(const std::string& folder, const Spec& spec) {
     a.p95 += get(row, "update_p95_ms");
     a.vertices += get(row, "roadmap_vertices");
     a.settled += get(row, "settled_mean");
+    const std::string h = text(row, "homotopy_changed");
+    if (!h.empty()) {
+      ++a.homotopy_known;
+      a.homotopy_changed += h == "1";
+    }
   }
   std::ostringstream md;
   char buf[512];
@@ -450,6 +461,26 @@ std::string writeSummary(const std::string& folder, const Spec& spec) {
      << (spec.scenario == "baxter" ? ", Fig. 9" : ", §V-A") << "). Update period = wall time of a "
      << "whole replanning cycle; pauses = cycles past the " << spec.executor.deadline * 1000
      << " ms deadline.\n\n";
+  {
+    const auto [lo, hi] = std::minmax_element(spec.seeds.begin(), spec.seeds.end());
+    const std::string range = std::to_string(*lo) + "-" + std::to_string(*hi) + ", " +
+                              std::to_string(spec.seeds.size()) + " seeds";
+    if (spec.seed_set == "report")
+      md << "Seeds: report seeds (" << range << "), none of which any setting was tuned on "
+         << "(DESIGN §12).\n\n";
+    else if (spec.seed_set == "development")
+      md << "Seeds: **development seeds** (" << range << ") — settings were tuned on seeds "
+         << "0-999; these are not report results (DESIGN §12).\n\n";
+    else
+      md << "Seeds: **neither report nor development seeds** (" << range << ").\n\n";
+  }
+  if (spec.scenario == "nav2d")
+    md << "Obstacle placement: "
+       << (spec.scenario_settings.nav2d_placement == Nav2dPlacement::paper
+               ? "paper (anywhere but over the start, the goal and the beacon disc)"
+               : "clear-loop (none within jump + r_b + clearance of the beacon)")
+       << ".\n\n";
+  md << "Success with its 95% Wilson score interval; the paper's likewise.\n\n";
   md << "| variant | n0 | trials | success | paper success | pauses | paper pauses | update ms "
         "(mean) "
         "| paper update ms | update ms (p95) | settled/search | roadmap size |\n";
@@ -458,16 +489,30 @@ std::string writeSummary(const std::string& folder, const Spec& spec) {
     const Agg& a = agg[variant + "|" + std::to_string(n0)];
     const auto paper = paperRow(spec.scenario, variant);
     const std::string ps =
-        paper ? std::to_string(int(std::lround(paper->success_rate * 100))) + "%" : "";
+        paper ? successText(static_cast<int>(std::lround(paper->success_rate * paper->trials)),
+                            paper->trials)
+              : "";
     const std::string pp = paper && paper->pauses ? csvNumber(*paper->pauses) : (paper ? "–" : "");
     const std::string pu =
         paper && paper->update_ms ? csvNumber(*paper->update_ms) : (paper ? "–" : "");
-    std::snprintf(
-        buf, sizeof buf,
-        "| %s | %d | %d | %d/%d (%.0f%%) | %s | %.1f | %s | %.1f | %s | %.1f | %.0f | %.0f |\n",
-        variant.c_str(), n0, a.n, a.ok, a.n, 100.0 * a.ok / a.n, ps.c_str(), a.pauses / a.n,
-        pp.c_str(), a.update / a.n, pu.c_str(), a.p95 / a.n, a.settled / a.n, a.vertices / a.n);
+    std::snprintf(buf, sizeof buf,
+                  "| %s | %d | %d | %s | %s | %.1f | %s | %.1f | %s | %.1f | %.0f | %.0f |\n",
+                  variant.c_str(), n0, a.n, successText(a.ok, a.n).c_str(), ps.c_str(),
+                  a.pauses / a.n, pp.c_str(), a.update / a.n, pu.c_str(), a.p95 / a.n,
+                  a.settled / a.n, a.vertices / a.n);
     md << buf;
+  }
+  bool any_homotopy = false;
+  for (const auto& [key, a] : agg) any_homotopy = any_homotopy || a.homotopy_known > 0;
+  if (any_homotopy) {
+    md << "\nHomotopy class changed after the beacon's jump (executed path vs the plan followed "
+          "at the jump, relative to the obstacles; trials that jumped and reached the end; the "
+          "paper: \"most\"):\n\n";
+    for (const auto& [variant, n0] : order) {
+      const Agg& a = agg[variant + "|" + std::to_string(n0)];
+      md << "- " << variant << " (n0 " << n0 << "): " << a.homotopy_changed << " of "
+         << a.homotopy_known << "\n";
+    }
   }
   md << "\nReproduce: `strm sweep " << spec.name << ".json` (resolved spec in meta.json).\n";
   const std::string text = md.str();

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "environments/nav2d/nav2d.hpp"
 #include "experiments/schema.hpp"
 #include "variants/registry.hpp"
 
@@ -72,7 +73,7 @@ UpdateStats updateStats(const std::vector<core::CycleRecord>& cycles) {
 
 TrialOutcome runTrial(const TrialSetup& setup) {
   const auto t0 = std::chrono::steady_clock::now();
-  std::unique_ptr<core::Scenario> scenario = setup.family->scenario(setup.seed);
+  std::unique_ptr<core::Scenario> scenario = setup.family->scenario(setup.seed, setup.scenario);
   variants::PlannerSettings planner_settings = setup.planner;
   std::unique_ptr<core::ReplanningPlanner> planner = variants::makePlanner(
       setup.variant, *setup.model,
@@ -89,6 +90,20 @@ TrialOutcome runTrial(const TrialSetup& setup) {
   }
   out.scenario = std::move(scenario);
   return out;
+}
+
+std::string homotopyChanged(const TrialOutcome& o) {
+  const auto* nav = dynamic_cast<const environments::nav2d::Nav2dScenario*>(o.scenario.get());
+  const core::TrialResult& r = o.result;
+  if (!nav || r.move_sample < 0 || !r.trace.reached_end || r.committed_at_move.empty()) return "";
+  std::vector<environments::nav2d::Vec2> executed, committed;
+  for (std::size_t i = static_cast<std::size_t>(r.move_sample); i < r.trace.q.size(); ++i)
+    executed.emplace_back(r.trace.q[i][0], r.trace.q[i][1]);
+  for (const core::Vec& q : r.committed_at_move) committed.emplace_back(q[0], q[1]);
+  return environments::nav2d::homotopyDifference(executed, committed, nav->world().obstacles())
+                 .empty()
+             ? "0"
+             : "1";
 }
 
 std::string trialRow(const TrialSetup& s, const TrialOutcome& o) {
@@ -137,6 +152,7 @@ std::string trialRow(const TrialSetup& s, const TrialOutcome& o) {
       csvNumber(first_cost),
       csvNumber(last_cost),
       moved ? "1" : "0",
+      homotopyChanged(o),
       s.variant.search,
       s.variant.sampling,
       s.variant.view,
@@ -155,7 +171,7 @@ std::string trialRow(const TrialSetup& s, const TrialOutcome& o) {
       csvNumber(r.initialize_ms),
       csvNumber(s.learn_ms),
       csvNumber(s.executor.record_wall_times ? o.trial_wall_s : 0.0)};
-  static_assert(kTrialColumns.size() == 44);
+  static_assert(kTrialColumns.size() == 45);
   return join(f.begin(), f.end());
 }
 

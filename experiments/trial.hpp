@@ -17,6 +17,7 @@ struct TrialSetup {
   variants::VariantSpec variant;
   variants::PlannerSettings planner;
   core::ExecutorSettings executor;
+  ScenarioSettings scenario;  ///< how the family generates the test case
   long seed = 0;
   double learn_ms = 0.0;         ///< recorded in the row (the model is learned once per experiment)
   bool capture_roadmap = false;  ///< keep the final roadmap in the outcome (for `strm render`)
@@ -41,6 +42,13 @@ struct TrialOutcome {
 /// Generates the scenario for the seed, composes the planner, runs the closed loop. The trial's
 /// generator is seeded from the scenario seed (and nothing else), so fixed-clock runs repeat.
 TrialOutcome runTrial(const TrialSetup& setup);
+
+/// The homotopy_changed field: for a nav2d trial whose beacon jumped and whose robot reached the
+/// end, "1" when the path executed from the jump on and the plan the robot was committed to at
+/// the jump (core::TrialResult::committed_at_move) differ in homotopy class relative to the
+/// obstacles (environments::nav2d::homotopyDifference), else "0"; "" otherwise (other families,
+/// no jump, unfinished trials).
+std::string homotopyChanged(const TrialOutcome& outcome);
 
 /// The trials.csv row (no newline) and the cycles.csv rows (each ending in a newline).
 std::string trialRow(const TrialSetup& setup, const TrialOutcome& outcome);

@@ -52,6 +52,18 @@ struct Circle {
   double radius = 0.0;    ///< m, > 0
 };
 
+/// How a test case's obstacles are kept away from the task (Nav2dScenario).
+enum class Placement {
+  /// The paper's text (§V-A: "32 circular obstacles", placed at random): an obstacle may lie
+  /// anywhere except over the start, the goal (start_clearance) and the beacon disc itself, so it
+  /// may stand on the loop the robot must drive; worlds without a corridor around the beacon
+  /// (before and after its jump) and on to the goal are redrawn.
+  paper,
+  /// Earlier benchmark: no obstacle within jump + r_b + beacon_clearance (~2.1 m) of the beacon,
+  /// a disc that holds the whole loop.
+  clear_loop,
+};
+
 /// Every setting of the nav2d family. The defaults are the benchmark's task.
 struct Params {
   // --- world and robot ---
@@ -77,21 +89,22 @@ struct Params {
   double demo_frame_noise = 0.002;  ///< standard deviation of per-frame position noise, m
 
   // --- test cases (scenarios) ---
-  int obstacles = 32;                ///< number of circular obstacles (the paper's 32)
-  double obstacle_radius_min = 0.2;  ///< smallest obstacle radius, m
-  double obstacle_radius_max = 0.6;  ///< largest obstacle radius, m
-  double start_clearance = 0.5;      ///< obstacle-free margin around the start and the goal, m
-  double beacon_clearance = 0.6;     ///< obstacle-free margin around the beacon disc, at its
-                                     ///< initial position and at every position it may jump to, m
-  double jump_fraction = 0.1;        ///< beacon jump length as a fraction of W (the paper's 10%)
-  double jump_trigger = 0.25;        ///< the beacon jumps when step >= jump_trigger * S; unitless
-  double robot_jump_margin = 0.25;   ///< the jumping beacon's path keeps r_b + this from the
-                                     ///< robot, m: max_speed x the 250 ms deadline, the farthest
-                                     ///< the robot may travel before any planner can react
-  double goal_tolerance = 0.5;       ///< success needs the trace to end this close to the goal, m
-  double trace_resolution = 0.05;    ///< largest gap between trace samples the checker needs, m
-  double passage_width = 0.1;        ///< generated cases keep a corridor at least this wide from
-                                     ///< start past the beacon to the goal (grid check), m
+  int obstacles = 32;                      ///< number of circular obstacles (the paper's 32)
+  Placement placement = Placement::paper;  ///< where obstacles may stand (see Placement)
+  double obstacle_radius_min = 0.2;        ///< smallest obstacle radius, m
+  double obstacle_radius_max = 0.6;        ///< largest obstacle radius, m
+  double start_clearance = 0.5;     ///< obstacle-free margin around the start and the goal, m
+  double beacon_clearance = 0.6;    ///< obstacle-free margin around the beacon disc, at its
+                                    ///< initial position and at every position it may jump to, m
+  double jump_fraction = 0.1;       ///< beacon jump length as a fraction of W (the paper's 10%)
+  double jump_trigger = 0.25;       ///< the beacon jumps when step >= jump_trigger * S; unitless
+  double robot_jump_margin = 0.25;  ///< the jumping beacon's path keeps r_b + this from the
+                                    ///< robot, m: max_speed x the 250 ms deadline, the farthest
+                                    ///< the robot may travel before any planner can react
+  double goal_tolerance = 0.5;      ///< success needs the trace to end this close to the goal, m
+  double trace_resolution = 0.05;   ///< largest gap between trace samples the checker needs, m
+  double passage_width = 0.1;       ///< generated cases keep a corridor at least this wide from
+                                    ///< start past the beacon to the goal (grid check), m
 };
 
 /// Throws core::InputError naming the field if a setting is out of range or the regions do not
@@ -228,10 +241,15 @@ struct Description {
 
 /// One nav2d test case (paper §V-A): 32 random circular obstacles (radius uniform in
 /// [obstacle_radius_min, obstacle_radius_max], centre uniform in the world) kept start_clearance
-/// away from the start and goal, and clear of the disc of radius jump + r_b + beacon_clearance
-/// around the initial beacon (which holds every disc the beacon may jump to, with margin); obstacle
-/// sets that leave no corridor of width passage_width from the start via the beacon to the goal
-/// are redrawn. Beacon and goal are drawn independently from their regions.
+/// away from the start and goal, and, by params.placement:
+///  - paper: off the initial beacon disc (radius r_b); an obstacle set is redrawn unless a
+///    corridor of width passage_width leads from the start once around the beacon disc (a cycle
+///    of odd winding about it) and to the goal, for the initial beacon and for the disc it will
+///    jump to, and unless some jump direction is admissible (below);
+///  - clear_loop: clear of the disc of radius jump + r_b + beacon_clearance around the initial
+///    beacon (which holds every disc the beacon may jump to, with margin); obstacle sets that
+///    leave no corridor from the start via the beacon to the goal are redrawn.
+/// Beacon and goal are drawn independently from their regions.
 ///
 /// Scripted motion: when advance() first sees step >= jump_trigger * S, the beacon jumps
 /// jump_fraction * W in a direction drawn from the seed: the first of a seeded sequence of
@@ -313,6 +331,21 @@ std::unique_ptr<core::Scenario> makeScenario(const Params& params, long seed);
 /// 11..27, ~20 deg each, and step S/4 falls near the start of the loop, as in the paper) and
 /// shrinkage 1e-3 m^2 (a 3 cm standard-deviation floor per feature).
 core::LearnSettings learnSettings();
+
+/// The paper placement's corridor test: true when a corridor of width params.passage_width (a
+/// 4-connected chain of grid cells whose centres keep passage_width / 2 from every obstacle and
+/// r_b + passage_width / 2 from `beacon`) leads from params.start once around the beacon disc
+/// (a closed chain through the start that winds an odd number of times about it) and to `goal`.
+bool hasLoopCorridor(const Params& params, const std::vector<Circle>& obstacles, const Vec2& beacon,
+                     const Vec2& goal);
+
+/// Obstacles about which two paths with common ends differ in homotopy class: the indices of the
+/// obstacles whose centre the closed loop "a, then b reversed" winds around a non-zero number of
+/// times (the ends are joined by straight segments if they differ). Two paths are in the same
+/// class (relative to the obstacle centres) exactly when this is empty. Paths with fewer than 2
+/// points are treated as single points.
+std::vector<int> homotopyDifference(const std::vector<Vec2>& a, const std::vector<Vec2>& b,
+                                    const std::vector<Circle>& obstacles);
 
 /// Signed winding angle (rad) accumulated along the samples q[i] about the centres b[i], as the
 /// checker computes it (see Nav2dScenario::judge); `max_rise` (optional) receives

@@ -89,6 +89,89 @@ bool connected(const Params& p, const std::vector<Circle>& obstacles, const Vec2
 
 }  // namespace
 
+// The paper placement's corridor test: grid cells as in connected(), now also blocking the beacon
+// disc (centres within r_b + passage_width / 2 of `beacon`). A breadth-first search over (cell,
+// sheet) pairs flips the sheet whenever a vertical step crosses the half-line from the beacon
+// centre towards +x (the boundary above the beacon's row, right of its centre); reaching the
+// start's cell on the other sheet means a free cycle through the start winds an odd number of
+// times around the disc, i.e. a loop around the beacon exists. The goal must be reachable too.
+bool hasLoopCorridor(const Params& p, const std::vector<Circle>& obstacles, const Vec2& beacon,
+                     const Vec2& goal) {
+  const double half = 0.5 * p.passage_width;
+  const double h = std::max(std::min(half, p.width / 200.0), p.width / 2000.0);
+  const int n = static_cast<int>(std::ceil(p.width / h));
+  auto cellOf = [&](const Vec2& q) {
+    const int i = std::clamp(static_cast<int>(q.x() / h), 0, n - 1);
+    const int j = std::clamp(static_cast<int>(q.y() / h), 0, n - 1);
+    return j * n + i;
+  };
+  const double keep_b = p.beacon_radius + half;
+  std::vector<char> free(static_cast<std::size_t>(n) * n, 1);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const Vec2 c((i + 0.5) * h, (j + 0.5) * h);
+      char& f = free[j * n + i];
+      if ((c - beacon).norm() < keep_b) {
+        f = 0;
+        continue;
+      }
+      for (const Circle& o : obstacles)
+        if ((c - o.centre).norm() < o.radius + half) {
+          f = 0;
+          break;
+        }
+    }
+  const int from = cellOf(p.start);
+  if (!free[from]) return false;
+  const int bi = std::clamp(static_cast<int>(beacon.x() / h), 0, n - 1);
+  const int bj = std::clamp(static_cast<int>(beacon.y() / h), 0, n - 1);
+  const std::size_t cells = free.size();
+  std::vector<char> seen(2 * cells, 0);
+  std::queue<std::size_t> open;
+  open.push(static_cast<std::size_t>(from));
+  seen[from] = 1;
+  while (!open.empty()) {
+    const std::size_t state = open.front();
+    open.pop();
+    const int c = static_cast<int>(state % cells), sheet = static_cast<int>(state / cells);
+    const int i = c % n, j = c / n;
+    const int next[4][2] = {{i + 1, j}, {i - 1, j}, {i, j + 1}, {i, j - 1}};
+    for (const auto& [a, b] : next) {
+      if (a < 0 || b < 0 || a >= n || b >= n) continue;
+      const int k = b * n + a;
+      if (!free[k]) continue;
+      const bool crosses = a == i && a > bi && std::min(b, j) == bj;
+      const std::size_t to = static_cast<std::size_t>(k) +
+                             cells * static_cast<std::size_t>(crosses ? 1 - sheet : sheet);
+      if (!seen[to]) {
+        seen[to] = 1;
+        open.push(to);
+      }
+    }
+  }
+  const int g = cellOf(goal);
+  return seen[cells + from] && (seen[g] || seen[cells + g]);
+}
+
+std::vector<int> homotopyDifference(const std::vector<Vec2>& a, const std::vector<Vec2>& b,
+                                    const std::vector<Circle>& obstacles) {
+  // The closed polygon a[0..], b[..0] (reversed); its winding number about each centre.
+  std::vector<Vec2> loop(a.begin(), a.end());
+  loop.insert(loop.end(), b.rbegin(), b.rend());
+  std::vector<int> differ;
+  if (loop.size() < 3) return differ;
+  for (std::size_t k = 0; k < obstacles.size(); ++k) {
+    const Vec2& c = obstacles[k].centre;
+    double turn = 0.0;
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+      const Vec2 r0 = loop[i] - c, r1 = loop[(i + 1) % loop.size()] - c;
+      turn += std::atan2(r0.x() * r1.y() - r0.y() * r1.x(), r0.dot(r1));
+    }
+    if (std::lround(turn / (2.0 * kPi)) != 0) differ.push_back(static_cast<int>(k));
+  }
+  return differ;
+}
+
 double windingAngle(const std::vector<Vec2>& q, const std::vector<Vec2>& b, double* max_rise) {
   if (q.size() != b.size())
     throw std::invalid_argument("nav2d windingAngle: " + std::to_string(q.size()) +
@@ -115,12 +198,24 @@ Nav2dScenario::Nav2dScenario(const Params& params, long seed)
   beacon_now_ = beacon_before_;
 
   const double jump = params_.jump_fraction * params_.width;
-  const double zone = jump + params_.beacon_radius + params_.beacon_clearance;
+  const bool paper = params_.placement == Placement::paper;
+  // clear_loop keeps obstacles off the loop; paper only off the beacon disc itself.
+  const double zone =
+      paper ? params_.beacon_radius : jump + params_.beacon_radius + params_.beacon_clearance;
   std::uniform_real_distribution<double> pos(0.0, params_.width);
   std::uniform_real_distribution<double> rad(params_.obstacle_radius_min,
                                              params_.obstacle_radius_max);
+  std::uniform_real_distribution<double> angle(0.0, 2.0 * kPi);
+  // The first seeded direction whose jump is admissible, without the robot test.
+  const auto nominalJump = [&](Vec2& to) {
+    for (double a : jump_directions_) {
+      to = beacon_before_ + jump * Vec2(std::cos(a), std::sin(a));
+      if (jumpAllowed(to, nullptr)) return true;
+    }
+    return false;
+  };
   std::vector<Circle> obstacles;
-  bool ok = false;
+  bool ok = false, jump_ok = false;
   for (int attempt = 0; attempt < kObstacleSetAttempts && !ok; ++attempt) {
     obstacles.clear();
     for (int draw = 0;
@@ -132,28 +227,25 @@ Nav2dScenario::Nav2dScenario(const Params& params, long seed)
       if ((c.centre - beacon_before_).norm() - c.radius < zone) continue;
       obstacles.push_back(c);
     }
-    ok = static_cast<int>(obstacles.size()) == params_.obstacles &&
-         connected(params_, obstacles, beacon_before_, goal_);
+    if (static_cast<int>(obstacles.size()) != params_.obstacles) continue;
+    if (paper ? !hasLoopCorridor(params_, obstacles, beacon_before_, goal_)
+              : !connected(params_, obstacles, beacon_before_, goal_))
+      continue;
+    // The jump directions come after the obstacles in the seeded stream (as before the paper
+    // placement existed, so clear_loop cases are unchanged).
+    world_ = World(params_, obstacles);
+    jump_directions_.clear();
+    for (int i = 0; i < kJumpCandidates; ++i) jump_directions_.push_back(angle(rng));
+    jump_ok = nominalJump(nominal_after_);
+    ok = jump_ok || !paper;  // clear_loop reports a missing direction below, as before
+    if (ok && paper) ok = hasLoopCorridor(params_, obstacles, nominal_after_, goal_);
   }
   if (!ok)
     throw core::InputError("nav2d scenario " + std::to_string(seed) +
                            ": cannot place the obstacles with the required clearances and a "
                            "free corridor; lower obstacles or the clearances");
-  world_ = World(params_, std::move(obstacles));
   analytic_ = AnalyticWorld(world_);
-
-  std::uniform_real_distribution<double> angle(0.0, 2.0 * kPi);
-  for (int i = 0; i < kJumpCandidates; ++i) jump_directions_.push_back(angle(rng));
-  bool found = false;
-  for (double a : jump_directions_) {
-    const Vec2 to = beacon_before_ + jump * Vec2(std::cos(a), std::sin(a));
-    if (jumpAllowed(to, nullptr)) {
-      nominal_after_ = to;
-      found = true;
-      break;
-    }
-  }
-  if (!found)
+  if (!jump_ok)
     throw core::InputError("nav2d scenario " + std::to_string(seed) +
                            ": no admissible beacon jump direction; check the regions and "
                            "jump_fraction");

@@ -121,7 +121,7 @@ int cmdBaseline(int argc, char** argv) {
   std::printf("%-12s %-7s %4s %12s %12s %12s %8s  %s\n", "planner", "scenario", "seed", "first_s",
               "first_cost", "best_cost", "rejected", "note");
   for (long seed : seeds) {
-    const std::unique_ptr<core::Scenario> sc = s.family->scenario(seed);
+    const std::unique_ptr<core::Scenario> sc = s.family->scenario(seed, s.scenario);
     const std::vector<experiments::baselines::StrmPlan> plans =
         experiments::baselines::runStrmPlans(*sc, *s.model, s.variant, s.planner, seed,
                                              strm_budget);

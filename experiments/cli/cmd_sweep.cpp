@@ -128,23 +128,30 @@ int cmdVariants(int argc, char** argv) {
 int cmdReproduce(int argc, char** argv) {
   Args args("reproduce", "[--full] [--output DIR]",
             "The main job: reproduces the paper's 2D navigation experiment (§V-A) and Fig. 9's\n"
-            "table, each printed with the paper's figures beside ours. The default is a quick\n"
-            "profile (experiments/specs/quick-*.json); --full runs the paper's trial counts\n"
-            "(experiments/specs/nav2d.json and fig9.json).");
-  args.flag("full", "the paper's complete trial counts (much longer)")
+            "table, each printed with the paper's figures beside ours (success with 95% Wilson\n"
+            "intervals). Every spec runs on report seeds (100000 on, DESIGN §12). The default is\n"
+            "a quick profile (experiments/specs/quick-*.json: 15 nav2d cases, 3 per Fig. 9 row);\n"
+            "--full runs the report's counts: 50 nav2d cases under each obstacle placement\n"
+            "(nav2d.json: the paper's, nav2d-clear-loop.json) and 30 per Fig. 9 row (fig9.json).");
+  args.flag("full", "the report's trial counts (much longer)")
       .option("output", "DIR", "parent folder of the run folders", "results/runs")
       .option("specs", "DIR", "folder holding the specs",
               std::string(STRM_SOURCE_DIR) + "/experiments/specs");
   if (!args.parse(argc, argv)) return 0;
   const std::string dir = args.str("specs");
   const std::vector<std::string> names =
-      args.isSet("full") ? std::vector<std::string>{"nav2d", "fig9"}
+      args.isSet("full") ? std::vector<std::string>{"nav2d", "nav2d-clear-loop", "fig9"}
                          : std::vector<std::string>{"quick-nav2d", "quick-fig9"};
   // Every spec is read and validated before the first trial runs.
   std::vector<std::pair<std::string, experiments::Spec>> specs;
   for (const std::string& name : names) {
     const std::string path = dir + "/" + name + ".json";
     specs.emplace_back(path, experiments::loadSpec(path));
+    if (specs.back().second.seed_set != "report")
+      throw core::InputError(path +
+                             ": reproduce runs report seeds only (seed_set \"report\", "
+                             "DESIGN §12); this spec's seeds are " +
+                             specs.back().second.seed_set);
   }
   std::vector<std::string> summaries;
   for (const auto& [path, spec] : specs) {

@@ -65,11 +65,16 @@ void prepareTrial(const Args& args, PreparedTrial& out) {
   for (const experiments::VariantAxis& axis : experiments::variantAxes())
     if (args.given(axis.name)) s.variant.*axis.member = args.str(axis.name);
   variants::validate(s.variant, "variant '" + s.variant.name + "'");
-  experiments::TrialSettings settings{fam.planner, fam.learn, fam.executor};
+  experiments::TrialSettings settings{fam.planner, fam.learn, fam.executor, fam.scenario_settings};
+  for (const experiments::Param& p : experiments::params())
+    if (args.given(p.flag) && !experiments::appliesTo(p, fam.name))
+      throw InputError("--" + p.flag + ": applies to the " + p.family + " family only, not " +
+                       fam.name);
   applyParamFlags(args, settings, false);
   experiments::checkParams(settings, "trial settings");
   s.planner = settings.planner;
   s.executor = settings.executor;
+  s.scenario = settings.scenario;
   const auto t0 = std::chrono::steady_clock::now();
   if (args.given("model")) {
     out.model = core::TaskModel::load(args.str("model"));

@@ -96,6 +96,7 @@ def trial(rng: random.Random, version: int, scenario: str, variant: str, seed: i
         "roadmap_edges": vertices * 12, "first_plan_cost": round(rng.uniform(60, 90), 3),
         "last_plan_cost": "inf" if variant == "no-biased-sampling" else round(rng.uniform(50, 60), 3),
         "landmarks_moved": 1,
+        "homotopy_changed": (rng.choice([0, 1, 1]) if scenario == "nav2d" and success else ""),
         "search": "dijkstra" if variant == "no-bidirectional" else "bidijkstra",
         "sampling": "uniform" if variant == "no-biased-sampling" else "biased",
         "view": "cartesian", "loop": "open-loop" if open_loop else "replan",
@@ -149,7 +150,8 @@ def main() -> None:
     (args.out_dir / "summary.md").write_text("# synthetic fixture\n")
     (args.out_dir / "meta.json").write_text(json.dumps({
         "git_sha": "0000000", "compiler": "fixture", "date": "2014-09-14T00:00:00Z",
-        "cpu": "synthetic", "spec": {"name": "fixture"}}, indent=2) + "\n")
+        "cpu": "synthetic",
+        "spec": {"name": "fixture", "seeds": list(range(1, args.seeds + 1))}}, indent=2) + "\n")
 
 
 if __name__ == "__main__":

@@ -34,13 +34,33 @@ done
 t=$tmp/run/figures/tables.md
 [[ -s $t ]] || fail "missing or empty: figures/tables.md"
 grep -q "| 89 ms |" "$t" || fail "tables.md lacks the paper's 89 ms (Fig. 9, full method)"
-grep -q "100% (15/15)" "$t" || fail "tables.md lacks the paper's 15/15 (§V-A)"
+grep -q "15/15 (100%, 95% CI 80–100%)" "$t" || fail "tables.md lacks the paper's 15/15 (§V-A) with its Wilson interval"
+grep -q "8/10 (80%, 95% CI 49–94%)" "$t" || fail "tables.md lacks the paper's 8/10 (Fig. 9) with its Wilson interval"
+grep -q "development seeds" "$t" || fail "tables.md does not label the fixture's development seeds"
 grep -q "Against roadmap size" "$t" || fail "tables.md lacks the roadmap-size table"
 
 # --out puts everything elsewhere.
 $py "$src/analysis/plot_run.py" "$tmp/run" --out "$tmp/elsewhere" >/dev/null 2>&1 \
   || fail "plot_run.py --out"
 [[ -s $tmp/elsewhere/tables.md && -s $tmp/elsewhere/baxter_variants.png ]] || fail "--out ignored"
+
+# The Wilson intervals of the tables against published values.
+$py -c "
+import sys; sys.path.insert(0, '$src/analysis'); import strm_results as sr
+lo, hi = sr.wilson_interval(8, 10); assert abs(lo - 0.490) < 5e-4 and abs(hi - 0.943) < 5e-4, (lo, hi)
+lo, hi = sr.wilson_interval(15, 15); assert abs(lo - 0.796) < 5e-4 and hi == 1.0, (lo, hi)
+assert sr.fmt_success(8, 10) == '8/10 (80%, 95% CI 49–94%)', sr.fmt_success(8, 10)
+assert sr.seed_set_of({'spec': {'seed_set': 'report'}}) == 'report'
+assert sr.seed_set_of({'spec': {'seeds': [0, 9]}}) == 'development'
+assert sr.seed_set_of({'spec': {'seeds': [100000]}}) == 'report'
+" || fail "wilson_interval / fmt_success / seed_set_of"
+grep -q "Homotopy changed" "$t" || fail "tables.md lacks the nav2d homotopy column"
+
+# 1b. A schema-version-2 folder (no homotopy_changed column) still loads.
+$py "$src/tests/analysis/make_fixture.py" "$src" "$tmp/v2" --drop-column homotopy_changed || fail "make_fixture.py v2"
+sed -i '2,$s/^[0-9]*,/2,/' "$tmp/v2/trials.csv" "$tmp/v2/cycles.csv"
+$py "$src/analysis/plot_run.py" "$tmp/v2" >/dev/null 2>"$tmp/errv2.txt" \
+  || { cat "$tmp/errv2.txt"; fail "plot_run.py on a version-2 folder"; }
 
 # 2. A missing column: exit code 2 and a one-line error naming it.
 $py "$src/tests/analysis/make_fixture.py" "$src" "$tmp/bad" --drop-column pauses || fail "make_fixture.py --drop-column"

@@ -618,8 +618,9 @@ TEST(Nav2dScenarios, ACaseIsAPureFunctionOfItsSeed) {
   EXPECT_EQ(a.seed(), 7);
 }
 
-TEST(Nav2dScenarios, FifteenCasesHave32ObstaclesAndKeepStartGoalAndBeaconClear) {
-  const Params p;
+TEST(Nav2dScenarios, FifteenClearLoopCasesHave32ObstaclesAndKeepStartGoalAndBeaconClear) {
+  Params p;
+  p.placement = Placement::clear_loop;
   const double jump = p.jump_fraction * p.width;
   for (long seed = 1; seed <= 15; ++seed) {
     const std::unique_ptr<core::Scenario> base = makeScenario(p, seed);
@@ -693,6 +694,102 @@ TEST(Nav2dScenarios, TheJumpAvoidsLandingOnTheRobot) {
     EXPECT_NEAR((after - s.beaconBefore()).norm(), 0.1 * p.width, 1e-12);
     EXPECT_GT((after - nominal).norm(), p.beacon_radius + p.robot_jump_margin) << "seed " << seed;
   }
+}
+
+TEST(Nav2dScenarios, ThePaperPlacementIsTheDefault) {
+  EXPECT_EQ(Params{}.placement, Placement::paper);
+}
+
+TEST(Nav2dScenarios, PaperPlacementKeepsOffStartGoalAndBeaconDiscOnly) {
+  const Params p;  // paper placement
+  const double zone = p.jump_fraction * p.width + p.beacon_radius + p.beacon_clearance;
+  int seeds_with_an_obstacle_on_the_loop = 0;
+  for (long seed : {1L, 2L, 3L, 4L, 5L, 6L, 7L, 8L, 9L, 10L, 100000L, 100001L, 100002L}) {
+    const Nav2dScenario s(p, seed);
+    const Description d = s.describe();
+    ASSERT_EQ(d.obstacles.size(), 32u) << "seed " << seed;
+    bool inside_old_zone = false;
+    for (const Circle& c : d.obstacles) {
+      EXPECT_GE((c.centre - p.start).norm() - c.radius, p.start_clearance) << "seed " << seed;
+      EXPECT_GE((c.centre - d.goal).norm() - c.radius, p.start_clearance) << "seed " << seed;
+      EXPECT_GE((c.centre - d.beacon_before).norm() - c.radius, p.beacon_radius) << "seed " << seed;
+      inside_old_zone = inside_old_zone || (c.centre - d.beacon_before).norm() - c.radius < zone;
+    }
+    seeds_with_an_obstacle_on_the_loop += inside_old_zone;
+    // A corridor around the beacon and on to the goal, before and after the jump.
+    EXPECT_TRUE(hasLoopCorridor(p, d.obstacles, d.beacon_before, d.goal)) << "seed " << seed;
+    EXPECT_TRUE(hasLoopCorridor(p, d.obstacles, d.beacon_after, d.goal)) << "seed " << seed;
+    // The jump stays admissible: its disc is clear of obstacles by the clearance.
+    for (const Circle& c : d.obstacles)
+      EXPECT_GE((c.centre - d.beacon_after).norm() - c.radius, p.beacon_radius + p.beacon_clearance)
+          << "seed " << seed;
+    EXPECT_NEAR((d.beacon_after - d.beacon_before).norm(), p.jump_fraction * p.width, 1e-12);
+    // Deterministic per seed.
+    const Description again = Nav2dScenario(p, seed).describe();
+    ASSERT_EQ(again.obstacles.size(), d.obstacles.size());
+    for (std::size_t i = 0; i < d.obstacles.size(); ++i) {
+      EXPECT_EQ(again.obstacles[i].centre, d.obstacles[i].centre);
+      EXPECT_EQ(again.obstacles[i].radius, d.obstacles[i].radius);
+    }
+    EXPECT_EQ(again.beacon_after, d.beacon_after);
+  }
+  // Most cases put an obstacle where the clear-loop placement would not.
+  EXPECT_GE(seeds_with_an_obstacle_on_the_loop, 10);
+}
+
+TEST(Nav2dScenarios, TheLoopCorridorTestRejectsAWalledBeaconAndAWalledGoal) {
+  const Params p;
+  const Vec2 beacon(4.5, 4.5), goal(8.5, 8.5);
+  EXPECT_TRUE(hasLoopCorridor(p, {}, beacon, goal));
+  // A ring of touching discs around the beacon: no way around it (nor to it).
+  std::vector<Circle> ring;
+  for (int k = 0; k < 24; ++k) {
+    const double a = 2 * kPi * k / 24;
+    ring.push_back({beacon + 1.2 * Vec2(std::cos(a), std::sin(a)), 0.3});
+  }
+  EXPECT_FALSE(hasLoopCorridor(p, ring, beacon, goal));
+  // A wall from the beacon disc to the bottom edge: the robot reaches both sides of the beacon
+  // and the goal, but cannot go around it.
+  std::vector<Circle> wall;
+  for (double y = 0.0; y <= 4.0; y += 0.3) wall.push_back({{4.5, y}, 0.2});
+  EXPECT_FALSE(hasLoopCorridor(p, wall, beacon, goal));
+  // The same wall with a gap wider than the corridor: a loop exists again.
+  std::vector<Circle> gap;
+  for (const Circle& c : wall)
+    if (c.centre.y() < 1.5 || c.centre.y() > 2.5) gap.push_back(c);
+  EXPECT_TRUE(hasLoopCorridor(p, gap, beacon, goal));
+  // A box around the goal.
+  std::vector<Circle> box;
+  for (int k = 0; k < 16; ++k) {
+    const double a = 2 * kPi * k / 16;
+    box.push_back({goal + 0.7 * Vec2(std::cos(a), std::sin(a)), 0.2});
+  }
+  EXPECT_FALSE(hasLoopCorridor(p, box, beacon, goal));
+}
+
+TEST(Nav2dHomotopy, PathsOnTheSameSideOfAnObstacleAreInOneClass) {
+  const std::vector<Circle> obs = {{{5.0, 5.0}, 0.5}, {{5.0, 8.0}, 0.5}};
+  // From (2, 5) to (8, 5): below the first obstacle, twice with different shapes.
+  const std::vector<Vec2> low = {{2, 5}, {3, 3.5}, {7, 3.5}, {8, 5}};
+  const std::vector<Vec2> lower = {{2, 5}, {4, 2}, {6, 1.5}, {7.5, 4}, {8, 5}};
+  EXPECT_TRUE(homotopyDifference(low, lower, obs).empty());
+  EXPECT_TRUE(homotopyDifference(low, low, obs).empty());
+  // Above the first obstacle but below the second: differs about obstacle 0 only.
+  const std::vector<Vec2> high = {{2, 5}, {3, 6.5}, {7, 6.5}, {8, 5}};
+  EXPECT_EQ(homotopyDifference(low, high, obs), std::vector<int>{0});
+  EXPECT_EQ(homotopyDifference(high, low, obs), std::vector<int>{0});
+  // Above both: differs about both.
+  const std::vector<Vec2> top = {{2, 5}, {2, 9.5}, {8, 9.5}, {8, 5}};
+  EXPECT_EQ(homotopyDifference(low, top, obs), (std::vector<int>{0, 1}));
+  // An extra loop around obstacle 1 changes the class too.
+  const std::vector<Vec2> loop = {{2, 5}, {3, 6.5}, {5, 6.8}, {6, 8}, {5, 9.2},
+                                  {4, 8}, {5, 6.8}, {7, 6.5}, {8, 5}};
+  EXPECT_EQ(homotopyDifference(high, loop, obs), std::vector<int>{1});
+  // Ends that differ slightly are joined by a segment.
+  const std::vector<Vec2> low_end = {{2, 5}, {3, 3.5}, {7, 3.5}, {8.2, 5.1}};
+  EXPECT_TRUE(homotopyDifference(low, low_end, obs).empty());
+  // Degenerate paths.
+  EXPECT_TRUE(homotopyDifference({}, {}, obs).empty());
 }
 
 TEST(Nav2dScenarios, TheDemonstratedPathsOfAnyCaseSucceedWithoutObstaclesOrMotion) {

@@ -58,6 +58,13 @@ spec_case("top level is an array", "[]", "expected a JSON object")
 spec_case("unknown field", spec(bogus=1), "unknown field 'bogus'")
 spec_case("no scenario", {"seeds": [1], "variants": ["full"]}, "missing field 'scenario'")
 spec_case("unknown scenario", spec(scenario="mars"), "mars")
+spec_case("report seed_set on development seeds", spec(seed_set="report"), "needs every seed >= 100000")
+spec_case("development seed_set on report seeds", spec(seeds=[100000], seed_set="development"),
+          "needs every seed < 1000")
+spec_case("unknown seed_set", spec(seed_set="tuning"), "seed_set")
+spec_case("nav2d placement for baxter", spec(scenario="baxter", params={"placement": "paper"}),
+          "applies to the nav2d family only")
+spec_case("unknown placement", params(placement="dense"), "paper | clear-loop")
 spec_case("seeds a string", spec(seeds="1"), "seeds")
 spec_case("a seed twice", spec(seeds=[1, 1]), "twice")
 spec_case("seed 2^63", '{"scenario": "nav2d", "seeds": [9223372036854775808], "variants": ["full"]}',
@@ -100,8 +107,11 @@ spec_case("number 1e999", '{"scenario": "nav2d", "seeds": [1e999], "variants": [
 case("spec: a folder", ["sweep", "adir", "--output", "out"], "is a folder", {"adir/": None})
 case("spec: missing file", ["sweep", "nope.json", "--output", "out"], "cannot open")
 case("reproduce: second spec malformed", ["reproduce", "--specs", "specs", "--output", "runs"],
-     "quick-fig9.json", {"specs/quick-nav2d.json": spec(name="q"),
+     "quick-fig9.json", {"specs/quick-nav2d.json": spec(name="q", seeds=[100000]),
                          "specs/quick-fig9.json": params(n0=-3)})
+case("reproduce: a spec on development seeds", ["reproduce", "--specs", "specs", "--output", "runs"],
+     "report seeds only", {"specs/quick-nav2d.json": spec(name="q"),
+                           "specs/quick-fig9.json": spec(name="r", seeds=[100000])})
 
 
 def demo_case(name, body, word, extra=()):

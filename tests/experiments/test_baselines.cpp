@@ -30,7 +30,7 @@ class Nav2dBaseline : public ::testing::Test {
     ompl::RNG::setSeed(7);  // OMPL's generator is global; seed it before any planner exists
     const Family& fam = family("nav2d");
     model_ = new core::TaskModel(core::learnTaskModel(fam.demonstrations(0), fam.learn));
-    scenario_ = fam.scenario(1).release();
+    scenario_ = fam.scenario(1, fam.scenario_settings).release();
     plan_ = new StrmPlan(
         runStrmInitialPlan(*scenario_, *model_, variants::namedVariant("full"), fam.planner, 1));
   }

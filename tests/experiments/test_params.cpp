@@ -22,7 +22,8 @@ using core::json_io::Json;
 
 /// A value inside p's range that differs from the nav2d default, as spec JSON.
 Json otherValue(const Param& p) {
-  const TrialSettings d{family("nav2d").planner, family("nav2d").learn, family("nav2d").executor};
+  const TrialSettings d{family("nav2d").planner, family("nav2d").learn, family("nav2d").executor,
+                        family("nav2d").scenario_settings};
   const double v = p.get(d);
   switch (p.kind) {
     case ParamKind::integer:
@@ -49,7 +50,7 @@ TEST(Params, EverySpecKeyAndItsFlagSetTheSameSetting) {
   for (const Param& p : params()) {
     const Json value = otherValue(p);
     const Spec spec = parseSpec(specWith(p.name, value), "s.json", "s");
-    const TrialSettings from_spec{spec.planner, spec.learn, spec.executor};
+    const TrialSettings from_spec{spec.planner, spec.learn, spec.executor, spec.scenario_settings};
     EXPECT_EQ(paramToJson(p, from_spec), value) << p.name;
 
     cli::Args args("run", "", "");
@@ -61,7 +62,7 @@ TEST(Params, EverySpecKeyAndItsFlagSetTheSameSetting) {
     for (std::string& a : argv) ptrs.push_back(a.data());
     ASSERT_TRUE(args.parse(static_cast<int>(ptrs.size()), ptrs.data()));
     TrialSettings from_flags{family("nav2d").planner, family("nav2d").learn,
-                             family("nav2d").executor};
+                             family("nav2d").executor, family("nav2d").scenario_settings};
     cli::applyParamFlags(args, from_flags, false);
     EXPECT_EQ(paramToJson(p, from_flags), value) << "--" << p.flag;
   }
@@ -98,11 +99,51 @@ TEST(Params, TheResolvedSpecListsEveryParameter) {
   const Spec spec =
       parseSpec(R"({"scenario": "baxter", "seeds": [1], "variants": ["full"]})", "s.json", "s");
   const Json resolved = Json::parse(spec.source_json);
-  ASSERT_EQ(resolved["params"].size(), params().size());
-  const TrialSettings d{family("baxter").planner, family("baxter").learn,
-                        family("baxter").executor};
+  std::size_t baxter_params = 0;
+  for (const Param& p : params()) baxter_params += appliesTo(p, "baxter");
+  ASSERT_EQ(resolved["params"].size(), baxter_params);
+  EXPECT_FALSE(resolved["params"].contains("placement"));  // nav2d only
+  const TrialSettings d{family("baxter").planner, family("baxter").learn, family("baxter").executor,
+                        family("baxter").scenario_settings};
   for (const Param& p : params())
-    EXPECT_EQ(resolved["params"][p.name], paramToJson(p, d)) << p.name;
+    if (appliesTo(p, "baxter")) EXPECT_EQ(resolved["params"][p.name], paramToJson(p, d)) << p.name;
+}
+
+TEST(Params, AFamilysOwnParameterIsRefusedForAnotherFamily) {
+  try {
+    parseSpec(R"({"scenario": "baxter", "seeds": [1], "variants": ["full"],
+                  "params": {"placement": "paper"}})",
+              "s.json", "s");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("params.placement: applies to the nav2d family only"),
+              std::string::npos)
+        << e.what();
+  }
+  const Spec nav = parseSpec(R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"],
+                                 "params": {"placement": "clear-loop"}})",
+                             "s.json", "s");
+  EXPECT_EQ(nav.scenario_settings.nav2d_placement, Nav2dPlacement::clear_loop);
+  EXPECT_EQ(Json::parse(nav.source_json)["params"]["placement"], "clear-loop");
+  // The default is the paper's placement.
+  EXPECT_EQ(family("nav2d").scenario_settings.nav2d_placement, Nav2dPlacement::paper);
+}
+
+TEST(Params, SeedSetsAreValidatedAgainstDesignSection12) {
+  const auto spec = [](const std::string& seeds, const std::string& set) {
+    return parseSpec(R"({"scenario": "nav2d", "variants": ["full"], "seeds": )" + seeds +
+                         (set.empty() ? "" : R"(, "seed_set": ")" + set + "\"") + "}",
+                     "s.json", "s");
+  };
+  EXPECT_EQ(spec(R"({"first": 100000, "count": 3})", "report").seed_set, "report");
+  EXPECT_EQ(spec("[0, 999]", "development").seed_set, "development");
+  EXPECT_EQ(spec("[5]", "").seed_set, "development");  // inferred
+  EXPECT_EQ(spec("[100005]", "").seed_set, "report");
+  EXPECT_EQ(spec("[5, 100005]", "").seed_set, "mixed");
+  EXPECT_THROW(spec("[99999]", "report"), InputError);
+  EXPECT_THROW(spec("[1000]", "development"), InputError);
+  EXPECT_THROW(spec("[1]", "tuning"), InputError);
+  EXPECT_EQ(Json::parse(spec("[100000]", "report").source_json)["seed_set"], "report");
 }
 
 TEST(Params, N0AboveMaxVerticesIsRefusedNotClamped) {

@@ -48,7 +48,7 @@ TrialSetup smallSetup(const std::string& variant, long seed) {
 TEST(Registry, BuildsEveryNamedVariantAndEachFindsAPlanOnANav2dCase) {
   const Family& f = family("nav2d");
   for (const auto& v : variants::namedVariants()) {
-    auto scenario = f.scenario(1);
+    auto scenario = f.scenario(1, f.scenario_settings);
     variants::PlannerSettings settings = f.planner;
     settings.initial_samples = 800;
     auto planner = variants::makePlanner(v.spec, nav2dModel(), scenario->environment(), settings);

@@ -36,7 +36,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     args.flag("json", "").option("trace", "FILE", "");
     if (!args.parse(static_cast<int>(argv.size()), argv.data())) return 0;
     const strm::experiments::Family& fam = strm::experiments::family(args.str("scenario"));
-    strm::experiments::TrialSettings s{fam.planner, fam.learn, fam.executor};
+    strm::experiments::TrialSettings s{fam.planner, fam.learn, fam.executor, fam.scenario_settings};
     strm::cli::applyParamFlags(args, s, false);
     strm::experiments::checkParams(s, "flags");
     (void)args.integer("seed", 0, strm::experiments::kMaxSeed);
