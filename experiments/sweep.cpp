@@ -426,14 +426,14 @@ std::string writeSummary(const std::string& folder, const Spec& spec) {
   };
   std::map<std::string, Agg> agg;  // key: variant|n0
   std::vector<std::pair<std::string, int>> order;
-  const auto text = [](const std::vector<std::string>& row,
+  const auto cell = [](const std::vector<std::string>& row,
                        std::string_view name) -> const std::string& {
     for (std::size_t i = 0; i < kTrialColumns.size(); ++i)
       if (kTrialColumns[i] == name) return row.at(i);
     throw std::logic_error("no column " + std::string(name));
   };
   const auto get = [&](const std::vector<std::string>& row, std::string_view name) {
-    return std::stod(text(row, name));
+    return std::stod(cell(row, name));
   };
   for (const GridTrial& t : grid) {
     if (!rows.trial_line.count(t.index)) continue;
@@ -448,7 +448,7 @@ std::string writeSummary(const std::string& folder, const Spec& spec) {
     a.p95 += get(row, "update_p95_ms");
     a.vertices += get(row, "roadmap_vertices");
     a.settled += get(row, "settled_mean");
-    const std::string h = text(row, "homotopy_changed");
+    const std::string h = cell(row, "homotopy_changed");
     if (!h.empty()) {
       ++a.homotopy_known;
       a.homotopy_changed += h == "1";

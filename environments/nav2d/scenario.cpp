@@ -20,6 +20,10 @@ constexpr double kPi = std::numbers::pi;
 constexpr int kJumpCandidates = 64;
 constexpr int kObstacleSetAttempts = 200;
 constexpr int kObstacleDrawsPerSet = 100000;
+// Paper placement: the admissible jump directions must include two this far apart (rad), so a
+// robot 0.8 m or more from the beacon centre cannot block them all (it blocks the directions
+// within asin((r_b + robot_jump_margin) / d) of its bearing, under 70 deg at d = 0.8 m).
+constexpr double kJumpSpread = 150.0 * std::numbers::pi / 180.0;
 
 double pointSegmentDistance(const Vec2& c, const Vec2& a, const Vec2& b) {
   const Vec2 ab = b - a;
@@ -238,6 +242,17 @@ Nav2dScenario::Nav2dScenario(const Params& params, long seed)
     for (int i = 0; i < kJumpCandidates; ++i) jump_directions_.push_back(angle(rng));
     jump_ok = nominalJump(nominal_after_);
     ok = jump_ok || !paper;  // clear_loop reports a missing direction below, as before
+    if (ok && paper) {
+      std::vector<double> admissible;
+      for (double a : jump_directions_)
+        if (jumpAllowed(beacon_before_ + jump * Vec2(std::cos(a), std::sin(a)), nullptr))
+          admissible.push_back(a);
+      double spread = 0.0;
+      for (double a : admissible)
+        for (double b : admissible)
+          spread = std::max(spread, std::abs(std::remainder(a - b, 2.0 * kPi)));
+      ok = spread >= kJumpSpread;
+    }
     if (ok && paper) ok = hasLoopCorridor(params_, obstacles, nominal_after_, goal_);
   }
   if (!ok)

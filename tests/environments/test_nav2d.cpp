@@ -741,13 +741,18 @@ TEST(Nav2dScenarios, TheLoopCorridorTestRejectsAWalledBeaconAndAWalledGoal) {
   const Params p;
   const Vec2 beacon(4.5, 4.5), goal(8.5, 8.5);
   EXPECT_TRUE(hasLoopCorridor(p, {}, beacon, goal));
-  // A ring of touching discs around the beacon: no way around it (nor to it).
+  // A closed ring of discs around the beacon: the robot cannot reach the beacon, but a loop
+  // around the whole ring still goes once around the beacon.
   std::vector<Circle> ring;
   for (int k = 0; k < 24; ++k) {
     const double a = 2 * kPi * k / 24;
     ring.push_back({beacon + 1.2 * Vec2(std::cos(a), std::sin(a)), 0.3});
   }
-  EXPECT_FALSE(hasLoopCorridor(p, ring, beacon, goal));
+  EXPECT_TRUE(hasLoopCorridor(p, ring, beacon, goal));
+  // Joined to the bottom edge by a wall, it leaves no loop.
+  std::vector<Circle> anchored = ring;
+  for (double y = 0.0; y <= 3.3; y += 0.3) anchored.push_back({{4.5, y}, 0.2});
+  EXPECT_FALSE(hasLoopCorridor(p, anchored, beacon, goal));
   // A wall from the beacon disc to the bottom edge: the robot reaches both sides of the beacon
   // and the goal, but cannot go around it.
   std::vector<Circle> wall;
