@@ -28,7 +28,8 @@ void BM_ReplanCycle(benchmark::State& state) {
   const char* variant = state.range(2) == 0 ? "full" : "fast";
   bench::FamilyCase& c =
       family == 0 ? bench::familyCase("nav2d", 1) : bench::familyCase("baxter", 0);
-  const std::unique_ptr<core::Scenario> scenario = c.family->scenario(c.scenario->seed());
+  const std::unique_ptr<core::Scenario> scenario =
+      c.family->scenario(c.scenario->seed(), c.family->scenario_settings);
   variants::PlannerSettings settings = c.family->planner;
   if (moving) settings.move_samples = 0;
   const std::unique_ptr<core::ReplanningPlanner> planner = variants::makePlanner(

@@ -33,7 +33,7 @@ inline FamilyCase& familyCase(const std::string& name, long seed) {
     model = std::make_unique<core::TaskModel>(
         core::learnTaskModel(c.family->demonstrations(0), c.family->learn));
   c.model = std::make_unique<core::TaskModel>(*model);
-  c.scenario = c.family->scenario(seed);
+  c.scenario = c.family->scenario(seed, c.family->scenario_settings);
   return c;
 }
 

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
+#include "core/json_io.hpp"
 #include "experiments/build_info.hpp"
 #include "experiments/schema.hpp"
 #include "experiments/trial.hpp"
@@ -14,6 +17,30 @@ const char* kValid = R"({"scenario": "nav2d", "seeds": [1, 2], "variants": ["ful
   {"name": "mine", "search": "biastar", "view": "tensor"}],
   "params": {"n0": 300, "clock": "fixed", "deadline_ms": 200, "max_neighbors": 12,
              "guide_vertices": true}, "sweep": {"n0": [100, 200]}})";
+
+TEST(Spec, EveryShippedSpecSaysWhichSeedSetItUsesAndReproduceHasTheReportCounts) {
+  const std::string dir = std::string(STRM_SOURCE_DIR) + "/experiments/specs";
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() != ".json") continue;
+    ++n;
+    const std::string path = e.path().string();
+    const auto raw = core::json_io::parse(core::json_io::readFile(path), path);
+    EXPECT_TRUE(raw.contains("seed_set")) << path << " does not say which seeds it uses";
+    const Spec s = loadSpec(path);
+    EXPECT_EQ(s.seed_set, "report") << path;  // every shipped spec reports (DESIGN §12)
+  }
+  EXPECT_GE(n, 7);
+  // strm reproduce --full: at least 50 nav2d cases per placement, 30 Baxter cases per row.
+  for (const char* name : {"nav2d", "nav2d-clear-loop"})
+    EXPECT_GE(loadSpec(dir + "/" + name + ".json").seeds.size(), 50u) << name;
+  EXPECT_EQ(loadSpec(dir + "/nav2d.json").scenario_settings.nav2d_placement, Nav2dPlacement::paper);
+  EXPECT_EQ(loadSpec(dir + "/nav2d-clear-loop.json").scenario_settings.nav2d_placement,
+            Nav2dPlacement::clear_loop);
+  const Spec fig9 = loadSpec(dir + "/fig9.json");
+  EXPECT_GE(fig9.seeds.size(), 30u);
+  EXPECT_EQ(fig9.variants.size(), 5u);
+}
 
 TEST(Spec, ParsesAValidSpecAndAppliesOverridesOnTheFamilyDefaults) {
   const Spec s = parseSpec(kValid, "spec.json", "spec");

@@ -80,6 +80,15 @@ TEST(ClosedLoop, AShortFixedClockNav2dTrialSucceeds) {
   EXPECT_TRUE(o.result.verdict.success) << o.result.verdict.reason;
   EXPECT_EQ(o.result.end, "reached-end");
   EXPECT_TRUE(o.result.cycles.back().landmarks_moved);  // the beacon jumped during the trial
+  // The executor kept the motion the robot was committed to at the jump, from where it stood.
+  ASSERT_GE(o.result.move_sample, 0);
+  ASSERT_GE(o.result.committed_at_move.size(), 2u);
+  EXPECT_EQ(o.result.committed_at_move.front(),
+            o.result.trace.q[static_cast<std::size_t>(o.result.move_sample)]);
+  const std::string h = homotopyChanged(o);
+  EXPECT_TRUE(h == "0" || h == "1") << h;
+  // Not a nav2d case (here: none at all): empty.
+  EXPECT_EQ(homotopyChanged(TrialOutcome{}), "");
 }
 
 // One search thread: bidijkstra-par's work counters (settled, relaxed, evaluations) depend on how
