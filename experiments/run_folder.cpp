@@ -416,6 +416,8 @@ bool isNumber(const std::string& s) {
 const std::set<std::string_view> kTrialText = {"variant",   "scenario", "failure_reason", "end",
                                                "search",    "sampling", "view",           "loop",
                                                "collision", "validity", "backend",        "clock"};
+/// 0/1 columns that may be empty (not applicable to the trial).
+const std::set<std::string_view> kTrialOptionalFlag = {"homotopy_changed"};
 
 }  // namespace
 
@@ -463,10 +465,16 @@ FolderRows readFolderRows(const std::string& folder, const Spec& spec, const Sha
       throw InputError(where + std::to_string(row->size()) + " columns, the schema has " +
                        std::to_string(kTrialColumns.size()) + " (damaged row)");
     const auto& r = *row;
-    for (std::size_t c = 0; c < kTrialColumns.size(); ++c)
-      if (!kTrialText.count(kTrialColumns[c]) && !isNumber(r[c]))
+    for (std::size_t c = 0; c < kTrialColumns.size(); ++c) {
+      if (kTrialOptionalFlag.count(kTrialColumns[c])) {
+        if (!r[c].empty() && r[c] != "0" && r[c] != "1")
+          throw InputError(where + std::string(kTrialColumns[c]) + " '" + r[c] +
+                           "' is not 0, 1 or empty (damaged row)");
+      } else if (!kTrialText.count(kTrialColumns[c]) && !isNumber(r[c])) {
         throw InputError(where + std::string(kTrialColumns[c]) + " '" + r[c] +
                          "' is not a number (damaged row)");
+      }
+    }
     if (r[0] != std::to_string(kSchemaVersion))
       throw InputError(where + "schema_version " + r[0] + " is not " +
                        std::to_string(kSchemaVersion));
