@@ -435,7 +435,7 @@ def write_tables(run: sr.Run, out_dir: Path, figures: dict[str, list[str]]) -> P
             s = sr.aggregate(t[t["variant"].isin(swept)], by=("scenario", "variant", "n0"))
             rows = [[sr.variant_label(r.variant), f"{r.n0:,.0f}",
                      f"{r.roadmap_vertices_mean:,.0f}", r.trials,
-                     f"{sr.fmt_pct(r.success_rate)} ({r.successes}/{r.trials})",
+                     sr.fmt_success(r.successes, r.trials),
                      sr.fmt(r.pauses_mean, 1), sr.fmt(r.update_ms, 1, "ms"),
                      sr.fmt(r.update_p95_ms, 1, "ms")] for r in s.itertuples()]
             lines += ["### Against roadmap size", "",
