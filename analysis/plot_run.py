@@ -417,6 +417,8 @@ def write_tables(run: sr.Run, out_dir: Path, figures: dict[str, list[str]]) -> P
               "IROS 2014 — Fig. 9 for the powder transfer task (baxter), §V-A for the 2D "
               "navigation task (nav2d, 15/15 successes; no pauses or update periods reported). "
               "'–' means no value.", ""]
+    lines += [sr.seed_set_note(sr.seed_set_of(m)) + " Success: k/n with its 95% Wilson score "
+              "interval (the paper's likewise, 10 trials per Fig. 9 row).", ""]
     if run.trials.empty:
         lines += ["No trials in this run folder yet.", ""]
     for scenario in run.scenarios:
@@ -433,7 +435,7 @@ def write_tables(run: sr.Run, out_dir: Path, figures: dict[str, list[str]]) -> P
             s = sr.aggregate(t[t["variant"].isin(swept)], by=("scenario", "variant", "n0"))
             rows = [[sr.variant_label(r.variant), f"{r.n0:,.0f}",
                      f"{r.roadmap_vertices_mean:,.0f}", r.trials,
-                     f"{sr.fmt_pct(r.success_rate)} ({r.successes}/{r.trials})",
+                     sr.fmt_success(r.successes, r.trials),
                      sr.fmt(r.pauses_mean, 1), sr.fmt(r.update_ms, 1, "ms"),
                      sr.fmt(r.update_p95_ms, 1, "ms")] for r in s.itertuples()]
             lines += ["### Against roadmap size", "",

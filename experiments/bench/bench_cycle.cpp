@@ -37,7 +37,8 @@ void replanCycle(benchmark::State& state, int family, bool moving, const char* v
                  int warm_cycles) {
   bench::FamilyCase& c =
       family == 0 ? bench::familyCase("nav2d", 1) : bench::familyCase("baxter", 0);
-  const std::unique_ptr<core::Scenario> scenario = c.family->scenario(c.scenario->seed());
+  const std::unique_ptr<core::Scenario> scenario =
+      c.family->scenario(c.scenario->seed(), c.family->scenario_settings);
   variants::PlannerSettings settings = c.family->planner;
   if (moving) settings.move_samples = 0;
   if (n0 > 0) {

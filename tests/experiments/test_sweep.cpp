@@ -48,7 +48,7 @@ TrialSetup smallSetup(const std::string& variant, long seed) {
 TEST(Registry, BuildsEveryNamedVariantAndEachFindsAPlanOnANav2dCase) {
   const Family& f = family("nav2d");
   for (const auto& v : variants::namedVariants()) {
-    auto scenario = f.scenario(1);
+    auto scenario = f.scenario(1, f.scenario_settings);
     variants::PlannerSettings settings = f.planner;
     settings.initial_samples = 800;
     auto planner = variants::makePlanner(v.spec, nav2dModel(), scenario->environment(), settings);
@@ -80,6 +80,15 @@ TEST(ClosedLoop, AShortFixedClockNav2dTrialSucceeds) {
   EXPECT_TRUE(o.result.verdict.success) << o.result.verdict.reason;
   EXPECT_EQ(o.result.end, "reached-end");
   EXPECT_TRUE(o.result.cycles.back().landmarks_moved);  // the beacon jumped during the trial
+  // The executor kept the motion the robot was committed to at the jump, from where it stood.
+  ASSERT_GE(o.result.move_sample, 0);
+  ASSERT_GE(o.result.committed_at_move.size(), 2u);
+  EXPECT_EQ(o.result.committed_at_move.front(),
+            o.result.trace.q[static_cast<std::size_t>(o.result.move_sample)]);
+  const std::string h = homotopyChanged(o);
+  EXPECT_TRUE(h == "0" || h == "1") << h;
+  // Not a nav2d case (here: none at all): empty.
+  EXPECT_EQ(homotopyChanged(TrialOutcome{}), "");
 }
 
 // One search thread: bidijkstra-par's work counters (settled, relaxed, evaluations) depend on how
