@@ -46,7 +46,7 @@ class StrmPlannerTest : public ::testing::Test {
     ompl::RNG::setSeed(7);
     const Family& fam = family("nav2d");
     model_ = new core::TaskModel(core::learnTaskModel(fam.demonstrations(0), fam.learn));
-    scenario_ = fam.scenario(1).release();
+    scenario_ = fam.scenario(1, fam.scenario_settings).release();
     plan_ = new StrmPlan(
         runStrmInitialPlan(*scenario_, *model_, variants::namedVariant("full"), fam.planner, 1));
   }
