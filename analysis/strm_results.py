@@ -22,7 +22,7 @@ import pandas as pd
 # Schema
 
 #: The schema version (experiments/schema.hpp, kSchemaVersion) this module was written for.
-SCHEMA_VERSION = 2
+SCHEMA_VERSION = 3
 
 #: Columns of trials.csv the analysis reads. Kept in the order of kTrialColumns.
 TRIAL_COLUMNS: tuple[str, ...] = (
@@ -32,16 +32,16 @@ TRIAL_COLUMNS: tuple[str, ...] = (
     "update_p95_ms", "update_max_ms", "search_mean_ms", "expand_mean_ms",
     "reevaluate_mean_ms", "settled_mean", "relaxed_mean", "cost_evaluations_mean",
     "sim_time_s", "roadmap_vertices", "roadmap_edges", "first_plan_cost",
-    "last_plan_cost", "landmarks_moved", "search", "sampling",
+    "last_plan_cost", "landmarks_moved", "left_start", "search", "sampling",
     "view", "loop", "collision", "validity", "backend", "n0",
-    "k", "eps", "states", "deadline_ms",
-    "clock", "fixed_period_ms", "time_cap_s", "initial_roadmap_ms",
+    "k", "eps", "connection", "connect_k", "states", "deadline_ms",
+    "clock", "fixed_period_ms", "slowdown", "time_cap_s", "initial_roadmap_ms",
     "learn_ms", "trial_wall_s",
 )
 
 #: Columns of cycles.csv the analysis reads. Kept in the order of kCycleColumns.
 CYCLE_COLUMNS: tuple[str, ...] = (
-    "schema_version", "variant", "scenario", "seed", "n0",
+    "schema_version", "variant", "scenario", "seed", "n0", "slowdown",
     "cycle", "sim_time_s", "wall_ms", "expand_ms",
     "reevaluate_ms", "search_ms", "settled", "relaxed",
     "cost_evaluations", "roadmap_vertices", "roadmap_edges", "found",
@@ -50,11 +50,14 @@ CYCLE_COLUMNS: tuple[str, ...] = (
 
 #: Text columns; everything else is numeric.
 _TRIAL_TEXT = {"variant", "scenario", "failure_reason", "end", "search", "sampling", "view",
-               "loop", "collision", "validity", "backend", "clock"}
+               "loop", "collision", "validity", "backend", "clock", "connection"}
 _CYCLE_TEXT = {"variant", "scenario"}
 
 #: Columns added in schema version 2, with the value every version-1 row implies.
 _ADDED_IN_2 = {"validity": "eager", "backend": "reference"}
+#: Columns added in schema version 3, with the value every version-2 row implies (left_start was
+#: not recorded: empty, read as NaN; the clock was real or fixed, so slowdown 1; the radius rule).
+_ADDED_IN_3 = {"left_start": "", "connection": "radius", "connect_k": "15", "slowdown": "1"}
 
 #: Deadline used when a run folder does not say (the paper's 250 ms update deadline).
 DEFAULT_DEADLINE_MS = 250.0
@@ -93,13 +96,15 @@ def _read_csv(path: Path, columns: Sequence[str], text: set[str]) -> pd.DataFram
     except (pd.errors.ParserError, UnicodeDecodeError) as e:
         first = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
         raise RunFolderError(f"{path}: cannot parse CSV: {first}") from None
-    if "schema_version" in df.columns and set(df["schema_version"]) == {"1"}:
-        # Version 1 had no validity/backend columns: every planner then was eager and used the
-        # reference checker. Read such a folder as version 2.
-        for c, v in _ADDED_IN_2.items():
-            if c in columns and c not in df.columns:
-                df[c] = v
-        df["schema_version"] = str(SCHEMA_VERSION)
+    # Older folders are read as the current version, each added column taking the value the
+    # older rows imply. Version 1 had no validity/backend columns: every planner then was eager
+    # and used the reference checker; version 2 had no scaled clock nor connection rule.
+    for old, added in (("1", _ADDED_IN_2), ("2", _ADDED_IN_3)):
+        if "schema_version" in df.columns and set(df["schema_version"]) == {old}:
+            for c, v in added.items():
+                if c in columns and c not in df.columns:
+                    df[c] = v
+            df["schema_version"] = str(int(old) + 1)
     missing = [c for c in columns if c not in df.columns]
     if missing:
         raise RunFolderError(f"{path}: missing column(s): {', '.join(missing)}")

@@ -52,8 +52,8 @@ struct Timeline {
   double endTime() const { return points.back().t; }
 };
 
-double msSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+double steadySeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 class Simulator {
@@ -113,6 +113,8 @@ class Simulator {
   }
   double now() const { return now_; }
   double timelineEnd() const { return timeline_.endTime(); }
+  /// Whether the executed motion has left the start configuration.
+  bool leftStart() const { return left_start_; }
 
  private:
   void sampleSegment(const Vec& qa, const Vec& qb, double ta, double tb, int step_at_end) {
@@ -126,6 +128,8 @@ class Simulator {
   }
   void record(double t, const Vec& q, int step) {
     step_ = std::max(step_, step);
+    if (!out_.trace.q.empty() && (q - out_.trace.q.front()).squaredNorm() > 1e-18)
+      left_start_ = true;
     sc_.advance(q, step_, states_, t);
     out_.trace.time.push_back(t);
     out_.trace.q.push_back(q);
@@ -141,19 +145,38 @@ class Simulator {
   Timeline timeline_;
   double now_ = 0.0;
   int step_ = 0;
+  bool left_start_ = false;
 };
 
 }  // namespace
 
+const char* clockName(ClockKind clock) {
+  switch (clock) {
+    case ClockKind::real:
+      return "real";
+    case ClockKind::fixed:
+      return "fixed";
+    case ClockKind::scaled:
+      return "scaled";
+  }
+  return "?";
+}
+
 TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
-                     const ExecutorSettings& settings, Rng& rng) {
+                     const ExecutorSettings& settings, Rng& rng, const WallClock& wall_clock) {
   if (!(settings.deadline > 0.0) || !(settings.fixed_period > 0.0) || !(settings.time_cap > 0.0))
     throw InputError("executor: deadline, fixed_period and time_cap must be positive");
+  if (!(settings.slowdown > 0.0) || !std::isfinite(settings.slowdown))
+    throw InputError("executor: slowdown must be a positive number");
+  const auto now = [&] { return wall_clock ? wall_clock() : steadySeconds(); };
+  const auto msSince = [&](double t0) { return 1000.0 * (now() - t0); };
+  // Simulated seconds per measured wall second.
+  const double scale = settings.clock == ClockKind::scaled ? settings.slowdown : 1.0;
   if (!(settings.min_period >= 0.0)) throw InputError("executor: min_period must be >= 0");
   TrialResult out;
   const int S = planner.states();
   Simulator sim(scenario, settings, out, S);
-  const auto t_init = std::chrono::steady_clock::now();
+  const double t_init = now();
   planner.initialize(scenario.start(), scenario.landmarks(), rng);
   out.initialize_ms = settings.record_wall_times ? msSince(t_init) : 0.0;
   // Plans for pictures: every `stride`-th plan, at most 2 keep_plans of them (the stride doubles
@@ -184,10 +207,10 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
                          std::max(settings.min_horizon, settings.horizon_factor * last_dt));
       const auto [q_from, s_from] = sim.predict(t + horizon);
       CycleStats stats;
-      const auto t0 = std::chrono::steady_clock::now();
+      const double t0 = now();
       Plan plan = planner.replan(q_from, s_from, sensed, rng, stats);
       const double wall = msSince(t0);
-      dt = settings.clock == ClockKind::real ? wall / 1000.0 : settings.fixed_period;
+      dt = measuresWallTime(settings.clock) ? scale * wall / 1000.0 : settings.fixed_period;
       CycleRecord rec;
       rec.cycle = cycle;
       rec.sim_time = t;
@@ -230,15 +253,17 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
     if (!settings.replan && has_plan) dt = std::max(dt, sim.timelineEnd() - t + 1e-9);
     if (!settings.replan && !has_plan && dt == 0.0) dt = settings.fixed_period;
     const double t_end =
-        std::min(t + (settings.clock == ClockKind::real ? std::max(dt, settings.min_period) : dt),
+        std::min(t + (measuresWallTime(settings.clock) ? std::max(dt, settings.min_period) : dt),
                  settings.time_cap);
     if (!sim.executeUntil(t_end)) {
       out.end = "collision";
       break;
     }
     if (sim.reachedEnd()) {
-      out.end = "reached-end";
-      out.trace.reached_end = true;
+      // Every plan held the robot at its start through all the task's states (e.g. a roadmap
+      // with no edge): nothing later can move it, and it did not do the task.
+      out.end = sim.leftStart() ? "reached-end" : "never-moved";
+      out.trace.reached_end = sim.leftStart();
       break;
     }
     if (!settings.replan && has_plan && sim.now() >= sim.timelineEnd()) {
@@ -247,6 +272,7 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
     }
   }
   out.sim_time = sim.now();
+  out.left_start = sim.leftStart();
   // Keep a spread of plans for pictures, the first and the last among them.
   const std::size_t keep = plans_kept;
   if (keep > 0 && plan_count > 0 && (plan_count - 1) % plan_stride != 0)
@@ -255,6 +281,17 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
   for (std::size_t k = 0; k < std::min(n, keep); ++k)
     out.plans.push_back(sampled_plans[keep >= n ? k : keep == 1 ? 0 : k * (n - 1) / (keep - 1)]);
   out.verdict = scenario.judge(out.trace);
+  if (!out.left_start && (out.end == "never-moved" || !out.verdict.success)) {
+    const std::int64_t edges = out.cycles.empty() ? 0 : out.cycles.back().roadmap_edges;
+    out.verdict.success = false;
+    out.verdict.reason =
+        edges == 0
+            ? "roadmap-disconnected: the roadmap has no edge, so every plan holds the "
+              "robot at its start through all " +
+                  std::to_string(S) + " states"
+            : "plan-never-left-start: every plan held the robot at its start through all " +
+                  std::to_string(S) + " states (" + std::to_string(edges) + " roadmap edges)";
+  }
   return out;
 }
 

@@ -13,24 +13,39 @@ namespace strm::core {
 enum class ClockKind {
   real,   ///< simulated time advances by each cycle's measured wall time (the paper's setting)
   fixed,  ///< each cycle advances `fixed_period`; deterministic for a seed
+  /// simulated time advances `slowdown` x each cycle's measured wall time: a machine `slowdown`
+  /// times slower than this one (the deadline, hand-over horizon, min_period and pauses all see
+  /// the scaled duration; slowdown 1 is the real clock)
+  scaled,
 };
+
+/// "real" | "fixed" | "scaled", as specs and trials.csv spell a clock.
+const char* clockName(ClockKind clock);
+/// Whether simulated time follows measured wall time (real or scaled): such runs' timings depend
+/// on the machine and its load.
+inline bool measuresWallTime(ClockKind clock) { return clock != ClockKind::fixed; }
+
+/// The executor's source of wall time: seconds on a monotonic clock. Empty: std::chrono's
+/// steady_clock. Tests inject a clock the planner advances by a known amount per cycle.
+using WallClock = std::function<double()>;
 
 struct ExecutorSettings {
   double deadline = 0.25;  ///< s, from sensing to plan hand-over (paper: 250 ms)
   ClockKind clock = ClockKind::real;
   double fixed_period = 0.1;  ///< s of simulated time per cycle under the fixed clock
+  double slowdown = 1.0;      ///< scaled clock: simulated s per measured wall s, > 0
   double time_cap = 120.0;    ///< s of simulated time before the trial is cut off
   /// Cap on replanning cycles. A fast planner replans back to back thousands of times a second
   /// under the real clock (nav2d's 18 s task at 0.3 ms a cycle is 60,000 cycles).
   int max_cycles = 1000000;
-  /// s: under the real clock, a cycle starts no sooner than this after the previous one started
-  /// (a sensor's rate; the update period recorded is still the cycle's own wall time). 0: back
-  /// to back, the paper's setting.
+  /// s: under the real (or scaled) clock, a cycle starts no sooner than this after the previous one
+  /// started (a sensor's rate; the update period recorded is still the cycle's own wall time). 0:
+  /// back to back, the paper's setting.
   double min_period = 0.0;
   bool replan = true;             ///< false: open loop, one plan for the initial landmarks
   bool record_wall_times = true;  ///< false: wall-clock fields recorded as 0 (byte-identical runs)
-  double horizon_factor = 1.5;    ///< real clock: hand-over horizon / previous cycle's duration
-  double min_horizon = 0.02;      ///< s, smallest hand-over horizon under the real clock
+  double horizon_factor = 1.5;    ///< real/scaled: hand-over horizon / previous cycle's duration
+  double min_horizon = 0.02;      ///< s, smallest hand-over horizon under the real/scaled clock
   int keep_plans = 12;            ///< plans kept in the result for pictures (spread over the trial)
 };
 
@@ -52,11 +67,16 @@ struct CycleRecord {
 /// How a trial ended.
 struct TrialResult {
   Verdict verdict;  ///< the scenario's checker on the executed trace
-  std::string end;  ///< "reached-end", "time-cap", "cycle-cap", "collision"
+  /// "reached-end", "time-cap", "cycle-cap", "collision", "plan-ended" (open loop) or
+  /// "never-moved": the robot got to step S-1 on plans that never left its start configuration
+  /// (the verdict then fails with "roadmap-disconnected" when the roadmap had no edge, else
+  /// "plan-never-left-start"); such a trial is not "reached-end"
+  std::string end;
   ExecutedTrace trace;
   std::vector<CycleRecord> cycles;
   int pauses = 0;              ///< cycles after the first that ended past their deadline
   double sim_time = 0.0;       ///< s at the end of the trial
+  bool left_start = false;     ///< the executed motion ever left the start configuration
   double initialize_ms = 0.0;  ///< wall time of the untimed initial roadmap construction
   std::vector<std::pair<double, Plan>> plans;  ///< a few plans with the time they were made
 };
@@ -67,7 +87,9 @@ struct TrialResult {
 /// state the robot will be in at t + h on its committed motion, where h, the hand-over horizon,
 /// is the cycle's expected duration: `fixed_period` under the fixed clock, otherwise
 /// horizon_factor x the previous cycle's duration (at least min_horizon), never more than the
-/// deadline. The plan takes effect at t + max(h, dt), dt = the cycle's duration; the next cycle
+/// deadline. The plan takes effect at t + max(h, dt), dt = the cycle's duration (its measured
+/// wall time under the real clock, slowdown x that under the scaled one, fixed_period under the
+/// fixed one); the next cycle
 /// starts as soon as this one ends (t + dt). A cycle with dt > deadline is a pause: the robot
 /// holds still from t + h (<= the deadline) until the plan arrives. (A cycle that ends between
 /// t + h and the deadline also holds the robot briefly; that is not counted as a pause.)
@@ -75,7 +97,8 @@ struct TrialResult {
 /// the step of the last plan point it has reached. The trial ends when the robot is at step S-1
 /// with no motion left on its plan, on the time or cycle cap, or when its motion collides with
 /// the true obstacles. The first cycle (robot at rest) is not counted as a pause.
+/// CycleRecord::wall_ms is always the measured time (`wall_clock`), unscaled.
 TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
-                     const ExecutorSettings& settings, Rng& rng);
+                     const ExecutorSettings& settings, Rng& rng, const WallClock& wall_clock = {});
 
 }  // namespace strm::core

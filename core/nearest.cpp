@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <queue>
 #include <stdexcept>
 
 namespace strm::core {
@@ -138,6 +139,46 @@ std::optional<std::uint32_t> KdTree::nearest(const Vec& q) const {
     stack.emplace_back(near, plane2);
   }
   return ids_[best];
+}
+
+void KdTree::nearestK(const Vec& q, int k, std::vector<std::uint32_t>& out) const {
+  if (q.size() != dim_) throw std::invalid_argument("KdTree::nearestK: wrong point dimension");
+  if (k <= 0 || ids_.empty()) return;
+  // Max-heap of the best k so far, keyed by (distance^2, internal index): ties go to the earlier.
+  using Entry = std::pair<double, std::uint32_t>;
+  std::priority_queue<Entry> best;
+  const auto worst2 = [&] {
+    return static_cast<int>(best.size()) < k ? std::numeric_limits<double>::infinity()
+                                             : best.top().first;
+  };
+  std::vector<std::pair<int, double>> stack{{0, 0.0}};
+  while (!stack.empty()) {
+    auto [n, plane2] = stack.back();
+    stack.pop_back();
+    if (plane2 > worst2()) continue;
+    const Node& node = nodes_[n];
+    if (node.axis < 0) {
+      for (std::uint32_t i : node.items) {
+        const double* p = point(i);
+        double d2 = 0.0;
+        for (int c = 0; c < dim_; ++c) d2 += (p[c] - q[c]) * (p[c] - q[c]);
+        const Entry e{d2, i};
+        if (static_cast<int>(best.size()) < k) {
+          best.push(e);
+        } else if (e < best.top()) {
+          best.pop();
+          best.push(e);
+        }
+      }
+      continue;
+    }
+    const double diff = q[node.axis] - node.split;
+    const int near = diff < 0.0 ? node.left : node.right;
+    const int far = diff < 0.0 ? node.right : node.left;
+    stack.emplace_back(far, std::max(plane2, diff * diff));
+    stack.emplace_back(near, plane2);
+  }
+  for (; !best.empty(); best.pop()) out.push_back(ids_[best.top().second]);
 }
 
 }  // namespace strm::core

@@ -31,6 +31,10 @@ class KdTree {
   /// Id of a point closest to q (ties broken arbitrarily), or nothing if the tree is empty.
   std::optional<std::uint32_t> nearest(const Vec& q) const;
 
+  /// Appends to `out` the ids of the min(k, size()) points closest to q (Euclidean; among equal
+  /// distances the earlier inserted first), in no fixed order. k >= 0.
+  void nearestK(const Vec& q, int k, std::vector<std::uint32_t>& out) const;
+
  private:
   struct Node {
     int axis = -1;       ///< split coordinate; -1 for a leaf

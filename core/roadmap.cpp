@@ -1,10 +1,18 @@
 #include "core/roadmap.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 namespace strm::core {
+
+int prmStarNeighbors(std::size_t n, int d) {
+  if (n < 2) return 1;
+  const double k = std::numbers::e * (1.0 + 1.0 / d) * std::log(static_cast<double>(n));
+  return std::max(1, static_cast<int>(std::ceil(k)));
+}
 
 Roadmap::Roadmap(const Environment& env, RoadmapSettings settings)
     : env_(&env),
@@ -14,6 +22,8 @@ Roadmap::Roadmap(const Environment& env, RoadmapSettings settings)
       tree_(env.dim()) {
   if (!(settings.connection_radius > 0.0))
     throw InputError("roadmap: connection_radius must be positive");
+  if (settings.connection == Connection::kKNearest && settings.connect_k < 1)
+    throw InputError("roadmap: connect_k must be >= 1");
 }
 
 std::optional<VertexId> Roadmap::addVertex(const Vec& q) {
@@ -58,8 +68,14 @@ VertexId Roadmap::insert(const Vec& q, bool temporary) {
   accumulateMoments(lifted_.back(), 1.0, &vertex_moments_[std::size_t(v) * stride_]);
 
   scratch_.clear();
-  tree_.radius(q, settings_.connection_radius, scratch_);
-  if (settings_.max_neighbors > 0 && scratch_.size() > std::size_t(settings_.max_neighbors)) {
+  if (settings_.connection == Connection::kKNearest)
+    tree_.nearestK(q, settings_.connect_k, scratch_);
+  else if (settings_.connection == Connection::kPrmStar)
+    tree_.nearestK(q, prmStarNeighbors(tree_.size() + 1, env_->dim()), scratch_);
+  else
+    tree_.radius(q, settings_.connection_radius, scratch_);
+  if (settings_.connection == Connection::kRadius && settings_.max_neighbors > 0 &&
+      scratch_.size() > std::size_t(settings_.max_neighbors)) {
     const auto closer = [&](std::uint32_t a, std::uint32_t b) {
       const double da = (configs_[a] - q).squaredNorm(), db = (configs_[b] - q).squaredNorm();
       return da < db || (da == db && a < b);

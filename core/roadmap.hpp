@@ -26,6 +26,16 @@ enum class EdgeValidity {
            ///< search first needs its cost (Roadmap::edgeValid), then remembered
 };
 
+/// Which existing vertices a new vertex is joined to (a planner setting; DESIGN §4).
+enum class Connection {
+  kRadius,    ///< every vertex within eps (at most max_neighbors of them): the paper's PRM
+  kKNearest,  ///< its connect_k nearest vertices, at any distance (k-nearest PRM)
+  /// its k(n) = ceil(e (1 + 1/d) ln n) nearest of the n vertices so far, at any distance:
+  /// k-nearest PRM* (Karaman & Frazzoli, IJRR 2011, §3.3), which connects a uniform roadmap
+  /// without knowing the free space's volume
+  kPrmStar,
+};
+
 /// Settings of the spatial roadmap.
 struct RoadmapSettings {
   double connection_radius =
@@ -37,7 +47,13 @@ struct RoadmapSettings {
   /// motion checks and arcs where biased samples crowd together.
   int max_neighbors = 0;
   EdgeValidity validity = EdgeValidity::kEager;  ///< when edges are validated
+  Connection connection = Connection::kRadius;   ///< which vertices a new vertex is joined to
+  int connect_k = 15;                            ///< k of Connection::kKNearest, >= 1
 };
+
+/// The vertices a new vertex joins when the roadmap holds n: k(n) of Connection::kPrmStar in
+/// dimension d, at least 1.
+int prmStarNeighbors(std::size_t n, int d);
 
 /// One direction of an edge as seen from a vertex.
 struct RoadmapArc {
@@ -63,7 +79,8 @@ class Roadmap {
  public:
   Roadmap(const Environment& env, RoadmapSettings settings = {});
 
-  /// Adds q as a vertex connected to every vertex within eps (up to max_neighbors) whose straight
+  /// Adds q as a vertex connected to every vertex within eps (up to max_neighbors; or to its
+  /// nearest ones under the k-nearest connection rules) whose straight
   /// motion is valid (eager) or of unknown validity (lazy). Returns nothing (and adds nothing) if
   /// validity is checked and q is invalid.
   /// Throws std::logic_error if a temporary vertex exists, InputError on a wrong dimension.

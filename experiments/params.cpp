@@ -111,8 +111,13 @@ constexpr ParamGroup kLearn = ParamGroup::learn, kPlanner = ParamGroup::planner,
                      kExecutor = ParamGroup::executor;
 
 static_assert(static_cast<int>(core::ClockKind::real) == 0 &&
-                  static_cast<int>(core::ClockKind::fixed) == 1,
+                  static_cast<int>(core::ClockKind::fixed) == 1 &&
+                  static_cast<int>(core::ClockKind::scaled) == 2,
               "the clock parameter's choices are listed in ClockKind's order");
+static_assert(static_cast<int>(core::Connection::kRadius) == 0 &&
+                  static_cast<int>(core::Connection::kKNearest) == 1 &&
+                  static_cast<int>(core::Connection::kPrmStar) == 2,
+              "the connection parameter's choices are listed in Connection's order");
 
 std::vector<Param> makeParams() {
   return {
@@ -137,6 +142,13 @@ std::vector<Param> makeParams() {
       bind<&TS::planner, &PS::max_neighbors>(
           integer("max_neighbors", "max-neighbors", kPlanner, 0, 1e6,
                   "a new vertex joins at most its N nearest within eps (0: all)")),
+      bind<&TS::planner, &PS::connection>(
+          choice("connection", "connection", kPlanner, {"radius", "knearest", "prmstar"},
+                 "a new vertex joins: every vertex within eps (max_neighbors), its connect_k "
+                 "nearest, or its ceil(e (1 + 1/d) ln n) nearest (k-nearest PRM*)")),
+      bind<&TS::planner, &PS::connect_k>(
+          integer("connect_k", "connect-k", kPlanner, 1, 1e5,
+                  "connection knearest: the nearest vertices a new vertex joins, at any distance")),
       bind<&TS::planner, &PS::max_vertices>(
           integer("max_vertices", "max-vertices", kPlanner, 1, 1e7,
                   "expansion stops at this roadmap size (the initial build included)")),
@@ -164,8 +176,12 @@ std::vector<Param> makeParams() {
                                                 true, 1e7, "replanning deadline"),
                                          1000.0),
       bind<&TS::executor, &ES::clock>(
-          choice("clock", "clock", kExecutor, {"real", "fixed"},
-                 "simulated time per cycle: measured wall time, or fixed_period_ms")),
+          choice("clock", "clock", kExecutor, {"real", "fixed", "scaled"},
+                 "simulated time per cycle: measured wall time, fixed_period_ms, or slowdown x "
+                 "measured wall time (a machine slowdown times slower)")),
+      bind<&TS::executor, &ES::slowdown>(
+          number("slowdown", "slowdown", kExecutor, "", 0, true, 1e4,
+                 "scaled clock: simulated s per measured wall s (1 = the real clock)")),
       bind<&TS::executor, &ES::fixed_period>(
           number("fixed_period_ms", "fixed-period-ms", kExecutor, "ms", 0, true, 1e7,
                  "cycle period under the fixed clock"),
@@ -176,7 +192,8 @@ std::vector<Param> makeParams() {
           integer("max_cycles", "max-cycles", kExecutor, 1, 1e8, "cap on replanning cycles")),
       bind<&TS::executor, &ES::min_period>(
           number("min_period_ms", "min-period-ms", kExecutor, "ms", 0, false, 1e7,
-                 "real clock: a cycle starts no sooner than this after the previous one started "
+                 "real/scaled clock: a cycle starts no sooner than this after the previous one "
+                 "started "
                  "(a sensor rate; 0 = back to back, the paper's)"),
           1000.0),
       bind<&TS::planner, &PS::goal_hysteresis>(

@@ -33,15 +33,20 @@ using nlohmann::json;
 std::vector<GridTrial> expandGrid(const Spec& spec) {
   const std::vector<int> n0s =
       spec.n0_sweep.empty() ? std::vector<int>{spec.planner.initial_samples} : spec.n0_sweep;
+  const bool swept = !spec.slowdown_sweep.empty();
+  const std::vector<double> xs =
+      swept ? spec.slowdown_sweep : std::vector<double>{spec.executor.slowdown};
   std::vector<GridTrial> grid;
   for (const auto& v : spec.variants)
     for (int n0 : n0s)
-      for (long seed : spec.seeds) grid.push_back({grid.size(), &v, n0, seed});
+      for (double x : xs)
+        for (long seed : spec.seeds) grid.push_back({grid.size(), &v, n0, x, swept, seed});
   return grid;
 }
 
 std::string trialName(const GridTrial& t) {
-  return t.variant->name + " seed " + std::to_string(t.seed) + " n0 " + std::to_string(t.n0);
+  return t.variant->name + " seed " + std::to_string(t.seed) + " n0 " + std::to_string(t.n0) +
+         (t.slowdown_swept ? " slowdown " + csvNumber(t.slowdown) : "");
 }
 
 int threadsPerTrial(const Spec& spec) {
@@ -413,9 +418,9 @@ bool isNumber(const std::string& s) {
   return end == s.c_str() + s.size();
 }
 
-const std::set<std::string_view> kTrialText = {"variant",   "scenario", "failure_reason", "end",
-                                               "search",    "sampling", "view",           "loop",
-                                               "collision", "validity", "backend",        "clock"};
+const std::set<std::string_view> kTrialText = {
+    "variant", "scenario",  "failure_reason", "end",     "search", "sampling",  "view",
+    "loop",    "collision", "validity",       "backend", "clock",  "connection"};
 
 }  // namespace
 
@@ -425,21 +430,26 @@ FolderRows readFolderRows(const std::string& folder, const Spec& spec, const Sha
   if (!fs::exists(tpath)) return out;
   out.has_files = true;
   const std::vector<GridTrial> grid = expandGrid(spec);
-  std::map<std::tuple<std::string, long, int>, std::size_t> index;
-  for (const GridTrial& t : grid) index[{t.variant->name, t.seed, t.n0}] = t.index;
+  // Slowdowns are matched as written (csvNumber's shortest round-trip text).
+  std::map<std::tuple<std::string, long, int, std::string>, std::size_t> index;
+  for (const GridTrial& t : grid)
+    index[{t.variant->name, t.seed, t.n0, csvNumber(t.slowdown)}] = t.index;
   const auto at = [](const std::string& path, std::size_t line) {
     return path + " line " + std::to_string(line + 1) + ": ";
   };
   const auto lookup = [&](const std::string& where, const std::string& variant,
                           const std::string& scenario, const std::string& seed,
-                          const std::string& n0) {
+                          const std::string& n0, const std::string& slowdown) {
     if (!isInteger(seed)) throw InputError(where + "seed '" + seed + "' is not an integer");
     if (!isInteger(n0)) throw InputError(where + "n0 '" + n0 + "' is not an integer");
+    if (!isNumber(slowdown))
+      throw InputError(where + "slowdown '" + slowdown + "' is not a number");
     if (scenario != spec.scenario)
       throw InputError(where + "scenario '" + scenario + "' is not the spec's " + spec.scenario);
-    const auto it = index.find({variant, std::stol(seed), std::stoi(n0)});
+    const auto it = index.find({variant, std::stol(seed), std::stoi(n0), slowdown});
     if (it == index.end() || !shard.holds(it->second))
       throw InputError(where + "trial '" + variant + " seed " + seed + " n0 " + n0 +
+                       (spec.slowdown_sweep.empty() ? "" : " slowdown " + slowdown) +
                        "' is not in this spec" + (shard.count > 1 ? "'s shard" : ""));
     return it->second;
   };
@@ -476,7 +486,7 @@ FolderRows readFolderRows(const std::string& folder, const Spec& spec, const Sha
     if (!isInteger(r[column("cycles")]))
       throw InputError(where + "cycles '" + r[column("cycles")] + "' is not an integer");
     const std::size_t idx = lookup(where, r[column("variant")], r[column("scenario")],
-                                   r[column("seed")], r[column("n0")]);
+                                   r[column("seed")], r[column("n0")], r[column("slowdown")]);
     if (out.trial_line.count(idx))
       throw InputError(where + "trial '" + trialName(grid[idx]) + "' appears twice");
     out.done.push_back(idx);
@@ -503,7 +513,7 @@ FolderRows readFolderRows(const std::string& folder, const Spec& spec, const Sha
       if (!isNumber((*row)[c]))
         throw InputError(where + std::string(kCycleColumns[c]) + " '" + (*row)[c] +
                          "' is not a number (damaged row)");
-    const std::size_t idx = lookup(where, (*row)[1], (*row)[2], (*row)[3], (*row)[4]);
+    const std::size_t idx = lookup(where, (*row)[1], (*row)[2], (*row)[3], (*row)[4], (*row)[5]);
     if (!out.trial_line.count(idx)) {
       ++out.unfinished_cycle_rows;  // its trial was cut short: it runs again
       continue;

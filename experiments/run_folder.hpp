@@ -14,18 +14,21 @@
 
 namespace strm::experiments {
 
-/// One trial of a spec's grid: variants x n0 values x seeds, nested in that order; `index` is the
+/// One trial of a spec's grid: variants x n0 values x slowdowns x seeds, nested in that order;
+/// `index` is the
 /// position in that order (what `--shard I/N` takes modulo N).
 struct GridTrial {
   std::size_t index = 0;
   const variants::VariantSpec* variant = nullptr;
   int n0 = 0;
+  double slowdown = 1.0;        ///< the scaled clock's (the spec's when it does not sweep it)
+  bool slowdown_swept = false;  ///< the spec sweeps slowdown: the trial's name says it
   long seed = 0;
 };
 
 /// The expanded grid of a spec (every trial, shard or not).
 std::vector<GridTrial> expandGrid(const Spec& spec);
-/// "full seed 3 n0 600": how messages name a trial.
+/// "full seed 3 n0 600" (and " slowdown 4" when the spec sweeps it): how messages name a trial.
 std::string trialName(const GridTrial& t);
 /// Threads one trial keeps busy: 2 when a variant searches with bidijkstra-par, else 1.
 int threadsPerTrial(const Spec& spec);

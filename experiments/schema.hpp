@@ -6,10 +6,12 @@
 
 namespace strm::experiments {
 
-/// Bumped whenever a column is added, removed, renamed or changes meaning.
-inline constexpr int kSchemaVersion = 2;
+/// Bumped whenever a column is added, removed, renamed or changes meaning. 3: left_start,
+/// connection, connect_k, slowdown (trials.csv) and slowdown (cycles.csv) added; end may be
+/// "never-moved".
+inline constexpr int kSchemaVersion = 3;
 
-inline constexpr std::array<std::string_view, 44> kTrialColumns = {"schema_version",
+inline constexpr std::array<std::string_view, 48> kTrialColumns = {"schema_version",
                                                                    "variant",
                                                                    "scenario",
                                                                    "seed",
@@ -35,6 +37,7 @@ inline constexpr std::array<std::string_view, 44> kTrialColumns = {"schema_versi
                                                                    "first_plan_cost",
                                                                    "last_plan_cost",
                                                                    "landmarks_moved",
+                                                                   "left_start",
                                                                    "search",
                                                                    "sampling",
                                                                    "view",
@@ -45,20 +48,24 @@ inline constexpr std::array<std::string_view, 44> kTrialColumns = {"schema_versi
                                                                    "n0",
                                                                    "k",
                                                                    "eps",
+                                                                   "connection",
+                                                                   "connect_k",
                                                                    "states",
                                                                    "deadline_ms",
                                                                    "clock",
                                                                    "fixed_period_ms",
+                                                                   "slowdown",
                                                                    "time_cap_s",
                                                                    "initial_roadmap_ms",
                                                                    "learn_ms",
                                                                    "trial_wall_s"};
 
-inline constexpr std::array<std::string_view, 21> kCycleColumns = {"schema_version",
+inline constexpr std::array<std::string_view, 22> kCycleColumns = {"schema_version",
                                                                    "variant",
                                                                    "scenario",
                                                                    "seed",
                                                                    "n0",
+                                                                   "slowdown",
                                                                    "cycle",
                                                                    "sim_time_s",
                                                                    "wall_ms",

@@ -26,6 +26,8 @@ void refuseUnknown(const Json& j, const std::set<std::string>& known, const std:
     }
 }
 
+std::string shownNumber(double v) { return Json(v).dump(); }
+
 std::string string(const Json& j, const std::string& where) {
   if (!j.is_string()) throw InputError(where + ": expected a string");
   return j.get<std::string>();
@@ -137,20 +139,40 @@ Spec parseSpec(const std::string& text, const std::string& where, const std::str
     const Json& s = j["sweep"];
     const std::string at = where + ": sweep";
     if (!s.is_object()) throw InputError(at + ": expected an object");
-    refuseUnknown(s, {"n0"}, at);
-    const Json& n0 = jio::field(s, "n0", at);
-    if (!n0.is_array() || n0.empty()) throw InputError(at + ".n0: expected a non-empty array");
-    const Param& n0_param = *findParam("n0");
-    for (std::size_t i = 0; i < n0.size(); ++i) {
-      const std::string at_i = at + ".n0[" + std::to_string(i) + "]";
-      TrialSettings point = settings;
-      n0_param.set(point, readParam(n0_param, n0[i], at_i));
-      checkParams(point, at_i);
-      if (std::find(spec.n0_sweep.begin(), spec.n0_sweep.end(), point.planner.initial_samples) !=
-          spec.n0_sweep.end())
-        throw InputError(at_i + ": n0 " + std::to_string(point.planner.initial_samples) +
-                         " is listed twice");
-      spec.n0_sweep.push_back(point.planner.initial_samples);
+    refuseUnknown(s, {"n0", "slowdown"}, at);
+    if (s.empty()) throw InputError(at + ": expected an axis (n0, slowdown)");
+    if (s.contains("n0")) {
+      const Json& n0 = s["n0"];
+      if (!n0.is_array() || n0.empty()) throw InputError(at + ".n0: expected a non-empty array");
+      const Param& n0_param = *findParam("n0");
+      for (std::size_t i = 0; i < n0.size(); ++i) {
+        const std::string at_i = at + ".n0[" + std::to_string(i) + "]";
+        TrialSettings point = settings;
+        n0_param.set(point, readParam(n0_param, n0[i], at_i));
+        checkParams(point, at_i);
+        if (std::find(spec.n0_sweep.begin(), spec.n0_sweep.end(), point.planner.initial_samples) !=
+            spec.n0_sweep.end())
+          throw InputError(at_i + ": n0 " + std::to_string(point.planner.initial_samples) +
+                           " is listed twice");
+        spec.n0_sweep.push_back(point.planner.initial_samples);
+      }
+    }
+    if (s.contains("slowdown")) {
+      const Json& x = s["slowdown"];
+      if (!x.is_array() || x.empty())
+        throw InputError(at + ".slowdown: expected a non-empty array");
+      if (spec.executor.clock != core::ClockKind::scaled)
+        throw InputError(at + ".slowdown: needs \"clock\": \"scaled\" in params (the clock is " +
+                         core::clockName(spec.executor.clock) + ")");
+      const Param& x_param = *findParam("slowdown");
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        const std::string at_i = at + ".slowdown[" + std::to_string(i) + "]";
+        const double v = readParam(x_param, x[i], at_i);
+        if (std::find(spec.slowdown_sweep.begin(), spec.slowdown_sweep.end(), v) !=
+            spec.slowdown_sweep.end())
+          throw InputError(at_i + ": slowdown " + shownNumber(v) + " is listed twice");
+        spec.slowdown_sweep.push_back(v);
+      }
     }
   }
   spec.output =
@@ -180,7 +202,8 @@ std::string specToJson(const Spec& spec) {
   Json p = Json::object();
   for (const Param& param : params()) p[param.name] = paramToJson(param, settings);
   j["params"] = p;
-  if (!spec.n0_sweep.empty()) j["sweep"] = {{"n0", spec.n0_sweep}};
+  if (!spec.n0_sweep.empty()) j["sweep"]["n0"] = spec.n0_sweep;
+  if (!spec.slowdown_sweep.empty()) j["sweep"]["slowdown"] = spec.slowdown_sweep;
   j["output"] = spec.output;
   return j.dump(1);
 }

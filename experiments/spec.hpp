@@ -21,10 +21,13 @@ namespace strm::experiments {
 ///   params         object   overrides of the family's defaults, all optional:
 ///       n0 (int >= 1), k (int >= 0), eps (> 0), states (int >= 2), shrinkage (> 0),
 ///       gamma (> 0), smoothness (>= 0), quadrature_points (1..32), deadline_ms (> 0),
-///       clock ("real" | "fixed"), fixed_period_ms (> 0), time_cap_s (> 0), max_cycles (int >= 1),
+///       clock ("real" | "fixed" | "scaled"), fixed_period_ms (> 0), slowdown (> 0, the scaled
+///       clock's), time_cap_s (> 0), max_cycles (int >= 1), connection, connect_k,
 ///       max_neighbors (int >= 0, 0 = every neighbour within eps), guide_vertices (bool),
 ///       max_vertices (int >= 1; the roadmap stops growing there, so every n0 must be <= it)
-///   sweep          object   optional {"n0": [int, ...]}: every variant x seed is run at each n0
+///   sweep          object   optional axes {"n0": [int, ...], "slowdown": [number, ...]} (either
+///                  or both): every variant x seed is run at each n0 x slowdown; a slowdown axis
+///                  needs the scaled clock
 ///   output         string   run folder (default "results/runs/<name>")
 struct Spec {
   std::string name;
@@ -35,7 +38,8 @@ struct Spec {
   variants::PlannerSettings planner;
   core::LearnSettings learn;
   core::ExecutorSettings executor;
-  std::vector<int> n0_sweep;  ///< empty: just planner.initial_samples
+  std::vector<int> n0_sweep;           ///< empty: just planner.initial_samples
+  std::vector<double> slowdown_sweep;  ///< empty: just executor.slowdown
   std::string output;
   std::string source_json;  ///< the resolved spec, as written to meta.json
 };

@@ -21,6 +21,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+#include <tuple>
 
 #include "core/json_io.hpp"
 #include "experiments/paper.hpp"
@@ -93,6 +94,7 @@ TrialRows runOne(const Spec& spec, const Family& fam, const core::TaskModel& mod
   setup.planner = spec.planner;
   setup.planner.initial_samples = t.n0;
   setup.executor = spec.executor;
+  setup.executor.slowdown = t.slowdown;
   setup.seed = t.seed;
   setup.learn_ms = learn_ms;
   const TrialOutcome outcome = runTrial(setup);
@@ -254,7 +256,7 @@ SweepReport runSweep(const Spec& spec, const SweepOptions& options) {
       options.handle_signals);  // from the start: a signal never kills mid-write
   const int threads = threadsPerTrial(spec);
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (options.jobs > 1 && spec.executor.clock == core::ClockKind::real &&
+  if (options.jobs > 1 && core::measuresWallTime(spec.executor.clock) &&
       options.jobs * threads > cores)
     throw InputError("--jobs " + std::to_string(options.jobs) + ": a real-clock sweep's timings " +
                      "need a core per search thread (" + std::to_string(threads) +
@@ -422,8 +424,11 @@ std::string writeSummary(const std::string& folder, const Spec& spec) {
     int n = 0, ok = 0;
     double pauses = 0, update = 0, p95 = 0, vertices = 0, settled = 0;
   };
-  std::map<std::string, Agg> agg;  // key: variant|n0
-  std::vector<std::pair<std::string, int>> order;
+  std::map<std::string, Agg> agg;  // key: variant|n0|slowdown
+  std::vector<std::tuple<std::string, int, double>> order;
+  const auto keyOf = [](const std::string& v, int n0, double x) {
+    return v + "|" + std::to_string(n0) + "|" + csvNumber(x);
+  };
   const auto get = [](const std::vector<std::string>& row, std::string_view name) {
     for (std::size_t i = 0; i < kTrialColumns.size(); ++i)
       if (kTrialColumns[i] == name) return std::stod(row[i]);
@@ -432,8 +437,8 @@ std::string writeSummary(const std::string& folder, const Spec& spec) {
   for (const GridTrial& t : grid) {
     if (!rows.trial_line.count(t.index)) continue;
     const auto row = *splitCsv(rows.trial_line.at(t.index));
-    const std::string key = t.variant->name + "|" + std::to_string(t.n0);
-    if (!agg.count(key)) order.emplace_back(t.variant->name, t.n0);
+    const std::string key = keyOf(t.variant->name, t.n0, t.slowdown);
+    if (!agg.count(key)) order.emplace_back(t.variant->name, t.n0, t.slowdown);
     Agg& a = agg[key];
     ++a.n;
     a.ok += rows.success.at(t.index);
@@ -454,8 +459,14 @@ std::string writeSummary(const std::string& folder, const Spec& spec) {
         "(mean) "
         "| paper update ms | update ms (p95) | settled/search | roadmap size |\n";
   md << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (const auto& [variant, n0] : order) {
-    const Agg& a = agg[variant + "|" + std::to_string(n0)];
+  if (!spec.slowdown_sweep.empty())
+    md << "Scaled clock: a row's variant says its slowdown X; simulated time advanced X x each "
+          "cycle's measured wall time, and the update periods shown are the measured ones (the "
+          "simulated machine's are X times longer).\n\n";
+  for (const auto& [variant, n0, x] : order) {
+    const Agg& a = agg[keyOf(variant, n0, x)];
+    const std::string label =
+        spec.slowdown_sweep.empty() ? variant : variant + " (slowdown " + csvNumber(x) + ")";
     const auto paper = paperRow(spec.scenario, variant);
     const std::string ps =
         paper ? std::to_string(int(std::lround(paper->success_rate * 100))) + "%" : "";
@@ -465,7 +476,7 @@ std::string writeSummary(const std::string& folder, const Spec& spec) {
     std::snprintf(
         buf, sizeof buf,
         "| %s | %d | %d | %d/%d (%.0f%%) | %s | %.1f | %s | %.1f | %s | %.1f | %.0f | %.0f |\n",
-        variant.c_str(), n0, a.n, a.ok, a.n, 100.0 * a.ok / a.n, ps.c_str(), a.pauses / a.n,
+        label.c_str(), n0, a.n, a.ok, a.n, 100.0 * a.ok / a.n, ps.c_str(), a.pauses / a.n,
         pp.c_str(), a.update / a.n, pu.c_str(), a.p95 / a.n, a.settled / a.n, a.vertices / a.n);
     md << buf;
   }

@@ -35,6 +35,18 @@ std::string join(It begin, It end) {
   return out;
 }
 
+std::string connectionName(core::Connection c) {
+  switch (c) {
+    case core::Connection::kRadius:
+      return "radius";
+    case core::Connection::kKNearest:
+      return "knearest";
+    case core::Connection::kPrmStar:
+      return "prmstar";
+  }
+  return "?";
+}
+
 double mean(const std::vector<double>& v) {
   return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
 }
@@ -137,6 +149,7 @@ std::string trialRow(const TrialSetup& s, const TrialOutcome& o) {
       csvNumber(first_cost),
       csvNumber(last_cost),
       moved ? "1" : "0",
+      r.left_start ? "1" : "0",
       s.variant.search,
       s.variant.sampling,
       s.variant.view,
@@ -147,15 +160,18 @@ std::string trialRow(const TrialSetup& s, const TrialOutcome& o) {
       std::to_string(s.planner.initial_samples),
       std::to_string(s.planner.samples_per_cycle),
       csvNumber(s.planner.connection_radius),
+      connectionName(s.planner.connection),
+      std::to_string(s.planner.connect_k),
       std::to_string(s.model->states()),
       csvNumber(s.executor.deadline * 1000.0),
-      s.executor.clock == core::ClockKind::real ? "real" : "fixed",
+      core::clockName(s.executor.clock),
       csvNumber(s.executor.fixed_period * 1000.0),
+      csvNumber(s.executor.slowdown),
       csvNumber(s.executor.time_cap),
       csvNumber(r.initialize_ms),
       csvNumber(s.learn_ms),
       csvNumber(s.executor.record_wall_times ? o.trial_wall_s : 0.0)};
-  static_assert(kTrialColumns.size() == 44);
+  static_assert(kTrialColumns.size() == 48);
   return join(f.begin(), f.end());
 }
 
@@ -163,7 +179,8 @@ std::string cycleRows(const TrialSetup& s, const TrialOutcome& o) {
   std::string out;
   const std::string key = std::to_string(kSchemaVersion) + "," + csvQuoted(s.variant.name) + "," +
                           s.family->name + "," + std::to_string(s.seed) + "," +
-                          std::to_string(s.planner.initial_samples) + ",";
+                          std::to_string(s.planner.initial_samples) + "," +
+                          csvNumber(s.executor.slowdown) + ",";
   for (const auto& c : o.result.cycles) {
     out += key + std::to_string(c.cycle) + "," + csvNumber(c.sim_time) + "," +
            csvNumber(c.wall_ms) + "," + csvNumber(c.expand_ms) + "," + csvNumber(c.reevaluate_ms) +

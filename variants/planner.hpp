@@ -34,7 +34,8 @@ class ComposedPlanner final : public core::ReplanningPlanner {
                core::RoadmapSettings{settings.connection_radius, true, settings.quadrature_points,
                                      settings.max_neighbors,
                                      spec_.validity == "lazy" ? core::EdgeValidity::kLazy
-                                                              : core::EdgeValidity::kEager}),
+                                                              : core::EdgeValidity::kEager,
+                                     settings.connection, settings.connect_k}),
         sampler_(std::move(sampler)),
         explorer_(env) {}
 
@@ -203,6 +204,10 @@ class ComposedPlanner final : public core::ReplanningPlanner {
     v = std::clamp(v, v0, 16.0 * v0);
     double e = e0 * (v / v0) * (v / v0);
     if (settings_.max_neighbors > 0) e = std::min(e, e0 + (v - v0) * settings_.max_neighbors);
+    if (settings_.connection == core::Connection::kKNearest)
+      e = e0 + (v - v0) * settings_.connect_k;
+    else if (settings_.connection == core::Connection::kPrmStar)
+      e = e0 + (v - v0) * core::prmStarNeighbors(static_cast<std::size_t>(v), env_.dim());
     e = std::min(1.1 * e, 16.0 * e0);
     graph_.reserve(static_cast<std::size_t>(v), static_cast<std::size_t>(e));
   }

@@ -27,11 +27,14 @@ struct VariantSpec {
 
 /// The planner's numeric settings (paper §IV; DESIGN §4, §6).
 struct PlannerSettings {
-  int initial_samples = 2000;        ///< N0: valid samples in the initial roadmap
-  int samples_per_cycle = 30;        ///< K: valid samples added every cycle
-  double connection_radius = 1.0;    ///< eps, configuration units
-  int quadrature_points = 5;         ///< Gauss-Legendre nodes per spatial edge
-  int max_neighbors = 0;             ///< 0: all within eps; n: a new vertex's n nearest within eps
+  int initial_samples = 2000;      ///< N0: valid samples in the initial roadmap
+  int samples_per_cycle = 30;      ///< K: valid samples added every cycle
+  double connection_radius = 1.0;  ///< eps, configuration units
+  int quadrature_points = 5;       ///< Gauss-Legendre nodes per spatial edge
+  int max_neighbors = 0;           ///< 0: all within eps; n: a new vertex's n nearest within eps
+  /// radius (eps, the paper's) | k-nearest (connect_k) | k-nearest PRM* (core/roadmap.hpp)
+  core::Connection connection = core::Connection::kRadius;
+  int connect_k = 15;                ///< neighbours of a new vertex under the k-nearest rule, >= 1
   int max_attempts_per_sample = 50;  ///< rejection-sampling cap: attempts per wanted sample
   /// Where plans end: false = any roadmap vertex at step S-1 (a virtual sink, DESIGN §3);
   /// true = the vertex with the lowest last-state cost c_{S-1}(q) (DESIGN's "given configuration

@@ -46,7 +46,8 @@ int cmdRun(int argc, char** argv) {
       "  variant, scenario, seed, success (bool), failure_reason, end, cycles, pauses,\n"
       "  no_plan_cycles, update_ms {mean, median, p95, max}, roadmap_vertices,\n"
       "  roadmap_edges, sim_time_s, last_plan_cost, landmarks_moved (bool), initial_roadmap_ms,\n"
-      "  learn_ms, search, sampling, view, loop, collision, n0, k, eps, states, clock.");
+      "  learn_ms, search, sampling, view, loop, collision, n0, k, eps, states, clock,\n"
+      "  slowdown, left_start (bool).");
   addTrialFlags(args);
   args.flag("json", "print one JSON object on stdout instead of the text summary");
   args.option("trace", "FILE",
@@ -103,7 +104,9 @@ int cmdRun(int argc, char** argv) {
         {"k", s.planner.samples_per_cycle},
         {"eps", s.planner.connection_radius},
         {"states", s.model->states()},
-        {"clock", s.executor.clock == core::ClockKind::real ? "real" : "fixed"}};
+        {"clock", core::clockName(s.executor.clock)},
+        {"slowdown", s.executor.slowdown},
+        {"left_start", r.left_start}};
     std::printf("%s\n", j.dump().c_str());
     return 0;
   }

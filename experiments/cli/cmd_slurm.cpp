@@ -93,7 +93,7 @@ int cmdSlurm(int argc, char** argv) {
   experiments::writeFileDurably(spec_path, resolved);
 
   const std::string strm = fs::read_symlink("/proc/self/exe").string();
-  const bool real = spec.executor.clock == core::ClockKind::real;
+  const bool real = core::measuresWallTime(spec.executor.clock);
   const int cpus = real ? experiments::threadsPerTrial(spec) : 1;
   std::string common = "#SBATCH --ntasks=1\n";
   if (args.given("partition")) common += "#SBATCH --partition=" + args.str("partition") + "\n";

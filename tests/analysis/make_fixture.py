@@ -66,7 +66,7 @@ def trial(rng: random.Random, version: int, scenario: str, variant: str, seed: i
         found = 0 if (variant == "no-biased-sampling" and rng.random() < 0.6) else 1
         cycles.append({
             "schema_version": version, "variant": variant, "scenario": scenario, "seed": seed,
-            "n0": n0, "cycle": c, "sim_time_s": round(0.25 * c, 3), "wall_ms": round(wall, 3),
+            "n0": n0, "slowdown": 1, "cycle": c, "sim_time_s": round(0.25 * c, 3), "wall_ms": round(wall, 3),
             "expand_ms": round(0.2 * wall, 3), "reevaluate_ms": round(0.1 * wall, 3),
             "search_ms": round(0.7 * wall, 3), "settled": rng.randint(1000, 50000),
             "relaxed": rng.randint(5000, 200000), "cost_evaluations": rng.randint(100, 5000),
@@ -95,14 +95,15 @@ def trial(rng: random.Random, version: int, scenario: str, variant: str, seed: i
         "sim_time_s": round(0.25 * n, 3), "roadmap_vertices": vertices,
         "roadmap_edges": vertices * 12, "first_plan_cost": round(rng.uniform(60, 90), 3),
         "last_plan_cost": "inf" if variant == "no-biased-sampling" else round(rng.uniform(50, 60), 3),
-        "landmarks_moved": 1,
+        "landmarks_moved": 1, "left_start": 1,
         "search": "dijkstra" if variant == "no-bidirectional" else "bidijkstra",
         "sampling": "uniform" if variant == "no-biased-sampling" else "biased",
         "view": "cartesian", "loop": "open-loop" if open_loop else "replan",
         "collision": "ignored" if variant == "no-obstacle-avoidance" else "checked",
         "validity": "eager", "backend": "reference",
-        "n0": n0, "k": 50, "eps": 0.35 if scenario == "baxter" else 0.08, "states": 40,
-        "deadline_ms": 250, "clock": "real", "fixed_period_ms": 0, "time_cap_s": 120,
+        "n0": n0, "k": 50, "eps": 0.35 if scenario == "baxter" else 0.08,
+        "connection": "radius", "connect_k": 15, "states": 40,
+        "deadline_ms": 250, "clock": "real", "fixed_period_ms": 0, "slowdown": 1, "time_cap_s": 120,
         "initial_roadmap_ms": round(rng.uniform(500, 3000), 3), "learn_ms": 40.0,
         "trial_wall_s": round(rng.uniform(5, 30), 3),
     }

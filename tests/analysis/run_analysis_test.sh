@@ -60,4 +60,18 @@ $py "$src/analysis/plot_run.py" "$tmp/nothing" >/dev/null 2>&1
 rc=$?
 [[ $rc -eq 2 ]] || fail "missing folder: exit code $rc, expected 2"
 
+# 4. An older folder (schema version 2: results/reference/fig9) still loads, the columns added
+#    since then taking the values its rows imply.
+$py - "$src" <<'PY' || fail "strm_results cannot read the version-2 folder results/reference/fig9"
+import sys
+sys.path.insert(0, sys.argv[1] + "/analysis")
+import strm_results as sr
+run = sr.load_run(sys.argv[1] + "/results/reference/fig9")
+t = run.trials
+assert set(t["schema_version"].astype(int)) == {sr.SCHEMA_VERSION}, set(t["schema_version"])
+assert (t["slowdown"] == 1).all() and (t["connection"] == "radius").all()
+assert t["left_start"].isna().all()
+assert (run.cycles["slowdown"] == 1).all()
+PY
+
 echo "PASS"

@@ -1,6 +1,8 @@
 // The closed-loop executor (core/executor.*) with a scripted planner on a free plane: the plans it
-// keeps for pictures stay bounded and spread over long trials, and the real clock's minimum
-// cycle period spaces the cycles.
+// keeps for pictures stay bounded and spread over long trials, the real clock's minimum
+// cycle period spaces the cycles, the scaled clock multiplies each cycle's measured duration (read
+// from an injected wall clock the planner advances, so no assertion depends on this machine's
+// speed), and a trial whose plans never leave the start says so.
 #include <gtest/gtest.h>
 
 #include "core/executor.hpp"
@@ -26,14 +28,27 @@ class OpenScenario final : public Scenario {
   testing::FreePlane plane_;
 };
 
+/// A wall clock for the executor that the planner below advances: each replanning cycle takes
+/// exactly `cycle_s` seconds of it.
+struct ScriptedClock {
+  double now = 100.0;
+  double cycle_s = 0.0;
+  WallClock reader() {
+    return [this] { return now; };
+  }
+};
+
 /// Plans a tiny step towards (1, 0) every cycle, reaching step S-1 only at x >= 1; each plan's
-/// cost is its cycle number, so a kept plan says which cycle made it.
+/// cost is its cycle number, so a kept plan says which cycle made it. With a ScriptedClock, each
+/// cycle advances it by its cycle_s.
 class CreepingPlanner final : public ReplanningPlanner {
  public:
+  explicit CreepingPlanner(ScriptedClock* clock = nullptr) : clock_(clock) {}
   std::string name() const override { return "creep"; }
   int states() const override { return 2; }
   void initialize(const Vec&, const Landmarks&, Rng&) override {}
   Plan replan(const Vec& q, int, const Landmarks&, Rng&, CycleStats&) override {
+    if (clock_) clock_->now += clock_->cycle_s;
     Plan p;
     p.found = true;
     p.cost = static_cast<double>(cycle_++);
@@ -46,8 +61,43 @@ class CreepingPlanner final : public ReplanningPlanner {
   void roadmapSnapshot(std::vector<Vec>&, std::vector<std::pair<int, int>>&) const override {}
 
  private:
+  ScriptedClock* clock_;
   int cycle_ = 0;
 };
+
+/// Plans to stay at q through every state (what a search finds on a roadmap with no edge: the
+/// start vertex's temporal arcs reach the last step), reporting `edges` roadmap edges.
+class StayingPlanner final : public ReplanningPlanner {
+ public:
+  explicit StayingPlanner(std::int64_t edges) : edges_(edges) {}
+  std::string name() const override { return "stay"; }
+  int states() const override { return 3; }
+  void initialize(const Vec&, const Landmarks&, Rng&) override {}
+  Plan replan(const Vec& q, int step, const Landmarks&, Rng&, CycleStats& stats) override {
+    stats.roadmap_edges = edges_;
+    Plan p;
+    p.found = true;
+    p.cost = 1.0;
+    p.q = {q, q, q};
+    p.step = {step, std::min(step + 1, 2), 2};
+    return p;
+  }
+  void roadmapSnapshot(std::vector<Vec>&, std::vector<std::pair<int, int>>&) const override {}
+
+ private:
+  std::int64_t edges_;
+};
+
+/// A trial of 40 ms cycles (scripted) under `set`.
+TrialResult timedTrial(ExecutorSettings set) {
+  OpenScenario sc;
+  ScriptedClock clock;
+  clock.cycle_s = 0.04;
+  CreepingPlanner planner(&clock);
+  set.time_cap = 3.0;
+  Rng rng(1);
+  return runTrial(sc, planner, set, rng, clock.reader());
+}
 
 TEST(Executor, KeepsABoundedSpreadOfPlansIncludingTheFirstAndTheLast) {
   for (int keep : {1, 2, 5, 12}) {
@@ -87,6 +137,95 @@ TEST(Executor, TheRealClocksMinimumPeriodSpacesTheCycles) {
   ExecutorSettings bad = set;
   bad.min_period = -1.0;
   EXPECT_THROW(runTrial(sc, planner, bad, rng), InputError);
+}
+
+TEST(Executor, TheScaledClockAdvancesSimulatedTimeBySlowdownTimesTheMeasuredCycle) {
+  for (double x : {2.0, 4.0, 6.0}) {
+    ExecutorSettings set;
+    set.clock = ClockKind::scaled;
+    set.slowdown = x;
+    const TrialResult r = timedTrial(set);
+    ASSERT_GT(r.cycles.size(), 5u) << x;
+    for (std::size_t i = 1; i < r.cycles.size(); ++i) {
+      EXPECT_NEAR(r.cycles[i].sim_time - r.cycles[i - 1].sim_time, x * 0.04, 1e-9) << x;
+      EXPECT_NEAR(r.cycles[i].wall_ms, 40.0, 1e-9) << x;  // recorded unscaled
+      // 0.16 s is within the 250 ms deadline; 0.24 s too; 6 x 40 ms = 0.24 s is too.
+      EXPECT_EQ(r.cycles[i].deadline_missed, x * 0.04 > set.deadline) << x;
+    }
+    EXPECT_EQ(r.pauses, 0) << x;
+  }
+}
+
+TEST(Executor, TheScaledClockPausesWhenTheScaledCycleMissesTheDeadline) {
+  ExecutorSettings set;
+  set.clock = ClockKind::scaled;
+  set.slowdown = 8.0;  // 8 x 40 ms = 320 ms > 250 ms: every cycle after the first is a pause
+  const TrialResult r = timedTrial(set);
+  ASSERT_GT(r.cycles.size(), 3u);
+  EXPECT_EQ(r.pauses, static_cast<int>(r.cycles.size()) - 1);
+  for (const CycleRecord& c : r.cycles) EXPECT_TRUE(c.deadline_missed);
+  for (std::size_t i = 1; i < r.cycles.size(); ++i)
+    EXPECT_NEAR(r.cycles[i].sim_time - r.cycles[i - 1].sim_time, 0.32, 1e-9);
+  // The robot holds still while each late plan is computed: it covers less ground per second
+  // of simulated time than with a 4 x slowdown (0.16 s cycles, no pause).
+  ExecutorSettings four = set;
+  four.slowdown = 4.0;
+  const TrialResult fast = timedTrial(four);
+  EXPECT_EQ(fast.pauses, 0);
+  EXPECT_LT(r.trace.q.back()[0] / r.sim_time, fast.trace.q.back()[0] / fast.sim_time);
+}
+
+TEST(Executor, TheScaledClockWithSlowdownOneIsTheRealClock) {
+  ExecutorSettings real;
+  real.clock = ClockKind::real;
+  real.min_period = 0.01;
+  ExecutorSettings scaled = real;
+  scaled.clock = ClockKind::scaled;
+  scaled.slowdown = 1.0;
+  const TrialResult a = timedTrial(real), b = timedTrial(scaled);
+  ASSERT_EQ(a.cycles.size(), b.cycles.size());
+  ASSERT_GT(a.cycles.size(), 5u);
+  for (std::size_t i = 0; i < a.cycles.size(); ++i) {
+    EXPECT_EQ(a.cycles[i].sim_time, b.cycles[i].sim_time) << i;
+    EXPECT_EQ(a.cycles[i].wall_ms, b.cycles[i].wall_ms) << i;
+    EXPECT_EQ(a.cycles[i].deadline_missed, b.cycles[i].deadline_missed) << i;
+  }
+  EXPECT_EQ(a.pauses, b.pauses);
+  EXPECT_EQ(a.end, b.end);
+  EXPECT_EQ(a.trace.q.size(), b.trace.q.size());
+  EXPECT_EQ(a.trace.q.back(), b.trace.q.back());
+  // The real clock too takes its durations from the injected clock: 40 ms a cycle.
+  EXPECT_NEAR(a.cycles[1].sim_time - a.cycles[0].sim_time, 0.04, 1e-9);
+  ExecutorSettings bad = scaled;
+  bad.slowdown = 0.0;
+  EXPECT_THROW(timedTrial(bad), InputError);
+}
+
+TEST(Executor, APlanThatNeverLeavesTheStartEndsTheTrialAsNeverMovedNotReachedEnd) {
+  for (std::int64_t edges : {0, 7}) {
+    OpenScenario sc;  // its checker would call anything a success
+    StayingPlanner planner(edges);
+    ExecutorSettings set;
+    set.clock = ClockKind::fixed;
+    Rng rng(1);
+    const TrialResult r = runTrial(sc, planner, set, rng);
+    EXPECT_EQ(r.end, "never-moved") << edges;
+    EXPECT_FALSE(r.left_start);
+    EXPECT_FALSE(r.trace.reached_end);
+    EXPECT_FALSE(r.verdict.success);
+    const std::string want = edges == 0 ? "roadmap-disconnected:" : "plan-never-left-start:";
+    EXPECT_EQ(r.verdict.reason.rfind(want, 0), 0u) << r.verdict.reason;
+  }
+  OpenScenario sc;
+  CreepingPlanner creeping;
+  ExecutorSettings set;
+  set.clock = ClockKind::fixed;
+  set.fixed_period = 0.01;
+  Rng rng(1);
+  const TrialResult moved = runTrial(sc, creeping, set, rng);
+  EXPECT_EQ(moved.end, "reached-end");
+  EXPECT_TRUE(moved.left_start);
+  EXPECT_TRUE(moved.verdict.success);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <random>
+#include <set>
 
 #include "core/nearest.hpp"
 
@@ -59,6 +60,37 @@ TEST(KdTree, NearestIsAsCloseAsTheBruteForceNearest) {
       const auto got = tree.nearest(q);
       ASSERT_TRUE(got.has_value());
       EXPECT_DOUBLE_EQ((pts[*got] - q).norm(), best);
+    }
+  }
+}
+
+TEST(KdTree, NearestKHoldsTheKClosestPointsLikeBruteForce) {
+  for (int dim : {1, 3, 7}) {
+    for (long seed = 0; seed < 4; ++seed) {
+      Rng rng(seed * 17 + dim);
+      const bool clustered = seed % 2 == 1;  // ties at equal distances
+      const auto pts = randomPoints(rng, 600, dim, clustered);
+      KdTree tree(dim, 4);
+      std::vector<std::uint32_t> none;
+      tree.nearestK(pts[0], 3, none);
+      EXPECT_TRUE(none.empty());
+      for (std::size_t i = 0; i < pts.size(); ++i)
+        tree.insert(pts[i], static_cast<std::uint32_t>(i));
+      for (const Vec& q : randomPoints(rng, 30, dim, false)) {
+        std::vector<double> d;
+        for (const Vec& p : pts) d.push_back((p - q).squaredNorm());
+        std::vector<double> sorted = d;
+        std::sort(sorted.begin(), sorted.end());
+        for (int k : {0, 1, 5, 40, 600, 900}) {
+          std::vector<std::uint32_t> got;
+          tree.nearestK(q, k, got);
+          const std::size_t want = std::min<std::size_t>(k, pts.size());
+          ASSERT_EQ(got.size(), want) << k;
+          EXPECT_EQ(std::set<std::uint32_t>(got.begin(), got.end()).size(), want);
+          // Every returned point is no farther than the k-th closest distance.
+          for (std::uint32_t id : got) EXPECT_LE(d[id], sorted[want - 1]) << k;
+        }
+      }
     }
   }
 }

@@ -64,6 +64,46 @@ TEST(Roadmap, EdgesAreExactlyTheValidPairsWithinTheRadius) {
   }
 }
 
+TEST(Roadmap, KNearestRulesJoinEachNewVertexToItsNearestAtAnyDistance) {
+  const PlaneWorld world;  // no obstacles: every motion is valid
+  for (Connection rule : {Connection::kKNearest, Connection::kPrmStar}) {
+    RoadmapSettings settings;
+    settings.connection_radius = 1e-6;  // far below the spacing: the radius rule joins nothing
+    settings.connection = rule;
+    settings.connect_k = 4;
+    Roadmap rm(world, settings);
+    Rng rng(3);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::size_t want_edges = 0;
+    for (int i = 0; i < 300; ++i) {
+      const std::size_t n = rm.vertexCount();
+      const auto v = rm.addVertex(point(u(rng), u(rng)));
+      ASSERT_TRUE(v.has_value());
+      const std::size_t k =
+          rule == Connection::kKNearest ? 4 : static_cast<std::size_t>(prmStarNeighbors(n + 1, 2));
+      const std::size_t joined = std::min(k, n);
+      want_edges += joined;
+      // The new vertex's arcs (its own, all to older vertices) go to its `joined` nearest.
+      ASSERT_EQ(rm.arcs(*v).size(), joined) << i;
+      double farthest = 0.0;
+      for (const RoadmapArc& arc : rm.arcs(*v))
+        farthest = std::max(farthest, (rm.configuration(arc.to) - rm.configuration(*v)).norm());
+      int closer = 0;
+      for (VertexId w = 0; w < *v; ++w)
+        closer += (rm.configuration(w) - rm.configuration(*v)).norm() < farthest;
+      EXPECT_LE(closer, static_cast<int>(joined)) << i;
+    }
+    EXPECT_EQ(rm.edgeCount(), want_edges);
+  }
+  // k(n) = ceil(e (1 + 1/d) ln n): 2-D, n = 1000: 2.718 x 1.5 x 6.908 = 28.2 -> 29.
+  EXPECT_EQ(prmStarNeighbors(1000, 2), 29);
+  EXPECT_EQ(prmStarNeighbors(1, 7), 1);
+  RoadmapSettings bad;
+  bad.connection = Connection::kKNearest;
+  bad.connect_k = 0;
+  EXPECT_THROW(Roadmap(world, bad), InputError);
+}
+
 TEST(Roadmap, StoresTheLiftedPointOfEveryVertex) {
   const testing::TwoLinkArm arm;
   Roadmap rm(arm, {.connection_radius = 0.5});

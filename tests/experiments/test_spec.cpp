@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "experiments/build_info.hpp"
+#include "experiments/run_folder.hpp"
 #include "experiments/schema.hpp"
 #include "experiments/trial.hpp"
 #include "variants/registry.hpp"
@@ -34,6 +37,44 @@ TEST(Spec, ParsesAValidSpecAndAppliesOverridesOnTheFamilyDefaults) {
   EXPECT_DOUBLE_EQ(s.executor.deadline, 0.2);
   EXPECT_EQ(s.n0_sweep, (std::vector<int>{100, 200}));
   EXPECT_EQ(s.output, "results/runs/spec");
+}
+
+TEST(Spec, ASlowdownAxisUnderTheScaledClockNestsInsideN0AndNamesItsTrials) {
+  const Spec s = parseSpec(R"({"scenario": "nav2d", "seeds": [1, 2], "variants": ["full", "fast"],
+    "params": {"clock": "scaled", "connection": "knearest", "connect_k": 9},
+    "sweep": {"n0": [100, 200], "slowdown": [1, 2.5, 16]}})",
+                           "spec.json", "spec");
+  EXPECT_EQ(s.executor.clock, core::ClockKind::scaled);
+  EXPECT_EQ(s.planner.connection, core::Connection::kKNearest);
+  EXPECT_EQ(s.planner.connect_k, 9);
+  EXPECT_EQ(s.slowdown_sweep, (std::vector<double>{1, 2.5, 16}));
+  const std::vector<GridTrial> grid = expandGrid(s);
+  ASSERT_EQ(grid.size(), 2u * 2u * 3u * 2u);
+  // variants x n0 x slowdown x seeds, in that order.
+  EXPECT_EQ(grid[1].seed, 2);
+  EXPECT_EQ(grid[2].slowdown, 2.5);
+  EXPECT_EQ(grid[6].n0, 200);
+  EXPECT_EQ(grid[12].variant->name, "fast");
+  EXPECT_EQ(trialName(grid[3]), "full seed 2 n0 100 slowdown 2.5");
+  // The resolved spec keeps both axes.
+  const Spec again = parseSpec(s.source_json, "meta.json", "spec");
+  EXPECT_EQ(again.slowdown_sweep, s.slowdown_sweep);
+  EXPECT_EQ(again.n0_sweep, s.n0_sweep);
+  EXPECT_EQ(again.planner.connection, core::Connection::kKNearest);
+  // Without the axis the name is as before.
+  const Spec plain = parseSpec(kValid, "spec.json", "spec");
+  EXPECT_EQ(trialName(expandGrid(plain)[0]), "full seed 1 n0 100");
+}
+
+TEST(Spec, EverySpecInTheRepositoryParses) {
+  int parsed = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(STRM_SOURCE_DIR) + "/experiments/specs")) {
+    if (entry.path().extension() != ".json") continue;
+    EXPECT_NO_THROW(loadSpec(entry.path().string())) << entry.path();
+    ++parsed;
+  }
+  EXPECT_GE(parsed, 8);
 }
 
 TEST(Spec, RefusesBadSpecsWithAMessageNamingTheField) {
@@ -71,6 +112,23 @@ TEST(Spec, RefusesBadSpecsWithAMessageNamingTheField) {
       {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full", "full"]})", "repeats"},
       {R"({"scenario": "nav2d", "seeds": [1], )", "invalid JSON"},
       {R"({"seeds": [1], "variants": ["full"]})", "missing field 'scenario'"},
+      {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"], "sweep": {"slowdown": [2]}})",
+       "needs \"clock\": \"scaled\""},
+      {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"], "params": {"clock": "scaled"},
+          "sweep": {"slowdown": [2, 0]}})",
+       "sweep.slowdown[1]"},
+      {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"], "params": {"clock": "scaled"},
+          "sweep": {"slowdown": [2, 2.0]}})",
+       "listed twice"},
+      {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"], "sweep": {}})",
+       "expected an axis"},
+      {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"], "params": {"slowdown": 0}})",
+       "params.slowdown"},
+      {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"],
+          "params": {"connection": "nearest"}})",
+       "params.connection"},
+      {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"], "params": {"connect_k": 0}})",
+       "params.connect_k"},
   };
   for (const Case& c : cases) {
     try {
@@ -97,19 +155,19 @@ TEST(BuildInfo, TheCommitIsAFullShaWithADirtyMarkOrUnknown) {
 
 TEST(Schema, TheCsvHeadersArePinned) {
   // Golden headers: changing a column must bump kSchemaVersion and update results/README.md.
-  EXPECT_EQ(kSchemaVersion, 2);
+  EXPECT_EQ(kSchemaVersion, 3);
   EXPECT_EQ(
       trialHeader(),
       "schema_version,variant,scenario,seed,success,failure_reason,end,pauses,cycles,"
       "no_plan_cycles,update_mean_ms,update_median_ms,update_p95_ms,update_max_ms,"
       "search_mean_ms,expand_mean_ms,reevaluate_mean_ms,settled_mean,relaxed_mean,"
       "cost_evaluations_mean,sim_time_s,roadmap_vertices,roadmap_edges,first_plan_cost,"
-      "last_plan_cost,landmarks_moved,search,sampling,view,loop,collision,validity,backend,n0,k,"
-      "eps,states,"
-      "deadline_ms,clock,fixed_period_ms,time_cap_s,initial_roadmap_ms,learn_ms,"
+      "last_plan_cost,landmarks_moved,left_start,search,sampling,view,loop,collision,validity,"
+      "backend,n0,k,eps,connection,connect_k,states,"
+      "deadline_ms,clock,fixed_period_ms,slowdown,time_cap_s,initial_roadmap_ms,learn_ms,"
       "trial_wall_s");
   EXPECT_EQ(cycleHeader(),
-            "schema_version,variant,scenario,seed,n0,cycle,sim_time_s,wall_ms,expand_ms,"
+            "schema_version,variant,scenario,seed,n0,slowdown,cycle,sim_time_s,wall_ms,expand_ms,"
             "reevaluate_ms,search_ms,settled,relaxed,cost_evaluations,roadmap_vertices,"
             "roadmap_edges,found,plan_cost,deadline_missed,step,landmarks_moved");
 }
