@@ -95,18 +95,20 @@ def plot(agg: pd.DataFrame, deadline_ms: float, out_dir: Path, written: list[Pat
                             linewidth=1)
             axes[2].text(xs[-1], p.update_ms * 0.86, f"paper {p.update_ms:g} ms", ha="right",
                          color=pr.variant_colour(p.variant), fontsize=9)
-    titles = ["Success rate (%, Wilson 95%)", "Pauses per trial", "Mean update period (ms)"]
+    titles = ["Success rate (%, Wilson 95%)", "Pauses per trial",
+              "Mean update, simulated machine (ms)"]
     for ax, title in zip(axes, titles):
         ax.set_xscale("log", base=2)
         ax.set_xticks(xs)
         ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
-        ax.set_xlabel("slowdown X (simulated machine X times slower)")
+        ax.set_xlabel("slowdown X")
         ax.set_title(title)
         ax.grid(True, axis="y")
     axes[0].set_ylim(-3, 103)
     axes[2].set_yscale("log")
     axes[2].yaxis.set_major_formatter(pr.ms_formatter())
-    pr.header(fig, "Baxter: success and pauses against compute speed (scaled clock)", handles)
+    pr.header(fig, "Baxter: success and pauses on a machine X times slower (scaled clock)",
+              handles)
     pr.save(fig, out_dir, "compute_speed", written)
 
 

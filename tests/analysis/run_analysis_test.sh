@@ -50,6 +50,32 @@ rc=$?
 [[ $(wc -l <"$tmp/err2.txt") -eq 1 ]] || { cat "$tmp/err2.txt"; fail "missing column: error is not one line"; }
 grep -q "missing column(s): pauses" "$tmp/err2.txt" || { cat "$tmp/err2.txt"; fail "error does not name the column"; }
 
+# 2b. The compute-speed figure refuses a folder not run under the scaled clock, and draws one that
+#     was (the fixture with its seeds relabelled as slowdowns); the uniform-sampling summary
+#     names the smallest n0 that succeeds in half the trials.
+$py "$src/analysis/plot_compute_speed.py" "$tmp/run" >/dev/null 2>"$tmp/err4.txt"
+rc=$?
+[[ $rc -eq 2 ]] && grep -q "not scaled" "$tmp/err4.txt" || { cat "$tmp/err4.txt"; fail "compute speed on a real-clock folder: exit code $rc"; }
+cp -r "$tmp/run" "$tmp/scaled"
+$py - "$tmp/scaled" <<'PY' || fail "relabelling the fixture as a slowdown sweep"
+import sys, pandas as pd
+for name in ("trials.csv", "cycles.csv"):
+    path = f"{sys.argv[1]}/{name}"
+    df = pd.read_csv(path, dtype=str, keep_default_na=False)
+    df["slowdown"] = df["seed"].map({s: str(2 ** i) for i, s in enumerate(sorted(set(df["seed"])))})
+    if name == "trials.csv":
+        df["clock"] = "scaled"
+    df.to_csv(path, index=False)
+PY
+$py "$src/analysis/plot_compute_speed.py" "$tmp/scaled" >/dev/null 2>"$tmp/err5.txt" \
+  || { cat "$tmp/err5.txt"; fail "plot_compute_speed.py on a scaled folder"; }
+for f in compute_speed.png compute_speed.svg compute_speed.md; do
+  [[ -s $tmp/scaled/figures/$f ]] || fail "missing or empty: figures/$f (compute speed)"
+done
+grep -q "| full | 4 |" "$tmp/scaled/figures/compute_speed.md" || fail "compute_speed.md lacks the row full, X = 4"
+$py "$src/analysis/uniform_sampling.py" "$tmp/run" >"$tmp/us.txt" 2>&1 || { cat "$tmp/us.txt"; fail "uniform_sampling.py"; }
+grep -q "^- full: " "$tmp/us.txt" || { cat "$tmp/us.txt"; fail "uniform_sampling.py names no verdict for full"; }
+
 # 3. A wrong schema version and a missing folder: exit code 2 too.
 sed -i '2s/^[0-9]*,/999,/' "$tmp/run/trials.csv"
 $py "$src/analysis/plot_run.py" "$tmp/run" >/dev/null 2>"$tmp/err3.txt"
