@@ -18,8 +18,9 @@ int cmdSweep(int argc, char** argv) {
   Args args(
       "sweep", "SPEC.json [--output DIR] [--shard I/N] [--jobs J] [--max-trials N] [--dry-run]",
       "Runs an experiment spec (format: experiments/spec.hpp, README 'Experiment specs'):\n"
-      "every variant x n0 x seed into a run folder with trials.csv, cycles.csv, summary.md\n"
-      "and meta.json (schema: results/README.md). Run again on the same folder, it resumes:\n"
+      "every variant x n0 x slowdown x seed into a run folder with trials.csv, cycles.csv,\n"
+      "summary.md and meta.json (schema: results/README.md). Run again on the same folder, it "
+      "resumes:\n"
       "finished trials are kept and skipped; a folder of another spec or build is refused.\n"
       "SIGINT/SIGTERM stop it after the trial in progress (a second signal drops that trial);\n"
       "the exit code is then 128 + the signal.\n\n"
@@ -31,8 +32,8 @@ int cmdSweep(int argc, char** argv) {
               "run only the trials whose index in the expanded grid is I mod N (0 <= I < N); "
               "`strm merge` joins the shard folders")
       .option("jobs", "J",
-              "J worker processes on this machine; a real-clock sweep allows at most cores / "
-              "threads per trial",
+              "J worker processes on this machine; a real- or scaled-clock sweep allows at most "
+              "cores / threads per trial",
               "1")
       .option("max-trials", "N", "stop after N new trials (the rest run on the next call)")
       .flag("dry-run", "print the resolved spec and the number of trials, run nothing")
