@@ -14,6 +14,7 @@
 #include "core/json_io.hpp"
 #include "experiments/families.hpp"
 #include "experiments/run_folder.hpp"
+#include "experiments/schema.hpp"
 #include "experiments/trial.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "variants/registry.hpp"
@@ -72,6 +73,37 @@ TEST(Registry, BuildsEveryNamedVariantAndEachFindsAPlanOnANav2dCase) {
       }
     }
   }
+}
+
+TEST(ClosedLoop, AUniformBaxterRoadmapWithNoEdgeEndsNeverMovedAndSaysTheRoadmapIsDisconnected) {
+  // Fig. 9's old "no biased sampling" row: 1200 uniform samples in 7-D, none within eps of
+  // another, so the only plan is the start vertex's temporal arcs. It used to end "reached-end".
+  const Family& f = family("baxter");
+  static const core::TaskModel model = core::learnTaskModel(f.demonstrations(0), f.learn);
+  TrialSetup s;
+  s.family = &f;
+  s.model = &model;
+  s.variant = variants::namedVariant("no-biased-sampling");
+  s.planner = f.planner;
+  s.executor = f.executor;
+  s.executor.clock = core::ClockKind::fixed;
+  s.executor.record_wall_times = false;
+  s.seed = 100000;
+  const TrialOutcome o = runTrial(s);
+  EXPECT_EQ(o.result.end, "never-moved");
+  EXPECT_FALSE(o.result.verdict.success);
+  EXPECT_EQ(o.result.verdict.reason.rfind("roadmap-disconnected:", 0), 0u)
+      << o.result.verdict.reason;
+  const auto row = *splitCsv(trialRow(s, o));
+  const auto col = [&](std::string_view name) {
+    return row[std::find(kTrialColumns.begin(), kTrialColumns.end(), name) - kTrialColumns.begin()];
+  };
+  EXPECT_EQ(col("end"), "never-moved");
+  EXPECT_EQ(col("left_start"), "0");
+  EXPECT_EQ(col("roadmap_edges"), "0");
+  EXPECT_EQ(col("failure_reason").rfind("roadmap-disconnected", 0), 0u);
+  EXPECT_EQ(col("connection"), "radius");
+  EXPECT_EQ(col("clock"), "fixed");
 }
 
 TEST(ClosedLoop, AShortFixedClockNav2dTrialSucceeds) {
