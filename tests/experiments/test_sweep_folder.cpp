@@ -15,6 +15,7 @@
 #include "experiments/run_folder.hpp"
 #include "experiments/schema.hpp"
 #include "experiments/sweep.hpp"
+#include "experiments/trial.hpp"
 #include "tests/support/cli.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -102,6 +103,35 @@ TEST(RunFolder, AVariantNameWithACommaIsQuotedAndMatchesOnResume) {
   EXPECT_EQ(rows.done.size(), 3u);
   EXPECT_NE(rows.trial_line.at(0).find(",\"open,serial\",nav2d,1,"), std::string::npos)
       << rows.trial_line.at(0);
+}
+
+TEST(RunFolder, ASlowdownSweepResumesTrialByTrialAndItsRowsSayTheirSlowdown) {
+  testing::TempDir dir;
+  const std::string run = dir.file("run");
+  const Spec spec = parseSpec(R"({"name": "folder", "scenario": "nav2d", "seeds": [1, 2],
+    "variants": [{"name": "open", "search": "bidijkstra", "loop": "open-loop"}],
+    "params": {"n0": 300, "clock": "scaled"}, "sweep": {"slowdown": [1, 2.5, 8]}})",
+                              "s.json", "folder");
+  runSweep(spec, quiet(run, 4));
+  EXPECT_EQ(readFolderRows(run, spec, Shard{}).done.size(), 4u);
+  runSweep(spec, quiet(run));  // resumes the last two
+  const FolderRows rows = readFolderRows(run, spec, Shard{});
+  ASSERT_EQ(rows.done.size(), 6u);
+  const auto grid = expandGrid(spec);
+  const auto slowdown =
+      std::find(kTrialColumns.begin(), kTrialColumns.end(), "slowdown") - kTrialColumns.begin();
+  const auto clock =
+      std::find(kTrialColumns.begin(), kTrialColumns.end(), "clock") - kTrialColumns.begin();
+  for (const GridTrial& t : grid) {
+    const auto cells = *splitCsv(rows.trial_line.at(t.index));
+    EXPECT_EQ(cells[slowdown], csvNumber(t.slowdown)) << trialName(t);
+    EXPECT_EQ(cells[clock], "scaled");
+    ASSERT_FALSE(rows.cycle_lines.at(t.index).empty());
+    EXPECT_EQ((*splitCsv(rows.cycle_lines.at(t.index).substr(
+                  0, rows.cycle_lines.at(t.index).find('\n'))))[5],
+              csvNumber(t.slowdown));
+  }
+  EXPECT_NE(read(run + "/summary.md").find("| open (slowdown 2.5) |"), std::string::npos);
 }
 
 TEST(RunFolder, ASecondSweepOnAFolderIsRefusedNamingTheHoldersPid) {
