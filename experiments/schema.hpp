@@ -6,10 +6,12 @@
 
 namespace strm::experiments {
 
-/// Bumped whenever a column is added, removed, renamed or changes meaning.
+/// Bumped whenever a column is added, removed, renamed or changes meaning. 3: homotopy_changed,
+/// left_start, connection, connect_k, slowdown (trials.csv) and slowdown (cycles.csv) added; end
+/// may be "never-moved".
 inline constexpr int kSchemaVersion = 3;
 
-inline constexpr std::array<std::string_view, 45> kTrialColumns = {"schema_version",
+inline constexpr std::array<std::string_view, 49> kTrialColumns = {"schema_version",
                                                                    "variant",
                                                                    "scenario",
                                                                    "seed",
@@ -36,6 +38,7 @@ inline constexpr std::array<std::string_view, 45> kTrialColumns = {"schema_versi
                                                                    "last_plan_cost",
                                                                    "landmarks_moved",
                                                                    "homotopy_changed",
+                                                                   "left_start",
                                                                    "search",
                                                                    "sampling",
                                                                    "view",
@@ -46,20 +49,24 @@ inline constexpr std::array<std::string_view, 45> kTrialColumns = {"schema_versi
                                                                    "n0",
                                                                    "k",
                                                                    "eps",
+                                                                   "connection",
+                                                                   "connect_k",
                                                                    "states",
                                                                    "deadline_ms",
                                                                    "clock",
                                                                    "fixed_period_ms",
+                                                                   "slowdown",
                                                                    "time_cap_s",
                                                                    "initial_roadmap_ms",
                                                                    "learn_ms",
                                                                    "trial_wall_s"};
 
-inline constexpr std::array<std::string_view, 21> kCycleColumns = {"schema_version",
+inline constexpr std::array<std::string_view, 22> kCycleColumns = {"schema_version",
                                                                    "variant",
                                                                    "scenario",
                                                                    "seed",
                                                                    "n0",
+                                                                   "slowdown",
                                                                    "cycle",
                                                                    "sim_time_s",
                                                                    "wall_ms",
