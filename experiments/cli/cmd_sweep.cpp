@@ -132,8 +132,9 @@ int cmdReproduce(int argc, char** argv) {
             "table, each printed with the paper's figures beside ours (success with 95% Wilson\n"
             "intervals). Every spec runs on report seeds (100000 on, DESIGN §12). The default is\n"
             "a quick profile (experiments/specs/quick-*.json: 15 nav2d cases, 3 per Fig. 9 row);\n"
-            "--full runs the report's counts: 50 nav2d cases under each obstacle placement\n"
-            "(nav2d.json: the paper's, nav2d-clear-loop.json) and 30 per Fig. 9 row (fig9.json).");
+            "--full runs the report's counts: 50 nav2d cases under the paper's obstacle\n"
+            "placement (nav2d.json), 20 under the clear-loop one (nav2d-clear-loop.json), and 30\n"
+            "per Fig. 9 row and ours, fast (fig9.json).");
   args.flag("full", "the report's trial counts (much longer)")
       .option("output", "DIR", "parent folder of the run folders", "results/runs")
       .option("specs", "DIR", "folder holding the specs",
