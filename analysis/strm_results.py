@@ -134,7 +134,11 @@ def load_run(run_dir: str | Path) -> Run:
     if not path.is_dir():
         raise RunFolderError(f"{path}: not a directory")
     trials = _read_csv(path / "trials.csv", TRIAL_COLUMNS, _TRIAL_TEXT)
-    cycles = _read_csv(path / "cycles.csv", CYCLE_COLUMNS, _CYCLE_TEXT)
+    # A committed reference folder may hold its (large) cycles.csv gzipped; pandas reads either.
+    cycles_path = path / "cycles.csv"
+    if not cycles_path.is_file() and (path / "cycles.csv.gz").is_file():
+        cycles_path = path / "cycles.csv.gz"
+    cycles = _read_csv(cycles_path, CYCLE_COLUMNS, _CYCLE_TEXT)
     meta: dict = {}
     meta_path = path / "meta.json"
     if meta_path.is_file():

@@ -3,12 +3,13 @@
 The column lists and the schema version are parsed from experiments/schema.hpp (the single
 source of truth), so this fixture, and the test using it, break when the schema changes.
 
-usage: make_fixture.py SOURCE_DIR OUT_DIR [--drop-column NAME] [--cycles N]
+usage: make_fixture.py SOURCE_DIR OUT_DIR [--drop-column NAME ...] [--cycles N] [--gzip-cycles]
 """
 from __future__ import annotations
 
 import argparse
 import csv
+import gzip
 import json
 import math
 import random
@@ -116,7 +117,10 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("source_dir", type=Path)
     ap.add_argument("out_dir", type=Path)
-    ap.add_argument("--drop-column", default=None, help="leave this trials.csv column out")
+    ap.add_argument("--drop-column", action="append", default=[],
+                    help="leave this column out of both files (repeatable)")
+    ap.add_argument("--gzip-cycles", action="store_true",
+                    help="write cycles.csv.gz instead of cycles.csv (a committed reference run)")
     ap.add_argument("--cycles", type=int, default=12, help="cycles per closed-loop trial")
     ap.add_argument("--seeds", type=int, default=3, help="seeds per variant")
     args = ap.parse_args()
@@ -143,9 +147,12 @@ def main() -> None:
         for r in rows:
             assert set(r) == set(cols), sorted(set(r) ^ set(cols))
     args.out_dir.mkdir(parents=True, exist_ok=True)
-    tcols = [c for c in trial_cols if c != args.drop_column]
-    for name, rows, cols in (("trials.csv", trials, tcols), ("cycles.csv", cycles, cycle_cols)):
-        with open(args.out_dir / name, "w", newline="") as f:
+    tcols = [c for c in trial_cols if c not in args.drop_column]
+    ccols = [c for c in cycle_cols if c not in args.drop_column]
+    cycles_name = "cycles.csv.gz" if args.gzip_cycles else "cycles.csv"
+    for name, rows, cols in (("trials.csv", trials, tcols), (cycles_name, cycles, ccols)):
+        opener = gzip.open if name.endswith(".gz") else open
+        with opener(args.out_dir / name, "wt", newline="") as f:
             w = csv.DictWriter(f, fieldnames=cols, extrasaction="ignore", lineterminator="\n")
             w.writeheader()
             w.writerows(rows)

@@ -56,11 +56,30 @@ assert sr.seed_set_of({'spec': {'seeds': [100000]}}) == 'report'
 " || fail "wilson_interval / fmt_success / seed_set_of"
 grep -q "Homotopy changed" "$t" || fail "tables.md lacks the nav2d homotopy column"
 
-# 1b. A schema-version-2 folder (no homotopy_changed column) still loads.
-$py "$src/tests/analysis/make_fixture.py" "$src" "$tmp/v2" --drop-column homotopy_changed || fail "make_fixture.py v2"
+# 1b. A schema-version-2 folder (none of the columns version 3 added) still loads, each added
+#     column taking the value its rows imply; and a folder whose cycles.csv is gzipped.
+$py "$src/tests/analysis/make_fixture.py" "$src" "$tmp/v2" --drop-column homotopy_changed \
+  --drop-column left_start --drop-column connection --drop-column connect_k \
+  --drop-column slowdown || fail "make_fixture.py v2"
 sed -i '2,$s/^[0-9]*,/2,/' "$tmp/v2/trials.csv" "$tmp/v2/cycles.csv"
 $py "$src/analysis/plot_run.py" "$tmp/v2" >/dev/null 2>"$tmp/errv2.txt" \
   || { cat "$tmp/errv2.txt"; fail "plot_run.py on a version-2 folder"; }
+$py - "$src" "$tmp/v2" <<'PY' || fail "strm_results on a version-2 folder: the added columns' values"
+import sys
+sys.path.insert(0, sys.argv[1] + "/analysis")
+import strm_results as sr
+run = sr.load_run(sys.argv[2])
+t = run.trials
+assert set(t["schema_version"].astype(int)) == {sr.SCHEMA_VERSION}, set(t["schema_version"])
+assert (t["slowdown"] == 1).all() and (t["connection"] == "radius").all()
+assert t["left_start"].isna().all() and t["homotopy_changed"].isna().all()
+assert (run.cycles["slowdown"] == 1).all()
+PY
+$py "$src/tests/analysis/make_fixture.py" "$src" "$tmp/gz" --gzip-cycles || fail "make_fixture.py --gzip-cycles"
+[[ -s $tmp/gz/cycles.csv.gz && ! -e $tmp/gz/cycles.csv ]] || fail "fixture: no cycles.csv.gz"
+$py "$src/analysis/plot_run.py" "$tmp/gz" >/dev/null 2>"$tmp/errgz.txt" \
+  || { cat "$tmp/errgz.txt"; fail "plot_run.py on a folder with cycles.csv.gz"; }
+[[ -s $tmp/gz/figures/baxter_update_periods.png ]] || fail "cycles.csv.gz: no update-period figure"
 
 # 2. A missing column: exit code 2 and a one-line error naming it.
 $py "$src/tests/analysis/make_fixture.py" "$src" "$tmp/bad" --drop-column pauses || fail "make_fixture.py --drop-column"
@@ -105,19 +124,5 @@ rc=$?
 $py "$src/analysis/plot_run.py" "$tmp/nothing" >/dev/null 2>&1
 rc=$?
 [[ $rc -eq 2 ]] || fail "missing folder: exit code $rc, expected 2"
-
-# 4. An older folder (schema version 2: results/reference/fig9) still loads, the columns added
-#    since then taking the values its rows imply.
-$py - "$src" <<'PY' || fail "strm_results cannot read the version-2 folder results/reference/fig9"
-import sys
-sys.path.insert(0, sys.argv[1] + "/analysis")
-import strm_results as sr
-run = sr.load_run(sys.argv[1] + "/results/reference/fig9")
-t = run.trials
-assert set(t["schema_version"].astype(int)) == {sr.SCHEMA_VERSION}, set(t["schema_version"])
-assert (t["slowdown"] == 1).all() and (t["connection"] == "radius").all()
-assert t["left_start"].isna().all()
-assert (run.cycles["slowdown"] == 1).all()
-PY
 
 echo "PASS"
