@@ -226,23 +226,43 @@ struct Bounds {
   void add(const Eigen::Vector3d& p) { lo = lo.cwiseMin(p), hi = hi.cwiseMax(p); }
 };
 
-}  // namespace
+/// Everything a Baxter picture draws, computed once from the trial: the trace's spoon tips and
+/// events, the arm at the drawn instants, the workspace's bounds and the layout of the panels.
+struct Picture {
+  const TrialSetup& setup;
+  const TrialOutcome& outcome;
+  const core::DemoSet& demos;
+  const bx::BaxterScenario& sc;
+  const bx::Scene& scene;
+  const bx::Arm& arm;
+  const bx::Params& p;
+  const core::ExecutedTrace& tr;
+  std::size_t n;                               ///< trace samples
+  int S;                                       ///< task states
+  std::vector<Eigen::Isometry3d> tips{};       ///< the spoon tip at every trace sample
+  std::optional<std::size_t> moved{}, dump{};  ///< samples of the bowl's move and of the dump
+  std::vector<Instant> instants{};             ///< where the arm is drawn
+  std::vector<bx::ArmFrames> poses{};          ///< the arm at the instants
+  bx::SceneObject bowl_before{}, bowl_after{};
+  Bounds box{};                                  ///< the workspace drawn, with a margin
+  double scale = 620.0, pad = 40.0, gap = 56.0;  ///< px per m; outer and inner spacing, px
+  std::array<View, 3> views{};                   ///< top, side, front
+  double width = 0.0, height = 0.0;              ///< the picture, px
+  double chart_h = 120.0, chart_top = 0.0;       ///< the time charts below the panels, px
+};
 
-std::string renderBaxter(const TrialSetup& setup, const TrialOutcome& outcome,
-                         const core::DemoSet& demos) {
-  const auto* sc = dynamic_cast<const bx::BaxterScenario*>(outcome.scenario.get());
-  if (!sc) throw core::InputError("render: the trial is not a Baxter scenario");
-  const bx::Scene& scene = sc->scene();
-  const bx::Arm& arm = scene.arm();
-  const bx::Params& p = sc->params();
-  const core::ExecutedTrace& tr = outcome.result.trace;
-  const std::size_t n = tr.q.size();
-  const int S = setup.model->states();
+constexpr std::array<const char*, 3> kViewIds = {"top", "side", "front"};
 
-  // The trace in the task space, and its events (as the checker finds them).
-  std::vector<Eigen::Isometry3d> tips(n);
+/// The trace in the task space, and its events (as the checker finds them).
+void traceEvents(Picture& pic) {
+  const bx::Arm& arm = pic.arm;
+  const bx::Params& p = pic.p;
+  const core::ExecutedTrace& tr = pic.tr;
+  const std::size_t n = pic.n;
+  std::vector<Eigen::Isometry3d>& tips = pic.tips;
+  tips.resize(n);
   for (std::size_t i = 0; i < n; ++i) tips[i] = arm.tip(bx::Scene::toJoints(tr.q[i]));
-  std::optional<std::size_t> moved, dump, scooped;
+  std::optional<std::size_t>&moved = pic.moved, &dump = pic.dump, scooped;
   for (std::size_t i = 1; i < n && !moved; ++i)
     if (!tr.landmarks[i].isApprox(tr.landmarks[0])) moved = i;
   for (std::size_t i = 0; i < n && !scooped; ++i)
@@ -251,28 +271,22 @@ std::string renderBaxter(const TrialSetup& setup, const TrialOutcome& outcome,
     if (bx::spoonTilt(tips[i]) >= p.dump_tilt_deg * kDeg &&
         !bx::tipInsideBucket(p, tips[i].translation()))
       dump = i;
-  std::vector<Instant> instants;
-  if (n > 0) instants.push_back({0, "start"});
-  if (moved) instants.push_back({*moved, "bowl moves"});
-  if (dump) instants.push_back({*dump, "dump"});
-  if (n > 1) instants.push_back({n - 1, "end"});
-  std::vector<bx::ArmFrames> poses;
-  for (const Instant& in : instants)
-    poses.push_back(arm.forward(bx::Scene::toJoints(tr.q[in.sample])));
-  const auto chain = [](const bx::ArmFrames& f) {
-    std::vector<Eigen::Vector3d> c{f.mount.translation()};
-    for (const Eigen::Isometry3d& j : f.joint) c.push_back(j.translation());
-    c.push_back(f.hand.translation());
-    c.push_back(f.tip.translation());
-    return c;
-  };
+  if (n > 0) pic.instants.push_back({0, "start"});
+  if (moved) pic.instants.push_back({*moved, "bowl moves"});
+  if (dump) pic.instants.push_back({*dump, "dump"});
+  if (n > 1) pic.instants.push_back({n - 1, "end"});
+  for (const Instant& in : pic.instants)
+    pic.poses.push_back(arm.forward(bx::Scene::toJoints(tr.q[in.sample])));
+}
 
-  // Extent: the workspace — every drawn pose of the arm, the spoon-tip paths, the bucket, the
-  // bowls, the roll, the lamp shade and the table's top; the robot's body and the table's far end
-  // are cut off at the panels' edges.
-  const bx::SceneObject bowl_before = scene.bowlObject(sc->bowlBefore());
-  const bx::SceneObject bowl_after = scene.bowlObject(sc->bowlAfter());
-  Bounds box;
+/// Extent: the workspace — every drawn pose of the arm, the spoon-tip paths, the bucket, the
+/// bowls, the roll, the lamp shade and the table's top; the robot's body and the table's far end
+/// are cut off at the panels' edges.
+void workspace(Picture& pic) {
+  const bx::Scene& scene = pic.scene;
+  pic.bowl_before = scene.bowlObject(pic.sc.bowlBefore());
+  pic.bowl_after = scene.bowlObject(pic.sc.bowlAfter());
+  Bounds& box = pic.box;
   double table_bottom = 0.0;
   for (const bx::SceneObject& o : scene.objects()) {
     if (o.kind == bx::ObjectKind::kTable)
@@ -280,22 +294,25 @@ std::string renderBaxter(const TrialSetup& setup, const TrialOutcome& outcome,
     if (o.kind == bx::ObjectKind::kTable || o.kind == bx::ObjectKind::kBody) continue;
     for (const Eigen::Vector3d& q : silhouettePoints(o)) box.add(q);
   }
-  for (const bx::SceneObject* o : {&bowl_before, &bowl_after})
+  for (const bx::SceneObject* o : {&pic.bowl_before, &pic.bowl_after})
     for (const Eigen::Vector3d& q : silhouettePoints(*o)) box.add(q);
-  for (const Eigen::Isometry3d& t : tips) box.add(t.translation());
-  for (const core::Demonstration& d : demos.demos)
+  for (const Eigen::Isometry3d& t : pic.tips) box.add(t.translation());
+  for (const core::Demonstration& d : pic.demos.demos)
     for (int t = 0; t < d.frames(); ++t) box.add(d.points.col(t));
-  for (const bx::ArmFrames& f : poses)
-    for (const bx::Capsule& cap : arm.capsules(f)) box.add(cap.a), box.add(cap.b);
+  for (const bx::ArmFrames& f : pic.poses)
+    for (const bx::Capsule& cap : pic.arm.capsules(f)) box.add(cap.a), box.add(cap.b);
   box.add(Eigen::Vector3d(box.lo.x(), box.lo.y(), table_bottom));
   const double margin_m = 0.04;
   box.lo.array() -= margin_m;
   box.hi.array() += margin_m;
-  const Eigen::Vector3d ext = box.hi - box.lo;
+}
 
-  // Layout: top view above the side view (sharing x), front view right of the side view (sharing
-  // z), the legend right of the top view; two time charts across the bottom.
-  const double scale = 620.0, pad = 40.0, gap = 56.0;
+/// Layout: top view above the side view (sharing x), front view right of the side view (sharing
+/// z), the legend right of the top view; two time charts across the bottom.
+void layoutPanels(Picture& pic) {
+  const Bounds& box = pic.box;
+  const Eigen::Vector3d ext = box.hi - box.lo;
+  const double scale = pic.scale, pad = pic.pad, gap = pic.gap;
   const auto makeView = [&](const char* title, int u, int v, double left, double top) {
     View w{title, u, v, {}, ext[u] * scale, ext[v] * scale};
     w.c = Canvas{.scale = scale, .left = left, .top = top, .u0 = box.lo[u], .v1 = box.hi[v]};
@@ -307,169 +324,190 @@ std::string renderBaxter(const TrialSetup& setup, const TrialOutcome& outcome,
                                   pad + std::max(top_view.height, legend_h) + gap);
   const View front_view = makeView("front view, facing the robot (y-z)", 1, 2,
                                    pad + side_view.width + gap, side_view.c.top);
-  const double width = front_view.c.left + front_view.width + pad;
-  const double chart_h = 120.0, chart_top = side_view.c.top + side_view.height + gap;
-  const double height = chart_top + 2 * (chart_h + gap) - gap + pad;
-  const std::array<const View*, 3> views{&top_view, &side_view, &front_view};
-  const char* const view_ids[3] = {"top", "side", "front"};
+  pic.views = {top_view, side_view, front_view};
+  pic.width = front_view.c.left + front_view.width + pad;
+  pic.chart_top = side_view.c.top + side_view.height + gap;
+  pic.height = pic.chart_top + 2 * (pic.chart_h + gap) - gap + pad;
+}
 
-  std::ostringstream o;
-  o << svg::open(width, height);
-  o << "<defs><marker id='bx-arrow' viewBox='0 0 10 10' refX='9' refY='5' markerWidth='7' "
-       "markerHeight='7' orient='auto'><path d='M0,0 L10,5 L0,10 z' fill='#1c4f80'/></marker>\n";
-  for (int k = 0; k < 3; ++k) {
-    const View& w = *views[k];
-    o << fmt(
-        "<clipPath id='clip-%s'><rect x='%.1f' y='%.1f' width='%.1f' height='%.1f'/>"
-        "</clipPath>\n",
-        view_ids[k], w.c.left, w.c.top, w.width, w.height);
-  }
-  o << "</defs>\n";
+/// The chain of link frames of a pose: mount, joints, hand, spoon tip.
+std::vector<Eigen::Vector3d> chain(const bx::ArmFrames& f) {
+  std::vector<Eigen::Vector3d> c{f.mount.translation()};
+  for (const Eigen::Isometry3d& j : f.joint) c.push_back(j.translation());
+  c.push_back(f.hand.translation());
+  c.push_back(f.tip.translation());
+  return c;
+}
 
-  for (int k = 0; k < 3; ++k) {
-    const View& w = *views[k];
-    const Canvas& c = w.c;
-    const bool is_top = k == 0;
-    o << fmt("<text x='%.1f' y='%.1f' font-size='13' font-weight='bold' fill='#333'>%s</text>\n",
-             c.left, c.top - 8, w.title);
-    o << fmt("<g clip-path='url(#clip-%s)'>\n", view_ids[k]);
-    o << fmt("<rect x='%.1f' y='%.1f' width='%.1f' height='%.1f' fill='#fbfbfb'/>\n", c.left, c.top,
-             w.width, w.height);
-    // 10 cm grid, labelled every 20 cm on the panel's bottom and left edges.
-    o << "<g stroke='#e6e6e6' stroke-width='0.8'>";
-    for (double g = std::ceil(box.lo[w.u] * 10) / 10; g <= box.hi[w.u]; g += 0.1)
-      o << fmt("<line x1='%.1f' y1='%.1f' x2='%.1f' y2='%.1f'/>", c.x(g), c.top, c.x(g),
-               c.top + w.height);
-    for (double g = std::ceil(box.lo[w.v] * 10) / 10; g <= box.hi[w.v]; g += 0.1)
-      o << fmt("<line x1='%.1f' y1='%.1f' x2='%.1f' y2='%.1f'/>", c.left, c.y(g), c.left + w.width,
-               c.y(g));
-    o << "</g>\n";
-    // Fixed scene: table and body first, then the bucket and the roll; the lamp shade last (it
-    // hangs above everything in the top view).
-    for (bx::ObjectKind kind : {bx::ObjectKind::kTable, bx::ObjectKind::kBody,
-                                bx::ObjectKind::kBucket, bx::ObjectKind::kRoll})
-      for (const bx::SceneObject& ob : scene.objects())
-        if (ob.kind == kind) o << outline(w, ob, objectStyle(kind), ob.name.c_str());
-    // Demonstrations' bowls (top view only) and the trial's bowl before and after.
-    if (is_top) {
-      for (const core::Demonstration& d : demos.demos)
-        o << outline(w, scene.bowlObject(d.landmarks.col(0).head<2>()),
-                     "fill='none' stroke='#6f6f9f' stroke-opacity='0.35' stroke-width='0.8' "
-                     "stroke-dasharray='2,2'",
-                     "demo-bowl");
-    }
-    o << outline(w, bowl_before, kBowlBeforeStyle, "bowl-before");
-    if (sc->landmarksMoved()) {
-      o << outline(w, bowl_after, objectStyle(bx::ObjectKind::kBowl), "bowl-after");
-      if (is_top) {
-        const Eigen::Vector2d a = sc->bowlBefore(), b = sc->bowlAfter();
-        const Eigen::Vector2d d = (b - a).normalized() * p.bowl_radius * 0.5;
-        o << fmt(
-            "<line x1='%.1f' y1='%.1f' x2='%.1f' y2='%.1f' stroke='#1c4f80' "
-            "stroke-width='1.6' marker-end='url(#bx-arrow)'/>\n",
-            c.x(a.x() + d.x()), c.y(a.y() + d.y()), c.x(b.x() - d.x()), c.y(b.y() - d.y()));
-      }
-    }
-    // The final roadmap's spoon tips, faint.
-    o << "<g fill='#8a8a8a' fill-opacity='0.3'>";
-    for (const core::Vec& q : outcome.roadmap_vertices) {
-      const Eigen::Vector2d t = w.project(arm.tip(bx::Scene::toJoints(q)).translation());
-      o << fmt("<circle cx='%.1f' cy='%.1f' r='0.9'/>", c.x(t.x()), c.y(t.y()));
-    }
-    o << "</g>\n";
-    // Demonstrations' spoon-tip paths, as recorded (each towards its own bowl).
-    o << "<g fill='none' stroke='#6f6f9f' stroke-opacity='0.5' stroke-width='0.9'>\n";
-    for (const core::Demonstration& d : demos.demos) {
-      std::vector<Eigen::Vector2d> path;
-      for (int t = 0; t < d.frames(); ++t) path.push_back(w.project(d.points.col(t)));
-      o << "<polyline class='demo' points='" << svg::points(c, path) << "'/>\n";
-    }
-    o << "</g>\n";
-    // The arm at the instants: its collision capsules as one faint silhouette per instant (group
-    // opacity, so overlapping capsules do not darken), the chain of link frames thin and grey.
-    for (std::size_t i = 0; i < poses.size(); ++i) {
-      o << "<g opacity='0.07'>";
-      for (const bx::Capsule& cap : arm.capsules(poses[i])) {
-        const Eigen::Vector2d a = w.project(cap.a), b = w.project(cap.b);
-        o << fmt(
-            "<line x1='%.1f' y1='%.1f' x2='%.1f' y2='%.1f' stroke='#6d7885' "
-            "stroke-width='%.1f' stroke-linecap='round'/>",
-            c.x(a.x()), c.y(a.y()), c.x(b.x()), c.y(b.y()), 2 * cap.radius * scale);
-      }
-      o << "</g>\n";
-    }
-    for (std::size_t i = 0; i < poses.size(); ++i) {
-      const std::string grey = armGrey(i, poses.size());
-      std::vector<Eigen::Vector2d> links;
-      for (const Eigen::Vector3d& q : chain(poses[i])) links.push_back(w.project(q));
-      o << fmt(
-          "<polyline class='arm' fill='none' stroke='%s' stroke-width='1.3' "
-          "stroke-linejoin='round' points='%s'/>",
-          grey.c_str(), svg::points(c, links).c_str());
-      for (const Eigen::Vector2d& q : links)
-        o << fmt("<circle cx='%.1f' cy='%.1f' r='1.8' fill='%s'/>", c.x(q.x()), c.y(q.y()),
-                 grey.c_str());
-      o << "\n";
-    }
-    // Instant labels at the wrist, with a white halo, moved down while they would overlap one
-    // already placed.
-    std::vector<Eigen::Vector2d> placed;
-    for (std::size_t i = 0; i < poses.size(); ++i) {
-      const Eigen::Vector2d l = w.project(poses[i].joint[bx::kJoints - 1].translation());
-      Eigen::Vector2d at(c.x(l.x()) + 6, c.y(l.y()) - 6);
-      const double text_w = 6.0 * static_cast<double>(instants[i].label.size());
-      for (bool clash = true; clash;) {
-        clash = false;
-        for (const Eigen::Vector2d& q : placed)
-          if (std::abs(q.y() - at.y()) < 12 && at.x() < q.x() + 70 && q.x() < at.x() + text_w)
-            clash = true;
-        if (clash) at.y() += 12;
-      }
-      placed.push_back(at);
-      o << fmt(
-          "<text x='%.1f' y='%.1f' font-size='11' fill='%s' stroke='white' "
-          "stroke-width='3' paint-order='stroke'>%s</text>\n",
-          at.x(), at.y(), armGrey(i, poses.size()).c_str(), instants[i].label.c_str());
-    }
-    // The executed spoon-tip path: one dark polyline with every trace sample, under the path
-    // coloured by task step.
-    std::vector<Eigen::Vector2d> path;
-    for (const Eigen::Isometry3d& t : tips) path.push_back(w.project(t.translation()));
-    o << fmt("<polyline class='spoon-path' id='spoon-path-%s' fill='none' stroke='#222' "
-             "stroke-width='4.6' stroke-linejoin='round' stroke-linecap='round' points='",
-             view_ids[k])
-      << svg::points(c, path) << "'/>\n";
-    svg::stepColouredPath(o, c, path, tr.step, S, 2.8);
-    if (moved) o << diamond(c.x(path[*moved].x()), c.y(path[*moved].y()), 7, kMoveColour) << "\n";
-    if (dump) o << star(c.x(path[*dump].x()), c.y(path[*dump].y()), 9, kDumpColour) << "\n";
-    if (!path.empty()) {
-      o << startDot(c.x(path.front().x()), c.y(path.front().y()));
-      o << endSquare(c.x(path.back().x()), c.y(path.back().y())) << "\n";
-    }
+/// Panel k (kViewIds): grid, scene, bowls, roadmap, demonstrations, the arm, the executed path.
+void panel(std::ostream& o, const Picture& pic, int k) {
+  const bx::Scene& scene = pic.scene;
+  const bx::Arm& arm = pic.arm;
+  const bx::Params& p = pic.p;
+  const core::ExecutedTrace& tr = pic.tr;
+  const View& w = pic.views[static_cast<std::size_t>(k)];
+  const Bounds& box = pic.box;
+  const double scale = pic.scale;
+  const std::vector<bx::ArmFrames>& poses = pic.poses;
+  const std::vector<Instant>& instants = pic.instants;
+  const std::optional<std::size_t>&moved = pic.moved, &dump = pic.dump;
+  const bx::BaxterScenario* sc = &pic.sc;
+  const core::DemoSet& demos = pic.demos;
+  const TrialOutcome& outcome = pic.outcome;
+  const int S = pic.S;
+  const Canvas& c = w.c;
+  const bool is_top = k == 0;
+  o << fmt("<text x='%.1f' y='%.1f' font-size='13' font-weight='bold' fill='#333'>%s</text>\n",
+           c.left, c.top - 8, w.title);
+  o << fmt("<g clip-path='url(#clip-%s)'>\n", kViewIds[k]);
+  o << fmt("<rect x='%.1f' y='%.1f' width='%.1f' height='%.1f' fill='#fbfbfb'/>\n", c.left, c.top,
+           w.width, w.height);
+  // 10 cm grid, labelled every 20 cm on the panel's bottom and left edges.
+  o << "<g stroke='#e6e6e6' stroke-width='0.8'>";
+  for (double g = std::ceil(box.lo[w.u] * 10) / 10; g <= box.hi[w.u]; g += 0.1)
+    o << fmt("<line x1='%.1f' y1='%.1f' x2='%.1f' y2='%.1f'/>", c.x(g), c.top, c.x(g),
+             c.top + w.height);
+  for (double g = std::ceil(box.lo[w.v] * 10) / 10; g <= box.hi[w.v]; g += 0.1)
+    o << fmt("<line x1='%.1f' y1='%.1f' x2='%.1f' y2='%.1f'/>", c.left, c.y(g), c.left + w.width,
+             c.y(g));
+  o << "</g>\n";
+  // Fixed scene: table and body first, then the bucket and the roll; the lamp shade last (it
+  // hangs above everything in the top view).
+  for (bx::ObjectKind kind : {bx::ObjectKind::kTable, bx::ObjectKind::kBody,
+                              bx::ObjectKind::kBucket, bx::ObjectKind::kRoll})
     for (const bx::SceneObject& ob : scene.objects())
-      if (ob.kind == bx::ObjectKind::kLamp)
-        o << outline(w, ob, objectStyle(ob.kind), ob.name.c_str());
-    o << "</g>\n";
-    o << fmt(
-        "<rect x='%.1f' y='%.1f' width='%.1f' height='%.1f' fill='none' stroke='#333' "
-        "stroke-width='1'/>\n",
-        c.left, c.top, w.width, w.height);
-    // Axis labels every 20 cm.
-    const char* axis = "xyz";
-    o << "<g font-size='10' fill='#666'>";
-    for (double g = std::ceil(box.lo[w.u] * 5) / 5; g <= box.hi[w.u]; g += 0.2)
-      o << fmt("<text x='%.1f' y='%.1f' text-anchor='middle'>%.1f</text>", c.x(g),
-               c.top + w.height + 13, std::abs(g) < 1e-9 ? 0.0 : g);
-    for (double g = std::ceil(box.lo[w.v] * 5) / 5; g <= box.hi[w.v]; g += 0.2)
-      o << fmt("<text x='%.1f' y='%.1f' text-anchor='end'>%.1f</text>", c.left - 4, c.y(g) + 3,
-               std::abs(g) < 1e-9 ? 0.0 : g);
-    o << fmt("<text x='%.1f' y='%.1f' text-anchor='end' font-size='11'>%c (m)</text>",
-             c.left + w.width, c.top + w.height + 26, axis[w.u]);
-    o << fmt("<text x='%.1f' y='%.1f' text-anchor='start' font-size='11'>%c (m)</text></g>\n",
-             c.left + 4, c.top + 12, axis[w.v]);
+      if (ob.kind == kind) o << outline(w, ob, objectStyle(kind), ob.name.c_str());
+  // Demonstrations' bowls (top view only) and the trial's bowl before and after.
+  if (is_top) {
+    for (const core::Demonstration& d : demos.demos)
+      o << outline(w, scene.bowlObject(d.landmarks.col(0).head<2>()),
+                   "fill='none' stroke='#6f6f9f' stroke-opacity='0.35' stroke-width='0.8' "
+                   "stroke-dasharray='2,2'",
+                   "demo-bowl");
   }
+  o << outline(w, pic.bowl_before, kBowlBeforeStyle, "bowl-before");
+  if (sc->landmarksMoved()) {
+    o << outline(w, pic.bowl_after, objectStyle(bx::ObjectKind::kBowl), "bowl-after");
+    if (is_top) {
+      const Eigen::Vector2d a = sc->bowlBefore(), b = sc->bowlAfter();
+      const Eigen::Vector2d d = (b - a).normalized() * p.bowl_radius * 0.5;
+      o << fmt(
+          "<line x1='%.1f' y1='%.1f' x2='%.1f' y2='%.1f' stroke='#1c4f80' "
+          "stroke-width='1.6' marker-end='url(#bx-arrow)'/>\n",
+          c.x(a.x() + d.x()), c.y(a.y() + d.y()), c.x(b.x() - d.x()), c.y(b.y() - d.y()));
+    }
+  }
+  // The final roadmap's spoon tips, faint.
+  o << "<g fill='#8a8a8a' fill-opacity='0.3'>";
+  for (const core::Vec& q : outcome.roadmap_vertices) {
+    const Eigen::Vector2d t = w.project(arm.tip(bx::Scene::toJoints(q)).translation());
+    o << fmt("<circle cx='%.1f' cy='%.1f' r='0.9'/>", c.x(t.x()), c.y(t.y()));
+  }
+  o << "</g>\n";
+  // Demonstrations' spoon-tip paths, as recorded (each towards its own bowl).
+  o << "<g fill='none' stroke='#6f6f9f' stroke-opacity='0.5' stroke-width='0.9'>\n";
+  for (const core::Demonstration& d : demos.demos) {
+    std::vector<Eigen::Vector2d> path;
+    for (int t = 0; t < d.frames(); ++t) path.push_back(w.project(d.points.col(t)));
+    o << "<polyline class='demo' points='" << svg::points(c, path) << "'/>\n";
+  }
+  o << "</g>\n";
+  // The arm at the instants: its collision capsules as one faint silhouette per instant (group
+  // opacity, so overlapping capsules do not darken), the chain of link frames thin and grey.
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    o << "<g opacity='0.07'>";
+    for (const bx::Capsule& cap : arm.capsules(poses[i])) {
+      const Eigen::Vector2d a = w.project(cap.a), b = w.project(cap.b);
+      o << fmt(
+          "<line x1='%.1f' y1='%.1f' x2='%.1f' y2='%.1f' stroke='#6d7885' "
+          "stroke-width='%.1f' stroke-linecap='round'/>",
+          c.x(a.x()), c.y(a.y()), c.x(b.x()), c.y(b.y()), 2 * cap.radius * scale);
+    }
+    o << "</g>\n";
+  }
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const std::string grey = armGrey(i, poses.size());
+    std::vector<Eigen::Vector2d> links;
+    for (const Eigen::Vector3d& q : chain(poses[i])) links.push_back(w.project(q));
+    o << fmt(
+        "<polyline class='arm' fill='none' stroke='%s' stroke-width='1.3' "
+        "stroke-linejoin='round' points='%s'/>",
+        grey.c_str(), svg::points(c, links).c_str());
+    for (const Eigen::Vector2d& q : links)
+      o << fmt("<circle cx='%.1f' cy='%.1f' r='1.8' fill='%s'/>", c.x(q.x()), c.y(q.y()),
+               grey.c_str());
+    o << "\n";
+  }
+  // Instant labels at the wrist, with a white halo, moved down while they would overlap one
+  // already placed.
+  std::vector<Eigen::Vector2d> placed;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const Eigen::Vector2d l = w.project(poses[i].joint[bx::kJoints - 1].translation());
+    Eigen::Vector2d at(c.x(l.x()) + 6, c.y(l.y()) - 6);
+    const double text_w = 6.0 * static_cast<double>(instants[i].label.size());
+    for (bool clash = true; clash;) {
+      clash = false;
+      for (const Eigen::Vector2d& q : placed)
+        if (std::abs(q.y() - at.y()) < 12 && at.x() < q.x() + 70 && q.x() < at.x() + text_w)
+          clash = true;
+      if (clash) at.y() += 12;
+    }
+    placed.push_back(at);
+    o << fmt(
+        "<text x='%.1f' y='%.1f' font-size='11' fill='%s' stroke='white' "
+        "stroke-width='3' paint-order='stroke'>%s</text>\n",
+        at.x(), at.y(), armGrey(i, poses.size()).c_str(), instants[i].label.c_str());
+  }
+  // The executed spoon-tip path: one dark polyline with every trace sample, under the path
+  // coloured by task step.
+  std::vector<Eigen::Vector2d> path;
+  for (const Eigen::Isometry3d& t : pic.tips) path.push_back(w.project(t.translation()));
+  o << fmt("<polyline class='spoon-path' id='spoon-path-%s' fill='none' stroke='#222' "
+           "stroke-width='4.6' stroke-linejoin='round' stroke-linecap='round' points='",
+           kViewIds[k])
+    << svg::points(c, path) << "'/>\n";
+  svg::stepColouredPath(o, c, path, tr.step, S, 2.8);
+  if (moved) o << diamond(c.x(path[*moved].x()), c.y(path[*moved].y()), 7, kMoveColour) << "\n";
+  if (dump) o << star(c.x(path[*dump].x()), c.y(path[*dump].y()), 9, kDumpColour) << "\n";
+  if (!path.empty()) {
+    o << startDot(c.x(path.front().x()), c.y(path.front().y()));
+    o << endSquare(c.x(path.back().x()), c.y(path.back().y())) << "\n";
+  }
+  for (const bx::SceneObject& ob : scene.objects())
+    if (ob.kind == bx::ObjectKind::kLamp)
+      o << outline(w, ob, objectStyle(ob.kind), ob.name.c_str());
+  o << "</g>\n";
+  o << fmt(
+      "<rect x='%.1f' y='%.1f' width='%.1f' height='%.1f' fill='none' stroke='#333' "
+      "stroke-width='1'/>\n",
+      c.left, c.top, w.width, w.height);
+  // Axis labels every 20 cm.
+  const char* axis = "xyz";
+  o << "<g font-size='10' fill='#666'>";
+  for (double g = std::ceil(box.lo[w.u] * 5) / 5; g <= box.hi[w.u]; g += 0.2)
+    o << fmt("<text x='%.1f' y='%.1f' text-anchor='middle'>%.1f</text>", c.x(g),
+             c.top + w.height + 13, std::abs(g) < 1e-9 ? 0.0 : g);
+  for (double g = std::ceil(box.lo[w.v] * 5) / 5; g <= box.hi[w.v]; g += 0.2)
+    o << fmt("<text x='%.1f' y='%.1f' text-anchor='end'>%.1f</text>", c.left - 4, c.y(g) + 3,
+             std::abs(g) < 1e-9 ? 0.0 : g);
+  o << fmt("<text x='%.1f' y='%.1f' text-anchor='end' font-size='11'>%c (m)</text>",
+           c.left + w.width, c.top + w.height + 26, axis[w.u]);
+  o << fmt("<text x='%.1f' y='%.1f' text-anchor='start' font-size='11'>%c (m)</text></g>\n",
+           c.left + 4, c.top + 12, axis[w.v]);
+}
 
-  // Legend, right of the top view.
+/// The legend, right of the top view.
+void legend(std::ostream& o, const Picture& pic) {
+  const bx::Scene& scene = pic.scene;
+  const core::ExecutedTrace& tr = pic.tr;
+  const TrialSetup& setup = pic.setup;
+  const core::DemoSet& demos = pic.demos;
+  const TrialOutcome& outcome = pic.outcome;
+  const std::optional<std::size_t>&moved = pic.moved, &dump = pic.dump;
+  const std::size_t n = pic.n;
+  const int S = pic.S;
+  const double pad = pic.pad;
+  const View& front_view = pic.views[2];
   const core::TrialResult& r = outcome.result;
   const double lx = front_view.c.left, ly = pad;
   svg::titleLine(o, lx, ly + 4, "baxter", setup.seed, setup.variant.name,
@@ -531,9 +569,21 @@ std::string renderBaxter(const TrialSetup& setup, const TrialOutcome& outcome,
   for (std::size_t i = 0; i < entries.size(); ++i)
     svg::legendSymbol(o, lx, y + row * static_cast<double>(i), entries[i].first, entries[i].second,
                       dx);
+}
 
-  // Time charts: the spoon's tilt, and the tip's horizontal distance to the bowl's current centre
-  // — what the checker judges (level until the dump, the dump over the bowl).
+/// Time charts: the spoon's tilt, and the tip's horizontal distance to the bowl's current centre
+/// — what the checker judges (level until the dump, the dump over the bowl).
+void timeCharts(std::ostream& o, const Picture& pic) {
+  const bx::Arm& arm = pic.arm;
+  const bx::Params& p = pic.p;
+  const core::ExecutedTrace& tr = pic.tr;
+  const std::vector<Eigen::Isometry3d>& tips = pic.tips;
+  const core::DemoSet& demos = pic.demos;
+  const std::optional<std::size_t>&moved = pic.moved, &dump = pic.dump;
+  const std::size_t n = pic.n;
+  const int S = pic.S;
+  const double pad = pic.pad, gap = pic.gap, chart_h = pic.chart_h, chart_top = pic.chart_top;
+  const double width = pic.width;
   std::vector<double> tilt(n), dist(n);
   for (std::size_t i = 0; i < n; ++i) {
     tilt[i] = bx::spoonTilt(tips[i]) / kDeg;
@@ -603,6 +653,38 @@ std::string renderBaxter(const TrialSetup& setup, const TrialOutcome& outcome,
       "inside the bucket; lines: bowl moved (orange), dump (pink); thin: the demonstrations"
       "</text>\n",
       pad + chart_w, chart_top - 8);
+}
+
+}  // namespace
+
+std::string renderBaxter(const TrialSetup& setup, const TrialOutcome& outcome,
+                         const core::DemoSet& demos) {
+  const auto* sc = dynamic_cast<const bx::BaxterScenario*>(outcome.scenario.get());
+  if (!sc) throw core::InputError("render: the trial is not a Baxter scenario");
+  const core::ExecutedTrace& tr = outcome.result.trace;
+  Picture pic{setup,        outcome,
+              demos,        *sc,
+              sc->scene(),  sc->scene().arm(),
+              sc->params(), tr,
+              tr.q.size(),  setup.model->states()};
+  traceEvents(pic);
+  workspace(pic);
+  layoutPanels(pic);
+  std::ostringstream o;
+  o << svg::open(pic.width, pic.height);
+  o << "<defs><marker id='bx-arrow' viewBox='0 0 10 10' refX='9' refY='5' markerWidth='7' "
+       "markerHeight='7' orient='auto'><path d='M0,0 L10,5 L0,10 z' fill='#1c4f80'/></marker>\n";
+  for (int k = 0; k < 3; ++k) {
+    const View& w = pic.views[static_cast<std::size_t>(k)];
+    o << fmt(
+        "<clipPath id='clip-%s'><rect x='%.1f' y='%.1f' width='%.1f' height='%.1f'/>"
+        "</clipPath>\n",
+        kViewIds[k], w.c.left, w.c.top, w.width, w.height);
+  }
+  o << "</defs>\n";
+  for (int k = 0; k < 3; ++k) panel(o, pic, k);
+  legend(o, pic);
+  timeCharts(o, pic);
   o << svg::close();
   return o.str();
 }
