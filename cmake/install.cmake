@@ -1,6 +1,7 @@
 # The installable package (`cmake --install build/release --prefix PREFIX`):
 #   PREFIX/include/strm/{core,variants,environments,experiments}/...hpp
-#   PREFIX/lib/libstrm_{core,variants,environments,experiments}.a, PREFIX/bin/strm
+#   PREFIX/lib/libstrm_{core,variants,environments,experiments}.a, PREFIX/bin/strm,
+#   PREFIX/share/strm/specs/*.json
 #   PREFIX/lib/cmake/strm/strmConfig.cmake, strmConfigVersion.cmake, strm-<component>-targets.cmake
 # Consumers: find_package(strm [COMPONENTS core variants environments experiments]) and link
 # strm::core, strm::variants, strm::environments or strm::experiments. Each component is its own
@@ -27,6 +28,9 @@ foreach(component core variants environments experiments)
           FILES_MATCHING PATTERN "*.hpp" PATTERN "bench" EXCLUDE PATTERN "specs" EXCLUDE)
 endforeach()
 install(TARGETS strm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The shipped specs, for `strm reproduce` once the source tree is gone (PREFIX/share/strm/specs).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/experiments/specs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/strm/specs
+        FILES_MATCHING PATTERN "*.json")
 
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/strmConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/strmConfig.cmake

@@ -288,7 +288,11 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
   for (std::size_t k = 0; k < std::min(n, keep); ++k)
     out.plans.push_back(sampled_plans[keep >= n ? k : keep == 1 ? 0 : k * (n - 1) / (keep - 1)]);
   out.verdict = scenario.judge(out.trace);
-  if (!out.left_start && (out.end == "never-moved" || !out.verdict.success)) {
+  // A failed trial whose robot never moved although it had plans: say why (the plans held it).
+  // Without any plan the checker's reason stands.
+  const bool any_plan = std::any_of(out.cycles.begin(), out.cycles.end(),
+                                    [](const CycleRecord& c) { return c.found; });
+  if (!out.left_start && any_plan && (out.end == "never-moved" || !out.verdict.success)) {
     const std::int64_t edges = out.cycles.empty() ? 0 : out.cycles.back().roadmap_edges;
     out.verdict.success = false;
     out.verdict.reason =

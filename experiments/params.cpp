@@ -354,6 +354,16 @@ void checkParams(const TrialSettings& s, const std::string& where) {
   if (product > std::uint64_t{0xFFFFFFFFu})
     throw InputError(where + ": max_vertices x states = " + std::to_string(product) +
                      " product vertices, more than 32-bit ids hold (4294967295)");
+  // A setting its mode ignores would be recorded in trials.csv but never applied.
+  if (s.executor.clock != core::ClockKind::scaled && s.executor.slowdown != 1.0)
+    throw InputError(where +
+                     ": slowdown is the scaled clock's (set clock to scaled, or leave "
+                     "slowdown at 1)");
+  if (pl.connection != core::Connection::kKNearest &&
+      pl.connect_k != variants::PlannerSettings{}.connect_k)
+    throw InputError(where +
+                     ": connect_k is the knearest connection's (set connection to "
+                     "knearest, or leave connect_k at its default)");
 }
 
 std::string paramsMarkdown() {

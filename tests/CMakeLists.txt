@@ -23,8 +23,10 @@ foreach(src ${STRM_TEST_SOURCES})
       message(FATAL_ERROR "${src}: one label per ctest-labels line (got '${labels}')")
     endif()
   endif()
+  # PRE_TEST: the tests are listed when ctest runs, not at build time, so a test binary that
+  # cannot start (say, a sanitizer runtime on an unusual kernel) fails as a test, not the build.
   gtest_discover_tests(${target} TEST_PREFIX "${folder}." PROPERTIES LABELS ${labels}
-                       DISCOVERY_TIMEOUT 60)
+                       DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
 endforeach()
 
 # analysis/ (Python): plot_run.py on a synthetic run folder built from experiments/schema.hpp.

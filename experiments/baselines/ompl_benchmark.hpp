@@ -3,6 +3,7 @@
 // planners of baseline.hpp run in ompl::tools::Benchmark on one query, and the experiment is
 // written in OMPL's benchmark log format (Benchmark::saveResultsToStream, the format
 // ompl_benchmark_statistics.py and Planner Arena read; OMPL's doc/markdown/benchmark.md).
+#include <limits>
 #include <ostream>
 #include <string>
 #include <vector>

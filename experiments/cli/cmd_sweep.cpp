@@ -14,6 +14,22 @@
 
 namespace strm::cli {
 
+namespace {
+
+/// The shipped specs: the source tree's, or, for an installed strm whose tree is gone,
+/// PREFIX/share/strm/specs beside PREFIX/bin/strm (cmake/install.cmake).
+std::string defaultSpecsDir() {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path source = fs::path(STRM_SOURCE_DIR) / "experiments" / "specs";
+  if (fs::is_directory(source, ec)) return source.string();
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  const fs::path installed = exe.parent_path().parent_path() / "share" / "strm" / "specs";
+  return !ec && fs::is_directory(installed, ec) ? installed.string() : source.string();
+}
+
+}  // namespace
+
 int cmdSweep(int argc, char** argv) {
   Args args(
       "sweep", "SPEC.json [--output DIR] [--shard I/N] [--jobs J] [--max-trials N] [--dry-run]",
@@ -137,8 +153,7 @@ int cmdReproduce(int argc, char** argv) {
             "per Fig. 9 row and ours, fast (fig9.json).");
   args.flag("full", "the report's trial counts (much longer)")
       .option("output", "DIR", "parent folder of the run folders", "results/runs")
-      .option("specs", "DIR", "folder holding the specs",
-              std::string(STRM_SOURCE_DIR) + "/experiments/specs");
+      .option("specs", "DIR", "folder holding the specs", defaultSpecsDir());
   if (!args.parse(argc, argv)) return 0;
   const std::string dir = args.str("specs");
   const std::vector<std::string> names =

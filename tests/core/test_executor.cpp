@@ -21,8 +21,9 @@ class OpenScenario final : public Scenario {
   Landmarks landmarks() const override { return Landmarks::Zero(2, 1); }
   void advance(const Vec&, int, int, double) override {}
   bool landmarksMoved() const override { return false; }
-  Verdict judge(const ExecutedTrace&) const override { return {true, ""}; }
+  Verdict judge(const ExecutedTrace&) const override { return verdict; }
   double traceResolution() const override { return 1.0; }
+  Verdict verdict{true, ""};  ///< what the checker says of any trace
 
  private:
   testing::FreePlane plane_;
@@ -87,6 +88,27 @@ class StayingPlanner final : public ReplanningPlanner {
  private:
   std::int64_t edges_;
 };
+
+/// Never finds a plan.
+class HopelessPlanner final : public ReplanningPlanner {
+ public:
+  std::string name() const override { return "hopeless"; }
+  int states() const override { return 3; }
+  void initialize(const Vec&, const Landmarks&, Rng&) override {}
+  Plan replan(const Vec&, int, const Landmarks&, Rng&, CycleStats&) override { return {}; }
+  void roadmapSnapshot(std::vector<Vec>&, std::vector<std::pair<int, int>>&) const override {}
+};
+
+/// A trial of `planner` in `sc` under the fixed clock.
+TrialResult fixedClockTrial(Scenario& sc, ReplanningPlanner& planner, double period,
+                            double time_cap = ExecutorSettings{}.time_cap) {
+  ExecutorSettings set;
+  set.clock = ClockKind::fixed;
+  set.fixed_period = period;
+  set.time_cap = time_cap;
+  Rng rng(1);
+  return runTrial(sc, planner, set, rng);
+}
 
 /// A trial of 40 ms cycles (scripted) under `set`.
 TrialResult timedTrial(ExecutorSettings set) {
@@ -218,14 +240,21 @@ TEST(Executor, APlanThatNeverLeavesTheStartEndsTheTrialAsNeverMovedNotReachedEnd
   }
   OpenScenario sc;
   CreepingPlanner creeping;
-  ExecutorSettings set;
-  set.clock = ClockKind::fixed;
-  set.fixed_period = 0.01;
-  Rng rng(1);
-  const TrialResult moved = runTrial(sc, creeping, set, rng);
+  const TrialResult moved = fixedClockTrial(sc, creeping, 0.01);
   EXPECT_EQ(moved.end, "reached-end");
   EXPECT_TRUE(moved.left_start);
   EXPECT_TRUE(moved.verdict.success);
+}
+
+TEST(Executor, WithoutAnyPlanTheCheckersReasonStandsThoughTheRobotNeverMoved) {
+  OpenScenario sc;
+  sc.verdict = {false, "not-finished: the task's last step was never reached"};
+  HopelessPlanner planner;
+  const TrialResult r = fixedClockTrial(sc, planner, 0.1, 2.0);
+  EXPECT_EQ(r.end, "time-cap");
+  EXPECT_FALSE(r.left_start);
+  EXPECT_FALSE(r.verdict.success);
+  EXPECT_EQ(r.verdict.reason, sc.verdict.reason);  // not "roadmap-disconnected" nor "plan-never..."
 }
 
 }  // namespace

@@ -2,8 +2,10 @@
 // and that validity is only ever asked of the environment (and not at all when disabled).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <set>
+#include <vector>
 
 #include "core/roadmap.hpp"
 #include "environments/plane/plane.hpp"
@@ -85,13 +87,15 @@ TEST(Roadmap, KNearestRulesJoinEachNewVertexToItsNearestAtAnyDistance) {
       want_edges += joined;
       // The new vertex's arcs (its own, all to older vertices) go to its `joined` nearest.
       ASSERT_EQ(rm.arcs(*v).size(), joined) << i;
-      double farthest = 0.0;
-      for (const RoadmapArc& arc : rm.arcs(*v))
-        farthest = std::max(farthest, (rm.configuration(arc.to) - rm.configuration(*v)).norm());
-      int closer = 0;
+      // Brute force: the `joined` nearest older vertices (random points: no ties).
+      std::vector<std::pair<double, VertexId>> by_distance;
       for (VertexId w = 0; w < *v; ++w)
-        closer += (rm.configuration(w) - rm.configuration(*v)).norm() < farthest;
-      EXPECT_LE(closer, static_cast<int>(joined)) << i;
+        by_distance.emplace_back((rm.configuration(w) - rm.configuration(*v)).norm(), w);
+      std::sort(by_distance.begin(), by_distance.end());
+      std::set<VertexId> want, got;
+      for (std::size_t j = 0; j < joined; ++j) want.insert(by_distance[j].second);
+      for (const RoadmapArc& arc : rm.arcs(*v)) got.insert(arc.to);
+      EXPECT_EQ(got, want) << i;
     }
     EXPECT_EQ(rm.edgeCount(), want_edges);
   }

@@ -86,6 +86,7 @@ spec_case("variant name repeated", spec(variants=["full", {"name": "full"}]), "r
 spec_case("n0 2^32 + 100", params(n0=2**32 + 100), "params.n0: must be an integer")
 spec_case("n0 1e9", params(n0=1e9), "params.n0: must be an integer")
 spec_case("n0 above max_vertices", params(n0=6000), "exceeds max_vertices")
+spec_case("slowdown under the real clock", params(clock="real", slowdown=4), "scaled clock")
 spec_case("k negative", params(k=-1), "params.k")
 spec_case("states 2.5", params(states=2.5), "params.states")
 spec_case("states 2^32 + 2", params(states=2**32 + 2), "params.states")
@@ -175,6 +176,8 @@ for name, argv, word in [
     ("--clock slow", ["run", "--clock", "slow"], "--clock"),
     ("--guide-vertices maybe", ["run", "--guide-vertices", "maybe"], "--guide-vertices"),
     ("--max-vertices below n0", ["run", "--max-vertices", "100"], "exceeds max_vertices"),
+    ("--slowdown without the scaled clock", ["run", "--slowdown", "4"], "scaled clock"),
+    ("--connect-k without knearest", ["run", "--connect-k", "40"], "knearest"),
     ("unknown flag", ["run", "--bogus", "1"], "unknown option '--bogus'"),
     ("flag without a value", ["run", "--n0"], "needs a value"),
     ("flag given twice", ["run", "--n0", "5", "--n0", "6"], "given twice"),

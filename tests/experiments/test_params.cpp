@@ -43,6 +43,9 @@ std::string specWith(const std::string& key, const Json& value) {
   j["params"][key] = value;
   if (key == "n0") j["params"]["max_vertices"] = 10000000;  // n0 may not exceed it
   if (key == "max_vertices") j["params"]["n0"] = 1;
+  // Settings of one mode only: set the mode too (checkParams refuses them otherwise).
+  if (key == "connect_k") j["params"]["connection"] = "knearest";
+  if (key == "slowdown") j["params"]["clock"] = "scaled";
   return j.dump();
 }
 

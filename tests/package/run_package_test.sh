@@ -13,7 +13,9 @@ trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 run() {  # run LOG CMD...: CMD's output goes to LOG, shown when it fails
   local log=$1; shift
-  "$@" >"$log" 2>&1 || { tail -n 40 "$log"; fail "exit $?: $*"; }
+  local rc=0
+  "$@" >"$log" 2>&1 || rc=$?
+  ((rc == 0)) || { tail -n 40 "$log"; fail "exit $rc: $*"; }
 }
 prefix=$tmp/prefix
 configure_args=(-G "$generator" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix"
@@ -24,7 +26,8 @@ configure_args=(-G "$generator" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="
 run "$tmp/install.log" "$cmake" --install "$build" --prefix "$prefix"
 for f in include/strm/core/task_model.hpp include/strm/environments/nav2d/nav2d.hpp \
          include/strm/experiments/trial.hpp lib/cmake/strm/strmConfig.cmake \
-         lib/cmake/strm/strmConfigVersion.cmake lib/libstrm_core.a bin/strm; do
+         lib/cmake/strm/strmConfigVersion.cmake lib/libstrm_core.a bin/strm \
+         share/strm/specs/fig9.json share/strm/specs/quick-nav2d.json; do
   [[ -e $prefix/$f ]] || fail "not installed: $f"
 done
 [[ ! -e $prefix/include/strm/experiments/bench ]] || fail "the benchmarks' headers were installed"
@@ -37,8 +40,10 @@ run "$tmp/learn.log" "$prefix/bin/strm" learn --task nav2d --save-demos "$tmp/de
 run "$tmp/consumer-configure.log" "$cmake" -S "$src/tests/package/consumer" -B "$tmp/consumer" \
   "${configure_args[@]}"
 run "$tmp/consumer-build.log" "$cmake" --build "$tmp/consumer"
+rc=0
 "$tmp/consumer/strm_consumer" "$tmp/demos.json" "$tmp/model.json" 1 >"$tmp/consumer.out" 2>&1 \
-  || { cat "$tmp/consumer.out"; fail "strm_consumer exited $?"; }
+  || rc=$?
+((rc == 0)) || { cat "$tmp/consumer.out"; fail "strm_consumer exited $rc"; }
 cat "$tmp/consumer.out"
 cost=$(sed -n 's/^plan cost \([0-9.eE+-]*\), .*/\1/p' "$tmp/consumer.out")
 [[ -n $cost ]] || fail "strm_consumer printed no plan cost"
@@ -58,8 +63,9 @@ echo "strm plan on the same model: cost $cli_cost"
 run "$tmp/components-configure.log" "$cmake" -S "$src/tests/package/components" \
   -B "$tmp/components" "${configure_args[@]}"
 run "$tmp/components-build.log" "$cmake" --build "$tmp/components"
-out=$("$tmp/components/strm_core_only" "$tmp/model.json" "$tmp/demos.json") \
-  || fail "strm_core_only exited $?"
+rc=0
+out=$("$tmp/components/strm_core_only" "$tmp/model.json" "$tmp/demos.json") || rc=$?
+((rc == 0)) || fail "strm_core_only exited $rc"
 echo "$out"
 states=$(sed -n 's/^learned \([0-9]*\) states.*/\1/p' "$tmp/consumer.out")
 [[ $out == "model: $states states, "* ]] || fail "strm_core_only read '$out', the consumer learned $states states"
