@@ -44,20 +44,32 @@ std::string fmt(double v) {
   return buf;
 }
 
+// The grid both corridor checks search: square cells of side h <= passage_width / 2 over the
+// world, n x n of them, numbered row by row.
+struct CorridorGrid {
+  explicit CorridorGrid(const Params& p)
+      : half(0.5 * p.passage_width),
+        h(std::max(std::min(half, p.width / 200.0), p.width / 2000.0)),
+        n(static_cast<int>(std::ceil(p.width / h))) {}
+  int cellOf(const Vec2& q) const {
+    const int i = std::clamp(static_cast<int>(q.x() / h), 0, n - 1);
+    const int j = std::clamp(static_cast<int>(q.y() / h), 0, n - 1);
+    return j * n + i;
+  }
+  double half, h;
+  int n;
+};
+
 // True when a corridor of width params.passage_width joins the start, the beacon and the goal:
 // a 4-connected flood fill over grid cells whose centres keep passage_width / 2 from every
 // obstacle. Consecutive cell centres are one cell apart, which is <= passage_width / 2, so the
 // polyline through them is itself collision-free.
 bool connected(const Params& p, const std::vector<Circle>& obstacles, const Vec2& beacon,
                const Vec2& goal) {
-  const double half = 0.5 * p.passage_width;
-  const double h = std::max(std::min(half, p.width / 200.0), p.width / 2000.0);
-  const int n = static_cast<int>(std::ceil(p.width / h));
-  auto cellOf = [&](const Vec2& q) {
-    const int i = std::clamp(static_cast<int>(q.x() / h), 0, n - 1);
-    const int j = std::clamp(static_cast<int>(q.y() / h), 0, n - 1);
-    return j * n + i;
-  };
+  const CorridorGrid grid(p);
+  const double half = grid.half, h = grid.h;
+  const int n = grid.n;
+  const auto cellOf = [&](const Vec2& q) { return grid.cellOf(q); };
   std::vector<char> free(static_cast<std::size_t>(n) * n, 1);
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
@@ -101,14 +113,10 @@ bool connected(const Params& p, const std::vector<Circle>& obstacles, const Vec2
 // times around the disc, i.e. a loop around the beacon exists. The goal must be reachable too.
 bool hasLoopCorridor(const Params& p, const std::vector<Circle>& obstacles, const Vec2& beacon,
                      const Vec2& goal) {
-  const double half = 0.5 * p.passage_width;
-  const double h = std::max(std::min(half, p.width / 200.0), p.width / 2000.0);
-  const int n = static_cast<int>(std::ceil(p.width / h));
-  auto cellOf = [&](const Vec2& q) {
-    const int i = std::clamp(static_cast<int>(q.x() / h), 0, n - 1);
-    const int j = std::clamp(static_cast<int>(q.y() / h), 0, n - 1);
-    return j * n + i;
-  };
+  const CorridorGrid grid(p);
+  const double half = grid.half, h = grid.h;
+  const int n = grid.n;
+  const auto cellOf = [&](const Vec2& q) { return grid.cellOf(q); };
   const double keep_b = p.beacon_radius + half;
   std::vector<char> free(static_cast<std::size_t>(n) * n, 1);
   for (int j = 0; j < n; ++j)
