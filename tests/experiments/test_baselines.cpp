@@ -17,6 +17,7 @@
 #include "experiments/baselines/time_space.hpp"
 #include "experiments/families.hpp"
 #include "tests/support/cli.hpp"
+#include "tests/support/nav2d_initial_plan.hpp"
 #include "variants/registry.hpp"
 #include "variants/search/registry.hpp"
 
@@ -27,28 +28,21 @@ namespace {
 class Nav2dBaseline : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    ompl::RNG::setSeed(7);  // OMPL's generator is global; seed it before any planner exists
-    const Family& fam = family("nav2d");
-    model_ = new core::TaskModel(core::learnTaskModel(fam.demonstrations(0), fam.learn));
-    scenario_ = fam.scenario(1, fam.scenario_settings).release();
-    plan_ = new StrmPlan(
-        runStrmInitialPlan(*scenario_, *model_, variants::namedVariant("full"), fam.planner, 1));
-  }
-  static void TearDownTestSuite() {
-    delete plan_;
-    delete scenario_;
-    delete model_;
+    const testing::Nav2dInitialPlan& c = testing::nav2dInitialPlan();
+    model_ = &c.model;
+    scenario_ = c.scenario.get();
+    plan_ = &c.plan;
   }
   static const core::Environment& env() { return scenario_->environment(); }
   static TimedCost timedCost() { return TimedCost(env(), *model_, scenario_->landmarks(), 5); }
 
-  static core::TaskModel* model_;
-  static core::Scenario* scenario_;
-  static StrmPlan* plan_;
+  static const core::TaskModel* model_;
+  static const core::Scenario* scenario_;
+  static const StrmPlan* plan_;
 };
-core::TaskModel* Nav2dBaseline::model_ = nullptr;
-core::Scenario* Nav2dBaseline::scenario_ = nullptr;
-StrmPlan* Nav2dBaseline::plan_ = nullptr;
+const core::TaskModel* Nav2dBaseline::model_ = nullptr;
+const core::Scenario* Nav2dBaseline::scenario_ = nullptr;
+const StrmPlan* Nav2dBaseline::plan_ = nullptr;
 
 bool relClose(double a, double b, double tol) {
   return std::abs(a - b) <= tol * std::max({1.0, std::abs(a), std::abs(b)});

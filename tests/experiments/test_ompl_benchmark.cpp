@@ -26,6 +26,7 @@
 #include "experiments/baselines/strm_planner.hpp"
 #include "experiments/families.hpp"
 #include "tests/support/cli.hpp"
+#include "tests/support/nav2d_initial_plan.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "variants/registry.hpp"
 
@@ -43,17 +44,10 @@ bool relClose(double a, double b, double tol) {
 class StrmPlannerTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    ompl::RNG::setSeed(7);
-    const Family& fam = family("nav2d");
-    model_ = new core::TaskModel(core::learnTaskModel(fam.demonstrations(0), fam.learn));
-    scenario_ = fam.scenario(1, fam.scenario_settings).release();
-    plan_ = new StrmPlan(
-        runStrmInitialPlan(*scenario_, *model_, variants::namedVariant("full"), fam.planner, 1));
-  }
-  static void TearDownTestSuite() {
-    delete plan_;
-    delete scenario_;
-    delete model_;
+    const testing::Nav2dInitialPlan& c = testing::nav2dInitialPlan();
+    model_ = &c.model;
+    scenario_ = c.scenario.get();
+    plan_ = &c.plan;
   }
 
   BaselineQuery query() const {
@@ -80,13 +74,13 @@ class StrmPlannerTest : public ::testing::Test {
                                          family("nav2d").planner, 1);
   }
 
-  static core::TaskModel* model_;
-  static core::Scenario* scenario_;
-  static StrmPlan* plan_;
+  static const core::TaskModel* model_;
+  static const core::Scenario* scenario_;
+  static const StrmPlan* plan_;
 };
-core::TaskModel* StrmPlannerTest::model_ = nullptr;
-core::Scenario* StrmPlannerTest::scenario_ = nullptr;
-StrmPlan* StrmPlannerTest::plan_ = nullptr;
+const core::TaskModel* StrmPlannerTest::model_ = nullptr;
+const core::Scenario* StrmPlannerTest::scenario_ = nullptr;
+const StrmPlan* StrmPlannerTest::plan_ = nullptr;
 
 TEST_F(StrmPlannerTest, AnswersTheInitialQueryWithStrmsOwnPlanEvenWhenTimeIsUpAtOnce) {
   ASSERT_TRUE(plan_->found);
