@@ -247,7 +247,9 @@ struct Description {
 ///    of odd winding about it) and to the goal, for the initial beacon and for the disc it will
 ///    jump to, and unless the admissible jump directions (below) include two at least 150 deg
 ///    apart (so that the robot on its loop, 0.8 m or more from the beacon centre, cannot block
-///    every direction and have the beacon land on it);
+///    every direction and have the beacon land on it); a direction is admissible only if its
+///    landing disc also leaves such a corridor, so whichever one the robot's position selects
+///    was checked;
 ///  - clear_loop: clear of the disc of radius jump + r_b + beacon_clearance around the initial
 ///    beacon (which holds every disc the beacon may jump to, with margin); obstacle sets that
 ///    leave no corridor from the start via the beacon to the goal are redrawn.

@@ -251,17 +251,25 @@ Nav2dScenario::Nav2dScenario(const Params& params, long seed)
     jump_ok = nominalJump(nominal_after_);
     ok = jump_ok || !paper;  // clear_loop reports a missing direction below, as before
     if (ok && paper) {
+      // Only directions whose landing disc also leaves a loop corridor stay candidates, so the
+      // direction advance() picks for the robot's position was checked like the nominal one.
       std::vector<double> admissible;
-      for (double a : jump_directions_)
-        if (jumpAllowed(beacon_before_ + jump * Vec2(std::cos(a), std::sin(a)), nullptr))
+      for (double a : jump_directions_) {
+        const Vec2 to = beacon_before_ + jump * Vec2(std::cos(a), std::sin(a));
+        if (jumpAllowed(to, nullptr) && hasLoopCorridor(params_, obstacles, to, goal_))
           admissible.push_back(a);
+      }
       double spread = 0.0;
       for (double a : admissible)
         for (double b : admissible)
           spread = std::max(spread, std::abs(std::remainder(a - b, 2.0 * kPi)));
       ok = spread >= kJumpSpread;
+      if (ok) {
+        jump_directions_ = std::move(admissible);
+        nominal_after_ = beacon_before_ + jump * Vec2(std::cos(jump_directions_.front()),
+                                                      std::sin(jump_directions_.front()));
+      }
     }
-    if (ok && paper) ok = hasLoopCorridor(params_, obstacles, nominal_after_, goal_);
   }
   if (!ok)
     throw core::InputError("nav2d scenario " + std::to_string(seed) +

@@ -737,6 +737,31 @@ TEST(Nav2dScenarios, PaperPlacementKeepsOffStartGoalAndBeaconDiscOnly) {
   EXPECT_GE(seeds_with_an_obstacle_on_the_loop, 10);
 }
 
+TEST(Nav2dScenarios, PaperPlacementLeavesALoopCorridorWhereverTheRobotMakesTheBeaconJump) {
+  // advance() may pass over the nominal direction when the robot is in its way; the direction it
+  // takes instead must leave a loop corridor too. Robots on two rings around the beacon, 12
+  // bearings each. (Before the constructor checked every candidate, this held by luck: no seed
+  // in 1-300 broke it with the robot 1 m away.)
+  const Params p;
+  int off_nominal = 0;
+  for (long seed = 1; seed <= 10; ++seed) {
+    for (int bearing = 0; bearing < 12; ++bearing) {
+      for (double d : {0.8, 1.2}) {
+        Nav2dScenario s(p, seed);
+        const Description before = s.describe();
+        const double a = bearing * std::numbers::pi / 6.0;
+        const Vec2 robot = before.beacon_before + d * Vec2(std::cos(a), std::sin(a));
+        s.advance(v2(robot.x(), robot.y()), 20, 40, 1.0);
+        const Vec2 after = s.landmarks().col(0);
+        off_nominal += (after - before.beacon_after).norm() > 1e-12;
+        EXPECT_TRUE(hasLoopCorridor(p, before.obstacles, after, before.goal))
+            << "seed " << seed << ", robot at bearing " << bearing * 30 << " deg, " << d << " m";
+      }
+    }
+  }
+  EXPECT_GT(off_nominal, 0);  // the robot did make some jumps leave the nominal direction
+}
+
 TEST(Nav2dScenarios, TheLoopCorridorTestRejectsAWalledBeaconAndAWalledGoal) {
   const Params p;
   const Vec2 beacon(4.5, 4.5), goal(8.5, 8.5);
