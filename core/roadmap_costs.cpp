@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <limits>
-
-#include <algorithm>
 #include <stdexcept>
 
 namespace strm::core {
@@ -31,26 +29,25 @@ CostedRoadmap::CostedRoadmap(const Environment& env, const TaskModel& model,
 
 namespace {
 /// Re-lays `slots` (rows of `cap` per step, the first `used` of each row in use) with rows of
-/// `fresh` >= used.
-template <class Slot>
-void relayout(std::vector<Slot>& slots, std::size_t rows, std::size_t& cap, std::size_t used,
+/// `fresh` >= used; the new tail of every row is zero (never computed).
+template <class Slots>
+void relayout(Slots& slots, std::size_t rows, std::size_t& cap, std::size_t used,
               std::size_t fresh) {
-  std::vector<Slot> grown(rows * fresh);
-  for (std::size_t r = 0; r < rows; ++r)
-    std::copy_n(slots.begin() + static_cast<std::ptrdiff_t>(r * cap), used,
-                grown.begin() + static_cast<std::ptrdiff_t>(r * fresh));
+  Slots grown(rows * fresh);
+  for (std::size_t r = 0; r < rows && used > 0; ++r)
+    std::copy_n(slots.data() + r * cap, used, grown.data() + r * fresh);
   slots.swap(grown);
   cap = fresh;
 }
 
 /// Keeps `slots` (rows of `cap` per step) able to hold `count` ids; ids in [count, old) are reset
 /// so a reused id (after removing the temporary vertex) never sees a stale stamp.
-template <class Slot>
-void fitSlots(std::vector<Slot>& slots, std::size_t rows, std::size_t& cap, std::size_t& old,
+template <class Slots>
+void fitSlots(Slots& slots, std::size_t rows, std::size_t& cap, std::size_t& old,
               std::size_t count) {
   if (count > cap) relayout(slots, rows, cap, old, std::max({count, 2 * cap, std::size_t{1024}}));
   for (std::size_t r = 0; r < rows; ++r)
-    for (std::size_t i = count; i < old; ++i) slots[r * cap + i] = Slot{};
+    for (std::size_t i = count; i < old; ++i) slots[r * cap + i] = {};
   old = count;
 }
 }  // namespace
@@ -99,8 +96,7 @@ bool CostedRoadmap::setLandmarks(const Landmarks& a) {
   quadratics_.setLandmarks(a);
   if (has_landmarks_) {
     if (++epoch_ == 0) {  // wrapped after 2^32 updates: clear every stamp once
-      for (auto* slots : {&edge_slots_, &vertex_slots_, &assign_slots_})
-        std::fill(slots->begin(), slots->end(), Slot{});
+      for (auto* slots : {&edge_slots_, &vertex_slots_, &assign_slots_}) slots->clear();
       epoch_ = 1;
     }
   }

@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/detail/zeroed_array.hpp"
 #include "core/edge_cost.hpp"
 #include "core/environment.hpp"
 #include "core/roadmap.hpp"
@@ -90,7 +91,7 @@ class CostedRoadmap {
   std::size_t validCachedCosts() const;
 
  private:
-  struct Slot {
+  struct Slot {  // all-zero bytes = never computed (ZeroedArray)
     double value = 0.0;
     std::uint32_t epoch = 0;  ///< 0 = never computed; epochs start at 1
     std::uint32_t unused = 0;
@@ -125,7 +126,7 @@ class CostedRoadmap {
   // Step-major slots, index s * capacity + id, so the arcs of one vertex at one step (edge ids
   // inserted together are consecutive) share cache lines; capacities double (amortised O(1)).
   std::size_t edge_cap_ = 0, vertex_cap_ = 0, edges_ = 0, vertices_ = 0;
-  mutable std::vector<Slot> edge_slots_, vertex_slots_, assign_slots_;
+  mutable detail::ZeroedArray<Slot> edge_slots_, vertex_slots_, assign_slots_;
 };
 
 }  // namespace strm::core

@@ -1,0 +1,53 @@
+#include "core/detail/zeroed_array.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <utility>
+
+namespace strm::core::detail {
+namespace {
+
+struct Entry {
+  double value = 0.0;
+  std::uint32_t epoch = 0;
+};
+
+TEST(ZeroedArray, FreshElementsAreZeroAtEveryLength) {
+  for (std::size_t n : {std::size_t{1}, std::size_t{1000}, std::size_t{1} << 22}) {
+    const ZeroedArray<Entry> a(n);
+    ASSERT_EQ(a.size(), n);
+    for (std::size_t i : {std::size_t{0}, n / 2, n - 1}) {
+      EXPECT_EQ(a[i].value, 0.0) << n;
+      EXPECT_EQ(a[i].epoch, 0u) << n;
+    }
+  }
+  const ZeroedArray<Entry> empty;
+  EXPECT_EQ(empty.size(), 0u);
+  EXPECT_EQ(empty.data(), nullptr);
+}
+
+TEST(ZeroedArray, CopiesAreDeepMovesTransferAndClearZeroes) {
+  ZeroedArray<Entry> a(64);
+  a[3] = {2.5, 7};
+  ZeroedArray<Entry> b = a;
+  b[3].epoch = 9;
+  EXPECT_EQ(a[3].epoch, 7u);
+  EXPECT_EQ(b[3].value, 2.5);
+  ZeroedArray<Entry> c = std::move(a);
+  EXPECT_EQ(a.size(), 0u);
+  EXPECT_EQ(c.size(), 64u);
+  EXPECT_EQ(c[3].epoch, 7u);
+  b = c;
+  EXPECT_EQ(b[3].epoch, 7u);
+  c.clear();
+  EXPECT_EQ(c[3].epoch, 0u);
+  EXPECT_EQ(c[3].value, 0.0);
+  EXPECT_EQ(b[3].epoch, 7u);
+  b.swap(c);
+  EXPECT_EQ(c[3].epoch, 7u);
+  EXPECT_EQ(b[3].epoch, 0u);
+}
+
+}  // namespace
+}  // namespace strm::core::detail
