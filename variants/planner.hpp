@@ -45,6 +45,7 @@ class ComposedPlanner final : public core::ReplanningPlanner {
   void initialize(const core::Vec&, const core::Landmarks& a, core::Rng& rng) override {
     graph_.setLandmarks(a);
     sampler_.update(a);
+    reserveBoundedGrowth();
     expand(settings_.initial_samples, rng, true);
     queueGuideVertices(0);
     insertGuideVertices(guide_queue_.size());
@@ -195,6 +196,25 @@ class ComposedPlanner final : public core::ReplanningPlanner {
   /// uncapped move and exploration samples; edges: the initial density grown quadratically with
   /// the vertex count (every neighbour within eps), or by at most max_neighbors per new vertex.
   /// Both are capped at 16 times the initial roadmap (beyond, the arrays still grow by doubling).
+  /// Before the initial build, when a new vertex joins a bounded number of neighbours
+  /// (max_neighbors, knearest, PRM*), reserves the whole run's vertices times that bound, so that
+  /// neither the build nor reserveForGrowth() copies the arrays as they fill (measured: on Baxter
+  /// the copies and their page faults were about half the initial roadmap's time). The
+  /// reservation is address space: a page is faulted in when first written.
+  void reserveBoundedGrowth() {
+    const std::size_t v = static_cast<std::size_t>(settings_.max_vertices) +
+                          static_cast<std::size_t>(settings_.move_samples) +
+                          static_cast<std::size_t>(settings_.explore_samples);
+    std::size_t per_vertex = 0;
+    if (settings_.connection == core::Connection::kKNearest)
+      per_vertex = static_cast<std::size_t>(settings_.connect_k);
+    else if (settings_.connection == core::Connection::kPrmStar)
+      per_vertex = static_cast<std::size_t>(core::prmStarNeighbors(v, env_.dim()));
+    else if (settings_.max_neighbors > 0)
+      per_vertex = static_cast<std::size_t>(settings_.max_neighbors);
+    if (per_vertex > 0) graph_.reserve(v, v * per_vertex);
+  }
+
   void reserveForGrowth() {
     const core::Roadmap& rm = graph_.roadmap();
     const double v0 = static_cast<double>(std::max<std::size_t>(1, rm.vertexCount()));
