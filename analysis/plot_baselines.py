@@ -13,7 +13,9 @@ columns) and writes to DIR (default: the first CSV's folder):
   summary.md           per scenario and planner: seeds solved, time to the first valid solution
                        and cost at the budget (medians over the seeds solved; the cost also as a
                        ratio to strm's initial plan on the same seed), paths rejected by the
-                       independent check
+                       independent check; then, per planner, the time it needs to reach the
+                       cost of strm's initial plan on the same seed, as a ratio to the time strm
+                       took for that plan (">= budget / strm's time" where it never does)
 Exit code 2 (and a one-line message) if a file is missing or lacks a column.
 """
 from __future__ import annotations
@@ -152,6 +154,43 @@ def summary(df: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
+def time_to_strm(df: pd.DataFrame) -> str:
+    """Per scenario and planner: how much longer than strm's initial plan each planner needs to
+    reach that plan's cost (1e-9 relative slack), median over the seeds; a seed where it never
+    does counts as the budget (the seed's last poll of any planner) over strm's time, and the
+    median is then a lower bound (">=")."""
+    lines = ["| scenario | planner | seeds that reach strm's cost | time to it / strm's time "
+             "(median) | per seed |", "|---|---|---|---|---|"]
+    for scenario in dict.fromkeys(df.scenario):
+        d = df[df.scenario == scenario]
+        first = d[d.planner == "strm"].sort_values("time_s").groupby("seed").first()
+        budget = d.groupby("seed").time_s.max()
+        for planner in sorted(dict.fromkeys(d.planner), key=order):
+            if planner == "strm":
+                continue
+            ratios, bounds, cells = [], [], []
+            for seed, s in d[d.planner == planner].groupby("seed"):
+                if seed not in first.index or not math.isfinite(first.best_cost[seed]):
+                    continue
+                target, t_strm = first.best_cost[seed], first.time_s[seed]
+                s = s.sort_values("time_s")
+                hit = s[(s.solved == 1) & (s.best_cost <= target * (1 + 1e-9))]
+                if len(hit):
+                    ratios.append(hit.time_s.iloc[0] / t_strm)
+                    cells.append(f"{seed}: {fmt(ratios[-1])}")
+                else:
+                    bounds.append(budget[seed] / t_strm)
+                    cells.append(f"{seed}: >= {fmt(bounds[-1])}")
+            values = ratios + bounds
+            if not values:
+                continue
+            median = fmt(float(np.median(values)))
+            lines.append(f"| {scenario} | {LABELS.get(planner, planner)} | {len(ratios)}/"
+                         f"{len(values)} | {'>= ' if bounds else ''}{median} | "
+                         f"{', '.join(cells)} |")
+    return "\n".join(lines) + "\n"
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("csv", nargs="+", type=Path)
@@ -165,7 +204,7 @@ def main() -> int:
     out = a.out or a.csv[0].parent
     out.mkdir(parents=True, exist_ok=True)
     plot(df, out)
-    table = summary(df)
+    table = summary(df) + "\n" + time_to_strm(df)
     (out / "summary.md").write_text(table)
     print(table, end="")
     print(f"wrote {out / 'baselines.png'}, {out / 'baselines.svg'}, {out / 'summary.md'}")

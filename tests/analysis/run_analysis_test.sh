@@ -125,4 +125,22 @@ $py "$src/analysis/plot_run.py" "$tmp/nothing" >/dev/null 2>&1
 rc=$?
 [[ $rc -eq 2 ]] || fail "missing folder: exit code $rc, expected 2"
 
+# 4. plot_baselines.py: the time each OMPL planner needs to reach strm's initial cost, against a
+# hand-made CSV: strm's first plan costs 100 at 0.1 s; RRT* reaches 100 at 2.0 s (20x), BIT*
+# never does within the 10 s budget (>= 100x).
+cat >"$tmp/baselines.csv" <<'CSV'
+planner,scenario,seed,time_s,best_cost,solved,symmetric_cost,rejected_paths
+strm,nav2d,1,0.1,100,1,100,0
+strm,nav2d,1,5.0,99,1,99,0
+rrtstar,nav2d,1,0.5,150,1,150,0
+rrtstar,nav2d,1,2.0,100,1,100,0
+rrtstar,nav2d,1,10.0,90,1,90,0
+bitstar,nav2d,1,1.0,130,1,130,0
+bitstar,nav2d,1,10.0,120,1,120,0
+CSV
+$py "$src/analysis/plot_baselines.py" "$tmp/baselines.csv" --out "$tmp/bl" >"$tmp/bl.txt" 2>&1 \
+  || { cat "$tmp/bl.txt"; fail "plot_baselines.py"; }
+grep -q "| nav2d | RRT\\* | 1/1 | 20 | 1: 20 |" "$tmp/bl.txt" || { cat "$tmp/bl.txt"; fail "RRT* should reach strm's cost at 20x its time"; }
+grep -q "| nav2d | BIT\\* | 0/1 | >= 100 | 1: >= 100 |" "$tmp/bl.txt" || { cat "$tmp/bl.txt"; fail "BIT* never reaches strm's cost: >= 100x"; }
+
 echo "PASS"
