@@ -196,6 +196,7 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
   bool has_plan = false;
   double last_dt = settings.deadline;
   out.end = "time-cap";
+  const bool replans = settings.loop == Loop::kReplan;
   for (int cycle = 0;; ++cycle) {
     if (cycle >= settings.max_cycles) {
       out.end = "cycle-cap";
@@ -204,7 +205,7 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
     const double t = sim.now();
     if (t >= settings.time_cap) break;
     double dt = 0.0;
-    if (settings.replan || !has_plan) {
+    if (replans || !has_plan) {
       const Landmarks sensed = scenario.landmarks();
       // Hand-over horizon: when this cycle's plan is expected to arrive (see the header).
       const double horizon =
@@ -257,8 +258,8 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
         last_plan = {t, std::move(plan)};
       }
     }
-    if (!settings.replan && has_plan) dt = std::max(dt, sim.timelineEnd() - t + 1e-9);
-    if (!settings.replan && !has_plan && dt == 0.0) dt = settings.fixed_period;
+    if (!replans && has_plan) dt = std::max(dt, sim.timelineEnd() - t + 1e-9);
+    if (!replans && !has_plan && dt == 0.0) dt = settings.fixed_period;
     const double t_end =
         std::min(t + (measuresWallTime(settings.clock) ? std::max(dt, settings.min_period) : dt),
                  settings.time_cap);
@@ -273,7 +274,7 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
       out.trace.reached_end = sim.leftStart();
       break;
     }
-    if (!settings.replan && has_plan && sim.now() >= sim.timelineEnd()) {
+    if (!replans && has_plan && sim.now() >= sim.timelineEnd()) {
       out.end = "plan-ended";  // open loop: the one plan ran out before step S-1 was reached
       break;
     }

@@ -19,6 +19,12 @@ enum class ClockKind {
   scaled,
 };
 
+/// The loop axis's effect on the executor (variants/loop/loop.hpp declares its policies).
+enum class Loop {
+  kReplan,    ///< sense, plan and hand over a plan every cycle (the paper's closed loop)
+  kOpenLoop,  ///< one plan for the initial landmarks, executed to its end (Fig. 9 "No Replanning")
+};
+
 /// "real" | "fixed" | "scaled", as specs and trials.csv spell a clock.
 const char* clockName(ClockKind clock);
 /// Whether simulated time follows measured wall time (real or scaled): such runs' timings depend
@@ -42,7 +48,7 @@ struct ExecutorSettings {
   /// started (a sensor's rate; the update period recorded is still the cycle's own wall time). 0:
   /// back to back, the paper's setting.
   double min_period = 0.0;
-  bool replan = true;             ///< false: open loop, one plan for the initial landmarks
+  Loop loop = Loop::kReplan;      ///< replan every cycle, or one plan executed open loop
   bool record_wall_times = true;  ///< false: wall-clock fields recorded as 0 (byte-identical runs)
   double horizon_factor = 1.5;    ///< real/scaled: hand-over horizon / previous cycle's duration
   double min_horizon = 0.02;      ///< s, smallest hand-over horizon under the real/scaled clock

@@ -223,20 +223,6 @@ const std::vector<Param>& params() {
   return kParams;
 }
 
-const std::vector<VariantAxis>& variantAxes() {
-  using VS = variants::VariantSpec;
-  static const std::vector<VariantAxis> kAxes = {
-      {"search", &VS::search, &variants::searchPolicies},
-      {"sampling", &VS::sampling, &variants::samplingPolicies},
-      {"view", &VS::view, &variants::productViews},
-      {"loop", &VS::loop, &variants::loopPolicies},
-      {"collision", &VS::collision, &variants::collisionPolicies},
-      {"validity", &VS::validity, &variants::validityPolicies},
-      {"backend", &VS::backend, &variants::collisionBackends},
-  };
-  return kAxes;
-}
-
 const Param* findParam(std::string_view name) {
   for (const Param& p : params())
     if (p.name == name) return &p;

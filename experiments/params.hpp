@@ -81,17 +81,6 @@ std::string familyDefaults(const Param& p);
 /// ids. InputError names `where` and the parameters.
 void checkParams(const TrialSettings& s, const std::string& where);
 
-/// One policy axis of a variant: its field in a spec's variant object (and flag on the command
-/// line), the VariantSpec member it sets, and the registry's valid names. A new axis is one line in
-/// variantAxes().
-struct VariantAxis {
-  std::string name;
-  std::string variants::VariantSpec::*member;
-  const std::vector<std::string>& (*choices)();
-};
-/// Every axis, in the order tables list them.
-const std::vector<VariantAxis>& variantAxes();
-
 /// The README's table of parameters (Markdown, one row per parameter, ending in a newline).
 std::string paramsMarkdown();
 /// A plain-text list for --help: "  name  range  (default ...)  doc" per line.

@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -23,6 +24,7 @@
 #include "experiments/families.hpp"
 #include "experiments/schema.hpp"
 #include "experiments/trial.hpp"
+#include "variants/registry.hpp"
 
 namespace strm::experiments {
 
@@ -51,8 +53,7 @@ std::string trialName(const GridTrial& t) {
 
 int threadsPerTrial(const Spec& spec) {
   int threads = 1;
-  for (const auto& v : spec.variants)
-    if (v.search == "bidijkstra-par") threads = 2;
+  for (const auto& v : spec.variants) threads = std::max(threads, variants::registry().threads(v));
   return threads;
 }
 

@@ -37,14 +37,14 @@ variants::VariantSpec parseVariant(const Json& j, const std::string& where) {
   if (j.is_string()) return variants::namedVariant(j.get<std::string>());
   if (!j.is_object()) throw InputError(where + ": expected a variant name or object");
   std::set<std::string> known = {"name"};
-  for (const VariantAxis& axis : variantAxes()) known.insert(axis.name);
+  for (const variants::VariantAxis& axis : variants::registry().axes()) known.insert(axis.name);
   refuseUnknown(j, known, where);
   variants::VariantSpec v = variants::namedVariant("full");
   v.name = string(jio::field(j, "name", where), where + ".name");
   // A name is a CSV field (quoted when it holds a comma or a quote) and a resume key.
   if (v.name.empty() || v.name.find_first_of("\n\r") != std::string::npos)
     throw InputError(where + ".name: must be non-empty, without line breaks");
-  for (const VariantAxis& axis : variantAxes())
+  for (const variants::VariantAxis& axis : variants::registry().axes())
     if (j.contains(axis.name)) v.*axis.member = string(j[axis.name], where + "." + axis.name);
   variants::validate(v, where);
   return v;
@@ -222,7 +222,8 @@ std::string specToJson(const Spec& spec) {
   Json vars = Json::array();
   for (const auto& v : spec.variants) {
     Json var = {{"name", v.name}};
-    for (const VariantAxis& axis : variantAxes()) var[axis.name] = v.*axis.member;
+    for (const variants::VariantAxis& axis : variants::registry().axes())
+      var[axis.name] = v.*axis.member;
     vars.push_back(var);
   }
   j["variants"] = vars;

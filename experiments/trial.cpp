@@ -87,11 +87,12 @@ TrialOutcome runTrial(const TrialSetup& setup) {
   const auto t0 = std::chrono::steady_clock::now();
   std::unique_ptr<core::Scenario> scenario = setup.family->scenario(setup.seed, setup.scenario);
   variants::PlannerSettings planner_settings = setup.planner;
-  std::unique_ptr<core::ReplanningPlanner> planner = variants::makePlanner(
+  const variants::Registry& registry = setup.registry ? *setup.registry : variants::registry();
+  std::unique_ptr<core::ReplanningPlanner> planner = registry.makePlanner(
       setup.variant, *setup.model,
-      scenario->planningEnvironment(variants::collisionBackend(setup.variant)), planner_settings);
+      scenario->planningEnvironment(registry.collisionBackend(setup.variant)), planner_settings);
   core::ExecutorSettings exec = setup.executor;
-  exec.replan = setup.variant.loop != "open-loop";
+  registry.applyLoop(setup.variant, exec);
   core::Rng rng(static_cast<std::uint64_t>(setup.seed) * 0x9E3779B97F4A7C15ull + 0x5EEDull);
   TrialOutcome out;
   out.result = core::runTrial(*scenario, *planner, exec, rng);

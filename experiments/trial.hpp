@@ -9,6 +9,10 @@
 #include "experiments/families.hpp"
 #include "variants/variant.hpp"
 
+namespace strm::variants {
+class Registry;
+}  // namespace strm::variants
+
 namespace strm::experiments {
 
 struct TrialSetup {
@@ -21,6 +25,8 @@ struct TrialSetup {
   long seed = 0;
   double learn_ms = 0.0;         ///< recorded in the row (the model is learned once per experiment)
   bool capture_roadmap = false;  ///< keep the final roadmap in the outcome (for `strm render`)
+  /// The policies the variant's names refer to; nullptr: variants::registry(), strm's own.
+  const variants::Registry* registry = nullptr;
 };
 
 /// Update-period statistics of a trial's cycles, ms.

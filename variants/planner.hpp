@@ -1,8 +1,8 @@
 #pragma once
 // The paper's planner composed from policies (§IV): a costed spatial roadmap grown by a sampling
 // policy, searched in a product view by a search policy. The sampler is a template parameter
-// (static dispatch on the expansion loop); search policy and view are chosen by name through
-// variants/search/registry.hpp, whose dispatch happens once per search.
+// (static dispatch on the expansion loop); the search policy on its product view is resolved from
+// their names once, by the registry (variants/registry_of.hpp), into a plain function.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -13,10 +13,19 @@
 #include "core/sampler.hpp"
 #include "core/search.hpp"
 #include "variants/sampling/uniform.hpp"
-#include "variants/search/registry.hpp"
+#include "variants/search/dispatch.hpp"
 #include "variants/variant.hpp"
 
 namespace strm::variants {
+
+/// What the planner takes from the search, view and validity axes, resolved by the registry.
+struct Composition {
+  SearchFn search = nullptr;  ///< the search policy on the product view
+  /// The policy's labels hold for one goal (Incremental::kKeepsGoal): keep the last goal vertex
+  /// within PlannerSettings::goal_hysteresis.
+  bool keep_goal = false;
+  core::EdgeValidity validity = core::EdgeValidity::kEager;  ///< when edges are checked
+};
 
 template <core::Sampler S>
 class ComposedPlanner final : public core::ReplanningPlanner {
@@ -25,16 +34,15 @@ class ComposedPlanner final : public core::ReplanningPlanner {
   /// axis); `owned_env` keeps such a wrapper alive. `env` and `model` must outlive the planner.
   ComposedPlanner(VariantSpec spec, const core::TaskModel& model, const core::Environment& env,
                   std::unique_ptr<core::Environment> owned_env, const PlannerSettings& settings,
-                  S sampler)
+                  S sampler, Composition composition)
       : spec_(std::move(spec)),
+        composition_(composition),
         owned_env_(std::move(owned_env)),
         env_(env),
         settings_(settings),
         graph_(env, model,
                core::RoadmapSettings{settings.connection_radius, true, settings.quadrature_points,
-                                     settings.max_neighbors,
-                                     spec_.validity == "lazy" ? core::EdgeValidity::kLazy
-                                                              : core::EdgeValidity::kEager,
+                                     settings.max_neighbors, composition.validity,
                                      settings.connection, settings.connect_k}),
         sampler_(std::move(sampler)),
         explorer_(env) {}
@@ -90,7 +98,7 @@ class ComposedPlanner final : public core::ReplanningPlanner {
       query.goal = bestFinalVertex(start, best_final_cost);
       // The incremental search keeps its labels only for one goal: keep the previous goal while
       // it is within goal_hysteresis nats of the best (and the landmarks have not moved).
-      if (spec_.search == "incremental" && goal_ && goal_epoch_ == graph_.epoch()) {
+      if (composition_.keep_goal && goal_ && goal_epoch_ == graph_.epoch()) {
         core::CostCounter counter;
         if (graph_.vertexCost(*goal_, graph_.states() - 1, counter) <=
             best_final_cost + settings_.goal_hysteresis)
@@ -98,7 +106,7 @@ class ComposedPlanner final : public core::ReplanningPlanner {
       }
       goal_ = query.goal != start ? query.goal : std::nullopt;  // the robot's vertex goes
       goal_epoch_ = graph_.epoch();
-      r = runSearch(spec_.search, spec_.view, graph_, query, workspace_);
+      r = composition_.search(graph_, query, workspace_);
     }
     if (!r.found) {
       // The best final vertex is not reachable (or not asked for): any vertex at step S-1, but
@@ -107,7 +115,7 @@ class ComposedPlanner final : public core::ReplanningPlanner {
       // the roadmap connects.
       const core::SearchResult first = r;
       query.goal.reset();
-      r = runSearch(spec_.search, spec_.view, graph_, query, workspace_);
+      r = composition_.search(graph_, query, workspace_);
       r.settled += first.settled;
       r.relaxed += first.relaxed;
       r.cost_evaluations += first.cost_evaluations;
@@ -254,6 +262,7 @@ class ComposedPlanner final : public core::ReplanningPlanner {
   }
 
   VariantSpec spec_;
+  Composition composition_;
   std::unique_ptr<core::Environment> owned_env_;
   const core::Environment& env_;
   PlannerSettings settings_;

@@ -1,12 +1,8 @@
 #include "variants/registry.hpp"
 
-#include <algorithm>
+#include <cstdio>
 
-#include "variants/collision/ignored.hpp"
-#include "variants/planner.hpp"
-#include "variants/sampling/biased.hpp"
-#include "variants/sampling/uniform.hpp"
-#include "variants/search/registry.hpp"
+#include "variants/registry_of.hpp"
 
 namespace strm::variants {
 
@@ -47,74 +43,103 @@ VariantSpec namedVariant(const std::string& name) {
   throw InputError("unknown variant '" + name + "' (known: " + known + ")");
 }
 
-const std::vector<std::string>& searchPolicies() { return searchPolicyNames(); }
-const std::vector<std::string>& samplingPolicies() {
-  static const std::vector<std::string> k = {"biased", "uniform"};
-  return k;
-}
-const std::vector<std::string>& productViews() { return productViewNames(); }
-const std::vector<std::string>& loopPolicies() {
-  static const std::vector<std::string> k = {"replan", "open-loop"};
-  return k;
-}
-const std::vector<std::string>& collisionPolicies() {
-  static const std::vector<std::string> k = {"checked", "ignored"};
-  return k;
-}
-const std::vector<std::string>& validityPolicies() {
-  static const std::vector<std::string> k = {"eager", "lazy"};
-  return k;
-}
-const std::vector<std::string>& collisionBackends() {
-  static const std::vector<std::string> k = {"reference", "analytic"};
-  return k;
+const Registry& registry() {
+  static const Registry kDefault = Registry::of<DefaultPolicies>();
+  return kDefault;
 }
 
-namespace {
-void check(const std::string& value, const std::vector<std::string>& valid, const char* axis,
-           const std::string& where) {
-  if (std::find(valid.begin(), valid.end(), value) != valid.end()) return;
-  std::string list;
-  for (const std::string& v : valid) list += (list.empty() ? "" : ", ") + v;
-  throw InputError(where + ": unknown " + axis + " '" + value + "' (known: " + list + ")");
+const VariantAxis* Registry::axis(std::string_view name) const {
+  for (const VariantAxis& a : axes_)
+    if (a.name == name) return &a;
+  return nullptr;
 }
-}  // namespace
 
-core::CollisionBackend collisionBackend(const VariantSpec& spec) {
+void Registry::validate(const VariantSpec& spec, const std::string& where) const {
+  for (const VariantAxis& a : axes_) {
+    const std::string& value = spec.*a.member;
+    std::string list;
+    bool known = false;
+    for (const PolicyInfo& p : a.choices) {
+      known = known || p.name == value;
+      list += (list.empty() ? "" : ", ") + p.name;
+    }
+    if (!known)
+      throw InputError(where + ": unknown " + a.name + " '" + value + "' (known: " + list + ")");
+  }
+}
+
+core::CollisionBackend Registry::collisionBackend(const VariantSpec& spec) const {
   validate(spec, "variant '" + spec.name + "'");
-  return spec.backend == "analytic" ? core::CollisionBackend::kAnalytic
-                                    : core::CollisionBackend::kReference;
+  return backend_(spec);
 }
 
-void validate(const VariantSpec& spec, const std::string& where) {
-  check(spec.search, searchPolicies(), "search", where);
-  check(spec.sampling, samplingPolicies(), "sampling", where);
-  check(spec.view, productViews(), "view", where);
-  check(spec.loop, loopPolicies(), "loop", where);
-  check(spec.collision, collisionPolicies(), "collision", where);
-  check(spec.validity, validityPolicies(), "validity", where);
-  check(spec.backend, collisionBackends(), "backend", where);
+void Registry::applyLoop(const VariantSpec& spec, core::ExecutorSettings& settings) const {
+  validate(spec, "variant '" + spec.name + "'");
+  apply_loop_(spec, settings);
 }
 
-std::unique_ptr<core::ReplanningPlanner> makePlanner(const VariantSpec& spec,
-                                                     const core::TaskModel& model,
-                                                     const core::Environment& env,
-                                                     const PlannerSettings& settings) {
+int Registry::threads(const VariantSpec& spec) const {
+  validate(spec, "variant '" + spec.name + "'");
+  return threads_(spec);
+}
+
+std::unique_ptr<core::ReplanningPlanner> Registry::makePlanner(
+    const VariantSpec& spec, const core::TaskModel& model, const core::Environment& env,
+    const PlannerSettings& settings) const {
   validate(spec, "variant '" + spec.name + "'");
   if (model.features().config_dim != env.dim() || model.features().point_dim != env.pointDim())
     throw InputError("task model has configuration/point dimension " +
                      std::to_string(model.features().config_dim) + "/" +
                      std::to_string(model.features().point_dim) + " but the robot has " +
                      std::to_string(env.dim()) + "/" + std::to_string(env.pointDim()));
-  std::unique_ptr<core::Environment> owned;
-  if (spec.collision == "ignored") owned = std::make_unique<ObstacleBlindEnvironment>(env);
-  const core::Environment& planning_env = owned ? *owned : env;
-  if (spec.sampling == "uniform")
-    return std::make_unique<ComposedPlanner<UniformSampler>>(
-        spec, model, planning_env, std::move(owned), settings, UniformSampler(planning_env));
-  return std::make_unique<ComposedPlanner<BiasedSampler>>(
-      spec, model, planning_env, std::move(owned), settings,
-      BiasedSampler(model, planning_env, settings.biased));
+  return make_planner_(spec, model, env, settings);
+}
+
+core::CollisionBackend collisionBackend(const VariantSpec& spec) {
+  return registry().collisionBackend(spec);
+}
+
+void validate(const VariantSpec& spec, const std::string& where) {
+  registry().validate(spec, where);
+}
+
+std::unique_ptr<core::ReplanningPlanner> makePlanner(const VariantSpec& spec,
+                                                     const core::TaskModel& model,
+                                                     const core::Environment& env,
+                                                     const PlannerSettings& settings) {
+  return registry().makePlanner(spec, model, env, settings);
+}
+
+std::string axesMarkdown(const Registry& registry) {
+  std::string o = "| axis | policy | meaning |\n|---|---|---|\n";
+  for (const VariantAxis& a : registry.axes())
+    for (const PolicyInfo& p : a.choices)
+      o += "| `" + a.name + "` | `" + p.name + "` | " + p.doc + " |\n";
+  return o;
+}
+
+std::string variantsText(const Registry& registry) {
+  std::string axes;
+  for (const VariantAxis& a : registry.axes()) axes += (axes.empty() ? "" : ", ") + a.name;
+  std::string o = "named variants (" + axes + "):\n";
+  char line[512];
+  for (const NamedVariant& v : namedVariants()) {
+    std::string choices;
+    for (const VariantAxis& a : registry.axes())
+      choices += (choices.empty() ? "" : ", ") + v.spec.*a.member;
+    std::snprintf(line, sizeof line, "  %-22s %s\n  %-22s   %s\n", v.spec.name.c_str(),
+                  choices.c_str(), "", v.description.c_str());
+    o += line;
+  }
+  o += "\naxes (a spec's variant field and strm run's flag; the policies and what they do):\n";
+  for (const VariantAxis& a : registry.axes()) {
+    o += "  " + a.name + "\n";
+    for (const PolicyInfo& p : a.choices) {
+      std::snprintf(line, sizeof line, "    %-16s %s\n", p.name.c_str(), p.doc.c_str());
+      o += line;
+    }
+  }
+  return o;
 }
 
 }  // namespace strm::variants

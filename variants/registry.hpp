@@ -1,14 +1,20 @@
 #pragma once
-// The registry of named variants (Fig. 9's rows and ours) and of the choices on every axis, and
-// the factory that composes a planner from them. Registered explicitly, in one table.
+// The registry of named variants (Fig. 9's rows and ours), and the Registry built from the policy
+// lists (variants/policies.hpp): the axes with their choices and docs, the validation of a
+// VariantSpec, and the factory that composes a planner from it. Registered explicitly: the default
+// registry is built from DefaultPolicies; another (a test's, with a toy policy appended) is built
+// by Registry::of<Policies<...>>() (variants/registry_of.hpp) and handed to cli::run.
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/environment.hpp"
+#include "core/executor.hpp"
 #include "core/planner.hpp"
 #include "core/scenario.hpp"
 #include "core/task_model.hpp"
+#include "variants/policy_list.hpp"
 #include "variants/variant.hpp"
 
 namespace strm::variants {
@@ -23,27 +29,71 @@ const std::vector<NamedVariant>& namedVariants();
 /// The variant called `name`; InputError listing the known names otherwise.
 VariantSpec namedVariant(const std::string& name);
 
-/// The valid choices per axis.
-const std::vector<std::string>& searchPolicies();
-const std::vector<std::string>& samplingPolicies();
-const std::vector<std::string>& productViews();
-const std::vector<std::string>& loopPolicies();
-const std::vector<std::string>& collisionPolicies();
-const std::vector<std::string>& validityPolicies();
-const std::vector<std::string>& collisionBackends();
+/// One policy axis of a variant: its field in a spec's variant object (and flag on the command
+/// line), the VariantSpec member it sets, and its policies' names and docs, from the axis's list.
+struct VariantAxis {
+  std::string name;
+  std::string VariantSpec::*member = nullptr;
+  std::vector<PolicyInfo> choices;
+};
 
-/// The backend axis as the scenario's enum ("reference" or "analytic").
+/// The policy lists at run time: a value built once from a Policies<...> type.
+class Registry {
+ public:
+  /// The registry of `P` (a variants::Policies<...>); defined in variants/registry_of.hpp.
+  template <class P>
+  static Registry of();
+
+  /// Every axis, in VariantSpec's order (search, sampling, view, loop, collision, validity,
+  /// backend).
+  const std::vector<VariantAxis>& axes() const { return axes_; }
+  /// The axis called `name`, or nullptr.
+  const VariantAxis* axis(std::string_view name) const;
+
+  /// Throws InputError "<where>: unknown <axis> 'x' (known: a, b)" if any axis names no policy.
+  void validate(const VariantSpec& spec, const std::string& where) const;
+  /// The backend axis as the scenario's enum.
+  core::CollisionBackend collisionBackend(const VariantSpec& spec) const;
+  /// The loop axis applied to the executor's settings.
+  void applyLoop(const VariantSpec& spec, core::ExecutorSettings& settings) const;
+  /// Cores a trial of `spec` keeps busy (its search policy's kThreads, else 1).
+  int threads(const VariantSpec& spec) const;
+  /// Composes the planner: search policy x product view x sampler are static (templates), the
+  /// collision axis wraps the environment, validity sets the roadmap's edge checks (the loop and
+  /// backend axes are the executor's and the scenario's: applyLoop, collisionBackend). `env` and
+  /// `model` must outlive the planner.
+  std::unique_ptr<core::ReplanningPlanner> makePlanner(const VariantSpec& spec,
+                                                       const core::TaskModel& model,
+                                                       const core::Environment& env,
+                                                       const PlannerSettings& settings) const;
+
+ private:
+  std::vector<VariantAxis> axes_;
+  std::unique_ptr<core::ReplanningPlanner> (*make_planner_)(const VariantSpec&,
+                                                            const core::TaskModel&,
+                                                            const core::Environment&,
+                                                            const PlannerSettings&) = nullptr;
+  core::CollisionBackend (*backend_)(const VariantSpec&) = nullptr;
+  void (*apply_loop_)(const VariantSpec&, core::ExecutorSettings&) = nullptr;
+  int (*threads_)(const VariantSpec&) = nullptr;
+};
+
+/// The registry of DefaultPolicies (variants/policies.hpp): what strm runs.
+const Registry& registry();
+
+/// registry().collisionBackend(spec), registry().validate(spec, where),
+/// registry().makePlanner(...).
 core::CollisionBackend collisionBackend(const VariantSpec& spec);
-
-/// Throws InputError naming `where`, the axis and the valid choices if any axis is unknown.
 void validate(const VariantSpec& spec, const std::string& where);
-
-/// Composes the planner: search policy x product view x sampler are static (templates), the
-/// collision axis wraps the environment, the loop axis is the executor's (see loop.hpp).
-/// `env` and `model` must outlive the planner.
 std::unique_ptr<core::ReplanningPlanner> makePlanner(const VariantSpec& spec,
                                                      const core::TaskModel& model,
                                                      const core::Environment& env,
                                                      const PlannerSettings& settings);
+
+/// The README's table of axes (Markdown: axis, policy, meaning; ending in a newline).
+std::string axesMarkdown(const Registry& registry);
+/// `strm variants`: the named variants with their choice on every axis, then every axis's
+/// policies with their docs.
+std::string variantsText(const Registry& registry);
 
 }  // namespace strm::variants

@@ -29,7 +29,7 @@ std::vector<std::string> splitList(const std::string& text) {
 
 }  // namespace
 
-int cmdBaseline(int argc, char** argv) {
+int cmdBaseline(int argc, char** argv, const variants::Registry&) {
   Args args(
       "baseline",
       "[--scenario nav2d|baxter] [--seeds 1,2,3] [--planners LIST] [--budget S] "

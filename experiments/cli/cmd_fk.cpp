@@ -19,7 +19,7 @@ void printPose(const char* name, const Eigen::Isometry3d& pose) {
 }
 }  // namespace
 
-int cmdFk(int argc, char** argv) {
+int cmdFk(int argc, char** argv, const variants::Registry&) {
   namespace bx = environments::baxter;
   Args args(
       "fk", "--robot baxter --q Q1,...,Q7 [--arm left|right] [--spoon-length M]",

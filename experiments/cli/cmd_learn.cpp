@@ -11,7 +11,7 @@
 
 namespace strm::cli {
 
-int cmdLearn(int argc, char** argv) {
+int cmdLearn(int argc, char** argv, const variants::Registry&) {
   Args args("learn", "(--demos FILE | --task NAME) --out MODEL.json [options]",
             "Learns a left-to-right HMM task model by segmental k-means (DESIGN §3) and writes it\n"
             "as JSON: from a demonstrations file (format: core/demonstration.hpp), or from a\n"

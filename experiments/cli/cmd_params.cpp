@@ -7,7 +7,7 @@
 
 namespace strm::cli {
 
-int cmdParams(int argc, char** argv) {
+int cmdParams(int argc, char** argv, const variants::Registry&) {
   Args args("params", "[--markdown]",
             "Lists every trial parameter: its key in a spec's \"params\" object, its flag on\n"
             "strm run / render / baseline, the accepted range, each family's default and its\n"

@@ -74,7 +74,7 @@ PlanProblem makeProblem(const std::string& family, long seed, const Args& args) 
 
 }  // namespace
 
-int cmdPlan(int argc, char** argv) {
+int cmdPlan(int argc, char** argv, const variants::Registry&) {
   Args args("plan",
             "[--scenario nav2d|plane] [--seed N] [--policy P] [--view V] [--samples N] "
             "[--dump-graph DIR]",

@@ -8,7 +8,7 @@
 
 namespace strm::cli {
 
-int cmdRender(int argc, char** argv) {
+int cmdRender(int argc, char** argv, const variants::Registry& registry) {
   Args args(
       "render", "[--scenario nav2d|baxter] [--seed N] [--variant NAME] --out FILE.svg [options]",
       "Runs one trial like `strm run` and draws it as an SVG.\n"
@@ -21,11 +21,11 @@ int cmdRender(int argc, char** argv) {
       "markers where the bowl moved and where the dump happened, and the arm's links at the\n"
       "start, the bowl's move, the dump and the end; below, the spoon's tilt and the tip's\n"
       "distance to the bowl against time, with the demonstrations' for comparison.");
-  addTrialFlags(args);
+  addTrialFlags(args, registry);
   args.option("out", "FILE", "SVG file to write", std::nullopt, true);
   if (!args.parse(argc, argv)) return 0;
   PreparedTrial prep;
-  prepareTrial(args, prep);
+  prepareTrial(args, prep, registry);
   checkWritable(args.str("out"));
   prep.setup.capture_roadmap = true;
   const experiments::TrialOutcome o = experiments::runTrial(prep.setup);

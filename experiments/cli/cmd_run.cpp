@@ -38,7 +38,7 @@ std::string traceCsv(const core::ExecutedTrace& t, const core::Environment& env)
 
 }  // namespace
 
-int cmdRun(int argc, char** argv) {
+int cmdRun(int argc, char** argv, const variants::Registry& registry) {
   Args args(
       "run", "[--scenario FAMILY] [--seed N] [--variant NAME] [options]",
       "Runs one closed-loop trial (DESIGN §7): learns the task model from the family's\n"
@@ -50,7 +50,7 @@ int cmdRun(int argc, char** argv) {
       "  roadmap_edges, sim_time_s, last_plan_cost, landmarks_moved (bool), initial_roadmap_ms,\n"
       "  learn_ms, search, sampling, view, loop, collision, n0, k, eps, states, clock,\n"
       "  slowdown, left_start (bool).");
-  addTrialFlags(args);
+  addTrialFlags(args, registry);
   args.flag("json", "print one JSON object on stdout instead of the text summary");
   args.option("trace", "FILE",
               "also write the executed trajectory as CSV: time_s, step, q0.., p0.. (the task "
@@ -58,7 +58,7 @@ int cmdRun(int argc, char** argv) {
   if (!args.parse(argc, argv)) return 0;
   if (args.given("trace")) checkWritable(args.str("trace"));
   PreparedTrial prep;
-  prepareTrial(args, prep);
+  prepareTrial(args, prep, registry);
   const experiments::TrialSetup& s = prep.setup;
   const experiments::TrialOutcome o = experiments::runTrial(s);
   const core::TrialResult& r = o.result;

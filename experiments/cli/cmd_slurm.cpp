@@ -50,7 +50,7 @@ void checkToken(const std::string& value, const std::string& flag, const std::st
 
 }  // namespace
 
-int cmdSlurm(int argc, char** argv) {
+int cmdSlurm(int argc, char** argv, const variants::Registry&) {
   Args args(
       "slurm", "SPEC.json --out DIR [--shards N] [--partition P] [--time T] [--submit]",
       "Writes a Slurm job array that runs SPEC as N shards (one array task per shard, each\n"

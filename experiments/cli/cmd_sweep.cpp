@@ -30,7 +30,7 @@ std::string defaultSpecsDir() {
 
 }  // namespace
 
-int cmdSweep(int argc, char** argv) {
+int cmdSweep(int argc, char** argv, const variants::Registry&) {
   Args args(
       "sweep", "SPEC.json [--output DIR] [--shard I/N] [--jobs J] [--max-trials N] [--dry-run]",
       "Runs an experiment spec (format: experiments/spec.hpp, README 'Experiment specs'):\n"
@@ -85,7 +85,7 @@ int cmdSweep(int argc, char** argv) {
   return 0;
 }
 
-int cmdMerge(int argc, char** argv) {
+int cmdMerge(int argc, char** argv, const variants::Registry&) {
   Args args("merge", "OUT DIR...",
             "Merges the run folders of a sharded sweep (strm sweep --shard I/N) into OUT, which\n"
             "then holds what one whole sweep would have written (trials.csv and cycles.csv in\n"
@@ -101,7 +101,7 @@ int cmdMerge(int argc, char** argv) {
   return 0;
 }
 
-int cmdStatus(int argc, char** argv) {
+int cmdStatus(int argc, char** argv, const variants::Registry&) {
   Args args("status", "DIR...",
             "Progress of run folders (a whole sweep or the shards of one): per folder its shard,\n"
             "the trials finished (and of those, failed: success 0), the trials remaining, and\n"
@@ -112,29 +112,18 @@ int cmdStatus(int argc, char** argv) {
   return 0;
 }
 
-int cmdVariants(int argc, char** argv) {
-  Args args("variants", "",
-            "Lists the named variants, the choices on every axis, and the families.");
+int cmdVariants(int argc, char** argv, const variants::Registry& registry) {
+  Args args("variants", "[--markdown]",
+            "Lists the named variants, the policies on every axis with what they do, and the\n"
+            "families. --markdown prints the README's table of axes instead (tests check they\n"
+            "match).");
+  args.flag("markdown", "print the README's Markdown table of the axes");
   if (!args.parse(argc, argv)) return 0;
-  std::printf("named variants (search, sampling, view, loop, collision, validity, backend):\n");
-  for (const auto& v : variants::namedVariants())
-    std::printf("  %-22s %s, %s, %s, %s, %s, %s, %s\n  %-22s   %s\n", v.spec.name.c_str(),
-                v.spec.search.c_str(), v.spec.sampling.c_str(), v.spec.view.c_str(),
-                v.spec.loop.c_str(), v.spec.collision.c_str(), v.spec.validity.c_str(),
-                v.spec.backend.c_str(), "", v.description.c_str());
-  const auto list = [](const char* axis, const std::vector<std::string>& names) {
-    std::printf("%-10s", axis);
-    for (const auto& n : names) std::printf(" %s", n.c_str());
-    std::printf("\n");
-  };
-  std::printf("\naxes:\n");
-  list("search", variants::searchPolicies());
-  list("sampling", variants::samplingPolicies());
-  list("view", variants::productViews());
-  list("loop", variants::loopPolicies());
-  list("collision", variants::collisionPolicies());
-  list("validity", variants::validityPolicies());
-  list("backend", variants::collisionBackends());
+  if (args.isSet("markdown")) {
+    std::fputs(variants::axesMarkdown(registry).c_str(), stdout);
+    return 0;
+  }
+  std::fputs(variants::variantsText(registry).c_str(), stdout);
   std::printf("\nscenario families:\n");
   for (const auto& f : experiments::families())
     std::printf("  %-8s %s (%zu default seeds)\n", f.name.c_str(), f.description.c_str(),
@@ -142,7 +131,7 @@ int cmdVariants(int argc, char** argv) {
   return 0;
 }
 
-int cmdReproduce(int argc, char** argv) {
+int cmdReproduce(int argc, char** argv, const variants::Registry&) {
   Args args("reproduce", "[--full] [--output DIR]",
             "The main job: reproduces the paper's 2D navigation experiment (§V-A) and Fig. 9's\n"
             "table, each printed with the paper's figures beside ours (success with 95% Wilson\n"

@@ -49,7 +49,7 @@ std::string errorLine(const std::string& command, std::string message) {
   return "strm " + command + ": " + message;
 }
 
-int run(int argc, char** argv) {
+int run(int argc, char** argv, const variants::Registry& registry) {
   if (argc < 2) {
     printUsage(stderr);
     return 2;
@@ -62,7 +62,7 @@ int run(int argc, char** argv) {
   for (const Command& c : commands()) {
     if (std::strcmp(c.name, name) != 0) continue;
     try {
-      return c.run(argc - 1, argv + 1);
+      return c.run(argc - 1, argv + 1, registry);
     } catch (const core::InputError& e) {
       std::fprintf(stderr, "%s\n", errorLine(name, e.what()).c_str());
       return 2;

@@ -12,9 +12,9 @@ using core::InputError;
 
 namespace {
 
-std::string joined(const std::vector<std::string>& names) {
+std::string joined(const std::vector<variants::PolicyInfo>& choices) {
   std::string s;
-  for (const std::string& n : names) s += (s.empty() ? "" : " | ") + n;
+  for (const variants::PolicyInfo& p : choices) s += (s.empty() ? "" : " | ") + p.name;
   return s;
 }
 
@@ -41,30 +41,31 @@ void applyParamFlags(const Args& args, experiments::TrialSettings& s, bool learn
   }
 }
 
-void addTrialFlags(Args& args) {
+void addTrialFlags(Args& args, const variants::Registry& registry) {
   std::string families;
   for (const auto& f : experiments::families())
     families += (families.empty() ? "" : " | ") + f.name;
   args.option("scenario", "FAMILY", "scenario family: " + families, "nav2d")
       .option("seed", "N", "test-case seed, 0.." + std::to_string(experiments::kMaxSeed), "1")
       .option("variant", "NAME", "named variant (strm variants lists them)", "full");
-  for (const experiments::VariantAxis& axis : experiments::variantAxes())
-    args.option(axis.name, "POLICY", "override: " + joined(axis.choices()));
+  for (const variants::VariantAxis& axis : registry.axes())
+    args.option(axis.name, "POLICY", "override: " + joined(axis.choices));
   addParamFlags(args, false);
   args.option("demo-seed", "N", "seed of the demonstrations the model is learned from", "0")
       .option("model", "FILE", "use this learned model (strm learn) instead of learning one");
 }
 
-void prepareTrial(const Args& args, PreparedTrial& out) {
+void prepareTrial(const Args& args, PreparedTrial& out, const variants::Registry& registry) {
   const experiments::Family& fam = experiments::family(args.str("scenario"));
   experiments::TrialSetup& s = out.setup;
   s.family = &fam;
   s.seed = static_cast<long>(args.integer("seed", 0, experiments::kMaxSeed));
   const long demo_seed = static_cast<long>(args.integer("demo-seed", 0, experiments::kMaxSeed));
   s.variant = variants::namedVariant(args.str("variant"));
-  for (const experiments::VariantAxis& axis : experiments::variantAxes())
+  for (const variants::VariantAxis& axis : registry.axes())
     if (args.given(axis.name)) s.variant.*axis.member = args.str(axis.name);
-  variants::validate(s.variant, "variant '" + s.variant.name + "'");
+  registry.validate(s.variant, "variant '" + s.variant.name + "'");
+  s.registry = &registry;
   experiments::TrialSettings settings{fam.planner, fam.learn, fam.executor, fam.scenario_settings};
   for (const experiments::Param& p : experiments::params())
     if (args.given(p.flag) && !experiments::appliesTo(p, fam.name))

@@ -4,12 +4,13 @@
 #include "experiments/cli/args.hpp"
 #include "experiments/params.hpp"
 #include "experiments/trial.hpp"
+#include "variants/registry.hpp"
 
 namespace strm::cli {
 
-/// Declares --scenario, --seed, --variant, the axis overrides (experiments::variantAxes()) and a
-/// flag per trial parameter (experiments::params()).
-void addTrialFlags(Args& args);
+/// Declares --scenario, --seed, --variant, the axis overrides (one per axis of `registry`, its
+/// policies listed) and a flag per trial parameter (experiments::params()).
+void addTrialFlags(Args& args, const variants::Registry& registry = variants::registry());
 /// Declares the flag of every trial parameter (only the learning ones when `learn_only`).
 void addParamFlags(Args& args, bool learn_only);
 /// Stores every parameter flag given into `s`, range-checked (experiments::parseParamText).
@@ -22,7 +23,9 @@ struct PreparedTrial {
 };
 
 /// Resolves the flags (family defaults, then overrides), learns the model from the family's
-/// demonstrator (or loads --model), and fills `out`. Throws InputError on bad flags.
-void prepareTrial(const Args& args, PreparedTrial& out);
+/// demonstrator (or loads --model), and fills `out`; the variant's names refer to `registry`'s
+/// policies (out.setup.registry). Throws InputError on bad flags.
+void prepareTrial(const Args& args, PreparedTrial& out,
+                  const variants::Registry& registry = variants::registry());
 
 }  // namespace strm::cli

@@ -42,7 +42,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)args.integer("seed", 0, strm::experiments::kMaxSeed);
     (void)args.integer("demo-seed", 0, strm::experiments::kMaxSeed);
     strm::variants::VariantSpec v = strm::variants::namedVariant(args.str("variant"));
-    for (const auto& axis : strm::experiments::variantAxes())
+    for (const auto& axis : strm::variants::registry().axes())
       if (args.given(axis.name)) v.*axis.member = args.str(axis.name);
     strm::variants::validate(v, "fuzz");
   } catch (const strm::core::InputError&) {

@@ -7,6 +7,7 @@
 
 #include "tests/support/free_plane.hpp"
 #include "tests/support/hmm_data.hpp"
+#include "variants/registry_of.hpp"
 #include "variants/sampling/biased.hpp"
 
 namespace strm::variants {
@@ -24,7 +25,8 @@ std::unique_ptr<Planner> makeBiased(const core::TaskModel& model, const core::En
   VariantSpec spec;
   spec.name = "test";
   return std::make_unique<Planner>(spec, model, env, nullptr, settings,
-                                   BiasedSampler(model, env, settings.biased));
+                                   BiasedSampler(model, env, settings.biased),
+                                   composition<DefaultPolicies>(spec));
 }
 
 /// Distance from q to the nearest roadmap vertex.

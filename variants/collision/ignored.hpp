@@ -2,6 +2,9 @@
 // The collision axis, "No Obstacle Avoidance" (Fig. 9): the planner's roadmap skips obstacle
 // checks (bounds are still respected); the scenario's checker still judges the executed motion
 // against the real obstacles.
+#include <memory>
+#include <string_view>
+
 #include "core/environment.hpp"
 
 namespace strm::variants {
@@ -31,6 +34,17 @@ class ObstacleBlindEnvironment final : public core::Environment {
 
  private:
   const core::Environment& inner_;
+};
+
+/// `ignored`: the roadmap validates against the bounds alone.
+struct Ignored {
+  static constexpr std::string_view kName = "ignored";
+  static constexpr std::string_view kDoc =
+      "the roadmap skips obstacle checks (Fig. 9 \"No Obstacle Avoidance\")";
+  /// The environment the roadmap validates against: `env` without its obstacles.
+  static std::unique_ptr<core::Environment> wrap(const core::Environment& env) {
+    return std::make_unique<ObstacleBlindEnvironment>(env);
+  }
 };
 
 }  // namespace strm::variants

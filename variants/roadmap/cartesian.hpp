@@ -16,6 +16,8 @@ namespace strm::variants {
 class CartesianView : public detail::LayeredView {
  public:
   static constexpr std::string_view kName = "cartesian";
+  static constexpr std::string_view kDoc =
+      "Cartesian product of roadmap and time steps (the paper's)";
   static constexpr bool kStepMonotone = true;
 
   explicit CartesianView(const core::CostedRoadmap& graph) : LayeredView(graph) {}

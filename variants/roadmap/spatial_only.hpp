@@ -19,6 +19,8 @@ namespace strm::variants {
 class SpatialOnlyView {
  public:
   static constexpr std::string_view kName = "spatial-only";
+  static constexpr std::string_view kDoc =
+      "spatial roadmap only, a step per vertex by alignment (Fig. 6b)";
   static constexpr bool kStepMonotone = false;
 
   explicit SpatialOnlyView(const core::CostedRoadmap& graph)

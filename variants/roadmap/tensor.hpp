@@ -16,6 +16,8 @@ namespace strm::variants {
 class TensorView : public detail::LayeredView {
  public:
   static constexpr std::string_view kName = "tensor";
+  static constexpr std::string_view kDoc =
+      "tensor product: the Cartesian arcs plus diagonal arcs (§IV-A)";
   static constexpr bool kStepMonotone = true;
 
   explicit TensorView(const core::CostedRoadmap& graph) : LayeredView(graph) {}

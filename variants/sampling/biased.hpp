@@ -33,6 +33,15 @@ inline std::string shortNumber(double x) {
 class BiasedSampler {
  public:
   static constexpr std::string_view kName = "biased";
+  static constexpr std::string_view kDoc =
+      "around the guiding path for the sensed landmarks (the paper's)";
+  /// The planner's construction (Settings: PlannerSettings, variants/variant.hpp, which includes
+  /// this header).
+  template <class Settings>
+  static BiasedSampler make(const core::TaskModel& model, const core::Environment& env,
+                            const Settings& settings) {
+    return BiasedSampler(model, env, settings.biased);
+  }
   BiasedSampler(const core::TaskModel& model, const core::Environment& env,
                 BiasedSamplingSettings settings = {})
       : env_(env),

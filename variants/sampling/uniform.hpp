@@ -4,13 +4,22 @@
 
 #include "core/environment.hpp"
 #include "core/sampler.hpp"
+#include "core/task_model.hpp"
 
 namespace strm::variants {
 
 class UniformSampler {
  public:
   static constexpr std::string_view kName = "uniform";
+  static constexpr std::string_view kDoc =
+      "uniform in the configuration bounds (Fig. 9 \"No Biased Sampling\")";
   explicit UniformSampler(const core::Environment& env) : env_(env) {}
+  /// The planner's construction (Settings: PlannerSettings, variants/variant.hpp).
+  template <class Settings>
+  static UniformSampler make(const core::TaskModel&, const core::Environment& env,
+                             const Settings&) {
+    return UniformSampler(env);
+  }
   void update(const core::Landmarks&) {}
   core::Vec draw(core::Rng& rng) const {
     std::uniform_real_distribution<double> u(0.0, 1.0);

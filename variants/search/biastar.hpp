@@ -19,6 +19,8 @@ namespace strm::variants {
 
 struct BiAStar {
   static constexpr std::string_view kName = "biastar";
+  static constexpr std::string_view kDoc =
+      "bidirectional A* with per-step lower bounds as potentials (ours)";
 
   /// p(s) for s = 0..S-1 as above (zeros if the view is not step-monotone).
   template <core::ProductView V>

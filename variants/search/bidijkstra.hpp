@@ -10,6 +10,7 @@ namespace strm::variants {
 
 struct BiDijkstra {
   static constexpr std::string_view kName = "bidijkstra";
+  static constexpr std::string_view kDoc = "bidirectional Dijkstra on one thread";
   template <core::ProductView V>
   core::SearchResult search(const V& view, const core::SearchQuery& query,
                             core::SearchWorkspace& workspace) const {

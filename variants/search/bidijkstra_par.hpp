@@ -11,6 +11,9 @@ namespace strm::variants {
 
 struct BiDijkstraParallel {
   static constexpr std::string_view kName = "bidijkstra-par";
+  static constexpr int kThreads = 2;  ///< cores a trial of this policy uses (the sweep's --jobs)
+  static constexpr std::string_view kDoc =
+      "bidirectional Dijkstra, the backward half on a second thread (the paper's)";
   template <core::ProductView V>
   core::SearchResult search(const V& view, const core::SearchQuery& query,
                             core::SearchWorkspace& workspace) const {

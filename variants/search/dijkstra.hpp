@@ -10,6 +10,8 @@ namespace strm::variants {
 
 struct Dijkstra {
   static constexpr std::string_view kName = "dijkstra";
+  static constexpr std::string_view kDoc =
+      "unidirectional Dijkstra (Fig. 9 \"No Bidirectional Search\")";
   template <core::ProductView V>
   core::SearchResult search(const V& view, const core::SearchQuery& query,
                             core::SearchWorkspace& workspace) const {

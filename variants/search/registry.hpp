@@ -1,6 +1,6 @@
 #pragma once
-// Run-time choice of a search policy and a product view by name (the one type-erased boundary for
-// the search axis and the roadmap-product axis; STYLE §3). Explicit lists, no static registration.
+// Run-time choice of a search policy and a product view by name, over the default lists
+// (variants/policies.hpp), for tools and tests that search one roadmap (strm plan, benchmarks).
 #include <string>
 #include <string_view>
 #include <vector>
@@ -11,9 +11,9 @@
 
 namespace strm::variants {
 
-/// "dijkstra", "bidijkstra", "bidijkstra-par", "biastar".
+/// The names of SearchPolicies, in order.
 const std::vector<std::string>& searchPolicyNames();
-/// "cartesian", "tensor", "spatial-only".
+/// The names of ProductViews, in order.
 const std::vector<std::string>& productViewNames();
 
 /// Runs policy `policy` on view `view` of `graph`. Throws InputError naming an unknown name.

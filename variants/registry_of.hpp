@@ -1,0 +1,87 @@
+#pragma once
+// Registry::of<P>(): the run-time registry of a Policies<...> type, every function a dispatch over
+// P's lists (variants/policy_list.hpp). Heavy (it instantiates the planner for every sampler and
+// the search for every policy x view): included by variants/registry.cpp for the default
+// registry, and by a test that builds its own.
+#include <memory>
+#include <type_traits>
+
+#include "variants/planner.hpp"
+#include "variants/policies.hpp"
+#include "variants/registry.hpp"
+#include "variants/search/dispatch.hpp"
+
+namespace strm::variants {
+
+/// What the planner takes from the search and validity axes of `spec`.
+template <class P>
+Composition composition(const VariantSpec& spec) {
+  Composition c;
+  c.search = searchFunction<typename P::search, typename P::view>(spec.search, spec.view);
+  c.keep_goal = keepsGoal<typename P::search>(spec.search);
+  c.validity = dispatch<typename P::validity>(
+      "validity", spec.validity, []<class V>(std::type_identity<V>) { return V::kValidity; });
+  return c;
+}
+
+namespace detail {
+
+template <class L>
+VariantAxis axisOf(std::string name, std::string VariantSpec::*member) {
+  return VariantAxis{std::move(name), member, infos<L>()};
+}
+
+template <class P>
+std::unique_ptr<core::ReplanningPlanner> composePlanner(const VariantSpec& spec,
+                                                        const core::TaskModel& model,
+                                                        const core::Environment& env,
+                                                        const PlannerSettings& settings) {
+  std::unique_ptr<core::Environment> owned = dispatch<typename P::collision>(
+      "collision", spec.collision, [&]<class C>(std::type_identity<C>) { return C::wrap(env); });
+  const core::Environment& planning_env = owned ? *owned : env;
+  const Composition comp = composition<P>(spec);
+  return dispatch<typename P::sampling>(
+      "sampling", spec.sampling,
+      [&]<class S>(std::type_identity<S>) -> std::unique_ptr<core::ReplanningPlanner> {
+        S sampler = S::make(model, planning_env, settings);
+        return std::make_unique<ComposedPlanner<S>>(spec, model, planning_env, std::move(owned),
+                                                    settings, std::move(sampler), comp);
+      });
+}
+
+}  // namespace detail
+
+template <class P>
+Registry Registry::of() {
+  using VS = VariantSpec;
+  Registry r;
+  r.axes_ = {
+      detail::axisOf<typename P::search>("search", &VS::search),
+      detail::axisOf<typename P::sampling>("sampling", &VS::sampling),
+      detail::axisOf<typename P::view>("view", &VS::view),
+      detail::axisOf<typename P::loop>("loop", &VS::loop),
+      detail::axisOf<typename P::collision>("collision", &VS::collision),
+      detail::axisOf<typename P::validity>("validity", &VS::validity),
+      detail::axisOf<typename P::backend>("backend", &VS::backend),
+  };
+  r.make_planner_ = &detail::composePlanner<P>;
+  r.backend_ = [](const VariantSpec& spec) {
+    return dispatch<typename P::backend>(
+        "backend", spec.backend, []<class B>(std::type_identity<B>) { return B::kBackend; });
+  };
+  r.apply_loop_ = [](const VariantSpec& spec, core::ExecutorSettings& settings) {
+    dispatch<typename P::loop>("loop", spec.loop,
+                               [&]<class L>(std::type_identity<L>) { L::apply(settings); });
+  };
+  r.threads_ = [](const VariantSpec& spec) {
+    return dispatch<typename P::search>("search", spec.search, []<class S>(std::type_identity<S>) {
+      if constexpr (requires { S::kThreads; })
+        return S::kThreads;
+      else
+        return 1;
+    });
+  };
+  return r;
+}
+
+}  // namespace strm::variants
