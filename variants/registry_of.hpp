@@ -49,10 +49,32 @@ std::unique_ptr<core::ReplanningPlanner> composePlanner(const VariantSpec& spec,
       });
 }
 
+template <class... Ps>
+consteval bool allSearchPolicies(PolicyList<Ps...>) {
+  return (core::SearchPolicy<Ps> && ...);
+}
+template <class... Ps>
+consteval bool allProductViews(PolicyList<Ps...>) {
+  return (core::ProductView<Ps> && ...);
+}
+template <class... Ps>
+consteval bool allSamplers(PolicyList<Ps...>) {
+  return (core::Sampler<Ps> && ...);
+}
+template <class... Ps>
+consteval bool allLoopPolicies(PolicyList<Ps...>) {
+  return (LoopPolicy<Ps> && ...);
+}
+
 }  // namespace detail
 
 template <class P>
 Registry Registry::of() {
+  static_assert(detail::allSearchPolicies(typename P::search{}),
+                "a search policy misses the concept");
+  static_assert(detail::allProductViews(typename P::view{}), "a view misses the concept");
+  static_assert(detail::allSamplers(typename P::sampling{}), "a sampler misses the concept");
+  static_assert(detail::allLoopPolicies(typename P::loop{}), "a loop policy misses the concept");
   using VS = VariantSpec;
   Registry r;
   r.axes_ = {
