@@ -50,10 +50,6 @@ std::unique_ptr<core::ReplanningPlanner> composePlanner(const VariantSpec& spec,
 }
 
 template <class... Ps>
-consteval bool allSearchPolicies(PolicyList<Ps...>) {
-  return (core::SearchPolicy<Ps> && ...);
-}
-template <class... Ps>
 consteval bool allProductViews(PolicyList<Ps...>) {
   return (core::ProductView<Ps> && ...);
 }
@@ -70,8 +66,8 @@ consteval bool allLoopPolicies(PolicyList<Ps...>) {
 
 template <class P>
 Registry Registry::of() {
-  static_assert(detail::allSearchPolicies(typename P::search{}),
-                "a search policy misses the concept");
+  // Search policies carry static_assert(core::SearchPolicy<...>) next to their declaration (GCC 12
+  // mis-evaluates that concept inside this fold).
   static_assert(detail::allProductViews(typename P::view{}), "a view misses the concept");
   static_assert(detail::allSamplers(typename P::sampling{}), "a sampler misses the concept");
   static_assert(detail::allLoopPolicies(typename P::loop{}), "a loop policy misses the concept");
