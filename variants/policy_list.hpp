@@ -3,6 +3,7 @@
 // its name `kName` and a one-line `kDoc`, and everything a user sees of the axis — the valid names,
 // the "known: ..." of an error, the --help text, `strm variants`, the README's table — is derived
 // from the list. Dispatch by name is a fold over the list, with no default branch.
+#include <array>
 #include <concepts>
 #include <string>
 #include <string_view>
@@ -25,6 +26,16 @@ template <NamedPolicy... Ps>
 struct PolicyList {
   static constexpr std::size_t kSize = sizeof...(Ps);
 };
+
+/// True when no two of `L`'s policies share a name (a name must pick one policy).
+template <class... Ps>
+consteval bool distinctNames(PolicyList<Ps...>) {
+  const std::array<std::string_view, sizeof...(Ps)> n = {Ps::kName...};
+  for (std::size_t i = 0; i < n.size(); ++i)
+    for (std::size_t j = i + 1; j < n.size(); ++j)
+      if (n[i] == n[j]) return false;
+  return true;
+}
 
 /// A policy's name and one-line doc, as lists show them.
 struct PolicyInfo {

@@ -66,6 +66,11 @@ consteval bool allLoopPolicies(PolicyList<Ps...>) {
 
 template <class P>
 Registry Registry::of() {
+  static_assert(distinctNames(typename P::search{}) && distinctNames(typename P::sampling{}) &&
+                    distinctNames(typename P::view{}) && distinctNames(typename P::loop{}) &&
+                    distinctNames(typename P::collision{}) &&
+                    distinctNames(typename P::validity{}) && distinctNames(typename P::backend{}),
+                "two policies of one axis share a name");
   // Search policies carry static_assert(core::SearchPolicy<...>) next to their declaration (GCC 12
   // mis-evaluates that concept inside this fold).
   static_assert(detail::allProductViews(typename P::view{}), "a view misses the concept");

@@ -37,6 +37,9 @@ struct ToySearch {
 static_assert(core::SearchPolicy<ToySearch>);
 
 using ToyPolicies = Policies<Append<SearchPolicies, ToySearch>>;
+// A name picks one policy: Registry::of refuses a list in which two share it.
+static_assert(distinctNames(Append<SearchPolicies, ToySearch>{}));
+static_assert(!distinctNames(PolicyList<ToySearch, Dijkstra, ToySearch>{}));
 
 const Registry& toyRegistry() {
   static const Registry kToy = Registry::of<ToyPolicies>();
