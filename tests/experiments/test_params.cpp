@@ -108,8 +108,11 @@ TEST(Params, TheResolvedSpecListsEveryParameter) {
   EXPECT_FALSE(resolved["params"].contains("placement"));  // nav2d only
   const TrialSettings d{family("baxter").planner, family("baxter").learn, family("baxter").executor,
                         family("baxter").scenario_settings};
-  for (const Param& p : params())
-    if (appliesTo(p, "baxter")) EXPECT_EQ(resolved["params"][p.name], paramToJson(p, d)) << p.name;
+  for (const Param& p : params()) {
+    if (appliesTo(p, "baxter")) {
+      EXPECT_EQ(resolved["params"][p.name], paramToJson(p, d)) << p.name;
+    }
+  }
 }
 
 TEST(Params, AFamilysOwnParameterIsRefusedForAnotherFamily) {
