@@ -88,8 +88,12 @@ class Roadmap {
 
   /// Joins q as the temporary vertex (never rejected: the robot is there; its motions to
   /// neighbours are still validated, under the same policy as other edges, and q itself is
-  /// checked as one of their ends). Throws std::logic_error if one already exists.
-  VertexId joinTemporary(const Vec& q);
+  /// checked as one of their ends). It joins the vertices a new vertex would (its neighbours
+  /// within eps up to max_neighbors, or its nearest ones) and, besides them, every vertex in
+  /// `also` (at any distance; repeats and vertices already joined are skipped): the planner passes
+  /// the vertices of the motion the robot is committed to, which the max_neighbors cap may leave
+  /// out. Throws std::logic_error if one already exists, InputError on an unknown id in `also`.
+  VertexId joinTemporary(const Vec& q, std::span<const VertexId> also = {});
   /// Removes the temporary vertex and its edges (no-op if there is none).
   void removeTemporary();
   std::optional<VertexId> temporaryVertex() const { return temporary_; }
@@ -141,7 +145,7 @@ class Roadmap {
 
  private:
   static constexpr std::uint8_t kUnknown = 0, kValid = 1, kInvalid = 2;
-  VertexId insert(const Vec& q, bool temporary);
+  VertexId insert(const Vec& q, bool temporary, std::span<const VertexId> also = {});
   /// Checks a motion between vertex a and vertex b; only the temporary vertex's end is rechecked.
   bool motionValid(VertexId a, VertexId b) const;
   bool checkEdge(EdgeId e) const;

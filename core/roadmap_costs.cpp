@@ -80,8 +80,8 @@ std::optional<VertexId> CostedRoadmap::addVertex(const Vec& q) {
   return v;
 }
 
-VertexId CostedRoadmap::joinTemporary(const Vec& q) {
-  const VertexId v = roadmap_.joinTemporary(q);
+VertexId CostedRoadmap::joinTemporary(const Vec& q, std::span<const VertexId> also) {
+  const VertexId v = roadmap_.joinTemporary(q, also);
   syncSlots();
   return v;
 }

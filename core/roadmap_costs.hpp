@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "core/edge_cost.hpp"
@@ -36,7 +37,7 @@ class CostedRoadmap {
 
   // ---- structure (Roadmap semantics; see core/roadmap.hpp)
   std::optional<VertexId> addVertex(const Vec& q);
-  VertexId joinTemporary(const Vec& q);
+  VertexId joinTemporary(const Vec& q, std::span<const VertexId> also = {});
   void removeTemporary();
   /// Room for this many vertices and edges (structure and cost caches) without reallocating.
   void reserve(std::size_t vertices, std::size_t edges);

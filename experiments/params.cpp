@@ -208,6 +208,10 @@ std::vector<Param> makeParams() {
       bind<&TS::planner, &PS::goal_hysteresis>(
           number("goal_hysteresis", "goal-hysteresis", kPlanner, "nats", 0, false, 1e9,
                  "incremental search: keep the last goal vertex while within this of the best")),
+      bind<&TS::planner, &PS::join_committed>(
+          boolean("join_committed", "join-committed", kPlanner,
+                  "the robot's vertex also joins the last plan's vertices within eps (beyond "
+                  "max_neighbors), so a new plan can finish the edge the robot is on")),
       bind<&TS::scenario, &SS::nav2d_placement>(only(
           choice("placement", "placement", kScenario, {"paper", "clear-loop"},
                  "nav2d obstacles: anywhere but over start, goal and beacon disc (paper §V-A), "

@@ -80,7 +80,12 @@ class ComposedPlanner final : public core::ReplanningPlanner {
     graph_.setLandmarks(a);
     // Search from the robot's (q, s), joined to the roadmap for this cycle.
     const auto t2 = Clock::now();
-    const core::VertexId start = graph_.joinTemporary(q);
+    joined_.clear();
+    if (settings_.join_committed)
+      for (const core::VertexId v : committed_)
+        if ((graph_.roadmap().configuration(v) - q).norm() <= settings_.connection_radius)
+          joined_.push_back(v);
+    const core::VertexId start = graph_.joinTemporary(q, joined_);
     core::SearchQuery query;
     query.start = start;
     query.start_step = step;
@@ -125,6 +130,12 @@ class ComposedPlanner final : public core::ReplanningPlanner {
     for (const core::PathPoint& p : r.path) {
       plan.q.push_back(graph_.roadmap().configuration(p.vertex));
       plan.step.push_back(p.step);
+    }
+    if (r.found) {  // the motion the robot is now committed to (its regular vertices)
+      committed_.clear();
+      for (const core::PathPoint& p : r.path)
+        if (p.vertex != start && (committed_.empty() || committed_.back() != p.vertex))
+          committed_.push_back(p.vertex);
     }
     graph_.removeTemporary();
     const auto t_searched = Clock::now();
@@ -268,6 +279,9 @@ class ComposedPlanner final : public core::ReplanningPlanner {
   int explore_left_ = 0;
   std::optional<core::VertexId> goal_;  ///< the last cycle's goal vertex (incremental search)
   std::uint32_t goal_epoch_ = 0;
+  /// The last found plan's regular vertices in order (join_committed), and this cycle's subset
+  /// within eps of the robot.
+  std::vector<core::VertexId> committed_, joined_;
 };
 
 }  // namespace strm::variants
