@@ -149,6 +149,52 @@ TEST(Roadmap, TemporaryVertexJoinsValidNeighboursAndLeavesNoTrace) {
   EXPECT_TRUE(rm.addVertex(point(0.9, 0.9)).has_value());
 }
 
+TEST(Roadmap, TemporaryVertexAlsoJoinsTheGivenVerticesBeyondTheNeighbourCap) {
+  const PlaneWorld world({{0.5, 0.8, 0.05}});
+  for (const EdgeValidity validity : {EdgeValidity::kEager, EdgeValidity::kLazy}) {
+    Roadmap rm(world, {.connection_radius = 0.3, .max_neighbors = 2, .validity = validity});
+    // A row of vertices 0.05 apart: a point near vertex 0 has vertices 0 and 1 as its two
+    // nearest; vertex 4 is within eps but beyond the cap; vertex 9 is farther than eps.
+    for (int i = 0; i < 10; ++i) ASSERT_TRUE(rm.addVertex(point(0.2 + 0.05 * i, 0.5)));
+    const std::size_t m = rm.edgeCount();
+    const Vec q = point(0.21, 0.5);
+    const auto neighbours = [&](VertexId t) {
+      std::set<VertexId> out;
+      for (const RoadmapArc& arc : rm.arcs(t))
+        if (rm.edgeValid(arc.edge)) out.insert(arc.to);
+      return out;
+    };
+    VertexId t = rm.joinTemporary(q);
+    EXPECT_EQ(neighbours(t), (std::set<VertexId>{0, 1}));
+    rm.removeTemporary();
+    // Repeats and already joined vertices give one edge each; a far one is joined all the same.
+    const std::vector<VertexId> also = {4, 1, 4, 9};
+    t = rm.joinTemporary(q, also);
+    EXPECT_EQ(neighbours(t), (std::set<VertexId>{0, 1, 4, 9}));
+    EXPECT_EQ(rm.arcs(t).size(), 4u);
+    EXPECT_EQ(rm.arcs(4).back().to, t);
+    rm.removeTemporary();
+    EXPECT_EQ(rm.edgeCount(), m);
+    for (VertexId v = 0; v < rm.vertexCount(); ++v)
+      for (const RoadmapArc& arc : rm.arcs(v)) EXPECT_LT(arc.to, rm.vertexCount());
+    const std::vector<VertexId> unknown = {10};
+    EXPECT_THROW(rm.joinTemporary(q, unknown), InputError);
+    EXPECT_FALSE(rm.temporaryVertex().has_value());
+  }
+}
+
+TEST(Roadmap, AJoinedVertexBehindAnObstacleGetsNoValidEdge) {
+  const PlaneWorld world({{0.5, 0.5, 0.05}});
+  Roadmap rm(world, {.connection_radius = 0.5, .max_neighbors = 1});
+  ASSERT_TRUE(rm.addVertex(point(0.3, 0.5)));
+  ASSERT_TRUE(rm.addVertex(point(0.7, 0.5)));
+  const std::vector<VertexId> also = {1};
+  const VertexId t = rm.joinTemporary(point(0.31, 0.5), also);
+  EXPECT_EQ(rm.arcs(t).size(), 1u) << "eager: the motion through the disc is no edge";
+  EXPECT_EQ(rm.arcs(t).front().to, 0u);
+  rm.removeTemporary();
+}
+
 TEST(Roadmap, AsksOnlyTheEnvironmentAndNothingWhenValidityChecksAreOff) {
   const PlaneWorld world({{0.5, 0.5, 0.2}});
   testing::CountingEnvironment counting(world);

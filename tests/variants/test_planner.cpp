@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
+#include <string>
+#include <utility>
 
 #include "tests/support/free_plane.hpp"
 #include "tests/support/hmm_data.hpp"
@@ -128,6 +131,76 @@ TEST(GuideVertices, InvalidPointsOfThePathAreLeftOut) {
   for (std::size_t v = 0; v < rm.vertexCount(); ++v)
     EXPECT_TRUE(blocked.isStateValid(rm.configuration(static_cast<core::VertexId>(v))));
   EXPECT_GT(nearestVertex(*planner, middle), 0.5 - 1e-12);
+}
+
+/// A planner whose new vertices (and the robot's) join only their 2 nearest within eps.
+std::unique_ptr<Planner> makeCapped(const core::TaskModel& model, const core::Environment& env,
+                                    bool join_committed, const std::string& search) {
+  PlannerSettings settings;
+  settings.initial_samples = 300;
+  settings.samples_per_cycle = 0;
+  settings.connection_radius = 1.0;
+  settings.max_neighbors = 2;
+  settings.join_committed = join_committed;
+  VariantSpec spec;
+  spec.name = "test";
+  spec.search = search;
+  return std::make_unique<Planner>(spec, model, env, nullptr, settings,
+                                   BiasedSampler(model, env, settings.biased));
+}
+
+/// For every spatial edge V -> X of the first plan from the robot: how many of the plans made
+/// from a hand-over point P just past V on that edge (the robot at the edge's step; a fresh
+/// planner each time, so the first plan is the one committed to) go back through V, and of how
+/// many edges. Without obstacles the rest of the edge, P -> X, is always a better start than
+/// P -> V -> X (the line integral is additive along the segment, and every edge adds -log a_ss).
+std::pair<int, int> plansBackThroughV(bool join_committed, const std::string& search) {
+  core::Rng data(3);
+  const core::TaskModel model = testing::landmarkTask(data);
+  testing::FreePlane plane;
+  const core::Landmarks a = testing::landmark(4.0, 4.0);
+  const core::Vec robot = core::Vec::Constant(2, 5.0);
+  const auto fresh = [&] {
+    auto planner = makeCapped(model, plane, join_committed, search);
+    core::Rng rng(1);
+    planner->initialize(robot, a, rng);
+    core::CycleStats stats;
+    core::Plan first = planner->replan(robot, 0, a, rng, stats);
+    return std::pair{std::move(planner), std::move(first)};
+  };
+  const core::Plan first = fresh().second;
+  EXPECT_TRUE(first.found);
+  int edges = 0, back = 0;
+  for (std::size_t k = 1; k + 1 < first.q.size(); ++k) {
+    const core::Vec& v = first.q[k];
+    const core::Vec& x = first.q[k + 1];
+    if ((x - v).norm() < 1e-9 || (v - robot).norm() < 1e-9) continue;  // temporal or robot's
+    ++edges;
+    auto [planner, again] = fresh();
+    const core::Vec p = v + 0.05 * (x - v);
+    core::Rng rng(2);
+    core::CycleStats stats;
+    const core::Plan plan = planner->replan(p, first.step[k + 1], a, rng, stats);
+    EXPECT_TRUE(plan.found);
+    const bool via_v = std::any_of(plan.q.begin(), plan.q.end(),
+                                   [&](const core::Vec& q) { return (q - v).norm() < 1e-12; });
+    back += via_v;
+  }
+  return {back, edges};
+}
+
+TEST(JoinCommitted, APlanFromAPointOnThePlansEdgeFinishesThatEdgeInsteadOfGoingBack) {
+  for (const std::string search : {"incremental", "bidijkstra-par"}) {
+    const auto [back, edges] = plansBackThroughV(true, search);
+    EXPECT_GE(edges, 3) << search;
+    EXPECT_EQ(back, 0) << search << ": of " << edges << " edges";
+  }
+}
+
+TEST(JoinCommitted, WithoutItTheNeighbourCapSendsPlansBackThroughTheVertexJustPassed) {
+  // The failure join_committed removes (Baxter's `fast` oscillated about such a vertex forever).
+  const auto [back, edges] = plansBackThroughV(false, "incremental");
+  EXPECT_GE(back, 1) << "of " << edges << " edges";
 }
 
 TEST(BiasedSampling, AGammaThatLeavesNoCovarianceFactorIsAnInputError) {
