@@ -171,11 +171,33 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
   // Between bound updates (each costs a pass over t's arcs), batches of scans that double; while
   // rebuilding, only up to the budget.
   bool covered = false;
+  // A robot with no valid motion to any neighbour (its configuration judged in collision, e.g. a
+  // hand-over point between the samples at which a plan edge was checked) reaches only its own
+  // product vertices, none of them the goal (a goal at t was handled above): no path, answered
+  // without scanning. Otherwise an infinite bound would scan the whole graph (Baxter: 5 M arcs,
+  // 0.4-1.7 s, a pause) before saying so. Checked only while the bound is infinite.
+  bool temp_checked = false;
+  const auto robotStuck = [&] {
+    if (temp_checked || !isTemp(start) || !q.goal) return false;
+    temp_checked = true;
+    for (const RoadmapArc& arc : g.roadmap().arcs(*temp))
+      if (g.roadmap().edgeValid(arc.edge)) return false;
+    return true;
+  };
   for (long batch = 256;; batch *= 2) {
     const double bound = startBound();
     if (topKeyP() >= bound) {
       covered = true;
       break;
+    }
+    if (bound == kInf && robotStuck()) {
+      r.settled = settled;
+      r.relaxed = relaxed;
+      r.cost_evaluations = costs.evaluations;
+      r.nanoseconds = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                          std::chrono::steady_clock::now() - t0)
+                          .count();
+      return r;
     }
     if (st.building && relaxed >= st.rebuild_budget) break;
     for (long i = 0; i < batch && topKeyP() < bound; ++i) scanP();

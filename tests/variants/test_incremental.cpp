@@ -4,6 +4,7 @@
 // materialised product graph, on eager and lazy roadmaps.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "tests/support/search_fixtures.hpp"
@@ -126,6 +127,55 @@ TEST(Incremental, AGoalAtTheRobotsOwnVertexIsSearchedFromScratch) {
   ASSERT_EQ(inc.found, ref.found);
   EXPECT_NEAR(inc.cost, ref.cost, 1e-9 * std::max(1.0, ref.cost));
   EXPECT_EQ(ws.incremental.resets, 0u);  // nothing was kept for a one-cycle goal
+}
+
+TEST(Incremental, ARobotWithNoValidMotionHasNoPathAndLeavesTheKeptLabelsExact) {
+  core::Rng rng(5);
+  const environments::plane::PlaneWorld world({{0.5, 0.5, 0.1}});
+  const int S = 4;
+  const core::TaskModel model = environments::plane::syntheticTaskModel(S, rng);
+  for (const auto validity : {core::EdgeValidity::kEager, core::EdgeValidity::kLazy}) {
+    core::RoadmapSettings rs;
+    rs.connection_radius = 0.25;
+    rs.quadrature_points = 3;
+    rs.validity = validity;
+    core::CostedRoadmap g(world, model, rs);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int i = 0; i < 200; ++i) {
+      core::Vec q(2);
+      q << u(rng), u(rng);
+      g.addVertex(q);
+    }
+    core::Landmarks a(2, 2);
+    a << 0.5, 0.2, 0.5, 0.8;
+    g.setLandmarks(a);
+    core::SearchWorkspace kept;
+    const auto cycle = [&](double x, double y) {
+      core::Vec robot(2);
+      robot << x, y;
+      core::SearchQuery q;
+      q.start = g.joinTemporary(robot);
+      q.start_step = 0;
+      q.goal = static_cast<core::VertexId>(150);
+      core::SearchResult inc = runSearch("incremental", "cartesian", g, q, kept);
+      core::SearchWorkspace fresh;
+      const core::SearchResult ref = runSearch("dijkstra", "cartesian", g, q, fresh);
+      EXPECT_EQ(inc.found, ref.found) << x << " " << y;
+      if (ref.found) EXPECT_NEAR(inc.cost, ref.cost, 1e-9 * std::max(1.0, ref.cost));
+      g.removeTemporary();
+      return inc;
+    };
+    ASSERT_TRUE(cycle(0.1, 0.1).found);
+    // Inside the disc: every motion from the robot collides. Nothing is scanned (the kept labels
+    // covered only what the first cycle needed; completing them meant the whole graph).
+    const core::SearchResult stuck = cycle(0.5, 0.52);
+    EXPECT_FALSE(stuck.found);
+    EXPECT_EQ(stuck.settled, 0u);
+    const std::uint64_t resets = kept.incremental.resets;
+    EXPECT_TRUE(cycle(0.9, 0.15).found);
+    EXPECT_TRUE(cycle(0.12, 0.1).found);
+    EXPECT_EQ(kept.incremental.resets, resets) << "the labels were kept";
+  }
 }
 
 }  // namespace
