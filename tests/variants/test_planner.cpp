@@ -148,7 +148,8 @@ std::unique_ptr<Planner> makeCapped(const core::TaskModel& model, const core::En
   spec.name = "test";
   spec.search = search;
   return std::make_unique<Planner>(spec, model, env, nullptr, settings,
-                                   BiasedSampler(model, env, settings.biased));
+                                   BiasedSampler(model, env, settings.biased),
+                                   composition<DefaultPolicies>(spec));
 }
 
 /// For every spatial edge V -> X of the first plan from the robot: how many of the plans made
