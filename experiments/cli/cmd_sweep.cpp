@@ -138,16 +138,18 @@ int cmdReproduce(int argc, char** argv, const variants::Registry&) {
             "intervals). Every spec runs on report seeds (100000 on, DESIGN §12). The default is\n"
             "a quick profile (experiments/specs/quick-*.json: 15 nav2d cases, 3 per Fig. 9 row);\n"
             "--full runs the report's counts: 50 nav2d cases under the paper's obstacle\n"
-            "placement (nav2d.json), 20 under the clear-loop one (nav2d-clear-loop.json), and 30\n"
-            "per Fig. 9 row and ours, fast (fig9.json).");
+            "placement (nav2d.json) and the same 50 with ours, fast (nav2d-fast.json), 20 under\n"
+            "the clear-loop placement (nav2d-clear-loop.json), and 30 per Fig. 9 row and fast\n"
+            "(fig9.json).");
   args.flag("full", "the report's trial counts (much longer)")
       .option("output", "DIR", "parent folder of the run folders", "results/runs")
       .option("specs", "DIR", "folder holding the specs", defaultSpecsDir());
   if (!args.parse(argc, argv)) return 0;
   const std::string dir = args.str("specs");
   const std::vector<std::string> names =
-      args.isSet("full") ? std::vector<std::string>{"nav2d", "nav2d-clear-loop", "fig9"}
-                         : std::vector<std::string>{"quick-nav2d", "quick-fig9"};
+      args.isSet("full")
+          ? std::vector<std::string>{"nav2d", "nav2d-fast", "nav2d-clear-loop", "fig9"}
+          : std::vector<std::string>{"quick-nav2d", "quick-fig9"};
   // Every spec is read and validated before the first trial runs.
   std::vector<std::pair<std::string, experiments::Spec>> specs;
   for (const std::string& name : names) {

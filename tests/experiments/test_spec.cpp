@@ -37,6 +37,12 @@ TEST(Spec, EveryShippedSpecSaysWhichSeedSetItUsesAndReproduceHasTheReportCounts)
   EXPECT_GE(loadSpec(dir + "/nav2d.json").seeds.size(), 50u);
   EXPECT_GE(loadSpec(dir + "/nav2d-clear-loop.json").seeds.size(), 20u);
   EXPECT_EQ(loadSpec(dir + "/nav2d.json").scenario_settings.nav2d_placement, Nav2dPlacement::paper);
+  // Ours, fast, on the same 50 cases (the nav2d table's second row).
+  const Spec nav2d = loadSpec(dir + "/nav2d.json"), nav2d_fast = loadSpec(dir + "/nav2d-fast.json");
+  EXPECT_EQ(nav2d_fast.seeds, nav2d.seeds);
+  ASSERT_EQ(nav2d_fast.variants.size(), 1u);
+  EXPECT_EQ(nav2d_fast.variants[0].name, "fast");
+  EXPECT_EQ(nav2d_fast.scenario_settings.nav2d_placement, Nav2dPlacement::paper);
   EXPECT_EQ(loadSpec(dir + "/nav2d-clear-loop.json").scenario_settings.nav2d_placement,
             Nav2dPlacement::clear_loop);
   const Spec fig9 = loadSpec(dir + "/fig9.json");
