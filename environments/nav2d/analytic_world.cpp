@@ -41,8 +41,10 @@ bool AnalyticWorld::inBounds(const core::Vec& q) const {
 
 bool AnalyticWorld::isStateValid(const core::Vec& q) const {
   if (!inBounds(q)) return false;
-  for (const Circle& c : obstacles_)
-    if ((Vec2(q[0], q[1]) - c.centre).squaredNorm() <= c.radius * c.radius) return false;
+  for (const Circle& c : obstacles_) {
+    const double r = c.radius + kMargin;
+    if ((Vec2(q[0], q[1]) - c.centre).squaredNorm() <= r * r) return false;
+  }
   return true;
 }
 
@@ -50,8 +52,10 @@ bool AnalyticWorld::isMotionValid(const core::Vec& a, const core::Vec& b) const 
   // The square is convex: both ends inside keep the whole segment inside.
   if (!inBounds(a) || !inBounds(b)) return false;
   const Vec2 pa(a[0], a[1]), pb(b[0], b[1]);
-  for (const Circle& c : obstacles_)
-    if (segmentDistance2(c.centre, pa, pb) <= c.radius * c.radius) return false;
+  for (const Circle& c : obstacles_) {
+    const double r = c.radius + kMargin;
+    if (segmentDistance2(c.centre, pa, pb) <= r * r) return false;
+  }
   return true;
 }
 

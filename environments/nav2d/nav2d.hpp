@@ -172,11 +172,18 @@ class World : public core::Environment {
 /// The analytic collision backend of a World: the same bounds, obstacles and settings, checked in
 /// closed form in double precision (a state: squared distance to every obstacle centre against its
 /// squared radius; a motion: both ends in bounds, then the point-segment distance from every
-/// centre, exact for a point robot). No Box2D, no broad phase: with 32 discs a linear scan is
-/// faster than the tree. Agrees with World wherever Box2D's float arithmetic is not within
-/// 1e-4 m of deciding otherwise (tests/environments/test_nav2d.cpp). Immutable and thread-safe.
+/// centre, exact for a point robot), every disc grown by kMargin. No Box2D, no broad phase: with
+/// 32 discs a linear scan is faster than the tree. Conservative against World, which decides in
+/// Box2D's float arithmetic and so can differ within ~1e-4 m of a boundary: whatever this accepts,
+/// World accepts (the judge uses World), and the two agree farther than kMargin + 1e-4 m from
+/// every boundary (tests/environments/test_nav2d.cpp). Immutable and thread-safe.
 class AnalyticWorld : public core::Environment {
  public:
+  /// Clearance (m) kept from every obstacle. Without it, `fast`'s millisecond cycles (thousands of
+  /// robot joins a trial) found motions the double-precision test passes and Box2D's float test
+  /// rejects (nav2d report seeds 100001, 100018, 100020: "collision" at t = 19 s).
+  static constexpr double kMargin = 1e-3;
+
   /// The robot and world of `world` (copied; `world` need not outlive this object).
   explicit AnalyticWorld(const World& world);
 
@@ -194,8 +201,8 @@ class AnalyticWorld : public core::Environment {
   /// Distance / max_speed, s.
   double travelTime(const core::Vec& a, const core::Vec& b) const override;
 
-  /// Least signed distance (m) from q to the obstacle boundaries and the world's edges: negative
-  /// inside an obstacle or outside the square. For tests.
+  /// Least signed distance (m) from q to the obstacle boundaries (not grown by kMargin) and the
+  /// world's edges: negative inside an obstacle or outside the square. For tests.
   double clearance(const core::Vec& q) const;
   /// Least distance (m) from the segment a -> b to an obstacle's boundary, signed: negative when
   /// the segment enters an obstacle (minus the deepest the segment's closest point goes). For

@@ -113,8 +113,12 @@ TEST(Nav2dWorld, MotionValidityMatchesAnExactSegmentTestOnRandomSegments) {
 // The analytic backend against Box2D on the worlds of seeded scenarios: uniform points and
 // segments, and points and segment ends placed 1e-7 to 1e-2 m (log-uniform) inside or outside an
 // obstacle's boundary. They must agree wherever the exact clearance is at least kBand.
-TEST(Nav2dAnalyticWorld, AgreesWithBox2dOutsideTheFloatBand) {
-  long states = 0, motions = 0, near = 0, in_band = 0;
+TEST(Nav2dAnalyticWorld, IsConservativeAgainstBox2dAndAgreesOutsideItsMargin) {
+  // Box2D decides in float (within ~kBand of a boundary it may err either way); the analytic
+  // world keeps AnalyticWorld::kMargin from every disc, so whatever it accepts Box2D accepts, and
+  // they differ only within kMargin + kBand of a boundary.
+  const double band = AnalyticWorld::kMargin + kBand;
+  long states = 0, motions = 0, near = 0, differ = 0;
   for (const long seed : {0L, 1L, 2L}) {
     const Nav2dScenario sc(Params{}, seed);
     const World& box2d = sc.world();
@@ -134,9 +138,11 @@ TEST(Nav2dAnalyticWorld, AgreesWithBox2dOutsideTheFloatBand) {
       const Vec q = v2(p.x(), p.y());
       ++states;
       near += i % 2 == 0;
-      if (box2d.isStateValid(q) == analytic.isStateValid(q)) continue;
-      ++in_band;
-      EXPECT_LT(std::abs(analytic.clearance(q)), kBand) << "at (" << p.x() << ", " << p.y() << ")";
+      const bool a = analytic.isStateValid(q), b = box2d.isStateValid(q);
+      if (a) EXPECT_TRUE(b) << "analytic accepts (" << p.x() << ", " << p.y() << "), Box2D not";
+      if (a == b) continue;
+      ++differ;
+      EXPECT_LT(std::abs(analytic.clearance(q)), band) << "at (" << p.x() << ", " << p.y() << ")";
     }
     std::uniform_real_distribution<double> step(-1.0, 1.0);
     for (int i = 0; i < 20000; ++i) {
@@ -144,20 +150,24 @@ TEST(Nav2dAnalyticWorld, AgreesWithBox2dOutsideTheFloatBand) {
       const Vec2 b = i % 4 == 0 ? nearBoundary() : Vec2(a + Vec2(step(rng), step(rng)));
       const Vec qa = v2(a.x(), a.y()), qb = v2(b.x(), b.y());
       ++motions;
-      if (box2d.isMotionValid(qa, qb) == analytic.isMotionValid(qa, qb)) continue;
-      ++in_band;
+      const bool va = analytic.isMotionValid(qa, qb), vb = box2d.isMotionValid(qa, qb);
+      if (va)
+        EXPECT_TRUE(vb) << "analytic accepts (" << a.x() << ", " << a.y() << ") -> (" << b.x()
+                        << ", " << b.y() << "), Box2D not";
+      if (va == vb) continue;
+      ++differ;
       const double m =
           std::min({std::abs(analytic.segmentClearance(qa, qb)), std::abs(analytic.clearance(qa)),
                     std::abs(analytic.clearance(qb))});
-      EXPECT_LT(m, kBand) << "segment (" << a.x() << ", " << a.y() << ") -> (" << b.x() << ", "
-                          << b.y() << ")";
+      EXPECT_LT(m, band) << "segment (" << a.x() << ", " << a.y() << ") -> (" << b.x() << ", "
+                         << b.y() << ")";
     }
   }
   std::printf(
       "%ld states (%ld near a boundary), %ld motions: %ld decided differently, all within "
-      "%.0e m\n",
-      states, near, motions, in_band, kBand);
-  EXPECT_GT(in_band, 0) << "the near-boundary draws reach Box2D's float resolution";
+      "%.1e m\n",
+      states, near, motions, differ, band);
+  EXPECT_GT(differ, 0) << "the near-boundary draws reach the margin";
 }
 
 TEST(Nav2dAnalyticWorld, HasTheWorldsBoundsSettingsAndSizeChecks) {
@@ -172,11 +182,15 @@ TEST(Nav2dAnalyticWorld, HasTheWorldsBoundsSettingsAndSizeChecks) {
   EXPECT_FALSE(a.isStateValid(v2(-0.01, 5)));
   EXPECT_FALSE(a.isMotionValid(v2(1, 1), v2(10.01, 5)));
   EXPECT_THROW(a.isStateValid(Vec::Zero(3)), std::invalid_argument);
-  // Just inside and just outside an obstacle.
+  // Just inside an obstacle, inside its margin (Box2D accepts, the analytic world not), and
+  // just outside the margin (both accept).
   const Circle& c = w.obstacles().front();
-  EXPECT_FALSE(a.isStateValid(v2(c.centre.x() + 0.999999 * c.radius, c.centre.y())));
-  EXPECT_EQ(a.isStateValid(v2(c.centre.x() + 1.000001 * c.radius, c.centre.y())),
-            w.isStateValid(v2(c.centre.x() + 1.000001 * c.radius, c.centre.y())));
+  const auto at = [&](double d) { return v2(c.centre.x() + c.radius + d, c.centre.y()); };
+  EXPECT_FALSE(a.isStateValid(at(-1e-6)));
+  EXPECT_FALSE(a.isStateValid(at(0.5 * AnalyticWorld::kMargin)));
+  EXPECT_TRUE(w.isStateValid(at(0.5 * AnalyticWorld::kMargin)));
+  EXPECT_TRUE(a.isStateValid(at(1.5 * AnalyticWorld::kMargin)));
+  EXPECT_TRUE(w.isStateValid(at(1.5 * AnalyticWorld::kMargin)));
 }
 
 TEST(Nav2dWorld, SegmentCasesThatRayCastsAloneWouldGetWrong) {
