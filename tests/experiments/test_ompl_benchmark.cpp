@@ -215,7 +215,11 @@ TEST_F(StrmPlannerTest, StandsNextToAnOmplPlannerInAUsersOwnBenchmark) {
   EXPECT_EQ(planners[0].name, "geometric_strm");
   ASSERT_EQ(planners[0].runs.size(), 1u);
   EXPECT_EQ(planners[0].runs[0].at("solved BOOLEAN"), "1");
-  EXPECT_TRUE(relClose(std::stod(planners[0].runs[0].at("best cost REAL")), plan_->cost, 1e-6));
+  // The run's first plan is the trial's; later cycles within the request's time may only improve
+  // on it (how many run depends on the machine's speed).
+  const auto& run = planners[0].runs[0];
+  EXPECT_TRUE(relClose(std::stod(run.at("initial cost REAL")), plan_->cost, 1e-6));
+  EXPECT_LE(std::stod(run.at("best cost REAL")), plan_->cost * (1.0 + 1e-6));
 }
 
 // ---- The benchmark log, read back by a parser of OMPL's documented grammar.
