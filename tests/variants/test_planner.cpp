@@ -18,18 +18,25 @@ namespace {
 
 using Planner = ComposedPlanner<BiasedSampler>;
 
+/// A biased-sampling planner named "test" with `settings` (no K samples a cycle, eps = 1).
+std::unique_ptr<Planner> makeTest(const core::TaskModel& model, const core::Environment& env,
+                                  PlannerSettings settings, const std::string& search = "") {
+  settings.samples_per_cycle = 0;
+  settings.connection_radius = 1.0;
+  VariantSpec spec;
+  spec.name = "test";
+  if (!search.empty()) spec.search = search;
+  return std::make_unique<Planner>(spec, model, env, nullptr, settings,
+                                   BiasedSampler(model, env, settings.biased),
+                                   composition<DefaultPolicies>(spec));
+}
+
 std::unique_ptr<Planner> makeBiased(const core::TaskModel& model, const core::Environment& env,
                                     bool guide_vertices) {
   PlannerSettings settings;
   settings.initial_samples = 30;
-  settings.samples_per_cycle = 0;
-  settings.connection_radius = 1.0;
   settings.guide_vertices = guide_vertices;
-  VariantSpec spec;
-  spec.name = "test";
-  return std::make_unique<Planner>(spec, model, env, nullptr, settings,
-                                   BiasedSampler(model, env, settings.biased),
-                                   composition<DefaultPolicies>(spec));
+  return makeTest(model, env, settings);
 }
 
 /// Distance from q to the nearest roadmap vertex.
@@ -140,16 +147,9 @@ std::unique_ptr<Planner> makeCapped(const core::TaskModel& model, const core::En
                                     bool join_committed, const std::string& search) {
   PlannerSettings settings;
   settings.initial_samples = 300;
-  settings.samples_per_cycle = 0;
-  settings.connection_radius = 1.0;
   settings.max_neighbors = 2;
   settings.join_committed = join_committed;
-  VariantSpec spec;
-  spec.name = "test";
-  spec.search = search;
-  return std::make_unique<Planner>(spec, model, env, nullptr, settings,
-                                   BiasedSampler(model, env, settings.biased),
-                                   composition<DefaultPolicies>(spec));
+  return makeTest(model, env, settings, search);
 }
 
 /// For every spatial edge V -> X of the first plan from the robot: how many of the plans made
