@@ -56,6 +56,27 @@ struct CorridorGrid {
     const int j = std::clamp(static_cast<int>(q.y() / h), 0, n - 1);
     return j * n + i;
   }
+  // 1 for a cell whose centre keeps passage_width / 2 from every obstacle and, if `beacon` is
+  // given, keep_beacon from it. Each disc visits only the cells of its bounding box; the test per
+  // cell is the same, so the grid is the one a test of every cell against every disc gives.
+  std::vector<char> freeCells(const std::vector<Circle>& obstacles, const Vec2* beacon = nullptr,
+                              double keep_beacon = 0.0) const {
+    std::vector<char> free(static_cast<std::size_t>(n) * n, 1);
+    const auto block = [&](const Vec2& centre, double reach) {
+      const auto first = [&](double v) {
+        return std::clamp(static_cast<int>(std::floor(v / h - 0.5)), 0, n - 1);
+      };
+      const auto last = [&](double v) {
+        return std::clamp(static_cast<int>(std::ceil(v / h - 0.5)), 0, n - 1);
+      };
+      for (int j = first(centre.y() - reach); j <= last(centre.y() + reach); ++j)
+        for (int i = first(centre.x() - reach); i <= last(centre.x() + reach); ++i)
+          if ((Vec2((i + 0.5) * h, (j + 0.5) * h) - centre).norm() < reach) free[j * n + i] = 0;
+    };
+    if (beacon) block(*beacon, keep_beacon);
+    for (const Circle& o : obstacles) block(o.centre, o.radius + half);
+    return free;
+  }
   double half, h;
   int n;
 };
@@ -67,19 +88,9 @@ struct CorridorGrid {
 bool connected(const Params& p, const std::vector<Circle>& obstacles, const Vec2& beacon,
                const Vec2& goal) {
   const CorridorGrid grid(p);
-  const double half = grid.half, h = grid.h;
   const int n = grid.n;
   const auto cellOf = [&](const Vec2& q) { return grid.cellOf(q); };
-  std::vector<char> free(static_cast<std::size_t>(n) * n, 1);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const Vec2 c((i + 0.5) * h, (j + 0.5) * h);
-      for (const Circle& o : obstacles)
-        if ((c - o.centre).norm() < o.radius + half) {
-          free[j * n + i] = 0;
-          break;
-        }
-    }
+  const std::vector<char> free = grid.freeCells(obstacles);
   const int from = cellOf(p.start);
   if (!free[from]) return false;
   std::vector<char> seen(free.size(), 0);
@@ -114,25 +125,10 @@ bool connected(const Params& p, const std::vector<Circle>& obstacles, const Vec2
 bool hasLoopCorridor(const Params& p, const std::vector<Circle>& obstacles, const Vec2& beacon,
                      const Vec2& goal) {
   const CorridorGrid grid(p);
-  const double half = grid.half, h = grid.h;
+  const double h = grid.h;
   const int n = grid.n;
   const auto cellOf = [&](const Vec2& q) { return grid.cellOf(q); };
-  const double keep_b = p.beacon_radius + half;
-  std::vector<char> free(static_cast<std::size_t>(n) * n, 1);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const Vec2 c((i + 0.5) * h, (j + 0.5) * h);
-      char& f = free[j * n + i];
-      if ((c - beacon).norm() < keep_b) {
-        f = 0;
-        continue;
-      }
-      for (const Circle& o : obstacles)
-        if ((c - o.centre).norm() < o.radius + half) {
-          f = 0;
-          break;
-        }
-    }
+  const std::vector<char> free = grid.freeCells(obstacles, &beacon, p.beacon_radius + grid.half);
   const int from = cellOf(p.start);
   if (!free[from]) return false;
   const int bi = std::clamp(static_cast<int>(beacon.x() / h), 0, n - 1);
