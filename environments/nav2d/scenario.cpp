@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-#include <queue>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -93,25 +92,25 @@ bool connected(const Params& p, const std::vector<Circle>& obstacles, const Vec2
   const std::vector<char> free = grid.freeCells(obstacles);
   const int from = cellOf(p.start);
   if (!free[from]) return false;
+  const int b = cellOf(beacon), g = cellOf(goal);
   std::vector<char> seen(free.size(), 0);
-  std::queue<int> open;
-  open.push(from);
+  const auto answered = [&] { return seen[b] && seen[g]; };
+  std::vector<int> open{from};  // first in, first out; stops once the answer is known
   seen[from] = 1;
-  while (!open.empty()) {
-    const int c = open.front();
-    open.pop();
+  for (std::size_t head = 0; head < open.size() && !answered(); ++head) {
+    const int c = open[head];
     const int i = c % n, j = c / n;
     const int next[4][2] = {{i + 1, j}, {i - 1, j}, {i, j + 1}, {i, j - 1}};
-    for (const auto& [a, b] : next) {
-      if (a < 0 || b < 0 || a >= n || b >= n) continue;
-      const int k = b * n + a;
+    for (const auto& [x, y] : next) {
+      if (x < 0 || y < 0 || x >= n || y >= n) continue;
+      const int k = y * n + x;
       if (free[k] && !seen[k]) {
         seen[k] = 1;
-        open.push(k);
+        open.push_back(k);
       }
     }
   }
-  return seen[cellOf(beacon)] && seen[cellOf(goal)];
+  return answered();
 }
 
 }  // namespace
@@ -134,13 +133,15 @@ bool hasLoopCorridor(const Params& p, const std::vector<Circle>& obstacles, cons
   const int bi = std::clamp(static_cast<int>(beacon.x() / h), 0, n - 1);
   const int bj = std::clamp(static_cast<int>(beacon.y() / h), 0, n - 1);
   const std::size_t cells = free.size();
+  const int g = cellOf(goal);
   std::vector<char> seen(2 * cells, 0);
-  std::queue<std::size_t> open;
-  open.push(static_cast<std::size_t>(from));
+  // First in, first out over a vector (every state enters once); the search stops as soon as the
+  // answer is known, since a state once seen stays seen.
+  const auto answered = [&] { return seen[cells + from] && (seen[g] || seen[cells + g]); };
+  std::vector<std::size_t> open{static_cast<std::size_t>(from)};
   seen[from] = 1;
-  while (!open.empty()) {
-    const std::size_t state = open.front();
-    open.pop();
+  for (std::size_t head = 0; head < open.size() && !answered(); ++head) {
+    const std::size_t state = open[head];
     const int c = static_cast<int>(state % cells), sheet = static_cast<int>(state / cells);
     const int i = c % n, j = c / n;
     const int next[4][2] = {{i + 1, j}, {i - 1, j}, {i, j + 1}, {i, j - 1}};
@@ -153,12 +154,11 @@ bool hasLoopCorridor(const Params& p, const std::vector<Circle>& obstacles, cons
                              cells * static_cast<std::size_t>(crosses ? 1 - sheet : sheet);
       if (!seen[to]) {
         seen[to] = 1;
-        open.push(to);
+        open.push_back(to);
       }
     }
   }
-  const int g = cellOf(goal);
-  return seen[cells + from] && (seen[g] || seen[cells + g]);
+  return answered();
 }
 
 std::vector<int> homotopyDifference(const std::vector<Vec2>& a, const std::vector<Vec2>& b,

@@ -1,8 +1,7 @@
-// The Baxter collision scene: known colliding and free configurations, motions, thread safety.
-// ctest-labels: threads
+// The Baxter collision scene: known colliding and free configurations, motions (thread safety:
+// test_environment_threads.cpp).
 #include <gtest/gtest.h>
 
-#include <thread>
 #include <vector>
 
 #include "environments/baxter/scenario.hpp"
@@ -191,32 +190,6 @@ TEST(BaxterScene, TheBowlIsCheckedForArmLinksButNotForTheSpoon) {
   EXPECT_EQ(c->object, "bowl");
   // And the bowl is not part of the planning world.
   EXPECT_EQ(contactOf(scene, dip), "free");
-}
-
-TEST(BaxterScene, ConcurrentQueriesAgreeWithSerialOnes) {
-  const Scene scene(Params{}, Layout{true, {0.72, 0.15}});
-  core::Rng rng(3);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<core::Vec> qs;
-  for (int k = 0; k < 3000; ++k) {
-    core::Vec q(7);
-    for (int i = 0; i < kJoints; ++i)
-      q[i] = Arm::lower()[i] + u(rng) * (Arm::upper()[i] - Arm::lower()[i]);
-    qs.push_back(q);
-  }
-  std::vector<char> serial(qs.size());
-  for (std::size_t k = 0; k < qs.size(); ++k) serial[k] = scene.isStateValid(qs[k]);
-  std::vector<char> r1(qs.size()), r2(qs.size());
-  std::thread t1([&] {
-    for (std::size_t k = 0; k < qs.size(); ++k) r1[k] = scene.isStateValid(qs[k]);
-  });
-  std::thread t2([&] {
-    for (std::size_t k = qs.size(); k-- > 0;) r2[k] = scene.isStateValid(qs[k]);
-  });
-  t1.join();
-  t2.join();
-  EXPECT_EQ(r1, serial);
-  EXPECT_EQ(r2, serial);
 }
 
 }  // namespace

@@ -6,7 +6,6 @@
 // capsule-box and capsule-cylinder pairs; everywhere else they must agree exactly.
 //
 // Under STRM_SANITIZED (the asan preset) the counts are a quarter of these.
-// ctest-labels: threads
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,7 +13,6 @@
 #include <cstdlib>
 #include <random>
 #include <sstream>
-#include <thread>
 #include <tuple>
 
 #include "environments/baxter/baxter.hpp"
@@ -296,25 +294,6 @@ TEST(CollisionBackend, AFamilyWithoutAnAnalyticKernelKeepsTheReferenceAndSaysSo)
   } catch (const core::InputError& e) {
     EXPECT_STREQ(e.what(), "plain: no analytic collision backend");
   }
-}
-
-TEST(CapsuleScene, IsSafeToQueryFromSeveralThreads) {
-  const BaxterScenario sc(Params{}, 1);
-  const auto& ana =
-      dynamic_cast<const CapsuleScene&>(sc.planningEnvironment(core::CollisionBackend::kAnalytic));
-  core::Rng rng(5);
-  std::vector<Joints> qs(2000);
-  for (Joints& q : qs) q = uniformJoints(rng);
-  std::vector<char> want(qs.size());
-  for (std::size_t i = 0; i < qs.size(); ++i) want[i] = ana.inContact(qs[i]);
-  std::vector<int> wrong(4, 0);
-  std::vector<std::thread> threads;
-  for (int t = 0; t < 4; ++t)
-    threads.emplace_back([&, t] {
-      for (std::size_t i = 0; i < qs.size(); ++i) wrong[t] += ana.inContact(qs[i]) != want[i];
-    });
-  for (auto& th : threads) th.join();
-  for (int t = 0; t < 4; ++t) EXPECT_EQ(wrong[t], 0);
 }
 
 }  // namespace

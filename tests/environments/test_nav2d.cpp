@@ -1,4 +1,3 @@
-// ctest-labels: threads
 // Tests of environments/nav2d: Box2D validity against exact geometry, the success checker on
 // hand-made traces, the demonstrator, the scenario generator and learning from the demonstrations.
 #include <gtest/gtest.h>
@@ -9,7 +8,6 @@
 #include <functional>
 #include <numbers>
 #include <random>
-#include <thread>
 #include <vector>
 
 #include "core/demonstration.hpp"
@@ -246,28 +244,6 @@ TEST(Nav2dWorld, CopiesAnswerLikeTheOriginal) {
     ASSERT_EQ(copy.isStateValid(a), world.isStateValid(a));
     ASSERT_EQ(moved.isMotionValid(a, b), world.isMotionValid(a, b));
   }
-}
-
-TEST(Nav2dWorld, ConcurrentQueriesFromTwoThreadsAgreeWithSerialOnes) {
-  core::Rng rng(14);
-  const Params params;
-  const World world(params, randomCircles(rng, 32, params.width));
-  std::uniform_real_distribution<double> u(0.0, params.width);
-  std::vector<Vec> pts;
-  for (int i = 0; i < 4000; ++i) pts.push_back(v2(u(rng), u(rng)));
-  std::vector<char> serial(pts.size());
-  for (std::size_t i = 0; i + 1 < pts.size(); ++i)
-    serial[i] = world.isStateValid(pts[i]) + 2 * world.isMotionValid(pts[i], pts[i + 1]);
-  std::vector<char> r1(pts.size()), r2(pts.size());
-  auto work = [&](std::vector<char>& out) {
-    for (std::size_t i = 0; i + 1 < pts.size(); ++i)
-      out[i] = world.isStateValid(pts[i]) + 2 * world.isMotionValid(pts[i], pts[i + 1]);
-  };
-  std::thread t1(work, std::ref(r1)), t2(work, std::ref(r2));
-  t1.join();
-  t2.join();
-  EXPECT_EQ(r1, serial);
-  EXPECT_EQ(r2, serial);
 }
 
 TEST(Nav2dWorld, RejectsBadParamsAndObstaclesWithAMessage) {

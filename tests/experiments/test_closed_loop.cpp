@@ -1,0 +1,95 @@
+// Closed-loop trials on one thread (full-serial and the Baxter no-edge case): a short fixed-clock
+// nav2d trial succeeds and repeats byte for byte, and a disconnected roadmap says so.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "experiments/families.hpp"
+#include "experiments/run_folder.hpp"
+#include "experiments/schema.hpp"
+#include "experiments/trial.hpp"
+#include "tests/support/nav2d_model.hpp"
+#include "variants/registry.hpp"
+
+namespace strm::experiments {
+namespace {
+
+using strm::testing::nav2dModel;
+
+TrialSetup smallSetup(const std::string& variant, long seed) {
+  TrialSetup s;
+  s.family = &family("nav2d");
+  s.model = &nav2dModel();
+  s.variant = variants::namedVariant(variant);
+  s.planner = s.family->planner;
+  s.planner.initial_samples = 1200;
+  s.executor = s.family->executor;
+  s.executor.clock = core::ClockKind::fixed;
+  s.executor.fixed_period = 0.1;
+  s.executor.time_cap = 60.0;
+  s.executor.record_wall_times = false;
+  s.seed = seed;
+  return s;
+}
+
+TEST(ClosedLoop, AUniformBaxterRoadmapWithNoEdgeEndsNeverMovedAndSaysTheRoadmapIsDisconnected) {
+  // Fig. 9's old "no biased sampling" row: 1200 uniform samples in 7-D, none within eps of
+  // another, so the only plan is the start vertex's temporal arcs. It used to end "reached-end".
+  const Family& f = family("baxter");
+  static const core::TaskModel model = core::learnTaskModel(f.demonstrations(0), f.learn);
+  TrialSetup s;
+  s.family = &f;
+  s.model = &model;
+  s.variant = variants::namedVariant("no-biased-sampling");
+  s.planner = f.planner;
+  s.executor = f.executor;
+  s.executor.clock = core::ClockKind::fixed;
+  s.executor.record_wall_times = false;
+  s.seed = 100000;
+  const TrialOutcome o = runTrial(s);
+  EXPECT_EQ(o.result.end, "never-moved");
+  EXPECT_FALSE(o.result.verdict.success);
+  EXPECT_EQ(o.result.verdict.reason.rfind("roadmap-disconnected:", 0), 0u)
+      << o.result.verdict.reason;
+  const auto row = *splitCsv(trialRow(s, o));
+  const auto col = [&](std::string_view name) {
+    return row[std::find(kTrialColumns.begin(), kTrialColumns.end(), name) - kTrialColumns.begin()];
+  };
+  EXPECT_EQ(col("end"), "never-moved");
+  EXPECT_EQ(col("left_start"), "0");
+  EXPECT_EQ(col("roadmap_edges"), "0");
+  EXPECT_EQ(col("failure_reason").rfind("roadmap-disconnected", 0), 0u);
+  EXPECT_EQ(col("connection"), "radius");
+  EXPECT_EQ(col("clock"), "fixed");
+}
+
+TEST(ClosedLoop, AShortFixedClockNav2dTrialSucceeds) {
+  // One search thread, so the outcome cannot depend on how two threads interleave.
+  const TrialOutcome o = runTrial(smallSetup("full-serial", 1));
+  EXPECT_TRUE(o.result.verdict.success) << o.result.verdict.reason;
+  EXPECT_EQ(o.result.end, "reached-end");
+  EXPECT_TRUE(o.result.cycles.back().landmarks_moved);  // the beacon jumped during the trial
+  // The executor kept the motion the robot was committed to at the jump, from where it stood.
+  ASSERT_GE(o.result.move_sample, 0);
+  ASSERT_GE(o.result.committed_at_move.size(), 2u);
+  EXPECT_EQ(o.result.committed_at_move.front(),
+            o.result.trace.q[static_cast<std::size_t>(o.result.move_sample)]);
+  const std::string h = homotopyChanged(o);
+  EXPECT_TRUE(h == "0" || h == "1") << h;
+  // Not a nav2d case (here: none at all): empty.
+  EXPECT_EQ(homotopyChanged(TrialOutcome{}), "");
+}
+
+// One search thread: bidijkstra-par's work counters (settled, relaxed, evaluations) depend on how
+// its two threads interleave, and among equal-cost optima it may meet at another vertex.
+TEST(ClosedLoop, UnderTheFixedClockATrialIsDeterministicByteForByte) {
+  const TrialSetup s = smallSetup("full-serial", 3);
+  const TrialOutcome a = runTrial(s), b = runTrial(s);
+  EXPECT_EQ(trialRow(s, a), trialRow(s, b));
+  EXPECT_EQ(cycleRows(s, a), cycleRows(s, b));
+  EXPECT_FALSE(cycleRows(s, a).empty());
+}
+
+}  // namespace
+}  // namespace strm::experiments
