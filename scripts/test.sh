@@ -3,8 +3,10 @@
 # on the release build (the Slurm test, label slurm, included: a single-node cluster started as
 # root), a bounded run of each libFuzzer target (clang-14; fails on any crash), then under
 # AddressSanitizer+UBSan (a second full build; the asan preset excludes slurm) and the threaded
-# tests (label threads) under ThreadSanitizer (only their targets are built). Under ASan the tests
-# that run the strm binary as a child many times (labels slurm, faults, catalogue) are left out.
+# tests (label threads) under ThreadSanitizer (only their targets are built; the sanitizer and fuzz
+# presets compile in unity batches). Under ASan the tests
+# that run the strm binary as a child many times (labels slurm, faults, catalogue) and the Python
+# analysis test are left out.
 # STRM_SKIP_FUZZ=1, STRM_SKIP_ASAN=1 and STRM_SKIP_TSAN=1 skip those passes; STRM_FUZZ_SECONDS
 # sets each fuzz target's time (default 20).
 set -euo pipefail

@@ -8,8 +8,6 @@ namespace strm::environments::baxter {
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
-
 struct Keyframe {
   Eigen::Vector3d tip;    ///< tip position target (m)
   double tilt = 0.0;      ///< rad

@@ -4,7 +4,11 @@
 // (x forward, y to the robot's left, z up), metres; angles in radians unless the name says deg.
 // Defaults follow reference/baxter.md's "reachable powder-transfer scene".
 
+#include <numbers>
+
 namespace strm::environments::baxter {
+
+inline constexpr double kDeg = std::numbers::pi / 180.0;  ///< rad per degree
 
 struct Params {
   // --- robot ---

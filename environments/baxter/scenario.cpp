@@ -9,8 +9,6 @@ namespace strm::environments::baxter {
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
-
 // A collision-free, tool-down pose over the bowl exists (a few IK seeds).
 bool bowlReachable(const Scene& scene, const Eigen::Vector2d& bowl) {
   const Params& p = scene.params();

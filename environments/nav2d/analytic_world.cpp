@@ -5,17 +5,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "environments/nav2d/detail/common.hpp"
 #include "environments/nav2d/nav2d.hpp"
 
 namespace strm::environments::nav2d {
 
 namespace {
 
-void requireSize2(const core::Vec& q, const char* what) {
-  if (q.size() != 2)
-    throw std::invalid_argument(std::string("nav2d: ") + what + " must have 2 coordinates, got " +
-                                std::to_string(q.size()));
-}
+using detail::requireSize2;
 
 // Squared distance from c to the segment a + t (b - a), t in [0, 1].
 double segmentDistance2(const Vec2& c, const Vec2& a, const Vec2& b) {

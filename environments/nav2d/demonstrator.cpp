@@ -5,6 +5,7 @@
 #include <random>
 #include <vector>
 
+#include "environments/nav2d/detail/common.hpp"
 #include "environments/nav2d/detail/seeding.hpp"
 #include "environments/nav2d/nav2d.hpp"
 
@@ -12,7 +13,7 @@ namespace strm::environments::nav2d {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using detail::kPi;
 constexpr int kPiecePoints = 600;  // dense polyline points per piece of the path
 
 Vec2 polar(const Vec2& centre, double r, double theta) {

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "environments/nav2d/detail/common.hpp"
 #include "environments/nav2d/detail/seeding.hpp"
 #include "environments/nav2d/nav2d.hpp"
 
@@ -15,7 +16,7 @@ namespace strm::environments::nav2d {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using detail::kPi;
 constexpr int kJumpCandidates = 64;
 constexpr int kObstacleSetAttempts = 200;
 constexpr int kObstacleDrawsPerSet = 100000;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "environments/nav2d/detail/common.hpp"
 #include "environments/nav2d/nav2d.hpp"
 
 namespace strm::environments::nav2d {
@@ -46,11 +47,7 @@ class AnyHit : public b2RayCastCallback {
   bool hit_ = false;
 };
 
-void requireSize2(const core::Vec& q, const char* what) {
-  if (q.size() != 2)
-    throw std::invalid_argument(std::string("nav2d: ") + what + " must have 2 coordinates, got " +
-                                std::to_string(q.size()));
-}
+using detail::requireSize2;
 
 }  // namespace
 

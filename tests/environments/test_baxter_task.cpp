@@ -9,8 +9,6 @@
 namespace strm::environments::baxter {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
-
 // A scene where neither the roll nor the lamp is in the way of demonstrated motion, so that a
 // demonstration replayed as a trace is a known success.
 Params clearParams() {
