@@ -16,7 +16,7 @@ start=$SECONDS
 # Each pass's wall time goes to stderr as it ends, so CI's log shows where the time went.
 phase_start=$SECONDS
 phase() { echo "test.sh: $1 took $((SECONDS - phase_start)) s" >&2; phase_start=$SECONDS; }
-cmake --preset release >/dev/null
+cmake --preset release -DSTRM_TEST_PCH=ON >/dev/null  # tests/CMakeLists.txt
 cmake --build --preset release
 phase "release build"
 ctest --preset release

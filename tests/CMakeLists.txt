@@ -2,6 +2,13 @@
 # core/x.*). Each links everything; ctest labels carry the folder so a preset can pick a subset.
 include(GoogleTest)
 file(GLOB_RECURSE STRM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
+# Parsing GoogleTest, Eigen and nlohmann-json is most of a test file's compile time; with
+# STRM_TEST_PCH one precompiled header of them serves every test target (REUSE_FROM needs the
+# same flags and definitions in all of them, which they have). Off by default because a compiler
+# cache needs extra settings to cache through it (ccache: sloppiness pch_defines,time_macros);
+# the sanitizer presets and scripts/test.sh turn it on.
+option(STRM_TEST_PCH "Precompile the headers every test includes" OFF)
+set(strm_test_pch_owner "")
 foreach(src ${STRM_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   get_filename_component(dir ${src} DIRECTORY)
@@ -11,6 +18,14 @@ foreach(src ${STRM_TEST_SOURCES})
   target_link_libraries(${target} PRIVATE strm_experiments GTest::gtest GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE STRM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                STRM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  if(STRM_TEST_PCH AND strm_test_pch_owner)
+    target_precompile_headers(${target} REUSE_FROM ${strm_test_pch_owner})
+  elseif(STRM_TEST_PCH)
+    target_precompile_headers(${target} PRIVATE <gtest/gtest.h> <Eigen/Dense> <nlohmann/json.hpp>
+                              <algorithm> <filesystem> <fstream> <functional> <map> <memory>
+                              <optional> <random> <sstream> <string> <vector>)
+    set(strm_test_pch_owner ${target})
+  endif()
   # A test file that starts threads says so in a line "// ctest-labels: threads"; the TSan preset
   # runs exactly those. gtest_discover_tests cannot carry a two-item LABELS list (CMake 3.25
   # splits it), so such a file's tests carry its one label instead of the folder's (the folder

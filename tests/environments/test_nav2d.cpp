@@ -137,7 +137,7 @@ TEST(Nav2dAnalyticWorld, IsConservativeAgainstBox2dAndAgreesOutsideItsMargin) {
       ++states;
       near += i % 2 == 0;
       const bool a = analytic.isStateValid(q), b = box2d.isStateValid(q);
-      if (a) EXPECT_TRUE(b) << "analytic accepts (" << p.x() << ", " << p.y() << "), Box2D not";
+      EXPECT_TRUE(!a || b) << "analytic accepts (" << p.x() << ", " << p.y() << "), Box2D not";
       if (a == b) continue;
       ++differ;
       EXPECT_LT(std::abs(analytic.clearance(q)), band) << "at (" << p.x() << ", " << p.y() << ")";
@@ -149,9 +149,8 @@ TEST(Nav2dAnalyticWorld, IsConservativeAgainstBox2dAndAgreesOutsideItsMargin) {
       const Vec qa = v2(a.x(), a.y()), qb = v2(b.x(), b.y());
       ++motions;
       const bool va = analytic.isMotionValid(qa, qb), vb = box2d.isMotionValid(qa, qb);
-      if (va)
-        EXPECT_TRUE(vb) << "analytic accepts (" << a.x() << ", " << a.y() << ") -> (" << b.x()
-                        << ", " << b.y() << "), Box2D not";
+      EXPECT_TRUE(!va || vb) << "analytic accepts (" << a.x() << ", " << a.y() << ") -> (" << b.x()
+                             << ", " << b.y() << "), Box2D not";
       if (va == vb) continue;
       ++differ;
       const double m =
