@@ -103,8 +103,14 @@ class ComposedPlanner final : public core::ReplanningPlanner {
     if (settings_.best_final_goal) {
       query.goal = bestFinalVertex(start, best_final_cost);
       // The incremental search keeps its labels only for one goal: keep the previous goal while
-      // it is within goal_hysteresis nats of the best (and the landmarks have not moved).
-      if (composition_.keep_goal && goal_ && goal_epoch_ == graph_.epoch()) {
+      // it is within goal_hysteresis nats of the best (and the landmarks have not moved). Not
+      // when the best is the robot's own configuration (the plan then ends where the robot
+      // stands, as without hysteresis), nor in the last state: there the goal is where the trace
+      // ends, and a new goal's labels cover only the final approach. Otherwise the robot drove
+      // past better end points to a kept vertex up to goal_hysteresis worse (a flat final-state
+      // cost: nav2d development seed 5 ended 0.571 m from the goal after passing 0.543 m).
+      if (composition_.keep_goal && goal_ && goal_epoch_ == graph_.epoch() && query.goal != start &&
+          step < graph_.states() - 1) {
         core::CostCounter counter;
         if (graph_.vertexCost(*goal_, graph_.states() - 1, counter) <=
             best_final_cost + settings_.goal_hysteresis)

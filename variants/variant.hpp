@@ -65,7 +65,9 @@ struct PlannerSettings {
   /// With the `incremental` search only: the planner keeps the previous cycle's goal vertex while
   /// its last-state cost is within this many nats of the best final vertex and the landmarks have
   /// not moved, since a new goal resets the search's kept labels (a new best final vertex appears
-  /// in about one cycle in seven on nav2d). Other searches re-choose the goal every cycle.
+  /// in about one cycle in seven on nav2d). Never when the best is the robot's own configuration,
+  /// nor once the robot is in the last state (there the goal is where the trace ends). Other
+  /// searches re-choose the goal every cycle.
   double goal_hysteresis = 1.0;
   /// The robot's vertex joins, besides its neighbours under the connection rule, the vertices of
   /// the last plan within eps of it, so that the plan made from a hand-over point on a plan edge

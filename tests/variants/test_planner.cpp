@@ -206,6 +206,55 @@ TEST(JoinCommitted, WithoutItTheNeighbourCapSendsPlansBackThroughTheVertexJustPa
   EXPECT_GE(back, 1) << "of " << edges << " edges";
 }
 
+/// The plan made with `search` from the best end point there is (a 2 cm grid's minimum of the
+/// last state's cost c_{S-1}, better than every roadmap vertex) at `step`, one cycle after a plan
+/// from elsewhere chose a goal vertex; goal_hysteresis is so large that the incremental search
+/// would keep that vertex. Returns the plan and the end point.
+std::pair<core::Plan, core::Vec> planFromTheBestEndPoint(const std::string& search, int step) {
+  core::Rng data(3);
+  const core::TaskModel model = testing::landmarkTask(data);
+  testing::FreePlane plane;
+  const core::Landmarks a = testing::landmark(4.0, 4.0);
+  PlannerSettings settings;
+  settings.initial_samples = 300;
+  settings.goal_hysteresis = 1e9;
+  auto planner = makeTest(model, plane, settings, search);
+  core::Rng rng(1);
+  const core::Vec robot = core::Vec::Constant(2, 5.0);
+  planner->initialize(robot, a, rng);
+  core::CycleStats stats;
+  EXPECT_TRUE(planner->replan(robot, 0, a, rng, stats).found);
+  const int last = model.states() - 1;
+  const auto cost = [&](const core::Vec& q) {
+    return model.stateCost(last, model.features().phi(q, q, a));
+  };
+  core::Vec best = robot;
+  for (int i = 0; i <= 500; ++i)
+    for (int j = 0; j <= 500; ++j) {
+      core::Vec q(2);
+      q << 0.02 * i, 0.02 * j;
+      if (cost(q) < cost(best)) best = q;
+    }
+  core::CostCounter counter;
+  const core::Roadmap& rm = planner->graph().roadmap();
+  for (std::size_t v = 0; v < rm.vertexCount(); ++v)
+    EXPECT_LT(cost(best),
+              planner->graph().vertexCost(static_cast<core::VertexId>(v), last, counter));
+  return {planner->replan(best, step, a, rng, stats), best};
+}
+
+TEST(GoalHysteresis, ARobotAtTheBestEndPointEndsItsPlanThereAsWithoutHysteresis) {
+  // Before, the incremental search kept the previous goal vertex and drove the robot past the
+  // better end point (nav2d development seed 5 missed the goal disc so).
+  for (const std::string search : {"incremental", "bidijkstra-par"})
+    for (const int step : {0, 3, 4}) {  // 4 = S - 1, the last state
+      const auto [plan, best] = planFromTheBestEndPoint(search, step);
+      ASSERT_TRUE(plan.found) << search << " step " << step;
+      EXPECT_LT((plan.q.back() - best).norm(), 1e-12) << search << " step " << step;
+      EXPECT_EQ(plan.step.back(), 4) << search << " step " << step;
+    }
+}
+
 TEST(BiasedSampling, AGammaThatLeavesNoCovarianceFactorIsAnInputError) {
   core::Rng data(3);
   const core::TaskModel model = testing::landmarkTask(data);
