@@ -54,20 +54,29 @@ void fitSlots(Slots& slots, std::size_t rows, std::size_t& cap, std::size_t& old
 
 void CostedRoadmap::syncSlots() {
   const auto S = static_cast<std::size_t>(states_);
+  std::size_t ecap = edge_cap_, eold = edges_;
   fitSlots(edge_slots_, S, edge_cap_, edges_, roadmap_.edgeCount());
+  fitSlots(edge_clear_slots_, 1, ecap, eold, roadmap_.edgeCount());
   std::size_t vcap = vertex_cap_, vold = vertices_;
   fitSlots(vertex_slots_, S, vertex_cap_, vertices_, roadmap_.vertexCount());
+  std::size_t vcap2 = vcap, vold2 = vold;
   fitSlots(assign_slots_, 1, vcap, vold, roadmap_.vertexCount());
+  fitSlots(vertex_clear_slots_, 1, vcap2, vold2, roadmap_.vertexCount());
 }
 
 void CostedRoadmap::reserve(std::size_t vertices, std::size_t edges) {
   roadmap_.reserve(vertices, edges);
   const auto S = static_cast<std::size_t>(states_);
-  if (edges > edge_cap_) relayout(edge_slots_, S, edge_cap_, edges_, edges);
+  if (edges > edge_cap_) {
+    std::size_t ecap = edge_cap_;
+    relayout(edge_slots_, S, edge_cap_, edges_, edges);
+    relayout(edge_clear_slots_, 1, ecap, edges_, edges);
+  }
   if (vertices > vertex_cap_) {
-    std::size_t vcap = vertex_cap_;
+    std::size_t vcap = vertex_cap_, vcap2 = vertex_cap_;
     relayout(vertex_slots_, S, vertex_cap_, vertices_, vertices);
     relayout(assign_slots_, 1, vcap, vertices_, vertices);
+    relayout(vertex_clear_slots_, 1, vcap2, vertices_, vertices);
   }
 }
 
@@ -96,7 +105,9 @@ bool CostedRoadmap::setLandmarks(const Landmarks& a) {
   quadratics_.setLandmarks(a);
   if (has_landmarks_) {
     if (++epoch_ == 0) {  // wrapped after 2^32 updates: clear every stamp once
-      for (auto* slots : {&edge_slots_, &vertex_slots_, &assign_slots_}) slots->clear();
+      for (auto* slots :
+           {&edge_slots_, &vertex_slots_, &assign_slots_, &edge_clear_slots_, &vertex_clear_slots_})
+        slots->clear();
       epoch_ = 1;
     }
   }
@@ -129,16 +140,29 @@ bool CostedRoadmap::violatesClearance(VertexId a, VertexId b) const {
   return false;
 }
 
+bool CostedRoadmap::edgeViolatesClearance(EdgeId e) const {
+  CostCounter uncounted;  // part of the line integral's evaluation, not one of its own
+  return cached(edge_clear_slots_[e], uncounted, [&] {
+           return violatesClearance(roadmap_.edge(e).a, roadmap_.edge(e).b) ? 1.0 : 0.0;
+         }) != 0.0;
+}
+
+bool CostedRoadmap::vertexViolatesClearance(VertexId v) const {
+  CostCounter uncounted;
+  return cached(vertex_clear_slots_[v], uncounted,
+                [&] { return violatesClearance(v, v) ? 1.0 : 0.0; }) != 0.0;
+}
+
 double CostedRoadmap::computeVertexCost(VertexId v, int s) const {
   if (!has_landmarks_) throw std::logic_error("CostedRoadmap: setLandmarks before asking costs");
-  if (model_->hasLandmarkClearance() && violatesClearance(v, v))
+  if (model_->hasLandmarkClearance() && vertexViolatesClearance(v))
     return std::numeric_limits<double>::infinity();
   return std::max(0.0, quadratics_.evaluate(s, roadmap_.vertexMoments(v)));
 }
 
 double CostedRoadmap::computeLineIntegral(EdgeId e, int s) const {
   if (!has_landmarks_) throw std::logic_error("CostedRoadmap: setLandmarks before asking costs");
-  if (model_->hasLandmarkClearance() && violatesClearance(roadmap_.edge(e).a, roadmap_.edge(e).b))
+  if (model_->hasLandmarkClearance() && edgeViolatesClearance(e))
     return std::numeric_limits<double>::infinity();
   // The mean of c_s over the segment is >= 0 exactly; clamp rounding below zero.
   const double mean = std::max(0.0, quadratics_.evaluate(s, roadmap_.edgeMoments(e)));

@@ -114,6 +114,10 @@ class CostedRoadmap {
   void syncSlots();
   /// True when the task-point chord a -> b comes inside a landmark's learned keep-out radius.
   bool violatesClearance(VertexId a, VertexId b) const;
+  /// violatesClearance of edge e / vertex v, cached per epoch: the answer is the same at every
+  /// step, and recomputing it for each of the S steps was about 40% of a cost miss (nav2d).
+  bool edgeViolatesClearance(EdgeId e) const;
+  bool vertexViolatesClearance(VertexId v) const;
 
   Roadmap roadmap_;
   const TaskModel* model_;
@@ -128,6 +132,8 @@ class CostedRoadmap {
   // inserted together are consecutive) share cache lines; capacities double (amortised O(1)).
   std::size_t edge_cap_ = 0, vertex_cap_ = 0, edges_ = 0, vertices_ = 0;
   mutable detail::ZeroedArray<Slot> edge_slots_, vertex_slots_, assign_slots_;
+  /// One row each (value 1: violates): the clearance answers of edges and vertices.
+  mutable detail::ZeroedArray<Slot> edge_clear_slots_, vertex_clear_slots_;
 };
 
 }  // namespace strm::core
