@@ -17,11 +17,12 @@
 // Landmark moves (a new cost epoch), another goal, view or roadmap reset the labels. Rebuilding
 // them is a unidirectional backward Dijkstra over everything nearer the goal than the robot, which
 // after a landmark move evaluates every arc's new cost (nav2d: 10 M arcs, 1.6 s in one cycle);
-// so a rebuild is spread over cycles, IncrementalState::rebuild_budget arc relaxations each, and
-// until it covers the start each search is answered by the parallel bidirectional search from
-// scratch. Exact: every label below the heap's top key is a shortest distance (the decrease-only
-// argument of dynamic SSSP), which the tests check cycle by cycle against a from-scratch Dijkstra
-// and Boost Graph Library.
+// so a rebuild is spread over cycles, IncrementalState::rebuild_budget arc relaxations in the first
+// (which evaluates the new costs) and then at least rebuild_share of the last from-scratch
+// answer's, and until it covers the start each search is answered by the parallel bidirectional
+// search from scratch. Exact: every label below the heap's top key is a shortest distance (the
+// decrease-only argument of dynamic SSSP), which the tests check cycle by cycle against a
+// from-scratch Dijkstra and Boost Graph Library.
 #include <algorithm>
 #include <chrono>
 #include <utility>
@@ -110,6 +111,7 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
     st.states = static_cast<int>(S);
     st.valid = true;
     st.building = true;
+    st.scratch_relaxed = 0;
     ++st.resets;
     view.forEachGoal(q, costs, [&](ProductVertex x) {
       if (!isTemp(x) && st.dist[x] != 0.0) label(x, 0.0, kNoProductVertex);
@@ -184,6 +186,9 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
       if (g.roadmap().edgeValid(arc.edge)) return false;
     return true;
   };
+  const std::uint64_t budget = std::max<std::uint64_t>(
+      st.rebuild_budget,
+      static_cast<std::uint64_t>(st.rebuild_share * static_cast<double>(st.scratch_relaxed)));
   for (long batch = 256;; batch *= 2) {
     const double bound = startBound();
     if (topKeyP() >= bound) {
@@ -199,12 +204,13 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
                           .count();
       return r;
     }
-    if (st.building && relaxed >= st.rebuild_budget) break;
+    if (st.building && relaxed >= budget) break;
     for (long i = 0; i < batch && topKeyP() < bound; ++i) scanP();
   }
   if (!covered) {  // still rebuilding: this cycle's answer from scratch
     ++st.from_scratch;
     SearchResult b = runBidirectionalParallel(view, q, ws);
+    st.scratch_relaxed = b.relaxed;
     b.settled += settled;
     b.relaxed += relaxed;
     b.cost_evaluations += costs.evaluations;

@@ -117,7 +117,15 @@ struct IncrementalState {
   /// each, while a from-scratch bidirectional search answers; false once they cover the start.
   bool building = false;
   std::uint64_t rebuild_budget = 200000;  ///< arcs relaxed per search while rebuilding
-  std::uint64_t from_scratch = 0;         ///< searches answered from scratch while rebuilding
+  /// After the first rebuilding search (which evaluates the new epoch's costs), the budget is at
+  /// least this share of the last from-scratch answer's arc relaxations: with most costs cached
+  /// by then, the rebuild ends in fewer searches, each of which pays for a from-scratch answer.
+  /// nav2d fast, development seeds 1-3, fixed clock: the arcs relaxed in the 300 cycles after
+  /// the beacon's jump fell from 205/219/41 M to 88/81/38 M; the largest of those cycles grew
+  /// from 5.3/5.8/4.1 M arcs to 6.1/7.0/4.6 M (0.5: 7.7/10.0/5.9 M, too close to the jump's).
+  double rebuild_share = 0.2;
+  std::uint64_t scratch_relaxed = 0;  ///< arcs the last from-scratch answer relaxed (0: none yet)
+  std::uint64_t from_scratch = 0;     ///< searches answered from scratch while rebuilding
 };
 
 /// A kept second thread for the parallel bidirectional search: starting a thread per search costs

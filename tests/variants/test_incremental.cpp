@@ -18,6 +18,7 @@ struct Replay {
   core::EdgeValidity validity;
   const char* view;
   std::uint64_t rebuild_budget;  ///< small: rebuilds span cycles answered from scratch meanwhile
+  double rebuild_share = 0.0;    ///< IncrementalState::rebuild_share (0: the budget alone)
 };
 
 /// Cycles of: grow the roadmap, join the robot at a point near the previous plan, search with the
@@ -44,6 +45,7 @@ void replay(const Replay& c, int* compared, int* kept_cycles, int* from_scratch)
   g.setLandmarks(a);
   core::SearchWorkspace kept;
   kept.incremental.rebuild_budget = c.rebuild_budget;
+  kept.incremental.rebuild_share = c.rebuild_share;
   core::Vec robot = sample();
   int step = 0;
   std::optional<core::VertexId> goal;
@@ -101,7 +103,8 @@ TEST(Incremental, EveryCycleEqualsAFromScratchDijkstraAndBgl) {
     for (auto validity : {core::EdgeValidity::kEager, core::EdgeValidity::kLazy})
       for (const char* view : {"cartesian", "tensor", "spatial-only"})
         for (std::uint64_t budget : {std::uint64_t{1} << 40, std::uint64_t{300}})
-          replay({seed, validity, view, budget}, &compared, &kept, &from_scratch);
+          for (double share : {0.0, 0.5})
+            replay({seed, validity, view, budget, share}, &compared, &kept, &from_scratch);
   std::printf(
       "%d cycles with a path compared, %d searched on kept labels, %d answered from scratch "
       "while rebuilding\n",
@@ -109,6 +112,22 @@ TEST(Incremental, EveryCycleEqualsAFromScratchDijkstraAndBgl) {
   EXPECT_GT(from_scratch, 50);  // the small budget spreads rebuilds over cycles
   EXPECT_GT(compared, 300);
   EXPECT_GT(kept, 300);  // most cycles reuse the labels: the test exercises the repair
+}
+
+TEST(Incremental, ARebuildGivenAShareOfTheFromScratchAnswersWorkEndsInFewerSearches) {
+  // Exactness with the share is checked cycle by cycle above; here only the count of searches
+  // answered from scratch while rebuilding.
+  int scratch_budget = 0, scratch_share = 0, compared = 0, kept = 0;
+  for (long seed = 1; seed <= 6; ++seed) {
+    replay({seed, core::EdgeValidity::kLazy, "cartesian", 300, 0.0}, &compared, &kept,
+           &scratch_budget);
+    replay({seed, core::EdgeValidity::kLazy, "cartesian", 300, 0.5}, &compared, &kept,
+           &scratch_share);
+  }
+  std::printf("answered from scratch: %d with the budget alone, %d with a share of 0.5\n",
+              scratch_budget, scratch_share);
+  EXPECT_GT(scratch_budget, 20);
+  EXPECT_LT(scratch_share, scratch_budget);  // 35 against 59 when written
 }
 
 TEST(Incremental, AGoalAtTheRobotsOwnVertexIsSearchedFromScratch) {
