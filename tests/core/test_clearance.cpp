@@ -97,6 +97,29 @@ TEST(Clearance, LetsTheRobotMoveAwayButNotDeeper) {
   f.graph.removeTemporary();
 }
 
+TEST(Clearance, TheCachedAnswerOfTheRobotsEdgeIsNotReusedByItsNextPosition) {
+  // The answer is cached per edge and epoch; the robot's next vertex reuses the edge id.
+  Fixture f(1.0);
+  const VertexId v = f.add(4.4, 2.0);  // 1.4 from the landmark: outside the keep-out
+  Landmarks lm(2, 1);
+  lm << 3.0, 2.0;
+  f.graph.setLandmarks(lm);
+  CostCounter n;
+  Vec robot(2);
+  robot << 4.4, 3.5;  // the chord to v stays 1.4 from the landmark
+  VertexId r = f.graph.joinTemporary(robot);
+  const EdgeId first = f.edgeBetween(r, v);
+  EXPECT_TRUE(std::isfinite(f.graph.lineIntegral(first, 0, n)));
+  EXPECT_TRUE(std::isfinite(f.graph.vertexCost(r, 1, n)));
+  f.graph.removeTemporary();
+  robot << 1.6, 2.0;  // the chord to v runs through the landmark
+  r = f.graph.joinTemporary(robot);
+  ASSERT_EQ(f.edgeBetween(r, v), first);
+  EXPECT_TRUE(std::isinf(f.graph.lineIntegral(first, 0, n)));
+  EXPECT_TRUE(std::isinf(f.graph.lineIntegral(first, 1, n)));
+  f.graph.removeTemporary();
+}
+
 TEST(Clearance, IsOffWithoutALearnedRadius) {
   Fixture f(0.0);
   const VertexId a = f.add(2, 2), b = f.add(4, 2);
