@@ -29,6 +29,7 @@ struct CycleStats {
   std::int64_t cost_evaluations = 0;  ///< edge costs computed (cache misses)
   std::int64_t roadmap_vertices = 0;  ///< spatial roadmap size after expansion
   std::int64_t roadmap_edges = 0;
+  bool search_from_scratch = false;  ///< SearchResult::from_scratch of the cycle's search
 };
 
 class ReplanningPlanner {

@@ -22,6 +22,9 @@ struct SearchResult {
   std::uint64_t relaxed = 0;    ///< arcs scanned from settled vertices (both directions)
   std::uint64_t cost_evaluations = 0;  ///< cost-cache misses (edge integrals and vertex costs)
   std::int64_t nanoseconds = 0;        ///< wall time of the search call
+  /// `incremental` only: its kept labels did not cover the start yet (after a reset), so a
+  /// from-scratch bidirectional search gave this answer.
+  bool from_scratch = false;
 };
 
 /// Labels and heaps reused across searches (one per planner; not shared by concurrent searches).

@@ -166,6 +166,7 @@ class ComposedPlanner final : public core::ReplanningPlanner {
     stats.settled = static_cast<std::int64_t>(r.settled);
     stats.relaxed = static_cast<std::int64_t>(r.relaxed);
     stats.cost_evaluations = static_cast<std::int64_t>(r.cost_evaluations);
+    stats.search_from_scratch = r.from_scratch;
     stats.roadmap_vertices = static_cast<std::int64_t>(graph_.roadmap().vertexCount());
     stats.roadmap_edges = static_cast<std::int64_t>(graph_.roadmap().edgeCount());
     return plan;

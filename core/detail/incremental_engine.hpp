@@ -210,6 +210,7 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
   if (!covered) {  // still rebuilding: this cycle's answer from scratch
     ++st.from_scratch;
     SearchResult b = runBidirectionalParallel(view, q, ws);
+    b.from_scratch = true;
     st.scratch_relaxed = b.relaxed;
     b.settled += settled;
     b.relaxed += relaxed;

@@ -59,7 +59,8 @@ void replanCycle(benchmark::State& state, int family, bool moving, const char* v
     core::CycleStats warm;
     planner->replan(start, 0, a, rng, warm);
   }
-  double expand = 0, reevaluate = 0, search = 0, relaxed = 0, settled = 0, evals = 0, found = 0;
+  double expand = 0, reevaluate = 0, search = 0, relaxed = 0, settled = 0, evals = 0, found = 0,
+         scratch = 0;
   core::CycleStats last;
   bool flip = false;
   std::vector<double> cycle_ms;  // each iteration's wall time, for the median
@@ -77,6 +78,7 @@ void replanCycle(benchmark::State& state, int family, bool moving, const char* v
     settled += static_cast<double>(stats.settled);
     evals += static_cast<double>(stats.cost_evaluations);
     found += plan.found ? 1.0 : 0.0;
+    scratch += stats.search_from_scratch ? 1.0 : 0.0;
     last = stats;
   }
   using C = benchmark::Counter;
@@ -90,6 +92,8 @@ void replanCycle(benchmark::State& state, int family, bool moving, const char* v
   state.counters["evals"] = C(evals, C::kAvgIterations);
   state.counters["ns_per_arc"] = relaxed > 0 ? search * 1e6 / relaxed : 0.0;
   state.counters["found"] = C(found, C::kAvgIterations);
+  // `fast`: share of the timed cycles answered from scratch while its kept labels were rebuilt.
+  state.counters["from_scratch"] = C(scratch, C::kAvgIterations);
   state.counters["vertices"] = static_cast<double>(last.roadmap_vertices);
   state.counters["edges"] = static_cast<double>(last.roadmap_edges);
   state.SetItemsProcessed(state.iterations());

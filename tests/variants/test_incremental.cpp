@@ -67,9 +67,11 @@ void replay(const Replay& c, int* compared, int* kept_cycles, int* from_scratch)
     q.start = t;
     q.start_step = step;
     q.goal = goal;
-    const std::uint64_t resets = kept.incremental.resets;
+    const std::uint64_t resets = kept.incremental.resets, scratch = kept.incremental.from_scratch;
     const core::SearchResult inc = runSearch("incremental", c.view, g, q, kept);
     if (kept.incremental.resets == resets) ++*kept_cycles;
+    // The result says whether it came from scratch (what a planner's cycle statistics report).
+    EXPECT_EQ(inc.from_scratch, kept.incremental.from_scratch == scratch + 1) << where;
     core::SearchWorkspace fresh;
     const core::SearchResult ref = runSearch("dijkstra", c.view, g, q, fresh);
     core::CostCounter counter;
@@ -180,7 +182,9 @@ TEST(Incremental, ARobotWithNoValidMotionHasNoPathAndLeavesTheKeptLabelsExact) {
       core::SearchWorkspace fresh;
       const core::SearchResult ref = runSearch("dijkstra", "cartesian", g, q, fresh);
       EXPECT_EQ(inc.found, ref.found) << x << " " << y;
-      if (ref.found) EXPECT_NEAR(inc.cost, ref.cost, 1e-9 * std::max(1.0, ref.cost));
+      if (ref.found) {
+        EXPECT_NEAR(inc.cost, ref.cost, 1e-9 * std::max(1.0, ref.cost));
+      }
       g.removeTemporary();
       return inc;
     };
