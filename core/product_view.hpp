@@ -62,6 +62,10 @@ struct CostThunkArchetype {
 /// - `startVertex(query, counter)`: the product vertex where the query's search starts.
 /// - `forEachGoal(query, counter, f)`: every goal product vertex (backward sources, distance 0);
 ///   `isGoal(u, query, counter)` agrees with it.
+/// - Optional `prefetchOut(u, f)` / `prefetchIn(u, f)`: a hint that forEachOut / forEachIn(u) is
+///   about to run; starts loading the arcs' cost caches and calls f(w) for every arc's target w so
+///   the search can start loading its labels (the arc loop is bound by memory latency: this lets
+///   the loads of all arcs overlap). Must not change any result; searches call it when present.
 /// - `stepLowerBound(k)`, 1 <= k < S: a lower bound on the cost of any arc that enters step k from
 ///   step k-1, used for admissible potentials when `kStepMonotone` (steps never decrease along an
 ///   arc and every start-to-goal path crosses each step once).
@@ -99,7 +103,19 @@ struct ProductViewArchetype {
   void forEachIn(ProductVertex, CostCounter&, F&&) const;
 };
 static_assert(ProductView<ProductViewArchetype>);
+
+struct TargetVisitorArchetype {
+  void operator()(ProductVertex) const;
+};
 }  // namespace detail
+
+/// Views that implement the optional prefetch hints (see ProductView).
+template <class V>
+concept PrefetchingView = ProductView<V> &&
+    requires(const V& view, ProductVertex u, detail::TargetVisitorArchetype targets) {
+  view.prefetchOut(u, targets);
+  view.prefetchIn(u, targets);
+};
 
 /// The part of a product graph reachable from the start, materialised (for tests, --dump-graph).
 struct MaterialisedGraph {

@@ -153,15 +153,16 @@ double CostedRoadmap::directLineIntegral(EdgeId e, int s) const {
 }
 
 int CostedRoadmap::assignedStep(VertexId v, CostCounter& counter) const {
-  return static_cast<int>(cached(assign_slots_[v], counter, [&] {
-    int best = 0;
-    double best_cost = vertexCost(v, 0, counter);
-    for (int s = 1; s < states_; ++s) {
-      const double c = vertexCost(v, s, counter);
-      if (c < best_cost) best_cost = c, best = s;
-    }
-    return static_cast<double>(best);
-  }));
+  Slot& slot = assign_slots_[v];
+  double known;
+  if (hit(slot, known)) return static_cast<int>(known);
+  int best = 0;
+  double best_cost = vertexCost(v, 0, counter);
+  for (int s = 1; s < states_; ++s) {
+    const double c = vertexCost(v, s, counter);
+    if (c < best_cost) best_cost = c, best = s;
+  }
+  return static_cast<int>(fill(slot, static_cast<double>(best), counter));
 }
 
 std::size_t CostedRoadmap::validCachedCosts() const {

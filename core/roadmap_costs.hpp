@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "core/detail/prefetch.hpp"
 #include "core/detail/zeroed_array.hpp"
 #include "core/edge_cost.hpp"
 #include "core/environment.hpp"
@@ -55,29 +56,45 @@ class CostedRoadmap {
   /// Landmark epoch: costs cached under another epoch are stale.
   std::uint32_t epoch() const { return epoch_; }
 
-  // ---- lazy costs (thread-safe; each miss adds one to `counter`)
+  // ---- lazy costs (thread-safe; each miss adds one to `counter`). The hit path is forced inline:
+  // the searches ask once per relaxed arc, and out of line it was a call per arc.
   /// c_s(q_v) >= 0.
-  double vertexCost(VertexId v, int s, CostCounter& counter) const {
-    return cached(vertex_slots_[std::size_t(s) * vertex_cap_ + v], counter,
-                  [&] { return computeVertexCost(v, s); });
+  [[gnu::always_inline]] double vertexCost(VertexId v, int s, CostCounter& counter) const {
+    Slot& slot = vertex_slots_[std::size_t(s) * vertex_cap_ + v];
+    double c;
+    if (hit(slot, c)) [[likely]]
+      return c;
+    return fillVertex(slot, v, s, counter);
   }
   /// w_s |q_b - q_a| integral_0^1 c_s(q(t)) dt >= 0 (by the moments fast path); +inf when the
   /// edge's motion is invalid (under lazy validity, the first request checks it).
-  double lineIntegral(EdgeId e, int s, CostCounter& counter) const {
+  [[gnu::always_inline]] double lineIntegral(EdgeId e, int s, CostCounter& counter) const {
     if (!roadmap_.edgeValid(e)) return std::numeric_limits<double>::infinity();
-    return cached(edge_slots_[std::size_t(s) * edge_cap_ + e], counter,
-                  [&] { return computeLineIntegral(e, s); });
+    Slot& slot = edge_slots_[std::size_t(s) * edge_cap_ + e];
+    double c;
+    if (hit(slot, c)) [[likely]]
+      return c;
+    return fillEdge(slot, e, s, counter);
   }
   /// Spatial edge (q_a, s) <-> (q_b, s): line integral - log a_ss (symmetric in direction).
-  double spatialCost(EdgeId e, int s, CostCounter& counter) const {
+  [[gnu::always_inline]] double spatialCost(EdgeId e, int s, CostCounter& counter) const {
     return lineIntegral(e, s, counter) + stay_cost_[s];
   }
   /// Temporal edge (q_v, s) -> (q_v, s+1), s + 1 < S: c_{s+1}(q_v) - log a_{s,s+1}.
-  double temporalCost(VertexId v, int s, CostCounter& counter) const {
+  [[gnu::always_inline]] double temporalCost(VertexId v, int s, CostCounter& counter) const {
     return vertexCost(v, s + 1, counter) + advance_cost_[s];
   }
   /// argmin_s c_s(q_v) (smallest s on ties): the "temporal alignment" step of spatial-only views.
   int assignedStep(VertexId v, CostCounter& counter) const;
+
+  /// Hints that lineIntegral(e, s) / vertexCost(v, s) will be asked soon (a search about to
+  /// relax a vertex's arcs): starts loading the cache slot. No effect on any result.
+  void prefetchLineIntegral(EdgeId e, int s) const {
+    detail::prefetch(&edge_slots_[std::size_t(s) * edge_cap_ + e]);
+  }
+  void prefetchVertexCost(VertexId v, int s) const {
+    detail::prefetch(&vertex_slots_[std::size_t(s) * vertex_cap_ + v]);
+  }
 
   double stayCost(int s) const { return stay_cost_[s]; }
   double advanceCost(int s) const { return advance_cost_[s]; }
@@ -97,18 +114,27 @@ class CostedRoadmap {
     std::uint32_t epoch = 0;  ///< 0 = never computed; epochs start at 1
     std::uint32_t unused = 0;
   };
-  template <class F>
-  double cached(Slot& slot, CostCounter& counter, F&& compute) const {
-    std::atomic_ref<std::uint32_t> stamp(slot.epoch);
-    std::atomic_ref<double> value(slot.value);
-    if (stamp.load(std::memory_order_acquire) == epoch_)
-      return value.load(std::memory_order_relaxed);
-    const double v = compute();
+  /// The cache's hit path (inlined into the searches' arc loops): true and the value if `slot`
+  /// was computed under the current epoch.
+  [[gnu::always_inline]] bool hit(Slot& slot, double& value) const {
+    if (std::atomic_ref<std::uint32_t>(slot.epoch).load(std::memory_order_acquire) != epoch_)
+      return false;
+    value = std::atomic_ref<double>(slot.value).load(std::memory_order_relaxed);
+    return true;
+  }
+  /// The miss path, kept out of line: computes, stores and counts.
+  [[gnu::noinline]] double fillEdge(Slot& slot, EdgeId e, int s, CostCounter& counter) const {
+    return fill(slot, computeLineIntegral(e, s), counter);
+  }
+  [[gnu::noinline]] double fillVertex(Slot& slot, VertexId v, int s, CostCounter& counter) const {
+    return fill(slot, computeVertexCost(v, s), counter);
+  }
+  double fill(Slot& slot, double v, CostCounter& counter) const {
     ++counter.evaluations;
     // Two threads may compute the same entry; both store the same bits. The release on the stamp
     // publishes the value to any reader that acquires the stamp.
-    value.store(v, std::memory_order_relaxed);
-    stamp.store(epoch_, std::memory_order_release);
+    std::atomic_ref<double>(slot.value).store(v, std::memory_order_relaxed);
+    std::atomic_ref<std::uint32_t>(slot.epoch).store(epoch_, std::memory_order_release);
     return v;
   }
   void syncSlots();

@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/detail/prefetch.hpp"
 #include "core/detail/search_state.hpp"
 #include "core/product_view.hpp"
 #include "core/search.hpp"
@@ -87,6 +88,13 @@ ProductVertex settleNext(const V& view, Frontier& me, const Frontier* other, Mee
   me.heap.pop();
   const ProductVertex u = top.id;
   ++me.settled_count;
+  if constexpr (PrefetchingView<V>) {
+    const auto load_label = [&](ProductVertex w) { prefetch(&me.dist[w]); };
+    if constexpr (kForward)
+      view.prefetchOut(u, load_label);
+    else
+      view.prefetchIn(u, load_label);
+  }
   const double du = Access::own(me.dist[u]);
   const double ku = top.key;
   auto visit = [&](ProductVertex w, int sw, auto&& cost) {

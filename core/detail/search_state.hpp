@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/detail/huge_pages.hpp"
 #include "core/product_view.hpp"
 #include "core/roadmap_costs.hpp"
 
@@ -71,8 +72,10 @@ class QuaternaryHeap {
 /// flag: a heap entry is current iff key == dist + potential (labels only decrease strictly), and
 /// a settled vertex always fails the relaxation test dist + potential <= key of the popped vertex.
 struct Frontier {
-  std::vector<double> dist;            ///< tentative distance; +inf = unlabelled
-  std::vector<ProductVertex> parent;   ///< predecessor in this direction (kNoProductVertex: source)
+  // Read at random once per relaxed arc: huge pages where available (core/detail/huge_pages.hpp).
+  std::vector<double, HugePageAllocator<double>> dist;  ///< tentative distance; +inf = unlabelled
+  /// Predecessor in this direction (kNoProductVertex: source).
+  std::vector<ProductVertex, HugePageAllocator<ProductVertex>> parent;
   std::vector<ProductVertex> touched;  ///< every id whose dist is finite
   QuaternaryHeap heap;
   std::uint64_t settled_count = 0, relaxed_count = 0;

@@ -1,16 +1,18 @@
 #pragma once
 // A fixed-length array whose fresh storage is zero bytes from calloc. For large lengths glibc maps
 // fresh zero pages, so an element costs nothing until it is first written: no initialisation pass
-// and no page faults up front. The cost caches reserve a whole run's worth of slots when the
-// initial roadmap is built; with std::vector that value-initialised ~100 MB there (measured: about
-// a third of Baxter's initial roadmap time), here each page is faulted in when a search first
-// stores a cost in it.
+// and no page faults up front. Large arrays are mapped with transparent huge pages where the kernel
+// allows them (core/detail/huge_pages.hpp). The cost caches reserve a whole run's worth of slots
+// when the initial roadmap is built; with std::vector that value-initialised ~100 MB there
+// (measured: about a third of Baxter's initial roadmap time), here each page is faulted in when a
+// search first stores a cost in it.
 #include <cstddef>
-#include <cstdlib>
 #include <cstring>
 #include <new>
 #include <type_traits>
 #include <utility>
+
+#include "core/detail/huge_pages.hpp"
 
 namespace strm::core::detail {
 
@@ -32,7 +34,7 @@ class ZeroedArray {
     swap(o);
     return *this;
   }
-  ~ZeroedArray() { std::free(data_); }
+  ~ZeroedArray() { freeZeroed(data_, size_ * sizeof(T)); }
 
   void swap(ZeroedArray& o) noexcept {
     std::swap(data_, o.data_);
@@ -48,10 +50,8 @@ class ZeroedArray {
 
  private:
   static T* allocate(std::size_t n) {
-    if (n == 0) return nullptr;
-    void* p = std::calloc(n, sizeof(T));
-    if (!p) throw std::bad_alloc();
-    return static_cast<T*>(p);
+    if (n > static_cast<std::size_t>(-1) / sizeof(T)) throw std::bad_alloc();
+    return static_cast<T*>(allocateZeroed(n * sizeof(T)));
   }
   T* data_ = nullptr;
   std::size_t size_ = 0;

@@ -37,6 +37,32 @@ class CartesianView : public detail::LayeredView {
       f(u + 1, s + 1, [&] { return g_->temporalCost(v, s, c); });
   }
   template <class F>
+  void prefetchOut(core::ProductVertex u, F&& target) const {
+    const core::VertexId v = u / S_;
+    const int s = static_cast<int>(u - v * S_);
+    for (const core::RoadmapArc& a : g_->roadmap().arcs(v)) {
+      g_->prefetchLineIntegral(a.edge, s);
+      target(a.to * S_ + s);
+    }
+    if (static_cast<core::ProductVertex>(s) + 1 < S_) {
+      g_->prefetchVertexCost(v, s + 1);
+      target(u + 1);
+    }
+  }
+  template <class F>
+  void prefetchIn(core::ProductVertex u, F&& target) const {
+    const core::VertexId v = u / S_;
+    const int s = static_cast<int>(u - v * S_);
+    for (const core::RoadmapArc& a : g_->roadmap().arcs(v)) {
+      g_->prefetchLineIntegral(a.edge, s);
+      target(a.to * S_ + s);
+    }
+    if (s > 0) {
+      g_->prefetchVertexCost(v, s);
+      target(u - 1);
+    }
+  }
+  template <class F>
   void forEachIn(core::ProductVertex u, core::CostCounter& c, F&& f) const {
     const core::VertexId v = u / S_;
     const int s = static_cast<int>(u - v * S_);
@@ -45,6 +71,6 @@ class CartesianView : public detail::LayeredView {
     if (s > 0) f(u - 1, s - 1, [&] { return g_->temporalCost(v, s - 1, c); });
   }
 };
-static_assert(core::ProductView<CartesianView>);
+static_assert(core::PrefetchingView<CartesianView>);
 
 }  // namespace strm::variants
