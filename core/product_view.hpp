@@ -65,7 +65,9 @@ struct CostThunkArchetype {
 /// - Optional `prefetchOut(u, f)` / `prefetchIn(u, f)`: a hint that forEachOut / forEachIn(u) is
 ///   about to run; starts loading the arcs' cost caches and calls f(w) for every arc's target w so
 ///   the search can start loading its labels (the arc loop is bound by memory latency: this lets
-///   the loads of all arcs overlap). Must not change any result; searches call it when present.
+///   the loads of all arcs overlap). `prefetchVertex(u, stage)`: a hint that u is likely to be
+///   relaxed soon; stage 0 starts loading what locates u's arcs, stage 1 (may read what stage 0
+///   loaded) the arcs themselves. None may change any result; searches call them when present.
 /// - `stepLowerBound(k)`, 1 <= k < S: a lower bound on the cost of any arc that enters step k from
 ///   step k-1, used for admissible potentials when `kStepMonotone` (steps never decrease along an
 ///   arc and every start-to-goal path crosses each step once).
@@ -112,9 +114,10 @@ struct TargetVisitorArchetype {
 /// Views that implement the optional prefetch hints (see ProductView).
 template <class V>
 concept PrefetchingView = ProductView<V> &&
-    requires(const V& view, ProductVertex u, detail::TargetVisitorArchetype targets) {
+    requires(const V& view, ProductVertex u, int k, detail::TargetVisitorArchetype targets) {
   view.prefetchOut(u, targets);
   view.prefetchIn(u, targets);
+  view.prefetchVertex(u, k);
 };
 
 /// The part of a product graph reachable from the start, materialised (for tests, --dump-graph).

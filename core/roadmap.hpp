@@ -9,6 +9,8 @@
 #include <span>
 #include <vector>
 
+#include "core/detail/huge_pages.hpp"
+#include "core/detail/prefetch.hpp"
 #include "core/edge_cost.hpp"
 #include "core/environment.hpp"
 #include "core/nearest.hpp"
@@ -108,6 +110,19 @@ class Roadmap {
   /// x = [q; p(q)], size d + k.
   const Vec& lifted(VertexId v) const { return lifted_[v]; }
   std::span<const RoadmapArc> arcs(VertexId v) const { return adjacency_[v]; }
+  /// Hints that arcs(v) will be read soon: `list` false starts loading where v's arcs are kept,
+  /// true (reads that, so best after a `false` hint) starts loading the arcs themselves.
+  void prefetchArcs(VertexId v, bool list) const {
+    if (!list) return detail::prefetch(&adjacency_[v]);
+    const std::vector<RoadmapArc>& a = adjacency_[v];
+    if (a.empty()) return;
+    const char* first = reinterpret_cast<const char*>(a.data());
+    const char* last = reinterpret_cast<const char*>(a.data() + a.size()) - 1;
+    detail::prefetch(first);
+    if ((reinterpret_cast<std::uintptr_t>(last) >> 6) !=
+        (reinterpret_cast<std::uintptr_t>(first) >> 6))
+      detail::prefetch(first + 64);
+  }
   const RoadmapEdge& edge(EdgeId e) const { return edges_[e]; }
   /// Whether edge e's motion is valid (always true when validity is not checked). Under the lazy
   /// policy the first call checks it through the Environment and remembers the answer; safe to
@@ -159,7 +174,9 @@ class Roadmap {
   std::vector<std::vector<RoadmapArc>> adjacency_;
   std::vector<RoadmapEdge> edges_;
   mutable std::vector<std::uint8_t> edge_state_;  ///< kUnknown / kValid / kInvalid, per edge
-  std::vector<double> edge_moments_, vertex_moments_;
+  // Tens of MB on Baxter, written once per edge as the roadmap grows: huge pages where available
+  // cut the page faults of the build (most of its time outside collision checking, measured).
+  std::vector<double, detail::HugePageAllocator<double>> edge_moments_, vertex_moments_;
   std::optional<VertexId> temporary_;
   mutable std::atomic<std::uint64_t> motion_checks_{0};
   std::vector<std::uint32_t> scratch_;

@@ -30,11 +30,13 @@ CostedRoadmap::CostedRoadmap(const Environment& env, const TaskModel& model,
 namespace {
 /// Re-lays `slots` (rows of `cap` per step, the first `used` of each row in use) with rows of
 /// `fresh` >= used; the new tail of every row is zero (never computed).
+/// `any` false: no slot was ever filled, so all are zero and nothing is copied (the initial build
+/// grows the arrays several times before any search; copying their zeros faulted in every page).
 template <class Slots>
-void relayout(Slots& slots, std::size_t rows, std::size_t& cap, std::size_t used,
-              std::size_t fresh) {
+void relayout(Slots& slots, std::size_t rows, std::size_t& cap, std::size_t used, std::size_t fresh,
+              bool any) {
   Slots grown(rows * fresh);
-  for (std::size_t r = 0; r < rows && used > 0; ++r)
+  for (std::size_t r = 0; r < rows && used > 0 && any; ++r)
     std::copy_n(slots.data() + r * cap, used, grown.data() + r * fresh);
   slots.swap(grown);
   cap = fresh;
@@ -43,9 +45,10 @@ void relayout(Slots& slots, std::size_t rows, std::size_t& cap, std::size_t used
 /// Keeps `slots` (rows of `cap` per step) able to hold `count` ids; ids in [count, old) are reset
 /// so a reused id (after removing the temporary vertex) never sees a stale stamp.
 template <class Slots>
-void fitSlots(Slots& slots, std::size_t rows, std::size_t& cap, std::size_t& old,
-              std::size_t count) {
-  if (count > cap) relayout(slots, rows, cap, old, std::max({count, 2 * cap, std::size_t{1024}}));
+void fitSlots(Slots& slots, std::size_t rows, std::size_t& cap, std::size_t& old, std::size_t count,
+              bool any) {
+  if (count > cap)
+    relayout(slots, rows, cap, old, std::max({count, 2 * cap, std::size_t{1024}}), any);
   for (std::size_t r = 0; r < rows; ++r)
     for (std::size_t i = count; i < old; ++i) slots[r * cap + i] = {};
   old = count;
@@ -54,20 +57,22 @@ void fitSlots(Slots& slots, std::size_t rows, std::size_t& cap, std::size_t& old
 
 void CostedRoadmap::syncSlots() {
   const auto S = static_cast<std::size_t>(states_);
-  fitSlots(edge_slots_, S, edge_cap_, edges_, roadmap_.edgeCount());
+  const bool any = filled_.load(std::memory_order_relaxed);
+  fitSlots(edge_slots_, S, edge_cap_, edges_, roadmap_.edgeCount(), any);
   std::size_t vcap = vertex_cap_, vold = vertices_;
-  fitSlots(vertex_slots_, S, vertex_cap_, vertices_, roadmap_.vertexCount());
-  fitSlots(assign_slots_, 1, vcap, vold, roadmap_.vertexCount());
+  fitSlots(vertex_slots_, S, vertex_cap_, vertices_, roadmap_.vertexCount(), any);
+  fitSlots(assign_slots_, 1, vcap, vold, roadmap_.vertexCount(), any);
 }
 
 void CostedRoadmap::reserve(std::size_t vertices, std::size_t edges) {
   roadmap_.reserve(vertices, edges);
   const auto S = static_cast<std::size_t>(states_);
-  if (edges > edge_cap_) relayout(edge_slots_, S, edge_cap_, edges_, edges);
+  const bool any = filled_.load(std::memory_order_relaxed);
+  if (edges > edge_cap_) relayout(edge_slots_, S, edge_cap_, edges_, edges, any);
   if (vertices > vertex_cap_) {
     std::size_t vcap = vertex_cap_;
-    relayout(vertex_slots_, S, vertex_cap_, vertices_, vertices);
-    relayout(assign_slots_, 1, vcap, vertices_, vertices);
+    relayout(vertex_slots_, S, vertex_cap_, vertices_, vertices, any);
+    relayout(assign_slots_, 1, vcap, vertices_, vertices, any);
   }
 }
 

@@ -131,6 +131,8 @@ class CostedRoadmap {
   }
   double fill(Slot& slot, double v, CostCounter& counter) const {
     ++counter.evaluations;
+    // Structural changes (the only readers) never run concurrently with queries: relaxed suffices.
+    if (!filled_.load(std::memory_order_relaxed)) filled_.store(true, std::memory_order_relaxed);
     // Two threads may compute the same entry; both store the same bits. The release on the stamp
     // publishes the value to any reader that acquires the stamp.
     std::atomic_ref<double>(slot.value).store(v, std::memory_order_relaxed);
@@ -154,6 +156,8 @@ class CostedRoadmap {
   // inserted together are consecutive) share cache lines; capacities double (amortised O(1)).
   std::size_t edge_cap_ = 0, vertex_cap_ = 0, edges_ = 0, vertices_ = 0;
   mutable detail::ZeroedArray<Slot> edge_slots_, vertex_slots_, assign_slots_;
+  /// False while no slot was ever filled (all zero bytes): growing the slots then copies nothing.
+  mutable std::atomic<bool> filled_{false};
 };
 
 }  // namespace strm::core

@@ -89,6 +89,17 @@ ProductVertex settleNext(const V& view, Frontier& me, const Frontier* other, Mee
   const ProductVertex u = top.id;
   ++me.settled_count;
   if constexpr (PrefetchingView<V>) {
+    // Two settles ahead: the next top is now the heap's top, and the one after it most likely
+    // among the top's children (the arcs this vertex relaxes rarely beat both). Start loading the
+    // next top's label and arcs, and where the children's arcs are kept, so that each settle finds
+    // its arcs in cache rather than waiting for two dependent misses.
+    const std::size_t n = me.heap.size();
+    if (n > 0) {
+      const ProductVertex next = me.heap.top().id;
+      prefetch(&me.dist[next]);
+      view.prefetchVertex(next, 1);
+      for (std::size_t c = 1; c <= 4 && c < n; ++c) view.prefetchVertex(me.heap.at(c).id, 0);
+    }
     const auto load_label = [&](ProductVertex w) { prefetch(&me.dist[w]); };
     if constexpr (kForward)
       view.prefetchOut(u, load_label);

@@ -6,6 +6,7 @@
 #include <functional>
 #include <limits>
 #include <mutex>
+#include <new>
 #include <optional>
 #include <string_view>
 #include <thread>
@@ -25,29 +26,56 @@ struct HeapEntry {
   int step;
 };
 
-/// A 4-ary min-heap on key with lazy deletion (stale entries are skipped by the caller).
+/// Storage aligned to 64-byte cache lines (for QuaternaryHeap's child groups).
+template <class T>
+struct CacheLineAllocator {
+  using value_type = T;
+  CacheLineAllocator() = default;
+  template <class U>
+  CacheLineAllocator(const CacheLineAllocator<U>&) {}
+  T* allocate(std::size_t n) {
+    return static_cast<T*>(::operator new (n * sizeof(T), std::align_val_t{64}));
+  }
+  void deallocate(T* p, std::size_t) { ::operator delete (p, std::align_val_t{64}); }
+  template <class U>
+  bool operator==(const CacheLineAllocator<U>&) const {
+    return true;
+  }
+};
+
+/// A 4-ary min-heap on key with lazy deletion (stale entries are skipped by the caller). Entry i
+/// is stored at a_[kPad + i]: with 16-byte entries and 64-byte aligned storage the four children
+/// 4i+1..4i+4 of every entry then share one cache line, so a pop reads one line per level.
 class QuaternaryHeap {
+  static constexpr std::size_t kPad = 3;
+  static_assert(sizeof(HeapEntry) == 16);
+
  public:
-  bool empty() const { return a_.empty(); }
-  std::size_t size() const { return a_.size(); }
-  const HeapEntry& top() const { return a_.front(); }
-  void clear() { a_.clear(); }
+  QuaternaryHeap() : a_(kPad) {}
+  bool empty() const { return a_.size() == kPad; }
+  std::size_t size() const { return a_.size() - kPad; }
+  const HeapEntry& top() const { return a_[kPad]; }
+  /// Entry i of the heap array (0 = top; 1..4 its children, the next top among them).
+  const HeapEntry& at(std::size_t i) const { return a_[kPad + i]; }
+  void clear() { a_.resize(kPad); }
   void push(const HeapEntry& e) {
-    std::size_t i = a_.size();
+    std::size_t i = size();
     a_.push_back(e);
+    HeapEntry* h = a_.data() + kPad;
     while (i > 0) {
       const std::size_t p = (i - 1) / 4;
-      if (!(e.key < a_[p].key)) break;
-      a_[i] = a_[p];
+      if (!(e.key < h[p].key)) break;
+      h[i] = h[p];
       i = p;
     }
-    a_[i] = e;
+    h[i] = e;
   }
   void pop() {
     const HeapEntry last = a_.back();
     a_.pop_back();
-    const std::size_t n = a_.size();
+    const std::size_t n = size();
     if (n == 0) return;
+    HeapEntry* h = a_.data() + kPad;
     std::size_t i = 0;
     for (;;) {
       const std::size_t c0 = 4 * i + 1;
@@ -55,16 +83,16 @@ class QuaternaryHeap {
       std::size_t best = c0;
       const std::size_t end = c0 + 4 < n ? c0 + 4 : n;
       for (std::size_t c = c0 + 1; c < end; ++c)
-        if (a_[c].key < a_[best].key) best = c;
-      if (!(a_[best].key < last.key)) break;
-      a_[i] = a_[best];
+        if (h[c].key < h[best].key) best = c;
+      if (!(h[best].key < last.key)) break;
+      h[i] = h[best];
       i = best;
     }
-    a_[i] = last;
+    h[i] = last;
   }
 
  private:
-  std::vector<HeapEntry> a_;
+  std::vector<HeapEntry, CacheLineAllocator<HeapEntry>> a_;
 };
 
 /// Labels of one search direction over product vertices. Arrays only grow; between searches only

@@ -29,6 +29,10 @@ class LayeredView {
     const auto n = static_cast<core::VertexId>(g_->roadmap().vertexCount());
     for (core::VertexId v = 0; v < n; ++v) f(v * S_ + (S_ - 1));
   }
+  /// PrefetchingView: stage 0 loads where the arcs of u's configuration are kept, 1 the arcs.
+  void prefetchVertex(core::ProductVertex u, int stage) const {
+    g_->roadmap().prefetchArcs(u / S_, stage > 0);
+  }
   bool isGoal(core::ProductVertex u, const core::SearchQuery& q, core::CostCounter&) const {
     return q.goal ? u == *q.goal * S_ + (S_ - 1) : u % S_ == S_ - 1;
   }
