@@ -1,18 +1,19 @@
 #pragma once
 // A fixed-length array whose fresh storage is zero bytes from calloc. For large lengths glibc maps
 // fresh zero pages, so an element costs nothing until it is first written: no initialisation pass
-// and no page faults up front. Large arrays are mapped with transparent huge pages where the kernel
-// allows them (core/detail/huge_pages.hpp). The cost caches reserve a whole run's worth of slots
-// when the initial roadmap is built; with std::vector that value-initialised ~100 MB there
-// (measured: about a third of Baxter's initial roadmap time), here each page is faulted in when a
-// search first stores a cost in it.
+// and no page faults up front. Deliberately 4 KiB pages, not huge_pages.hpp: the cost caches are
+// sparse (rows of a whole run's capacity, a fraction in use), and under virtualisation a first
+// write into a 2 MiB page zeroed all of it (measured on nav2d: the first search spent two thirds
+// of its time in clear_page). The cost caches reserve a whole run's worth of slots when the
+// initial roadmap is built; with std::vector that value-initialised ~100 MB there (measured: about
+// a third of Baxter's initial roadmap time), here each page is faulted in when a search first
+// stores a cost in it.
 #include <cstddef>
+#include <cstdlib>
 #include <cstring>
 #include <new>
 #include <type_traits>
 #include <utility>
-
-#include "core/detail/huge_pages.hpp"
 
 namespace strm::core::detail {
 
@@ -34,7 +35,7 @@ class ZeroedArray {
     swap(o);
     return *this;
   }
-  ~ZeroedArray() { freeZeroed(data_, size_ * sizeof(T)); }
+  ~ZeroedArray() { std::free(data_); }
 
   void swap(ZeroedArray& o) noexcept {
     std::swap(data_, o.data_);
@@ -50,8 +51,10 @@ class ZeroedArray {
 
  private:
   static T* allocate(std::size_t n) {
-    if (n > static_cast<std::size_t>(-1) / sizeof(T)) throw std::bad_alloc();
-    return static_cast<T*>(allocateZeroed(n * sizeof(T)));
+    if (n == 0) return nullptr;
+    void* p = std::calloc(n, sizeof(T));
+    if (!p) throw std::bad_alloc();
+    return static_cast<T*>(p);
   }
   T* data_ = nullptr;
   std::size_t size_ = 0;
