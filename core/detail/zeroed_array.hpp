@@ -1,7 +1,10 @@
 #pragma once
 // A fixed-length array whose fresh storage is zero bytes from calloc. For large lengths glibc maps
 // fresh zero pages, so an element costs nothing until it is first written: no initialisation pass
-// and no page faults up front. The cost caches reserve a whole run's worth of slots when the
+// and no page faults up front. Deliberately 4 KiB pages, not huge_pages.hpp: the cost caches are
+// sparse (rows of a whole run's capacity, a fraction in use), and under virtualisation a first
+// write into a 2 MiB page zeroed all of it (measured on nav2d: the first search spent two thirds
+// of its time in clear_page). The cost caches reserve a whole run's worth of slots when the
 // initial roadmap is built; with std::vector that value-initialised ~100 MB there (measured: about
 // a third of Baxter's initial roadmap time), here each page is faulted in when a search first
 // stores a cost in it.
