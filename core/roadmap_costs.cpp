@@ -146,16 +146,24 @@ bool CostedRoadmap::violatesClearance(VertexId a, VertexId b) const {
 }
 
 bool CostedRoadmap::edgeViolatesClearance(EdgeId e) const {
-  CostCounter uncounted;  // part of the line integral's evaluation, not one of its own
-  return cached(edge_clear_slots_[e], uncounted, [&] {
-           return violatesClearance(roadmap_.edge(e).a, roadmap_.edge(e).b) ? 1.0 : 0.0;
-         }) != 0.0;
+  Slot& slot = edge_clear_slots_[e];
+  double c;
+  if (!hit(slot, c)) {
+    CostCounter uncounted;  // part of the line integral's evaluation, not one of its own
+    const RoadmapEdge& edge = roadmap_.edge(e);
+    c = fill(slot, violatesClearance(edge.a, edge.b) ? 1.0 : 0.0, uncounted);
+  }
+  return c != 0.0;
 }
 
 bool CostedRoadmap::vertexViolatesClearance(VertexId v) const {
-  CostCounter uncounted;
-  return cached(vertex_clear_slots_[v], uncounted,
-                [&] { return violatesClearance(v, v) ? 1.0 : 0.0; }) != 0.0;
+  Slot& slot = vertex_clear_slots_[v];
+  double c;
+  if (!hit(slot, c)) {
+    CostCounter uncounted;
+    c = fill(slot, violatesClearance(v, v) ? 1.0 : 0.0, uncounted);
+  }
+  return c != 0.0;
 }
 
 double CostedRoadmap::computeVertexCost(VertexId v, int s) const {
