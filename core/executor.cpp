@@ -165,6 +165,8 @@ const char* clockName(ClockKind clock) {
       return "fixed";
     case ClockKind::scaled:
       return "scaled";
+    case ClockKind::replay:
+      return "replay";
   }
   return "?";
 }
@@ -180,6 +182,14 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
   // Simulated seconds per measured wall second.
   const double scale = settings.clock == ClockKind::scaled ? settings.slowdown : 1.0;
   if (!(settings.min_period >= 0.0)) throw InputError("executor: min_period must be >= 0");
+  if (settings.clock == ClockKind::replay && settings.replay_periods.empty())
+    throw InputError("executor: the replay clock needs the recorded cycle periods");
+  for (const double p : settings.replay_periods)
+    if (!(p >= 0.0) || !std::isfinite(p))
+      throw InputError("executor: a replayed cycle period is negative or not a number");
+  // Under the fixed clock a cycle lasts fixed_period; otherwise its (measured, scaled or
+  // replayed) duration, but at least min_period.
+  const bool periodic = settings.clock == ClockKind::fixed;
   TrialResult out;
   const int S = planner.states();
   Simulator sim(scenario, settings, out, S);
@@ -218,7 +228,12 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
       const double t0 = now();
       Plan plan = planner.replan(q_from, s_from, sensed, rng, stats);
       const double wall = msSince(t0);
-      dt = measuresWallTime(settings.clock) ? scale * wall / 1000.0 : settings.fixed_period;
+      if (settings.clock == ClockKind::replay)
+        dt = static_cast<std::size_t>(cycle) < settings.replay_periods.size()
+                 ? settings.replay_periods[static_cast<std::size_t>(cycle)]
+                 : settings.fixed_period;
+      else
+        dt = measuresWallTime(settings.clock) ? scale * wall / 1000.0 : settings.fixed_period;
       CycleRecord rec;
       rec.cycle = cycle;
       rec.sim_time = t;
@@ -261,7 +276,7 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
     if (!replans && has_plan) dt = std::max(dt, sim.timelineEnd() - t + 1e-9);
     if (!replans && !has_plan && dt == 0.0) dt = settings.fixed_period;
     const double t_end =
-        std::min(t + (measuresWallTime(settings.clock) ? std::max(dt, settings.min_period) : dt),
+        std::min(t + (periodic ? dt : std::max(dt, settings.min_period)),
                  settings.time_cap);
     if (!sim.executeUntil(t_end)) {
       out.end = "collision";

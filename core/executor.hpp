@@ -17,6 +17,10 @@ enum class ClockKind {
   /// times slower than this one (the deadline, hand-over horizon, min_period and pauses all see
   /// the scaled duration; slowdown 1 is the real clock)
   scaled,
+  /// each cycle advances the period recorded for it (`replay_periods`, e.g. the wall times of an
+  /// earlier real-clock trial's cycles.csv: `strm run --replay-clock`), so a real-clock trial can
+  /// be rerun deterministically; cycles past the recording advance `fixed_period`
+  replay,
 };
 
 /// The loop axis's effect on the executor (variants/loop/loop.hpp declares its policies).
@@ -25,11 +29,13 @@ enum class Loop {
   kOpenLoop,  ///< one plan for the initial landmarks, executed to its end (Fig. 9 "No Replanning")
 };
 
-/// "real" | "fixed" | "scaled", as specs and trials.csv spell a clock.
+/// "real" | "fixed" | "scaled" | "replay", as specs and trials.csv spell a clock.
 const char* clockName(ClockKind clock);
 /// Whether simulated time follows measured wall time (real or scaled): such runs' timings depend
 /// on the machine and its load.
-inline bool measuresWallTime(ClockKind clock) { return clock != ClockKind::fixed; }
+inline bool measuresWallTime(ClockKind clock) {
+  return clock == ClockKind::real || clock == ClockKind::scaled;
+}
 
 /// The executor's source of wall time: seconds on a monotonic clock. Empty: std::chrono's
 /// steady_clock. Tests inject a clock the planner advances by a known amount per cycle.
@@ -40,6 +46,7 @@ struct ExecutorSettings {
   ClockKind clock = ClockKind::real;
   double fixed_period = 0.1;  ///< s of simulated time per cycle under the fixed clock
   double slowdown = 1.0;      ///< scaled clock: simulated s per measured wall s, > 0
+  std::vector<double> replay_periods;  ///< replay clock: s of simulated time of cycle 0, 1, ...
   double time_cap = 120.0;    ///< s of simulated time before the trial is cut off
   /// Cap on replanning cycles. A fast planner replans back to back thousands of times a second
   /// under the real clock (nav2d's 18 s task at 0.3 ms a cycle is 60,000 cycles).

@@ -538,4 +538,56 @@ FolderRows readFolderRows(const std::string& folder, const Spec& spec, const Sha
   return out;
 }
 
+
+std::vector<double> recordedCyclePeriods(const std::string& path, const std::string& variant,
+                                         const std::string& scenario, long seed, int n0) {
+  bool cut = false;
+  const std::vector<std::string> lines = completeLines(path, cut);
+  if (lines.empty() || lines[0] != cycleHeader())
+    throw InputError(path + ": not a cycles.csv of schema version " +
+                     std::to_string(kSchemaVersion) + " (a .csv.gz must be gunzipped first)");
+  const auto column = [](std::string_view name) {
+    return static_cast<std::size_t>(
+        std::find(kCycleColumns.begin(), kCycleColumns.end(), name) - kCycleColumns.begin());
+  };
+  const std::size_t c_variant = column("variant"), c_scenario = column("scenario"),
+                    c_seed = column("seed"), c_n0 = column("n0"), c_slowdown = column("slowdown"),
+                    c_cycle = column("cycle"), c_wall = column("wall_ms");
+  std::map<long, double> periods;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const std::string where = path + " line " + std::to_string(i + 1) + ": ";
+    const auto row = splitCsv(lines[i]);
+    if (!row || row->size() != kCycleColumns.size())
+      throw InputError(where + "not a row of " + std::to_string(kCycleColumns.size()) +
+                       " columns (damaged row)");
+    const auto& r = *row;
+    if (r[c_variant] != variant || r[c_scenario] != scenario || r[c_seed] != std::to_string(seed) ||
+        r[c_n0] != std::to_string(n0))
+      continue;
+    for (const std::size_t c : {c_slowdown, c_cycle, c_wall})
+      if (!isNumber(r[c]))
+        throw InputError(where + std::string(kCycleColumns[c]) + " '" + r[c] +
+                         "' is not a number (damaged row)");
+    const long cycle = std::stol(r[c_cycle]);
+    const double period = std::stod(r[c_wall]) * std::stod(r[c_slowdown]) / 1000.0;
+    if (!periods.emplace(cycle, period).second)
+      throw InputError(where + "cycle " + std::to_string(cycle) +
+                       " appears twice for this trial (several slowdowns?)");
+  }
+  const std::string trial = "variant " + variant + ", scenario " + scenario + ", seed " +
+                            std::to_string(seed) + ", n0 " + std::to_string(n0);
+  if (periods.empty()) throw InputError(path + ": no cycles of " + trial);
+  std::vector<double> out;
+  for (const auto& [cycle, period] : periods) {
+    if (cycle != static_cast<long>(out.size()))
+      throw InputError(path + ": cycle " + std::to_string(out.size()) + " of " + trial +
+                       " is missing");
+    out.push_back(period);
+  }
+  if (std::all_of(out.begin(), out.end(), [](double p) { return p == 0.0; }))
+    throw InputError(path + ": the cycles of " + trial +
+                     " record no wall time (a fixed-clock run); nothing to replay");
+  return out;
+}
+
 }  // namespace strm::experiments

@@ -115,4 +115,11 @@ struct FolderRows {
 /// InputError names the file, the line and the problem.
 FolderRows readFolderRows(const std::string& folder, const Spec& spec, const Shard& shard);
 
+/// The recorded period of every cycle (s: wall_ms x slowdown) of one trial in a cycles.csv, for
+/// the replay clock (`strm run --replay-clock`), in cycle order. An InputError names the file
+/// when it is not a cycles.csv of this schema, holds no cycle of that trial, misses a cycle, or
+/// recorded no wall time (a fixed-clock run).
+std::vector<double> recordedCyclePeriods(const std::string& path, const std::string& variant,
+                                         const std::string& scenario, long seed, int n0);
+
 }  // namespace strm::experiments

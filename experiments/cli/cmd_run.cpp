@@ -6,6 +6,7 @@
 #include "core/json_io.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/cli/trial_flags.hpp"
+#include "experiments/run_folder.hpp"
 
 namespace strm::cli {
 
@@ -55,10 +56,24 @@ int cmdRun(int argc, char** argv, const variants::Registry& registry) {
   args.option("trace", "FILE",
               "also write the executed trajectory as CSV: time_s, step, q0.., p0.. (the task "
               "point p(q)), then every landmark coordinate a<l>_<i>; one row per trace sample");
+  args.option("replay-clock", "CYCLES_CSV",
+              "rerun a recorded real- or scaled-clock trial deterministically: cycle i advances "
+              "the simulated time by the period cycle i took in CYCLES_CSV (wall_ms x slowdown; "
+              "a cycles.csv from strm sweep, gunzipped, rows of this variant, scenario, seed and "
+              "n0), whatever this cycle takes; cycles past the recording advance "
+              "fixed_period_ms. The clock column then says replay");
   if (!args.parse(argc, argv)) return 0;
   if (args.given("trace")) checkWritable(args.str("trace"));
+  if (args.given("replay-clock") && args.given("clock"))
+    throw core::InputError("--replay-clock sets the clock; leave out --clock");
   PreparedTrial prep;
   prepareTrial(args, prep, registry);
+  if (args.given("replay-clock")) {
+    prep.setup.executor.clock = core::ClockKind::replay;
+    prep.setup.executor.replay_periods = experiments::recordedCyclePeriods(
+        args.str("replay-clock"), prep.setup.variant.name, prep.setup.family->name,
+        prep.setup.seed, prep.setup.planner.initial_samples);
+  }
   const experiments::TrialSetup& s = prep.setup;
   const experiments::TrialOutcome o = experiments::runTrial(s);
   const core::TrialResult& r = o.result;

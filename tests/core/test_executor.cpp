@@ -5,6 +5,8 @@
 // speed), and a trial whose plans never leave the start says so.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/executor.hpp"
 #include "tests/support/free_plane.hpp"
 
@@ -221,6 +223,44 @@ TEST(Executor, TheScaledClockWithSlowdownOneIsTheRealClock) {
   ExecutorSettings bad = scaled;
   bad.slowdown = 0.0;
   EXPECT_THROW(timedTrial(bad), InputError);
+}
+
+TEST(Executor, TheReplayClockAdvancesEachCycleByItsRecordedPeriodWhateverItTakes) {
+  // A real-clock trial whose cycles took 40 ms each on the injected clock, replayed with its
+  // cycles' periods changed: the replay follows the recording, not the 40 ms the cycles take now,
+  // and so reproduces the recorded trial where the recording is the real one.
+  ExecutorSettings real;
+  real.clock = ClockKind::real;
+  const TrialResult recorded = timedTrial(real);
+  ASSERT_GT(recorded.cycles.size(), 10u);
+  ExecutorSettings replay = real;
+  replay.clock = ClockKind::replay;
+  for (const CycleRecord& c : recorded.cycles) replay.replay_periods.push_back(c.wall_ms / 1000.0);
+  const TrialResult same = timedTrial(replay);
+  ASSERT_EQ(same.cycles.size(), recorded.cycles.size());
+  for (std::size_t i = 0; i < same.cycles.size(); ++i)
+    EXPECT_EQ(same.cycles[i].sim_time, recorded.cycles[i].sim_time) << i;
+  EXPECT_EQ(same.trace.q.back(), recorded.trace.q.back());
+
+  replay.replay_periods = {0.01, 0.3, 0.02};  // cycle 1 is a pause; later cycles: fixed_period
+  replay.fixed_period = 0.07;
+  const TrialResult r = timedTrial(replay);
+  ASSERT_GT(r.cycles.size(), 6u);
+  EXPECT_NEAR(r.cycles[1].sim_time - r.cycles[0].sim_time, 0.01, 1e-12);
+  EXPECT_NEAR(r.cycles[2].sim_time - r.cycles[1].sim_time, 0.3, 1e-12);
+  EXPECT_NEAR(r.cycles[3].sim_time - r.cycles[2].sim_time, 0.02, 1e-12);
+  for (std::size_t i = 4; i < r.cycles.size(); ++i)
+    EXPECT_NEAR(r.cycles[i].sim_time - r.cycles[i - 1].sim_time, 0.07, 1e-12) << i;
+  EXPECT_EQ(r.pauses, 1);
+  EXPECT_TRUE(r.cycles[1].deadline_missed);
+  EXPECT_NEAR(r.cycles[1].wall_ms, 40.0, 1e-9);  // the measured time is still recorded
+  EXPECT_STREQ(clockName(ClockKind::replay), "replay");
+
+  ExecutorSettings none = real;
+  none.clock = ClockKind::replay;
+  EXPECT_THROW(timedTrial(none), InputError);
+  none.replay_periods = {0.01, std::nan("")};
+  EXPECT_THROW(timedTrial(none), InputError);
 }
 
 TEST(Executor, APlanThatNeverLeavesTheStartEndsTheTrialAsNeverMovedNotReachedEnd) {

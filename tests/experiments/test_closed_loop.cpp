@@ -1,5 +1,6 @@
 // Closed-loop trials on one thread (full-serial and the Baxter no-edge case): a short fixed-clock
-// nav2d trial succeeds and repeats byte for byte, and a disconnected roadmap says so.
+// nav2d trial succeeds and repeats byte for byte, a disconnected roadmap says so, and a timed
+// trial replayed from its cycles.csv rows repeats it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include "experiments/schema.hpp"
 #include "experiments/trial.hpp"
 #include "tests/support/nav2d_model.hpp"
+#include "tests/support/temp_dir.hpp"
 #include "variants/registry.hpp"
 
 namespace strm::experiments {
@@ -89,6 +91,53 @@ TEST(ClosedLoop, UnderTheFixedClockATrialIsDeterministicByteForByte) {
   EXPECT_EQ(trialRow(s, a), trialRow(s, b));
   EXPECT_EQ(cycleRows(s, a), cycleRows(s, b));
   EXPECT_FALSE(cycleRows(s, a).empty());
+}
+
+TEST(ClosedLoop, ATimedTrialReplayedFromItsCyclesCsvRepeatsIt) {
+  // The scaled clock (40 x the measured cycle, so the 18 s task takes half a second) stands in
+  // for the real one: its periods vary from run to run, so only the replay repeats it.
+  TrialSetup s = smallSetup("full-serial", 2);
+  s.executor.clock = core::ClockKind::scaled;
+  s.executor.slowdown = 40.0;
+  s.executor.record_wall_times = true;
+  const TrialOutcome recorded = runTrial(s);
+  ASSERT_GT(recorded.result.cycles.size(), 20u);
+  const strm::testing::TempDir dir;
+  const std::string csv = dir.write("cycles.csv", cycleHeader() + "\n" + cycleRows(s, recorded));
+  TrialSetup replay = s;
+  replay.executor.clock = core::ClockKind::replay;
+  replay.executor.slowdown = 1.0;
+  replay.executor.replay_periods =
+      recordedCyclePeriods(csv, s.variant.name, "nav2d", s.seed, s.planner.initial_samples);
+  ASSERT_EQ(replay.executor.replay_periods.size(), recorded.result.cycles.size());
+  const TrialOutcome again = runTrial(replay);
+  ASSERT_EQ(again.result.cycles.size(), recorded.result.cycles.size());
+  for (std::size_t i = 0; i < again.result.cycles.size(); ++i) {
+    EXPECT_EQ(again.result.cycles[i].sim_time, recorded.result.cycles[i].sim_time) << i;
+    EXPECT_EQ(again.result.cycles[i].plan_cost, recorded.result.cycles[i].plan_cost) << i;
+  }
+  EXPECT_EQ(again.result.end, recorded.result.end);
+  EXPECT_EQ(again.result.trace.q.back(), recorded.result.trace.q.back());
+  EXPECT_EQ(again.result.verdict.success, recorded.result.verdict.success);
+
+  // What cannot be replayed says why.
+  const auto refused = [&](const std::string& path, long seed) {
+    try {
+      recordedCyclePeriods(path, s.variant.name, "nav2d", seed, s.planner.initial_samples);
+    } catch (const core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(refused(csv, 3).find("no cycles of variant full-serial, scenario nav2d, seed 3"),
+            std::string::npos);
+  EXPECT_NE(refused(dir.write("t.csv", trialHeader() + "\n"), 2).find("not a cycles.csv"),
+            std::string::npos);
+  TrialSetup fixed = smallSetup("full-serial", 2);
+  fixed.executor.time_cap = 1.0;
+  const std::string untimed =
+      dir.write("fixed.csv", cycleHeader() + "\n" + cycleRows(fixed, runTrial(fixed)));
+  EXPECT_NE(refused(untimed, 2).find("record no wall time"), std::string::npos);
 }
 
 }  // namespace
