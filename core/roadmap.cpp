@@ -36,14 +36,16 @@ std::optional<VertexId> Roadmap::addVertex(const Vec& q) {
   return v;
 }
 
-VertexId Roadmap::joinTemporary(const Vec& q, std::span<const VertexId> also) {
+VertexId Roadmap::joinTemporary(const Vec& q, std::span<const VertexId> also,
+                                std::span<const VertexId> checked) {
   if (temporary_) throw std::logic_error("Roadmap::joinTemporary: a temporary vertex exists");
   if (q.size() != env_->dim()) throw InputError("roadmap: configuration has the wrong dimension");
-  for (const VertexId v : also)
-    if (v >= configs_.size())
-      throw InputError("roadmap: joinTemporary was asked to join vertex " + std::to_string(v) +
-                       " of " + std::to_string(configs_.size()));
-  return insert(q, true, also);
+  for (const auto& list : {also, checked})
+    for (const VertexId v : list)
+      if (v >= configs_.size())
+        throw InputError("roadmap: joinTemporary was asked to join vertex " + std::to_string(v) +
+                         " of " + std::to_string(configs_.size()));
+  return insert(q, true, also, checked);
 }
 
 bool Roadmap::motionValid(VertexId a, VertexId b) const {
@@ -61,7 +63,8 @@ bool Roadmap::checkEdge(EdgeId e) const {
   return ok;
 }
 
-VertexId Roadmap::insert(const Vec& q, bool temporary, std::span<const VertexId> also) {
+VertexId Roadmap::insert(const Vec& q, bool temporary, std::span<const VertexId> also,
+                         std::span<const VertexId> checked) {
   if (configs_.size() >= std::numeric_limits<VertexId>::max() / 2)
     throw std::length_error("roadmap: too many vertices");
   const auto v = static_cast<VertexId>(configs_.size());
@@ -92,12 +95,14 @@ VertexId Roadmap::insert(const Vec& q, bool temporary, std::span<const VertexId>
   std::sort(scratch_.begin(), scratch_.end());  // deterministic edge ids
   // The temporary vertex's extra neighbours, after the usual ones (so that a call without them
   // makes exactly the edges it always did).
-  for (const VertexId u : also)
-    if (std::find(scratch_.begin(), scratch_.end(), u) == scratch_.end()) scratch_.push_back(u);
+  for (const auto& list : {also, checked})
+    for (const VertexId u : list)
+      if (std::find(scratch_.begin(), scratch_.end(), u) == scratch_.end()) scratch_.push_back(u);
   const bool lazy = settings_.validity == EdgeValidity::kLazy;
   for (std::uint32_t u : scratch_) {
     std::uint8_t state = kValid;
-    if (settings_.check_validity) {
+    if (settings_.check_validity &&
+        std::find(checked.begin(), checked.end(), u) == checked.end()) {
       if (lazy)
         state = kUnknown;
       else if (!motionValid(u, v))

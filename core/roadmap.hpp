@@ -94,8 +94,14 @@ class Roadmap {
   /// within eps up to max_neighbors, or its nearest ones) and, besides them, every vertex in
   /// `also` (at any distance; repeats and vertices already joined are skipped): the planner passes
   /// the vertices of the motion the robot is committed to, which the max_neighbors cap may leave
-  /// out. Throws std::logic_error if one already exists, InputError on an unknown id in `also`.
-  VertexId joinTemporary(const Vec& q, std::span<const VertexId> also = {});
+  /// out. The vertices in `checked` are joined too, and their motions to q are taken as valid
+  /// without a check: the planner passes the ends of the checked motion the robot is on (a part
+  /// of a valid motion is valid), so that a robot whose own configuration fails the check (a
+  /// point between the samples at which its motion was checked, inside the planning margin) can
+  /// still finish its motion rather than be left with no valid edge. Throws std::logic_error if
+  /// one already exists, InputError on an unknown id in `also` or `checked`.
+  VertexId joinTemporary(const Vec& q, std::span<const VertexId> also = {},
+                         std::span<const VertexId> checked = {});
   /// Removes the temporary vertex and its edges (no-op if there is none).
   void removeTemporary();
   std::optional<VertexId> temporaryVertex() const { return temporary_; }
@@ -160,7 +166,8 @@ class Roadmap {
 
  private:
   static constexpr std::uint8_t kUnknown = 0, kValid = 1, kInvalid = 2;
-  VertexId insert(const Vec& q, bool temporary, std::span<const VertexId> also = {});
+  VertexId insert(const Vec& q, bool temporary, std::span<const VertexId> also = {},
+                  std::span<const VertexId> checked = {});
   /// Checks a motion between vertex a and vertex b; only the temporary vertex's end is rechecked.
   bool motionValid(VertexId a, VertexId b) const;
   bool checkEdge(EdgeId e) const;

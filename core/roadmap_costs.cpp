@@ -91,8 +91,9 @@ std::optional<VertexId> CostedRoadmap::addVertex(const Vec& q) {
   return v;
 }
 
-VertexId CostedRoadmap::joinTemporary(const Vec& q, std::span<const VertexId> also) {
-  const VertexId v = roadmap_.joinTemporary(q, also);
+VertexId CostedRoadmap::joinTemporary(const Vec& q, std::span<const VertexId> also,
+                                      std::span<const VertexId> checked) {
+  const VertexId v = roadmap_.joinTemporary(q, also, checked);
   syncSlots();
   return v;
 }

@@ -39,7 +39,8 @@ class CostedRoadmap {
 
   // ---- structure (Roadmap semantics; see core/roadmap.hpp)
   std::optional<VertexId> addVertex(const Vec& q);
-  VertexId joinTemporary(const Vec& q, std::span<const VertexId> also = {});
+  VertexId joinTemporary(const Vec& q, std::span<const VertexId> also = {},
+                         std::span<const VertexId> checked = {});
   void removeTemporary();
   /// Room for this many vertices and edges (structure and cost caches) without reallocating.
   void reserve(std::size_t vertices, std::size_t edges);

@@ -7,6 +7,9 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
+#include <utility>
+#include <vector>
 
 #include "core/planner.hpp"
 #include "core/roadmap_costs.hpp"
@@ -94,7 +97,8 @@ class ComposedPlanner final : public core::ReplanningPlanner {
       for (const core::VertexId v : committed_)
         if ((graph_.roadmap().configuration(v) - q).norm() <= settings_.connection_radius)
           joined_.push_back(v);
-    const core::VertexId start = graph_.joinTemporary(q, joined_);
+    checkedEnds(q, checked_);
+    const core::VertexId start = graph_.joinTemporary(q, joined_, checked_);
     core::SearchQuery query;
     query.start = start;
     query.start_step = step;
@@ -146,11 +150,18 @@ class ComposedPlanner final : public core::ReplanningPlanner {
       plan.q.push_back(graph_.roadmap().configuration(p.vertex));
       plan.step.push_back(p.step);
     }
-    if (r.found) {  // the motion the robot is now committed to (its regular vertices)
+    if (r.found) {  // the motion the robot is now committed to
       committed_.clear();
       for (const core::PathPoint& p : r.path)
         if (p.vertex != start && (committed_.empty() || committed_.back() != p.vertex))
           committed_.push_back(p.vertex);
+      committed_motion_.clear();
+      for (const core::PathPoint& p : r.path) {
+        const std::optional<core::VertexId> id =
+            p.vertex == start ? std::nullopt : std::optional(p.vertex);
+        if (committed_motion_.empty() || committed_motion_.back().second != id)
+          committed_motion_.emplace_back(graph_.roadmap().configuration(p.vertex), id);
+      }
     }
     graph_.removeTemporary();
     const auto t_searched = Clock::now();
@@ -287,6 +298,28 @@ class ComposedPlanner final : public core::ReplanningPlanner {
   }
 
   /// argmin over roadmap vertices (the robot's temporary one included) of c_{S-1}(q_v).
+  /// The regular vertices at the ends of the segment of the committed motion that q lies on
+  /// (none when q is on none of them, e.g. after a plan that never moved). Every segment of a
+  /// plan is a motion the search found valid (the first one leaves the hand-over point it was
+  /// planned from), so q's motions to these ends are parts of a valid motion
+  /// (Roadmap::joinTemporary's `checked`). The executor interpolates the same points, so q is on
+  /// its segment up to rounding.
+  void checkedEnds(const core::Vec& q, std::vector<core::VertexId>& out) const {
+    out.clear();
+    if (!settings_.join_committed) return;
+    for (std::size_t i = 1; i < committed_motion_.size(); ++i) {
+      const auto& [a, a_id] = committed_motion_[i - 1];
+      const auto& [b, b_id] = committed_motion_[i];
+      const core::Vec d = b - a;
+      const double len2 = d.squaredNorm();
+      const double u = len2 > 0.0 ? std::clamp((q - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+      if ((a + u * d - q).norm() > 1e-9 * (1.0 + std::sqrt(len2))) continue;
+      for (const auto& id : {a_id, b_id})
+        if (id) out.push_back(*id);
+      return;
+    }
+  }
+
   core::VertexId bestFinalVertex(core::VertexId fallback, double& best_cost) {
     core::CostCounter counter;
     const int last = graph_.states() - 1;
@@ -318,6 +351,10 @@ class ComposedPlanner final : public core::ReplanningPlanner {
   /// The last found plan's regular vertices in order (join_committed), and this cycle's subset
   /// within eps of the robot.
   std::vector<core::VertexId> committed_, joined_;
+  /// The last found plan's motion: its points in order (consecutive repeats dropped), each with
+  /// its regular vertex (none: the robot's vertex of that cycle); and this cycle's checkedEnds.
+  std::vector<std::pair<core::Vec, std::optional<core::VertexId>>> committed_motion_;
+  std::vector<core::VertexId> checked_;
 };
 
 }  // namespace strm::variants

@@ -195,6 +195,31 @@ TEST(Roadmap, AJoinedVertexBehindAnObstacleGetsNoValidEdge) {
   rm.removeTemporary();
 }
 
+TEST(Roadmap, TheEndsOfTheRobotsCheckedMotionJoinItValidWithoutACheck) {
+  // The robot at (0.5, 0.5) stands inside a disc: every motion from it fails the check, except
+  // those to the ends of the motion it is on, which the planner says were checked already.
+  const PlaneWorld world({{0.5, 0.5, 0.01}});
+  for (const EdgeValidity validity : {EdgeValidity::kEager, EdgeValidity::kLazy}) {
+    Roadmap rm(world, {.connection_radius = 0.5, .validity = validity});
+    for (const double x : {0.3, 0.7, 0.5})
+      ASSERT_TRUE(rm.addVertex(point(x, x == 0.5 ? 0.3 : 0.5)));
+    const Vec q = point(0.5, 0.5);
+    ASSERT_FALSE(world.isStateValid(q));
+    const std::size_t checks = rm.motionChecks();
+    const std::vector<VertexId> checked = {0, 1};
+    const VertexId t = rm.joinTemporary(q, {}, checked);
+    std::set<VertexId> valid;
+    for (const RoadmapArc& arc : rm.arcs(t))
+      if (rm.edgeValid(arc.edge)) valid.insert(arc.to);
+    EXPECT_EQ(valid, (std::set<VertexId>{0, 1}));
+    EXPECT_EQ(rm.arcs(t).size(), validity == EdgeValidity::kLazy ? 3u : 2u);
+    EXPECT_EQ(rm.motionChecks() - checks, 1u) << "only the motion to vertex 2 is checked";
+    rm.removeTemporary();
+    const std::vector<VertexId> unknown = {3};
+    EXPECT_THROW(rm.joinTemporary(q, {}, unknown), InputError);
+  }
+}
+
 TEST(Roadmap, AsksOnlyTheEnvironmentAndNothingWhenValidityChecksAreOff) {
   const PlaneWorld world({{0.5, 0.5, 0.2}});
   testing::CountingEnvironment counting(world);

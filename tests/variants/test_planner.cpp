@@ -206,6 +206,88 @@ TEST(JoinCommitted, WithoutItTheNeighbourCapSendsPlansBackThroughTheVertexJustPa
   EXPECT_GE(back, 1) << "of " << edges << " edges";
 }
 
+/// The free plane with a disc that only state checks see: motions are checked at their ends and
+/// at every `motionResolution()` from their start, as the real checkers do, so a disc smaller
+/// than the resolution that sits between two samples of an edge leaves the edge valid while the
+/// points inside it are invalid states (as a hand-over point inside Baxter's planning margin).
+class SampledPlane final : public testing::FreePlane {
+ public:
+  SampledPlane(core::Vec centre, double radius)
+      : FreePlane(10.0, 1.0, {{std::move(centre), radius}}) {}
+  bool isMotionValid(const core::Vec& a, const core::Vec& b) const override {
+    const double len = (b - a).norm();
+    for (double d = 0.0; d < len; d += motionResolution())
+      if (!isStateValid(a + (d / len) * (b - a))) return false;
+    return isStateValid(b);
+  }
+};
+
+/// The first plan from the robot, and the plan made next from a point P on its spatial edge
+/// V -> X (between two of the edge's check samples) inside a disc that only state checks see.
+struct StuckOnTheEdge {
+  core::Plan first, from_p;
+  core::Vec p;
+};
+StuckOnTheEdge planFromInsideTheMargin(bool join_committed, const std::string& search) {
+  core::Rng data(3);
+  const core::TaskModel model = testing::landmarkTask(data);
+  const core::Landmarks a = testing::landmark(4.0, 4.0);
+  const core::Vec robot = core::Vec::Constant(2, 5.0);
+  PlannerSettings settings;
+  settings.initial_samples = 300;
+  settings.join_committed = join_committed;
+  const auto firstPlan = [&](const core::Environment& env) {
+    auto planner = makeTest(model, env, settings, search);
+    core::Rng rng(1);
+    planner->initialize(robot, a, rng);
+    core::CycleStats stats;
+    core::Plan plan = planner->replan(robot, 0, a, rng, stats);
+    return std::pair{std::move(planner), std::move(plan)};
+  };
+  testing::FreePlane plane;
+  const core::Plan open = firstPlan(plane).second;
+  EXPECT_TRUE(open.found);
+  // The first spatial edge V -> X between two roadmap vertices; P halfway between two samples.
+  std::size_t k = 1;
+  while (k + 1 < open.q.size() &&
+         ((open.q[k + 1] - open.q[k]).norm() < 0.05 || (open.q[k] - robot).norm() < 1e-9))
+    ++k;
+  EXPECT_LT(k + 1, open.q.size());
+  const core::Vec& v = open.q[k];
+  const core::Vec dir = (open.q[k + 1] - v).normalized();
+  StuckOnTheEdge out;
+  out.p = v + 2.5 * plane.motionResolution() * dir;
+  const SampledPlane margin(out.p, 1e-3);
+  EXPECT_FALSE(margin.isStateValid(out.p));
+  EXPECT_TRUE(margin.isMotionValid(v, open.q[k + 1]));
+  auto [planner, first] = firstPlan(margin);
+  out.first = first;
+  core::Rng rng(2);
+  core::CycleStats stats;
+  out.from_p = planner->replan(out.p, open.step[k + 1], a, rng, stats);
+  return out;
+}
+
+TEST(JoinCommitted, ARobotInsideThePlanningMarginOnItsCheckedEdgeFinishesTheEdge) {
+  for (const std::string search : {"incremental", "bidijkstra-par"}) {
+    const StuckOnTheEdge r = planFromInsideTheMargin(true, search);
+    ASSERT_TRUE(r.first.found) << search;
+    ASSERT_TRUE(r.from_p.found) << search;
+    // It moves on: some point of the plan is not P (before, every motion from P was invalid and
+    // the only plan left walked through the remaining states standing at P).
+    EXPECT_TRUE(std::any_of(r.from_p.q.begin(), r.from_p.q.end(),
+                            [&](const core::Vec& q) { return (q - r.p).norm() > 1e-9; }))
+        << search;
+  }
+}
+
+TEST(JoinCommitted, WithoutItARobotInsideThePlanningMarginHasNoMotion) {
+  const StuckOnTheEdge r = planFromInsideTheMargin(false, "incremental");
+  ASSERT_TRUE(r.first.found);
+  EXPECT_TRUE(std::all_of(r.from_p.q.begin(), r.from_p.q.end(),
+                          [&](const core::Vec& q) { return (q - r.p).norm() < 1e-12; }));
+}
+
 /// The plan made with `search` from the best end point there is (a 2 cm grid's minimum of the
 /// last state's cost c_{S-1}, better than every roadmap vertex) at `step`, one cycle after a plan
 /// from elsewhere chose a goal vertex; goal_hysteresis is so large that the incremental search
