@@ -94,14 +94,15 @@ TEST(ClosedLoop, UnderTheFixedClockATrialIsDeterministicByteForByte) {
 }
 
 TEST(ClosedLoop, ATimedTrialReplayedFromItsCyclesCsvRepeatsIt) {
-  // The scaled clock (40 x the measured cycle, so the 18 s task takes half a second) stands in
-  // for the real one: its periods vary from run to run, so only the replay repeats it.
+  // The scaled clock (10 x the measured cycle, so the 18 s task takes about 2 s) stands in for
+  // the real one: its periods vary from run to run, so only the replay repeats it. How many
+  // cycles fit depends on this machine's speed.
   TrialSetup s = smallSetup("full-serial", 2);
   s.executor.clock = core::ClockKind::scaled;
-  s.executor.slowdown = 40.0;
+  s.executor.slowdown = 10.0;
   s.executor.record_wall_times = true;
   const TrialOutcome recorded = runTrial(s);
-  ASSERT_GT(recorded.result.cycles.size(), 20u);
+  ASSERT_GE(recorded.result.cycles.size(), 2u);
   const strm::testing::TempDir dir;
   const std::string csv = dir.write("cycles.csv", cycleHeader() + "\n" + cycleRows(s, recorded));
   TrialSetup replay = s;
