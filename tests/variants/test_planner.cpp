@@ -152,6 +152,19 @@ std::unique_ptr<Planner> makeCapped(const core::TaskModel& model, const core::En
   return makeTest(model, env, settings, search);
 }
 
+/// A fresh planner from `make()`, initialised for landmark `a` with the robot at `robot`, and
+/// its first plan from there (the plan it is then committed to).
+template <class Make>
+std::pair<std::unique_ptr<Planner>, core::Plan> withFirstPlan(Make&& make, const core::Vec& robot,
+                                                              const core::Landmarks& a) {
+  auto planner = make();
+  core::Rng rng(1);
+  planner->initialize(robot, a, rng);
+  core::CycleStats stats;
+  core::Plan first = planner->replan(robot, 0, a, rng, stats);
+  return {std::move(planner), std::move(first)};
+}
+
 /// For every spatial edge V -> X of the first plan from the robot: how many of the plans made
 /// from a hand-over point P just past V on that edge (the robot at the edge's step; a fresh
 /// planner each time, so the first plan is the one committed to) go back through V, and of how
@@ -164,12 +177,8 @@ std::pair<int, int> plansBackThroughV(bool join_committed, const std::string& se
   const core::Landmarks a = testing::landmark(4.0, 4.0);
   const core::Vec robot = core::Vec::Constant(2, 5.0);
   const auto fresh = [&] {
-    auto planner = makeCapped(model, plane, join_committed, search);
-    core::Rng rng(1);
-    planner->initialize(robot, a, rng);
-    core::CycleStats stats;
-    core::Plan first = planner->replan(robot, 0, a, rng, stats);
-    return std::pair{std::move(planner), std::move(first)};
+    return withFirstPlan([&] { return makeCapped(model, plane, join_committed, search); }, robot,
+                         a);
   };
   const core::Plan first = fresh().second;
   EXPECT_TRUE(first.found);
@@ -237,12 +246,7 @@ StuckOnTheEdge planFromInsideTheMargin(bool join_committed, const std::string& s
   settings.initial_samples = 300;
   settings.join_committed = join_committed;
   const auto firstPlan = [&](const core::Environment& env) {
-    auto planner = makeTest(model, env, settings, search);
-    core::Rng rng(1);
-    planner->initialize(robot, a, rng);
-    core::CycleStats stats;
-    core::Plan plan = planner->replan(robot, 0, a, rng, stats);
-    return std::pair{std::move(planner), std::move(plan)};
+    return withFirstPlan([&] { return makeTest(model, env, settings, search); }, robot, a);
   };
   testing::FreePlane plane;
   const core::Plan open = firstPlan(plane).second;
