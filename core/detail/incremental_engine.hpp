@@ -17,12 +17,13 @@
 // Landmark moves (a new cost epoch), another goal, view or roadmap reset the labels. Rebuilding
 // them is a unidirectional backward Dijkstra over everything nearer the goal than the robot, which
 // after a landmark move evaluates every arc's new cost (nav2d: 10 M arcs, 1.6 s in one cycle);
-// so a rebuild is spread over cycles, IncrementalState::rebuild_budget arc relaxations in the first
-// (which evaluates the new costs) and then at least rebuild_share of the last from-scratch
-// answer's, and until it covers the start each search is answered by the parallel bidirectional
-// search from scratch. Exact: every label below the heap's top key is a shortest distance (the
-// decrease-only argument of dynamic SSSP), which the tests check cycle by cycle against a
-// from-scratch Dijkstra and Boost Graph Library.
+// so a rebuild is spread over cycles. The reset search itself is answered from scratch by the
+// parallel bidirectional search (which evaluates the new costs) and rebuilds nothing; each later
+// search until the rebuild covers the start spends a budget of work on it (IncrementalState::
+// rebuild_budget, rebuild_share, rebuild_cap) and is then answered from scratch too. Exact: every
+// label below the heap's top key is a shortest distance (the decrease-only argument of dynamic
+// SSSP), which the tests check cycle by cycle against a from-scratch Dijkstra and Boost Graph
+// Library.
 #include <algorithm>
 #include <chrono>
 #include <utility>
@@ -186,9 +187,23 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
       if (g.roadmap().edgeValid(arc.edge)) return false;
     return true;
   };
-  const std::uint64_t budget = std::max<std::uint64_t>(
-      st.rebuild_budget,
-      static_cast<std::uint64_t>(st.rebuild_share * static_cast<double>(st.scratch_relaxed)));
+  // The rebuild's work: arcs relaxed plus evaluation_weight per cost evaluated. Nothing on the
+  // reset search itself (its from-scratch answer evaluates the new epoch's costs, which the
+  // rebuild then finds cached); then at least rebuild_budget and rebuild_share of the last
+  // from-scratch answer's arcs, at most rebuild_cap.
+  const auto work = [&] {
+    return relaxed + static_cast<std::uint64_t>(st.evaluation_weight *
+                                                static_cast<double>(costs.evaluations));
+  };
+  const std::uint64_t budget =
+      reset ? 0
+            : std::max<std::uint64_t>(
+                  st.rebuild_budget,
+                  std::min<std::uint64_t>(st.rebuild_cap,
+                                          static_cast<std::uint64_t>(
+                                              st.rebuild_share *
+                                              static_cast<double>(st.scratch_relaxed))));
+  const auto spent = [&] { return st.building && work() >= budget; };
   for (long batch = 256;; batch *= 2) {
     const double bound = startBound();
     if (topKeyP() >= bound) {
@@ -204,9 +219,10 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
                           .count();
       return r;
     }
-    if (st.building && relaxed >= budget) break;
-    for (long i = 0; i < batch && topKeyP() < bound; ++i) scanP();
+    if (spent()) break;
+    for (long i = 0; i < batch && topKeyP() < bound && !spent(); ++i) scanP();
   }
+  st.rebuild_work = work();
   if (!covered) {  // still rebuilding: this cycle's answer from scratch
     ++st.from_scratch;
     SearchResult b = runBidirectionalParallel(view, q, ws);

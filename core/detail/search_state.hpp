@@ -147,14 +147,24 @@ struct IncrementalState {
   /// After a reset the labels are rebuilt over several searches, a budget of arc relaxations
   /// each, while a from-scratch bidirectional search answers; false once they cover the start.
   bool building = false;
-  std::uint64_t rebuild_budget = 200000;  ///< arcs relaxed per search while rebuilding
-  /// After the first rebuilding search (which evaluates the new epoch's costs), the budget is at
-  /// least this share of the last from-scratch answer's arc relaxations: with most costs cached
-  /// by then, the rebuild ends in fewer searches, each of which pays for a from-scratch answer.
-  /// nav2d fast, development seeds 1-3, fixed clock: the arcs relaxed in the 300 cycles after
-  /// the beacon's jump fell from 205/219/41 M to 88/81/38 M; the largest of those cycles grew
-  /// from 5.3/5.8/4.1 M arcs to 6.1/7.0/4.6 M (0.5: 7.7/10.0/5.9 M, too close to the jump's).
+  /// Rebuild work per search while rebuilding, in arcs relaxed plus evaluation_weight per cost
+  /// evaluated; the reset search itself (answered from scratch) rebuilds nothing.
+  std::uint64_t rebuild_budget = 200000;
+  /// After the reset search (whose from-scratch answer evaluates the new epoch's costs), the
+  /// budget is at least this share of the last from-scratch answer's arc relaxations: with most
+  /// costs cached by then, the rebuild ends in fewer searches, each of which pays for a
+  /// from-scratch answer. nav2d fast, development seeds 1-3, fixed clock: the arcs relaxed in the
+  /// 300 cycles after the beacon's jump fell from 205/219/41 M to 88/81/38 M; the largest of
+  /// those cycles grew from 5.3/5.8/4.1 M arcs to 6.1/7.0/4.6 M (0.5: 7.7/10.0/5.9 M).
   double rebuild_share = 0.2;
+  /// ... but at most this much work per search (a cycle's rebuild adds to its from-scratch
+  /// answer, 3-6 M arcs on nav2d after the beacon's jump; uncapped, the two reached 8.5 M).
+  std::uint64_t rebuild_cap = 1000000;
+  /// A cost evaluation counted as this many arc relaxations in the rebuild's work (nav2d, a loaded
+  /// machine: ~290 ns per evaluation on top of ~55 ns per relaxed arc; the rebuild's scans reach
+  /// parts of the graph the from-scratch answers did not, and evaluated up to 0.7 M costs).
+  double evaluation_weight = 4.0;
+  std::uint64_t rebuild_work = 0;     ///< the last search's rebuild work (diagnostics)
   std::uint64_t scratch_relaxed = 0;  ///< arcs the last from-scratch answer relaxed (0: none yet)
   std::uint64_t from_scratch = 0;     ///< searches answered from scratch while rebuilding
 };

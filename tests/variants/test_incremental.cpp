@@ -132,6 +132,56 @@ TEST(Incremental, ARebuildGivenAShareOfTheFromScratchAnswersWorkEndsInFewerSearc
   EXPECT_LT(scratch_share, scratch_budget);  // 35 against 59 when written
 }
 
+TEST(Incremental, AResetSearchRebuildsNothingAndALaterOneAtMostItsCap) {
+  auto inst = testing::makePlaneInstance(7, 300, 6, 0.2, 4);
+  core::CostedRoadmap& g = *inst.graph;
+  // The largest rebuild work of a search answered from scratch, over two landmark moves.
+  const auto largest = [&](std::uint64_t cap) {
+    core::SearchWorkspace kept;
+    kept.incremental.rebuild_budget = 200;
+    kept.incremental.rebuild_share = 0.5;
+    kept.incremental.rebuild_cap = cap;
+    std::uint64_t most = 0;
+    const auto cycle = [&](double x, double y, int step) {
+      core::Vec robot(2);
+      robot << x, y;
+      core::SearchQuery q;
+      q.start = g.joinTemporary(robot);
+      q.start_step = step;
+      q.goal = static_cast<core::VertexId>(40);
+      const core::SearchResult inc = runSearch("incremental", "cartesian", g, q, kept);
+      core::SearchWorkspace fresh;
+      const core::SearchResult ref = runSearch("dijkstra", "cartesian", g, q, fresh);
+      EXPECT_EQ(inc.found, ref.found) << x << " " << y;
+      if (ref.found) {
+        EXPECT_NEAR(inc.cost, ref.cost, 1e-9 * std::max(1.0, ref.cost)) << x << " " << y;
+      }
+      g.removeTemporary();
+      if (inc.from_scratch) most = std::max(most, kept.incremental.rebuild_work);
+      return inc;
+    };
+    core::Landmarks a = g.landmarks();
+    for (int move = 0; move < 2; ++move) {
+      // The reset search answers from scratch and leaves the rebuild to the next searches: only
+      // the goal's product vertices are labelled (a budget of 200 arcs labels more).
+      EXPECT_TRUE(cycle(0.1, 0.1, 0).from_scratch);
+      EXPECT_LE(kept.incremental.touched.size(), 6u);
+      for (int i = 0; i < 300 && kept.incremental.building; ++i)
+        cycle(0.1 + 0.001 * i, 0.1 + 0.0005 * i, std::min(5, i / 60));
+      EXPECT_FALSE(kept.incremental.building);
+      a(0, 0) += 0.1;
+      g.setLandmarks(a);
+    }
+    return most;
+  };
+  const std::uint64_t capped = largest(1000), uncapped = largest(std::uint64_t{1} << 40);
+  std::printf("largest rebuild work of a search answered from scratch: %llu capped at 1000, %llu "
+              "uncapped\n",
+              static_cast<unsigned long long>(capped), static_cast<unsigned long long>(uncapped));
+  EXPECT_LT(capped, uncapped);
+  EXPECT_LT(capped, 2000u);  // the cap, the scan that crossed it and the bound's pass over t
+}
+
 TEST(Incremental, AGoalAtTheRobotsOwnVertexIsSearchedFromScratch) {
   auto inst = testing::makePlaneInstance(11, 80, 4, 0.25, 0);
   core::CostedRoadmap& g = *inst.graph;
