@@ -276,8 +276,7 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
     if (!replans && has_plan) dt = std::max(dt, sim.timelineEnd() - t + 1e-9);
     if (!replans && !has_plan && dt == 0.0) dt = settings.fixed_period;
     const double t_end =
-        std::min(t + (periodic ? dt : std::max(dt, settings.min_period)),
-                 settings.time_cap);
+        std::min(t + (periodic ? dt : std::max(dt, settings.min_period)), settings.time_cap);
     if (!sim.executeUntil(t_end)) {
       out.end = "collision";
       break;

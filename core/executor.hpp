@@ -44,10 +44,10 @@ using WallClock = std::function<double()>;
 struct ExecutorSettings {
   double deadline = 0.25;  ///< s, from sensing to plan hand-over (paper: 250 ms)
   ClockKind clock = ClockKind::real;
-  double fixed_period = 0.1;  ///< s of simulated time per cycle under the fixed clock
-  double slowdown = 1.0;      ///< scaled clock: simulated s per measured wall s, > 0
+  double fixed_period = 0.1;           ///< s of simulated time per cycle under the fixed clock
+  double slowdown = 1.0;               ///< scaled clock: simulated s per measured wall s, > 0
   std::vector<double> replay_periods;  ///< replay clock: s of simulated time of cycle 0, 1, ...
-  double time_cap = 120.0;    ///< s of simulated time before the trial is cut off
+  double time_cap = 120.0;             ///< s of simulated time before the trial is cut off
   /// Cap on replanning cycles. A fast planner replans back to back thousands of times a second
   /// under the real clock (nav2d's 18 s task at 0.3 ms a cycle is 60,000 cycles).
   int max_cycles = 1000000;

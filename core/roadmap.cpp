@@ -101,8 +101,7 @@ VertexId Roadmap::insert(const Vec& q, bool temporary, std::span<const VertexId>
   const bool lazy = settings_.validity == EdgeValidity::kLazy;
   for (std::uint32_t u : scratch_) {
     std::uint8_t state = kValid;
-    if (settings_.check_validity &&
-        std::find(checked.begin(), checked.end(), u) == checked.end()) {
+    if (settings_.check_validity && std::find(checked.begin(), checked.end(), u) == checked.end()) {
       if (lazy)
         state = kUnknown;
       else if (!motionValid(u, v))

@@ -538,7 +538,6 @@ FolderRows readFolderRows(const std::string& folder, const Spec& spec, const Sha
   return out;
 }
 
-
 std::vector<double> recordedCyclePeriods(const std::string& path, const std::string& variant,
                                          const std::string& scenario, long seed, int n0) {
   bool cut = false;
@@ -547,8 +546,8 @@ std::vector<double> recordedCyclePeriods(const std::string& path, const std::str
     throw InputError(path + ": not a cycles.csv of schema version " +
                      std::to_string(kSchemaVersion) + " (a .csv.gz must be gunzipped first)");
   const auto column = [](std::string_view name) {
-    return static_cast<std::size_t>(
-        std::find(kCycleColumns.begin(), kCycleColumns.end(), name) - kCycleColumns.begin());
+    return static_cast<std::size_t>(std::find(kCycleColumns.begin(), kCycleColumns.end(), name) -
+                                    kCycleColumns.begin());
   };
   const std::size_t c_variant = column("variant"), c_scenario = column("scenario"),
                     c_seed = column("seed"), c_n0 = column("n0"), c_slowdown = column("slowdown"),

@@ -199,10 +199,10 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
       reset ? 0
             : std::max<std::uint64_t>(
                   st.rebuild_budget,
-                  std::min<std::uint64_t>(st.rebuild_cap,
-                                          static_cast<std::uint64_t>(
-                                              st.rebuild_share *
-                                              static_cast<double>(st.scratch_relaxed))));
+                  std::min<std::uint64_t>(
+                      st.rebuild_cap,
+                      static_cast<std::uint64_t>(st.rebuild_share *
+                                                 static_cast<double>(st.scratch_relaxed))));
   const auto spent = [&] { return st.building && work() >= budget; };
   for (long batch = 256;; batch *= 2) {
     const double bound = startBound();

@@ -71,8 +71,8 @@ int cmdRun(int argc, char** argv, const variants::Registry& registry) {
   if (args.given("replay-clock")) {
     prep.setup.executor.clock = core::ClockKind::replay;
     prep.setup.executor.replay_periods = experiments::recordedCyclePeriods(
-        args.str("replay-clock"), prep.setup.variant.name, prep.setup.family->name,
-        prep.setup.seed, prep.setup.planner.initial_samples);
+        args.str("replay-clock"), prep.setup.variant.name, prep.setup.family->name, prep.setup.seed,
+        prep.setup.planner.initial_samples);
   }
   const experiments::TrialSetup& s = prep.setup;
   const experiments::TrialOutcome o = experiments::runTrial(s);

@@ -175,9 +175,10 @@ TEST(Incremental, AResetSearchRebuildsNothingAndALaterOneAtMostItsCap) {
     return most;
   };
   const std::uint64_t capped = largest(1000), uncapped = largest(std::uint64_t{1} << 40);
-  std::printf("largest rebuild work of a search answered from scratch: %llu capped at 1000, %llu "
-              "uncapped\n",
-              static_cast<unsigned long long>(capped), static_cast<unsigned long long>(uncapped));
+  std::printf(
+      "largest rebuild work of a search answered from scratch: %llu capped at 1000, %llu "
+      "uncapped\n",
+      static_cast<unsigned long long>(capped), static_cast<unsigned long long>(uncapped));
   EXPECT_LT(capped, uncapped);
   EXPECT_LT(capped, 2000u);  // the cap, the scan that crossed it and the bound's pass over t
 }

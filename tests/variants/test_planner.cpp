@@ -279,9 +279,9 @@ TEST(JoinCommitted, ARobotInsideThePlanningMarginOnItsCheckedEdgeFinishesTheEdge
     ASSERT_TRUE(r.from_p.found) << search;
     // It moves on: some point of the plan is not P (before, every motion from P was invalid and
     // the only plan left walked through the remaining states standing at P).
-    EXPECT_TRUE(std::any_of(r.from_p.q.begin(), r.from_p.q.end(),
-                            [&](const core::Vec& q) { return (q - r.p).norm() > 1e-9; }))
-        << search;
+    EXPECT_TRUE(std::any_of(r.from_p.q.begin(), r.from_p.q.end(), [&](const core::Vec& q) {
+      return (q - r.p).norm() > 1e-9;
+    })) << search;
   }
 }
 
