@@ -94,9 +94,10 @@ class ComposedPlanner final : public core::ReplanningPlanner {
     const auto t2 = Clock::now();
     joined_.clear();
     if (settings_.join_committed)
-      for (const core::VertexId v : committed_)
-        if ((graph_.roadmap().configuration(v) - q).norm() <= settings_.connection_radius)
-          joined_.push_back(v);
+      for (const auto& [config, id] : committed_motion_)
+        if (id && (config - q).norm() <= settings_.connection_radius &&
+            std::find(joined_.begin(), joined_.end(), *id) == joined_.end())
+          joined_.push_back(*id);
     checkedEnds(q, checked_);
     const core::VertexId start = graph_.joinTemporary(q, joined_, checked_);
     core::SearchQuery query;
@@ -151,10 +152,6 @@ class ComposedPlanner final : public core::ReplanningPlanner {
       plan.step.push_back(p.step);
     }
     if (r.found) {  // the motion the robot is now committed to
-      committed_.clear();
-      for (const core::PathPoint& p : r.path)
-        if (p.vertex != start && (committed_.empty() || committed_.back() != p.vertex))
-          committed_.push_back(p.vertex);
       committed_motion_.clear();
       for (const core::PathPoint& p : r.path) {
         const std::optional<core::VertexId> id =
@@ -348,13 +345,11 @@ class ComposedPlanner final : public core::ReplanningPlanner {
   int explore_left_ = 0;
   std::optional<core::VertexId> goal_;  ///< the last cycle's goal vertex (incremental search)
   std::uint32_t goal_epoch_ = 0;
-  /// The last found plan's regular vertices in order (join_committed), and this cycle's subset
-  /// within eps of the robot.
-  std::vector<core::VertexId> committed_, joined_;
-  /// The last found plan's motion: its points in order (consecutive repeats dropped), each with
-  /// its regular vertex (none: the robot's vertex of that cycle); and this cycle's checkedEnds.
+  /// The last found plan's motion (join_committed): its points in order (consecutive repeats
+  /// dropped), each with its regular vertex (none: the robot's vertex of that cycle); this
+  /// cycle's regular vertices of it within eps of the robot, and its checkedEnds.
   std::vector<std::pair<core::Vec, std::optional<core::VertexId>>> committed_motion_;
-  std::vector<core::VertexId> checked_;
+  std::vector<core::VertexId> joined_, checked_;
 };
 
 }  // namespace strm::variants
