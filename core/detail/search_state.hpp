@@ -160,10 +160,15 @@ struct IncrementalState {
   /// ... but at most this much work per search (a cycle's rebuild adds to its from-scratch
   /// answer, 3-6 M arcs on nav2d after the beacon's jump; uncapped, the two reached 8.5 M).
   std::uint64_t rebuild_cap = 1000000;
-  /// A cost evaluation counted as this many arc relaxations in the rebuild's work (nav2d, a loaded
-  /// machine: ~290 ns per evaluation on top of ~55 ns per relaxed arc; the rebuild's scans reach
-  /// parts of the graph the from-scratch answers did not, and evaluated up to 0.7 M costs).
-  double evaluation_weight = 4.0;
+  /// A cost evaluation counted as this many arc relaxations in the rebuild's work. 0: the work is
+  /// the arcs relaxed. Counting evaluations (4, ~290 ns each against ~55 ns per arc on nav2d)
+  /// spends the budget sooner, so the rebuild takes more searches, each answered from scratch too;
+  /// on Baxter, whose bowl moves in about half the cycles, it rarely covered the start before the
+  /// next move. `fast`, fixed clock, development seeds 1-6, 4 against 0: Baxter (5 ms period)
+  /// relaxed 382 M arcs against 301 M, 6.6% against 4.7% of cycles over 500 k arcs, p95 cycle
+  /// 17.8 against 7.9 ms; nav2d (1 ms) 5143 M against 4601 M arcs, its largest cycle the same
+  /// (the beacon's jump, 248 and 245 ms), its cycles over 100 ms 76 against 54.
+  double evaluation_weight = 0.0;
   std::uint64_t rebuild_work = 0;     ///< the last search's rebuild work (diagnostics)
   std::uint64_t scratch_relaxed = 0;  ///< arcs the last from-scratch answer relaxed (0: none yet)
   std::uint64_t from_scratch = 0;     ///< searches answered from scratch while rebuilding
