@@ -32,6 +32,8 @@ if(STRM_BUILD_BENCH)
   if(STRM_BENCH_SOURCES)
     add_executable(strm_bench ${STRM_BENCH_SOURCES})
     target_link_libraries(strm_bench PRIVATE strm_experiments benchmark::benchmark)  # main: bench_main.cpp
-    set_target_properties(strm_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+    # UNITY_BUILD OFF: the benchmark files each keep file-local helpers of the same names.
+    set_target_properties(strm_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
+                                                UNITY_BUILD OFF)
   endif()
 endif()

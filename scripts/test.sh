@@ -3,8 +3,8 @@
 # on the release build (the Slurm test, label slurm, included: a single-node cluster started as
 # root), a bounded run of each libFuzzer target (clang-14; fails on any crash), then under
 # AddressSanitizer+UBSan (a second full build; the asan preset excludes slurm) and the threaded
-# tests (label threads) under ThreadSanitizer (only their targets are built; the sanitizer and fuzz
-# presets compile in unity batches). Under ASan the tests
+# tests (label threads) under ThreadSanitizer (only their targets are built; every pass compiles in
+# unity batches). Under ASan the tests
 # that run the strm binary as a child many times (labels slurm, faults, catalogue) and the Python
 # analysis test are left out.
 # STRM_SKIP_FUZZ=1, STRM_SKIP_ASAN=1 and STRM_SKIP_TSAN=1 skip those passes; STRM_FUZZ_SECONDS
@@ -16,7 +16,11 @@ start=$SECONDS
 # Each pass's wall time goes to stderr as it ends, so CI's log shows where the time went.
 phase_start=$SECONDS
 phase() { echo "test.sh: $1 took $((SECONDS - phase_start)) s" >&2; phase_start=$SECONDS; }
-cmake --preset release -DSTRM_TEST_PCH=ON >/dev/null  # tests/CMakeLists.txt
+# Unity batches here too (the sanitizer presets' 16 files a batch; strm_bench opts out): on the
+# AMD VM a release build took 4m15s (no ccache) against 4m57s file by file (ccache filling), and
+# ctest passed 265/265 on it.
+cmake --preset release -DSTRM_TEST_PCH=ON -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 \
+  >/dev/null  # tests/CMakeLists.txt
 cmake --build --preset release
 phase "release build"
 ctest --preset release
