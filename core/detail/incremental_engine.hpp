@@ -54,7 +54,10 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
   if (q.goal && temp && *q.goal == *temp) return runBidirectional(view, q, ws, ZeroPotential{});
   IncrementalState& st = ws.incremental;
   const std::size_t regular = temp ? *temp : g.roadmap().vertexCount();  // t is the last vertex
-  const auto isTemp = [&](ProductVertex x) { return temp && x / S == *temp; };
+  // t's product vertices are [t S, t S + S): a range test, not a division per arc.
+  const ProductVertex temp_first = temp ? static_cast<ProductVertex>(*temp) * S : 0;
+  const ProductVertex temp_span = temp ? S : 0;
+  const auto isTemp = [&](ProductVertex x) { return x - temp_first < temp_span; };
   SearchResult r;
   CostCounter costs;
   std::uint64_t settled = 0, relaxed = 0;
@@ -91,11 +94,15 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
     return std::pair{best, via};
   };
   const auto persistent = [&](ProductVertex w) { return isTemp(w) ? kInf : st.dist[w]; };
-  const auto label = [&](ProductVertex x, double d, ProductVertex via) {
+  // x's step is x % S; the scans pass it (the views give every arc's target step).
+  const auto labelAt = [&](ProductVertex x, int step, double d, ProductVertex via) {
     if (st.dist[x] == kInf) st.touched.push_back(x);
     st.dist[x] = d;
     st.next[x] = via;
-    st.heap.push({d, x, static_cast<int>(x % S)});
+    st.heap.push({d, x, step});
+  };
+  const auto label = [&](ProductVertex x, double d, ProductVertex via) {
+    labelAt(x, static_cast<int>(x % S), d, via);
   };
 
   const bool reset = !st.valid || st.graph != &g || st.view != V::kName || st.epoch != g.epoch() ||
@@ -146,12 +153,25 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
     st.heap.pop();
     ++settled;
     const ProductVertex x = top.id;
+    if constexpr (PrefetchingView<V>) {
+      // As the bidirectional search does (settleNext): start loading the next scans' arcs and
+      // this scan's labels and costs, so that the arc loop's misses overlap. Hints only (the
+      // heap's top may be a stale entry).
+      const std::size_t n = st.heap.size();
+      if (n > 0) {
+        const ProductVertex next = st.heap.top().id;
+        prefetch(&st.dist[next]);
+        view.prefetchVertex(next, 1);
+        for (std::size_t c = 1; c <= 4 && c < n; ++c) view.prefetchVertex(st.heap.at(c).id, 0);
+      }
+      view.prefetchIn(x, [&](ProductVertex w) { prefetch(&st.dist[w]); });
+    }
     const double dx = st.dist[x];
-    view.forEachIn(x, costs, [&](ProductVertex y, int, auto&& cost) {
+    view.forEachIn(x, costs, [&](ProductVertex y, int sy, auto&& cost) {
       ++relaxed;
-      if (isTemp(y) || st.dist[y] <= dx) return;  // costs >= 0: no improvement
+      if (st.dist[y] <= dx || isTemp(y)) return;  // costs >= 0: no improvement
       const double d = dx + cost();
-      if (d < st.dist[y]) label(y, d, x);
+      if (d < st.dist[y]) labelAt(y, sy, d, x);
     });
   };
   const ProductVertex start = view.startVertex(q, costs);
