@@ -157,9 +157,12 @@ struct IncrementalState {
   /// 300 cycles after the beacon's jump fell from 205/219/41 M to 88/81/38 M; the largest of
   /// those cycles grew from 5.3/5.8/4.1 M arcs to 6.1/7.0/4.6 M (0.5: 7.7/10.0/5.9 M).
   double rebuild_share = 0.2;
-  /// ... but at most this much work per search (a cycle's rebuild adds to its from-scratch
-  /// answer, 3-6 M arcs on nav2d after the beacon's jump; uncapped, the two reached 8.5 M).
-  std::uint64_t rebuild_cap = 1000000;
+  /// ... but at most this much work per search. None by default: a fixed cap makes a rebuild of R
+  /// arcs take R / cap searches, each also answered from scratch, so on large roadmaps the labels
+  /// never caught up (BM_ReplanCycleBySize, `fast` with a cap of 1 M: answered from scratch in
+  /// every timed cycle from 10k vertices on, 1.8 s a cycle at 20k nav2d vertices against 51 ms
+  /// without). The share alone ends a rebuild in a few searches at any size.
+  std::uint64_t rebuild_cap = std::numeric_limits<std::uint64_t>::max();
   /// A cost evaluation counted as this many arc relaxations in the rebuild's work. 0: the work is
   /// the arcs relaxed. Counting evaluations (4, ~290 ns each against ~55 ns per arc on nav2d)
   /// spends the budget sooner, so the rebuild takes more searches, each answered from scratch too;
