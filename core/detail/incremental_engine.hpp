@@ -153,19 +153,7 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
     st.heap.pop();
     ++settled;
     const ProductVertex x = top.id;
-    if constexpr (PrefetchingView<V>) {
-      // As the bidirectional search does (settleNext): start loading the next scans' arcs and
-      // this scan's labels and costs, so that the arc loop's misses overlap. Hints only (the
-      // heap's top may be a stale entry).
-      const std::size_t n = st.heap.size();
-      if (n > 0) {
-        const ProductVertex next = st.heap.top().id;
-        prefetch(&st.dist[next]);
-        view.prefetchVertex(next, 1);
-        for (std::size_t c = 1; c <= 4 && c < n; ++c) view.prefetchVertex(st.heap.at(c).id, 0);
-      }
-      view.prefetchIn(x, [&](ProductVertex w) { prefetch(&st.dist[w]); });
-    }
+    prefetchScan<false>(view, st.heap, st.dist, x);  // as the bidirectional search's scans
     const double dx = st.dist[x];
     view.forEachIn(x, costs, [&](ProductVertex y, int sy, auto&& cost) {
       ++relaxed;

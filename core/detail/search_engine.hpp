@@ -82,30 +82,37 @@ double topKey(Frontier& f, Pot pot = {}) {
 
 /// Settles the top vertex of `me` (call after topKey() returned a finite key) and relaxes its
 /// out-arcs (kForward) or in-arcs. Offers meetings against `other` when given. Returns the vertex.
+/// The hints a scan of u (just popped from `heap`) gives a prefetching view, two scans ahead: the
+/// next top is now the heap's top, and the one after it most likely among the top's children
+/// (the arcs u relaxes rarely beat both). Starts loading the next top's label and arcs, where the
+/// children's arcs are kept, and u's arcs' costs and target labels, so that each scan finds its
+/// arcs in cache rather than waiting for dependent misses. Hints only: a stale heap entry is
+/// harmless. `dist` is the labels the scan reads (indexable by ProductVertex).
+template <bool kForward, ProductView V, class Labels>
+void prefetchScan(const V& view, const QuaternaryHeap& heap, const Labels& dist, ProductVertex u) {
+  if constexpr (PrefetchingView<V>) {
+    const std::size_t n = heap.size();
+    if (n > 0) {
+      const ProductVertex next = heap.top().id;
+      prefetch(&dist[next]);
+      view.prefetchVertex(next, 1);
+      for (std::size_t c = 1; c <= 4 && c < n; ++c) view.prefetchVertex(heap.at(c).id, 0);
+    }
+    const auto load_label = [&](ProductVertex w) { prefetch(&dist[w]); };
+    if constexpr (kForward)
+      view.prefetchOut(u, load_label);
+    else
+      view.prefetchIn(u, load_label);
+  }
+}
+
 template <bool kForward, class Access, ProductView V, class Pot, class Meet>
 ProductVertex settleNext(const V& view, Frontier& me, const Frontier* other, Meet* meet, Pot pot) {
   const HeapEntry top = me.heap.top();
   me.heap.pop();
   const ProductVertex u = top.id;
   ++me.settled_count;
-  if constexpr (PrefetchingView<V>) {
-    // Two settles ahead: the next top is now the heap's top, and the one after it most likely
-    // among the top's children (the arcs this vertex relaxes rarely beat both). Start loading the
-    // next top's label and arcs, and where the children's arcs are kept, so that each settle finds
-    // its arcs in cache rather than waiting for two dependent misses.
-    const std::size_t n = me.heap.size();
-    if (n > 0) {
-      const ProductVertex next = me.heap.top().id;
-      prefetch(&me.dist[next]);
-      view.prefetchVertex(next, 1);
-      for (std::size_t c = 1; c <= 4 && c < n; ++c) view.prefetchVertex(me.heap.at(c).id, 0);
-    }
-    const auto load_label = [&](ProductVertex w) { prefetch(&me.dist[w]); };
-    if constexpr (kForward)
-      view.prefetchOut(u, load_label);
-    else
-      view.prefetchIn(u, load_label);
-  }
+  prefetchScan<kForward>(view, me.heap, me.dist, u);
   const double du = Access::own(me.dist[u]);
   const double ku = top.key;
   auto visit = [&](ProductVertex w, int sw, auto&& cost) {
