@@ -80,8 +80,6 @@ double topKey(Frontier& f, Pot pot = {}) {
   return kInf;
 }
 
-/// Settles the top vertex of `me` (call after topKey() returned a finite key) and relaxes its
-/// out-arcs (kForward) or in-arcs. Offers meetings against `other` when given. Returns the vertex.
 /// The hints a scan of u (just popped from `heap`) gives a prefetching view, two scans ahead: the
 /// next top is now the heap's top, and the one after it most likely among the top's children
 /// (the arcs u relaxes rarely beat both). Starts loading the next top's label and arcs, where the
@@ -106,6 +104,8 @@ void prefetchScan(const V& view, const QuaternaryHeap& heap, const Labels& dist,
   }
 }
 
+/// Settles the top vertex of `me` (call after topKey() returned a finite key) and relaxes its
+/// out-arcs (kForward) or in-arcs. Offers meetings against `other` when given. Returns the vertex.
 template <bool kForward, class Access, ProductView V, class Pot, class Meet>
 ProductVertex settleNext(const V& view, Frontier& me, const Frontier* other, Meet* meet, Pot pot) {
   const HeapEntry top = me.heap.top();

@@ -160,7 +160,7 @@ struct IncrementalState {
   /// ... but at most this much work per search. None by default: a fixed cap makes a rebuild of R
   /// arcs take R / cap searches, each also answered from scratch, so on large roadmaps the labels
   /// never caught up (BM_ReplanCycleBySize, `fast` with a cap of 1 M: answered from scratch in
-  /// every timed cycle from 10k vertices on, 1.8 s a cycle at 20k nav2d vertices against 51 ms
+  /// every timed cycle from 10k vertices on, 1.8 s a cycle at 20k nav2d vertices against 38 ms
   /// without). The share alone ends a rebuild in a few searches at any size.
   std::uint64_t rebuild_cap = std::numeric_limits<std::uint64_t>::max();
   /// A cost evaluation counted as this many arc relaxations in the rebuild's work. 0: the work is
