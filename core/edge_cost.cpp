@@ -72,6 +72,7 @@ StateQuadratics::StateQuadratics(const TaskModel& model) : model_(&model) {
   g_.resize(S);
   for (int s = 0; s < S; ++s) g_[s] = selection_.transpose() * model.precision(s) * selection_;
   coef_.assign(std::size_t(S) * stride_, 0.0);
+  coef_t_.assign(std::size_t(S) * stride_, 0.0);
   constant_.assign(S, 0.0);
 }
 
@@ -89,7 +90,58 @@ void StateQuadratics::setLandmarks(const Landmarks& a) {
       for (int j = i; j < m_; ++j) c[k++] = (i == j ? 0.5 : 1.0) * g_[s](i, j);
     for (int i = 0; i < m_; ++i) c[k++] = -h[i];
     constant_[s] = 0.5 * r.dot(pr) + 0.5 * model_->logDet(s) - model_->kMin();
+    for (int i = 0; i < stride_; ++i) coef_t_[std::size_t(i) * S + s] = c[i];
   }
+}
+
+namespace {
+/// out[s0 .. s0 + W) of evaluateSteps, the W sums kept in registers across the moments: the
+/// sums of W steps are independent chains, so W hides the latency of each addition.
+template <int W>
+[[gnu::always_inline]] inline void evaluateChunk(const double* coef_t, const double* constant,
+                                                 int states, int stride, const double* moments,
+                                                 double* out, int s0) {
+  double acc[W];
+  for (int k = 0; k < W; ++k) acc[k] = constant[s0 + k];
+  for (int i = 0; i < stride; ++i) {
+    const double m = moments[i];
+    const double* c = coef_t + std::size_t(i) * states + s0;
+    for (int k = 0; k < W; ++k) acc[k] += c[k] * m;
+  }
+  for (int k = 0; k < W; ++k) out[s0 + k] = acc[k];
+}
+
+// An AVX2 clone beside the baseline one on x86-64, chosen at load time by an ifunc resolver; not
+// under the sanitizers, whose instrumented resolver would run before their runtime starts (TSan:
+// every test binary crashed at load).
+#if defined(__x86_64__) && !defined(__SANITIZE_THREAD__) && !defined(__SANITIZE_ADDRESS__)
+#define STRM_STEP_CLONES [[gnu::target_clones("avx2", "default")]]
+#else
+#define STRM_STEP_CLONES
+#endif
+
+// Products and sums in evaluate()'s order for every step (no fused multiply-add: neither clone
+// enables FMA), so every clone gives the bits of the scalar evaluate().
+STRM_STEP_CLONES void evaluateSteps(const double* coef_t, const double* constant, int states,
+                                    int stride, const double* moments, double* out) {
+  // The widest chunks first: a chunk's W sums are its independent chains (24 steps, Baxter's
+  // model: one chunk of six 4-wide chains; chunks of 16 + 4 + 4 took 2.3 times as long,
+  // BM_EvaluateAll).
+  int s = 0;
+  for (; s + 32 <= states; s += 32)
+    evaluateChunk<32>(coef_t, constant, states, stride, moments, out, s);
+  if (s + 24 <= states)
+    evaluateChunk<24>(coef_t, constant, states, stride, moments, out, s), s += 24;
+  if (s + 16 <= states)
+    evaluateChunk<16>(coef_t, constant, states, stride, moments, out, s), s += 16;
+  if (s + 8 <= states) evaluateChunk<8>(coef_t, constant, states, stride, moments, out, s), s += 8;
+  if (s + 4 <= states) evaluateChunk<4>(coef_t, constant, states, stride, moments, out, s), s += 4;
+  for (; s < states; ++s) evaluateChunk<1>(coef_t, constant, states, stride, moments, out, s);
+}
+}  // namespace
+
+void StateQuadratics::evaluateAll(const double* moments, double* out) const {
+  evaluateSteps(coef_t_.data(), constant_.data(), states(), stride_, moments, out);
 }
 
 double referenceStateCost(const TaskModel& model, const Environment& env, const Vec& q,

@@ -64,6 +64,9 @@ class StateQuadratics {
     for (int i = 0; i < stride_; ++i) acc += c[i] * moments[i];
     return acc;
   }
+  /// evaluate(s, moments) for every state s into out[0 .. states()): the same sums in the same
+  /// order (the same bits), vectorised over the states (coefficients kept transposed too).
+  void evaluateAll(const double* moments, double* out) const;
   int momentSize() const { return stride_; }
   int states() const { return static_cast<int>(constant_.size()); }
 
@@ -73,6 +76,7 @@ class StateQuadratics {
   std::vector<Mat> g_;  ///< G_s = A^T P_s A, landmark independent
   int m_ = 0, stride_ = 0;
   std::vector<double> coef_;      ///< S x stride_: [0.5 G_ii, G_ij (i<j) ; -h_s]
+  std::vector<double> coef_t_;    ///< the same, stride_ x S
   std::vector<double> constant_;  ///< k_s
 };
 

@@ -1,8 +1,14 @@
 #include "core/roadmap_costs.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace strm::core {
 
@@ -188,6 +194,95 @@ double CostedRoadmap::directLineIntegral(EdgeId e, int s) const {
   return referenceLineIntegral(*model_, roadmap_.environment(), roadmap_.configuration(edge.a),
                                roadmap_.configuration(edge.b), landmarks_, s,
                                roadmap_.quadrature());
+}
+
+namespace {
+/// slot = {value, epoch}, bypassing the cache where the target has streaming stores: a batch
+/// writes hundreds of MB that no search reads in order, and an ordinary store first reads each
+/// line it writes. Callers end with streamingFence().
+template <class Slot>
+void storeStreaming(Slot& slot, double value, std::uint32_t epoch) {
+#if defined(__SSE2__)
+  static_assert(sizeof(Slot) == 16 && alignof(Slot) >= 8);
+  if (reinterpret_cast<std::uintptr_t>(&slot) % 16 == 0) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &value, sizeof bits);
+    _mm_stream_si128(reinterpret_cast<__m128i*>(&slot),
+                     _mm_set_epi64x(static_cast<long long>(epoch), static_cast<long long>(bits)));
+    return;
+  }
+#endif
+  slot = Slot{value, epoch, 0};
+}
+void streamingFence() {
+#if defined(__SSE2__)
+  _mm_sfence();
+#endif
+}
+}  // namespace
+
+void CostedRoadmap::evaluateAll(detail::Worker* worker) const {
+  if (!has_landmarks_) throw std::logic_error("CostedRoadmap: setLandmarks before asking costs");
+  const std::size_t S = static_cast<std::size_t>(states_);
+  std::vector<double> buffers(2 * kFillBlock * S);  // allocated here: the worker's job never throws
+  if (!filled_.load(std::memory_order_relaxed)) filled_.store(true, std::memory_order_relaxed);
+  const std::size_t half = edges_ / 2;
+  const bool split = worker != nullptr && half >= 16 * kFillBlock;
+  if (split)
+    worker->run([this, half, b = buffers.data() + kFillBlock * S] {
+      fillEdgeRange(half, edges_, b);
+      streamingFence();
+    });
+  fillEdgeRange(0, split ? half : edges_, buffers.data());
+  fillVertexRange(0, vertices_, buffers.data());
+  streamingFence();
+  if (split) worker->wait();
+}
+
+void CostedRoadmap::fillEdgeRange(std::size_t lo, std::size_t hi, double* buffer) const {
+  const std::size_t S = static_cast<std::size_t>(states_);
+  const bool clearance = model_->hasLandmarkClearance();
+  for (std::size_t first = lo; first < hi; first += kFillBlock) {
+    const std::size_t n = std::min(kFillBlock, hi - first);
+    for (std::size_t j = 0; j < n; ++j) {  // computeLineIntegral's arithmetic, every step at once
+      const auto e = static_cast<EdgeId>(first + j);
+      double* out = buffer + j * S;
+      if (clearance && edgeViolatesClearance(e)) {
+        std::fill_n(out, S, std::numeric_limits<double>::infinity());
+        continue;
+      }
+      quadratics_.evaluateAll(roadmap_.edgeMoments(e), out);
+      const double length = roadmap_.edge(e).length;
+      for (std::size_t s = 0; s < S; ++s)
+        out[s] = spatial_weight_[s] * length * std::max(0.0, out[s]);
+    }
+    for (std::size_t s = 0; s < S; ++s) {  // a block's slots are consecutive at every step
+      Slot* row = &edge_slots_[s * edge_cap_ + first];
+      for (std::size_t j = 0; j < n; ++j) storeStreaming(row[j], buffer[j * S + s], epoch_);
+    }
+  }
+}
+
+void CostedRoadmap::fillVertexRange(std::size_t lo, std::size_t hi, double* buffer) const {
+  const std::size_t S = static_cast<std::size_t>(states_);
+  const bool clearance = model_->hasLandmarkClearance();
+  for (std::size_t first = lo; first < hi; first += kFillBlock) {
+    const std::size_t n = std::min(kFillBlock, hi - first);
+    for (std::size_t j = 0; j < n; ++j) {  // computeVertexCost's arithmetic
+      const auto v = static_cast<VertexId>(first + j);
+      double* out = buffer + j * S;
+      if (clearance && vertexViolatesClearance(v)) {
+        std::fill_n(out, S, std::numeric_limits<double>::infinity());
+        continue;
+      }
+      quadratics_.evaluateAll(roadmap_.vertexMoments(v), out);
+      for (std::size_t s = 0; s < S; ++s) out[s] = std::max(0.0, out[s]);
+    }
+    for (std::size_t s = 0; s < S; ++s) {
+      Slot* row = &vertex_slots_[s * vertex_cap_ + first];
+      for (std::size_t j = 0; j < n; ++j) storeStreaming(row[j], buffer[j * S + s], epoch_);
+    }
+  }
 }
 
 int CostedRoadmap::assignedStep(VertexId v, CostCounter& counter) const {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/detail/prefetch.hpp"
+#include "core/detail/worker.hpp"
 #include "core/detail/zeroed_array.hpp"
 #include "core/edge_cost.hpp"
 #include "core/environment.hpp"
@@ -97,6 +98,18 @@ class CostedRoadmap {
     detail::prefetch(&vertex_slots_[std::size_t(s) * vertex_cap_ + v]);
   }
 
+  /// Batch re-evaluation: computes every cost of the roadmap as it stands (each edge's line
+  /// integral and each vertex's cost at every step) into the cache under the current epoch, the
+  /// values the lazy path would compute, bit for bit. An edge's validity is not checked (its cost
+  /// does not depend on it). Vectorised over the steps and streamed edge by edge, an entry costs
+  /// a few ns against tens for a lazy miss (which waits on its moments and its slot); it pays
+  /// when a search would ask for a good share of all entries (a search from scratch after a
+  /// landmark move). `worker`: fills the second half of the edges on that thread. Must not run
+  /// concurrently with queries or structural changes.
+  void evaluateAll(detail::Worker* worker = nullptr) const;
+  /// Cache entries a batch fills: (edges + vertices) x states.
+  std::size_t costEntries() const { return (edges_ + vertices_) * std::size_t(states_); }
+
   double stayCost(int s) const { return stay_cost_[s]; }
   double advanceCost(int s) const { return advance_cost_[s]; }
 
@@ -141,6 +154,11 @@ class CostedRoadmap {
     return v;
   }
   void syncSlots();
+  /// evaluateAll's kernels over edge ids [lo, hi) and vertex ids [lo, hi); `buffer` holds
+  /// kFillBlock x states doubles.
+  static constexpr std::size_t kFillBlock = 32;
+  void fillEdgeRange(std::size_t lo, std::size_t hi, double* buffer) const;
+  void fillVertexRange(std::size_t lo, std::size_t hi, double* buffer) const;
   /// True when the task-point chord a -> b comes inside a landmark's learned keep-out radius.
   bool violatesClearance(VertexId a, VertexId b) const;
   /// violatesClearance of edge e / vertex v, cached per epoch: the answer is the same at every

@@ -18,9 +18,11 @@
 // them is a unidirectional backward Dijkstra over everything nearer the goal than the robot, which
 // after a landmark move evaluates every arc's new cost (nav2d: 10 M arcs, 1.6 s in one cycle);
 // so a rebuild is spread over cycles. The reset search itself is answered from scratch by the
-// parallel bidirectional search (which evaluates the new costs) and rebuilds nothing; each later
-// search until the rebuild covers the start spends a budget of work on it (IncrementalState::
-// rebuild_budget, rebuild_share, rebuild_cap) and is then answered from scratch too. Exact: every
+// parallel bidirectional search and rebuilds nothing (after a landmark move it first fills the
+// whole cost cache in one batch when the last reset reached far: IncrementalState::batch_share);
+// each later search until the rebuild covers the start spends a budget of work on it
+// (IncrementalState::rebuild_budget, rebuild_share, rebuild_cap) and is then answered from
+// scratch too. Exact: every
 // label below the heap's top key is a shortest distance (the decrease-only argument of dynamic
 // SSSP), which the tests check cycle by cycle against a from-scratch Dijkstra and Boost Graph
 // Library.
@@ -109,6 +111,8 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
                      st.goal != q.goal || st.states != static_cast<int>(S) ||
                      regular < st.known_vertices;
   if (reset) {
+    const bool first = st.resets == 0;
+    const bool new_costs = st.graph != &g || st.epoch != g.epoch();
     for (ProductVertex x : st.touched) st.dist[x] = kInf, st.next[x] = kNoProductVertex;
     st.touched.clear();
     st.heap.clear();
@@ -121,6 +125,15 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
     st.building = true;
     st.scratch_relaxed = 0;
     ++st.resets;
+    // New costs: fill the whole cache at once when the last reset's search reached far enough
+    // for that to pay (IncrementalState::batch_share).
+    if (new_costs && st.batch_share > 0.0 &&
+        (first || static_cast<double>(st.reset_relaxed) >=
+                      st.batch_share * static_cast<double>(g.costEntries()))) {
+      g.evaluateAll(&ws.worker);
+      costs.evaluations += g.costEntries();
+      ++st.batches;
+    }
     view.forEachGoal(q, costs, [&](ProductVertex x) {
       if (!isTemp(x) && st.dist[x] != 0.0) label(x, 0.0, kNoProductVertex);
     });
@@ -236,6 +249,7 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
     SearchResult b = runBidirectionalParallel(view, q, ws);
     b.from_scratch = true;
     st.scratch_relaxed = b.relaxed;
+    if (reset) st.reset_relaxed = b.relaxed;
     b.settled += settled;
     b.relaxed += relaxed;
     b.cost_evaluations += costs.evaluations;

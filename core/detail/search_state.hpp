@@ -1,18 +1,15 @@
 #pragma once
 // Per-direction search state reused across searches (internal to core/search).
 #include <atomic>
-#include <condition_variable>
 #include <cstdint>
-#include <functional>
 #include <limits>
-#include <mutex>
 #include <new>
 #include <optional>
 #include <string_view>
-#include <thread>
 #include <vector>
 
 #include "core/detail/huge_pages.hpp"
+#include "core/detail/worker.hpp"
 #include "core/product_view.hpp"
 #include "core/roadmap_costs.hpp"
 
@@ -172,62 +169,24 @@ struct IncrementalState {
   /// 17.8 against 7.9 ms; nav2d (1 ms) 5143 M against 4601 M arcs, its largest cycle the same
   /// (the beacon's jump, 248 and 245 ms), its cycles over 100 ms 76 against 54.
   double evaluation_weight = 0.0;
+  /// On a reset with new costs (the first search, a landmark move), the whole cost cache is
+  /// filled at once on both threads (CostedRoadmap::evaluateAll) before the from-scratch answer,
+  /// if the last reset's answer relaxed at least this many arcs per cost entry (always on the
+  /// first search). A batch computes every entry in a few ns, a lazy search only the entries it
+  /// reaches but at tens of ns each (a miss on the entry and on the edge's moments). Reset
+  /// answers relaxed 0.06-0.11 arcs per entry before nav2d's beacon jump and 0.25-0.34 before
+  /// Baxter's bowl move (development seeds; 0.03 leaves a margin); a landmark that moved every
+  /// cycle would give small local answers and keep the lazy path. Development seeds, fixed clock,
+  /// 0 against 0.05: nav2d
+  /// (1-6) jump cycle 96-194 ms against 100-123 ms, Baxter (1-2) first cycle 287/222 ms against
+  /// 153/145 ms, its bowl's move 97/72 against 60/66 ms. 0: never (every cost lazily, as the
+  /// paper).
+  double batch_share = 0.03;
+  std::uint64_t reset_relaxed = 0;    ///< arcs the last reset search's answer relaxed
+  std::uint64_t batches = 0;          ///< batch fills so far (diagnostics)
   std::uint64_t rebuild_work = 0;     ///< the last search's rebuild work (diagnostics)
   std::uint64_t scratch_relaxed = 0;  ///< arcs the last from-scratch answer relaxed (0: none yet)
   std::uint64_t from_scratch = 0;     ///< searches answered from scratch while rebuilding
-};
-
-/// A kept second thread for the parallel bidirectional search: starting a thread per search costs
-/// tens of microseconds, a hand-over through a condition variable a few. run() hands `job` to the
-/// thread; wait() returns when it has finished. One job at a time; not copyable.
-class Worker {
- public:
-  Worker() = default;
-  Worker(const Worker&) = delete;
-  Worker& operator=(const Worker&) = delete;
-  ~Worker() {
-    if (!thread_.joinable()) return;
-    {
-      std::lock_guard lock(mutex_);
-      quit_ = true;
-    }
-    wake_.notify_all();
-    thread_.join();
-  }
-  void run(std::function<void()> job) {
-    if (!thread_.joinable()) thread_ = std::thread([this] { loop(); });
-    {
-      std::lock_guard lock(mutex_);
-      job_ = std::move(job);
-      busy_ = true;
-    }
-    wake_.notify_all();
-  }
-  void wait() {
-    std::unique_lock lock(mutex_);
-    done_.wait(lock, [&] { return !busy_; });
-  }
-
- private:
-  void loop() {
-    std::unique_lock lock(mutex_);
-    for (;;) {
-      wake_.wait(lock, [&] { return quit_ || (busy_ && job_); });
-      if (quit_) return;
-      std::function<void()> job = std::move(job_);
-      job_ = nullptr;
-      lock.unlock();
-      job();
-      lock.lock();
-      busy_ = false;
-      done_.notify_all();
-    }
-  }
-  std::mutex mutex_;
-  std::condition_variable wake_, done_;
-  std::function<void()> job_;
-  bool busy_ = false, quit_ = false;
-  std::thread thread_;
 };
 
 /// Label access for a direction that no other thread reads.

@@ -99,4 +99,21 @@ void BM_EdgeCostTask(benchmark::State& state) {
 }
 BENCHMARK(BM_EdgeCostTask)->ArgNames({"family", "direct"})->ArgsProduct({{0, 1}, {0, 1}});
 
+/// The batch fill (CostedRoadmap::evaluateAll, `incremental`'s re-evaluation after a landmark
+/// move): every edge and vertex cost at every step, on one thread or two; items are cost entries.
+void BM_EvaluateAll(benchmark::State& state) {
+  CostInstance& inst = costInstance(static_cast<int>(state.range(0)));
+  const core::CostedRoadmap& g = *inst.graph;
+  core::detail::Worker worker;
+  const bool two = state.range(1) == 2;
+  for (auto _ : state) g.evaluateAll(two ? &worker : nullptr);
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(g.costEntries()));
+  state.SetLabel(std::string(kFamilyNames[state.range(0)]) + ", " +
+                 std::to_string(g.costEntries()) + " entries");
+}
+BENCHMARK(BM_EvaluateAll)
+    ->ArgNames({"family", "threads"})
+    ->ArgsProduct({{0, 1}, {1, 2}})
+    ->Unit(benchmark::kMillisecond);
+
 }  // namespace

@@ -216,6 +216,62 @@ TEST(EdgeCost, TemporaryVertexSlotsAreFreshAfterEveryJoin) {
   }
 }
 
+/// evaluateAll against the lazy path: every edge's and vertex's cost at every step, the robot's
+/// temporary vertex and a learned keep-out included, on one thread and on two.
+TEST(EdgeCost, ABatchFillGivesTheLazyValuesBitForBitAndLeavesNothingToEvaluate) {
+  const testing::TwoLinkArm arm;
+  // Step counts that use every chunk width of the kernel (32, 24, 16, 8, 4 and single steps).
+  for (const auto& [S, two_threads] :
+       {std::pair{50, false}, std::pair{7, true}, std::pair{24, true}, std::pair{61, false},
+        std::pair{45, true}}) {
+    Rng rng(11);
+    FeatureSpec f{.config_dim = 2, .point_dim = 2, .use_config = true, .landmarks = {0, 1}};
+    std::normal_distribution<double> n01(0.0, 1.0);
+    std::vector<Vec> means;
+    std::vector<Mat> covs;
+    for (int s = 0; s < S; ++s) {
+      Vec mu(6);
+      for (int i = 0; i < 6; ++i) mu[i] = n01(rng);
+      Mat L = Mat::Random(6, 6) * 0.3 + Mat::Identity(6, 6) * 0.5;
+      means.push_back(mu);
+      covs.push_back(L * L.transpose() + 0.01 * Mat::Identity(6, 6));
+    }
+    TaskModel model(f, means, covs, std::vector<double>(S, 0.8), std::vector<double>(S, 1.5));
+    model.setLandmarkClearance({0.6, 0.0});
+    CostedRoadmap g(arm, model, {.connection_radius = 0.8, .quadrature_points = 5});
+    std::uniform_real_distribution<double> u(-3.0, 3.0);
+    for (int i = 0; i < 400; ++i) g.addVertex(vec({u(rng), u(rng)}));
+    ASSERT_GT(g.roadmap().edgeCount(), 16 * 32 * 2u) << "large enough to split over two threads";
+    Landmarks lm(2, 2);
+    lm << 0.3, -1.0, 0.9, 1.2;
+    g.setLandmarks(lm);
+    CostCounter lazy;
+    g.spatialCost(0, 1, lazy);  // one entry cached lazily beforehand: the batch rewrites it
+    const VertexId t = g.joinTemporary(vec({0.4, 1.0}));
+    detail::Worker worker;
+    g.evaluateAll(two_threads ? &worker : nullptr);
+    EXPECT_EQ(g.validCachedCosts(), g.costEntries());
+    CostCounter c;
+    int infinite = 0;
+    for (EdgeId e = 0; e < g.roadmap().edgeCount(); ++e)
+      for (int s = 0; s < S; ++s) {
+        const double batch = g.lineIntegral(e, s, c);
+        if (!g.roadmap().edgeValid(e)) continue;  // +inf before the cache is asked
+        ASSERT_EQ(batch, g.computeLineIntegral(e, s)) << "edge " << e << " s " << s;
+        infinite += std::isinf(batch);
+      }
+    for (VertexId v = 0; v <= t; ++v)
+      for (int s = 0; s < S; ++s) {
+        const double batch = g.vertexCost(v, s, c);
+        ASSERT_EQ(batch, g.computeVertexCost(v, s)) << "vertex " << v << " s " << s;
+        infinite += std::isinf(batch);
+      }
+    EXPECT_EQ(c.evaluations, 0u) << "after a batch fill every request is a hit";
+    EXPECT_GT(infinite, 0) << "the keep-out was exercised";
+    g.removeTemporary();
+  }
+}
+
 TEST(EdgeCost, RejectsAModelWhoseDimensionsDoNotMatchTheEnvironment) {
   const testing::TwoLinkArm arm;
   FeatureSpec f{.config_dim = 3, .point_dim = 2, .use_config = true, .landmarks = {}};

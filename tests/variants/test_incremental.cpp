@@ -19,11 +19,13 @@ struct Replay {
   const char* view;
   std::uint64_t rebuild_budget;  ///< small: rebuilds span cycles answered from scratch meanwhile
   double rebuild_share = 0.0;    ///< IncrementalState::rebuild_share (0: the budget alone)
+  double batch_share = 0.03;     ///< IncrementalState::batch_share (0: every cost lazily)
 };
 
 /// Cycles of: grow the roadmap, join the robot at a point near the previous plan, search with the
 /// kept workspace and with a fresh one, compare, remove the robot.
-void replay(const Replay& c, int* compared, int* kept_cycles, int* from_scratch) {
+void replay(const Replay& c, int* compared, int* kept_cycles, int* from_scratch,
+            int* batches = nullptr) {
   core::Rng rng(static_cast<std::uint64_t>(c.seed));
   const environments::plane::PlaneWorld world(environments::plane::randomDiscs(rng, 8, 0.03, 0.1));
   const int S = 6;
@@ -46,6 +48,7 @@ void replay(const Replay& c, int* compared, int* kept_cycles, int* from_scratch)
   core::SearchWorkspace kept;
   kept.incremental.rebuild_budget = c.rebuild_budget;
   kept.incremental.rebuild_share = c.rebuild_share;
+  kept.incremental.batch_share = c.batch_share;
   core::Vec robot = sample();
   int step = 0;
   std::optional<core::VertexId> goal;
@@ -97,20 +100,28 @@ void replay(const Replay& c, int* compared, int* kept_cycles, int* from_scratch)
     g.removeTemporary();
   }
   *from_scratch += static_cast<int>(kept.incremental.from_scratch);
+  if (batches != nullptr) *batches += static_cast<int>(kept.incremental.batches);
 }
 
 TEST(Incremental, EveryCycleEqualsAFromScratchDijkstraAndBgl) {
-  int compared = 0, kept = 0, from_scratch = 0;
+  int compared = 0, kept = 0, from_scratch = 0, batches = 0, lazy_batches = 0;
   for (long seed = 1; seed <= 6; ++seed)
     for (auto validity : {core::EdgeValidity::kEager, core::EdgeValidity::kLazy})
       for (const char* view : {"cartesian", "tensor", "spatial-only"})
         for (std::uint64_t budget : {std::uint64_t{1} << 40, std::uint64_t{300}})
-          for (double share : {0.0, 0.5})
-            replay({seed, validity, view, budget, share}, &compared, &kept, &from_scratch);
+          for (double share : {0.0, 0.5}) {
+            replay({seed, validity, view, budget, share}, &compared, &kept, &from_scratch,
+                   &batches);
+            if (budget == 300)  // the lazy path after landmark moves too
+              replay({seed, validity, view, budget, share, 0.0}, &compared, &kept, &from_scratch,
+                     &lazy_batches);
+          }
   std::printf(
       "%d cycles with a path compared, %d searched on kept labels, %d answered from scratch "
-      "while rebuilding\n",
-      compared, kept, from_scratch);
+      "while rebuilding, %d batch cost fills\n",
+      compared, kept, from_scratch, batches);
+  EXPECT_GT(batches, 72);  // more than the first search of each replay: after landmark moves too
+  EXPECT_EQ(lazy_batches, 0);
   EXPECT_GT(from_scratch, 50);  // the small budget spreads rebuilds over cycles
   EXPECT_GT(compared, 300);
   EXPECT_GT(kept, 300);  // most cycles reuse the labels: the test exercises the repair

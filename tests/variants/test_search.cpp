@@ -215,6 +215,9 @@ TEST(Search, LazyEvaluationEvaluatesFarFewerCostsThanTheProductGraphHasArcs) {
       arcs = materialiseView(view, *copy.graph, q, counter).arcs.size();
     }
     core::SearchWorkspace ws;
+    // `incremental` fills the whole cache on its first search (IncrementalState::batch_share,
+    // tested in test_edge_cost); here its lazy path.
+    ws.incremental.batch_share = 0.0;
     for (const std::string& policy : searchPolicyNames()) {
       auto fresh = testing::makePlaneInstance(31, 800, 20, 0.06, 10);
       const SearchResult r = runSearch(policy, view, *fresh.graph, q, ws);

@@ -68,5 +68,34 @@ TEST(ParallelBidirectionalSearch, ColdCachesEvaluatedConcurrentlyGiveTheSameCost
   }
 }
 
+TEST(IncrementalSearch, BatchCostFillsOnTwoThreadsThenExactAnswers) {
+  // Every landmark move gives `incremental` new costs; its reset fills the cache on both threads
+  // (CostedRoadmap::evaluateAll with the workspace's worker), then searches on both.
+  const bool sanitized = std::getenv("STRM_SANITIZED") != nullptr;
+  auto inst = testing::makePlaneInstance(77, 500, 8, 0.1, 6);
+  const core::CostedRoadmap& g = *inst.graph;
+  ASSERT_GT(g.roadmap().edgeCount(), 2 * 16 * 32u) << "large enough for the fill to split";
+  core::Landmarks la = g.landmarks(), lb = la;
+  lb(0, 0) += 0.05;
+  const core::SearchQuery q{.start = 3, .goal = 250};
+  double want[2];
+  for (int which = 0; which < 2; ++which) {
+    inst.graph->setLandmarks(which == 0 ? la : lb);
+    core::CostCounter counter;
+    want[which] = testing::bglShortest(materialiseView("cartesian", g, q, counter));
+  }
+  core::SearchWorkspace ws;
+  const int repeats = sanitized ? 6 : 20;
+  for (int r = 0; r < repeats; ++r) {
+    inst.graph->setLandmarks(r % 2 == 0 ? la : lb);
+    const core::SearchResult res = runSearch("incremental", "cartesian", g, q, ws);
+    ASSERT_EQ(res.found, std::isfinite(want[r % 2])) << "run " << r;
+    if (res.found) {
+      ASSERT_TRUE(testing::relClose(res.cost, want[r % 2])) << "run " << r;
+    }
+  }
+  EXPECT_EQ(ws.incremental.batches, static_cast<std::uint64_t>(repeats));
+}
+
 }  // namespace
 }  // namespace strm::variants
