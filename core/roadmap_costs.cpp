@@ -9,6 +9,9 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace strm::core {
 
@@ -214,6 +217,22 @@ void storeStreaming(Slot& slot, double value, std::uint32_t epoch) {
 #endif
   slot = Slot{value, epoch, 0};
 }
+/// Faults in the pages of [first, first + count) in one system call where the kernel can
+/// (MADV_POPULATE_WRITE, Linux 5.14), instead of one fault per page as the stores reach them;
+/// the pages hold zero bytes until written either way. A hint: failure changes nothing.
+template <class Slot>
+void populate(Slot* first, std::size_t count) {
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
+  if (count == 0) return;
+  const std::uintptr_t page = 4096;
+  const auto lo = reinterpret_cast<std::uintptr_t>(first) / page * page;
+  const auto hi = reinterpret_cast<std::uintptr_t>(first + count);
+  ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_POPULATE_WRITE);
+#else
+  (void)first, (void)count;
+#endif
+}
+
 void streamingFence() {
 #if defined(__SSE2__)
   _mm_sfence();
@@ -241,6 +260,7 @@ void CostedRoadmap::evaluateAll(detail::Worker* worker) const {
 
 void CostedRoadmap::fillEdgeRange(std::size_t lo, std::size_t hi, double* buffer) const {
   const std::size_t S = static_cast<std::size_t>(states_);
+  for (std::size_t s = 0; s < S; ++s) populate(&edge_slots_[s * edge_cap_ + lo], hi - lo);
   const bool clearance = model_->hasLandmarkClearance();
   for (std::size_t first = lo; first < hi; first += kFillBlock) {
     const std::size_t n = std::min(kFillBlock, hi - first);
@@ -265,6 +285,7 @@ void CostedRoadmap::fillEdgeRange(std::size_t lo, std::size_t hi, double* buffer
 
 void CostedRoadmap::fillVertexRange(std::size_t lo, std::size_t hi, double* buffer) const {
   const std::size_t S = static_cast<std::size_t>(states_);
+  for (std::size_t s = 0; s < S; ++s) populate(&vertex_slots_[s * vertex_cap_ + lo], hi - lo);
   const bool clearance = model_->hasLandmarkClearance();
   for (std::size_t first = lo; first < hi; first += kFillBlock) {
     const std::size_t n = std::min(kFillBlock, hi - first);
