@@ -175,12 +175,12 @@ struct IncrementalState {
   /// first search). A batch computes every entry in a few ns, a lazy search only the entries it
   /// reaches but at tens of ns each (a miss on the entry and on the edge's moments). Reset
   /// answers relaxed 0.06-0.11 arcs per entry before nav2d's beacon jump and 0.25-0.34 before
-  /// Baxter's bowl move (development seeds; 0.03 leaves a margin); a landmark that moved every
-  /// cycle would give small local answers and keep the lazy path. Development seeds, fixed clock,
-  /// 0 against 0.05: nav2d
-  /// (1-6) jump cycle 96-194 ms against 100-123 ms, Baxter (1-2) first cycle 287/222 ms against
-  /// 153/145 ms, its bowl's move 97/72 against 60/66 ms. 0: never (every cost lazily, as the
-  /// paper).
+  /// Baxter's bowl move (development seeds; 0.03 leaves a margin); a landmark moving every cycle
+  /// keeps the lazy path only where its searches stay local (BM_ReplanCycle's reach ~0.4 and
+  /// fill every cycle). Development seeds, fixed clock, 0 against 0.03: nav2d (1-6) jump cycle
+  /// 97-187 ms against 74-125 ms, first cycle 55-73 against 43-60 ms; Baxter (1-2) first cycle
+  /// 170/151 against 129/121 ms, its bowl's move 67/68 against 37/41 ms. 0: never (every cost
+  /// lazily, as the paper).
   double batch_share = 0.03;
   std::uint64_t reset_relaxed = 0;    ///< arcs the last reset search's answer relaxed
   std::uint64_t batches = 0;          ///< batch fills so far (diagnostics)
