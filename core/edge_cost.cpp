@@ -114,7 +114,14 @@ template <int W>
 // An AVX2 clone beside the baseline one on x86-64, chosen at load time by an ifunc resolver; not
 // under the sanitizers, whose instrumented resolver would run before their runtime starts (TSan:
 // every test binary crashed at load).
-#if defined(__x86_64__) && !defined(__SANITIZE_THREAD__) && !defined(__SANITIZE_ADDRESS__)
+#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)  // GCC
+#define STRM_SANITIZED_BUILD 1
+#elif defined(__has_feature)  // Clang (the fuzz preset) names them otherwise
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define STRM_SANITIZED_BUILD 1
+#endif
+#endif
+#if defined(__x86_64__) && !defined(STRM_SANITIZED_BUILD)
 #define STRM_STEP_CLONES [[gnu::target_clones("avx2", "default")]]
 #else
 #define STRM_STEP_CLONES

@@ -258,52 +258,53 @@ void CostedRoadmap::evaluateAll(detail::Worker* worker) const {
   if (split) worker->wait();
 }
 
-void CostedRoadmap::fillEdgeRange(std::size_t lo, std::size_t hi, double* buffer) const {
-  const std::size_t S = static_cast<std::size_t>(states_);
-  for (std::size_t s = 0; s < S; ++s) populate(&edge_slots_[s * edge_cap_ + lo], hi - lo);
-  const bool clearance = model_->hasLandmarkClearance();
-  for (std::size_t first = lo; first < hi; first += kFillBlock) {
-    const std::size_t n = std::min(kFillBlock, hi - first);
-    for (std::size_t j = 0; j < n; ++j) {  // computeLineIntegral's arithmetic, every step at once
-      const auto e = static_cast<EdgeId>(first + j);
-      double* out = buffer + j * S;
-      if (clearance && edgeViolatesClearance(e)) {
-        std::fill_n(out, S, std::numeric_limits<double>::infinity());
-        continue;
-      }
-      quadratics_.evaluateAll(roadmap_.edgeMoments(e), out);
-      const double length = roadmap_.edge(e).length;
-      for (std::size_t s = 0; s < S; ++s)
-        out[s] = spatial_weight_[s] * length * std::max(0.0, out[s]);
-    }
-    for (std::size_t s = 0; s < S; ++s) {  // a block's slots are consecutive at every step
-      Slot* row = &edge_slots_[s * edge_cap_ + first];
-      for (std::size_t j = 0; j < n; ++j) storeStreaming(row[j], buffer[j * S + s], epoch_);
+namespace {
+/// Fills ids [lo, hi) of `slots` (rows of `cap` per step) under `epoch`: compute(id, out) writes
+/// id's cost at every step to out[0 .. states), a block of ids at a time into `buffer`, which is
+/// then stored row by row (a block's slots are consecutive at every step).
+template <class Slots, class Compute>
+void fillRows(Slots& slots, std::size_t cap, std::size_t states, std::size_t lo, std::size_t hi,
+              std::uint32_t epoch, std::size_t block, double* buffer, Compute&& compute) {
+  for (std::size_t s = 0; s < states; ++s) populate(&slots[s * cap + lo], hi - lo);
+  for (std::size_t first = lo; first < hi; first += block) {
+    const std::size_t n = std::min(block, hi - first);
+    for (std::size_t j = 0; j < n; ++j) compute(first + j, buffer + j * states);
+    for (std::size_t s = 0; s < states; ++s) {
+      auto* row = &slots[s * cap + first];
+      for (std::size_t j = 0; j < n; ++j) storeStreaming(row[j], buffer[j * states + s], epoch);
     }
   }
+}
+}  // namespace
+
+void CostedRoadmap::fillEdgeRange(std::size_t lo, std::size_t hi, double* buffer) const {
+  const std::size_t S = static_cast<std::size_t>(states_);
+  const bool clearance = model_->hasLandmarkClearance();
+  // computeLineIntegral's arithmetic, every step at once.
+  fillRows(edge_slots_, edge_cap_, S, lo, hi, epoch_, kFillBlock, buffer,
+           [&](std::size_t id, double* out) {
+             const auto e = static_cast<EdgeId>(id);
+             if (clearance && edgeViolatesClearance(e))
+               return std::fill_n(out, S, std::numeric_limits<double>::infinity()), void();
+             quadratics_.evaluateAll(roadmap_.edgeMoments(e), out);
+             const double length = roadmap_.edge(e).length;
+             for (std::size_t s = 0; s < S; ++s)
+               out[s] = spatial_weight_[s] * length * std::max(0.0, out[s]);
+           });
 }
 
 void CostedRoadmap::fillVertexRange(std::size_t lo, std::size_t hi, double* buffer) const {
   const std::size_t S = static_cast<std::size_t>(states_);
-  for (std::size_t s = 0; s < S; ++s) populate(&vertex_slots_[s * vertex_cap_ + lo], hi - lo);
   const bool clearance = model_->hasLandmarkClearance();
-  for (std::size_t first = lo; first < hi; first += kFillBlock) {
-    const std::size_t n = std::min(kFillBlock, hi - first);
-    for (std::size_t j = 0; j < n; ++j) {  // computeVertexCost's arithmetic
-      const auto v = static_cast<VertexId>(first + j);
-      double* out = buffer + j * S;
-      if (clearance && vertexViolatesClearance(v)) {
-        std::fill_n(out, S, std::numeric_limits<double>::infinity());
-        continue;
-      }
-      quadratics_.evaluateAll(roadmap_.vertexMoments(v), out);
-      for (std::size_t s = 0; s < S; ++s) out[s] = std::max(0.0, out[s]);
-    }
-    for (std::size_t s = 0; s < S; ++s) {
-      Slot* row = &vertex_slots_[s * vertex_cap_ + first];
-      for (std::size_t j = 0; j < n; ++j) storeStreaming(row[j], buffer[j * S + s], epoch_);
-    }
-  }
+  // computeVertexCost's arithmetic.
+  fillRows(vertex_slots_, vertex_cap_, S, lo, hi, epoch_, kFillBlock, buffer,
+           [&](std::size_t id, double* out) {
+             const auto v = static_cast<VertexId>(id);
+             if (clearance && vertexViolatesClearance(v))
+               return std::fill_n(out, S, std::numeric_limits<double>::infinity()), void();
+             quadratics_.evaluateAll(roadmap_.vertexMoments(v), out);
+             for (std::size_t s = 0; s < S; ++s) out[s] = std::max(0.0, out[s]);
+           });
 }
 
 int CostedRoadmap::assignedStep(VertexId v, CostCounter& counter) const {

@@ -74,24 +74,29 @@ TEST(EdgeCost, SpatialAndTemporalCostsMatchHandComputedValues) {
               1e-13);
 }
 
+/// A random S-state model over [q; p(q) - a0; p(q) - a1] (n = 6, lifted m = 4) for a 2-D arm.
+TaskModel randomArmModel(Rng& rng, int S) {
+  FeatureSpec f{.config_dim = 2, .point_dim = 2, .use_config = true, .landmarks = {0, 1}};
+  std::normal_distribution<double> n01(0.0, 1.0);
+  std::vector<Vec> means;
+  std::vector<Mat> covs;
+  for (int s = 0; s < S; ++s) {
+    Vec mu(6);
+    for (int i = 0; i < 6; ++i) mu[i] = n01(rng);
+    Mat L = Mat::Random(6, 6) * 0.3 + Mat::Identity(6, 6) * 0.5;
+    means.push_back(mu);
+    covs.push_back(L * L.transpose() + 0.01 * Mat::Identity(6, 6));
+  }
+  return TaskModel(f, means, covs, std::vector<double>(S, 0.8), std::vector<double>(S, 1.5));
+}
+
 TEST(EdgeCost, MomentsFastPathAgreesWithDirectQuadratureForANonlinearTaskPoint) {
   const testing::TwoLinkArm arm;
   for (long seed = 0; seed < 4; ++seed) {
     Rng rng(seed);
-    // A random model over [q; p(q) - a0; p(q) - a1] (n = 6, lifted m = 4).
-    FeatureSpec f{.config_dim = 2, .point_dim = 2, .use_config = true, .landmarks = {0, 1}};
-    std::normal_distribution<double> n01(0.0, 1.0);
-    std::vector<Vec> means;
-    std::vector<Mat> covs;
     const int S = 6;
-    for (int s = 0; s < S; ++s) {
-      Vec mu(6);
-      for (int i = 0; i < 6; ++i) mu[i] = n01(rng);
-      Mat L = Mat::Random(6, 6) * 0.3 + Mat::Identity(6, 6) * 0.5;
-      means.push_back(mu);
-      covs.push_back(L * L.transpose() + 0.01 * Mat::Identity(6, 6));
-    }
-    const TaskModel model(f, means, covs, std::vector<double>(S, 0.8), std::vector<double>(S, 1.5));
+    const TaskModel model = randomArmModel(rng, S);
+    std::normal_distribution<double> n01(0.0, 1.0);
     CostedRoadmap g(arm, model, {.connection_radius = 0.8, .quadrature_points = 5});
     std::uniform_real_distribution<double> u(-3.0, 3.0);
     for (int i = 0; i < 150; ++i) g.addVertex(vec({u(rng), u(rng)}));
@@ -225,18 +230,7 @@ TEST(EdgeCost, ABatchFillGivesTheLazyValuesBitForBitAndLeavesNothingToEvaluate) 
        {std::pair{50, false}, std::pair{7, true}, std::pair{24, true}, std::pair{61, false},
         std::pair{45, true}}) {
     Rng rng(11);
-    FeatureSpec f{.config_dim = 2, .point_dim = 2, .use_config = true, .landmarks = {0, 1}};
-    std::normal_distribution<double> n01(0.0, 1.0);
-    std::vector<Vec> means;
-    std::vector<Mat> covs;
-    for (int s = 0; s < S; ++s) {
-      Vec mu(6);
-      for (int i = 0; i < 6; ++i) mu[i] = n01(rng);
-      Mat L = Mat::Random(6, 6) * 0.3 + Mat::Identity(6, 6) * 0.5;
-      means.push_back(mu);
-      covs.push_back(L * L.transpose() + 0.01 * Mat::Identity(6, 6));
-    }
-    TaskModel model(f, means, covs, std::vector<double>(S, 0.8), std::vector<double>(S, 1.5));
+    TaskModel model = randomArmModel(rng, S);
     model.setLandmarkClearance({0.6, 0.0});
     CostedRoadmap g(arm, model, {.connection_radius = 0.8, .quadrature_points = 5});
     std::uniform_real_distribution<double> u(-3.0, 3.0);
