@@ -9,9 +9,9 @@
 
 namespace strm::core::detail {
 
-/// A kept second thread: starting a thread per search costs
-/// tens of microseconds, a hand-over through a condition variable a few. run() hands `job` to the
-/// thread; wait() returns when it has finished. One job at a time; not copyable.
+/// A kept second thread: starting a thread per search costs tens of microseconds, a hand-over
+/// through a condition variable a few. run() hands `job` to the thread; wait() returns when it
+/// has finished. One job at a time; not copyable.
 class Worker {
  public:
   Worker() = default;
