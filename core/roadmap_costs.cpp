@@ -249,11 +249,11 @@ void CostedRoadmap::evaluateAll(detail::Worker* worker) const {
   const bool split = worker != nullptr && half >= 16 * kFillBlock;
   if (split)
     worker->run([this, half, b = buffers.data() + kFillBlock * S] {
-      fillEdgeRange(half, edges_, b);
+      fillRange<true>(half, edges_, b);
       streamingFence();
     });
-  fillEdgeRange(0, split ? half : edges_, buffers.data());
-  fillVertexRange(0, vertices_, buffers.data());
+  fillRange<true>(0, split ? half : edges_, buffers.data());
+  fillRange<false>(0, vertices_, buffers.data());
   streamingFence();
   if (split) worker->wait();
 }
@@ -277,33 +277,28 @@ void fillRows(Slots& slots, std::size_t cap, std::size_t states, std::size_t lo,
 }
 }  // namespace
 
-void CostedRoadmap::fillEdgeRange(std::size_t lo, std::size_t hi, double* buffer) const {
+template <bool kEdges>
+void CostedRoadmap::fillRange(std::size_t lo, std::size_t hi, double* buffer) const {
   const std::size_t S = static_cast<std::size_t>(states_);
   const bool clearance = model_->hasLandmarkClearance();
-  // computeLineIntegral's arithmetic, every step at once.
-  fillRows(edge_slots_, edge_cap_, S, lo, hi, epoch_, kFillBlock, buffer,
-           [&](std::size_t id, double* out) {
-             const auto e = static_cast<EdgeId>(id);
-             if (clearance && edgeViolatesClearance(e))
+  // computeLineIntegral's (edges) or computeVertexCost's arithmetic, every step at once.
+  fillRows(kEdges ? edge_slots_ : vertex_slots_, kEdges ? edge_cap_ : vertex_cap_, S, lo, hi,
+           epoch_, kFillBlock, buffer, [&](std::size_t id, double* out) {
+             const bool keep_out =
+                 clearance && (kEdges ? edgeViolatesClearance(static_cast<EdgeId>(id))
+                                      : vertexViolatesClearance(static_cast<VertexId>(id)));
+             if (keep_out)
                return std::fill_n(out, S, std::numeric_limits<double>::infinity()), void();
-             quadratics_.evaluateAll(roadmap_.edgeMoments(e), out);
-             const double length = roadmap_.edge(e).length;
-             for (std::size_t s = 0; s < S; ++s)
-               out[s] = spatial_weight_[s] * length * std::max(0.0, out[s]);
-           });
-}
-
-void CostedRoadmap::fillVertexRange(std::size_t lo, std::size_t hi, double* buffer) const {
-  const std::size_t S = static_cast<std::size_t>(states_);
-  const bool clearance = model_->hasLandmarkClearance();
-  // computeVertexCost's arithmetic.
-  fillRows(vertex_slots_, vertex_cap_, S, lo, hi, epoch_, kFillBlock, buffer,
-           [&](std::size_t id, double* out) {
-             const auto v = static_cast<VertexId>(id);
-             if (clearance && vertexViolatesClearance(v))
-               return std::fill_n(out, S, std::numeric_limits<double>::infinity()), void();
-             quadratics_.evaluateAll(roadmap_.vertexMoments(v), out);
-             for (std::size_t s = 0; s < S; ++s) out[s] = std::max(0.0, out[s]);
+             quadratics_.evaluateAll(kEdges ? roadmap_.edgeMoments(static_cast<EdgeId>(id))
+                                            : roadmap_.vertexMoments(static_cast<VertexId>(id)),
+                                     out);
+             if constexpr (kEdges) {
+               const double length = roadmap_.edge(static_cast<EdgeId>(id)).length;
+               for (std::size_t s = 0; s < S; ++s)
+                 out[s] = spatial_weight_[s] * length * std::max(0.0, out[s]);
+             } else {
+               for (std::size_t s = 0; s < S; ++s) out[s] = std::max(0.0, out[s]);
+             }
            });
 }
 

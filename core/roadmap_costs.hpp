@@ -154,11 +154,11 @@ class CostedRoadmap {
     return v;
   }
   void syncSlots();
-  /// evaluateAll's kernels over edge ids [lo, hi) and vertex ids [lo, hi); `buffer` holds
+  /// evaluateAll's kernel over edge ids [lo, hi) (kEdges) or vertex ids [lo, hi); `buffer` holds
   /// kFillBlock x states doubles.
   static constexpr std::size_t kFillBlock = 32;
-  void fillEdgeRange(std::size_t lo, std::size_t hi, double* buffer) const;
-  void fillVertexRange(std::size_t lo, std::size_t hi, double* buffer) const;
+  template <bool kEdges>
+  void fillRange(std::size_t lo, std::size_t hi, double* buffer) const;
   /// True when the task-point chord a -> b comes inside a landmark's learned keep-out radius.
   bool violatesClearance(VertexId a, VertexId b) const;
   /// violatesClearance of edge e / vertex v, cached per epoch: the answer is the same at every
