@@ -4,6 +4,7 @@
 // (madvise mode). A search touches these arrays at random, one cache line per arc; with 4 KiB
 // pages nearly every touch is also a TLB miss, which under virtualisation (nested page walks)
 // costs more than the cache miss itself. Small requests and other systems use calloc.
+// (Pages::kSmall: the same fresh mapping with 4 KiB pages, for sparse arrays.)
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -15,22 +16,39 @@
 
 namespace strm::core::detail {
 
-/// Requests from this size up get their own huge-page-advised mapping.
-inline constexpr std::size_t kHugeMappingMin = std::size_t{2} << 20;
-inline constexpr std::size_t kHugePage = std::size_t{2} << 20;
+/// How a large request is mapped: kHuge advises transparent huge pages (arrays read densely at
+/// random: labels, moments); kSmall keeps 4 KiB pages (arrays written sparsely, whose untouched
+/// pages should cost nothing: the cost caches, zeroed_array.hpp).
+enum class Pages { kHuge, kSmall };
 
-inline std::size_t hugeMappingLength(std::size_t bytes) {
-  return (bytes + kHugePage - 1) / kHugePage * kHugePage;
+/// Requests from this size up get their own mapping. Below it, calloc. Not calloc above it
+/// either: glibc raises its mmap threshold to the size of each mmapped chunk it frees (up to 32
+/// MiB), so an array grown by doubling came from the heap after its first growth, and calloc
+/// then wrote every byte of it (measured: the cost caches' regrowth while nav2d's initial
+/// roadmap is built, two thirds of that build in memset and its page faults).
+inline constexpr std::size_t kMappingMin = std::size_t{1} << 20;
+inline constexpr std::size_t kHugePage = std::size_t{2} << 20;
+inline constexpr std::size_t kSmallPage = std::size_t{4} << 10;
+
+inline std::size_t mappingLength(std::size_t bytes, Pages pages) {
+  const std::size_t unit = pages == Pages::kHuge ? kHugePage : kSmallPage;
+  return (bytes + unit - 1) / unit * unit;
 }
 
-/// `bytes` of zero bytes, pages faulted in on first write; release with freeZeroed(p, bytes).
-inline void* allocateZeroed(std::size_t bytes) {
+/// `bytes` of zero bytes, pages faulted in on first write; release with freeZeroed(p, bytes,
+/// pages).
+inline void* allocateZeroed(std::size_t bytes, Pages pages = Pages::kHuge) {
   if (bytes == 0) return nullptr;
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-  if (bytes >= kHugeMappingMin) {
+  if (bytes >= kMappingMin) {
+    const std::size_t len = mappingLength(bytes, pages);
+    if (pages == Pages::kSmall) {
+      void* p = ::mmap(nullptr, len, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+      if (p == MAP_FAILED) throw std::bad_alloc();
+      return p;
+    }
     // Map one huge page more than needed, keep the 2 MiB-aligned part, unmap the rest: a huge
     // page needs an aligned virtual range.
-    const std::size_t len = hugeMappingLength(bytes);
     void* raw = ::mmap(nullptr, len + kHugePage, PROT_READ | PROT_WRITE,
                        MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     if (raw == MAP_FAILED) throw std::bad_alloc();
@@ -44,20 +62,21 @@ inline void* allocateZeroed(std::size_t bytes) {
     return p;
   }
 #endif
+  (void)pages;
   void* p = std::calloc(bytes, 1);
   if (!p) throw std::bad_alloc();
   return p;
 }
 
-inline void freeZeroed(void* p, std::size_t bytes) {
+inline void freeZeroed(void* p, std::size_t bytes, Pages pages = Pages::kHuge) {
   if (p == nullptr) return;
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-  if (bytes >= kHugeMappingMin) {
-    ::munmap(p, hugeMappingLength(bytes));
+  if (bytes >= kMappingMin) {
+    ::munmap(p, mappingLength(bytes, pages));
     return;
   }
 #endif
-  (void)bytes;
+  (void)bytes, (void)pages;
   std::free(p);
 }
 

@@ -1,19 +1,19 @@
 #pragma once
-// A fixed-length array whose fresh storage is zero bytes from calloc. For large lengths glibc maps
-// fresh zero pages, so an element costs nothing until it is first written: no initialisation pass
-// and no page faults up front. Deliberately 4 KiB pages, not huge_pages.hpp: the cost caches are
-// sparse (rows of a whole run's capacity, a fraction in use), and under virtualisation a first
-// write into a 2 MiB page zeroed all of it (measured on nav2d: the first search spent two thirds
-// of its time in clear_page). The cost caches reserve a whole run's worth of slots when the
-// initial roadmap is built; with std::vector that value-initialised ~100 MB there (measured: about
-// a third of Baxter's initial roadmap time), here each page is faulted in when a search first
-// stores a cost in it.
+// A fixed-length array whose fresh storage is zero bytes: for large lengths its own mapping of
+// fresh zero pages (huge_pages.hpp, Pages::kSmall), so an element costs nothing until it is first
+// written: no initialisation pass and no page faults up front. Deliberately 4 KiB pages, not
+// huge ones: the cost caches are sparse (rows of a whole run's capacity, a fraction in use), and
+// under virtualisation a first write into a 2 MiB page zeroed all of it (measured on nav2d: the
+// first search spent two thirds of its time in clear_page). The cost caches reserve a whole run's
+// worth of slots when the initial roadmap is built; with std::vector that value-initialised ~100 MB
+// there (measured: about a third of Baxter's initial roadmap time), here each page is faulted in
+// when a search first stores a cost in it.
 #include <cstddef>
-#include <cstdlib>
 #include <cstring>
-#include <new>
 #include <type_traits>
 #include <utility>
+
+#include "core/detail/huge_pages.hpp"
 
 namespace strm::core::detail {
 
@@ -35,7 +35,7 @@ class ZeroedArray {
     swap(o);
     return *this;
   }
-  ~ZeroedArray() { std::free(data_); }
+  ~ZeroedArray() { freeZeroed(data_, size_ * sizeof(T), Pages::kSmall); }
 
   void swap(ZeroedArray& o) noexcept {
     std::swap(data_, o.data_);
@@ -51,10 +51,7 @@ class ZeroedArray {
 
  private:
   static T* allocate(std::size_t n) {
-    if (n == 0) return nullptr;
-    void* p = std::calloc(n, sizeof(T));
-    if (!p) throw std::bad_alloc();
-    return static_cast<T*>(p);
+    return static_cast<T*>(allocateZeroed(n * sizeof(T), Pages::kSmall));
   }
   T* data_ = nullptr;
   std::size_t size_ = 0;

@@ -27,8 +27,16 @@ TEST(ZeroedArray, FreshElementsAreZeroAtEveryLength) {
   EXPECT_EQ(empty.data(), nullptr);
 }
 
-TEST(ZeroedArray, CopiesAreDeepMovesTransferAndClearZeroes) {
-  ZeroedArray<Entry> a(64);
+// 64 entries come from calloc, 1 << 17 (2 MiB) from their own mapping (huge_pages.hpp): the
+// same semantics either way, and both lengths are released by the destructor (ASan: no leak).
+class ZeroedArrayCopies : public testing::TestWithParam<std::size_t> {};
+INSTANTIATE_TEST_SUITE_P(SmallAndMapped, ZeroedArrayCopies,
+                         testing::Values(std::size_t{64}, std::size_t{1} << 17));
+
+TEST_P(ZeroedArrayCopies, CopiesAreDeepMovesTransferAndClearZeroes) {
+  const std::size_t n = GetParam();
+  ZeroedArray<Entry> a(n);
+  a[n - 1] = {1.5, 3};
   a[3] = {2.5, 7};
   ZeroedArray<Entry> b = a;
   b[3].epoch = 9;
@@ -36,10 +44,12 @@ TEST(ZeroedArray, CopiesAreDeepMovesTransferAndClearZeroes) {
   EXPECT_EQ(b[3].value, 2.5);
   ZeroedArray<Entry> c = std::move(a);
   EXPECT_EQ(a.size(), 0u);
-  EXPECT_EQ(c.size(), 64u);
+  EXPECT_EQ(c.size(), n);
   EXPECT_EQ(c[3].epoch, 7u);
+  EXPECT_EQ(c[n - 1].value, 1.5);
   b = c;
   EXPECT_EQ(b[3].epoch, 7u);
+  EXPECT_EQ(b[n - 1].epoch, 3u);
   c.clear();
   EXPECT_EQ(c[3].epoch, 0u);
   EXPECT_EQ(c[3].value, 0.0);
