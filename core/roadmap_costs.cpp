@@ -37,61 +37,68 @@ CostedRoadmap::CostedRoadmap(const Environment& env, const TaskModel& model,
 }
 
 namespace {
-/// Re-lays `slots` (rows of `cap` per step, the first `used` of each row in use) with rows of
+/// Re-lays `units` (rows of `cap` per step, the first `used` of each row in use) with rows of
 /// `fresh` >= used; the new tail of every row is zero (never computed).
-/// `any` false: no slot was ever filled, so all are zero and nothing is copied (the initial build
+/// `any` false: no cost was ever cached, so all are zero and nothing is copied (the initial build
 /// grows the arrays several times before any search; copying their zeros faulted in every page).
-template <class Slots>
-void relayout(Slots& slots, std::size_t rows, std::size_t& cap, std::size_t used, std::size_t fresh,
+template <class Units>
+void relayout(Units& units, std::size_t rows, std::size_t cap, std::size_t used, std::size_t fresh,
               bool any) {
-  Slots grown(rows * fresh);
+  Units grown(rows * fresh);
   for (std::size_t r = 0; r < rows && used > 0 && any; ++r)
-    std::copy_n(slots.data() + r * cap, used, grown.data() + r * fresh);
-  slots.swap(grown);
-  cap = fresh;
+    std::copy_n(units.data() + r * cap, used, grown.data() + r * fresh);
+  units.swap(grown);
 }
 
-/// Keeps `slots` (rows of `cap` per step) able to hold `count` ids; ids in [count, old) are reset
-/// so a reused id (after removing the temporary vertex) never sees a stale stamp.
-template <class Slots>
-void fitSlots(Slots& slots, std::size_t rows, std::size_t& cap, std::size_t& old, std::size_t count,
-              bool any) {
-  if (count > cap)
-    relayout(slots, rows, cap, old, std::max({count, 2 * cap, std::size_t{1024}}), any);
-  for (std::size_t r = 0; r < rows; ++r)
-    for (std::size_t i = count; i < old; ++i) slots[r * cap + i] = {};
-  old = count;
-}
+/// `n` rounded up to a multiple of `unit`.
+std::size_t roundUp(std::size_t n, std::size_t unit) { return (n + unit - 1) / unit * unit; }
 }  // namespace
+
+void CostedRoadmap::growTo(std::size_t edge_cap, std::size_t vertex_cap) {
+  const auto S = static_cast<std::size_t>(states_);
+  const bool any = filled_.load(std::memory_order_relaxed);
+  if (edge_cap > edge_cap_) {
+    relayout(edge_lines_, S, edge_line_cap_, roundUp(edges_, kPerLine) / kPerLine,
+             edge_cap / kPerLine, any);
+    relayout(edge_clear_slots_, 1, edge_cap_, edges_, edge_cap, any);
+    edge_cap_ = edge_cap;
+    edge_line_cap_ = edge_cap / kPerLine;
+  }
+  if (vertex_cap > vertex_cap_) {
+    relayout(vertex_lines_, S, vertex_line_cap_, roundUp(vertices_, kPerLine) / kPerLine,
+             vertex_cap / kPerLine, any);
+    relayout(assign_slots_, 1, vertex_cap_, vertices_, vertex_cap, any);
+    relayout(vertex_clear_slots_, 1, vertex_cap_, vertices_, vertex_cap, any);
+    vertex_cap_ = vertex_cap;
+    vertex_line_cap_ = vertex_cap / kPerLine;
+  }
+}
 
 void CostedRoadmap::syncSlots() {
   const auto S = static_cast<std::size_t>(states_);
-  const bool any = filled_.load(std::memory_order_relaxed);
-  std::size_t ecap = edge_cap_, eold = edges_;
-  fitSlots(edge_slots_, S, edge_cap_, edges_, roadmap_.edgeCount(), any);
-  fitSlots(edge_clear_slots_, 1, ecap, eold, roadmap_.edgeCount(), any);
-  std::size_t vcap = vertex_cap_, vold = vertices_;
-  fitSlots(vertex_slots_, S, vertex_cap_, vertices_, roadmap_.vertexCount(), any);
-  std::size_t vcap2 = vcap, vold2 = vold;
-  fitSlots(assign_slots_, 1, vcap, vold, roadmap_.vertexCount(), any);
-  fitSlots(vertex_clear_slots_, 1, vcap2, vold2, roadmap_.vertexCount(), any);
+  const std::size_t edges = roadmap_.edgeCount(), vertices = roadmap_.vertexCount();
+  // Capacities double (amortised O(1)), in whole lines.
+  const auto grown = [](std::size_t count, std::size_t cap) {
+    return count > cap ? roundUp(std::max({count, 2 * cap, std::size_t{1024}}), kPerLine) : cap;
+  };
+  growTo(grown(edges, edge_cap_), grown(vertices, vertex_cap_));
+  // Ids in [count, old) are reset, so that a reused id (after removing the temporary vertex)
+  // never sees a stale cost.
+  for (std::size_t s = 0; s < S; ++s) {
+    for (std::size_t e = edges; e < edges_; ++e)
+      edge_lines_[s * edge_line_cap_ + e / kPerLine].values[e % kPerLine] = kNotComputed;
+    for (std::size_t v = vertices; v < vertices_; ++v)
+      vertex_lines_[s * vertex_line_cap_ + v / kPerLine].values[v % kPerLine] = kNotComputed;
+  }
+  for (std::size_t e = edges; e < edges_; ++e) edge_clear_slots_[e] = {};
+  for (std::size_t v = vertices; v < vertices_; ++v) assign_slots_[v] = vertex_clear_slots_[v] = {};
+  edges_ = edges;
+  vertices_ = vertices;
 }
 
 void CostedRoadmap::reserve(std::size_t vertices, std::size_t edges) {
   roadmap_.reserve(vertices, edges);
-  const auto S = static_cast<std::size_t>(states_);
-  const bool any = filled_.load(std::memory_order_relaxed);
-  if (edges > edge_cap_) {
-    std::size_t ecap = edge_cap_;
-    relayout(edge_slots_, S, edge_cap_, edges_, edges, any);
-    relayout(edge_clear_slots_, 1, ecap, edges_, edges, any);
-  }
-  if (vertices > vertex_cap_) {
-    std::size_t vcap = vertex_cap_, vcap2 = vertex_cap_;
-    relayout(vertex_slots_, S, vertex_cap_, vertices_, vertices, any);
-    relayout(assign_slots_, 1, vcap, vertices_, vertices, any);
-    relayout(vertex_clear_slots_, 1, vcap2, vertices_, vertices, any);
-  }
+  growTo(roundUp(edges, kPerLine), roundUp(vertices, kPerLine));
 }
 
 std::optional<VertexId> CostedRoadmap::addVertex(const Vec& q) {
@@ -120,9 +127,9 @@ bool CostedRoadmap::setLandmarks(const Landmarks& a) {
   quadratics_.setLandmarks(a);
   if (has_landmarks_) {
     if (++epoch_ == 0) {  // wrapped after 2^32 updates: clear every stamp once
-      for (auto* slots :
-           {&edge_slots_, &vertex_slots_, &assign_slots_, &edge_clear_slots_, &vertex_clear_slots_})
-        slots->clear();
+      edge_lines_.clear();
+      vertex_lines_.clear();
+      for (auto* slots : {&assign_slots_, &edge_clear_slots_, &vertex_clear_slots_}) slots->clear();
       epoch_ = 1;
     }
   }
@@ -200,22 +207,26 @@ double CostedRoadmap::directLineIntegral(EdgeId e, int s) const {
 }
 
 namespace {
-/// slot = {value, epoch}, bypassing the cache where the target has streaming stores: a batch
-/// writes hundreds of MB that no search reads in order, and an ordinary store first reads each
-/// line it writes. Callers end with streamingFence().
-template <class Slot>
-void storeStreaming(Slot& slot, double value, std::uint32_t epoch) {
+/// line = {epoch, values[i] = column[i * stride] for i < n, else `absent`}, bypassing the cache
+/// where the target has streaming stores: a batch writes tens of MB that no search reads in
+/// order, and an ordinary store first reads each line it writes. Callers end with
+/// streamingFence().
+template <std::size_t kPer, class Line>
+void storeLine(Line& line, const double* column, std::size_t stride, std::size_t n, double absent,
+               std::uint32_t epoch) {
+  static_assert(sizeof(Line) == 8 + 8 * kPer && alignof(Line) == 64 && kPer % 2 == 1);
+  const auto value = [&](std::size_t i) { return i < n ? column[i * stride] : absent; };
 #if defined(__SSE2__)
-  static_assert(sizeof(Slot) == 16 && alignof(Slot) >= 8);
-  if (reinterpret_cast<std::uintptr_t>(&slot) % 16 == 0) {
-    std::uint64_t bits;
-    std::memcpy(&bits, &value, sizeof bits);
-    _mm_stream_si128(reinterpret_cast<__m128i*>(&slot),
-                     _mm_set_epi64x(static_cast<long long>(epoch), static_cast<long long>(bits)));
-    return;
-  }
+  auto* out = reinterpret_cast<__m128i*>(&line);
+  _mm_stream_si128(out, _mm_unpacklo_epi64(_mm_cvtsi32_si128(static_cast<int>(epoch)),
+                                           _mm_castpd_si128(_mm_set_sd(value(0)))));
+  for (std::size_t k = 1; k < (kPer + 1) / 2; ++k)
+    _mm_stream_si128(out + k, _mm_castpd_si128(_mm_set_pd(value(2 * k), value(2 * k - 1))));
+#else
+  line.epoch = epoch;
+  line.unused = 0;
+  for (std::size_t i = 0; i < kPer; ++i) line.values[i] = value(i);
 #endif
-  slot = Slot{value, epoch, 0};
 }
 /// Faults in the pages of [first, first + count) in one system call where the kernel can
 /// (MADV_POPULATE_WRITE, Linux 5.14), instead of one fault per page as the stores reach them;
@@ -245,7 +256,7 @@ void CostedRoadmap::evaluateAll(detail::Worker* worker) const {
   const std::size_t S = static_cast<std::size_t>(states_);
   std::vector<double> buffers(2 * kFillBlock * S);  // allocated here: the worker's job never throws
   if (!filled_.load(std::memory_order_relaxed)) filled_.store(true, std::memory_order_relaxed);
-  const std::size_t half = edges_ / 2;
+  const std::size_t half = edges_ / 2 / kPerLine * kPerLine;  // whole lines to each thread
   const bool split = worker != nullptr && half >= 16 * kFillBlock;
   if (split)
     worker->run([this, half, b = buffers.data() + kFillBlock * S] {
@@ -259,19 +270,28 @@ void CostedRoadmap::evaluateAll(detail::Worker* worker) const {
 }
 
 namespace {
-/// Fills ids [lo, hi) of `slots` (rows of `cap` per step) under `epoch`: compute(id, out) writes
-/// id's cost at every step to out[0 .. states), a block of ids at a time into `buffer`, which is
-/// then stored row by row (a block's slots are consecutive at every step).
-template <class Slots, class Compute>
-void fillRows(Slots& slots, std::size_t cap, std::size_t states, std::size_t lo, std::size_t hi,
-              std::uint32_t epoch, std::size_t block, double* buffer, Compute&& compute) {
-  for (std::size_t s = 0; s < states; ++s) populate(&slots[s * cap + lo], hi - lo);
+/// Fills ids [lo, hi) of `lines` (rows of `line_cap` lines of kPer ids per step; lo and `block`
+/// multiples of kPer) under `epoch`: compute(id, out) writes id's cost at every step to out[0 ..
+/// states), a block of ids at a time into `buffer`, which is then stored row by row (a block's
+/// lines are consecutive at every step). Ids past hi in the last line get `absent`.
+template <std::size_t kPer, class Lines, class Compute>
+void fillRows(Lines& lines, std::size_t line_cap, std::size_t states, std::size_t lo,
+              std::size_t hi, std::uint32_t epoch, std::size_t block, double* buffer, double absent,
+              Compute&& compute) {
+  const std::size_t first_line = lo / kPer, end_line = (hi + kPer - 1) / kPer;
+  for (std::size_t s = 0; s < states; ++s)
+    populate(&lines[s * line_cap + first_line], end_line - first_line);
   for (std::size_t first = lo; first < hi; first += block) {
     const std::size_t n = std::min(block, hi - first);
     for (std::size_t j = 0; j < n; ++j) compute(first + j, buffer + j * states);
     for (std::size_t s = 0; s < states; ++s) {
-      auto* row = &slots[s * cap + first];
-      for (std::size_t j = 0; j < n; ++j) storeStreaming(row[j], buffer[j * states + s], epoch);
+      auto* line = &lines[s * line_cap + first / kPer];
+      std::size_t m = 0;
+      for (; (m + 1) * kPer <= n; ++m)  // whole lines: n = kPer lets the compiler drop the test
+        storeLine<kPer>(line[m], buffer + m * kPer * states + s, states, kPer, absent, epoch);
+      if (m * kPer < n)
+        storeLine<kPer>(line[m], buffer + m * kPer * states + s, states, n - m * kPer, absent,
+                        epoch);
     }
   }
 }
@@ -282,24 +302,24 @@ void CostedRoadmap::fillRange(std::size_t lo, std::size_t hi, double* buffer) co
   const std::size_t S = static_cast<std::size_t>(states_);
   const bool clearance = model_->hasLandmarkClearance();
   // computeLineIntegral's (edges) or computeVertexCost's arithmetic, every step at once.
-  fillRows(kEdges ? edge_slots_ : vertex_slots_, kEdges ? edge_cap_ : vertex_cap_, S, lo, hi,
-           epoch_, kFillBlock, buffer, [&](std::size_t id, double* out) {
-             const bool keep_out =
-                 clearance && (kEdges ? edgeViolatesClearance(static_cast<EdgeId>(id))
-                                      : vertexViolatesClearance(static_cast<VertexId>(id)));
-             if (keep_out)
-               return std::fill_n(out, S, std::numeric_limits<double>::infinity()), void();
-             quadratics_.evaluateAll(kEdges ? roadmap_.edgeMoments(static_cast<EdgeId>(id))
-                                            : roadmap_.vertexMoments(static_cast<VertexId>(id)),
-                                     out);
-             if constexpr (kEdges) {
-               const double length = roadmap_.edge(static_cast<EdgeId>(id)).length;
-               for (std::size_t s = 0; s < S; ++s)
-                 out[s] = spatial_weight_[s] * length * std::max(0.0, out[s]);
-             } else {
-               for (std::size_t s = 0; s < S; ++s) out[s] = std::max(0.0, out[s]);
-             }
-           });
+  fillRows<kPerLine>(
+      kEdges ? edge_lines_ : vertex_lines_, kEdges ? edge_line_cap_ : vertex_line_cap_, S, lo, hi,
+      epoch_, kFillBlock, buffer, kNotComputed, [&](std::size_t id, double* out) {
+        const bool keep_out =
+            clearance && (kEdges ? edgeViolatesClearance(static_cast<EdgeId>(id))
+                                 : vertexViolatesClearance(static_cast<VertexId>(id)));
+        if (keep_out) return std::fill_n(out, S, std::numeric_limits<double>::infinity()), void();
+        quadratics_.evaluateAll(kEdges ? roadmap_.edgeMoments(static_cast<EdgeId>(id))
+                                       : roadmap_.vertexMoments(static_cast<VertexId>(id)),
+                                out);
+        if constexpr (kEdges) {
+          const double length = roadmap_.edge(static_cast<EdgeId>(id)).length;
+          for (std::size_t s = 0; s < S; ++s)
+            out[s] = spatial_weight_[s] * length * std::max(0.0, out[s]);
+        } else {
+          for (std::size_t s = 0; s < S; ++s) out[s] = std::max(0.0, out[s]);
+        }
+      });
 }
 
 int CostedRoadmap::assignedStep(VertexId v, CostCounter& counter) const {
@@ -318,9 +338,13 @@ int CostedRoadmap::assignedStep(VertexId v, CostCounter& counter) const {
 std::size_t CostedRoadmap::validCachedCosts() const {
   std::size_t n = 0;
   for (int s = 0; s < states_; ++s) {
-    for (std::size_t e = 0; e < edges_; ++e) n += edge_slots_[s * edge_cap_ + e].epoch == epoch_;
+    const auto valid = [&](const Line& line, std::size_t i) {
+      return line.epoch == epoch_ && line.values[i] >= 0.0;
+    };
+    for (std::size_t e = 0; e < edges_; ++e)
+      n += valid(edge_lines_[s * edge_line_cap_ + e / kPerLine], e % kPerLine);
     for (std::size_t v = 0; v < vertices_; ++v)
-      n += vertex_slots_[s * vertex_cap_ + v].epoch == epoch_;
+      n += valid(vertex_lines_[s * vertex_line_cap_ + v / kPerLine], v % kPerLine);
   }
   return n;
 }

@@ -26,13 +26,13 @@ struct CostCounter {
 
 /// A Roadmap plus the learned task costs of its product graphs for the current landmarks.
 ///
-/// Costs are computed on first request and cached per (edge, s) and (vertex, s), stamped with the
-/// landmark epoch; setLandmarks() bumps the epoch when (and only when) a landmark that the features
-/// use moved, which invalidates every cached cost in O(1). Cached entries are read and written with
-/// atomics (acquire/release on the stamp, relaxed on the value), so any number of threads may query
-/// costs concurrently; structural changes (add/join/remove vertices) and setLandmarks must not run
-/// concurrently with queries. Every structural change goes through this class so cache slots stay
-/// in step with edge and vertex ids.
+/// Costs are computed on first request and cached per (edge, s) and (vertex, s), seven ids to a
+/// cache line stamped with the landmark epoch; setLandmarks() bumps the epoch when (and only when)
+/// a landmark that the features use moved, which invalidates every cached cost in O(1). Cached
+/// entries are read and written with atomics (acquire/release on the stamp, relaxed on the
+/// values), so any number of threads may query costs concurrently; structural changes
+/// (add/join/remove vertices) and setLandmarks must not run concurrently with queries. Every
+/// structural change goes through this class so cache slots stay in step with edge and vertex ids.
 class CostedRoadmap {
  public:
   /// Throws InputError if the model's feature dimensions do not match the environment.
@@ -62,21 +62,21 @@ class CostedRoadmap {
   // the searches ask once per relaxed arc, and out of line it was a call per arc.
   /// c_s(q_v) >= 0.
   [[gnu::always_inline]] double vertexCost(VertexId v, int s, CostCounter& counter) const {
-    Slot& slot = vertex_slots_[std::size_t(s) * vertex_cap_ + v];
+    Line& line = vertex_lines_[std::size_t(s) * vertex_line_cap_ + v / kPerLine];
     double c;
-    if (hit(slot, c)) [[likely]]
+    if (hit(line, v % kPerLine, c)) [[likely]]
       return c;
-    return fillVertex(slot, v, s, counter);
+    return fillVertex(line, v, s, counter);
   }
   /// w_s |q_b - q_a| integral_0^1 c_s(q(t)) dt >= 0 (by the moments fast path); +inf when the
   /// edge's motion is invalid (under lazy validity, the first request checks it).
   [[gnu::always_inline]] double lineIntegral(EdgeId e, int s, CostCounter& counter) const {
     if (!roadmap_.edgeValid(e)) return std::numeric_limits<double>::infinity();
-    Slot& slot = edge_slots_[std::size_t(s) * edge_cap_ + e];
+    Line& line = edge_lines_[std::size_t(s) * edge_line_cap_ + e / kPerLine];
     double c;
-    if (hit(slot, c)) [[likely]]
+    if (hit(line, e % kPerLine, c)) [[likely]]
       return c;
-    return fillEdge(slot, e, s, counter);
+    return fillEdge(line, e, s, counter);
   }
   /// Spatial edge (q_a, s) <-> (q_b, s): line integral - log a_ss (symmetric in direction).
   [[gnu::always_inline]] double spatialCost(EdgeId e, int s, CostCounter& counter) const {
@@ -92,10 +92,10 @@ class CostedRoadmap {
   /// Hints that lineIntegral(e, s) / vertexCost(v, s) will be asked soon (a search about to
   /// relax a vertex's arcs): starts loading the cache slot. No effect on any result.
   void prefetchLineIntegral(EdgeId e, int s) const {
-    detail::prefetch(&edge_slots_[std::size_t(s) * edge_cap_ + e]);
+    detail::prefetch(&edge_lines_[std::size_t(s) * edge_line_cap_ + e / kPerLine]);
   }
   void prefetchVertexCost(VertexId v, int s) const {
-    detail::prefetch(&vertex_slots_[std::size_t(s) * vertex_cap_ + v]);
+    detail::prefetch(&vertex_lines_[std::size_t(s) * vertex_line_cap_ + v / kPerLine]);
   }
 
   /// Batch re-evaluation: computes every cost of the roadmap as it stands (each edge's line
@@ -128,6 +128,17 @@ class CostedRoadmap {
     std::uint32_t epoch = 0;  ///< 0 = never computed; epochs start at 1
     std::uint32_t unused = 0;
   };
+  /// The costs of kPerLine consecutive ids at one step, in one cache line: 9.1 bytes a cost
+  /// against 16 for a stamped slot each, so a batch fill faults in 43% fewer pages and a search
+  /// keeps more costs in cache. All-zero bytes = never computed (epoch 0).
+  static constexpr std::size_t kPerLine = 7;
+  static constexpr double kNotComputed = -1.0;  ///< costs are >= 0 (or +inf), never NaN
+  struct alignas(64) Line {
+    std::uint32_t epoch = 0;  ///< values[i] >= 0 was computed under it; epochs start at 1
+    std::uint32_t unused = 0;
+    double values[kPerLine] = {};
+  };
+  static_assert(sizeof(Line) == 64);
   /// The cache's hit path (inlined into the searches' arc loops): true and the value if `slot`
   /// was computed under the current epoch.
   [[gnu::always_inline]] bool hit(Slot& slot, double& value) const {
@@ -136,12 +147,18 @@ class CostedRoadmap {
     value = std::atomic_ref<double>(slot.value).load(std::memory_order_relaxed);
     return true;
   }
-  /// The miss path, kept out of line: computes, stores and counts.
-  [[gnu::noinline]] double fillEdge(Slot& slot, EdgeId e, int s, CostCounter& counter) const {
-    return fill(slot, computeLineIntegral(e, s), counter);
+  [[gnu::always_inline]] bool hit(Line& line, std::size_t i, double& value) const {
+    if (std::atomic_ref<std::uint32_t>(line.epoch).load(std::memory_order_acquire) != epoch_)
+      return false;
+    value = std::atomic_ref<double>(line.values[i]).load(std::memory_order_relaxed);
+    return value >= 0.0;
   }
-  [[gnu::noinline]] double fillVertex(Slot& slot, VertexId v, int s, CostCounter& counter) const {
-    return fill(slot, computeVertexCost(v, s), counter);
+  /// The miss path, kept out of line: computes, stores and counts.
+  [[gnu::noinline]] double fillEdge(Line& line, EdgeId e, int s, CostCounter& counter) const {
+    return fill(line, e % kPerLine, computeLineIntegral(e, s), counter);
+  }
+  [[gnu::noinline]] double fillVertex(Line& line, VertexId v, int s, CostCounter& counter) const {
+    return fill(line, v % kPerLine, computeVertexCost(v, s), counter);
   }
   double fill(Slot& slot, double v, CostCounter& counter) const {
     ++counter.evaluations;
@@ -153,10 +170,31 @@ class CostedRoadmap {
     std::atomic_ref<std::uint32_t>(slot.epoch).store(epoch_, std::memory_order_release);
     return v;
   }
+  /// A line stamped with an older epoch is first reset: its other values to kNotComputed, then
+  /// the stamp (release), so a reader that acquires the new stamp never sees an old value. Two
+  /// threads may reset one line at once; the later reset can then overwrite a value just stored
+  /// with kNotComputed, which costs a recomputation, never a wrong cost.
+  double fill(Line& line, std::size_t i, double v, CostCounter& counter) const {
+    ++counter.evaluations;
+    if (!filled_.load(std::memory_order_relaxed)) filled_.store(true, std::memory_order_relaxed);
+    std::atomic_ref<std::uint32_t> stamp(line.epoch);
+    if (stamp.load(std::memory_order_acquire) != epoch_) {
+      for (double& x : line.values)
+        std::atomic_ref<double>(x).store(kNotComputed, std::memory_order_relaxed);
+      std::atomic_ref<double>(line.values[i]).store(v, std::memory_order_relaxed);
+      stamp.store(epoch_, std::memory_order_release);
+    } else {
+      std::atomic_ref<double>(line.values[i]).store(v, std::memory_order_relaxed);
+    }
+    return v;
+  }
   void syncSlots();
-  /// evaluateAll's kernel over edge ids [lo, hi) (kEdges) or vertex ids [lo, hi); `buffer` holds
-  /// kFillBlock x states doubles.
-  static constexpr std::size_t kFillBlock = 32;
+  /// Grows the caches to hold edge_cap edge ids and vertex_cap vertex ids (multiples of
+  /// kPerLine), keeping what they hold.
+  void growTo(std::size_t edge_cap, std::size_t vertex_cap);
+  /// evaluateAll's kernel over edge ids [lo, hi) (kEdges) or vertex ids [lo, hi), lo a multiple
+  /// of kPerLine; `buffer` holds kFillBlock x states doubles.
+  static constexpr std::size_t kFillBlock = 4 * kPerLine;
   template <bool kEdges>
   void fillRange(std::size_t lo, std::size_t hi, double* buffer) const;
   /// True when the task-point chord a -> b comes inside a landmark's learned keep-out radius.
@@ -175,10 +213,13 @@ class CostedRoadmap {
   Vec offset_;  ///< b(a) of the current landmarks
   bool has_landmarks_ = false;
   std::uint32_t epoch_ = 1;
-  // Step-major slots, index s * capacity + id, so the arcs of one vertex at one step (edge ids
-  // inserted together are consecutive) share cache lines; capacities double (amortised O(1)).
+  // Step-major lines, index s * line capacity + id / kPerLine, so the arcs of one vertex at one
+  // step (edge ids inserted together are consecutive) share cache lines; capacities (in ids, a
+  // multiple of kPerLine) double (amortised O(1)).
   std::size_t edge_cap_ = 0, vertex_cap_ = 0, edges_ = 0, vertices_ = 0;
-  mutable detail::ZeroedArray<Slot> edge_slots_, vertex_slots_, assign_slots_;
+  std::size_t edge_line_cap_ = 0, vertex_line_cap_ = 0;  ///< capacities / kPerLine
+  mutable detail::ZeroedArray<Line> edge_lines_, vertex_lines_;
+  mutable detail::ZeroedArray<Slot> assign_slots_;
   /// One row each (value 1: violates): the clearance answers of edges and vertices.
   mutable detail::ZeroedArray<Slot> edge_clear_slots_, vertex_clear_slots_;
   /// False while no slot was ever filled (all zero bytes): growing the slots then copies nothing.

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <new>
 
 #if defined(__linux__)
@@ -21,26 +22,29 @@ namespace strm::core::detail {
 /// pages should cost nothing: the cost caches, zeroed_array.hpp).
 enum class Pages { kHuge, kSmall };
 
-/// Requests from this size up get their own mapping. Below it, calloc. Not calloc above it
-/// either: glibc raises its mmap threshold to the size of each mmapped chunk it frees (up to 32
-/// MiB), so an array grown by doubling came from the heap after its first growth, and calloc
-/// then wrote every byte of it (measured: the cost caches' regrowth while nav2d's initial
-/// roadmap is built, two thirds of that build in memset and its page faults).
-inline constexpr std::size_t kMappingMin = std::size_t{1} << 20;
+/// Requests from this size up get their own mapping (huge pages: from one huge page up). Below
+/// it, calloc. Not calloc above it either: glibc raises its mmap threshold to the size of each
+/// mmapped chunk it frees (up to 32 MiB), so an array grown by doubling came from the heap after
+/// its first growth, and calloc then wrote every byte of it (measured: the cost caches' regrowth
+/// while nav2d's initial roadmap is built, two thirds of that build in memset and its page faults).
 inline constexpr std::size_t kHugePage = std::size_t{2} << 20;
 inline constexpr std::size_t kSmallPage = std::size_t{4} << 10;
+inline constexpr std::size_t mappingMin(Pages pages) {
+  return pages == Pages::kHuge ? kHugePage : std::size_t{1} << 20;
+}
 
 inline std::size_t mappingLength(std::size_t bytes, Pages pages) {
   const std::size_t unit = pages == Pages::kHuge ? kHugePage : kSmallPage;
   return (bytes + unit - 1) / unit * unit;
 }
 
-/// `bytes` of zero bytes, pages faulted in on first write; release with freeZeroed(p, bytes,
-/// pages).
-inline void* allocateZeroed(std::size_t bytes, Pages pages = Pages::kHuge) {
+/// `bytes` of zero bytes aligned to `align` (a power of two, at most a page), pages faulted in on
+/// first write; release with freeZeroed(p, bytes, pages).
+inline void* allocateZeroed(std::size_t bytes, Pages pages = Pages::kHuge,
+                            std::size_t align = alignof(std::max_align_t)) {
   if (bytes == 0) return nullptr;
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-  if (bytes >= kMappingMin) {
+  if (bytes >= mappingMin(pages)) {
     const std::size_t len = mappingLength(bytes, pages);
     if (pages == Pages::kSmall) {
       void* p = ::mmap(nullptr, len, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
@@ -63,6 +67,12 @@ inline void* allocateZeroed(std::size_t bytes, Pages pages = Pages::kHuge) {
   }
 #endif
   (void)pages;
+  if (align > alignof(std::max_align_t)) {  // calloc's alignment is max_align_t's
+    const std::size_t rounded = (bytes + align - 1) / align * align;
+    void* p = std::aligned_alloc(align, rounded);
+    if (!p) throw std::bad_alloc();
+    return std::memset(p, 0, rounded);
+  }
   void* p = std::calloc(bytes, 1);
   if (!p) throw std::bad_alloc();
   return p;
@@ -71,7 +81,7 @@ inline void* allocateZeroed(std::size_t bytes, Pages pages = Pages::kHuge) {
 inline void freeZeroed(void* p, std::size_t bytes, Pages pages = Pages::kHuge) {
   if (p == nullptr) return;
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-  if (bytes >= kMappingMin) {
+  if (bytes >= mappingMin(pages)) {
     ::munmap(p, mappingLength(bytes, pages));
     return;
   }

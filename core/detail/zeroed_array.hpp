@@ -51,7 +51,7 @@ class ZeroedArray {
 
  private:
   static T* allocate(std::size_t n) {
-    return static_cast<T*>(allocateZeroed(n * sizeof(T), Pages::kSmall));
+    return static_cast<T*>(allocateZeroed(n * sizeof(T), Pages::kSmall, alignof(T)));
   }
   T* data_ = nullptr;
   std::size_t size_ = 0;

@@ -262,7 +262,18 @@ TEST(EdgeCost, ABatchFillGivesTheLazyValuesBitForBitAndLeavesNothingToEvaluate) 
       }
     EXPECT_EQ(c.evaluations, 0u) << "after a batch fill every request is a hit";
     EXPECT_GT(infinite, 0) << "the keep-out was exercised";
+    // The robot's ids are reset when it leaves; new ids (the first of them in the batch's last,
+    // part-written cache line) are computed on request, and the batch's entries stay hits.
     g.removeTemporary();
+    EXPECT_EQ(g.validCachedCosts(), g.costEntries());
+    const std::size_t edges_before = g.roadmap().edgeCount();
+    while (g.roadmap().edgeCount() < edges_before + 20) g.addVertex(vec({u(rng), u(rng)}));
+    CostCounter fresh;
+    for (EdgeId e = 0; e < g.roadmap().edgeCount(); ++e)
+      for (int s = 0; s < S; ++s)
+        ASSERT_EQ(g.lineIntegral(e, s, fresh), g.computeLineIntegral(e, s)) << "edge " << e;
+    EXPECT_EQ(fresh.evaluations, (g.roadmap().edgeCount() - edges_before) * std::size_t(S))
+        << "exactly the new edges' entries were computed";
   }
 }
 
