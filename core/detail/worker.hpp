@@ -10,8 +10,9 @@
 namespace strm::core::detail {
 
 /// A kept second thread: starting a thread per search costs tens of microseconds, a hand-over
-/// through a condition variable a few. run() hands `job` to the thread; wait() returns when it
-/// has finished. One job at a time; not copyable.
+/// through a condition variable a few. run() hands `job` to the thread, once the job before it
+/// has finished; wait() returns when the last job handed over has finished. One job at a time;
+/// not copyable.
 class Worker {
  public:
   Worker() = default;
@@ -29,7 +30,10 @@ class Worker {
   void run(std::function<void()> job) {
     if (!thread_.joinable()) thread_ = std::thread([this] { loop(); });
     {
-      std::lock_guard lock(mutex_);
+      // A job handed over while one runs would otherwise be dropped: the loop clears busy_
+      // after the running job and sleeps.
+      std::unique_lock lock(mutex_);
+      done_.wait(lock, [&] { return !busy_; });
       job_ = std::move(job);
       busy_ = true;
     }
