@@ -50,8 +50,7 @@ void relayout(Units& units, std::size_t rows, std::size_t cap, std::size_t used,
   units.swap(grown);
 }
 
-/// `n` rounded up to a multiple of `unit`.
-std::size_t roundUp(std::size_t n, std::size_t unit) { return (n + unit - 1) / unit * unit; }
+using detail::roundUp;
 }  // namespace
 
 void CostedRoadmap::growTo(std::size_t edge_cap, std::size_t vertex_cap) {

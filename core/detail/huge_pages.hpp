@@ -33,9 +33,13 @@ inline constexpr std::size_t mappingMin(Pages pages) {
   return pages == Pages::kHuge ? kHugePage : std::size_t{1} << 20;
 }
 
+/// `n` rounded up to a multiple of `unit`.
+inline constexpr std::size_t roundUp(std::size_t n, std::size_t unit) {
+  return (n + unit - 1) / unit * unit;
+}
+
 inline std::size_t mappingLength(std::size_t bytes, Pages pages) {
-  const std::size_t unit = pages == Pages::kHuge ? kHugePage : kSmallPage;
-  return (bytes + unit - 1) / unit * unit;
+  return roundUp(bytes, pages == Pages::kHuge ? kHugePage : kSmallPage);
 }
 
 /// `bytes` of zero bytes aligned to `align` (a power of two, at most a page), pages faulted in on
@@ -57,7 +61,7 @@ inline void* allocateZeroed(std::size_t bytes, Pages pages = Pages::kHuge,
                        MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     if (raw == MAP_FAILED) throw std::bad_alloc();
     const auto base = reinterpret_cast<std::uintptr_t>(raw);
-    const std::uintptr_t aligned = (base + kHugePage - 1) / kHugePage * kHugePage;
+    const std::uintptr_t aligned = roundUp(base, kHugePage);
     if (aligned > base) ::munmap(raw, aligned - base);
     const std::uintptr_t end = base + len + kHugePage;
     if (end > aligned + len) ::munmap(reinterpret_cast<void*>(aligned + len), end - aligned - len);
@@ -68,7 +72,7 @@ inline void* allocateZeroed(std::size_t bytes, Pages pages = Pages::kHuge,
 #endif
   (void)pages;
   if (align > alignof(std::max_align_t)) {  // calloc's alignment is max_align_t's
-    const std::size_t rounded = (bytes + align - 1) / align * align;
+    const std::size_t rounded = roundUp(bytes, align);
     void* p = std::aligned_alloc(align, rounded);
     if (!p) throw std::bad_alloc();
     return std::memset(p, 0, rounded);
