@@ -10,6 +10,7 @@
 #include <string_view>
 #include <tuple>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include "core/roadmap.hpp"
@@ -37,6 +38,54 @@ struct SearchQuery {
   int start_step = 0;                           ///< 0 <= start_step < S
   std::optional<VertexId> goal = std::nullopt;  ///< nothing = any vertex at the last step
 };
+
+/// The cost of an arc whose motion may not be checked yet (lazy validity; DESIGN §14), as a view
+/// hands it to a search: calling it gives the cost, +inf for an invalid motion (checked first);
+/// `unchecked()` is the cost the arc has if its motion is valid, `valid()` checks the motion (once
+/// per edge: the roadmap remembers). A search that compares unchecked() first checks only the
+/// arcs that would improve a label (arcCostUnchecked, arcValid), where calling it checks every
+/// arc the search considers (on Baxter, ~100 a vertex).
+template <class Cost, class Valid>
+struct ArcCost {
+  Cost unchecked;
+  Valid valid;
+  double operator()() const {
+    return valid() ? unchecked() : std::numeric_limits<double>::infinity();
+  }
+};
+/// An arc whose motion needs no check (a temporal arc: the robot stays put).
+struct AlwaysValid {
+  bool operator()() const { return true; }
+};
+
+/// The cost a view's arc has if its motion is valid (a plain cost thunk: its cost).
+template <class C>
+double arcCostUnchecked(C&& cost) {
+  if constexpr (requires { cost.unchecked(); })
+    return cost.unchecked();
+  else
+    return cost();
+}
+/// Whether a view's arc is valid, checking it if not known yet (a plain cost thunk: always; its
+/// cost already says +inf for an invalid motion).
+template <class C>
+bool arcValid(C&& cost) {
+  if constexpr (requires { cost.valid(); })
+    return cost.valid();
+  else
+    return true;
+}
+
+/// An arc along roadmap edge e of `graph` that costs `cost()` if its motion is valid (ArcCost).
+template <class Cost>
+auto edgeArc(const CostedRoadmap& graph, EdgeId e, Cost cost) {
+  return ArcCost{std::move(cost), [&graph, e] { return graph.edgeValid(e); }};
+}
+/// The spatial arc along edge e at step s (its line integral - log a_ss).
+inline auto spatialArc(const CostedRoadmap& graph, EdgeId e, int s, CostCounter& counter) {
+  return edgeArc(graph, e,
+                 [&graph, e, s, &counter] { return graph.spatialCostUnchecked(e, s, counter); });
+}
 
 namespace detail {
 /// Archetypes used only to state the concept (unevaluated).

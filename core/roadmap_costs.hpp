@@ -72,6 +72,11 @@ class CostedRoadmap {
   /// edge's motion is invalid (under lazy validity, the first request checks it).
   [[gnu::always_inline]] double lineIntegral(EdgeId e, int s, CostCounter& counter) const {
     if (!roadmap_.edgeValid(e)) return std::numeric_limits<double>::infinity();
+    return lineIntegralUnchecked(e, s, counter);
+  }
+  /// The line integral edge e has if its motion is valid, without checking that (a search
+  /// that compares it first checks only the edges that would improve a label: ArcCost).
+  [[gnu::always_inline]] double lineIntegralUnchecked(EdgeId e, int s, CostCounter& counter) const {
     Line& line = edge_lines_[std::size_t(s) * edge_line_cap_ + e / kPerLine];
     double c;
     if (hit(line, e % kPerLine, c)) [[likely]]
@@ -82,6 +87,12 @@ class CostedRoadmap {
   [[gnu::always_inline]] double spatialCost(EdgeId e, int s, CostCounter& counter) const {
     return lineIntegral(e, s, counter) + stay_cost_[s];
   }
+  /// spatialCost if edge e's motion is valid, without checking it.
+  [[gnu::always_inline]] double spatialCostUnchecked(EdgeId e, int s, CostCounter& counter) const {
+    return lineIntegralUnchecked(e, s, counter) + stay_cost_[s];
+  }
+  /// Whether edge e's motion is valid (Roadmap::edgeValid: checked on first need, remembered).
+  bool edgeValid(EdgeId e) const { return roadmap_.edgeValid(e); }
   /// Temporal edge (q_v, s) -> (q_v, s+1), s + 1 < S: c_{s+1}(q_v) - log a_{s,s+1}.
   [[gnu::always_inline]] double temporalCost(VertexId v, int s, CostCounter& counter) const {
     return vertexCost(v, s + 1, counter) + advance_cost_[s];

@@ -90,8 +90,8 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
       ++relaxed;
       const double dw = distOf(w);
       if (!(dw < best)) return;
-      const double d = dw + cost();
-      if (d < best) best = d, via = w;
+      const double d = dw + arcCostUnchecked(cost);
+      if (d < best && arcValid(cost)) best = d, via = w;
     });
     return std::pair{best, via};
   };
@@ -171,8 +171,8 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
     view.forEachIn(x, costs, [&](ProductVertex y, int sy, auto&& cost) {
       ++relaxed;
       if (st.dist[y] <= dx || isTemp(y)) return;  // costs >= 0: no improvement
-      const double d = dx + cost();
-      if (d < st.dist[y]) labelAt(y, sy, d, x);
+      const double d = dx + arcCostUnchecked(cost);
+      if (d < st.dist[y] && arcValid(cost)) labelAt(y, sy, d, x);
     });
   };
   const ProductVertex start = view.startVertex(q, costs);
@@ -284,8 +284,8 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
       view.forEachIn(x, costs, [&](ProductVertex y, int, auto&& cost) {
         ++relaxed;
         if (dist(y) <= dx) return;
-        const double d = dx + cost();
-        if (d < dist(y)) olabel(y, d, x);
+        const double d = dx + arcCostUnchecked(cost);
+        if (d < dist(y) && arcValid(cost)) olabel(y, d, x);
       });
     }
   }

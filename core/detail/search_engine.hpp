@@ -121,8 +121,8 @@ ProductVertex settleNext(const V& view, Frontier& me, const Frontier* other, Mee
     const double pw = pot(sw);
     // du + c + pw >= ku for any reduced cost >= 0: no improvement (always true if w is settled).
     if (dw + pw <= ku) return;
-    const double nd = du + cost();
-    if (!(nd < dw)) return;
+    const double nd = du + arcCostUnchecked(cost);
+    if (!(nd < dw) || !arcValid(cost)) return;  // a motion is checked only if it would improve
     label<Access>(me, w, sw, nd, nd + pw, u);
     if (other != nullptr) {
       const double ow = Access::other(other->dist[w]);

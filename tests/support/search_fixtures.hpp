@@ -81,7 +81,8 @@ struct PlaneInstance {
 };
 
 inline PlaneInstance makePlaneInstance(long seed, int n, int states, double eps, int obstacles,
-                                       int quadrature_points = 3) {
+                                       int quadrature_points = 3,
+                                       core::EdgeValidity validity = core::EdgeValidity::kEager) {
   core::Rng rng(static_cast<std::uint64_t>(seed));
   PlaneInstance inst;
   inst.world = std::make_unique<environments::plane::PlaneWorld>(
@@ -91,6 +92,7 @@ inline PlaneInstance makePlaneInstance(long seed, int n, int states, double eps,
   core::RoadmapSettings rs;
   rs.connection_radius = eps;
   rs.quadrature_points = quadrature_points;
+  rs.validity = validity;
   inst.graph = std::make_unique<core::CostedRoadmap>(*inst.world, *inst.model, rs);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   int added = 0;

@@ -121,6 +121,43 @@ TEST(Search, NoPathIsReportedExactlyWhenTheGoalIsUnreachable) {
   EXPECT_GT(reachable, 0);
 }
 
+TEST(Search, OnALazyRoadmapEveryPolicyIsExactAndChecksOnlyTheMotionsThatWouldLowerALabel) {
+  // Under lazy validity a motion is checked when a search first needs it. The searches compare an
+  // arc's unchecked cost first (core::ArcCost), so they check only the arcs that would lower a
+  // label, not every arc they consider. Each search runs on a fresh roadmap (nothing checked yet);
+  // BGL then gets the materialised graph, which checks every reachable motion.
+  std::uint64_t checks = 0, edges = 0;
+  int found = 0;
+  for (long seed = 1; seed <= 4; ++seed)
+    for (const std::string& view : productViewNames())
+      for (const std::string& policy : searchPolicyNames())
+        for (const bool given_goal : {false, true}) {
+          auto inst = testing::makePlaneInstance(300 + seed, 250, 6, 0.16, 10, 3,
+                                                 core::EdgeValidity::kLazy);
+          const core::CostedRoadmap& g = *inst.graph;
+          SearchQuery q{.start = 0, .start_step = 0};
+          if (given_goal) q.goal = static_cast<core::VertexId>(g.roadmap().vertexCount() - 1);
+          core::SearchWorkspace ws;
+          const std::uint64_t before = g.roadmap().motionChecks();
+          const SearchResult r = runSearch(policy, view, g, q, ws);
+          checks += g.roadmap().motionChecks() - before;
+          edges += g.roadmap().edgeCount();
+          core::CostCounter counter;
+          const double want = testing::bglShortest(materialiseView(view, g, q, counter));
+          const std::string where =
+              policy + "/" + view + " seed " + std::to_string(seed) + (given_goal ? " goal" : "");
+          ASSERT_EQ(r.found, std::isfinite(want)) << where;
+          if (!r.found) continue;
+          ++found;
+          EXPECT_TRUE(testing::relClose(r.cost, want)) << where << ": " << r.cost << " vs " << want;
+        }
+  std::printf("%d paths; %llu motions checked by the searches, of %llu edges\n", found,
+              static_cast<unsigned long long>(checks), static_cast<unsigned long long>(edges));
+  EXPECT_GT(found, 100);
+  // When written: 74,863 of 264,360; 160,236 when every arc a search considered was checked.
+  EXPECT_LT(checks, edges / 3);
+}
+
 TEST(Search, ReverseArcsAreExactlyTheForwardArcsReversed) {
   auto inst = testing::makePlaneInstance(21, 120, 6, 0.15, 5);
   const core::CostedRoadmap& g = *inst.graph;

@@ -32,7 +32,7 @@ class CartesianView : public detail::LayeredView {
     const core::VertexId v = u / S_;
     const int s = static_cast<int>(u - v * S_);
     for (const core::RoadmapArc& a : g_->roadmap().arcs(v))
-      f(a.to * S_ + s, s, [&, e = a.edge] { return g_->spatialCost(e, s, c); });
+      f(a.to * S_ + s, s, core::spatialArc(*g_, a.edge, s, c));
     if (static_cast<core::ProductVertex>(s) + 1 < S_)
       f(u + 1, s + 1, [&] { return g_->temporalCost(v, s, c); });
   }
@@ -67,7 +67,7 @@ class CartesianView : public detail::LayeredView {
     const core::VertexId v = u / S_;
     const int s = static_cast<int>(u - v * S_);
     for (const core::RoadmapArc& a : g_->roadmap().arcs(v))
-      f(a.to * S_ + s, s, [&, e = a.edge] { return g_->spatialCost(e, s, c); });
+      f(a.to * S_ + s, s, core::spatialArc(*g_, a.edge, s, c));
     if (s > 0) f(u - 1, s - 1, [&] { return g_->temporalCost(v, s - 1, c); });
   }
 };

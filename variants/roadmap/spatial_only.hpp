@@ -70,7 +70,9 @@ class SpatialOnlyView {
     for (const core::RoadmapArc& a : g_->roadmap().arcs(v)) {
       const int t = g_->assignedStep(a.to, c);
       f(a.to * S_ + static_cast<core::ProductVertex>(t), t,
-        [&, e = a.edge, t] { return 0.5 * (g_->spatialCost(e, s, c) + g_->spatialCost(e, t, c)); });
+        core::edgeArc(*g_, a.edge, [&, e = a.edge, t] {
+          return 0.5 * (g_->spatialCostUnchecked(e, s, c) + g_->spatialCostUnchecked(e, t, c));
+        }));
     }
   }
 

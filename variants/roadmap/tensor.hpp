@@ -30,10 +30,11 @@ class TensorView : public detail::LayeredView {
     const int s = static_cast<int>(u - v * S_);
     const bool advance = static_cast<core::ProductVertex>(s) + 1 < S_;
     for (const core::RoadmapArc& a : g_->roadmap().arcs(v)) {
-      f(a.to * S_ + s, s, [&, e = a.edge] { return g_->spatialCost(e, s, c); });
+      f(a.to * S_ + s, s, core::spatialArc(*g_, a.edge, s, c));
       if (advance)
-        f(a.to * S_ + s + 1, s + 1,
-          [&, e = a.edge] { return g_->lineIntegral(e, s + 1, c) + g_->advanceCost(s); });
+        f(a.to * S_ + s + 1, s + 1, core::edgeArc(*g_, a.edge, [&, e = a.edge] {
+            return g_->lineIntegralUnchecked(e, s + 1, c) + g_->advanceCost(s);
+          }));
     }
     if (advance) f(u + 1, s + 1, [&] { return g_->temporalCost(v, s, c); });
   }
@@ -42,10 +43,11 @@ class TensorView : public detail::LayeredView {
     const core::VertexId v = u / S_;
     const int s = static_cast<int>(u - v * S_);
     for (const core::RoadmapArc& a : g_->roadmap().arcs(v)) {
-      f(a.to * S_ + s, s, [&, e = a.edge] { return g_->spatialCost(e, s, c); });
+      f(a.to * S_ + s, s, core::spatialArc(*g_, a.edge, s, c));
       if (s > 0)
-        f(a.to * S_ + s - 1, s - 1,
-          [&, e = a.edge] { return g_->lineIntegral(e, s, c) + g_->advanceCost(s - 1); });
+        f(a.to * S_ + s - 1, s - 1, core::edgeArc(*g_, a.edge, [&, e = a.edge] {
+            return g_->lineIntegralUnchecked(e, s, c) + g_->advanceCost(s - 1);
+          }));
     }
     if (s > 0) f(u - 1, s - 1, [&] { return g_->temporalCost(v, s - 1, c); });
   }
