@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -111,7 +112,8 @@ VertexId Roadmap::insert(const Vec& q, bool temporary, std::span<const VertexId>
     edges_.push_back({u, v, (q - configs_[u]).norm()});
     edge_state_.push_back(state);
     edge_moments_.resize(edge_moments_.size() + stride_);
-    segmentMoments(*env_, configs_[u], q, rule_, &edge_moments_[std::size_t(e) * stride_]);
+    if (!deferred_from_)
+      segmentMoments(*env_, configs_[u], q, rule_, &edge_moments_[std::size_t(e) * stride_]);
     adjacency_[u].push_back({v, e});
     adjacency_[v].push_back({u, e});
   }
@@ -126,6 +128,40 @@ void Roadmap::reserve(std::size_t vertices, std::size_t edges) {
   edges_.reserve(edges);
   edge_state_.reserve(edges);
   edge_moments_.reserve(edges * stride_);
+}
+
+void Roadmap::deferMoments() {
+  if (!deferred_from_) deferred_from_ = static_cast<EdgeId>(edges_.size());
+}
+
+void Roadmap::computeDeferredMoments(detail::Worker* worker) {
+  if (!deferred_from_) return;
+  const std::size_t first = *deferred_from_, end = edges_.size();
+  deferred_from_.reset();
+  if (first >= end) return;
+  const auto compute = [this](std::size_t from, std::size_t to) {
+    for (std::size_t e = from; e < to; ++e)
+      segmentMoments(*env_, configs_[edges_[e].a], configs_[edges_[e].b], rule_,
+                     &edge_moments_[e * stride_]);
+  };
+  const std::size_t mid = worker != nullptr ? first + (end - first) / 2 : end;
+  std::exception_ptr failed;  // the worker's, rethrown here (a job must not throw)
+  if (mid < end)
+    worker->run([&] {
+      try {
+        compute(mid, end);
+      } catch (...) {
+        failed = std::current_exception();
+      }
+    });
+  try {
+    compute(first, mid);
+  } catch (...) {
+    if (mid < end) worker->wait();
+    throw;
+  }
+  if (mid < end) worker->wait();
+  if (failed) std::rethrow_exception(failed);
 }
 
 void Roadmap::removeTemporary() {

@@ -11,6 +11,7 @@
 
 #include "core/detail/huge_pages.hpp"
 #include "core/detail/prefetch.hpp"
+#include "core/detail/worker.hpp"
 #include "core/edge_cost.hpp"
 #include "core/environment.hpp"
 #include "core/nearest.hpp"
@@ -111,6 +112,14 @@ class Roadmap {
   /// Room for this many vertices and edges without reallocating (the edge moments are ~0.5 kB per
   /// edge in 7-D: growing them by doubling mid-run costs one cycle hundreds of milliseconds).
   void reserve(std::size_t vertices, std::size_t edges);
+  /// Leaves the moments of the edges inserted from now on uncomputed (zero) until
+  /// computeDeferredMoments(), which shares them between the calling thread and `worker`: an
+  /// initial roadmap's edges on both cores (Baxter: 60 k edges, an FK per quadrature node each,
+  /// most of its build). Nothing may read those edges' moments (ask their costs) in between.
+  void deferMoments();
+  /// Computes the deferred moments (the values insertion would have, bit for bit), the second
+  /// half of the edges on `worker` if given, and ends the deferral.
+  void computeDeferredMoments(detail::Worker* worker = nullptr);
 
   const Vec& configuration(VertexId v) const { return configs_[v]; }
   /// x = [q; p(q)], size d + k.
@@ -185,6 +194,7 @@ class Roadmap {
   // cut the page faults of the build (most of its time outside collision checking, measured).
   std::vector<double, detail::HugePageAllocator<double>> edge_moments_, vertex_moments_;
   std::optional<VertexId> temporary_;
+  std::optional<EdgeId> deferred_from_;  ///< first edge whose moments are deferred, if any
   mutable std::atomic<std::uint64_t> motion_checks_{0};
   std::vector<std::uint32_t> scratch_;
 };

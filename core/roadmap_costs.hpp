@@ -45,6 +45,12 @@ class CostedRoadmap {
   void removeTemporary();
   /// Room for this many vertices and edges (structure and cost caches) without reallocating.
   void reserve(std::size_t vertices, std::size_t edges);
+  /// Roadmap::deferMoments / computeDeferredMoments: no cost of an edge added in between may be
+  /// asked before the moments are computed.
+  void deferMoments() { roadmap_.deferMoments(); }
+  void computeDeferredMoments(detail::Worker* worker = nullptr) {
+    roadmap_.computeDeferredMoments(worker);
+  }
   const Roadmap& roadmap() const { return roadmap_; }
   const TaskModel& model() const { return *model_; }
   int states() const { return states_; }

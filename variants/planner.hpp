@@ -57,9 +57,12 @@ class ComposedPlanner final : public core::ReplanningPlanner {
     graph_.setLandmarks(a);
     sampler_.update(a);
     reserveBoundedGrowth();
+    // The initial roadmap's edge moments on both cores, once its structure is built.
+    graph_.deferMoments();
     expand(settings_.initial_samples, rng, true);
     queueGuideVertices(0);
     insertGuideVertices(guide_queue_.size());
+    graph_.computeDeferredMoments(&workspace_.worker);
     reserveForGrowth();
     last_landmarks_ = a;
   }

@@ -1,0 +1,69 @@
+// ctest-labels: threads
+// Deferred edge moments (Roadmap::deferMoments / computeDeferredMoments): an initial roadmap's
+// moments computed afterwards, on one thread or shared with the kept worker, are those insertion
+// computes, bit for bit (the TSan preset runs this file).
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+#include <string>
+
+#include "core/detail/worker.hpp"
+#include "core/roadmap.hpp"
+#include "environments/plane/plane.hpp"
+
+namespace strm::core {
+namespace {
+
+/// A seeded plane roadmap of n vertices; its moments deferred after the first `eager` vertices.
+void build(Roadmap& rm, long seed, int n, int eager) {
+  Rng rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < n; ++i) {
+    if (i == eager) rm.deferMoments();
+    Vec q(2);
+    q << u(rng), u(rng);
+    rm.addVertex(q);
+  }
+}
+
+TEST(RoadmapMoments, DeferredMomentsEqualTheMomentsInsertionComputes) {
+  Rng world_rng(3);
+  const environments::plane::PlaneWorld world(
+      environments::plane::randomDiscs(world_rng, 10, 0.03, 0.1));
+  RoadmapSettings settings;
+  settings.connection_radius = 0.12;
+  settings.quadrature_points = 4;
+  detail::Worker worker;
+  for (long seed = 1; seed <= 3; ++seed)
+    for (const bool shared : {false, true})
+      for (const int eager_vertices : {0, 150}) {
+        Roadmap eager(world, settings), deferred(world, settings);
+        build(eager, seed, 400, 400);
+        build(deferred, seed, 400, eager_vertices);
+        ASSERT_GT(eager.edgeCount(), 1000u);
+        ASSERT_EQ(deferred.edgeCount(), eager.edgeCount());
+        const std::string where =
+            "seed " + std::to_string(seed) + (shared ? ", shared" : ", one thread");
+        // Not computed yet: the deferred edges' moments are still zero.
+        EXPECT_EQ(deferred.edgeMoments(static_cast<EdgeId>(deferred.edgeCount() - 1))[0], 0.0);
+        deferred.computeDeferredMoments(shared ? &worker : nullptr);
+        deferred.computeDeferredMoments(&worker);  // nothing left: a no-op
+        const std::size_t bytes = std::size_t(eager.momentSize()) * sizeof(double);
+        for (EdgeId e = 0; e < eager.edgeCount(); ++e)
+          ASSERT_EQ(std::memcmp(deferred.edgeMoments(e), eager.edgeMoments(e), bytes), 0)
+              << where << ", edge " << e;
+        // After the deferral, new edges get their moments at insertion again.
+        Vec q(2);
+        q << 0.5, 0.5;
+        deferred.addVertex(q);
+        eager.addVertex(q);
+        ASSERT_EQ(deferred.edgeCount(), eager.edgeCount());
+        for (EdgeId e = 0; e < eager.edgeCount(); ++e)
+          ASSERT_EQ(std::memcmp(deferred.edgeMoments(e), eager.edgeMoments(e), bytes), 0)
+              << where << ", edge " << e << " after the deferral";
+      }
+}
+
+}  // namespace
+}  // namespace strm::core
