@@ -26,7 +26,8 @@ using EdgeId = std::uint32_t;    ///< index of an (undirected) spatial edge, den
 enum class EdgeValidity {
   kEager,  ///< at insertion: only valid motions become edges (the paper's PRM)
   kLazy,   ///< every pair within eps becomes an edge of unknown validity, checked once when a
-           ///< search first needs its cost (Roadmap::edgeValid), then remembered
+           ///< search would first lower a label through it (Roadmap::edgeValid, core::ArcCost),
+           ///< then remembered
 };
 
 /// Which existing vertices a new vertex is joined to (a planner setting; DESIGN §4).
