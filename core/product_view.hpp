@@ -53,10 +53,9 @@ struct ArcCost {
     return valid() ? unchecked() : std::numeric_limits<double>::infinity();
   }
 };
-/// An arc whose motion needs no check (a temporal arc: the robot stays put).
-struct AlwaysValid {
-  bool operator()() const { return true; }
-};
+// Spelled out for compilers without C++20's deduction for aggregates (clang 14).
+template <class Cost, class Valid>
+ArcCost(Cost, Valid) -> ArcCost<Cost, Valid>;
 
 /// The cost a view's arc has if its motion is valid (a plain cost thunk: its cost).
 template <class C>
