@@ -5,7 +5,7 @@
 // within kBand of touching (the kernel's clearance), which covers FCL's GJK/MPR tolerances on
 // capsule-box and capsule-cylinder pairs; everywhere else they must agree exactly.
 //
-// Under STRM_SANITIZED (the asan preset) the counts are a quarter of these.
+// Under the sanitizer presets (STRM_SANITIZED) the counts are a quarter of these.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,6 +18,7 @@
 #include "environments/baxter/baxter.hpp"
 #include "environments/baxter/capsule_scene.hpp"
 #include "environments/plane/plane.hpp"
+#include "tests/support/sanitized.hpp"
 
 namespace strm::environments::baxter {
 namespace {
@@ -26,8 +27,6 @@ namespace plane = environments::plane;
 
 /// m: |clearance| below which the backends may decide differently.
 constexpr double kBand = 1e-6;
-
-int scaled(int n) { return std::getenv("STRM_SANITIZED") ? n / 4 : n; }
 
 Joints uniformJoints(core::Rng& rng) {
   Joints q;
@@ -122,7 +121,7 @@ TEST(CapsuleScene, AgreesWithFclOnEveryConfigurationOutsideTheToleranceBand) {
     for (int f = 0; f < d.frames(); ++f) frames.emplace_back(d.configurations.col(f));
   ASSERT_FALSE(frames.empty());
   Tally total;
-  const int per_case = scaled(20000);
+  const int per_case = strm::testing::unlessSanitized(20000, 4);
   std::uint64_t seed = 1234;
   for (Case& c : cases()) {
     Tally t;
@@ -181,7 +180,7 @@ TEST(CapsuleScene, AgreesWithFclOnEveryConfigurationOutsideTheToleranceBand) {
       "(%ld FCL free, kernel contact; largest |clearance| %.2e m)\n",
       total.configurations, kBand, total.in_band, total.disagreements_in_band, total.fcl_free_only,
       total.widest);
-  EXPECT_GE(total.configurations, scaled(100000));
+  EXPECT_GE(total.configurations, strm::testing::unlessSanitized(100000, 4));
 }
 
 TEST(CapsuleScene, AgreesWithFclOnMotionsOutsideTheToleranceBand) {
@@ -193,7 +192,7 @@ TEST(CapsuleScene, AgreesWithFclOnMotionsOutsideTheToleranceBand) {
   for (Case& c : cases()) {
     core::Rng rng(99);
     std::normal_distribution<double> n01;
-    for (int n = 0; n < scaled(1000); ++n) {
+    for (int n = 0; n < strm::testing::unlessSanitized(1000, 4); ++n) {
       const Joints a =
           n % 2 ? jitter(frames[rng() % frames.size()], 0.05, rng) : uniformJoints(rng);
       Joints dir;

@@ -13,6 +13,7 @@
 #include "core/demonstration.hpp"
 #include "core/task_model.hpp"
 #include "environments/nav2d/nav2d.hpp"
+#include "tests/support/sanitized.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace strm::environments::nav2d {
@@ -733,7 +734,7 @@ TEST(Nav2dScenarios, PaperPlacementLeavesALoopCorridorWhereverTheRobotMakesTheBe
   // in 1-300 broke it with the robot 1 m away.)
   const Params p;
   int off_nominal = 0;
-  for (long seed = 1; seed <= 10; ++seed) {
+  for (long seed = 1; seed <= strm::testing::unlessSanitized(10, 3); ++seed) {
     for (int bearing = 0; bearing < 12; ++bearing) {
       for (double d : {0.8, 1.2}) {
         Nav2dScenario s(p, seed);

@@ -1,6 +1,7 @@
-// The run folder's guarantees (results/README.md): resume only into the same spec and build, one
-// sweep per folder, damaged rows named, quoted variant names, shards merged into what one sweep
-// writes, and the spec checks that keep a grid honest.
+// The run folder's guarantees (results/README.md): an interrupted sweep resumes with every trial
+// once, resume only into the same spec and build, one sweep per folder, damaged rows named, quoted
+// variant names, shards merged into what one sweep writes, and the spec checks that keep a grid
+// honest.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -8,6 +9,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -66,6 +68,73 @@ std::string errorOf(F&& f) {
     return e.what();
   }
   return "";
+}
+
+/// Rows of a CSV file as cells (quoted fields unquoted), header first.
+std::vector<std::vector<std::string>> csvRows(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(in, line)) rows.push_back(*splitCsv(line));
+  return rows;
+}
+
+std::size_t col(const std::vector<std::vector<std::string>>& rows, const std::string& name) {
+  const auto& h = rows.at(0);
+  return static_cast<std::size_t>(std::find(h.begin(), h.end(), name) - h.begin());
+}
+
+TEST(Sweep, AnInterruptedSweepResumesWithEveryTrialAndItsCyclesExactlyOnce) {
+  testing::TempDir dir;
+  const std::string text =
+      R"({"scenario": "nav2d", "seeds": [1, 2], "variants": ["no-replanning", "full"],
+      "params": {"n0": 600, "clock": "fixed", "time_cap_s": 40}})";
+  const Spec spec = parseSpec(text, "resume.json", "resume");
+  SweepOptions opt;
+  opt.progress = false;
+  opt.output = dir.file("run");
+  opt.max_trials = 2;  // "killed" after two trials (no-replanning, seeds 1 and 2)
+  SweepReport first = runSweep(spec, opt);
+  EXPECT_EQ(first.trials_run, 2);
+  // An interruption in the middle of writing leaves a cut-off trial line behind, and the cycle
+  // rows of the trial that was running (full, seed 2): complete rows with every column.
+  auto cycles = csvRows(dir.file("run/cycles.csv"));
+  ASSERT_GE(cycles.size(), 2u);
+  std::vector<std::string> orphan = cycles[1];
+  orphan[col(cycles, "variant")] = "full";
+  orphan[col(cycles, "seed")] = "2";
+  std::string orphan_line;
+  for (std::size_t i = 0; i < orphan.size(); ++i) orphan_line += (i ? "," : "") + orphan[i];
+  std::ofstream(dir.file("run/cycles.csv"), std::ios::app) << orphan_line << "\n";
+  std::ofstream(dir.file("run/trials.csv"), std::ios::app) << "1,full,nav2d,2,1,,reach";
+  opt.max_trials = -1;
+  SweepReport second = runSweep(spec, opt);
+  EXPECT_EQ(second.trials_skipped, 2);
+  EXPECT_EQ(second.trials_run, 2);
+  const auto trials = csvRows(dir.file("run/trials.csv"));
+  cycles = csvRows(dir.file("run/cycles.csv"));
+  std::map<std::string, int> trial_count, cycle_count;
+  for (std::size_t i = 1; i < cycles.size(); ++i)
+    ++cycle_count[cycles[i][col(cycles, "variant")] + "/" + cycles[i][col(cycles, "seed")]];
+  int successes_full = 0;
+  for (std::size_t i = 1; i < trials.size(); ++i) {
+    const std::string key =
+        trials[i][col(trials, "variant")] + "/" + trials[i][col(trials, "seed")];
+    ++trial_count[key];
+    // Each trial's cycles.csv rows are exactly its own: the orphan row of full/2 was dropped.
+    EXPECT_EQ(cycle_count[key], std::stoi(trials[i][col(trials, "cycles")])) << key;
+    if (trials[i][col(trials, "variant")] == "full")
+      successes_full += trials[i][col(trials, "success")] == "1";
+  }
+  EXPECT_EQ(trial_count.size(), 4u);
+  for (const auto& [key, n] : trial_count) EXPECT_EQ(n, 1) << key;
+  EXPECT_EQ(cycle_count.size(), 4u);
+  for (const char* f : {"trials.csv", "cycles.csv", "summary.md", "meta.json"})
+    EXPECT_TRUE(std::filesystem::exists(dir.file(std::string("run/") + f))) << f;
+  // The summary's own success column for full, as counted from trials.csv (not the paper's).
+  const std::string summary = core::json_io::readFile(dir.file("run/summary.md"));
+  const std::string expected = "| full | 600 | 2 | " + std::to_string(successes_full) + "/2 (";
+  EXPECT_NE(summary.find(expected), std::string::npos) << expected << "\n" << summary;
 }
 
 TEST(RunFolder, ResumingWithAnotherSpecIsRefusedNamingTheFieldAndMetaJsonIsKept) {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "tests/support/sanitized.hpp"
 #include "tests/support/search_fixtures.hpp"
 #include "variants/search/registry.hpp"
 
@@ -105,7 +106,8 @@ void replay(const Replay& c, int* compared, int* kept_cycles, int* from_scratch,
 
 TEST(Incremental, EveryCycleEqualsAFromScratchDijkstraAndBgl) {
   int compared = 0, kept = 0, from_scratch = 0, batches = 0, lazy_batches = 0;
-  for (long seed = 1; seed <= 6; ++seed)
+  const int seeds = testing::unlessSanitized(6, 3);
+  for (long seed = 1; seed <= seeds; ++seed)
     for (auto validity : {core::EdgeValidity::kEager, core::EdgeValidity::kLazy})
       for (const char* view : {"cartesian", "tensor", "spatial-only"})
         for (std::uint64_t budget : {std::uint64_t{1} << 40, std::uint64_t{300}})
@@ -120,7 +122,8 @@ TEST(Incremental, EveryCycleEqualsAFromScratchDijkstraAndBgl) {
       "%d cycles with a path compared, %d searched on kept labels, %d answered from scratch "
       "while rebuilding, %d batch cost fills\n",
       compared, kept, from_scratch, batches);
-  EXPECT_GT(batches, 72);  // more than the first search of each replay: after landmark moves too
+  // More than the first search of each eager replay (12 a seed): after landmark moves too.
+  EXPECT_GT(batches, 12 * seeds);
   EXPECT_EQ(lazy_batches, 0);
   EXPECT_GT(from_scratch, 50);  // the small budget spreads rebuilds over cycles
   EXPECT_GT(compared, 300);

@@ -3,6 +3,7 @@
 // (the TSan preset runs this file).
 #include <gtest/gtest.h>
 
+#include "tests/support/sanitized.hpp"
 #include "tests/support/search_fixtures.hpp"
 #include "variants/search/registry.hpp"
 
@@ -10,7 +11,7 @@ namespace strm::variants {
 namespace {
 
 TEST(ParallelBidirectionalSearch, RepeatedRunsAlwaysReturnTheExactOptimum) {
-  const bool sanitized = std::getenv("STRM_SANITIZED") != nullptr;
+  const bool sanitized = testing::sanitized();
   const int repeats = sanitized ? 15 : 60;
   for (long seed = 0; seed < 6; ++seed) {
     auto inst = testing::makePlaneInstance(500 + seed, 150 + 60 * seed, 4 + 2 * seed, 0.14, 6);
@@ -53,7 +54,7 @@ TEST(ParallelBidirectionalSearch, RepeatedRunsAlwaysReturnTheExactOptimum) {
 }
 
 TEST(ParallelBidirectionalSearch, ColdCachesEvaluatedConcurrentlyGiveTheSameCosts) {
-  const bool sanitized = std::getenv("STRM_SANITIZED") != nullptr;
+  const bool sanitized = testing::sanitized();
   for (int r = 0; r < (sanitized ? 10 : 40); ++r) {
     auto inst = testing::makePlaneInstance(900 + r, 400, 10, 0.08, 8);
     core::SearchWorkspace ws;
@@ -71,7 +72,7 @@ TEST(ParallelBidirectionalSearch, ColdCachesEvaluatedConcurrentlyGiveTheSameCost
 TEST(IncrementalSearch, BatchCostFillsOnTwoThreadsThenExactAnswers) {
   // Every landmark move gives `incremental` new costs; its reset fills the cache on both threads
   // (CostedRoadmap::evaluateAll with the workspace's worker), then searches on both.
-  const bool sanitized = std::getenv("STRM_SANITIZED") != nullptr;
+  const bool sanitized = testing::sanitized();
   auto inst = testing::makePlaneInstance(77, 500, 8, 0.1, 6);
   const core::CostedRoadmap& g = *inst.graph;
   ASSERT_GT(g.roadmap().edgeCount(), 2 * 16 * 32u) << "large enough for the fill to split";
