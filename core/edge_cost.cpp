@@ -53,12 +53,12 @@ void segmentMoments(const Environment& env, const Vec& a, const Vec& b, const Qu
                     double* out) {
   const int d = env.dim(), size = packedMomentSize(d + env.pointDim());
   for (int i = 0; i < size; ++i) out[i] = 0.0;
-  // One configuration and one lifted point for all nodes (only taskPoint allocates).
+  // One configuration and one lifted point for all nodes.
   Vec q(d), x(d + env.pointDim());
   for (std::size_t k = 0; k < rule.nodes.size(); ++k) {
     q.noalias() = a + rule.nodes[k] * (b - a);
     x.head(d) = q;
-    x.tail(env.pointDim()) = env.taskPoint(q);
+    env.taskPointTo(q, x.data() + d);
     accumulateMoments(x, rule.weights[k], out);
   }
 }

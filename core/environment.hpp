@@ -24,6 +24,12 @@ class Environment {
   virtual int pointDim() const = 0;
   /// p(q): the task point whose position relative to the landmarks enters the features (DESIGN §3).
   virtual Vec taskPoint(const Vec& q) const = 0;
+  /// p(q) written to out[0, pointDim()): the same values as taskPoint without its allocation (the
+  /// edge moments take one at every quadrature node). The default copies taskPoint's result.
+  virtual void taskPointTo(const Vec& q, double* out) const {
+    const Vec p = taskPoint(q);
+    for (Eigen::Index i = 0; i < p.size(); ++i) out[i] = p[i];
+  }
   /// dp/dq (k x d). The default is a central finite difference; robots with an analytic
   /// Jacobian override it.
   virtual Mat taskPointJacobian(const Vec& q) const {

@@ -98,6 +98,11 @@ core::Vec CapsuleScene::taskPoint(const core::Vec& q) const {
   return arm_.tip(Scene::toJoints(q)).translation();
 }
 
+void CapsuleScene::taskPointTo(const core::Vec& q, double* out) const {
+  Eigen::Map<Eigen::Vector3d> p(out);
+  p = arm_.tip(Scene::toJoints(q)).translation();
+}
+
 bool CapsuleScene::capsulesTouch(const std::array<Capsule, kCapsules>& caps) const {
   if (params_.self_collision) {
     for (std::size_t k = 0; k < kSelfCollisionPairs.size(); ++k) {

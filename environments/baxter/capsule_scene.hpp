@@ -34,6 +34,7 @@ class CapsuleScene : public core::Environment {
   int pointDim() const override { return 3; }
   /// Spoon-tip position (m).
   core::Vec taskPoint(const core::Vec& q) const override;
+  void taskPointTo(const core::Vec& q, double* out) const override;
   /// Joint limits and no contact, as Scene::isStateValid.
   bool isStateValid(const core::Vec& q) const override;
   /// Samples the straight segment as Scene::isMotionValid does (ends, then the interior every

@@ -215,6 +215,11 @@ Joints Scene::toJoints(const core::Vec& q) {
 
 core::Vec Scene::taskPoint(const core::Vec& q) const { return arm_.tip(toJoints(q)).translation(); }
 
+void Scene::taskPointTo(const core::Vec& q, double* out) const {
+  Eigen::Map<Eigen::Vector3d> p(out);
+  p = arm_.tip(toJoints(q)).translation();
+}
+
 long long Scene::checks() const {
   std::lock_guard<std::mutex> lock(pool_mutex_);
   return checks_;

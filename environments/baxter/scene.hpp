@@ -133,6 +133,7 @@ class Scene : public core::Environment {
   int pointDim() const override { return 3; }
   /// Spoon-tip position (m).
   core::Vec taskPoint(const core::Vec& q) const override;
+  void taskPointTo(const core::Vec& q, double* out) const override;
   /// Joint limits and no contact (see the file comment for what is checked).
   bool isStateValid(const core::Vec& q) const override;
   /// Samples the straight joint-space segment every motionResolution() rad (Euclidean), ends

@@ -142,6 +142,10 @@ class World : public core::Environment {
   const core::Vec& upperBounds() const override { return upper_; }
   int pointDim() const override { return 2; }
   core::Vec taskPoint(const core::Vec& q) const override { return q; }
+  void taskPointTo(const core::Vec& q, double* out) const override {
+    out[0] = q[0];
+    out[1] = q[1];
+  }
   bool isStateValid(const core::Vec& q) const override;
   /// Exact for a point robot (see the class comment).
   bool isMotionValid(const core::Vec& a, const core::Vec& b) const override;
@@ -192,6 +196,10 @@ class AnalyticWorld : public core::Environment {
   const core::Vec& upperBounds() const override { return upper_; }
   int pointDim() const override { return 2; }
   core::Vec taskPoint(const core::Vec& q) const override { return q; }
+  void taskPointTo(const core::Vec& q, double* out) const override {
+    out[0] = q[0];
+    out[1] = q[1];
+  }
   /// In the closed square and outside every closed disc. Throws std::invalid_argument unless q
   /// has 2 entries, as World.
   bool isStateValid(const core::Vec& q) const override;

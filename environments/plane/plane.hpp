@@ -23,6 +23,10 @@ class PlaneWorld final : public core::Environment {
   const core::Vec& upperBounds() const override { return hi_; }
   int pointDim() const override { return 2; }
   core::Vec taskPoint(const core::Vec& q) const override { return q; }
+  void taskPointTo(const core::Vec& q, double* out) const override {
+    out[0] = q[0];
+    out[1] = q[1];
+  }
   bool isStateValid(const core::Vec& q) const override;
   bool isMotionValid(const core::Vec& a, const core::Vec& b) const override;
   double motionResolution() const override { return 1e-3; }

@@ -99,6 +99,42 @@ void BM_EdgeCostTask(benchmark::State& state) {
 }
 BENCHMARK(BM_EdgeCostTask)->ArgNames({"family", "direct"})->ArgsProduct({{0, 1}, {0, 1}});
 
+/// An edge's packed quadrature moments (core::segmentMoments: the task point at each of the
+/// roadmap's 5 nodes, an FK for Baxter), every edge of the instance in turn; items are edges.
+/// alloc:1 takes the task point through taskPoint's returned Vec instead of taskPointTo, as
+/// segmentMoments did before: the allocation per node that taskPointTo saves.
+void BM_EdgeMoments(benchmark::State& state) {
+  CostInstance& inst = costInstance(static_cast<int>(state.range(0)));
+  const core::Roadmap& r = inst.graph->roadmap();
+  const core::Environment& env = inst.c->scenario->environment();
+  const core::QuadratureRule& rule = r.quadrature();
+  const int d = env.dim(), m = d + env.pointDim();
+  std::vector<double> out(static_cast<std::size_t>(core::packedMomentSize(m)));
+  core::Vec q(d), x(m);
+  core::EdgeId e = 0;
+  for (auto _ : state) {
+    const core::Vec& a = r.configuration(r.edge(e).a);
+    const core::Vec& b = r.configuration(r.edge(e).b);
+    if (state.range(1) == 0) {
+      core::segmentMoments(env, a, b, rule, out.data());
+    } else {
+      std::fill(out.begin(), out.end(), 0.0);
+      for (std::size_t k = 0; k < rule.nodes.size(); ++k) {
+        q.noalias() = a + rule.nodes[k] * (b - a);
+        x.head(d) = q;
+        x.tail(env.pointDim()) = env.taskPoint(q);
+        core::accumulateMoments(x, rule.weights[k], out.data());
+      }
+    }
+    benchmark::DoNotOptimize(out.data());
+    if (++e == r.edgeCount()) e = 0;
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.SetLabel(std::string(kFamilyNames[state.range(0)]) + ", " +
+                 (state.range(1) == 0 ? "taskPointTo" : "taskPoint (a Vec per node)"));
+}
+BENCHMARK(BM_EdgeMoments)->ArgNames({"family", "alloc"})->ArgsProduct({{0, 1}, {0, 1}});
+
 /// The batch fill (CostedRoadmap::evaluateAll, `incremental`'s re-evaluation after a landmark
 /// move): every edge and vertex cost at every step, on one thread or two; items are cost entries.
 void BM_EvaluateAll(benchmark::State& state) {

@@ -19,6 +19,7 @@
 #include "environments/baxter/capsule_scene.hpp"
 #include "environments/plane/plane.hpp"
 #include "tests/support/sanitized.hpp"
+#include "variants/collision/ignored.hpp"
 
 namespace strm::environments::baxter {
 namespace {
@@ -220,6 +221,27 @@ TEST(CapsuleScene, AgreesWithFclOnMotionsOutsideTheToleranceBand) {
               motions, valid, in_band);
   EXPECT_GT(valid, motions / 5);
   EXPECT_LT(valid, motions * 4 / 5);
+}
+
+TEST(CapsuleScene, TaskPointToWritesTaskPointsValuesOnBothBackendsAndTheBlindWrapper) {
+  // The edge moments take the tip through taskPointTo (no allocation); the values must be
+  // taskPoint's, bit for bit.
+  const BaxterScenario sc(Params{}, 0);
+  const variants::ObstacleBlindEnvironment blind(sc.planningEnvironment());
+  core::Rng rng(5);
+  for (const core::Environment* env : {&sc.planningEnvironment(core::CollisionBackend::kReference),
+                                       &sc.planningEnvironment(core::CollisionBackend::kAnalytic),
+                                       static_cast<const core::Environment*>(&blind)}) {
+    for (int n = 0; n < 200; ++n) {
+      const core::Vec q = uniformJoints(rng);
+      const core::Vec want = env->taskPoint(q);
+      ASSERT_EQ(want.size(), 3);
+      double got[4] = {0.0, 0.0, 0.0, -1.0};
+      env->taskPointTo(q, got);
+      for (int i = 0; i < 3; ++i) ASSERT_EQ(got[i], want[i]) << n << " " << i;
+      ASSERT_EQ(got[3], -1.0) << "wrote past pointDim()";
+    }
+  }
 }
 
 TEST(CapsuleScene, MatchesTheSceneItWasBuiltFrom) {

@@ -112,6 +112,25 @@ TEST(Nav2dWorld, MotionValidityMatchesAnExactSegmentTestOnRandomSegments) {
 // The analytic backend against Box2D on the worlds of seeded scenarios: uniform points and
 // segments, and points and segment ends placed 1e-7 to 1e-2 m (log-uniform) inside or outside an
 // obstacle's boundary. They must agree wherever the exact clearance is at least kBand.
+TEST(Nav2dWorld, TaskPointToWritesTaskPointsValuesOnBothBackends) {
+  const Nav2dScenario sc(Params{}, 0);
+  core::Rng rng(3);
+  std::uniform_real_distribution<double> u(0.0, sc.params().width);
+  for (const core::Environment* env :
+       {&sc.planningEnvironment(core::CollisionBackend::kReference),
+        &sc.planningEnvironment(core::CollisionBackend::kAnalytic)}) {
+    for (int n = 0; n < 100; ++n) {
+      const Vec q = v2(u(rng), u(rng));
+      const Vec want = env->taskPoint(q);
+      double got[3] = {0.0, 0.0, -1.0};
+      env->taskPointTo(q, got);
+      ASSERT_EQ(got[0], want[0]);
+      ASSERT_EQ(got[1], want[1]);
+      ASSERT_EQ(got[2], -1.0) << "wrote past pointDim()";
+    }
+  }
+}
+
 TEST(Nav2dAnalyticWorld, IsConservativeAgainstBox2dAndAgreesOutsideItsMargin) {
   // Box2D decides in float (within ~kBand of a boundary it may err either way); the analytic
   // world keeps AnalyticWorld::kMargin from every disc, so whatever it accepts Box2D accepts, and

@@ -18,6 +18,7 @@ class ObstacleBlindEnvironment final : public core::Environment {
   const core::Vec& upperBounds() const override { return inner_.upperBounds(); }
   int pointDim() const override { return inner_.pointDim(); }
   core::Vec taskPoint(const core::Vec& q) const override { return inner_.taskPoint(q); }
+  void taskPointTo(const core::Vec& q, double* out) const override { inner_.taskPointTo(q, out); }
   core::Mat taskPointJacobian(const core::Vec& q) const override {
     return inner_.taskPointJacobian(q);
   }
