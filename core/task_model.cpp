@@ -66,6 +66,37 @@ double TaskModel::logLikelihood(int s, const Vec& phi) const {
          (mahalanobis2(s, phi) + log_det_[s] + featureDim() * std::log(2.0 * std::numbers::pi));
 }
 
+Eigen::RowVectorXd TaskModel::logLikelihoods(int s, const Mat& phis) const {
+  // Forward substitution a row at a time over every column: for a feature dimension of a few and
+  // a few hundred columns, the columns' arithmetic runs side by side in vector registers, where
+  // one column's chain of divisions would wait on each, and Eigen's blocked matrix solve costs
+  // more than the arithmetic. Plain loops over contiguous rows: they also stay fast under the
+  // sanitizers, where an expression template's every step is checked.
+  const Mat& l = chol_l_[s];
+  const Vec& mean = means_[s];
+  const int n = featureDim();
+  const Eigen::Index cols = phis.cols();
+  std::vector<double> z(static_cast<std::size_t>(n) * cols);
+  Eigen::RowVectorXd m2 = Eigen::RowVectorXd::Zero(cols);
+  for (int i = 0; i < n; ++i) {
+    double* zi = z.data() + static_cast<std::size_t>(i) * cols;
+    const double* phi = phis.data() + i;
+    for (Eigen::Index t = 0; t < cols; ++t) zi[t] = phi[t * n] - mean[i];
+    for (int j = 0; j < i; ++j) {
+      const double lij = l(i, j);
+      const double* zj = z.data() + static_cast<std::size_t>(j) * cols;
+      for (Eigen::Index t = 0; t < cols; ++t) zi[t] -= lij * zj[t];
+    }
+    const double inverse = 1.0 / l(i, i);
+    for (Eigen::Index t = 0; t < cols; ++t) {
+      zi[t] *= inverse;
+      m2[t] += zi[t] * zi[t];
+    }
+  }
+  const double constant = log_det_[s] + n * std::log(2.0 * std::numbers::pi);
+  return -0.5 * (m2.array() + constant);
+}
+
 std::string TaskModel::toJson() const {
   Json j;
   j["format"] = "strm-task-model";
@@ -254,8 +285,7 @@ TaskModel learnTaskModel(const DemoSet& demos, const LearnSettings& settings, Le
     double ll = 0.0;
     for (std::size_t i = 0; i < feats.size(); ++i) {
       Mat log_em(S, feats[i].cols());
-      for (int t = 0; t < feats[i].cols(); ++t)
-        for (int s = 0; s < S; ++s) log_em(s, t) = model.logLikelihood(s, feats[i].col(t));
+      for (int s = 0; s < S; ++s) log_em.row(s) = model.logLikelihoods(s, feats[i]);
       double score = 0.0;
       std::vector<int> next = viterbiLeftToRight(log_em, log_stay, log_adv, &score);
       ll += score;

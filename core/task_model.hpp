@@ -68,6 +68,10 @@ class TaskModel {
   }
   /// log N(phi; mu_s, Sigma_s), the emission log-likelihood used by Viterbi.
   double logLikelihood(int s, const Vec& phi) const;
+  /// logLikelihood(s, .) of every column of phis (featureDim() x T), without an allocation a
+  /// column: the values agree with the one-column form to rounding (the order of the triangular
+  /// solve's sums may differ), so learning's segmentation uses it and planning's costs do not.
+  Eigen::RowVectorXd logLikelihoods(int s, const Mat& phis) const;
 
   /// JSON (`"format": "strm-task-model"`, `"version": 1`): features as in the demonstrations file,
   /// "states": [{"mean", "covariance" (rows), "stay", "spatial_weight"}], and optionally

@@ -189,6 +189,31 @@ TEST(Cost, MatchesHandComputedValues) {
   EXPECT_NEAR(m.advanceCost(0), -std::log(0.2), 1e-12);
 }
 
+TEST(Cost, TheBatchLogLikelihoodAgreesWithTheOneColumnFormToRounding) {
+  // Learning's Viterbi takes every frame's emission from logLikelihoods; it must be the same
+  // function as logLikelihood, the one the planner's costs use. Six correlated features, as in
+  // nav2d's model, and columns near and far from the means.
+  Rng rng(11);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<Vec> means;
+  std::vector<Mat> covs;
+  for (int s = 0; s < 3; ++s) {
+    const Mat a = Mat::NullaryExpr(6, 6, [&] { return g(rng); });
+    covs.push_back(a * a.transpose() + 0.1 * Mat::Identity(6, 6));
+    means.push_back(Vec::NullaryExpr(6, [&] { return 2.0 * g(rng); }));
+  }
+  const TaskModel m(FeatureSpec{6, 2, true, {}}, means, covs, {0.5, 0.6, 0.7}, {1.0, 1.0, 1.0});
+  const Mat phis = Mat::NullaryExpr(6, 301, [&] { return 4.0 * g(rng); });
+  for (int s = 0; s < 3; ++s) {
+    const Eigen::RowVectorXd batch = m.logLikelihoods(s, phis);
+    ASSERT_EQ(batch.size(), phis.cols());
+    for (Eigen::Index t = 0; t < phis.cols(); ++t) {
+      const double one = m.logLikelihood(s, phis.col(t));
+      EXPECT_NEAR(batch[t], one, 1e-12 * (1.0 + std::abs(one))) << "state " << s << " col " << t;
+    }
+  }
+}
+
 TEST(Cost, IsNeverNegative) {
   Rng rng(3);
   const DemoSet demos = testing::sampleDemos(fourStateHmm(), 6, rng);
