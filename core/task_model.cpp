@@ -78,19 +78,21 @@ Eigen::RowVectorXd TaskModel::logLikelihoods(int s, const Mat& phis) const {
   const Eigen::Index cols = phis.cols();
   std::vector<double> z(static_cast<std::size_t>(n) * cols);
   Eigen::RowVectorXd m2 = Eigen::RowVectorXd::Zero(cols);
+  double* __restrict sum = m2.data();
   for (int i = 0; i < n; ++i) {
-    double* zi = z.data() + static_cast<std::size_t>(i) * cols;
-    const double* phi = phis.data() + i;
-    for (Eigen::Index t = 0; t < cols; ++t) zi[t] = phi[t * n] - mean[i];
+    double* __restrict zi = z.data() + static_cast<std::size_t>(i) * cols;
+    const double* __restrict phi = phis.data() + i;
+    const double mi = mean[i];
+    for (Eigen::Index t = 0; t < cols; ++t) zi[t] = phi[t * n] - mi;
     for (int j = 0; j < i; ++j) {
       const double lij = l(i, j);
-      const double* zj = z.data() + static_cast<std::size_t>(j) * cols;
+      const double* __restrict zj = z.data() + static_cast<std::size_t>(j) * cols;
       for (Eigen::Index t = 0; t < cols; ++t) zi[t] -= lij * zj[t];
     }
     const double inverse = 1.0 / l(i, i);
     for (Eigen::Index t = 0; t < cols; ++t) {
       zi[t] *= inverse;
-      m2[t] += zi[t] * zi[t];
+      sum[t] += zi[t] * zi[t];
     }
   }
   const double constant = log_det_[s] + n * std::log(2.0 * std::numbers::pi);

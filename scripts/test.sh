@@ -5,8 +5,8 @@
 # AddressSanitizer+UBSan (a second full build; the asan preset excludes slurm) and the threaded
 # tests (label threads) under ThreadSanitizer (only their targets are built; every pass compiles in
 # unity batches). Under ASan the tests
-# that run the strm binary as a child many times (labels slurm, faults, catalogue) and the Python
-# analysis test are left out.
+# that run the strm binary as a child many times (labels slurm, faults, catalogue; the faults file
+# is not even compiled there: STRM_SKIP_TEST_LABELS) and the Python analysis test are left out.
 # STRM_SKIP_FUZZ=1, STRM_SKIP_ASAN=1 and STRM_SKIP_TSAN=1 skip those passes; STRM_FUZZ_SECONDS
 # sets each fuzz target's time (default 20).
 set -euo pipefail

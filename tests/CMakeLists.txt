@@ -9,11 +9,21 @@ file(GLOB_RECURSE STRM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 # the sanitizer presets and scripts/test.sh turn it on.
 option(STRM_TEST_PCH "Precompile the headers every test includes" OFF)
 set(strm_test_pch_owner "")
+# A build whose test preset leaves out some labels need not compile their files: the asan preset
+# names the one gtest label it excludes (faults: the sweep's fault injection, which runs strm as a
+# child process many times).
+set(STRM_SKIP_TEST_LABELS "" CACHE STRING "ctest-labels of test files this build does not compile")
 foreach(src ${STRM_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   get_filename_component(dir ${src} DIRECTORY)
   get_filename_component(folder ${dir} NAME)
   set(target ${folder}_${name})
+  # "// ctest-labels: threads" on a line of its own: see below.
+  file(STRINGS ${src} extra REGEX "^// ctest-labels: ")
+  string(REGEX REPLACE "^// ctest-labels: " "" extra_label "${extra}")
+  if(extra AND extra_label IN_LIST STRM_SKIP_TEST_LABELS)
+    continue()
+  endif()
   add_executable(${target} ${src})
   target_link_libraries(${target} PRIVATE strm_experiments GTest::gtest GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE STRM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -30,10 +40,9 @@ foreach(src ${STRM_TEST_SOURCES})
   # runs exactly those. gtest_discover_tests cannot carry a two-item LABELS list (CMake 3.25
   # splits it), so such a file's tests carry its one label instead of the folder's (the folder
   # is still the name's prefix: ctest -R '^experiments\.').
-  file(STRINGS ${src} extra REGEX "^// ctest-labels: ")
   set(labels ${folder})
   if(extra)
-    string(REGEX REPLACE "^// ctest-labels: " "" labels "${extra}")
+    set(labels ${extra_label})
     if(labels MATCHES " ")
       message(FATAL_ERROR "${src}: one label per ctest-labels line (got '${labels}')")
     endif()

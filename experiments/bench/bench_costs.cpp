@@ -152,4 +152,40 @@ BENCHMARK(BM_EvaluateAll)
     ->ArgsProduct({{0, 1}, {1, 2}})
     ->Unit(benchmark::kMillisecond);
 
+/// Segmental k-means' emission matrix for one demonstration (demo seed 0's first): log N of every
+/// frame under every state, a column at a time (TaskModel::logLikelihood, what learning did before)
+/// or a state's whole row at once (logLikelihoods, what it does now). Items are (frame, state).
+void BM_Emissions(benchmark::State& state) {
+  const int family = static_cast<int>(state.range(0));
+  bench::FamilyCase& c = bench::familyCase(kFamilyNames[family], family == 0 ? 1 : 0);
+  const core::TaskModel& model = *c.model;
+  const core::Mat feats = c.family->demonstrations(0).featureMatrix(0);
+  const bool batch = state.range(1) == 1;
+  core::Mat log_em(model.states(), feats.cols());
+  for (auto _ : state) {
+    for (int s = 0; s < model.states(); ++s) {
+      if (batch)
+        log_em.row(s) = model.logLikelihoods(s, feats);
+      else
+        for (Eigen::Index t = 0; t < feats.cols(); ++t)
+          log_em(s, t) = model.logLikelihood(s, feats.col(t));
+    }
+    benchmark::DoNotOptimize(log_em.data());
+  }
+  state.SetItemsProcessed(state.iterations() * log_em.size());
+  state.SetLabel(std::string(kFamilyNames[family]) + ", " + std::to_string(feats.cols()) +
+                 " frames x " + std::to_string(model.states()) + " states");
+}
+BENCHMARK(BM_Emissions)->ArgNames({"family", "batch"})->ArgsProduct({{0, 1}, {0, 1}});
+
+/// The whole of learning a family's task model from its demonstrations (demo seed 0, generated
+/// once outside the loop): what `strm learn --task NAME` and every sweep's first trial pay.
+void BM_LearnTaskModel(benchmark::State& state) {
+  const experiments::Family& fam = experiments::family(kFamilyNames[state.range(0)]);
+  const core::DemoSet demos = fam.demonstrations(0);
+  for (auto _ : state) benchmark::DoNotOptimize(core::learnTaskModel(demos, fam.learn));
+  state.SetLabel(kFamilyNames[state.range(0)]);
+}
+BENCHMARK(BM_LearnTaskModel)->ArgNames({"family"})->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 }  // namespace
