@@ -36,11 +36,7 @@ struct ToySearch {
 };
 static_assert(core::SearchPolicy<ToySearch>);
 
-// Its other axes are strm's own, but for one product view: every search policy is instantiated
-// once per view, and three views would treble what this file costs to compile (the sanitizer
-// builds most).
-using ToyPolicies =
-    Policies<Append<SearchPolicies, ToySearch>, Samplers, PolicyList<CartesianView>>;
+using ToyPolicies = Policies<Append<SearchPolicies, ToySearch>>;
 // A name picks one policy: Registry::of refuses a list in which two share it.
 static_assert(distinctNames(Append<SearchPolicies, ToySearch>{}));
 static_assert(!distinctNames(PolicyList<ToySearch, Dijkstra, ToySearch>{}));
