@@ -13,6 +13,10 @@ set(strm_test_pch_owner "")
 # names the one gtest label it excludes (faults: the sweep's fault injection, which runs strm as a
 # child process many times).
 set(STRM_SKIP_TEST_LABELS "" CACHE STRING "ctest-labels of test files this build does not compile")
+# Compile options of the test files only, after the build type's (last wins): the sanitizer
+# presets compile them at -O1, which GCC 12 compiles in about 40% less time than -O2 (the planner
+# test under ASan+UBSan: 79 s against 126 s). The libraries keep the build type's -O2.
+set(STRM_TEST_COMPILE_OPTIONS "" CACHE STRING "Extra compile options of the test files")
 foreach(src ${STRM_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   get_filename_component(dir ${src} DIRECTORY)
@@ -28,6 +32,7 @@ foreach(src ${STRM_TEST_SOURCES})
   target_link_libraries(${target} PRIVATE strm_experiments GTest::gtest GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE STRM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                STRM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  target_compile_options(${target} PRIVATE ${STRM_TEST_COMPILE_OPTIONS})
   if(STRM_TEST_PCH AND strm_test_pch_owner)
     target_precompile_headers(${target} REUSE_FROM ${strm_test_pch_owner})
   elseif(STRM_TEST_PCH)
