@@ -4,7 +4,7 @@
 # root), a bounded run of each libFuzzer target (clang-14; fails on any crash), then under
 # AddressSanitizer+UBSan (a second full build; the asan preset excludes slurm) and the threaded
 # tests (label threads) under ThreadSanitizer (only their targets are built; every pass compiles in
-# unity batches; the asan preset compiles the test files at -O1). Under ASan the tests
+# unity batches; the release and asan passes compile the test files at -O1). Under ASan the tests
 # that run the strm binary as a child many times (labels slurm, faults, catalogue; the faults file
 # is not even compiled there: STRM_SKIP_TEST_LABELS) and the Python analysis test are left out.
 # STRM_SKIP_FUZZ=1, STRM_SKIP_ASAN=1 and STRM_SKIP_TSAN=1 skip those passes; STRM_FUZZ_SECONDS
