@@ -95,12 +95,12 @@ CapsuleScene::CapsuleScene(const Scene& scene)
 }
 
 core::Vec CapsuleScene::taskPoint(const core::Vec& q) const {
-  return arm_.tip(Scene::toJoints(q)).translation();
+  return arm_.tipPosition(Scene::toJoints(q));
 }
 
 void CapsuleScene::taskPointTo(const core::Vec& q, double* out) const {
   Eigen::Map<Eigen::Vector3d> p(out);
-  p = arm_.tip(Scene::toJoints(q)).translation();
+  p = arm_.tipPosition(Scene::toJoints(q));
 }
 
 bool CapsuleScene::capsulesTouch(const std::array<Capsule, kCapsules>& caps) const {

@@ -24,55 +24,63 @@ Eigen::Isometry3d alongZ(double offset) {
   return t;
 }
 
-// Right-multiplies by Rz(q) without forming a full isometry product.
-void rotateZ(Eigen::Isometry3d& t, double q) {
-  const double c = std::cos(q), s = std::sin(q);
-  const Eigen::Vector3d x = t.linear().col(0), y = t.linear().col(1);
-  t.linear().col(0) = c * x + s * y;
-  t.linear().col(1) = -s * x + c * y;
-}
-
-// sin and cos of a joint angle (|x| <= 4 rad) to within an ulp or two, about 5 times faster than
-// std::sin and std::cos: x = k pi/2 + r with |r| <= pi/4 (k in -2..2, so k * kHalfPiHi and the
-// subtraction are exact), then Taylor series of degree 15 and 16, whose truncation error
-// (pi/4)^17 / 17! < 5e-17 is below half an ulp of the result.
-void sinCos(double x, double& s, double& c) {
+// sin and cos of every joint angle, to within an ulp or two for |q_i| <= 4 rad (the limits'
+// range; std::sin and std::cos beyond it), about 5 times faster than those: q = k pi/2 + r with
+// |r| <= pi/4 (k in -3..3; for |k| <= 2, k * kHalfPiHi and the subtraction are exact), then Taylor
+// series of degree 15 and 16, whose truncation error (pi/4)^17 / 17! < 5e-17 is below half an ulp
+// of the result. The angles are independent, so one loop over all of them lets their polynomials
+// overlap (two to an SSE2 register) where a call per joint in the FK chain ran them in turn.
+void jointSinCos(const Joints& q, Joints& sin_q, Joints& cos_q) {
   constexpr double kHalfPiHi = 1.57079632679489655800e+00;  // nearest double to pi/2
   constexpr double kHalfPiLo = 6.12323399573676603587e-17;  // pi/2 - kHalfPiHi
-  const double k = std::nearbyint(x * 0.63661977236758134308);
-  const double r = (x - k * kHalfPiHi) - k * kHalfPiLo, r2 = r * r;
-  // 1/n! for the odd (sin) and even (cos) terms.
-  const double sr =
-      r + r * r2 *
-              (-1.0 / 6 +
-               r2 * (1.0 / 120 +
-                     r2 * (-1.0 / 5040 +
-                           r2 * (1.0 / 362880 +
-                                 r2 * (-1.0 / 39916800 +
-                                       r2 * (1.0 / 6227020800 + r2 * (-1.0 / 1307674368000)))))));
-  const double cr =
-      1.0 +
-      r2 * (-0.5 +
-            r2 * (1.0 / 24 +
-                  r2 * (-1.0 / 720 +
-                        r2 * (1.0 / 40320 +
-                              r2 * (-1.0 / 3628800 + r2 * (1.0 / 479001600 +
-                                                           r2 * (-1.0 / 87178291200 +
-                                                                 r2 * (1.0 / 20922789888000))))))));
-  switch (static_cast<int>(k) & 3) {
-    case 0:
-      s = sr, c = cr;
-      break;
-    case 1:
-      s = cr, c = -sr;
-      break;
-    case 2:
-      s = -sr, c = -cr;
-      break;
-    default:
-      s = -cr, c = sr;
-      break;
+  constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52: +kRound -kRound rounds to nearest
+  // Eight lanes (the eighth is padding) in local arrays: no aliasing, an even trip count.
+  constexpr int kLanes = 8;
+  static_assert(kJoints < kLanes);
+  alignas(16) double x[kLanes] = {}, s[kLanes], c[kLanes];
+  for (int i = 0; i < kJoints; ++i) x[i] = std::abs(q[i]) <= 4.0 ? q[i] : 0.0;  // else: below
+  for (int i = 0; i < kLanes; ++i) {
+    const double k = (x[i] * 0.63661977236758134308 + kRound) - kRound;
+    const double r = (x[i] - k * kHalfPiHi) - k * kHalfPiLo, r2 = r * r;
+    // 1/n! for the odd (sin) and even (cos) terms.
+    const double sr =
+        r + r * r2 *
+                (-1.0 / 6 +
+                 r2 * (1.0 / 120 +
+                       r2 * (-1.0 / 5040 +
+                             r2 * (1.0 / 362880 +
+                                   r2 * (-1.0 / 39916800 +
+                                         r2 * (1.0 / 6227020800 + r2 * (-1.0 / 1307674368000)))))));
+    const double cr =
+        1.0 +
+        r2 * (-0.5 +
+              r2 * (1.0 / 24 +
+                    r2 * (-1.0 / 720 +
+                          r2 * (1.0 / 40320 + r2 * (-1.0 / 3628800 +
+                                                    r2 * (1.0 / 479001600 +
+                                                          r2 * (-1.0 / 87178291200 +
+                                                                r2 * (1.0 / 20922789888000))))))));
+    // Quadrant k mod 4: (sin, cos) = (sr, cr), (cr, -sr), (-sr, -cr), (-cr, sr).
+    const int quadrant = static_cast<int>(k) & 3;
+    const double sv = (quadrant & 1) != 0 ? cr : sr, cv = (quadrant & 1) != 0 ? sr : cr;
+    s[i] = (quadrant & 2) != 0 ? -sv : sv;
+    c[i] = ((quadrant + 1) & 2) != 0 ? -cv : cv;
   }
+  for (int i = 0; i < kJoints; ++i) {
+    if (std::abs(q[i]) <= 4.0) {
+      sin_q[i] = s[i], cos_q[i] = c[i];
+    } else {
+      sin_q[i] = std::sin(q[i]), cos_q[i] = std::cos(q[i]);
+    }
+  }
+}
+
+// Right-multiplies a frame's rotation r by Rz(q), given sin q and cos q.
+template <class Rotation>
+[[gnu::always_inline]] inline void rotateZ(Rotation&& r, double s, double c) {
+  const Eigen::Vector3d x = r.col(0), y = r.col(1);
+  r.col(0) = c * x + s * y;
+  r.col(1) = -s * x + c * y;
 }
 
 }  // namespace
@@ -119,6 +127,9 @@ Arm::Arm(Side side, double spoon_length, double spoon_radius)
             CapsuleSpec{"wrist", 0.06, 0.165, 0.0},
             CapsuleSpec{"hand", 0.04, 0.0464, -0.0232},
             CapsuleSpec{"spoon", spoon_radius, shaft, 0.5 * shaft}};
+  tip_on_w2_axis_ = hand_offset_.linear().col(2) == Eigen::Vector3d::UnitZ() &&
+                    hand_offset_.translation().head<2>().isZero(0.0) &&
+                    tip_offset_.translation().head<2>().isZero(0.0);
 }
 
 const Joints& Arm::lower() {
@@ -155,15 +166,36 @@ Joints Arm::clamp(const Joints& q) { return q.cwiseMax(lower()).cwiseMin(upper()
 ArmFrames Arm::forward(const Joints& q) const {
   ArmFrames f;
   f.mount = mount_;
+  Joints sin_q, cos_q;
+  jointSinCos(q, sin_q, cos_q);
   Eigen::Isometry3d t = mount_;
   for (int i = 0; i < kJoints; ++i) {
     t = t * origin_[i];
-    rotateZ(t, q[i]);
+    rotateZ(t.linear(), sin_q[i], cos_q[i]);
     f.joint[i] = t;
   }
   f.hand = t * hand_offset_;
   f.tip = f.hand * tip_offset_;
   return f;
+}
+
+Eigen::Vector3d Arm::tipPosition(const Joints& q) const {
+  // forward()'s products in its order (R, p: the running frame's rotation and origin, as in an
+  // isometry product), so that every bit agrees, without the frames' storage.
+  Joints sin_q, cos_q;
+  jointSinCos(q, sin_q, cos_q);
+  Eigen::Matrix3d r = mount_.linear();
+  Eigen::Vector3d p = mount_.translation();
+  for (int i = 0; i < kJoints; ++i) {
+    p = r * origin_[i].translation() + p;
+    r = r * origin_[i].linear();
+    // Rz(q_w2) changes columns 0 and 1 of the frame. With the tip on the frame's z axis they
+    // enter the tip only multiplied by exact zeros, which give the same sum (for a finite angle).
+    if (i + 1 < kJoints || !tip_on_w2_axis_ || !std::isfinite(q[i])) rotateZ(r, sin_q[i], cos_q[i]);
+  }
+  const Eigen::Vector3d hand_p = r * hand_offset_.translation() + p;
+  const Eigen::Matrix3d hand_r = r * hand_offset_.linear();
+  return hand_r * tip_offset_.translation() + hand_p;
 }
 
 Eigen::Matrix<double, 6, kJoints> Arm::tipJacobian(const Joints& q) const {
@@ -214,22 +246,14 @@ std::array<Capsule, kCapsules> Arm::capsulesAt(const Joints& q) const {
   // R, p: the running frame; joint i's frame is (R_{i-1} O_i.R Rz(q_i), p_{i-1} + R_{i-1} O_i.t).
   std::array<Eigen::Matrix3d, kJoints> rot;
   std::array<Eigen::Vector3d, kJoints> pos;
+  Joints sin_q, cos_q;
+  jointSinCos(q, sin_q, cos_q);
   Eigen::Matrix3d r = mount_.linear();
   Eigen::Vector3d p = mount_.translation();
   for (int i = 0; i < kJoints; ++i) {
     p += r * origin_[i].translation();
     r = r * origin_[i].linear();
-    if (i < kJoints - 1) {
-      double s = 0.0, c = 1.0;
-      if (std::abs(q[i]) <= 4.0) {
-        sinCos(q[i], s, c);
-      } else {
-        s = std::sin(q[i]), c = std::cos(q[i]);
-      }
-      const Eigen::Vector3d x = r.col(0), y = r.col(1);
-      r.col(0) = c * x + s * y;
-      r.col(1) = -s * x + c * y;
-    }
+    if (i < kJoints - 1) rotateZ(r, sin_q[i], cos_q[i]);
     rot[i] = r;
     pos[i] = p;
   }

@@ -103,6 +103,10 @@ class Arm {
   Eigen::Isometry3d hand(const Joints& q) const { return forward(q).hand; }
   /// Spoon-tip pose only (orientation = hand orientation).
   Eigen::Isometry3d tip(const Joints& q) const { return forward(q).tip; }
+  /// Spoon-tip position: tip(q).translation() bit for bit, by the same products without the
+  /// frames it does not need, and without w2's rotation when the tip lies on w2's axis (the task
+  /// features' hot path: an FK at every quadrature node of every roadmap edge).
+  Eigen::Vector3d tipPosition(const Joints& q) const;
 
   /// Geometric Jacobian of the spoon tip (6 x 7): rows 0-2 linear velocity (m/rad), rows 3-5
   /// angular velocity (rad/rad), both in the base frame.
@@ -133,6 +137,9 @@ class Arm {
   Eigen::Isometry3d hand_offset_, tip_offset_;
   Eigen::Isometry3d elbow_visual_, forearm_visual_;  ///< fixed second parts (see reference)
   std::array<CapsuleSpec, kCapsules> specs_;
+  /// The hand and tip offsets keep the tip on w2's axis (z): w2's angle then moves the tip only
+  /// through products with exact zeros (tipPosition skips it).
+  bool tip_on_w2_axis_ = false;
 };
 
 /// Rotation of a URDF origin: roll, pitch, yaw about the fixed X, Y, Z axes (R = Rz Ry Rx).

@@ -213,11 +213,11 @@ Joints Scene::toJoints(const core::Vec& q) {
   return Joints(q);
 }
 
-core::Vec Scene::taskPoint(const core::Vec& q) const { return arm_.tip(toJoints(q)).translation(); }
+core::Vec Scene::taskPoint(const core::Vec& q) const { return arm_.tipPosition(toJoints(q)); }
 
 void Scene::taskPointTo(const core::Vec& q, double* out) const {
   Eigen::Map<Eigen::Vector3d> p(out);
-  p = arm_.tip(toJoints(q)).translation();
+  p = arm_.tipPosition(toJoints(q));
 }
 
 long long Scene::checks() const {

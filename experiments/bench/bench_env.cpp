@@ -249,6 +249,14 @@ void BM_BaxterSpoonTip(benchmark::State& state) {
 }
 BENCHMARK(BM_BaxterSpoonTip);
 
+void BM_BaxterTipPosition(benchmark::State& state) {
+  armLoop(state, [](const bx::Arm& arm, const bx::Joints& q) {
+    Eigen::Vector3d p = arm.tipPosition(q);
+    benchmark::DoNotOptimize(p);
+  });
+}
+BENCHMARK(BM_BaxterTipPosition);
+
 void BM_BaxterTipJacobian(benchmark::State& state) {
   armLoop(state, [](const bx::Arm& arm, const bx::Joints& q) {
     auto j = arm.tipJacobian(q);

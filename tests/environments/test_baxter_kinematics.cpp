@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "environments/baxter/kinematics.hpp"
@@ -129,6 +130,37 @@ TEST(BaxterKinematics, CapsulesAtQEqualTheCapsulesOfTheFullForwardPass) {
       }
     }
   }
+}
+
+TEST(BaxterKinematics, TipPositionIsTheFullForwardPassTipBitForBit) {
+  // Both collision backends take the task features through tipPosition, the Jacobian and the
+  // demonstrator through forward(): a single differing bit would make costs differ.
+  std::size_t compared = 0;
+  for (const Side side : {Side::kLeft, Side::kRight})
+    for (const double spoon : {0.0, 0.15, 0.31}) {
+      const Arm arm(side, spoon, 0.012);
+      core::Rng rng(29);
+      for (int n = 0; n < 20000; ++n) {
+        Joints q;
+        for (int i = 0; i < kJoints; ++i) {
+          // Inside the limits, and (one in four) far outside them, where sin and cos reduce.
+          const double lo = Arm::lower()[i], hi = Arm::upper()[i];
+          q[i] = n % 4 == 3 ? std::uniform_real_distribution<double>(-40.0, 40.0)(rng)
+                            : std::uniform_real_distribution<double>(lo, hi)(rng);
+        }
+        if (n == 0) q.setZero();
+        const Eigen::Vector3d want = arm.tip(q).translation(), got = arm.tipPosition(q);
+        for (int k = 0; k < 3; ++k) ASSERT_EQ(got[k], want[k]) << "q = " << q.transpose();
+        ++compared;
+      }
+    }
+  EXPECT_EQ(compared, 120000u);
+  // A non-finite angle gives forward()'s answer (NaN), not a tip that ignores it.
+  const Arm arm(Side::kLeft, 0.15, 0.012);
+  Joints q = Joints::Zero();
+  q[6] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(arm.tipPosition(q).array().isNaN().all());
+  EXPECT_TRUE(arm.tip(q).translation().array().isNaN().all());
 }
 
 TEST(BaxterKinematics, IkReachesTheReferenceScoopAndBowlPointsFromANeutralSeed) {
