@@ -1,12 +1,15 @@
 #include "core/roadmap.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <thread>
+#include <utility>
 
 namespace strm::core {
 
@@ -26,6 +29,11 @@ Roadmap::Roadmap(const Environment& env, RoadmapSettings settings)
     throw InputError("roadmap: connection_radius must be positive");
   if (settings.connection == Connection::kKNearest && settings.connect_k < 1)
     throw InputError("roadmap: connect_k must be >= 1");
+}
+
+Roadmap::~Roadmap() {
+  // A pipelined job still reading this roadmap must end first; its failure no longer matters.
+  stopPipeline();
 }
 
 std::optional<VertexId> Roadmap::addVertex(const Vec& q) {
@@ -69,6 +77,14 @@ VertexId Roadmap::insert(const Vec& q, bool temporary, std::span<const VertexId>
   if (configs_.size() >= std::numeric_limits<VertexId>::max() / 2)
     throw std::length_error("roadmap: too many vertices");
   const auto v = static_cast<VertexId>(configs_.size());
+  // The pipelined moments read configurations, edges and their moments: none may move while
+  // the job runs. A reallocation pauses it; it resumes once this insertion is done.
+  detail::Worker* paused = nullptr;
+  const auto pause = [&] {
+    paused = pipeline_;
+    stopPipeline();
+  };
+  if (pipeline_ != nullptr && configs_.size() == configs_.capacity()) pause();
   if (temporary) temporary_ = v;  // before its edges are checked: its end is rechecked
   configs_.push_back(q);
   lifted_.push_back(liftedPoint(*env_, q));
@@ -109,6 +125,9 @@ VertexId Roadmap::insert(const Vec& q, bool temporary, std::span<const VertexId>
         continue;
     }
     const auto e = static_cast<EdgeId>(edges_.size());
+    if (pipeline_ != nullptr && (edges_.size() == edges_.capacity() ||
+                                 edge_moments_.size() + stride_ > edge_moments_.capacity()))
+      pause();
     edges_.push_back({u, v, (q - configs_[u]).norm()});
     edge_state_.push_back(state);
     edge_moments_.resize(edge_moments_.size() + stride_);
@@ -117,10 +136,14 @@ VertexId Roadmap::insert(const Vec& q, bool temporary, std::span<const VertexId>
     adjacency_[u].push_back({v, e});
     adjacency_[v].push_back({u, e});
   }
+  // The edges are complete: the pipelined job may read them (acquire in pipelineMoments).
+  if (paused != nullptr && !pipeline_failed_) startPipeline(*paused);
+  if (pipeline_ != nullptr) published_.store(edges_.size(), std::memory_order_release);
   return v;
 }
 
 void Roadmap::reserve(std::size_t vertices, std::size_t edges) {
+  stopPipeline();  // reserving may move what the job reads
   configs_.reserve(vertices);
   lifted_.reserve(vertices);
   adjacency_.reserve(vertices);
@@ -130,11 +153,67 @@ void Roadmap::reserve(std::size_t vertices, std::size_t edges) {
   edge_moments_.reserve(edges * stride_);
 }
 
-void Roadmap::deferMoments() {
-  if (!deferred_from_) deferred_from_ = static_cast<EdgeId>(edges_.size());
+void Roadmap::deferMoments(detail::Worker* pipeline) {
+  if (deferred_from_) return;
+  deferred_from_ = static_cast<EdgeId>(edges_.size());
+  pipelined_.store(edges_.size(), std::memory_order_relaxed);
+  if (pipeline != nullptr) startPipeline(*pipeline);
+}
+
+void Roadmap::startPipeline(detail::Worker& worker) {
+  pipeline_ = &worker;
+  published_.store(edges_.size(), std::memory_order_relaxed);
+  stop_pipeline_.store(false, std::memory_order_relaxed);
+  // run() hands the job over under the worker's mutex: the job sees everything before it.
+  pipeline_->run([this] { pipelineMoments(); });
+}
+
+void Roadmap::pipelineMoments() {
+  // Blocks of edges as their insertions finish; the job must not throw (detail::Worker).
+  constexpr std::size_t kBlock = 64;
+  try {
+    std::size_t next = pipelined_.load(std::memory_order_relaxed);
+    int idle = 0;  // polls in a row that found nothing new
+    for (;;) {
+      const std::size_t ready = published_.load(std::memory_order_acquire);
+      if (next < ready) {
+        const std::size_t to = std::min(ready, next + kBlock);
+        for (; next < to; ++next)
+          segmentMoments(*env_, configs_[edges_[next].a], configs_[edges_[next].b], rule_,
+                         &edge_moments_[next * stride_]);
+        pipelined_.store(next, std::memory_order_release);
+        idle = 0;
+      } else if (stop_pipeline_.load(std::memory_order_acquire)) {
+        return;
+      } else if (++idle < 64) {
+        std::this_thread::yield();  // the build inserts the next vertex
+      } else {
+        // The build is slower than the moments (eager motion checks): do not hold the core.
+        std::this_thread::sleep_for(std::chrono::microseconds(20));
+      }
+      // Stopped mid-build (a reallocation is coming): leave the rest to the caller.
+      if (stop_pipeline_.load(std::memory_order_acquire)) return;
+    }
+  } catch (...) {
+    pipeline_failed_ = std::current_exception();
+  }
+}
+
+void Roadmap::stopPipeline() {
+  if (pipeline_ == nullptr) return;
+  stop_pipeline_.store(true, std::memory_order_release);
+  pipeline_->wait();
+  pipeline_ = nullptr;
+  // The worker's moments of [deferred_from_, pipelined_) are visible after wait() (its mutex).
+  if (deferred_from_) deferred_from_ = static_cast<EdgeId>(pipelined_.load());
 }
 
 void Roadmap::computeDeferredMoments(detail::Worker* worker) {
+  stopPipeline();
+  if (pipeline_failed_) {
+    deferred_from_.reset();
+    std::rethrow_exception(std::exchange(pipeline_failed_, nullptr));
+  }
   if (!deferred_from_) return;
   const std::size_t first = *deferred_from_, end = edges_.size();
   deferred_from_.reset();
@@ -166,6 +245,7 @@ void Roadmap::computeDeferredMoments(detail::Worker* worker) {
 
 void Roadmap::removeTemporary() {
   if (!temporary_) return;
+  stopPipeline();  // the job reads edges, and the temporary's go
   const VertexId t = *temporary_;
   // Its edges are the last ones, and the last arc of each neighbour's list.
   for (const RoadmapArc& arc : adjacency_[t]) adjacency_[arc.to].pop_back();
@@ -173,6 +253,9 @@ void Roadmap::removeTemporary() {
   edges_.resize(first_edge);
   edge_state_.resize(first_edge);
   edge_moments_.resize(first_edge * stride_);
+  // Ids past first_edge go to the next edges, whose moments are not computed yet.
+  if (deferred_from_ && *deferred_from_ > first_edge)
+    deferred_from_ = static_cast<EdgeId>(first_edge);
   configs_.pop_back();
   lifted_.pop_back();
   adjacency_.pop_back();

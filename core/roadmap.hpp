@@ -5,6 +5,7 @@
 // first asks for the edge's cost (lazy; DESIGN §14), the answer memoised for the roadmap's life.
 #include <atomic>
 #include <cstdint>
+#include <exception>
 #include <optional>
 #include <span>
 #include <vector>
@@ -82,6 +83,7 @@ struct RoadmapEdge {
 class Roadmap {
  public:
   Roadmap(const Environment& env, RoadmapSettings settings = {});
+  ~Roadmap();
 
   /// Adds q as a vertex connected to every vertex within eps (up to max_neighbors; or to its
   /// nearest ones under the k-nearest connection rules) whose straight
@@ -117,7 +119,13 @@ class Roadmap {
   /// computeDeferredMoments(), which shares them between the calling thread and `worker`: an
   /// initial roadmap's edges on both cores (Baxter: 60 k edges, an FK per quadrature node each,
   /// most of its build). Nothing may read those edges' moments (ask their costs) in between.
-  void deferMoments();
+  /// With `pipeline`, that worker starts on them at once, in edge order, while the caller goes on
+  /// inserting (the build's sampling, nearest-neighbour queries and insertion are serial, and
+  /// left the second core idle). It reads only edges whose insertion has finished; an insertion
+  /// that would reallocate what it reads (configurations, edges, moments) pauses
+  /// it until that insertion is done. The worker must stay idle otherwise until
+  /// computeDeferredMoments(), which does what is left.
+  void deferMoments(detail::Worker* pipeline = nullptr);
   /// Computes the deferred moments (the values insertion would have, bit for bit), the second
   /// half of the edges on `worker` if given, and ends the deferral.
   void computeDeferredMoments(detail::Worker* worker = nullptr);
@@ -196,6 +204,17 @@ class Roadmap {
   std::vector<double, detail::HugePageAllocator<double>> edge_moments_, vertex_moments_;
   std::optional<VertexId> temporary_;
   std::optional<EdgeId> deferred_from_;  ///< first edge whose moments are deferred, if any
+  /// deferMoments(pipeline)'s job: the moments of edges [deferred_from_, published) as they come.
+  void pipelineMoments();
+  /// Hands that job to `worker`, from edge pipelined_ on.
+  void startPipeline(detail::Worker& worker);
+  /// Stops that job (if it runs) and waits for it; deferred_from_ then starts after what it did.
+  void stopPipeline();
+  detail::Worker* pipeline_ = nullptr;     ///< the worker running pipelineMoments()
+  std::atomic<std::size_t> published_{0};  ///< edges whose insertion has finished
+  std::atomic<std::size_t> pipelined_{0};  ///< edges [deferred_from_, pipelined_) are done
+  std::atomic<bool> stop_pipeline_{false};
+  std::exception_ptr pipeline_failed_;  ///< the job's exception, rethrown by the next call
   mutable std::atomic<std::uint64_t> motion_checks_{0};
   std::vector<std::uint32_t> scratch_;
 };

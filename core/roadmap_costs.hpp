@@ -47,7 +47,7 @@ class CostedRoadmap {
   void reserve(std::size_t vertices, std::size_t edges);
   /// Roadmap::deferMoments / computeDeferredMoments: no cost of an edge added in between may be
   /// asked before the moments are computed.
-  void deferMoments() { roadmap_.deferMoments(); }
+  void deferMoments(detail::Worker* pipeline = nullptr) { roadmap_.deferMoments(pipeline); }
   void computeDeferredMoments(detail::Worker* worker = nullptr) {
     roadmap_.computeDeferredMoments(worker);
   }

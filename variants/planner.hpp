@@ -57,8 +57,9 @@ class ComposedPlanner final : public core::ReplanningPlanner {
     graph_.setLandmarks(a);
     sampler_.update(a);
     reserveBoundedGrowth();
-    // The initial roadmap's edge moments on both cores, once its structure is built.
-    graph_.deferMoments();
+    // The initial roadmap's edge moments on both cores: the worker's from the first edge on,
+    // while this thread samples and inserts, and what is left once the structure is built.
+    graph_.deferMoments(&workspace_.worker);
     expand(settings_.initial_samples, rng, true);
     queueGuideVertices(0);
     insertGuideVertices(guide_queue_.size());

@@ -1,10 +1,12 @@
 // ctest-labels: threads
 // Deferred edge moments (Roadmap::deferMoments / computeDeferredMoments): an initial roadmap's
-// moments computed afterwards, on one thread or shared with the kept worker, are those insertion
-// computes, bit for bit (the TSan preset runs this file).
+// moments computed afterwards, on one thread or shared with the kept worker, or by the worker
+// while the roadmap grows (pipelined), are those insertion computes, bit for bit (the TSan preset
+// runs this file).
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <memory>
 #include <random>
 #include <string>
 
@@ -15,12 +17,13 @@
 namespace strm::core {
 namespace {
 
-/// A seeded plane roadmap of n vertices; its moments deferred after the first `eager` vertices.
-void build(Roadmap& rm, long seed, int n, int eager) {
+/// A seeded plane roadmap of n vertices; its moments deferred after the first `eager` vertices
+/// (and computed on `pipeline` from then on, if given).
+void build(Roadmap& rm, long seed, int n, int eager, detail::Worker* pipeline = nullptr) {
   Rng rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int i = 0; i < n; ++i) {
-    if (i == eager) rm.deferMoments();
+    if (i == eager) rm.deferMoments(pipeline);
     Vec q(2);
     q << u(rng), u(rng);
     rm.addVertex(q);
@@ -63,6 +66,63 @@ TEST(RoadmapMoments, DeferredMomentsEqualTheMomentsInsertionComputes) {
           ASSERT_EQ(std::memcmp(deferred.edgeMoments(e), eager.edgeMoments(e), bytes), 0)
               << where << ", edge " << e << " after the deferral";
       }
+}
+
+TEST(RoadmapMoments, PipelinedMomentsEqualTheMomentsInsertionComputes) {
+  // The worker computes the moments while the roadmap grows: with room reserved (it runs to the
+  // end of the build) and without (the first reallocation stops it; the rest is done after).
+  Rng world_rng(5);
+  const environments::plane::PlaneWorld world(
+      environments::plane::randomDiscs(world_rng, 10, 0.03, 0.1));
+  RoadmapSettings settings;
+  settings.connection_radius = 0.12;
+  settings.quadrature_points = 4;
+  detail::Worker worker;
+  for (long seed = 1; seed <= 3; ++seed)
+    for (const bool reserved : {true, false})
+      for (const int eager_vertices : {0, 150}) {
+        Roadmap eager(world, settings), pipelined(world, settings);
+        if (reserved) pipelined.reserve(400, 20000);
+        build(eager, seed, 400, 400);
+        build(pipelined, seed, 400, eager_vertices, &worker);
+        ASSERT_GT(eager.edgeCount(), 1000u);
+        if (reserved) ASSERT_LT(eager.edgeCount(), 20000u);
+        ASSERT_EQ(pipelined.edgeCount(), eager.edgeCount());
+        pipelined.computeDeferredMoments(&worker);
+        const std::string where = "seed " + std::to_string(seed) +
+                                  (reserved ? ", reserved" : ", growing") + ", eager " +
+                                  std::to_string(eager_vertices);
+        const std::size_t bytes = std::size_t(eager.momentSize()) * sizeof(double);
+        for (EdgeId e = 0; e < eager.edgeCount(); ++e)
+          ASSERT_EQ(std::memcmp(pipelined.edgeMoments(e), eager.edgeMoments(e), bytes), 0)
+              << where << ", edge " << e;
+        // The worker is free again: a job handed to it runs.
+        bool ran = false;
+        worker.run([&] { ran = true; });
+        worker.wait();
+        EXPECT_TRUE(ran) << where;
+      }
+}
+
+TEST(RoadmapMoments, ARoadmapDestroyedMidPipelineStopsItsJobFirst) {
+  // Destroying the roadmap while its worker still computes moments must end the job before the
+  // arrays go (ASan and TSan run this file).
+  Rng world_rng(7);
+  const environments::plane::PlaneWorld world(
+      environments::plane::randomDiscs(world_rng, 10, 0.03, 0.1));
+  RoadmapSettings settings;
+  settings.connection_radius = 0.12;
+  detail::Worker worker;
+  for (long seed = 1; seed <= 3; ++seed) {
+    auto rm = std::make_unique<Roadmap>(world, settings);
+    rm->reserve(300, 20000);
+    build(*rm, seed, 300, 0, &worker);
+    rm.reset();
+    bool ran = false;
+    worker.run([&] { ran = true; });
+    worker.wait();
+    EXPECT_TRUE(ran);
+  }
 }
 
 }  // namespace
