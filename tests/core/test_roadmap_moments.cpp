@@ -30,13 +30,39 @@ void build(Roadmap& rm, long seed, int n, int eager, detail::Worker* pipeline = 
   }
 }
 
-TEST(RoadmapMoments, DeferredMomentsEqualTheMomentsInsertionComputes) {
-  Rng world_rng(3);
-  const environments::plane::PlaneWorld world(
-      environments::plane::randomDiscs(world_rng, 10, 0.03, 0.1));
+/// A plane world of ten seeded discs.
+environments::plane::PlaneWorld discWorld(long seed) {
+  Rng rng(seed);
+  return environments::plane::PlaneWorld(environments::plane::randomDiscs(rng, 10, 0.03, 0.1));
+}
+
+RoadmapSettings momentSettings() {
   RoadmapSettings settings;
   settings.connection_radius = 0.12;
   settings.quadrature_points = 4;
+  return settings;
+}
+
+/// Every edge's moments in `got` are those in `want`, bit for bit.
+void expectSameMoments(const Roadmap& got, const Roadmap& want, const std::string& where) {
+  ASSERT_EQ(got.edgeCount(), want.edgeCount()) << where;
+  const std::size_t bytes = std::size_t(want.momentSize()) * sizeof(double);
+  for (EdgeId e = 0; e < want.edgeCount(); ++e)
+    ASSERT_EQ(std::memcmp(got.edgeMoments(e), want.edgeMoments(e), bytes), 0)
+        << where << ", edge " << e;
+}
+
+/// The worker takes a new job: no old one holds it.
+void expectWorkerFree(detail::Worker& worker, const std::string& where) {
+  bool ran = false;
+  worker.run([&] { ran = true; });
+  worker.wait();
+  EXPECT_TRUE(ran) << where;
+}
+
+TEST(RoadmapMoments, DeferredMomentsEqualTheMomentsInsertionComputes) {
+  const environments::plane::PlaneWorld world = discWorld(3);
+  const RoadmapSettings settings = momentSettings();
   detail::Worker worker;
   for (long seed = 1; seed <= 3; ++seed)
     for (const bool shared : {false, true})
@@ -52,31 +78,21 @@ TEST(RoadmapMoments, DeferredMomentsEqualTheMomentsInsertionComputes) {
         EXPECT_EQ(deferred.edgeMoments(static_cast<EdgeId>(deferred.edgeCount() - 1))[0], 0.0);
         deferred.computeDeferredMoments(shared ? &worker : nullptr);
         deferred.computeDeferredMoments(&worker);  // nothing left: a no-op
-        const std::size_t bytes = std::size_t(eager.momentSize()) * sizeof(double);
-        for (EdgeId e = 0; e < eager.edgeCount(); ++e)
-          ASSERT_EQ(std::memcmp(deferred.edgeMoments(e), eager.edgeMoments(e), bytes), 0)
-              << where << ", edge " << e;
+        expectSameMoments(deferred, eager, where);
         // After the deferral, new edges get their moments at insertion again.
         Vec q(2);
         q << 0.5, 0.5;
         deferred.addVertex(q);
         eager.addVertex(q);
-        ASSERT_EQ(deferred.edgeCount(), eager.edgeCount());
-        for (EdgeId e = 0; e < eager.edgeCount(); ++e)
-          ASSERT_EQ(std::memcmp(deferred.edgeMoments(e), eager.edgeMoments(e), bytes), 0)
-              << where << ", edge " << e << " after the deferral";
+        expectSameMoments(deferred, eager, where + ", after the deferral");
       }
 }
 
 TEST(RoadmapMoments, PipelinedMomentsEqualTheMomentsInsertionComputes) {
   // The worker computes the moments while the roadmap grows: with room reserved (it runs to the
-  // end of the build) and without (the first reallocation stops it; the rest is done after).
-  Rng world_rng(5);
-  const environments::plane::PlaneWorld world(
-      environments::plane::randomDiscs(world_rng, 10, 0.03, 0.1));
-  RoadmapSettings settings;
-  settings.connection_radius = 0.12;
-  settings.quadrature_points = 4;
+  // end of the build) and without (every reallocation pauses it until that insertion is done).
+  const environments::plane::PlaneWorld world = discWorld(5);
+  const RoadmapSettings settings = momentSettings();
   detail::Worker worker;
   for (long seed = 1; seed <= 3; ++seed)
     for (const bool reserved : {true, false})
@@ -87,41 +103,27 @@ TEST(RoadmapMoments, PipelinedMomentsEqualTheMomentsInsertionComputes) {
         build(pipelined, seed, 400, eager_vertices, &worker);
         ASSERT_GT(eager.edgeCount(), 1000u);
         if (reserved) ASSERT_LT(eager.edgeCount(), 20000u);
-        ASSERT_EQ(pipelined.edgeCount(), eager.edgeCount());
         pipelined.computeDeferredMoments(&worker);
         const std::string where = "seed " + std::to_string(seed) +
                                   (reserved ? ", reserved" : ", growing") + ", eager " +
                                   std::to_string(eager_vertices);
-        const std::size_t bytes = std::size_t(eager.momentSize()) * sizeof(double);
-        for (EdgeId e = 0; e < eager.edgeCount(); ++e)
-          ASSERT_EQ(std::memcmp(pipelined.edgeMoments(e), eager.edgeMoments(e), bytes), 0)
-              << where << ", edge " << e;
-        // The worker is free again: a job handed to it runs.
-        bool ran = false;
-        worker.run([&] { ran = true; });
-        worker.wait();
-        EXPECT_TRUE(ran) << where;
+        expectSameMoments(pipelined, eager, where);
+        expectWorkerFree(worker, where);
       }
 }
 
 TEST(RoadmapMoments, ARoadmapDestroyedMidPipelineStopsItsJobFirst) {
   // Destroying the roadmap while its worker still computes moments must end the job before the
   // arrays go (ASan and TSan run this file).
-  Rng world_rng(7);
-  const environments::plane::PlaneWorld world(
-      environments::plane::randomDiscs(world_rng, 10, 0.03, 0.1));
-  RoadmapSettings settings;
-  settings.connection_radius = 0.12;
+  const environments::plane::PlaneWorld world = discWorld(7);
+  const RoadmapSettings settings = momentSettings();
   detail::Worker worker;
   for (long seed = 1; seed <= 3; ++seed) {
     auto rm = std::make_unique<Roadmap>(world, settings);
     rm->reserve(300, 20000);
     build(*rm, seed, 300, 0, &worker);
     rm.reset();
-    bool ran = false;
-    worker.run([&] { ran = true; });
-    worker.wait();
-    EXPECT_TRUE(ran);
+    expectWorkerFree(worker, "seed " + std::to_string(seed));
   }
 }
 
