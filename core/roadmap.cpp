@@ -174,7 +174,8 @@ void Roadmap::pipelineMoments() {
   try {
     std::size_t next = pipelined_.load(std::memory_order_relaxed);
     int idle = 0;  // polls in a row that found nothing new
-    for (;;) {
+    // Stopped (the build ends, or a reallocation is coming): the caller does the rest.
+    while (!stop_pipeline_.load(std::memory_order_acquire)) {
       const std::size_t ready = published_.load(std::memory_order_acquire);
       if (next < ready) {
         const std::size_t to = std::min(ready, next + kBlock);
@@ -183,16 +184,12 @@ void Roadmap::pipelineMoments() {
                          &edge_moments_[next * stride_]);
         pipelined_.store(next, std::memory_order_release);
         idle = 0;
-      } else if (stop_pipeline_.load(std::memory_order_acquire)) {
-        return;
       } else if (++idle < 64) {
         std::this_thread::yield();  // the build inserts the next vertex
       } else {
         // The build is slower than the moments (eager motion checks): do not hold the core.
         std::this_thread::sleep_for(std::chrono::microseconds(20));
       }
-      // Stopped mid-build (a reallocation is coming): leave the rest to the caller.
-      if (stop_pipeline_.load(std::memory_order_acquire)) return;
     }
   } catch (...) {
     pipeline_failed_ = std::current_exception();
