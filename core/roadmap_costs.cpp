@@ -37,16 +37,13 @@ CostedRoadmap::CostedRoadmap(const Environment& env, const TaskModel& model,
 }
 
 namespace {
-/// Re-lays `units` (rows of `cap` per step, the first `used` of each row in use) with rows of
-/// `fresh` >= used; the new tail of every row is zero (never computed).
-/// `any` false: no cost was ever cached, so all are zero and nothing is copied (the initial build
-/// grows the arrays several times before any search; copying their zeros faulted in every page).
+/// Replaces `units` by `fresh` zero units holding a copy of its first `used`. `any` false: no
+/// cost was ever cached, so all are zero and nothing is copied (the initial build grows the
+/// arrays several times before any search; copying their zeros faulted in every page).
 template <class Units>
-void relayout(Units& units, std::size_t rows, std::size_t cap, std::size_t used, std::size_t fresh,
-              bool any) {
-  Units grown(rows * fresh);
-  for (std::size_t r = 0; r < rows && used > 0 && any; ++r)
-    std::copy_n(units.data() + r * cap, used, grown.data() + r * fresh);
+void grow(Units& units, std::size_t used, std::size_t fresh, bool any) {
+  Units grown(fresh);
+  if (any && used > 0) std::copy_n(units.data(), used, grown.data());
   units.swap(grown);
 }
 
@@ -56,38 +53,35 @@ using detail::roundUp;
 void CostedRoadmap::growTo(std::size_t edge_cap, std::size_t vertex_cap) {
   const auto S = static_cast<std::size_t>(states_);
   const bool any = filled_.load(std::memory_order_relaxed);
+  const auto tile_lines = [&](std::size_t ids) { return ids / kTileIds * S * kTileLines; };
   if (edge_cap > edge_cap_) {
-    relayout(edge_lines_, S, edge_line_cap_, roundUp(edges_, kPerLine) / kPerLine,
-             edge_cap / kPerLine, any);
-    relayout(edge_clear_slots_, 1, edge_cap_, edges_, edge_cap, any);
+    grow(edge_lines_, tile_lines(roundUp(edges_, kTileIds)), tile_lines(edge_cap), any);
+    grow(edge_clear_slots_, edges_, edge_cap, any);
     edge_cap_ = edge_cap;
-    edge_line_cap_ = edge_cap / kPerLine;
   }
   if (vertex_cap > vertex_cap_) {
-    relayout(vertex_lines_, S, vertex_line_cap_, roundUp(vertices_, kPerLine) / kPerLine,
-             vertex_cap / kPerLine, any);
-    relayout(assign_slots_, 1, vertex_cap_, vertices_, vertex_cap, any);
-    relayout(vertex_clear_slots_, 1, vertex_cap_, vertices_, vertex_cap, any);
+    grow(vertex_lines_, tile_lines(roundUp(vertices_, kTileIds)), tile_lines(vertex_cap), any);
+    grow(assign_slots_, vertices_, vertex_cap, any);
+    grow(vertex_clear_slots_, vertices_, vertex_cap, any);
     vertex_cap_ = vertex_cap;
-    vertex_line_cap_ = vertex_cap / kPerLine;
   }
 }
 
 void CostedRoadmap::syncSlots() {
   const auto S = static_cast<std::size_t>(states_);
   const std::size_t edges = roadmap_.edgeCount(), vertices = roadmap_.vertexCount();
-  // Capacities double (amortised O(1)), in whole lines.
+  // Capacities double (amortised O(1)), in whole tiles.
   const auto grown = [](std::size_t count, std::size_t cap) {
-    return count > cap ? roundUp(std::max({count, 2 * cap, std::size_t{1024}}), kPerLine) : cap;
+    return count > cap ? roundUp(std::max({count, 2 * cap, std::size_t{1024}}), kTileIds) : cap;
   };
   growTo(grown(edges, edge_cap_), grown(vertices, vertex_cap_));
   // Ids in [count, old) are reset, so that a reused id (after removing the temporary vertex)
   // never sees a stale cost.
   for (std::size_t s = 0; s < S; ++s) {
     for (std::size_t e = edges; e < edges_; ++e)
-      edge_lines_[s * edge_line_cap_ + e / kPerLine].values[e % kPerLine] = kNotComputed;
+      edge_lines_[lineIndex(e, int(s))].values[e % kPerLine] = kNotComputed;
     for (std::size_t v = vertices; v < vertices_; ++v)
-      vertex_lines_[s * vertex_line_cap_ + v / kPerLine].values[v % kPerLine] = kNotComputed;
+      vertex_lines_[lineIndex(v, int(s))].values[v % kPerLine] = kNotComputed;
   }
   for (std::size_t e = edges; e < edges_; ++e) edge_clear_slots_[e] = {};
   for (std::size_t v = vertices; v < vertices_; ++v) assign_slots_[v] = vertex_clear_slots_[v] = {};
@@ -97,7 +91,7 @@ void CostedRoadmap::syncSlots() {
 
 void CostedRoadmap::reserve(std::size_t vertices, std::size_t edges) {
   roadmap_.reserve(vertices, edges);
-  growTo(roundUp(edges, kPerLine), roundUp(vertices, kPerLine));
+  growTo(roundUp(edges, kTileIds), roundUp(vertices, kTileIds));
 }
 
 std::optional<VertexId> CostedRoadmap::addVertex(const Vec& q) {
@@ -253,12 +247,12 @@ void streamingFence() {
 void CostedRoadmap::evaluateAll(detail::Worker* worker) const {
   if (!has_landmarks_) throw std::logic_error("CostedRoadmap: setLandmarks before asking costs");
   const std::size_t S = static_cast<std::size_t>(states_);
-  std::vector<double> buffers(2 * kFillBlock * S);  // allocated here: the worker's job never throws
+  std::vector<double> buffers(2 * kTileIds * S);  // allocated here: the worker's job never throws
   if (!filled_.load(std::memory_order_relaxed)) filled_.store(true, std::memory_order_relaxed);
-  const std::size_t half = edges_ / 2 / kPerLine * kPerLine;  // whole lines to each thread
-  const bool split = worker != nullptr && half >= 16 * kFillBlock;
+  const std::size_t half = edges_ / 2 / kTileIds * kTileIds;  // whole tiles to each thread
+  const bool split = worker != nullptr && half >= 8 * kTileIds;
   if (split)
-    worker->run([this, half, b = buffers.data() + kFillBlock * S] {
+    worker->run([this, half, b = buffers.data() + kTileIds * S] {
       fillRange<true>(half, edges_, b);
       streamingFence();
     });
@@ -269,27 +263,28 @@ void CostedRoadmap::evaluateAll(detail::Worker* worker) const {
 }
 
 namespace {
-/// Fills ids [lo, hi) of `lines` (rows of `line_cap` lines of kPer ids per step; lo and `block`
-/// multiples of kPer) under `epoch`: compute(id, out) writes id's cost at every step to out[0 ..
-/// states), a block of ids at a time into `buffer`, which is then stored row by row (a block's
-/// lines are consecutive at every step). Ids past hi in the last line get `absent`.
-template <std::size_t kPer, class Lines, class Compute>
-void fillRows(Lines& lines, std::size_t line_cap, std::size_t states, std::size_t lo,
-              std::size_t hi, std::uint32_t epoch, std::size_t block, double* buffer, double absent,
-              Compute&& compute) {
-  const std::size_t first_line = lo / kPer, end_line = (hi + kPer - 1) / kPer;
-  for (std::size_t s = 0; s < states; ++s)
-    populate(&lines[s * line_cap + first_line], end_line - first_line);
-  for (std::size_t first = lo; first < hi; first += block) {
-    const std::size_t n = std::min(block, hi - first);
+/// Fills ids [lo, hi) (lo a multiple of the tile's kPer * kTileLines ids) of a tiled cache
+/// (CostedRoadmap::lineIndex) under `epoch`, a tile at a time: compute(id, out) writes id's cost
+/// at every step to out[0 .. states) in `buffer` (a tile's ids x states doubles), which is then
+/// stored in the order of the tile's lines, so a fill writes one ascending run of lines. Ids
+/// past hi in the last line get `absent`.
+template <std::size_t kPer, std::size_t kTileLines, class Line, class Compute>
+void fillTiles(Line* lines, std::size_t states, std::size_t lo, std::size_t hi, std::uint32_t epoch,
+               double* buffer, double absent, Compute&& compute) {
+  constexpr std::size_t kTile = kPer * kTileLines;
+  if (lo >= hi) return;
+  const std::size_t tile_size = states * kTileLines;  // lines
+  Line* out = lines + lo / kTile * tile_size;
+  populate(out, (roundUp(hi, kTile) - lo) / kTile * tile_size);
+  for (std::size_t first = lo; first < hi; first += kTile) {
+    const std::size_t n = std::min(kTile, hi - first), whole = n / kPer;
     for (std::size_t j = 0; j < n; ++j) compute(first + j, buffer + j * states);
-    for (std::size_t s = 0; s < states; ++s) {
-      auto* line = &lines[s * line_cap + first / kPer];
+    for (std::size_t s = 0; s < states; ++s, out += kTileLines) {
       std::size_t m = 0;
-      for (; (m + 1) * kPer <= n; ++m)  // whole lines: n = kPer lets the compiler drop the test
-        storeLine<kPer>(line[m], buffer + m * kPer * states + s, states, kPer, absent, epoch);
+      for (; m < whole; ++m)  // whole lines: n = kPer lets the compiler drop the test
+        storeLine<kPer>(out[m], buffer + m * kPer * states + s, states, kPer, absent, epoch);
       if (m * kPer < n)
-        storeLine<kPer>(line[m], buffer + m * kPer * states + s, states, n - m * kPer, absent,
+        storeLine<kPer>(out[m], buffer + m * kPer * states + s, states, n - m * kPer, absent,
                         epoch);
     }
   }
@@ -301,9 +296,9 @@ void CostedRoadmap::fillRange(std::size_t lo, std::size_t hi, double* buffer) co
   const std::size_t S = static_cast<std::size_t>(states_);
   const bool clearance = model_->hasLandmarkClearance();
   // computeLineIntegral's (edges) or computeVertexCost's arithmetic, every step at once.
-  fillRows<kPerLine>(
-      kEdges ? edge_lines_ : vertex_lines_, kEdges ? edge_line_cap_ : vertex_line_cap_, S, lo, hi,
-      epoch_, kFillBlock, buffer, kNotComputed, [&](std::size_t id, double* out) {
+  fillTiles<kPerLine, kTileLines>(
+      (kEdges ? edge_lines_ : vertex_lines_).data(), S, lo, hi, epoch_, buffer, kNotComputed,
+      [&](std::size_t id, double* out) {
         const bool keep_out =
             clearance && (kEdges ? edgeViolatesClearance(static_cast<EdgeId>(id))
                                  : vertexViolatesClearance(static_cast<VertexId>(id)));
@@ -340,10 +335,9 @@ std::size_t CostedRoadmap::validCachedCosts() const {
     const auto valid = [&](const Line& line, std::size_t i) {
       return line.epoch == epoch_ && line.values[i] >= 0.0;
     };
-    for (std::size_t e = 0; e < edges_; ++e)
-      n += valid(edge_lines_[s * edge_line_cap_ + e / kPerLine], e % kPerLine);
+    for (std::size_t e = 0; e < edges_; ++e) n += valid(edge_lines_[lineIndex(e, s)], e % kPerLine);
     for (std::size_t v = 0; v < vertices_; ++v)
-      n += valid(vertex_lines_[s * vertex_line_cap_ + v / kPerLine], v % kPerLine);
+      n += valid(vertex_lines_[lineIndex(v, s)], v % kPerLine);
   }
   return n;
 }

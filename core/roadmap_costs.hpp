@@ -68,7 +68,7 @@ class CostedRoadmap {
   // the searches ask once per relaxed arc, and out of line it was a call per arc.
   /// c_s(q_v) >= 0.
   [[gnu::always_inline]] double vertexCost(VertexId v, int s, CostCounter& counter) const {
-    Line& line = vertex_lines_[std::size_t(s) * vertex_line_cap_ + v / kPerLine];
+    Line& line = vertex_lines_[lineIndex(v, s)];
     double c;
     if (hit(line, v % kPerLine, c)) [[likely]]
       return c;
@@ -83,7 +83,7 @@ class CostedRoadmap {
   /// The line integral edge e has if its motion is valid, without checking that (a search
   /// that compares it first checks only the edges that would improve a label: ArcCost).
   [[gnu::always_inline]] double lineIntegralUnchecked(EdgeId e, int s, CostCounter& counter) const {
-    Line& line = edge_lines_[std::size_t(s) * edge_line_cap_ + e / kPerLine];
+    Line& line = edge_lines_[lineIndex(e, s)];
     double c;
     if (hit(line, e % kPerLine, c)) [[likely]]
       return c;
@@ -109,10 +109,10 @@ class CostedRoadmap {
   /// Hints that lineIntegral(e, s) / vertexCost(v, s) will be asked soon (a search about to
   /// relax a vertex's arcs): starts loading the cache slot. No effect on any result.
   void prefetchLineIntegral(EdgeId e, int s) const {
-    detail::prefetch(&edge_lines_[std::size_t(s) * edge_line_cap_ + e / kPerLine]);
+    detail::prefetch(&edge_lines_[lineIndex(e, s)]);
   }
   void prefetchVertexCost(VertexId v, int s) const {
-    detail::prefetch(&vertex_lines_[std::size_t(s) * vertex_line_cap_ + v / kPerLine]);
+    detail::prefetch(&vertex_lines_[lineIndex(v, s)]);
   }
 
   /// Batch re-evaluation: computes every cost of the roadmap as it stands (each edge's line
@@ -156,6 +156,17 @@ class CostedRoadmap {
     double values[kPerLine] = {};
   };
   static_assert(sizeof(Line) == 64);
+  /// The lines of kTileIds consecutive ids at every step form a tile, stored together (step by
+  /// step, kTileLines lines each), tile after tile in id order: the costs of the ids in use are a
+  /// dense prefix of the array, which grows by appending tiles.
+  static constexpr std::size_t kTileLines = 8;
+  static constexpr std::size_t kTileIds = kTileLines * kPerLine;
+  /// Index of the line that holds id's cost at step s (of edge_lines_ or vertex_lines_).
+  [[gnu::always_inline]] std::size_t lineIndex(std::size_t id, int s) const {
+    const std::size_t line = id / kPerLine;
+    return (line / kTileLines * std::size_t(states_) + std::size_t(s)) * kTileLines +
+           line % kTileLines;
+  }
   /// The cache's hit path (inlined into the searches' arc loops): true and the value if `slot`
   /// was computed under the current epoch.
   [[gnu::always_inline]] bool hit(Slot& slot, double& value) const {
@@ -207,11 +218,10 @@ class CostedRoadmap {
   }
   void syncSlots();
   /// Grows the caches to hold edge_cap edge ids and vertex_cap vertex ids (multiples of
-  /// kPerLine), keeping what they hold.
+  /// kTileIds), keeping what they hold.
   void growTo(std::size_t edge_cap, std::size_t vertex_cap);
   /// evaluateAll's kernel over edge ids [lo, hi) (kEdges) or vertex ids [lo, hi), lo a multiple
-  /// of kPerLine; `buffer` holds kFillBlock x states doubles.
-  static constexpr std::size_t kFillBlock = 4 * kPerLine;
+  /// of kTileIds, a tile at a time; `buffer` holds kTileIds x states doubles.
   template <bool kEdges>
   void fillRange(std::size_t lo, std::size_t hi, double* buffer) const;
   /// True when the task-point chord a -> b comes inside a landmark's learned keep-out radius.
@@ -230,11 +240,11 @@ class CostedRoadmap {
   Vec offset_;  ///< b(a) of the current landmarks
   bool has_landmarks_ = false;
   std::uint32_t epoch_ = 1;
-  // Step-major lines, index s * line capacity + id / kPerLine, so the arcs of one vertex at one
-  // step (edge ids inserted together are consecutive) share cache lines; capacities (in ids, a
-  // multiple of kPerLine) double (amortised O(1)).
+  // Tiled lines (lineIndex): the arcs of one vertex at one step (edge ids inserted together are
+  // consecutive) share cache lines, and the ids in use fill a prefix of whole tiles, so a batch
+  // fill or a search faults in only the pages of the roadmap as it stands (on huge pages:
+  // zeroed_array.hpp). Capacities (in ids, a multiple of kTileIds) double (amortised O(1)).
   std::size_t edge_cap_ = 0, vertex_cap_ = 0, edges_ = 0, vertices_ = 0;
-  std::size_t edge_line_cap_ = 0, vertex_line_cap_ = 0;  ///< capacities / kPerLine
   mutable detail::ZeroedArray<Line> edge_lines_, vertex_lines_;
   mutable detail::ZeroedArray<Slot> assign_slots_;
   /// One row each (value 1: violates): the clearance answers of edges and vertices.

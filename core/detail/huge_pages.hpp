@@ -1,10 +1,10 @@
 #pragma once
 // Memory for the large, randomly accessed arrays of a search (labels, parents, the cost caches):
-// fresh zero bytes, on Linux mapped with transparent huge pages where the kernel allows them
-// (madvise mode). A search touches these arrays at random, one cache line per arc; with 4 KiB
+// fresh zero bytes from their own mapping, with transparent huge pages where the kernel allows
+// them (madvise mode). A search touches these arrays at random, one cache line per arc; with 4 KiB
 // pages nearly every touch is also a TLB miss, which under virtualisation (nested page walks)
-// costs more than the cache miss itself. Small requests and other systems use calloc.
-// (Pages::kSmall: the same fresh mapping with 4 KiB pages, for sparse arrays.)
+// costs more than the cache miss itself, and each page's first write is a fault. Small requests
+// and other systems use calloc.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -17,40 +17,33 @@
 
 namespace strm::core::detail {
 
-/// How a large request is mapped: kHuge advises transparent huge pages (arrays read densely at
-/// random: labels, moments); kSmall keeps 4 KiB pages (arrays written sparsely, whose untouched
-/// pages should cost nothing: the cost caches, zeroed_array.hpp).
-enum class Pages { kHuge, kSmall };
-
-/// Requests from this size up get their own mapping (huge pages: from one huge page up). Below
-/// it, calloc. Not calloc above it either: glibc raises its mmap threshold to the size of each
-/// mmapped chunk it frees (up to 32 MiB), so an array grown by doubling came from the heap after
-/// its first growth, and calloc then wrote every byte of it (measured: the cost caches' regrowth
-/// while nav2d's initial roadmap is built, two thirds of that build in memset and its page faults).
+/// Requests from kMappingMin up get their own mapping (4 KiB pages), from one huge page up a
+/// 2 MiB-aligned one advised for huge pages. Below kMappingMin, calloc. Not calloc above it:
+/// glibc raises its mmap threshold to the size of each mmapped chunk it frees (up to 32 MiB), so
+/// an array grown by doubling came from the heap after its first growth, and calloc then wrote
+/// every byte of it (measured: the cost caches' regrowth while nav2d's initial roadmap is built,
+/// two thirds of that build in memset and its page faults).
 inline constexpr std::size_t kHugePage = std::size_t{2} << 20;
 inline constexpr std::size_t kSmallPage = std::size_t{4} << 10;
-inline constexpr std::size_t mappingMin(Pages pages) {
-  return pages == Pages::kHuge ? kHugePage : std::size_t{1} << 20;
-}
+inline constexpr std::size_t kMappingMin = std::size_t{64} << 10;
 
 /// `n` rounded up to a multiple of `unit`.
 inline constexpr std::size_t roundUp(std::size_t n, std::size_t unit) {
   return (n + unit - 1) / unit * unit;
 }
 
-inline std::size_t mappingLength(std::size_t bytes, Pages pages) {
-  return roundUp(bytes, pages == Pages::kHuge ? kHugePage : kSmallPage);
+inline std::size_t mappingLength(std::size_t bytes) {
+  return roundUp(bytes, bytes >= kHugePage ? kHugePage : kSmallPage);
 }
 
 /// `bytes` of zero bytes aligned to `align` (a power of two, at most a page), pages faulted in on
-/// first write; release with freeZeroed(p, bytes, pages).
-inline void* allocateZeroed(std::size_t bytes, Pages pages = Pages::kHuge,
-                            std::size_t align = alignof(std::max_align_t)) {
+/// first write; release with freeZeroed(p, bytes).
+inline void* allocateZeroed(std::size_t bytes, std::size_t align = alignof(std::max_align_t)) {
   if (bytes == 0) return nullptr;
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-  if (bytes >= mappingMin(pages)) {
-    const std::size_t len = mappingLength(bytes, pages);
-    if (pages == Pages::kSmall) {
+  if (bytes >= kMappingMin) {
+    const std::size_t len = mappingLength(bytes);
+    if (bytes < kHugePage) {
       void* p = ::mmap(nullptr, len, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
       if (p == MAP_FAILED) throw std::bad_alloc();
       return p;
@@ -70,7 +63,6 @@ inline void* allocateZeroed(std::size_t bytes, Pages pages = Pages::kHuge,
     return p;
   }
 #endif
-  (void)pages;
   if (align > alignof(std::max_align_t)) {  // calloc's alignment is max_align_t's
     const std::size_t rounded = roundUp(bytes, align);
     void* p = std::aligned_alloc(align, rounded);
@@ -82,15 +74,15 @@ inline void* allocateZeroed(std::size_t bytes, Pages pages = Pages::kHuge,
   return p;
 }
 
-inline void freeZeroed(void* p, std::size_t bytes, Pages pages = Pages::kHuge) {
+inline void freeZeroed(void* p, std::size_t bytes) {
   if (p == nullptr) return;
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-  if (bytes >= mappingMin(pages)) {
-    ::munmap(p, mappingLength(bytes, pages));
+  if (bytes >= kMappingMin) {
+    ::munmap(p, mappingLength(bytes));
     return;
   }
 #endif
-  (void)bytes, (void)pages;
+  (void)bytes;
   std::free(p);
 }
 

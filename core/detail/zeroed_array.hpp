@@ -1,13 +1,15 @@
 #pragma once
 // A fixed-length array whose fresh storage is zero bytes: for large lengths its own mapping of
-// fresh zero pages (huge_pages.hpp, Pages::kSmall), so an element costs nothing until it is first
-// written: no initialisation pass and no page faults up front. Deliberately 4 KiB pages, not
-// huge ones: the cost caches are sparse (rows of a whole run's capacity, a fraction in use), and
-// under virtualisation a first write into a 2 MiB page zeroed all of it (measured on nav2d: the
-// first search spent two thirds of its time in clear_page). The cost caches reserve a whole run's
-// worth of slots when the initial roadmap is built; with std::vector that value-initialised ~100 MB
-// there (measured: about a third of Baxter's initial roadmap time), here each page is faulted in
-// when a search first stores a cost in it.
+// fresh zero pages (huge_pages.hpp), so an element costs nothing until it is first written: no
+// initialisation pass and no page faults up front. The cost caches reserve a whole run's worth of
+// slots when the initial roadmap is built; with std::vector that value-initialised ~100 MB there
+// (measured: about a third of Baxter's initial roadmap time), here a page is faulted in when a
+// cost is first stored in it. Huge pages from 2 MiB up (huge_pages.hpp), as the caches use a
+// dense prefix of the array (CostedRoadmap's tiles): under virtualisation the
+// first write into a 4 KiB page cost 1-9 us (a 14 MB batch fill of nav2d's initial roadmap,
+// 3600 pages: 15-31 ms, with MADV_POPULATE_WRITE or without), into a 2 MiB page ~0.1 ms.
+// (When the caches were step-major rows of the whole run's capacity, a fill touched a little of
+// every row, and a huge page zeroed all of it: 4 KiB pages were the better choice then.)
 #include <cstddef>
 #include <cstring>
 #include <type_traits>
@@ -35,7 +37,7 @@ class ZeroedArray {
     swap(o);
     return *this;
   }
-  ~ZeroedArray() { freeZeroed(data_, size_ * sizeof(T), Pages::kSmall); }
+  ~ZeroedArray() { freeZeroed(data_, size_ * sizeof(T)); }
 
   void swap(ZeroedArray& o) noexcept {
     std::swap(data_, o.data_);
@@ -51,7 +53,7 @@ class ZeroedArray {
 
  private:
   static T* allocate(std::size_t n) {
-    return static_cast<T*>(allocateZeroed(n * sizeof(T), Pages::kSmall, alignof(T)));
+    return static_cast<T*>(allocateZeroed(n * sizeof(T), alignof(T)));
   }
   T* data_ = nullptr;
   std::size_t size_ = 0;
