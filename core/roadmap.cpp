@@ -84,7 +84,10 @@ VertexId Roadmap::insert(const Vec& q, bool temporary, std::span<const VertexId>
     paused = pipeline_;
     stopPipeline();
   };
-  if (pipeline_ != nullptr && configs_.size() == configs_.capacity()) pause();
+  if (configs_.size() == configs_.capacity()) {
+    ++reallocations_;
+    if (pipeline_ != nullptr) pause();
+  }
   if (temporary) temporary_ = v;  // before its edges are checked: its end is rechecked
   configs_.push_back(q);
   lifted_.push_back(liftedPoint(*env_, q));
@@ -125,9 +128,11 @@ VertexId Roadmap::insert(const Vec& q, bool temporary, std::span<const VertexId>
         continue;
     }
     const auto e = static_cast<EdgeId>(edges_.size());
-    if (pipeline_ != nullptr && (edges_.size() == edges_.capacity() ||
-                                 edge_moments_.size() + stride_ > edge_moments_.capacity()))
-      pause();
+    if (edges_.size() == edges_.capacity() ||
+        edge_moments_.size() + stride_ > edge_moments_.capacity()) {
+      ++reallocations_;
+      if (pipeline_ != nullptr) pause();
+    }
     edges_.push_back({u, v, (q - configs_[u]).norm()});
     edge_state_.push_back(state);
     edge_moments_.resize(edge_moments_.size() + stride_);

@@ -115,6 +115,9 @@ class Roadmap {
   /// Room for this many vertices and edges without reallocating (the edge moments are ~0.5 kB per
   /// edge in 7-D: growing them by doubling mid-run costs one cycle hundreds of milliseconds).
   void reserve(std::size_t vertices, std::size_t edges);
+  /// Insertions so far that grew the vertex or the edge arrays (diagnostics: reserve() avoids
+  /// them; each copies the arrays and pauses pipelined moments).
+  std::uint64_t reallocations() const { return reallocations_; }
   /// Leaves the moments of the edges inserted from now on uncomputed (zero) until
   /// computeDeferredMoments(), which shares them between the calling thread and `worker`: an
   /// initial roadmap's edges on both cores (Baxter: 60 k edges, an FK per quadrature node each,
@@ -216,6 +219,7 @@ class Roadmap {
   std::atomic<bool> stop_pipeline_{false};
   std::exception_ptr pipeline_failed_;  ///< the job's exception, rethrown by the next call
   mutable std::atomic<std::uint64_t> motion_checks_{0};
+  std::uint64_t reallocations_ = 0;
   std::vector<std::uint32_t> scratch_;
 };
 

@@ -56,11 +56,11 @@ class ComposedPlanner final : public core::ReplanningPlanner {
   void initialize(const core::Vec&, const core::Landmarks& a, core::Rng& rng) override {
     graph_.setLandmarks(a);
     sampler_.update(a);
-    reserveBoundedGrowth();
+    const bool bounded = reserveBoundedGrowth();
     // The initial roadmap's edge moments on both cores: the worker's from the first edge on,
     // while this thread samples and inserts, and what is left once the structure is built.
     graph_.deferMoments(&workspace_.worker);
-    expand(settings_.initial_samples, rng, true);
+    expand(settings_.initial_samples, rng, true, bounded ? 0.0 : kEstimateShare);
     queueGuideVertices(0);
     insertGuideVertices(guide_queue_.size());
     graph_.computeDeferredMoments(&workspace_.worker);
@@ -216,15 +216,38 @@ class ComposedPlanner final : public core::ReplanningPlanner {
       if (graph_.addVertex(other.draw(rng))) ++added;
   }
 
-  /// `capped`: stop at max_vertices.
-  void expand(int count, core::Rng& rng, bool capped) {
+  /// `capped`: stop at max_vertices. `estimate_share` > 0 (the initial build): once that share
+  /// of `count` is added, reserveEstimated(count). Draws the same samples either way.
+  void expand(int count, core::Rng& rng, bool capped, double estimate_share = 0.0) {
     const long cap = static_cast<long>(count) * settings_.max_attempts_per_sample;
+    const int estimate_at = static_cast<int>(estimate_share * count);
     int added = 0;
     for (long attempt = 0;
          added < count && attempt < cap &&
          (!capped || graph_.roadmap().vertexCount() < std::size_t(settings_.max_vertices));
          ++attempt)
-      if (graph_.addVertex(sampler_.draw(rng))) ++added;
+      if (graph_.addVertex(sampler_.draw(rng)) && ++added == estimate_at) reserveEstimated(count);
+  }
+
+  /// The initial build's share of samples after which reserveEstimated extrapolates.
+  static constexpr double kEstimateShare = 0.125;
+  /// Below this many initial samples the extrapolation is not worth it (nor reliable).
+  static constexpr int kEstimateMinSamples = 512;
+
+  /// Partway through the initial build of a roadmap whose new vertices join every neighbour
+  /// within eps (no bound per vertex, so reserveBoundedGrowth reserved nothing): reserves what
+  /// reserveForGrowth would for a roadmap of `vertices` vertices with the edges extrapolated from
+  /// those so far (a fixed-radius graph over independent samples grows as n^2), with a margin. A
+  /// build that outgrows it grows by doubling as before; otherwise neither the build nor
+  /// reserveForGrowth copies the arrays as they fill. Capacity only: no result changes. nav2d
+  /// `fast`, report seeds 100000-100002, first plans: 42 ms median against 35 ms with the whole
+  /// build's edges reserved by hand (the copies, their page faults and the pauses of the
+  /// pipelined moments; results/baselines/README.md).
+  void reserveEstimated(int vertices) {
+    const core::Roadmap& rm = graph_.roadmap();
+    if (vertices < kEstimateMinSamples || rm.edgeCount() == 0) return;
+    const double scale = static_cast<double>(vertices) / static_cast<double>(rm.vertexCount());
+    reserveForGrowth(vertices, 1.25 * static_cast<double>(rm.edgeCount()) * scale * scale);
   }
 
   /// Reserves the roadmap's arrays for the size it is expected to grow to, so that no cycle pays
@@ -239,7 +262,8 @@ class ComposedPlanner final : public core::ReplanningPlanner {
   /// neither the build nor reserveForGrowth() copies the arrays as they fill (measured: on Baxter
   /// the copies and their page faults were about half the initial roadmap's time). The
   /// reservation is address space: a page is faulted in when first written.
-  void reserveBoundedGrowth() {
+  /// Returns whether it reserved.
+  bool reserveBoundedGrowth() {
     const std::size_t v = static_cast<std::size_t>(settings_.max_vertices) +
                           static_cast<std::size_t>(settings_.move_samples) +
                           static_cast<std::size_t>(settings_.explore_samples);
@@ -251,12 +275,16 @@ class ComposedPlanner final : public core::ReplanningPlanner {
     else if (settings_.max_neighbors > 0)
       per_vertex = static_cast<std::size_t>(settings_.max_neighbors);
     if (per_vertex > 0) graph_.reserve(v, v * per_vertex);
+    return per_vertex > 0;
   }
 
   void reserveForGrowth() {
     const core::Roadmap& rm = graph_.roadmap();
-    const double v0 = static_cast<double>(std::max<std::size_t>(1, rm.vertexCount()));
-    const double e0 = static_cast<double>(rm.edgeCount());
+    reserveForGrowth(static_cast<double>(std::max<std::size_t>(1, rm.vertexCount())),
+                     static_cast<double>(rm.edgeCount()));
+  }
+  /// reserveForGrowth for a roadmap of v0 vertices and e0 edges.
+  void reserveForGrowth(double v0, double e0) {
     double v = static_cast<double>(settings_.max_vertices) + settings_.move_samples +
                settings_.explore_samples;
     v = std::clamp(v, v0, 16.0 * v0);

@@ -142,6 +142,33 @@ TEST(GuideVertices, InvalidPointsOfThePathAreLeftOut) {
   EXPECT_GT(nearestVertex(*planner, middle), 0.5 - 1e-12);
 }
 
+// Partway through an initial build whose vertices join every neighbour within eps (nothing bounds
+// the edges a vertex brings, so nothing was reserved up front), the planner reserves for the
+// whole build, extrapolated from its first eighth: the rest of the build does not reallocate.
+// Against bare roadmaps that insert the same vertices in the same order.
+TEST(InitialBuild, ReservesTheWholeBuildAfterItsFirstEighth) {
+  core::Rng data(3);
+  const core::TaskModel model = testing::landmarkTask(data);
+  testing::FreePlane plane;
+  PlannerSettings settings;
+  settings.initial_samples = 1024;
+  settings.guide_vertices = false;
+  auto planner = makeTest(model, plane, settings);
+  core::Rng rng(1);
+  planner->initialize(core::Vec::Constant(2, 5.0), testing::landmark(4.0, 4.0), rng);
+  const core::Roadmap& rm = planner->graph().roadmap();
+  ASSERT_EQ(rm.vertexCount(), 1024u);
+  const core::RoadmapSettings bare{.connection_radius = 1.0};
+  core::Roadmap eighth(plane, bare), whole(plane, bare);
+  for (core::VertexId v = 0; v < 1024; ++v) {
+    if (v < 128) eighth.addVertex(rm.configuration(v));
+    whole.addVertex(rm.configuration(v));
+  }
+  ASSERT_EQ(whole.edgeCount(), rm.edgeCount()) << "the same roadmap";
+  EXPECT_LE(rm.reallocations(), eighth.reallocations()) << "no reallocation after the first eighth";
+  EXPECT_GE(whole.reallocations(), eighth.reallocations() + 4) << "unreserved, the arrays double";
+}
+
 /// A planner whose new vertices (and the robot's) join only their 2 nearest within eps.
 std::unique_ptr<Planner> makeCapped(const core::TaskModel& model, const core::Environment& env,
                                     bool join_committed, const std::string& search) {
