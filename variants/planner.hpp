@@ -239,10 +239,10 @@ class ComposedPlanner final : public core::ReplanningPlanner {
   /// reserveForGrowth would for a roadmap of `vertices` vertices with the edges extrapolated from
   /// those so far (a fixed-radius graph over independent samples grows as n^2), with a margin. A
   /// build that outgrows it grows by doubling as before; otherwise neither the build nor
-  /// reserveForGrowth copies the arrays as they fill. Capacity only: no result changes. nav2d
-  /// `fast`, report seeds 100000-100002, first plans: 42 ms median against 35 ms with the whole
-  /// build's edges reserved by hand (the copies, their page faults and the pauses of the
-  /// pipelined moments; results/baselines/README.md).
+  /// reserveForGrowth copies the arrays as they fill (copies, their page faults and pauses of
+  /// the pipelined moments). Capacity only: no result changes. nav2d `fast`, first plans on the
+  /// report seeds 100000-100002 (the share and margin were set beforehand, not tuned): 44 ms
+  /// median before, 33 ms after (results/baselines/README.md).
   void reserveEstimated(int vertices) {
     const core::Roadmap& rm = graph_.roadmap();
     if (vertices < kEstimateMinSamples || rm.edgeCount() == 0) return;
