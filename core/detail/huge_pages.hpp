@@ -17,8 +17,12 @@
 
 namespace strm::core::detail {
 
-/// Requests from kMappingMin up get their own mapping (4 KiB pages), from one huge page up a
-/// 2 MiB-aligned one advised for huge pages. Below kMappingMin, calloc. Not calloc above it:
+/// Requests from kMappingMin up get their own mapping (4 KiB pages), from kHugeMin up a 2 MiB-
+/// aligned one, rounded up to whole huge pages, advised for huge pages: under virtualisation the
+/// first write into a 4 KiB page cost 1-9 us here, into a 2 MiB page (zeroing it) ~0.1 ms, so a
+/// huge page pays from about 64 KiB written (measured: 14 MB on this VM, 15-31 ms in 4 KiB pages
+/// with MADV_POPULATE_WRITE or without, 0.5 ms in huge pages; the labels of nav2d's first search,
+/// 8 arrays of 0.25-0.5 MB, were a fifth of it). Below kMappingMin, calloc. Not calloc above it:
 /// glibc raises its mmap threshold to the size of each mmapped chunk it frees (up to 32 MiB), so
 /// an array grown by doubling came from the heap after its first growth, and calloc then wrote
 /// every byte of it (measured: the cost caches' regrowth while nav2d's initial roadmap is built,
@@ -26,6 +30,7 @@ namespace strm::core::detail {
 inline constexpr std::size_t kHugePage = std::size_t{2} << 20;
 inline constexpr std::size_t kSmallPage = std::size_t{4} << 10;
 inline constexpr std::size_t kMappingMin = std::size_t{64} << 10;
+inline constexpr std::size_t kHugeMin = std::size_t{256} << 10;
 
 /// `n` rounded up to a multiple of `unit`.
 inline constexpr std::size_t roundUp(std::size_t n, std::size_t unit) {
@@ -33,7 +38,7 @@ inline constexpr std::size_t roundUp(std::size_t n, std::size_t unit) {
 }
 
 inline std::size_t mappingLength(std::size_t bytes) {
-  return roundUp(bytes, bytes >= kHugePage ? kHugePage : kSmallPage);
+  return roundUp(bytes, bytes >= kHugeMin ? kHugePage : kSmallPage);
 }
 
 /// `bytes` of zero bytes aligned to `align` (a power of two, at most a page), pages faulted in on
@@ -43,7 +48,7 @@ inline void* allocateZeroed(std::size_t bytes, std::size_t align = alignof(std::
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   if (bytes >= kMappingMin) {
     const std::size_t len = mappingLength(bytes);
-    if (bytes < kHugePage) {
+    if (bytes < kHugeMin) {
       void* p = ::mmap(nullptr, len, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
       if (p == MAP_FAILED) throw std::bad_alloc();
       return p;

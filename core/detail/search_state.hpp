@@ -131,14 +131,16 @@ struct IncrementalState {
   std::optional<VertexId> goal;
   int states = 0;
   bool valid = false;
-  std::size_t known_vertices = 0;   ///< regular vertices whose product vertices are labelled
-  std::vector<double> dist;         ///< distance to the goal set; +inf = unlabelled
-  std::vector<ProductVertex> next;  ///< next product vertex towards the goal
+  std::size_t known_vertices = 0;  ///< regular vertices whose product vertices are labelled
+  std::vector<double, HugePageAllocator<double>> dist;  ///< distance to the goal set; +inf = none
+  /// Next product vertex towards the goal.
+  std::vector<ProductVertex, HugePageAllocator<ProductVertex>> next;
   std::vector<ProductVertex> touched;
   QuaternaryHeap heap;  ///< vertices whose label fell since they were last scanned
   // Overlay: labels lowered through the robot's temporary vertex in this search only.
-  std::vector<double> odist;
-  std::vector<ProductVertex> onext, otouched;
+  std::vector<double, HugePageAllocator<double>> odist;
+  std::vector<ProductVertex, HugePageAllocator<ProductVertex>> onext;
+  std::vector<ProductVertex> otouched;
   QuaternaryHeap oheap;
   std::uint64_t resets = 0;  ///< times the persistent labels were rebuilt (diagnostics)
   /// After a reset the labels are rebuilt over several searches, a budget of arc relaxations

@@ -27,13 +27,14 @@ TEST(ZeroedArray, FreshElementsAreZeroAtEveryLength) {
   EXPECT_EQ(empty.data(), nullptr);
 }
 
-// 64 entries come from calloc, 1 << 13 (128 KiB) from their own mapping of 4 KiB pages and 1 << 17
-// (2 MiB) from a huge-page one (huge_pages.hpp): the same semantics every way, and every length is
-// released by the destructor (ASan: no leak).
+// 64 entries come from calloc, 1 << 13 (128 KiB) from their own mapping of 4 KiB pages, 1 << 15
+// (512 KiB) from a huge-page one rounded up to a huge page and 1 << 17 (2 MiB) from one of exactly
+// a huge page (huge_pages.hpp): the same semantics every way, and every length is released by the
+// destructor (ASan: no leak).
 class ZeroedArrayCopies : public testing::TestWithParam<std::size_t> {};
 INSTANTIATE_TEST_SUITE_P(SmallAndMapped, ZeroedArrayCopies,
                          testing::Values(std::size_t{64}, std::size_t{1} << 13,
-                                         std::size_t{1} << 17));
+                                         std::size_t{1} << 15, std::size_t{1} << 17));
 
 TEST_P(ZeroedArrayCopies, CopiesAreDeepMovesTransferAndClearZeroes) {
   const std::size_t n = GetParam();
