@@ -17,7 +17,10 @@ namespace strm::core {
 
 CostedRoadmap::CostedRoadmap(const Environment& env, const TaskModel& model,
                              RoadmapSettings settings)
-    : roadmap_(env, settings), model_(&model), states_(model.states()) {
+    : roadmap_(env, settings),
+      model_(&model),
+      states_(model.states()),
+      tile_stride_(std::size_t(std::max(states_, 0)) * kTileLines) {
   const FeatureSpec& f = model.features();
   if (f.config_dim != env.dim() || f.point_dim != env.pointDim())
     throw InputError("roadmap: the task model's config_dim/point_dim (" +

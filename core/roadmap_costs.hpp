@@ -164,8 +164,8 @@ class CostedRoadmap {
   /// Index of the line that holds id's cost at step s (of edge_lines_ or vertex_lines_).
   [[gnu::always_inline]] std::size_t lineIndex(std::size_t id, int s) const {
     const std::size_t line = id / kPerLine;
-    return (line / kTileLines * std::size_t(states_) + std::size_t(s)) * kTileLines +
-           line % kTileLines;
+    // The step's offset apart: a search's loop over one vertex's arcs (one step) hoists it.
+    return std::size_t(s) * kTileLines + (line / kTileLines * tile_stride_ + line % kTileLines);
   }
   /// The cache's hit path (inlined into the searches' arc loops): true and the value if `slot`
   /// was computed under the current epoch.
@@ -245,6 +245,7 @@ class CostedRoadmap {
   // fill or a search faults in only the pages of the roadmap as it stands (on huge pages:
   // zeroed_array.hpp). Capacities (in ids, a multiple of kTileIds) double (amortised O(1)).
   std::size_t edge_cap_ = 0, vertex_cap_ = 0, edges_ = 0, vertices_ = 0;
+  std::size_t tile_stride_;  ///< lines per tile: states x kTileLines
   mutable detail::ZeroedArray<Line> edge_lines_, vertex_lines_;
   mutable detail::ZeroedArray<Slot> assign_slots_;
   /// One row each (value 1: violates): the clearance answers of edges and vertices.
