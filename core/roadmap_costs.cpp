@@ -54,9 +54,8 @@ using detail::roundUp;
 }  // namespace
 
 void CostedRoadmap::growTo(std::size_t edge_cap, std::size_t vertex_cap) {
-  const auto S = static_cast<std::size_t>(states_);
   const bool any = filled_.load(std::memory_order_relaxed);
-  const auto tile_lines = [&](std::size_t ids) { return ids / kTileIds * S * kTileLines; };
+  const auto tile_lines = [&](std::size_t ids) { return ids / kTileIds * tile_stride_; };
   if (edge_cap > edge_cap_) {
     grow(edge_lines_, tile_lines(roundUp(edges_, kTileIds)), tile_lines(edge_cap), any);
     grow(edge_clear_slots_, edges_, edge_cap, any);
