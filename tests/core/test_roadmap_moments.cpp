@@ -102,7 +102,9 @@ TEST(RoadmapMoments, PipelinedMomentsEqualTheMomentsInsertionComputes) {
         build(eager, seed, 400, 400);
         build(pipelined, seed, 400, eager_vertices, &worker);
         ASSERT_GT(eager.edgeCount(), 1000u);
-        if (reserved) ASSERT_LT(eager.edgeCount(), 20000u);
+        if (reserved) {
+          ASSERT_LT(eager.edgeCount(), 20000u);
+        }
         pipelined.computeDeferredMoments(&worker);
         const std::string where = "seed " + std::to_string(seed) +
                                   (reserved ? ", reserved" : ", growing") + ", eager " +
