@@ -148,7 +148,9 @@ VertexId Roadmap::insert(const Vec& q, bool temporary, std::span<const VertexId>
 }
 
 void Roadmap::reserve(std::size_t vertices, std::size_t edges) {
-  stopPipeline();  // reserving may move what the job reads
+  // Reserving may move what the pipelined job reads: it pauses, and goes on after.
+  detail::Worker* paused = pipeline_;
+  stopPipeline();
   configs_.reserve(vertices);
   lifted_.reserve(vertices);
   adjacency_.reserve(vertices);
@@ -156,6 +158,7 @@ void Roadmap::reserve(std::size_t vertices, std::size_t edges) {
   edges_.reserve(edges);
   edge_state_.reserve(edges);
   edge_moments_.reserve(edges * stride_);
+  if (paused != nullptr && !pipeline_failed_) startPipeline(*paused);
 }
 
 void Roadmap::deferMoments(detail::Worker* pipeline) {

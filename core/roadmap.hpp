@@ -126,8 +126,8 @@ class Roadmap {
   /// inserting (the build's sampling, nearest-neighbour queries and insertion are serial, and
   /// left the second core idle). It reads only edges whose insertion has finished; an insertion
   /// that would reallocate what it reads (configurations, edges, moments) pauses
-  /// it until that insertion is done. The worker must stay idle otherwise until
-  /// computeDeferredMoments(), which does what is left.
+  /// it until that insertion is done, and reserve() until it has reserved. The worker must stay
+  /// idle otherwise until computeDeferredMoments(), which does what is left.
   void deferMoments(detail::Worker* pipeline = nullptr);
   /// Computes the deferred moments (the values insertion would have, bit for bit), the second
   /// half of the edges on `worker` if given, and ends the deferral.

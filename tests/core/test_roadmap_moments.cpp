@@ -18,12 +18,15 @@ namespace strm::core {
 namespace {
 
 /// A seeded plane roadmap of n vertices; its moments deferred after the first `eager` vertices
-/// (and computed on `pipeline` from then on, if given).
-void build(Roadmap& rm, long seed, int n, int eager, detail::Worker* pipeline = nullptr) {
+/// (and computed on `pipeline` from then on, if given); room for n vertices and 20000 edges
+/// reserved after the first `reserve_at`, if given.
+void build(Roadmap& rm, long seed, int n, int eager, detail::Worker* pipeline = nullptr,
+           int reserve_at = -1) {
   Rng rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int i = 0; i < n; ++i) {
     if (i == eager) rm.deferMoments(pipeline);
+    if (i == reserve_at) rm.reserve(std::size_t(n), 20000);
     Vec q(2);
     q << u(rng), u(rng);
     rm.addVertex(q);
@@ -90,24 +93,26 @@ TEST(RoadmapMoments, DeferredMomentsEqualTheMomentsInsertionComputes) {
 
 TEST(RoadmapMoments, PipelinedMomentsEqualTheMomentsInsertionComputes) {
   // The worker computes the moments while the roadmap grows: with room reserved (it runs to the
-  // end of the build) and without (every reallocation pauses it until that insertion is done).
+  // end of the build), without (every reallocation pauses it until that insertion is done) and
+  // with room reserved partway (the reservation pauses it; it goes on after).
   const environments::plane::PlaneWorld world = discWorld(5);
   const RoadmapSettings settings = momentSettings();
   detail::Worker worker;
+  enum Room { kReserved, kGrowing, kReservedPartway };
   for (long seed = 1; seed <= 3; ++seed)
-    for (const bool reserved : {true, false})
+    for (const Room room : {kReserved, kGrowing, kReservedPartway})
       for (const int eager_vertices : {0, 150}) {
         Roadmap eager(world, settings), pipelined(world, settings);
-        if (reserved) pipelined.reserve(400, 20000);
+        if (room == kReserved) pipelined.reserve(400, 20000);
         build(eager, seed, 400, 400);
-        build(pipelined, seed, 400, eager_vertices, &worker);
+        build(pipelined, seed, 400, eager_vertices, &worker, room == kReservedPartway ? 200 : -1);
         ASSERT_GT(eager.edgeCount(), 1000u);
-        if (reserved) {
+        if (room != kGrowing) {
           ASSERT_LT(eager.edgeCount(), 20000u);
         }
         pipelined.computeDeferredMoments(&worker);
-        const std::string where = "seed " + std::to_string(seed) +
-                                  (reserved ? ", reserved" : ", growing") + ", eager " +
+        const char* how[] = {", reserved", ", growing", ", reserved partway"};
+        const std::string where = "seed " + std::to_string(seed) + how[room] + ", eager " +
                                   std::to_string(eager_vertices);
         expectSameMoments(pipelined, eager, where);
         expectWorkerFree(worker, where);
