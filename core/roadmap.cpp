@@ -80,13 +80,9 @@ VertexId Roadmap::insert(const Vec& q, bool temporary, std::span<const VertexId>
   // The pipelined moments read configurations, edges and their moments: none may move while
   // the job runs. A reallocation pauses it; it resumes once this insertion is done.
   detail::Worker* paused = nullptr;
-  const auto pause = [&] {
-    paused = pipeline_;
-    stopPipeline();
-  };
   if (configs_.size() == configs_.capacity()) {
     ++reallocations_;
-    if (pipeline_ != nullptr) pause();
+    if (pipeline_ != nullptr) paused = pausePipeline();
   }
   if (temporary) temporary_ = v;  // before its edges are checked: its end is rechecked
   configs_.push_back(q);
@@ -131,7 +127,7 @@ VertexId Roadmap::insert(const Vec& q, bool temporary, std::span<const VertexId>
     if (edges_.size() == edges_.capacity() ||
         edge_moments_.size() + stride_ > edge_moments_.capacity()) {
       ++reallocations_;
-      if (pipeline_ != nullptr) pause();
+      if (pipeline_ != nullptr) paused = pausePipeline();
     }
     edges_.push_back({u, v, (q - configs_[u]).norm()});
     edge_state_.push_back(state);
@@ -142,15 +138,14 @@ VertexId Roadmap::insert(const Vec& q, bool temporary, std::span<const VertexId>
     adjacency_[v].push_back({u, e});
   }
   // The edges are complete: the pipelined job may read them (acquire in pipelineMoments).
-  if (paused != nullptr && !pipeline_failed_) startPipeline(*paused);
+  resumePipeline(paused);
   if (pipeline_ != nullptr) published_.store(edges_.size(), std::memory_order_release);
   return v;
 }
 
 void Roadmap::reserve(std::size_t vertices, std::size_t edges) {
   // Reserving may move what the pipelined job reads: it pauses, and goes on after.
-  detail::Worker* paused = pipeline_;
-  stopPipeline();
+  detail::Worker* const paused = pausePipeline();
   configs_.reserve(vertices);
   lifted_.reserve(vertices);
   adjacency_.reserve(vertices);
@@ -158,7 +153,17 @@ void Roadmap::reserve(std::size_t vertices, std::size_t edges) {
   edges_.reserve(edges);
   edge_state_.reserve(edges);
   edge_moments_.reserve(edges * stride_);
-  if (paused != nullptr && !pipeline_failed_) startPipeline(*paused);
+  resumePipeline(paused);
+}
+
+detail::Worker* Roadmap::pausePipeline() {
+  detail::Worker* const worker = pipeline_;
+  stopPipeline();
+  return worker;
+}
+
+void Roadmap::resumePipeline(detail::Worker* worker) {
+  if (worker != nullptr && !pipeline_failed_) startPipeline(*worker);
 }
 
 void Roadmap::deferMoments(detail::Worker* pipeline) {

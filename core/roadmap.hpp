@@ -213,6 +213,10 @@ class Roadmap {
   void startPipeline(detail::Worker& worker);
   /// Stops that job (if it runs) and waits for it; deferred_from_ then starts after what it did.
   void stopPipeline();
+  /// stopPipeline() for a change that may move what the job reads; returns the job's worker
+  /// (nullptr: none ran) for resumePipeline() once the change is done.
+  detail::Worker* pausePipeline();
+  void resumePipeline(detail::Worker* worker);
   detail::Worker* pipeline_ = nullptr;     ///< the worker running pipelineMoments()
   std::atomic<std::size_t> published_{0};  ///< edges whose insertion has finished
   std::atomic<std::size_t> pipelined_{0};  ///< edges [deferred_from_, pipelined_) are done
