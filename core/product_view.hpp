@@ -57,6 +57,16 @@ struct ArcCost {
 template <class Cost, class Valid>
 ArcCost(Cost, Valid) -> ArcCost<Cost, Valid>;
 
+/// True and the arc's cost if its view can read it without computing anything (a cached cost);
+/// false otherwise (a plain cost thunk: always). `cost` is the cost arcCostUnchecked would give.
+template <class C>
+bool arcCostCached(C&& cost, double& c) {
+  if constexpr (requires { cost.cached(c); })
+    return cost.cached(c);
+  else
+    return false;
+}
+
 /// The cost a view's arc has if its motion is valid (a plain cost thunk: its cost).
 template <class C>
 double arcCostUnchecked(C&& cost) {
@@ -80,10 +90,36 @@ template <class Cost>
 auto edgeArc(const CostedRoadmap& graph, EdgeId e, Cost cost) {
   return ArcCost{std::move(cost), [&graph, e] { return graph.edgeValid(e); }};
 }
-/// The spatial arc along edge e at step s (its line integral - log a_ss).
-inline auto spatialArc(const CostedRoadmap& graph, EdgeId e, int s, CostCounter& counter) {
-  return edgeArc(graph, e,
-                 [&graph, e, s, &counter] { return graph.spatialCostUnchecked(e, s, counter); });
+/// The spatial arc along edge e at step s (its line integral - log a_ss), an ArcCost that can
+/// also read a cached cost (arcCostCached).
+struct SpatialArc {
+  const CostedRoadmap* graph;
+  EdgeId e;
+  int s;
+  CostCounter* counter;
+  double unchecked() const { return graph->spatialCostUnchecked(e, s, *counter); }
+  bool valid() const { return graph->edgeValid(e); }
+  bool cached(double& c) const { return graph->cachedSpatialCost(e, s, c); }
+  double operator()() const {
+    return valid() ? unchecked() : std::numeric_limits<double>::infinity();
+  }
+};
+inline SpatialArc spatialArc(const CostedRoadmap& graph, EdgeId e, int s, CostCounter& counter) {
+  return {&graph, e, s, &counter};
+}
+/// The temporal arc (v, s) -> (v, s+1), s + 1 < S (its cost c_{s+1}(q_v) - log a_{s,s+1}); always
+/// valid, and can read a cached cost (arcCostCached).
+struct TemporalArc {
+  const CostedRoadmap* graph;
+  VertexId v;
+  int s;
+  CostCounter* counter;
+  double operator()() const { return graph->temporalCost(v, s, *counter); }
+  bool cached(double& c) const { return graph->cachedTemporalCost(v, s, c); }
+};
+inline TemporalArc temporalArc(const CostedRoadmap& graph, VertexId v, int s,
+                               CostCounter& counter) {
+  return {&graph, v, s, &counter};
 }
 
 namespace detail {

@@ -97,6 +97,20 @@ class CostedRoadmap {
   [[gnu::always_inline]] double spatialCostUnchecked(EdgeId e, int s, CostCounter& counter) const {
     return lineIntegralUnchecked(e, s, counter) + stay_cost_[s];
   }
+  /// spatialCostUnchecked(e, s) if it is cached: true and the cost, else false (nothing computed
+  /// or counted). A search reads every arc's cost this way before it knows whether the arc can
+  /// improve its target, which takes the branch on that out of the warm arc loop.
+  [[gnu::always_inline]] bool cachedSpatialCost(EdgeId e, int s, double& cost) const {
+    if (!hit(edge_lines_[lineIndex(e, s)], e % kPerLine, cost)) return false;
+    cost += stay_cost_[s];
+    return true;
+  }
+  /// temporalCost(v, s) if it is cached (as cachedSpatialCost).
+  [[gnu::always_inline]] bool cachedTemporalCost(VertexId v, int s, double& cost) const {
+    if (!hit(vertex_lines_[lineIndex(v, s + 1)], v % kPerLine, cost)) return false;
+    cost += advance_cost_[s];
+    return true;
+  }
   /// Whether edge e's motion is valid (Roadmap::edgeValid: checked on first need, remembered).
   bool edgeValid(EdgeId e) const { return roadmap_.edgeValid(e); }
   /// Temporal edge (q_v, s) -> (q_v, s+1), s + 1 < S: c_{s+1}(q_v) - log a_{s,s+1}.

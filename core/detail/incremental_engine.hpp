@@ -170,9 +170,18 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
     const double dx = st.dist[x];
     view.forEachIn(x, costs, [&](ProductVertex y, int sy, auto&& cost) {
       ++relaxed;
-      if (st.dist[y] <= dx || isTemp(y)) return;  // costs >= 0: no improvement
-      const double d = dx + arcCostUnchecked(cost);
-      if (d < st.dist[y] && arcValid(cost)) labelAt(y, sy, d, x);
+      const double dy = st.dist[y];
+      const bool open = dy > dx && !isTemp(y);  // costs >= 0: no improvement otherwise
+      // As settleNext: a cached cost is read for every arc (no branch on `open`), a cost not
+      // cached is computed only for an open arc.
+      double c;
+      if (!arcCostCached(cost, c)) [[unlikely]] {
+        if (!open) return;
+        c = arcCostUnchecked(cost);
+      }
+      const double d = dx + c;
+      if (!(open & (d < dy))) return;
+      if (arcValid(cost)) labelAt(y, sy, d, x);
     });
   };
   const ProductVertex start = view.startVertex(q, costs);

@@ -115,24 +115,45 @@ ProductVertex settleNext(const V& view, Frontier& me, const Frontier* other, Mee
   prefetchScan<kForward>(view, me.heap, me.dist, u);
   const double du = Access::own(me.dist[u]);
   const double ku = top.key;
-  auto visit = [&](ProductVertex w, int sw, auto&& cost) {
-    ++me.relaxed_count;
-    const double dw = Access::own(me.dist[w]);
-    const double pw = pot(sw);
-    // du + c + pw >= ku for any reduced cost >= 0: no improvement (always true if w is settled).
-    if (dw + pw <= ku) return;
-    const double nd = du + arcCostUnchecked(cost);
-    if (!(nd < dw) || !arcValid(cost)) return;  // a motion is checked only if it would improve
-    label<Access>(me, w, sw, nd, nd + pw, u);
-    if (other != nullptr) {
-      const double ow = Access::other(other->dist[w]);
-      if (ow != kInf) meet->offer(nd + ow, w);
-    }
+  // Warm (Frontier::warm): every arc's cached cost is read whether or not the arc is open,
+  // so that the loop has no branch on `open` (true about half the time, in no order a predictor
+  // learns). A cost not cached is computed only for an open arc, as before. Cold, only open arcs
+  // read their costs: reading the others' too found nothing to use and, on two threads, read
+  // lines the other side was filling (bidijkstra-par with fresh landmarks 1.1-1.6x slower).
+  const std::uint64_t evaluations = me.costs.evaluations;
+  auto scan = [&]<bool kWarm>() {
+    auto visit = [&](ProductVertex w, int sw, auto&& cost) {
+      ++me.relaxed_count;
+      const double dw = Access::own(me.dist[w]);
+      const double pw = pot(sw);
+      // du + c + pw >= ku for any reduced cost >= 0: no improvement (always if w is settled).
+      const bool open = dw + pw > ku;
+      double c;
+      if (!kWarm || !arcCostCached(cost, c)) [[unlikely]] {
+        if (!open) return;
+        c = arcCostUnchecked(cost);
+      }
+      const double nd = du + c;
+      if (!(open & (nd < dw))) return;
+      if (!arcValid(cost)) return;  // a motion is checked only if it would improve
+      label<Access>(me, w, sw, nd, nd + pw, u);
+      if (other != nullptr) {
+        const double ow = Access::other(other->dist[w]);
+        if (ow != kInf) meet->offer(nd + ow, w);
+      }
+    };
+    if constexpr (kForward)
+      view.forEachOut(u, me.costs, visit);
+    else
+      view.forEachIn(u, me.costs, visit);
   };
-  if constexpr (kForward)
-    view.forEachOut(u, me.costs, visit);
+  if (me.warm)
+    scan.template operator()<true>();
   else
-    view.forEachIn(u, me.costs, visit);
+    scan.template operator()<false>();
+  // Warm while scans compute no cost (an open arc's cost not cached): the arcs that are not open
+  // have often never been asked, and say nothing of how fresh the cache is.
+  me.warm = me.costs.evaluations == evaluations;
   return u;
 }
 

@@ -77,10 +77,14 @@ class QuaternaryHeap {
     for (;;) {
       const std::size_t c0 = 4 * i + 1;
       if (c0 >= n) break;
-      std::size_t best = c0;
-      const std::size_t end = c0 + 4 < n ? c0 + 4 : n;
-      for (std::size_t c = c0 + 1; c < end; ++c)
-        if (h[c].key < h[best].key) best = c;
+      std::size_t best;
+      if (c0 + 4 <= n) [[likely]] {
+        best = minOfFour(h, c0);
+      } else {
+        best = c0;
+        for (std::size_t c = c0 + 1; c < n; ++c)
+          if (h[c].key < h[best].key) best = c;
+      }
       if (!(h[best].key < last.key)) break;
       h[i] = h[best];
       i = best;
@@ -89,6 +93,13 @@ class QuaternaryHeap {
   }
 
  private:
+  /// The first entry of least key among h[c0..c0+3], without branches: a search's keys are in
+  /// no order the predictor learns, and a branch per child mispredicted about once a level.
+  [[gnu::always_inline]] static std::size_t minOfFour(const HeapEntry* h, std::size_t c0) {
+    const std::size_t a = c0 + std::size_t(h[c0 + 1].key < h[c0].key);
+    const std::size_t b = c0 + 2 + std::size_t(h[c0 + 3].key < h[c0 + 2].key);
+    return a + (b - a) * std::size_t(h[b].key < h[a].key);  // no branch (a ternary got one)
+  }
   std::vector<HeapEntry, CacheLineAllocator<HeapEntry>> a_;
 };
 
@@ -105,6 +116,8 @@ struct Frontier {
   QuaternaryHeap heap;
   std::uint64_t settled_count = 0, relaxed_count = 0;
   CostCounter costs;
+  /// Whether the last scan computed no cost (settleNext: how it reads costs).
+  bool warm = true;
 
   void prepare(std::size_t n) {
     for (ProductVertex id : touched) dist[id] = kInf;

@@ -29,16 +29,16 @@ class CartesianView : public detail::LayeredView {
 
   template <class F>
   void forEachOut(core::ProductVertex u, core::CostCounter& c, F&& f) const {
-    const core::VertexId v = u / S_;
+    const core::VertexId v = vertexOf(u);
     const int s = static_cast<int>(u - v * S_);
     for (const core::RoadmapArc& a : g_->roadmap().arcs(v))
       f(a.to * S_ + s, s, core::spatialArc(*g_, a.edge, s, c));
     if (static_cast<core::ProductVertex>(s) + 1 < S_)
-      f(u + 1, s + 1, [&] { return g_->temporalCost(v, s, c); });
+      f(u + 1, s + 1, core::temporalArc(*g_, v, s, c));
   }
   template <class F>
   void prefetchOut(core::ProductVertex u, F&& target) const {
-    const core::VertexId v = u / S_;
+    const core::VertexId v = vertexOf(u);
     const int s = static_cast<int>(u - v * S_);
     for (const core::RoadmapArc& a : g_->roadmap().arcs(v)) {
       g_->prefetchLineIntegral(a.edge, s);
@@ -51,7 +51,7 @@ class CartesianView : public detail::LayeredView {
   }
   template <class F>
   void prefetchIn(core::ProductVertex u, F&& target) const {
-    const core::VertexId v = u / S_;
+    const core::VertexId v = vertexOf(u);
     const int s = static_cast<int>(u - v * S_);
     for (const core::RoadmapArc& a : g_->roadmap().arcs(v)) {
       g_->prefetchLineIntegral(a.edge, s);
@@ -64,11 +64,11 @@ class CartesianView : public detail::LayeredView {
   }
   template <class F>
   void forEachIn(core::ProductVertex u, core::CostCounter& c, F&& f) const {
-    const core::VertexId v = u / S_;
+    const core::VertexId v = vertexOf(u);
     const int s = static_cast<int>(u - v * S_);
     for (const core::RoadmapArc& a : g_->roadmap().arcs(v))
       f(a.to * S_ + s, s, core::spatialArc(*g_, a.edge, s, c));
-    if (s > 0) f(u - 1, s - 1, [&] { return g_->temporalCost(v, s - 1, c); });
+    if (s > 0) f(u - 1, s - 1, core::temporalArc(*g_, v, s - 1, c));
   }
 };
 static_assert(core::PrefetchingView<CartesianView>);

@@ -26,7 +26,7 @@ class TensorView : public detail::LayeredView {
 
   template <class F>
   void forEachOut(core::ProductVertex u, core::CostCounter& c, F&& f) const {
-    const core::VertexId v = u / S_;
+    const core::VertexId v = vertexOf(u);
     const int s = static_cast<int>(u - v * S_);
     const bool advance = static_cast<core::ProductVertex>(s) + 1 < S_;
     for (const core::RoadmapArc& a : g_->roadmap().arcs(v)) {
@@ -36,11 +36,11 @@ class TensorView : public detail::LayeredView {
             return g_->lineIntegralUnchecked(e, s + 1, c) + g_->advanceCost(s);
           }));
     }
-    if (advance) f(u + 1, s + 1, [&] { return g_->temporalCost(v, s, c); });
+    if (advance) f(u + 1, s + 1, core::temporalArc(*g_, v, s, c));
   }
   template <class F>
   void forEachIn(core::ProductVertex u, core::CostCounter& c, F&& f) const {
-    const core::VertexId v = u / S_;
+    const core::VertexId v = vertexOf(u);
     const int s = static_cast<int>(u - v * S_);
     for (const core::RoadmapArc& a : g_->roadmap().arcs(v)) {
       f(a.to * S_ + s, s, core::spatialArc(*g_, a.edge, s, c));
@@ -49,7 +49,7 @@ class TensorView : public detail::LayeredView {
             return g_->lineIntegralUnchecked(e, s, c) + g_->advanceCost(s - 1);
           }));
     }
-    if (s > 0) f(u - 1, s - 1, [&] { return g_->temporalCost(v, s - 1, c); });
+    if (s > 0) f(u - 1, s - 1, core::temporalArc(*g_, v, s - 1, c));
   }
 };
 static_assert(core::ProductView<TensorView>);

@@ -3,6 +3,7 @@
 // query's (vertex, step), goals at step S-1.
 #include <cstddef>
 
+#include "core/detail/divider.hpp"
 #include "core/product_view.hpp"
 #include "core/roadmap_costs.hpp"
 
@@ -11,7 +12,9 @@ namespace strm::variants::detail {
 class LayeredView {
  public:
   explicit LayeredView(const core::CostedRoadmap& graph)
-      : g_(&graph), S_(static_cast<core::ProductVertex>(graph.states())) {}
+      : g_(&graph),
+        S_(static_cast<core::ProductVertex>(graph.states())),
+        split_(static_cast<core::ProductVertex>(graph.states())) {}
 
   int states() const { return static_cast<int>(S_); }
   const core::CostedRoadmap& graph() const { return *g_; }
@@ -31,15 +34,18 @@ class LayeredView {
   }
   /// PrefetchingView: stage 0 loads where the arcs of u's configuration are kept, 1 the arcs.
   void prefetchVertex(core::ProductVertex u, int stage) const {
-    g_->roadmap().prefetchArcs(u / S_, stage > 0);
+    g_->roadmap().prefetchArcs(vertexOf(u), stage > 0);
   }
   bool isGoal(core::ProductVertex u, const core::SearchQuery& q, core::CostCounter&) const {
-    return q.goal ? u == *q.goal * S_ + (S_ - 1) : u % S_ == S_ - 1;
+    return q.goal ? u == *q.goal * S_ + (S_ - 1) : split_.remainder(u) == S_ - 1;
   }
 
  protected:
+  /// The configuration of product vertex u (u / S, by multiplication: core/detail/divider.hpp).
+  core::VertexId vertexOf(core::ProductVertex u) const { return split_.quotient(u); }
   const core::CostedRoadmap* g_;
   core::ProductVertex S_;
+  core::detail::Divider split_;
 };
 
 }  // namespace strm::variants::detail
