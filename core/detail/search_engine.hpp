@@ -81,21 +81,24 @@ double topKey(Frontier& f, Pot pot = {}) {
 }
 
 /// The hints a scan of u (just popped from `heap`) gives a prefetching view, two scans ahead: the
-/// next top is now the heap's top, and the one after it most likely among the top's children
-/// (the arcs u relaxes rarely beat both). Starts loading the next top's label and arcs, where the
-/// children's arcs are kept, and u's arcs' costs and target labels, so that each scan finds its
-/// arcs in cache rather than waiting for dependent misses. Hints only: a stale heap entry is
-/// harmless. `dist` is the labels the scan reads (indexable by ProductVertex).
-template <bool kForward, ProductView V, class Labels>
-void prefetchScan(const V& view, const QuaternaryHeap& heap, const Labels& dist, ProductVertex u) {
+/// heap's hints (Heap::hints) name the entry most likely to be the next top, then a few likely to
+/// follow it (the arcs u relaxes rarely beat them all). Starts loading the next top's label and
+/// arcs, where the others' arcs are kept, and u's arcs' costs and target labels, so that each scan
+/// finds its arcs in cache rather than waiting for dependent misses. Hints only: a stale heap
+/// entry is harmless. `dist` is the labels the scan reads (indexable by ProductVertex).
+template <bool kForward, ProductView V, class Heap, class Labels>
+void prefetchScan(const V& view, const Heap& heap, const Labels& dist, ProductVertex u) {
   if constexpr (PrefetchingView<V>) {
-    const std::size_t n = heap.size();
-    if (n > 0) {
-      const ProductVertex next = heap.top().id;
-      prefetch(&dist[next]);
-      view.prefetchVertex(next, 1);
-      for (std::size_t c = 1; c <= 4 && c < n; ++c) view.prefetchVertex(heap.at(c).id, 0);
-    }
+    bool next = true;
+    heap.hints([&](ProductVertex id) {
+      if (next) {
+        prefetch(&dist[id]);
+        view.prefetchVertex(id, 1);
+        next = false;
+      } else {
+        view.prefetchVertex(id, 0);
+      }
+    });
     const auto load_label = [&](ProductVertex w) { prefetch(&dist[w]); };
     if constexpr (kForward)
       view.prefetchOut(u, load_label);

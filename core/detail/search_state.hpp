@@ -1,6 +1,8 @@
 #pragma once
 // Per-direction search state reused across searches (internal to core/search).
+#include <array>
 #include <atomic>
+#include <bit>
 #include <cstdint>
 #include <limits>
 #include <new>
@@ -55,6 +57,11 @@ class QuaternaryHeap {
   /// Entry i of the heap array (0 = top; 1..4 its children, the next top among them).
   const HeapEntry& at(std::size_t i) const { return a_[kPad + i]; }
   void clear() { a_.resize(kPad); }
+  /// Prefetch hints (as RadixHeap::hints): the top, then its children (the next top among them).
+  template <class F>
+  void hints(F&& f) const {
+    for (std::size_t c = 0; c <= 4 && c < size(); ++c) f(at(c).id);
+  }
   void push(const HeapEntry& e) {
     std::size_t i = size();
     a_.push_back(e);
@@ -103,6 +110,93 @@ class QuaternaryHeap {
   std::vector<HeapEntry, CacheLineAllocator<HeapEntry>> a_;
 };
 
+/// A monotone priority queue on key (a radix heap, Ahuja, Mehlhorn, Orlin and Tarjan 1990): the
+/// searches from scratch pop keys in non-decreasing order and push none below the last popped, so
+/// an entry can wait in the bucket of the highest bit in which its key differs from the last popped
+/// key. A push appends to a bucket; when bucket 0 (keys equal to the last popped) runs empty, the
+/// lowest non-empty bucket's least key becomes the last popped and its entries move to lower
+/// buckets. Each entry moves at most 64 times, in practice a few: no comparisons in an order a
+/// predictor could learn, which the 4-ary heap's pops made about one mispredicted branch a level.
+///
+/// A key below the last popped (a search with potentials, off by rounding) is kept in bucket 0 as
+/// if it were equal: it comes out next, as it would from any heap, since it is below every other.
+/// Entries of equal key come out last in, first out.
+class RadixHeap {
+  static constexpr int kBuckets = 65;  // bucket b >= 1: keys whose highest differing bit is b - 1
+
+ public:
+  bool empty() const { return size_ == 0; }
+  std::size_t size() const { return size_; }
+  /// The entry of least key (the heap must not be empty). May move entries between buckets.
+  const HeapEntry& top() {
+    if (b_[0].empty()) refill();
+    return b_[0].back();
+  }
+  void pop() {
+    if (b_[0].empty()) refill();
+    b_[0].pop_back();
+    --size_;
+  }
+  void push(const HeapEntry& e) {
+    place(e, std::max(order(e.key), last_));
+    ++size_;
+  }
+  void clear() {
+    for (int b = 0; b < kBuckets; ++b) b_[b].clear();
+    nonempty_ = 0;
+    last_ = 0;
+    size_ = 0;
+  }
+  /// Prefetch hints: calls f(id) for the entry most likely to be the next top, then for up to
+  /// three more likely to follow it (the least entries of the lowest buckets). Reads only.
+  template <class F>
+  void hints(F&& f) const {
+    int given = 0;
+    for (auto it = b_[0].rbegin(); it != b_[0].rend() && given < 4; ++it, ++given) f(it->id);
+    for (std::uint64_t m = nonempty_; m != 0 && given < 4; m &= m - 1, ++given) {
+      const int b = std::countr_zero(m) + 1;
+      f(b_[b][least_[b]].id);
+    }
+  }
+
+  /// Order-preserving map of doubles (not NaN) to unsigned integers.
+  static std::uint64_t order(double key) {
+    const auto bits = std::bit_cast<std::uint64_t>(key);
+    return (bits >> 63) != 0 ? ~bits : bits | (std::uint64_t{1} << 63);
+  }
+
+ private:
+  int bucketOf(std::uint64_t k) const { return k == last_ ? 0 : 64 - std::countl_zero(k ^ last_); }
+  void place(const HeapEntry& e, std::uint64_t k) {
+    const int b = bucketOf(k);
+    std::vector<HeapEntry>& bucket = b_[b];
+    bucket.push_back(e);
+    if (b == 0) return;
+    const std::uint64_t bit = std::uint64_t{1} << (b - 1);
+    if ((nonempty_ & bit) == 0 || k < least_key_[b]) {
+      least_key_[b] = k;
+      least_[b] = static_cast<std::uint32_t>(bucket.size() - 1);
+    }
+    nonempty_ |= bit;
+  }
+  /// Moves the lowest non-empty bucket's entries down, its least key becoming the last popped.
+  void refill() {
+    const int b = std::countr_zero(nonempty_) + 1;
+    nonempty_ &= nonempty_ - 1;
+    last_ = least_key_[b];
+    std::vector<HeapEntry>& from = b_[b];
+    for (const HeapEntry& e : from) place(e, std::max(order(e.key), last_));
+    from.clear();
+  }
+
+  std::array<std::vector<HeapEntry>, kBuckets> b_;
+  std::array<std::uint64_t, kBuckets> least_key_{};  ///< order() of bucket b's least key
+  std::array<std::uint32_t, kBuckets> least_{};      ///< its index in bucket b
+  std::uint64_t nonempty_ = 0;                       ///< bit b - 1: bucket b >= 1 holds entries
+  std::uint64_t last_ = 0;                           ///< order() of the last popped key
+  std::size_t size_ = 0;
+};
+
 /// Labels of one search direction over product vertices. Arrays only grow; between searches only
 /// the touched entries are reset, so a search costs O(work), not O(N S). There is no "settled"
 /// flag: a heap entry is current iff key == dist + potential (labels only decrease strictly), and
@@ -113,7 +207,7 @@ struct Frontier {
   /// Predecessor in this direction (kNoProductVertex: source).
   std::vector<ProductVertex, HugePageAllocator<ProductVertex>> parent;
   std::vector<ProductVertex> touched;  ///< every id whose dist is finite
-  QuaternaryHeap heap;
+  RadixHeap heap;
   std::uint64_t settled_count = 0, relaxed_count = 0;
   CostCounter costs;
   /// Whether the last scan computed no cost (settleNext: how it reads costs).
