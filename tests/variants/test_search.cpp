@@ -83,6 +83,64 @@ TEST(Search, EveryPolicyOnEveryViewReturnsTheExactOptimumOfBgl) {
   EXPECT_GT(found, queries);  // most queries have a path ...
 }
 
+// The arc loop reads costs one way while its scans find them cached and another while they
+// compute them (core/detail/search_engine.hpp, Frontier::warm). Each policy searches with no cost
+// cached, then again with its own costs cached, then after the landmarks move (every cost stale,
+// the frontier still warm from the search before); every answer against BGL on the graph of the
+// costs of that moment (materialised after the searches, so that they find no cost BGL's
+// enumeration computed).
+TEST(Search, ColdWarmAndStaleCostsAllGiveTheExactOptimumOfBgl) {
+  int compared = 0;
+  for (long seed = 1; seed <= 6; ++seed) {
+    auto inst = testing::makePlaneInstance(9000 + seed, 150, 6, 0.16, 8);
+    core::CostedRoadmap& g = *inst.graph;
+    const auto n = static_cast<core::VertexId>(g.roadmap().vertexCount());
+    core::Rng rng(static_cast<std::uint64_t>(seed));
+    std::uniform_int_distribution<core::VertexId> pick(0, n - 1);
+    SearchQuery q;
+    q.start = pick(rng);
+    if (seed % 2 == 0) q.goal = pick(rng);
+    const core::Landmarks base = g.landmarks();
+    double shift = 0.0;
+    const auto move = [&] {  // every landmark, a little further each time: a new epoch
+      shift += 0.01;
+      core::Landmarks a = base;
+      a.array() += shift;
+      ASSERT_TRUE(g.setLandmarks(a));
+    };
+    for (const std::string& policy : searchPolicyNames()) {
+      if (policy == "incremental") continue;  // keeps labels between searches: its own tests
+      core::SearchWorkspace ws;
+      std::vector<SearchResult> runs;
+      std::vector<double> want;
+      move();  // nothing cached
+      runs.push_back(runSearch(policy, "cartesian", g, q, ws));
+      runs.push_back(runSearch(policy, "cartesian", g, q, ws));  // its own costs cached
+      EXPECT_GT(runs[0].cost_evaluations, 0u) << policy;
+      // (The parallel search's sides interleave differently from run to run, so its second run
+      // may reach a few arcs the first did not.)
+      if (policy != "bidijkstra-par") EXPECT_EQ(runs[1].cost_evaluations, 0u) << policy;
+      core::CostCounter counter;
+      want.push_back(testing::bglShortest(materialiseView("cartesian", g, q, counter)));
+      want.push_back(want.back());
+      move();  // every cost stale, the frontier warm from the search before
+      runs.push_back(runSearch(policy, "cartesian", g, q, ws));
+      EXPECT_GT(runs[2].cost_evaluations, 0u) << policy;
+      want.push_back(testing::bglShortest(materialiseView("cartesian", g, q, counter)));
+      for (std::size_t i = 0; i < runs.size(); ++i) {
+        const std::string where =
+            policy + " seed " + std::to_string(seed) + " run " + std::to_string(i);
+        ASSERT_EQ(runs[i].found, std::isfinite(want[i])) << where;
+        if (!runs[i].found) continue;
+        EXPECT_TRUE(testing::relClose(runs[i].cost, want[i]))
+            << where << ": " << runs[i].cost << " vs BGL " << want[i];
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 40);
+}
+
 TEST(Search, NoPathIsReportedExactlyWhenTheGoalIsUnreachable) {
   // Two halves separated by a wall of discs: goals on the far side are unreachable.
   std::vector<environments::plane::Disc> wall;
