@@ -85,6 +85,19 @@ bool arcValid(C&& cost) {
     return true;
 }
 
+/// The cost a scan compares for an arc, if there is one to compare: its cached cost, read whether
+/// or not the arc is `open` (could improve its target) when kReadCached, so that a warm scan has
+/// no branch on `open`; otherwise, for an open arc only, arcCostUnchecked (which may evaluate).
+/// False: the arc is not open and its cost was not read.
+template <bool kReadCached, class C>
+[[gnu::always_inline]] inline bool scanCost(C&& cost, bool open, double& c) {
+  if (!kReadCached || !arcCostCached(cost, c)) [[unlikely]] {
+    if (!open) return false;
+    c = arcCostUnchecked(cost);
+  }
+  return true;
+}
+
 /// An arc along roadmap edge e of `graph` that costs `cost()` if its motion is valid (ArcCost).
 template <class Cost>
 auto edgeArc(const CostedRoadmap& graph, EdgeId e, Cost cost) {

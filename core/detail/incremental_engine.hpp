@@ -172,13 +172,8 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
       ++relaxed;
       const double dy = st.dist[y];
       const bool open = dy > dx && !isTemp(y);  // costs >= 0: no improvement otherwise
-      // As settleNext: a cached cost is read for every arc (no branch on `open`), a cost not
-      // cached is computed only for an open arc.
       double c;
-      if (!arcCostCached(cost, c)) [[unlikely]] {
-        if (!open) return;
-        c = arcCostUnchecked(cost);
-      }
+      if (!scanCost<true>(cost, open, c)) return;  // as settleNext's warm scans
       const double d = dx + c;
       if (!(open & (d < dy))) return;
       if (arcValid(cost)) labelAt(y, sy, d, x);

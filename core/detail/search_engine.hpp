@@ -132,10 +132,7 @@ ProductVertex settleNext(const V& view, Frontier& me, const Frontier* other, Mee
       // du + c + pw >= ku for any reduced cost >= 0: no improvement (always if w is settled).
       const bool open = dw + pw > ku;
       double c;
-      if (!kWarm || !arcCostCached(cost, c)) [[unlikely]] {
-        if (!open) return;
-        c = arcCostUnchecked(cost);
-      }
+      if (!scanCost<kWarm>(cost, open, c)) return;
       const double nd = du + c;
       if (!(open & (nd < dw))) return;
       if (!arcValid(cost)) return;  // a motion is checked only if it would improve
