@@ -119,7 +119,9 @@ TEST(Search, ColdWarmAndStaleCostsAllGiveTheExactOptimumOfBgl) {
       EXPECT_GT(runs[0].cost_evaluations, 0u) << policy;
       // (The parallel search's sides interleave differently from run to run, so its second run
       // may reach a few arcs the first did not.)
-      if (policy != "bidijkstra-par") EXPECT_EQ(runs[1].cost_evaluations, 0u) << policy;
+      if (policy != "bidijkstra-par") {
+        EXPECT_EQ(runs[1].cost_evaluations, 0u) << policy;
+      }
       core::CostCounter counter;
       want.push_back(testing::bglShortest(materialiseView("cartesian", g, q, counter)));
       want.push_back(want.back());
