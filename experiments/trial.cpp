@@ -32,7 +32,10 @@ std::string csvText(std::string s) {
 template <class It>
 std::string join(It begin, It end) {
   std::string out;
-  for (It it = begin; it != end; ++it) out += (it == begin ? "" : ",") + std::string(*it);
+  for (It it = begin; it != end; ++it) {
+    if (it != begin) out += ',';
+    out += *it;
+  }
   return out;
 }
 

@@ -119,7 +119,7 @@ int cmdSlurm(int argc, char** argv, const variants::Registry&) {
       n + "\" --output " + shellQuoted((dir / "shards").string()) + "/\"$SLURM_ARRAY_TASK_ID\"\n";
   std::string folders;
   for (long i = 0; i < shards; ++i)
-    folders += " " + shellQuoted((dir / "shards" / std::to_string(i)).string());
+    folders.append(" ").append(shellQuoted((dir / "shards" / std::to_string(i)).string()));
   const std::string merge =
       "#!/bin/bash\n"
       "# Merges the shards of " +

@@ -54,7 +54,7 @@ TEST_F(Nav2dBaseline, ObjectiveEqualsTheProductGraphCostOfAHandBuiltPath) {
   core::RoadmapSettings rs;
   rs.connection_radius = 2.0;
   core::CostedRoadmap graph(env(), *model_, rs);
-  std::vector<core::Vec> q(4, core::Vec(2));
+  std::vector<core::Vec> q(4, core::Vec::Zero(2));
   q[0] << 1.5, 1.5;
   q[1] << 2.2, 1.4;
   q[2] << 2.9, 1.9;
