@@ -209,11 +209,24 @@ class ComposedPlanner final : public core::ReplanningPlanner {
   /// count * max_attempts_per_sample draws (a region with no valid configuration must not hang).
   /// Uncapped rejection sampling with another sampler (exploration).
   template <class Other>
+  /// Exploration stops at exploreLimit() vertices.
   void expandWith(Other& other, int count, core::Rng& rng) {
     const long cap = static_cast<long>(count) * settings_.max_attempts_per_sample;
     int added = 0;
-    for (long attempt = 0; added < count && attempt < cap; ++attempt)
+    for (long attempt = 0;
+         added < count && attempt < cap && graph_.roadmap().vertexCount() < exploreLimit();
+         ++attempt)
       if (graph_.addVertex(other.draw(rng))) ++added;
+  }
+  /// The roadmap size the arrays are reserved for (reserveBoundedGrowth, reserveForGrowth):
+  /// max_vertices plus the move and exploration samples. Exploration, re-armed in every cycle
+  /// whose best final vertex is out of reach, stops there: in a trial that never reaches it
+  /// (Baxter report seed 100023, `fast`, 1.5 ms cycles) it otherwise grew the roadmap to 350 k
+  /// vertices in 60 s, and the arrays' reallocations made 100-300 ms cycles.
+  std::size_t exploreLimit() const {
+    return static_cast<std::size_t>(settings_.max_vertices) +
+           static_cast<std::size_t>(settings_.move_samples) +
+           static_cast<std::size_t>(settings_.explore_samples);
   }
 
   /// `capped`: stop at max_vertices. `estimate_share` > 0 (the initial build): once that share
@@ -264,9 +277,7 @@ class ComposedPlanner final : public core::ReplanningPlanner {
   /// reservation is address space: a page is faulted in when first written.
   /// Returns whether it reserved.
   bool reserveBoundedGrowth() {
-    const std::size_t v = static_cast<std::size_t>(settings_.max_vertices) +
-                          static_cast<std::size_t>(settings_.move_samples) +
-                          static_cast<std::size_t>(settings_.explore_samples);
+    const std::size_t v = exploreLimit();
     std::size_t per_vertex = 0;
     if (settings_.connection == core::Connection::kKNearest)
       per_vertex = static_cast<std::size_t>(settings_.connect_k);
@@ -285,9 +296,7 @@ class ComposedPlanner final : public core::ReplanningPlanner {
   }
   /// reserveForGrowth for a roadmap of v0 vertices and e0 edges.
   void reserveForGrowth(double v0, double e0) {
-    double v = static_cast<double>(settings_.max_vertices) + settings_.move_samples +
-               settings_.explore_samples;
-    v = std::clamp(v, v0, 16.0 * v0);
+    double v = std::clamp(static_cast<double>(exploreLimit()), v0, 16.0 * v0);
     double e = e0 * (v / v0) * (v / v0);
     if (settings_.max_neighbors > 0) e = std::min(e, e0 + (v - v0) * settings_.max_neighbors);
     if (settings_.connection == core::Connection::kKNearest)

@@ -51,7 +51,8 @@ struct PlannerSettings {
   /// most this much (nats of c_{S-1}) above the best final vertex; otherwise the robot holds.
   double final_cost_slack = 10.0;
   /// Uniform samples added (move_samples_per_cycle per cycle, not capped by max_vertices) after a
-  /// cycle in which the best final vertex was unreachable.
+  /// cycle in which the best final vertex was unreachable, until the roadmap holds max_vertices +
+  /// move_samples + explore_samples vertices (what its arrays are reserved for).
   int explore_samples = 300;
   int max_vertices = 20000;  ///< expansion stops at this roadmap size (bounds cycle time)
   /// With a guiding path (biased sampling): at the start and when the sensed landmarks change,

@@ -14,7 +14,8 @@
 //     (a path that leaves the robot's configuration and comes back to it later in the task) is
 //     propagated in a second heap whose labels are dropped after the search,
 //  4. reads the path along the `next` pointers.
-// Landmark moves (a new cost epoch), another goal, view or roadmap reset the labels. Rebuilding
+// Landmark moves (a new cost epoch), another goal, view or roadmap reset the labels; labels for a
+// given goal and for any vertex at the last step are kept apart (IncrementalState). Rebuilding
 // them is a unidirectional backward Dijkstra over everything nearer the goal than the robot, which
 // after a landmark move evaluates every arc's new cost (nav2d: 10 M arcs, 1.6 s in one cycle);
 // so a rebuild is spread over cycles. The reset search itself is answered from scratch by the
@@ -55,6 +56,7 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
   // A goal at the robot's own vertex lives for one cycle: nothing to keep.
   if (q.goal && temp && *q.goal == *temp) return runBidirectional(view, q, ws, ZeroPotential{});
   IncrementalState& st = ws.incremental;
+  IncrementalLabels& L = st.labelsFor(q.goal);  // this query's kind of goal
   const std::size_t regular = temp ? *temp : g.roadmap().vertexCount();  // t is the last vertex
   // t's product vertices are [t S, t S + S): a range test, not a division per arc.
   const ProductVertex temp_first = temp ? static_cast<ProductVertex>(*temp) * S : 0;
@@ -76,9 +78,11 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
   };
 
   const std::size_t n = view.productSize();
-  if (st.dist.size() < n) {
-    st.dist.resize(n, kInf);
-    st.next.resize(n, kNoProductVertex);
+  if (L.dist.size() < n) {
+    L.dist.resize(n, kInf);
+    L.next.resize(n, kNoProductVertex);
+  }
+  if (st.odist.size() < n) {
     st.odist.resize(n, kInf);
     st.onext.resize(n, kNoProductVertex);
   }
@@ -95,35 +99,36 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
     });
     return std::pair{best, via};
   };
-  const auto persistent = [&](ProductVertex w) { return isTemp(w) ? kInf : st.dist[w]; };
+  const auto persistent = [&](ProductVertex w) { return isTemp(w) ? kInf : L.dist[w]; };
   // x's step is x % S; the scans pass it (the views give every arc's target step).
   const auto labelAt = [&](ProductVertex x, int step, double d, ProductVertex via) {
-    if (st.dist[x] == kInf) st.touched.push_back(x);
-    st.dist[x] = d;
-    st.next[x] = via;
-    st.heap.push({d, x, step});
+    if (L.dist[x] == kInf) L.touched.push_back(x);
+    L.dist[x] = d;
+    L.next[x] = via;
+    L.heap.push({d, x, step});
   };
   const auto label = [&](ProductVertex x, double d, ProductVertex via) {
     labelAt(x, static_cast<int>(x % S), d, via);
   };
 
-  const bool reset = !st.valid || st.graph != &g || st.view != V::kName || st.epoch != g.epoch() ||
-                     st.goal != q.goal || st.states != static_cast<int>(S) ||
-                     regular < st.known_vertices;
+  const bool reset = !L.valid || L.graph != &g || L.view != V::kName || L.epoch != g.epoch() ||
+                     L.goal != q.goal || L.states != static_cast<int>(S) ||
+                     regular < L.known_vertices;
   if (reset) {
     const bool first = st.resets == 0;
-    const bool new_costs = st.graph != &g || st.epoch != g.epoch();
-    for (ProductVertex x : st.touched) st.dist[x] = kInf, st.next[x] = kNoProductVertex;
-    st.touched.clear();
-    st.heap.clear();
-    st.graph = &g;
-    st.view = V::kName;
-    st.epoch = g.epoch();
-    st.goal = q.goal;
-    st.states = static_cast<int>(S);
-    st.valid = true;
-    st.building = true;
-    st.scratch_relaxed = 0;
+    // New costs, unless the other set's reset already decided on a batch for them.
+    const bool new_costs = st.batch_graph != &g || st.batch_epoch != g.epoch();
+    for (ProductVertex x : L.touched) L.dist[x] = kInf, L.next[x] = kNoProductVertex;
+    L.touched.clear();
+    L.heap.clear();
+    L.graph = &g;
+    L.view = V::kName;
+    L.epoch = g.epoch();
+    L.goal = q.goal;
+    L.states = static_cast<int>(S);
+    L.valid = true;
+    L.building = true;
+    L.scratch_relaxed = 0;
     ++st.resets;
     // New costs: fill the whole cache at once when the last reset's search reached far enough
     // for that to pay (IncrementalState::batch_share).
@@ -134,43 +139,45 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
       costs.evaluations += g.costEntries();
       ++st.batches;
     }
+    st.batch_graph = &g;
+    st.batch_epoch = g.epoch();
     view.forEachGoal(q, costs, [&](ProductVertex x) {
-      if (!isTemp(x) && st.dist[x] != 0.0) label(x, 0.0, kNoProductVertex);
+      if (!isTemp(x) && L.dist[x] != 0.0) label(x, 0.0, kNoProductVertex);
     });
   } else {
     // 1. New vertices: their product vertices from their out-arcs (into labelled vertices).
-    for (std::size_t v = st.known_vertices; v < regular; ++v) {
+    for (std::size_t v = L.known_vertices; v < regular; ++v) {
       for (const ProductVertex x : nodesOf(static_cast<VertexId>(v))) {
         if (view.isGoal(x, q, costs)) {
-          if (st.dist[x] != 0.0) label(x, 0.0, kNoProductVertex);
+          if (L.dist[x] != 0.0) label(x, 0.0, kNoProductVertex);
           continue;
         }
-        const auto [best, via] = bestOut(x, st.dist[x], persistent);
+        const auto [best, via] = bestOut(x, L.dist[x], persistent);
         if (via != kNoProductVertex) label(x, best, via);
       }
     }
   }
-  st.known_vertices = regular;
+  L.known_vertices = regular;
 
   // 2. Scan the persistent heap up to an upper bound of the start's distance.
   const auto topKeyP = [&] {
-    while (!st.heap.empty()) {
-      const HeapEntry& e = st.heap.top();
-      if (e.key == st.dist[e.id]) return e.key;
-      st.heap.pop();
+    while (!L.heap.empty()) {
+      const HeapEntry& e = L.heap.top();
+      if (e.key == L.dist[e.id]) return e.key;
+      L.heap.pop();
     }
     return kInf;
   };
   const auto scanP = [&] {
-    const HeapEntry top = st.heap.top();
-    st.heap.pop();
+    const HeapEntry top = L.heap.top();
+    L.heap.pop();
     ++settled;
     const ProductVertex x = top.id;
-    prefetchScan<false>(view, st.heap, st.dist, x);  // as the bidirectional search's scans
-    const double dx = st.dist[x];
+    prefetchScan<false>(view, L.heap, L.dist, x);  // as the bidirectional search's scans
+    const double dx = L.dist[x];
     view.forEachIn(x, costs, [&](ProductVertex y, int sy, auto&& cost) {
       ++relaxed;
-      const double dy = st.dist[y];
+      const double dy = L.dist[y];
       const bool open = dy > dx && !isTemp(y);  // costs >= 0: no improvement otherwise
       double c;
       if (!scanCost<true>(cost, open, c)) return;  // as settleNext's warm scans
@@ -186,12 +193,12 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
   // vertices are left out, which keeps it an upper bound).
   std::vector<double> chain;
   const auto startBound = [&] {
-    if (!isTemp(start)) return st.dist[start];
+    if (!isTemp(start)) return L.dist[start];
     chain.assign(S, kInf);
     for (const ProductVertex x : nodesOf(*temp)) {
       const ProductVertex s = x % S;
       chain[s] = bestOut(x, view.isGoal(x, q, costs) ? 0.0 : kInf, [&](ProductVertex w) {
-                   return isTemp(w) ? (w % S > s ? chain[w % S] : kInf) : st.dist[w];
+                   return isTemp(w) ? (w % S > s ? chain[w % S] : kInf) : L.dist[w];
                  }).first;
     }
     return chain[start % S];
@@ -227,8 +234,8 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
                   std::min<std::uint64_t>(
                       st.rebuild_cap,
                       static_cast<std::uint64_t>(st.rebuild_share *
-                                                 static_cast<double>(st.scratch_relaxed))));
-  const auto spent = [&] { return st.building && work() >= budget; };
+                                                 static_cast<double>(L.scratch_relaxed))));
+  const auto spent = [&] { return L.building && work() >= budget; };
   for (long batch = 256;; batch *= 2) {
     const double bound = startBound();
     if (topKeyP() >= bound) {
@@ -252,7 +259,7 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
     ++st.from_scratch;
     SearchResult b = runBidirectionalParallel(view, q, ws);
     b.from_scratch = true;
-    st.scratch_relaxed = b.relaxed;
+    L.scratch_relaxed = b.relaxed;
     if (reset) st.reset_relaxed = b.relaxed;
     b.settled += settled;
     b.relaxed += relaxed;
@@ -262,10 +269,10 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
             .count();
     return b;
   }
-  st.building = false;
+  L.building = false;
 
   // 3. The overlay: labels that fall through the robot's vertex, for this search only.
-  const auto dist = [&](ProductVertex x) { return std::min(st.odist[x], st.dist[x]); };
+  const auto dist = [&](ProductVertex x) { return std::min(st.odist[x], L.dist[x]); };
   const auto olabel = [&](ProductVertex x, double d, ProductVertex via) {
     if (st.odist[x] == kInf) st.otouched.push_back(x);
     st.odist[x] = d;
@@ -302,7 +309,7 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
     ProductVertex x = start;
     for (std::size_t guard = 0; x != kNoProductVertex && guard <= n; ++guard) {
       r.path.push_back({x / S, static_cast<int>(x % S)});
-      x = st.odist[x] < st.dist[x] ? st.onext[x] : st.next[x];
+      x = st.odist[x] < L.dist[x] ? st.onext[x] : L.next[x];
     }
     if (x != kNoProductVertex)
       throw std::logic_error("incremental search: a cycle of next pointers");

@@ -226,12 +226,11 @@ struct Frontier {
   }
 };
 
-/// What the `incremental` search keeps between searches (core/detail/incremental_engine.hpp):
-/// goal-rooted backward labels over the regular roadmap vertices' product vertices, valid for
-/// one (roadmap, view, landmark epoch, goal), and a per-search overlay for the robot's temporary
-/// vertex, cleared after every search.
-struct IncrementalState {
-  // What the persistent labels are for; any change resets them.
+/// Goal-rooted backward labels over the regular roadmap vertices' product vertices that the
+/// `incremental` search keeps between searches (core/detail/incremental_engine.hpp), valid for one
+/// (roadmap, view, landmark epoch, goal).
+struct IncrementalLabels {
+  // What the labels are for; any change resets them.
   const void* graph = nullptr;
   std::string_view view;
   std::uint32_t epoch = 0;
@@ -244,15 +243,32 @@ struct IncrementalState {
   std::vector<ProductVertex, HugePageAllocator<ProductVertex>> next;
   std::vector<ProductVertex> touched;
   QuaternaryHeap heap;  ///< vertices whose label fell since they were last scanned
+  /// After a reset the labels are rebuilt over several searches, a budget of arc relaxations
+  /// each, while a from-scratch bidirectional search answers; false once they cover the start.
+  bool building = false;
+  std::uint64_t scratch_relaxed = 0;  ///< arcs the last from-scratch answer relaxed (0: none yet)
+};
+
+/// What the `incremental` search keeps between searches: two sets of labels, one for a given goal
+/// vertex and one for "any vertex at the last step", so that a planner that asks for both in one
+/// cycle (the best final vertex, then any, when the best is out of reach) keeps both rather than
+/// resetting each for the other; a per-search overlay for the robot's temporary vertex, cleared
+/// after every search; the rebuild's settings, and diagnostics over both sets.
+struct IncrementalState {
+  IncrementalLabels given;  ///< for queries with a goal vertex
+  IncrementalLabels any;    ///< for queries without (any vertex at the last step)
+  IncrementalLabels& labelsFor(const std::optional<VertexId>& goal) { return goal ? given : any; }
   // Overlay: labels lowered through the robot's temporary vertex in this search only.
   std::vector<double, HugePageAllocator<double>> odist;
   std::vector<ProductVertex, HugePageAllocator<ProductVertex>> onext;
   std::vector<ProductVertex> otouched;
   QuaternaryHeap oheap;
-  std::uint64_t resets = 0;  ///< times the persistent labels were rebuilt (diagnostics)
-  /// After a reset the labels are rebuilt over several searches, a budget of arc relaxations
-  /// each, while a from-scratch bidirectional search answers; false once they cover the start.
-  bool building = false;
+  std::uint64_t resets = 0;  ///< times either set of labels was rebuilt (diagnostics)
+  /// The cost epoch (of `batch_graph`) under which a reset last decided whether to fill the cost
+  /// cache in one batch (batch_share): once per epoch, so the other set's reset under the same
+  /// costs does not fill it again.
+  const void* batch_graph = nullptr;
+  std::uint32_t batch_epoch = 0;
   /// Rebuild work per search while rebuilding, in arcs relaxed plus evaluation_weight per cost
   /// evaluated; the reset search itself (answered from scratch) rebuilds nothing.
   std::uint64_t rebuild_budget = 200000;
@@ -294,7 +310,6 @@ struct IncrementalState {
   std::uint64_t reset_relaxed = 0;    ///< arcs the last reset search's answer relaxed
   std::uint64_t batches = 0;          ///< batch fills so far (diagnostics)
   std::uint64_t rebuild_work = 0;     ///< the last search's rebuild work (diagnostics)
-  std::uint64_t scratch_relaxed = 0;  ///< arcs the last from-scratch answer relaxed (0: none yet)
   std::uint64_t from_scratch = 0;     ///< searches answered from scratch while rebuilding
 };
 

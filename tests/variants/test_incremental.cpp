@@ -179,10 +179,10 @@ TEST(Incremental, AResetSearchRebuildsNothingAndALaterOneAtMostItsCap) {
       // The reset search answers from scratch and leaves the rebuild to the next searches: only
       // the goal's product vertices are labelled (a budget of 200 arcs labels more).
       EXPECT_TRUE(cycle(0.1, 0.1, 0).from_scratch);
-      EXPECT_LE(kept.incremental.touched.size(), 6u);
-      for (int i = 0; i < 300 && kept.incremental.building; ++i)
+      EXPECT_LE(kept.incremental.given.touched.size(), 6u);
+      for (int i = 0; i < 300 && kept.incremental.given.building; ++i)
         cycle(0.1 + 0.001 * i, 0.1 + 0.0005 * i, std::min(5, i / 60));
-      EXPECT_FALSE(kept.incremental.building);
+      EXPECT_FALSE(kept.incremental.given.building);
       a(0, 0) += 0.1;
       g.setLandmarks(a);
     }
@@ -263,6 +263,63 @@ TEST(Incremental, ARobotWithNoValidMotionHasNoPathAndLeavesTheKeptLabelsExact) {
     EXPECT_TRUE(cycle(0.9, 0.15).found);
     EXPECT_TRUE(cycle(0.12, 0.1).found);
     EXPECT_EQ(kept.incremental.resets, resets) << "the labels were kept";
+  }
+}
+
+TEST(Incremental, AGivenGoalAndAnyGoalInOneCycleKeepBothLabelsAndStayExact) {
+  // The planner's cycle when the best final vertex is out of reach: that goal first, then any
+  // vertex at the last step. Each kind keeps its own labels, so after the first cycle neither
+  // resets (before, each search reset the labels the other had built: two searches from scratch
+  // a cycle). Every answer equals a from-scratch Dijkstra's.
+  for (long seed = 1; seed <= 3; ++seed) {
+    core::Rng rng(static_cast<std::uint64_t>(seed));
+    const environments::plane::PlaneWorld world(
+        environments::plane::randomDiscs(rng, 8, 0.03, 0.1));
+    const int S = 6;
+    const core::TaskModel model = environments::plane::syntheticTaskModel(S, rng);
+    core::RoadmapSettings rs;
+    rs.connection_radius = 0.16;
+    rs.quadrature_points = 3;
+    rs.validity = core::EdgeValidity::kLazy;
+    core::CostedRoadmap g(world, model, rs);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const auto sample = [&] {
+      core::Vec q(2);
+      q << u(rng), u(rng);
+      return q;
+    };
+    for (int i = 0; i < 120; ++i) g.addVertex(sample());
+    core::Landmarks a(2, 2);
+    a << 0.5, 0.2, 0.5, 0.8;
+    g.setLandmarks(a);
+    core::SearchWorkspace kept;
+    kept.incremental.rebuild_budget = std::uint64_t{1} << 40;  // rebuilds end in one search
+    const auto goal = static_cast<core::VertexId>(60);
+    std::uint64_t resets_after_first = 0, scratch_after_first = 0;
+    for (int cycle = 0; cycle < 12; ++cycle) {
+      for (int i = 0; i < 4; ++i) g.addVertex(sample());
+      const core::VertexId t = g.joinTemporary(sample());
+      for (const std::optional<core::VertexId> kind : {std::optional(goal), std::optional<core::VertexId>()}) {
+        const core::SearchQuery q{.start = t, .start_step = cycle % S, .goal = kind};
+        const core::SearchResult inc = runSearch("incremental", "cartesian", g, q, kept);
+        core::SearchWorkspace fresh;
+        const core::SearchResult ref = runSearch("dijkstra", "cartesian", g, q, fresh);
+        const std::string where = "seed " + std::to_string(seed) + " cycle " +
+                                  std::to_string(cycle) + (kind ? " given goal" : " any goal");
+        ASSERT_EQ(inc.found, ref.found) << where;
+        if (ref.found) {
+          EXPECT_NEAR(inc.cost, ref.cost, 1e-9 * std::max(1.0, ref.cost)) << where;
+        }
+      }
+      g.removeTemporary();
+      if (cycle == 1) {
+        resets_after_first = kept.incremental.resets;
+        scratch_after_first = kept.incremental.from_scratch;
+      }
+    }
+    EXPECT_EQ(resets_after_first, 2u) << "seed " << seed << ": one reset for each kind of goal";
+    EXPECT_EQ(kept.incremental.resets, resets_after_first) << "seed " << seed;
+    EXPECT_EQ(kept.incremental.from_scratch, scratch_after_first) << "seed " << seed;
   }
 }
 
