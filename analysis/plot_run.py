@@ -142,6 +142,14 @@ def paper_source(scenario: str) -> str:
     return next(iter(rows.values())).source if rows else ""
 
 
+def below_above(a: pd.DataFrame, mean: str, interval: str) -> list[np.ndarray]:
+    """Error-bar lengths below and above `mean` to its `interval`_lo / _hi (0 where unknown)."""
+    m = a[mean].to_numpy(dtype=float)
+    below = np.nan_to_num(m - a[f"{interval}_lo"].to_numpy(dtype=float), nan=0.0)
+    above = np.nan_to_num(a[f"{interval}_hi"].to_numpy(dtype=float) - m, nan=0.0)
+    return [np.maximum(below, 0.0), np.maximum(above, 0.0)]
+
+
 def plot_variants(run: sr.Run, scenario: str, out_dir: Path, written: list[Path]) -> None:
     t = configurations(run.trials, scenario)
     a = aggregate_configs(t)
@@ -176,10 +184,10 @@ def plot_variants(run: sr.Run, scenario: str, out_dir: Path, written: list[Path]
     # Pauses.
     ax = axes[1]
     ax.barh(y, a["pauses_mean"].fillna(0), color=colours, **bar)
-    ax.errorbar(a["pauses_mean"], y, xerr=a["pauses_ci"].fillna(0), **err)
+    ax.errorbar(a["pauses_mean"], y, xerr=below_above(a, "pauses_mean", "pauses"), **err)
     ax.set_xlabel("cycles over the deadline, per trial")
     ax.set_title("Mean pauses")
-    top = np.nanmax([*(a["pauses_mean"] + a["pauses_ci"].fillna(0)),
+    top = np.nanmax([*a["pauses_hi"].fillna(a["pauses_mean"]),
                      *[p.pauses for p in papers if p and p.pauses is not None], 1.0])
     ax.set_xlim(0, top * 1.12)
 
@@ -193,13 +201,13 @@ def plot_variants(run: sr.Run, scenario: str, out_dir: Path, written: list[Path]
         ax.set_xscale("log")
         left = 10 ** math.floor(math.log10(np.nanmin([*upd[upd > 0], *paper_upd, deadline])))
     ax.barh(y, upd.fillna(0) - left, left=left, color=colours, **bar)
-    ci = a["update_ci"].fillna(0)
-    ax.errorbar(upd, y, xerr=[np.minimum(ci, upd - left * 1.0001), ci], **err)
+    below, above = below_above(a, "update_ms", "update")
+    ax.errorbar(upd, y, xerr=[np.minimum(below, upd - left * 1.0001), above], **err)
     ax.axvline(deadline, **DEADLINE_STYLE)
     ax.annotate(f"deadline {deadline:g} ms", (deadline, 1.0), xycoords=("data", "axes fraction"),
                 xytext=(3, -2), textcoords="offset points", ha="left", va="top", fontsize=9,
                 color=DEADLINE_STYLE["color"])
-    right = np.nanmax([*(upd + ci), *paper_upd, deadline])
+    right = np.nanmax([*(upd + above), *paper_upd, deadline])
     if log:
         ax.set_xlim(left, right * 2.0)
         set_log_ms(ax.xaxis, left, right * 2.0)
@@ -236,7 +244,7 @@ def plot_variants(run: sr.Run, scenario: str, out_dir: Path, written: list[Path]
         tick.set_color("#222222")
 
     handles = [Line2D([], [], color="#333333", marker="|", markersize=9, linestyle="-",
-                      linewidth=1.0, label="ours: mean, 95% interval")]
+                      linewidth=1.0, label="ours: mean, 95% bootstrap interval")]
     if have_paper:
         handles.append(Line2D([], [], **{**PAPER_STYLE, "zorder": None},
                               label=f"paper ({paper_source(scenario)})"))
@@ -342,10 +350,11 @@ def plot_roadmap_size(run: sr.Run, scenario: str, out_dir: Path, written: list[P
         col = variant_colour(v)
         kw = dict(color=col, marker="o", markersize=5, linewidth=1.8, capsize=3,
                   label=sr.variant_label(v))
-        axes[0].errorbar(g["n0"], g["update_ms"], yerr=g["update_ci"].fillna(0), **kw)
+        axes[0].errorbar(g["n0"], g["update_ms"], yerr=below_above(g, "update_ms", "update"), **kw)
         axes[0].plot(g["n0"], g["update_p95_ms"], color=col, linestyle=":", linewidth=1.5,
                      marker="^", markersize=4)
-        axes[1].errorbar(g["n0"], g["pauses_mean"], yerr=g["pauses_ci"].fillna(0), **kw)
+        axes[1].errorbar(g["n0"], g["pauses_mean"], yerr=below_above(g, "pauses_mean", "pauses"),
+                         **kw)
         rate = 100 * g["success_rate"]
         axes[2].errorbar(g["n0"], rate, yerr=[100 * (g["success_rate"] - g["success_lo"]),
                                               100 * (g["success_hi"] - g["success_rate"])], **kw)
@@ -381,7 +390,7 @@ def plot_roadmap_size(run: sr.Run, scenario: str, out_dir: Path, written: list[P
     handles = [Line2D([], [], color=variant_colour(v), marker="o", linewidth=1.8,
                       label=sr.variant_label(v)) for v in swept]
     handles += [Line2D([], [], color="#555555", marker="o", linewidth=1.8,
-                       label="mean, 95% interval"),
+                       label="mean, 95% bootstrap interval"),
                 Line2D([], [], color="#555555", linestyle=":", marker="^", markersize=4,
                        linewidth=1.5, label="mean of per-trial p95")]
     paper_full = sr.paper_row(scenario, "full")

@@ -6,7 +6,7 @@ knows which schema version it understands and which columns it needs, and refuse
 else with a one-line error (RunFolderError; command-line tools turn it into exit code 2).
 
 Also here: the paper's numbers (Bowen & Alterovitz, IROS 2014, §V and Fig. 9) as data, the
-per-variant aggregation and a small Markdown table writer. Only pandas is needed.
+per-variant aggregation and a small Markdown table writer. Only pandas (and its numpy) is needed.
 """
 from __future__ import annotations
 
@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterable, Sequence
 
+import numpy as np
 import pandas as pd
 
 # ---------------------------------------------------------------------------------------------
@@ -238,13 +239,25 @@ def wilson_interval(successes: int, n: int, z: float = 1.96) -> tuple[float, flo
     return (max(0.0, centre - half), min(1.0, centre + half))
 
 
-def _ci95(values: pd.Series) -> float:
-    """Half-width of a normal-approximation 95% interval of the mean (NaN under 2 values)."""
+#: Resamples and seed of the bootstrap intervals (fixed: the same run gives the same figure).
+BOOTSTRAP_RESAMPLES = 4000
+BOOTSTRAP_SEED = 20141014
+
+
+def mean_interval95(values: pd.Series) -> tuple[float, float]:
+    """Percentile-bootstrap 95% interval of the mean of the finite values (NaN under 2 values).
+
+    Per-trial update periods and pauses are positive and skewed (one trial that never finds a
+    plan can hold most of a variant's mean): the normal approximation's interval then reached
+    below zero, where the bootstrap's stays within the values."""
     v = values.dropna()
-    v = v[v.apply(math.isfinite)]
+    v = v[v.apply(math.isfinite)].to_numpy(dtype=float)
     if len(v) < 2:
-        return math.nan
-    return 1.96 * float(v.std(ddof=1)) / math.sqrt(len(v))
+        return math.nan, math.nan
+    rng = np.random.default_rng(BOOTSTRAP_SEED)
+    means = v[rng.integers(0, len(v), size=(BOOTSTRAP_RESAMPLES, len(v)))].mean(axis=1)
+    lo, hi = np.quantile(means, [0.025, 0.975])
+    return float(lo), float(hi)
 
 
 def _finite_mean(values: pd.Series) -> float:
@@ -262,8 +275,9 @@ def failure_counts(reasons: pd.Series) -> dict[str, int]:
 
 def aggregate(trials: pd.DataFrame, by: Sequence[str] = ("scenario", "variant")) -> pd.DataFrame:
     """Per-group aggregation of trials: counts, success rate (with Wilson 95% interval), mean
-    pauses and mean of the per-trial mean update period (each with a 95% half-width), and a few
-    more means. Rows are ordered by scenario and the variant display order."""
+    pauses and mean of the per-trial mean update period (each with a percentile-bootstrap 95%
+    interval, *_lo and *_hi), and a few more means. Rows are ordered by scenario and the variant
+    display order."""
     by = list(by)
     rows = []
     for key, g in trials.groupby(by, sort=False):
@@ -275,8 +289,8 @@ def aggregate(trials: pd.DataFrame, by: Sequence[str] = ("scenario", "variant"))
         row.update(
             trials=n, successes=s, success_rate=s / n if n else math.nan,
             success_lo=lo, success_hi=hi,
-            pauses_mean=_finite_mean(g["pauses"]), pauses_ci=_ci95(g["pauses"]),
-            update_ms=_finite_mean(g["update_mean_ms"]), update_ci=_ci95(g["update_mean_ms"]),
+            pauses_mean=_finite_mean(g["pauses"]),
+            update_ms=_finite_mean(g["update_mean_ms"]),
             update_p95_ms=_finite_mean(g["update_p95_ms"]),
             update_max_ms=float(g["update_max_ms"].max()) if n else math.nan,
             cycles_mean=_finite_mean(g["cycles"]),
@@ -286,6 +300,8 @@ def aggregate(trials: pd.DataFrame, by: Sequence[str] = ("scenario", "variant"))
             if g["deadline_ms"].notna().any() else DEFAULT_DEADLINE_MS,
             failures=failure_counts(g["failure_reason"]),
         )
+        row["pauses_lo"], row["pauses_hi"] = mean_interval95(g["pauses"])
+        row["update_lo"], row["update_hi"] = mean_interval95(g["update_mean_ms"])
         if "homotopy_changed" in g.columns:
             h = g["homotopy_changed"].dropna()
             row.update(homotopy_known=int(len(h)), homotopy_changed=int((h == 1).sum()))

@@ -54,6 +54,23 @@ assert sr.seed_set_of({'spec': {'seed_set': 'report'}}) == 'report'
 assert sr.seed_set_of({'spec': {'seeds': [0, 9]}}) == 'development'
 assert sr.seed_set_of({'spec': {'seeds': [100000]}}) == 'report'
 " || fail "wilson_interval / fmt_success / seed_set_of"
+
+# The bootstrap interval of a mean: within the values, around the mean, the same on every call;
+# for one trial that holds most of a mean (a skewed, positive quantity) it stays above zero, where
+# the normal approximation's reached below it (mean 3.3, half-width 4.9: Fig. 9 fast at 4d9d3ec).
+$py -c "
+import sys; sys.path.insert(0, '$src/analysis'); import strm_results as sr
+import math, pandas as pd
+v = pd.Series([0.8] * 29 + [75.3])
+lo, hi = sr.mean_interval95(v)
+assert 0.8 - 1e-12 <= lo < v.mean() < hi <= 75.3, (lo, hi)
+assert lo - (v.mean() - 1.96 * v.std() / math.sqrt(len(v))) > 1.0, lo
+assert sr.mean_interval95(v) == (lo, hi)
+w = pd.Series(range(1, 101), dtype=float)
+lo, hi = sr.mean_interval95(w)
+assert abs(lo - 44.9) < 1.0 and abs(hi - 56.1) < 1.0, (lo, hi)  # normal: 50.5 +- 5.66
+assert all(math.isnan(x) for x in sr.mean_interval95(pd.Series([3.0, float('nan')])))
+" || fail "mean_interval95"
 grep -q "Homotopy changed" "$t" || fail "tables.md lacks the nav2d homotopy column"
 
 # 1b. A schema-version-2 folder (none of the columns version 3 added) still loads, each added
