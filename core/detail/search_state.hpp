@@ -307,10 +307,10 @@ struct IncrementalState {
   /// 170/151 against 129/121 ms, its bowl's move 67/68 against 37/41 ms. 0: never (every cost
   /// lazily, as the paper).
   double batch_share = 0.03;
-  std::uint64_t reset_relaxed = 0;    ///< arcs the last reset search's answer relaxed
-  std::uint64_t batches = 0;          ///< batch fills so far (diagnostics)
-  std::uint64_t rebuild_work = 0;     ///< the last search's rebuild work (diagnostics)
-  std::uint64_t from_scratch = 0;     ///< searches answered from scratch while rebuilding
+  std::uint64_t reset_relaxed = 0;  ///< arcs the last reset search's answer relaxed
+  std::uint64_t batches = 0;        ///< batch fills so far (diagnostics)
+  std::uint64_t rebuild_work = 0;   ///< the last search's rebuild work (diagnostics)
+  std::uint64_t from_scratch = 0;   ///< searches answered from scratch while rebuilding
 };
 
 /// Label access for a direction that no other thread reads.

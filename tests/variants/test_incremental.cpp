@@ -23,29 +23,50 @@ struct Replay {
   double batch_share = 0.03;     ///< IncrementalState::batch_share (0: every cost lazily)
 };
 
+/// What the replays grow: a plane world of 8 discs, a synthetic 6-state task, a lazy or eager
+/// roadmap of 120 random vertices (eps 0.16) and two landmarks, all drawn from one seeded rng.
+struct GrowingPlane {
+  static constexpr int kStates = 6;
+  core::Rng rng;
+  environments::plane::PlaneWorld world;
+  core::TaskModel model;
+  core::CostedRoadmap graph;
+  core::Landmarks landmarks{2, 2};
+  std::uniform_real_distribution<double> unit{0.0, 1.0};
+
+  GrowingPlane(long seed, core::EdgeValidity validity)
+      : rng(static_cast<std::uint64_t>(seed)),
+        world(environments::plane::randomDiscs(rng, 8, 0.03, 0.1)),
+        model(environments::plane::syntheticTaskModel(kStates, rng)),
+        graph(world, model, settings(validity)) {
+    for (int i = 0; i < 120; ++i) graph.addVertex(sample());
+    landmarks << 0.5, 0.2, 0.5, 0.8;
+    graph.setLandmarks(landmarks);
+  }
+  double uniform() { return unit(rng); }
+  core::Vec sample() {
+    core::Vec q(2);
+    q << uniform(), uniform();
+    return q;
+  }
+  static core::RoadmapSettings settings(core::EdgeValidity validity) {
+    core::RoadmapSettings rs;
+    rs.connection_radius = 0.16;
+    rs.quadrature_points = 3;
+    rs.validity = validity;
+    return rs;
+  }
+};
+
 /// Cycles of: grow the roadmap, join the robot at a point near the previous plan, search with the
 /// kept workspace and with a fresh one, compare, remove the robot.
 void replay(const Replay& c, int* compared, int* kept_cycles, int* from_scratch,
             int* batches = nullptr) {
-  core::Rng rng(static_cast<std::uint64_t>(c.seed));
-  const environments::plane::PlaneWorld world(environments::plane::randomDiscs(rng, 8, 0.03, 0.1));
-  const int S = 6;
-  const core::TaskModel model = environments::plane::syntheticTaskModel(S, rng);
-  core::RoadmapSettings rs;
-  rs.connection_radius = 0.16;
-  rs.quadrature_points = 3;
-  rs.validity = c.validity;
-  core::CostedRoadmap g(world, model, rs);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const auto sample = [&] {
-    core::Vec q(2);
-    q << u(rng), u(rng);
-    return q;
-  };
-  for (int i = 0; i < 120; ++i) g.addVertex(sample());
-  core::Landmarks a(2, 2);
-  a << 0.5, 0.2, 0.5, 0.8;
-  g.setLandmarks(a);
+  GrowingPlane plane(c.seed, c.validity);
+  core::CostedRoadmap& g = plane.graph;
+  core::Landmarks& a = plane.landmarks;
+  const int S = GrowingPlane::kStates;
+  const auto sample = [&] { return plane.sample(); };
   core::SearchWorkspace kept;
   kept.incremental.rebuild_budget = c.rebuild_budget;
   kept.incremental.rebuild_share = c.rebuild_share;
@@ -59,7 +80,7 @@ void replay(const Replay& c, int* compared, int* kept_cycles, int* from_scratch,
     const std::string where = where0 + " cycle " + std::to_string(cycle);
     for (int i = 0; i < 4; ++i) g.addVertex(sample());
     if (cycle % 13 == 12) {  // a landmark moves
-      a(0, 0) = 0.3 + 0.4 * u(rng);
+      a(0, 0) = 0.3 + 0.4 * plane.uniform();
       g.setLandmarks(a);
     }
     if (cycle % 7 == 3)  // the goal changes: a given vertex, or back to the sink
@@ -272,26 +293,10 @@ TEST(Incremental, AGivenGoalAndAnyGoalInOneCycleKeepBothLabelsAndStayExact) {
   // resets (before, each search reset the labels the other had built: two searches from scratch
   // a cycle). Every answer equals a from-scratch Dijkstra's.
   for (long seed = 1; seed <= 3; ++seed) {
-    core::Rng rng(static_cast<std::uint64_t>(seed));
-    const environments::plane::PlaneWorld world(
-        environments::plane::randomDiscs(rng, 8, 0.03, 0.1));
-    const int S = 6;
-    const core::TaskModel model = environments::plane::syntheticTaskModel(S, rng);
-    core::RoadmapSettings rs;
-    rs.connection_radius = 0.16;
-    rs.quadrature_points = 3;
-    rs.validity = core::EdgeValidity::kLazy;
-    core::CostedRoadmap g(world, model, rs);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    const auto sample = [&] {
-      core::Vec q(2);
-      q << u(rng), u(rng);
-      return q;
-    };
-    for (int i = 0; i < 120; ++i) g.addVertex(sample());
-    core::Landmarks a(2, 2);
-    a << 0.5, 0.2, 0.5, 0.8;
-    g.setLandmarks(a);
+    GrowingPlane plane(seed, core::EdgeValidity::kLazy);
+    core::CostedRoadmap& g = plane.graph;
+    const int S = GrowingPlane::kStates;
+    const auto sample = [&] { return plane.sample(); };
     core::SearchWorkspace kept;
     kept.incremental.rebuild_budget = std::uint64_t{1} << 40;  // rebuilds end in one search
     const auto goal = static_cast<core::VertexId>(60);
@@ -299,7 +304,8 @@ TEST(Incremental, AGivenGoalAndAnyGoalInOneCycleKeepBothLabelsAndStayExact) {
     for (int cycle = 0; cycle < 12; ++cycle) {
       for (int i = 0; i < 4; ++i) g.addVertex(sample());
       const core::VertexId t = g.joinTemporary(sample());
-      for (const std::optional<core::VertexId> kind : {std::optional(goal), std::optional<core::VertexId>()}) {
+      for (const std::optional<core::VertexId> kind :
+           {std::optional(goal), std::optional<core::VertexId>()}) {
         const core::SearchQuery q{.start = t, .start_step = cycle % S, .goal = kind};
         const core::SearchResult inc = runSearch("incremental", "cartesian", g, q, kept);
         core::SearchWorkspace fresh;
