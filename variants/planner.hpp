@@ -207,9 +207,9 @@ class ComposedPlanner final : public core::ReplanningPlanner {
  private:
   /// Rejection sampling: adds up to `count` valid vertices, giving up after
   /// count * max_attempts_per_sample draws (a region with no valid configuration must not hang).
-  /// Uncapped rejection sampling with another sampler (exploration).
+  /// Rejection sampling with another sampler (exploration), not capped by max_vertices but
+  /// stopping at exploreLimit() vertices.
   template <class Other>
-  /// Exploration stops at exploreLimit() vertices.
   void expandWith(Other& other, int count, core::Rng& rng) {
     const long cap = static_cast<long>(count) * settings_.max_attempts_per_sample;
     int added = 0;

@@ -20,9 +20,10 @@ using Planner = ComposedPlanner<BiasedSampler>;
 
 /// A biased-sampling planner named "test" with `settings` (no K samples a cycle, eps = 1).
 std::unique_ptr<Planner> makeTest(const core::TaskModel& model, const core::Environment& env,
-                                  PlannerSettings settings, const std::string& search = "") {
+                                  PlannerSettings settings, const std::string& search = "",
+                                  double eps = 1.0) {
   settings.samples_per_cycle = 0;
-  settings.connection_radius = 1.0;
+  settings.connection_radius = eps;
   VariantSpec spec;
   spec.name = "test";
   if (!search.empty()) spec.search = search;
@@ -167,6 +168,42 @@ TEST(InitialBuild, ReservesTheWholeBuildAfterItsFirstEighth) {
   ASSERT_EQ(whole.edgeCount(), rm.edgeCount()) << "the same roadmap";
   EXPECT_LE(rm.reallocations(), eighth.reallocations()) << "no reallocation after the first eighth";
   EXPECT_GE(whole.reallocations(), eighth.reallocations() + 4) << "unreserved, the arrays double";
+}
+
+// A roadmap with no edge (eps 0.01): the best final vertex is out of reach in every cycle, so
+// every cycle re-arms the exploration. It adds its samples until the roadmap holds max_vertices +
+// move_samples + explore_samples vertices, the size the arrays are reserved for, and then stops
+// (uncapped, this roadmap grew by 4 vertices a cycle for as long as the trial ran).
+TEST(Exploration, StopsAtTheRoadmapSizeTheArraysAreReservedFor) {
+  core::Rng data(3);
+  const core::TaskModel model = testing::landmarkTask(data);
+  testing::FreePlane plane;
+  PlannerSettings settings;
+  settings.initial_samples = 10;
+  settings.max_vertices = 10;
+  settings.move_samples = 3;
+  settings.explore_samples = 6;
+  settings.move_samples_per_cycle = 4;
+  settings.guide_vertices = false;
+  auto planner = makeTest(model, plane, settings, "", 0.01);
+  const core::Landmarks a = testing::landmark(4.0, 4.0);
+  const core::Vec robot = core::Vec::Constant(2, 9.5);
+  core::Rng rng(1);
+  planner->initialize(robot, a, rng);
+  const core::Roadmap& rm = planner->graph().roadmap();
+  ASSERT_EQ(rm.vertexCount(), 10u);
+  ASSERT_EQ(rm.edgeCount(), 0u);
+  std::vector<std::size_t> sizes;
+  for (int cycle = 0; cycle < 20; ++cycle) {
+    core::CycleStats stats;
+    const core::Plan plan = planner->replan(robot, 0, a, rng, stats);
+    EXPECT_FALSE(plan.found) << "cycle " << cycle;
+    sizes.push_back(rm.vertexCount());
+  }
+  EXPECT_EQ(sizes[0], 14u) << "the first cycle explores";
+  EXPECT_EQ(sizes[1], 18u);
+  EXPECT_EQ(sizes[2], 19u) << "10 + 3 + 6";
+  EXPECT_EQ(sizes.back(), 19u) << "and stops there";
 }
 
 /// A planner whose new vertices (and the robot's) join only their 2 nearest within eps.
