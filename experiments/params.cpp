@@ -34,7 +34,10 @@ std::string shown(const Json& value) {
 /// and `per_unit` = shown value / stored value (1000 for a setting stored in s and shown in ms).
 template <auto... Ms>
 Param bind(Param p, double per_unit = 1.0) {
+  // Only real-valued settings are scaled; an enum, bool or integer setting ignores per_unit
+  // (the casts keep clang from calling the capture unused in those instantiations).
   p.get = [per_unit](const TrialSettings& s) {
+    static_cast<void>(per_unit);
     const auto& m = (s.*....*Ms);
     using T = std::remove_cvref_t<decltype(m)>;
     if constexpr (std::is_enum_v<T>)
@@ -43,6 +46,7 @@ Param bind(Param p, double per_unit = 1.0) {
       return static_cast<double>(m) * per_unit;
   };
   p.set = [per_unit](TrialSettings& s, double v) {
+    static_cast<void>(per_unit);
     auto& m = (s.*....*Ms);
     using T = std::remove_cvref_t<decltype(m)>;
     if constexpr (std::is_enum_v<T>)
