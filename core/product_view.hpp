@@ -135,6 +135,16 @@ inline TemporalArc temporalArc(const CostedRoadmap& graph, VertexId v, int s,
   return {&graph, v, s, &counter};
 }
 
+/// The view's lower bound on every arc's cost (ProductView's optional arcCostLowerBound), 0 if it
+/// states none.
+template <class V>
+double arcCostLowerBound(const V& view) {
+  if constexpr (requires { view.arcCostLowerBound(); })
+    return view.arcCostLowerBound();
+  else
+    return 0.0;
+}
+
 namespace detail {
 /// Archetypes used only to state the concept (unevaluated).
 struct ArcVisitorArchetype {
@@ -165,6 +175,9 @@ struct CostThunkArchetype {
 ///   the loads of all arcs overlap). `prefetchVertex(u, stage)`: a hint that u is likely to be
 ///   relaxed soon; stage 0 starts loading what locates u's arcs, stage 1 (may read what stage 0
 ///   loaded) the arcs themselves. None may change any result; searches call them when present.
+/// - Optional `arcCostLowerBound()`: a lower bound >= 0 on the cost of every arc of the view (0 if
+///   none is known), which lets a search without potentials settle its frontier in buckets of
+///   that width (core/detail/search_state.hpp, FrontierQueue).
 /// - `stepLowerBound(k)`, 1 <= k < S: a lower bound on the cost of any arc that enters step k from
 ///   step k-1, used for admissible potentials when `kStepMonotone` (steps never decrease along an
 ///   arc and every start-to-goal path crosses each step once).

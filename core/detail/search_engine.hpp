@@ -1,15 +1,18 @@
 #pragma once
 // The one Dijkstra engine behind every search policy (DESIGN §5). A direction settles vertices in
-// key order (key = distance + potential) with lazy deletion and skips an arc before evaluating its
-// cost whenever it cannot improve the target (settled, or already labelled at or below the current
-// key: reduced costs are >= 0). Drivers: unidirectional, bidirectional alternating (optionally with
-// consistent average potentials: bidirectional A*), and bidirectional on two threads.
+// key order (key = distance + potential), or in buckets of keys as wide as the least reduced arc
+// cost when the view states one (FrontierQueue: within a bucket no vertex can lower another), with
+// lazy deletion, and skips an arc before evaluating its cost whenever it cannot improve the target
+// (settled, or already labelled at or below the current key: reduced costs are >= 0). Drivers:
+// unidirectional, bidirectional alternating (optionally with consistent average potentials:
+// bidirectional A*), and bidirectional on two threads.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 #include "core/detail/prefetch.hpp"
@@ -68,16 +71,28 @@ void label(Frontier& f, ProductVertex w, int step, double d, double key, Product
   f.heap.push({key, w, step});
 }
 
-/// Key of the next vertex to settle (+inf if none); discards stale entries (key above the vertex's
-/// current label + potential; the current entry's key is recomputed bit-identically) at the top.
+/// A lower bound on the key of every vertex still to settle, +inf if none: the key of the next
+/// (FrontierQueue::floor; in bucket mode the bottom of its bucket). Discards stale entries (key
+/// above the vertex's current label + potential; the current entry's key is recomputed
+/// bit-identically) at the top, so that top() is then a vertex to settle.
 template <class Access = LocalAccess, class Pot = ZeroPotential>
 double topKey(Frontier& f, Pot pot = {}) {
   while (!f.heap.empty()) {
     const HeapEntry& e = f.heap.top();
-    if (e.key == Access::own(f.dist[e.id]) + pot(e.step)) return e.key;
+    if (e.key == Access::own(f.dist[e.id]) + pot(e.step)) return f.heap.floor();
     f.heap.pop();
   }
   return kInf;
+}
+
+/// The bucket width of a search's frontier (FrontierQueue::setWidth): the view's lower bound on
+/// every arc's cost when the search has no potential (its keys are distances), else 0.
+template <class Pot, ProductView V>
+double frontierWidth(const V& view) {
+  if constexpr (std::is_same_v<Pot, ZeroPotential>)
+    return arcCostLowerBound(view);
+  else
+    return 0.0;
 }
 
 /// The hints a scan of u (just popped from `heap`) gives a prefetching view, two scans ahead: the
@@ -198,26 +213,27 @@ inline void finish(SearchResult& r, const SearchWorkspace& ws, bool bidirectiona
           .count();
 }
 
-/// Dijkstra from the start until the first goal vertex is settled.
+/// Dijkstra from the start until no vertex left to settle can reach a goal cheaper than the best
+/// goal settled (in key order, the first goal settled; in bucket mode, the cheapest of its
+/// bucket's). Goals are not scanned.
 template <ProductView V>
 SearchResult runUnidirectional(const V& view, const SearchQuery& q, SearchWorkspace& ws) {
   const auto t0 = std::chrono::steady_clock::now();
   checkQuery(view, q);
   Frontier& f = ws.forward;
-  f.prepare(view.productSize());
+  f.prepare(view.productSize(), frontierWidth<ZeroPotential>(view));
   ws.backward.prepare(0);
   const ProductVertex s = view.startVertex(q, f.costs);
   label(f, s, static_cast<int>(s % view.states()), 0.0, 0.0, kNoProductVertex);
   ProductVertex goal = kNoProductVertex;
   double cost = kInf;
-  while (topKey(f) < kInf) {
+  while (topKey(f) < cost) {  // +inf when the frontier is empty
     const ProductVertex u = f.heap.top().id;
     if (view.isGoal(u, q, f.costs)) {
       f.heap.pop();
       ++f.settled_count;
-      goal = u;
-      cost = f.dist[u];
-      break;
+      if (f.dist[u] < cost) goal = u, cost = f.dist[u];
+      continue;
     }
     settleNext<true, LocalAccess>(view, f, nullptr, static_cast<Meeting<false>*>(nullptr),
                                   ZeroPotential{});
@@ -228,12 +244,14 @@ SearchResult runUnidirectional(const V& view, const SearchQuery& q, SearchWorksp
 }
 
 /// Labels both sources; the backward sources (goals) check the forward start for a meeting.
+/// `width`: the frontiers' bucket width (FrontierQueue::setWidth), a lower bound on every reduced
+/// arc cost under `pot`.
 template <ProductView V, class Pot, class Meet>
 void initBidirectional(const V& view, const SearchQuery& q, SearchWorkspace& ws, Pot pot,
-                       Meet& meet) {
+                       Meet& meet, double width) {
   checkQuery(view, q);
-  ws.forward.prepare(view.productSize());
-  ws.backward.prepare(view.productSize());
+  ws.forward.prepare(view.productSize(), width);
+  ws.backward.prepare(view.productSize(), width);
   const ProductVertex s = view.startVertex(q, ws.forward.costs);
   const int ss = static_cast<int>(s % view.states());
   label(ws.forward, s, ss, 0.0, pot(ss), kNoProductVertex);
@@ -247,12 +265,16 @@ void initBidirectional(const V& view, const SearchQuery& q, SearchWorkspace& ws,
 
 /// Bidirectional search on one thread, strictly alternating sides, with forward potential `pot`
 /// (backward potential -pot: consistent average potentials, Ikeda et al. / Goldberg–Harrelson).
-/// Stops when top_f + top_b >= mu, which (keys include the potentials) is exact.
+/// Stops when top_f + top_b >= mu, which (keys include the potentials) is exact; the tops may be
+/// lower bounds on each side's keys (topKey), since every vertex either side has settled has its
+/// final label. `width`: a lower bound on every arc's reduced cost under `pot` (0: none known; the
+/// frontiers then settle in key order).
 template <ProductView V, class Pot>
-SearchResult runBidirectional(const V& view, const SearchQuery& q, SearchWorkspace& ws, Pot pot) {
+SearchResult runBidirectional(const V& view, const SearchQuery& q, SearchWorkspace& ws, Pot pot,
+                              double width) {
   const auto t0 = std::chrono::steady_clock::now();
   Meeting<false> meet;
-  initBidirectional(view, q, ws, pot, meet);
+  initBidirectional(view, q, ws, pot, meet, width);
   const auto back = [&](int step) { return -pot(step); };
   for (bool forward_turn = true;; forward_turn = !forward_turn) {
     const double kf = topKey(ws.forward, pot), kb = topKey(ws.backward, back);
@@ -266,10 +288,16 @@ SearchResult runBidirectional(const V& view, const SearchQuery& q, SearchWorkspa
   finish(r, ws, true, view.states(), meet.vertex, meet.mu, t0);
   return r;
 }
+/// The same, its frontiers in buckets as wide as the view's least arc cost without potentials.
+template <ProductView V, class Pot>
+SearchResult runBidirectional(const V& view, const SearchQuery& q, SearchWorkspace& ws, Pot pot) {
+  return runBidirectional(view, q, ws, pot, frontierWidth<Pot>(view));
+}
 
 /// Bidirectional Dijkstra with the forward search on the calling thread and the backward search on
 /// a second thread (paper §IV-C), the workspace's kept Worker. Each side publishes its top key
-/// (seq_cst) before settling it and stops when its top + the other's last published top >= mu.
+/// (topKey, a lower bound on its keys; seq_cst) before settling a vertex and stops when its top +
+/// the other's last published top >= mu.
 /// Published tops only grow, so a stale value is conservative; labels are stored and cross-read
 /// seq_cst, so for every vertex labelled by both sides at least one side records the meeting before
 /// it publishes a larger top.
@@ -277,7 +305,7 @@ template <ProductView V>
 SearchResult runBidirectionalParallel(const V& view, const SearchQuery& q, SearchWorkspace& ws) {
   const auto t0 = std::chrono::steady_clock::now();
   Meeting<true> meet;
-  initBidirectional(view, q, ws, ZeroPotential{}, meet);
+  initBidirectional(view, q, ws, ZeroPotential{}, meet, frontierWidth<ZeroPotential>(view));
   std::atomic<double> top_f{topKey(ws.forward)}, top_b{topKey(ws.backward)};
   std::atomic<bool> stop{false};
   auto loop = [&]<bool kForward>(Frontier& me, Frontier& other, std::atomic<double>& my_top,

@@ -1,8 +1,10 @@
 #pragma once
 // Per-direction search state reused across searches (internal to core/search).
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <new>
@@ -197,6 +199,172 @@ class RadixHeap {
   std::size_t size_ = 0;
 };
 
+/// The frontier of a search from scratch: a radix heap (RadixHeap) or, when every arc the search
+/// may relax costs at least a known `width` > 0 (setWidth), Dial's buckets of that width
+/// (Dial 1969) with Dinitz's rule (1978): no entry in the lowest non-empty bucket can lower another
+/// entry of it (an arc adds at least `width`), so that bucket's entries may be settled in any
+/// order, each with its final label. A push then files the entry in its bucket and a pop takes the
+/// last entry of the lowest bucket: no comparisons between keys, where the radix heap moves each
+/// entry between buckets about five times (BM_Search dijkstra, N 1000) to keep key order.
+///
+/// The buckets form a window of kWindow widths above the lowest; entries beyond it wait in a
+/// radix heap and join the window as it moves up. The width is shrunk by a relative 1e-6 so that
+/// rounding in an entry's bucket number can never put an arc's target in its tail's bucket.
+/// Buckets count from the first key pushed (a search's source, whose key is the least a search
+/// with consistent potentials can push; keys may be negative). Entries leave in key order only up
+/// to a bucket: `floor()` is a lower bound on every key in the queue (the lowest bucket's bottom;
+/// in radix mode the least key itself), which is what the searches' stopping rules compare.
+/// Width 0 (or not finite): a radix heap only.
+class FrontierQueue {
+ public:
+  static constexpr std::size_t kWindow = 4096;  ///< buckets in the window (a power of two)
+
+  /// Bucket width for the next search (call when empty, after clear()): a lower bound on every
+  /// arc cost (reduced cost, with potentials) the search will relax; 0 = key order (radix heap).
+  void setWidth(double width) {
+    width_ = 0.0;
+    if (!(width > 0.0) || !std::isfinite(width)) return;
+    const double w = width * (1.0 - 1e-6);
+    inv_ = 1.0 / w;
+    if (!std::isfinite(inv_)) return;
+    floor_width_ = w * (1.0 - 1e-12);
+    width_ = w;
+    if (ring_.empty()) ring_.resize(kWindow);
+  }
+  /// 0 in radix mode.
+  double width() const { return width_; }
+  bool empty() const { return near_ == 0 && far_.empty(); }
+  std::size_t size() const { return near_ + far_.size(); }
+  /// An entry whose label is final once every entry of lower key has been settled (bucket mode:
+  /// one of the lowest bucket's; radix mode: one of least key). The queue must not be empty.
+  const HeapEntry& top() {
+    if (width_ != 0.0 && ring_[k0_ & kMask].empty()) advance();
+    if (width_ == 0.0) return far_.top();
+    return ring_[k0_ & kMask].back();
+  }
+  void pop() {
+    if (width_ != 0.0 && ring_[k0_ & kMask].empty()) advance();
+    if (width_ == 0.0) return far_.pop();
+    std::vector<HeapEntry>& bucket = ring_[k0_ & kMask];
+    bucket.pop_back();
+    --near_;
+    if (bucket.empty()) bits_[(k0_ & kMask) >> 6] &= ~(std::uint64_t{1} << (k0_ & 63));
+  }
+  void push(const HeapEntry& e) {
+    if (width_ == 0.0) return far_.push(e);
+    if (!has_origin_) origin_ = e.key, has_origin_ = true;
+    const double x = (e.key - origin_) * inv_;
+    if (!(x < end_)) {  // beyond the window (or not a number the window holds)
+      far_.push(e);
+      far_min_ = std::min(far_min_, x);
+      return;
+    }
+    place(e, x);
+  }
+  /// A lower bound on the key of every entry (the queue must not be empty; call after top()).
+  double floor() {
+    if (width_ == 0.0) return far_.top().key;
+    const double above = static_cast<double>(k0_) * floor_width_;
+    // Less a margin for the rounding of the sum and of the keys' differences to the origin.
+    return origin_ + above - 1e-12 * (std::abs(origin_) + above);
+  }
+  void clear() {
+    if (near_ > 0)
+      for (std::size_t w = 0; w < kWords; ++w)
+        for (std::uint64_t m = bits_[w]; m != 0; m &= m - 1)
+          ring_[(w << 6) + static_cast<std::size_t>(std::countr_zero(m))].clear();
+    bits_.fill(0);
+    near_ = 0;
+    far_.clear();
+    far_min_ = kFarEmpty;
+    k0_ = 0;
+    end_ = static_cast<double>(kWindow);
+    has_origin_ = false;
+  }
+  /// Prefetch hints (as RadixHeap::hints): up to four entries likely to be the next tops, from the
+  /// lowest non-empty buckets. Reads only.
+  template <class F>
+  void hints(F&& f) const {
+    if (width_ == 0.0) return far_.hints(f);
+    int given = 0;
+    std::size_t at = k0_ & kMask;
+    for (int b = 0; b < 2 && given < 4 && near_ > 0; ++b) {
+      if (b > 0 || ring_[at].empty()) at = nextNonEmpty(at);
+      const std::vector<HeapEntry>& bucket = ring_[at];
+      for (auto it = bucket.rbegin(); it != bucket.rend() && given < 4; ++it, ++given) f(it->id);
+    }
+  }
+
+ private:
+  static constexpr std::size_t kMask = kWindow - 1;
+  static constexpr std::size_t kWords = kWindow / 64;
+  static_assert((kWindow & kMask) == 0 && kWindow % 64 == 0);
+  static constexpr double kFarEmpty = std::numeric_limits<double>::infinity();
+
+  /// Files e (bucket number x, below the window's end) in its bucket; a number below the lowest
+  /// bucket (rounding, or a key below the origin) goes to the lowest.
+  void place(const HeapEntry& e, double x) {
+    const std::uint64_t k = x > static_cast<double>(k0_) ? static_cast<std::uint64_t>(x) : k0_;
+    const std::size_t i = k & kMask;
+    ring_[i].push_back(e);
+    bits_[i >> 6] |= std::uint64_t{1} << (i & 63);
+    ++near_;
+  }
+  /// The ring position of the first non-empty bucket after position `at`, in bucket order
+  /// (some bucket is non-empty).
+  std::size_t nextNonEmpty(std::size_t at) const {
+    const std::size_t p = (at + 1) & kMask;
+    std::size_t w = p >> 6;
+    std::uint64_t word = bits_[w] & (~std::uint64_t{0} << (p & 63));
+    for (std::size_t i = 0; word == 0 && i < kWords; ++i) {
+      w = (w + 1) & (kWords - 1);
+      word = bits_[w];
+    }
+    return (w << 6) + static_cast<std::size_t>(std::countr_zero(word));
+  }
+  /// Moves the lowest bucket up to the next non-empty one (the lowest is empty, the queue not).
+  void advance() {
+    if (near_ == 0) {
+      const double x = (far_.top().key - origin_) * inv_;
+      if (!(x < 0x1p62)) {  // keys too large for bucket numbers: key order from here on
+        width_ = 0.0;
+        return;
+      }
+      k0_ = std::max(k0_, static_cast<std::uint64_t>(x));
+    } else {
+      const std::size_t from = k0_ & kMask;
+      k0_ += (nextNonEmpty(from) - from) & kMask;
+    }
+    end_ = static_cast<double>(k0_ + kWindow);
+    if (far_min_ < end_) pull();
+  }
+  /// Moves the far entries that the window now covers into their buckets.
+  void pull() {
+    while (!far_.empty()) {
+      const HeapEntry e = far_.top();
+      const double x = (e.key - origin_) * inv_;
+      if (!(x < end_)) {
+        far_min_ = x;
+        return;
+      }
+      far_.pop();
+      place(e, x);
+    }
+    far_min_ = kFarEmpty;
+  }
+
+  double width_ = 0.0, inv_ = 0.0, floor_width_ = 0.0;
+  double origin_ = 0.0;  ///< the first key pushed since clear(): bucket 0's bottom
+  bool has_origin_ = false;
+  std::vector<std::vector<HeapEntry>> ring_;   ///< kWindow buckets once a width was set
+  std::array<std::uint64_t, kWords> bits_{};   ///< bit i: ring_[i] is not empty
+  std::size_t near_ = 0;                       ///< entries in the ring
+  std::uint64_t k0_ = 0;                       ///< number of the lowest bucket (key / width)
+  double end_ = static_cast<double>(kWindow);  ///< k0_ + kWindow: the window's end
+  RadixHeap far_;               ///< entries at or beyond the window's end (all, in radix mode)
+  double far_min_ = kFarEmpty;  ///< a lower bound on the far entries' bucket numbers
+};
+
 /// Labels of one search direction over product vertices. Arrays only grow; between searches only
 /// the touched entries are reset, so a search costs O(work), not O(N S). There is no "settled"
 /// flag: a heap entry is current iff key == dist + potential (labels only decrease strictly), and
@@ -207,16 +375,18 @@ struct Frontier {
   /// Predecessor in this direction (kNoProductVertex: source).
   std::vector<ProductVertex, HugePageAllocator<ProductVertex>> parent;
   std::vector<ProductVertex> touched;  ///< every id whose dist is finite
-  RadixHeap heap;
+  FrontierQueue heap;
   std::uint64_t settled_count = 0, relaxed_count = 0;
   CostCounter costs;
   /// Whether the last scan computed no cost (settleNext: how it reads costs).
   bool warm = true;
 
-  void prepare(std::size_t n) {
+  /// Ready for a search over n product vertices; `width` as FrontierQueue::setWidth.
+  void prepare(std::size_t n, double width = 0.0) {
     for (ProductVertex id : touched) dist[id] = kInf;
     touched.clear();
     heap.clear();
+    heap.setWidth(width);
     if (dist.size() < n) {
       dist.resize(n, kInf);
       parent.resize(n, kNoProductVertex);

@@ -100,6 +100,140 @@ TEST(RadixHeap, ClearEmptiesAndForgetsTheLastPoppedKey) {
   EXPECT_EQ(heap.top().id, 2u);
 }
 
+/// Dijkstra on a random directed graph whose arcs all cost at least `width`, with its frontier in
+/// a FrontierQueue of that width (buckets), against the same graph in key order (width 0): the
+/// same distance to every vertex. The settle order within a bucket differs; Dinitz's rule makes
+/// each settled label final all the same. The arcs mostly lead a little way along the vertex ids,
+/// a few anywhere, and cost from `width` to `spread` x width, so that with a large spread the keys
+/// run through many windows of buckets (FrontierQueue::kWindow) and wait beyond them.
+std::vector<double> bucketDijkstra(double width, double queue_width, std::uint32_t seed,
+                                   double spread, std::uint64_t* checks) {
+  constexpr int n = 3000, degree = 5;
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> anywhere(0, n - 1), ahead(1, 40);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<std::vector<std::pair<int, double>>> arcs(n);
+  for (int v = 0; v < n; ++v)
+    for (int k = 0; k < degree; ++k) {
+      const int w = k == 0 ? anywhere(rng) : (v + ahead(rng)) % n;
+      arcs[v].push_back({w, width * (1.0 + spread * unit(rng))});
+    }
+  FrontierQueue queue;
+  queue.setWidth(queue_width);
+  std::vector<double> dist(n, INFINITY);
+  std::vector<bool> settled(n, false);
+  dist[0] = 0.0;
+  queue.push({0.0, 0, 0});
+  double last_floor = -INFINITY;
+  while (!queue.empty()) {
+    const HeapEntry e = queue.top();
+    const double floor = queue.floor();
+    EXPECT_LE(floor, e.key);
+    EXPECT_GE(floor, last_floor);  // the floor never falls
+    last_floor = floor;
+    queue.pop();
+    if (e.key != dist[e.id]) continue;  // stale
+    EXPECT_FALSE(settled[e.id]);
+    settled[e.id] = true;
+    for (auto [w, c] : arcs[e.id]) {
+      const double nd = e.key + c;
+      if (nd < dist[w]) {
+        EXPECT_FALSE(settled[w]) << "a settled label fell: " << w;
+        dist[w] = nd;
+        queue.push({nd, static_cast<ProductVertex>(w), 0});
+        ++*checks;
+      }
+    }
+  }
+  return dist;
+}
+
+TEST(FrontierQueue, BucketsOfTheLeastArcCostGiveTheDistancesOfKeyOrder) {
+  for (std::uint32_t seed = 1; seed <= 4; ++seed)
+    for (double spread : {2.0, 500.0, 50000.0}) {  // 50000: beyond the window, then back in it
+      std::uint64_t checks = 0;
+      const std::vector<double> exact = bucketDijkstra(0.1, 0.0, seed, spread, &checks);
+      const std::vector<double> buckets = bucketDijkstra(0.1, 0.1, seed, spread, &checks);
+      for (std::size_t v = 0; v < exact.size(); ++v)
+        ASSERT_EQ(buckets[v], exact[v]) << "seed " << seed << " spread " << spread << " v " << v;
+      EXPECT_GT(checks, 6000u);
+    }
+}
+
+TEST(FrontierQueue, APopIsWithinOneWidthOfTheLeastKeyAndHintsNameHeldIds) {
+  // A monotone sequence as a search makes it: every push at least one width above the last pop.
+  for (std::uint32_t seed = 1; seed <= 3; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> cost(0.0, 1.0);
+    std::uniform_int_distribution<int> action(0, 9);
+    const double width = 0.25;
+    FrontierQueue queue;
+    queue.setWidth(width);
+    std::multimap<double, ProductVertex> ref;
+    std::set<ProductVertex> held;
+    ProductVertex next = 0;
+    double last = 0.0;
+    std::uint64_t pops = 0;
+    for (int i = 0; i < 20000; ++i) {
+      if (ref.empty() || action(rng) < 6) {
+        const double c = cost(rng);  // a tenth of the pushes far beyond the window
+        const double key = last + width + (c < 0.9 ? 4.0 * c : 5000.0 * width * c);
+        queue.push({key, next, 0});
+        held.insert(next);
+        ref.emplace(key, next++);
+      } else {
+        queue.hints([&](ProductVertex id) { EXPECT_TRUE(held.count(id)) << id; });
+        const HeapEntry top = queue.top();
+        const double least = ref.begin()->first;
+        ASSERT_LT(top.key, least + width) << "pop " << pops;
+        ASSERT_LE(queue.floor(), least);
+        auto [first, end] = ref.equal_range(top.key);
+        auto it = first;
+        while (it != end && it->second != top.id) ++it;
+        ASSERT_NE(it, end) << top.id;
+        ref.erase(it);
+        held.erase(top.id);
+        queue.pop();
+        last = top.key;
+        ++pops;
+      }
+      ASSERT_EQ(queue.size(), ref.size());
+    }
+    EXPECT_GT(pops, 5000u);
+    queue.clear();
+    EXPECT_TRUE(queue.empty());
+    queue.push({1.0, 7, 0});  // after a clear, from the bottom again: a key below the last
+    EXPECT_EQ(queue.top().id, 7u);
+    EXPECT_LE(queue.floor(), 1.0);
+    EXPECT_GT(queue.floor(), 1.0 - width);
+  }
+}
+
+TEST(FrontierQueue, WidthZeroIsKeyOrderAndKeysTooLargeForBucketsFallBackToIt) {
+  FrontierQueue order;
+  order.setWidth(0.0);
+  EXPECT_EQ(order.width(), 0.0);
+  order.setWidth(NAN);
+  EXPECT_EQ(order.width(), 0.0);
+  for (double k : {3.0, 1.0, 2.0}) order.push({k, static_cast<ProductVertex>(k), 0});
+  for (double k : {1.0, 2.0, 3.0}) {
+    EXPECT_EQ(order.top().key, k);
+    EXPECT_EQ(order.floor(), k);  // key order: the floor is the least key itself
+    order.pop();
+  }
+  // A width so small that keys' bucket numbers overflow: the queue turns to key order.
+  FrontierQueue tiny;
+  tiny.setWidth(1e-300);
+  ASSERT_GT(tiny.width(), 0.0);
+  for (double k : {5.0, 4.0, 6.0}) tiny.push({k, static_cast<ProductVertex>(k), 0});
+  for (double k : {4.0, 5.0, 6.0}) {
+    EXPECT_EQ(tiny.top().key, k);
+    tiny.pop();
+  }
+  EXPECT_EQ(tiny.width(), 0.0);
+  EXPECT_TRUE(tiny.empty());
+}
+
 TEST(RadixHeap, OrderPreservesTheOrderOfDoubles) {
   const std::vector<double> xs = {-INFINITY, -1e300, -2.5, -1e-300, 0.0,
                                   1e-300,    1.0,    2.5,  1e300,   INFINITY};

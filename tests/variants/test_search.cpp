@@ -299,6 +299,34 @@ TEST(ProductViews, ArcsCostWhatTheViewHeadersDocument) {
   EXPECT_EQ(out.count(b * S + 1), 0u);
 }
 
+// The searches without potentials settle their frontier in buckets as wide as the view's
+// arcCostLowerBound (core/detail/search_state.hpp, FrontierQueue), which is exact only if no arc
+// costs less: every arc of every materialised graph against it, on the random instances.
+template <class View>
+void checkArcCostLowerBound(const core::CostedRoadmap& g, const std::string& what) {
+  const View view(g);
+  const double bound = core::arcCostLowerBound(view);
+  EXPECT_GT(bound, 0.0) << what << ": these models' transitions all cost something";
+  core::CostCounter c;
+  double least = INFINITY;
+  for (core::VertexId v = 0; v < g.roadmap().vertexCount(); ++v)
+    for (int s = 0; s < g.states(); ++s)
+      view.forEachOut(
+          v * static_cast<core::ProductVertex>(g.states()) + s, c,
+          [&](core::ProductVertex, int, auto&& cost) { least = std::min(least, cost()); });
+  EXPECT_LE(bound, least) << what;
+  EXPECT_GT(bound, 0.2 * least) << what << ": a bound far below every arc buys little";
+}
+
+TEST(ProductViews, NoArcCostsLessThanTheViewsStatedLowerBound) {
+  for (long seed = 1; seed <= 6; ++seed) {
+    auto inst = testing::makePlaneInstance(seed, 150, 3 + static_cast<int>(seed), 0.15, 6);
+    checkArcCostLowerBound<CartesianView>(*inst.graph, "cartesian, seed " + std::to_string(seed));
+    checkArcCostLowerBound<TensorView>(*inst.graph, "tensor, seed " + std::to_string(seed));
+  }
+  EXPECT_EQ(core::arcCostLowerBound(core::detail::ProductViewArchetype{}), 0.0);  // none stated
+}
+
 TEST(Search, LazyEvaluationEvaluatesFarFewerCostsThanTheProductGraphHasArcs) {
   for (const std::string& view : productViewNames()) {
     auto inst = testing::makePlaneInstance(31, 800, 20, 0.06, 10);

@@ -26,6 +26,10 @@ class CartesianView : public detail::LayeredView {
     const core::TaskModel& m = g_->model();
     return std::max(0.0, 0.5 * m.logDet(k) - m.kMin()) + m.advanceCost(k - 1);
   }
+  /// Spatial arcs cost at least -log a_ss, temporal ones stepLowerBound (ProductView).
+  double arcCostLowerBound() const {
+    return leastArcCost([this](int k) { return stepLowerBound(k); });
+  }
 
   template <class F>
   void forEachOut(core::ProductVertex u, core::CostCounter& c, F&& f) const {

@@ -23,6 +23,10 @@ class TensorView : public detail::LayeredView {
   explicit TensorView(const core::CostedRoadmap& graph) : LayeredView(graph) {}
   /// A diagonal arc may be arbitrarily short, so only -log a_{k-1,k} bounds an arc into step k.
   double stepLowerBound(int k) const { return g_->model().advanceCost(k - 1); }
+  /// Spatial arcs cost at least -log a_ss, diagonal and temporal ones stepLowerBound (ProductView).
+  double arcCostLowerBound() const {
+    return leastArcCost([this](int k) { return stepLowerBound(k); });
+  }
 
   template <class F>
   void forEachOut(core::ProductVertex u, core::CostCounter& c, F&& f) const {

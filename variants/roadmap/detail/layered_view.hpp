@@ -1,7 +1,9 @@
 #pragma once
 // What the Cartesian and tensor views share: product vertex (v, s) = v * S + s, starts at the
 // query's (vertex, step), goals at step S-1.
+#include <algorithm>
 #include <cstddef>
+#include <limits>
 
 #include "core/detail/divider.hpp"
 #include "core/product_view.hpp"
@@ -41,6 +43,15 @@ class LayeredView {
   }
 
  protected:
+  /// The least of min_s -log a_ss (a spatial arc at step s costs its line integral, >= 0, plus
+  /// that) and of `step_bound(k)` over 1 <= k < S (a view's stepLowerBound: arcs into step k).
+  template <class StepBound>
+  double leastArcCost(StepBound&& step_bound) const {
+    double least = std::numeric_limits<double>::infinity();
+    for (int s = 0; s < states(); ++s) least = std::min(least, g_->stayCost(s));
+    for (int k = 1; k < states(); ++k) least = std::min(least, step_bound(k));
+    return std::max(0.0, least);
+  }
   /// The configuration of product vertex u (u / S, by multiplication: core/detail/divider.hpp).
   core::VertexId vertexOf(core::ProductVertex u) const { return split_.quotient(u); }
   const core::CostedRoadmap* g_;
