@@ -306,14 +306,20 @@ SearchResult runBidirectionalParallel(const V& view, const SearchQuery& q, Searc
   const auto t0 = std::chrono::steady_clock::now();
   Meeting<true> meet;
   initBidirectional(view, q, ws, ZeroPotential{}, meet, frontierWidth<ZeroPotential>(view));
-  std::atomic<double> top_f{topKey(ws.forward)}, top_b{topKey(ws.backward)};
-  std::atomic<bool> stop{false};
-  auto loop = [&]<bool kForward>(Frontier& me, Frontier& other, std::atomic<double>& my_top,
-                                 std::atomic<double>& other_top) {
+  // Each top on a cache line of its own, apart from `stop` and the meeting that both only read
+  // while searching: a thread's publishing then takes no line the other reads for anything else.
+  struct alignas(64) Top {
+    std::atomic<double> key;
+  };
+  Top top_f{topKey(ws.forward)}, top_b{topKey(ws.backward)};
+  alignas(64) std::atomic<bool> stop{false};
+  auto loop = [&]<bool kForward>(Frontier& me, Frontier& other, Top& my_top, Top& other_top) {
+    double published = my_top.key.load(std::memory_order_relaxed);
     while (!stop.load(std::memory_order_acquire)) {
       const double k = topKey<SharedAccess>(me);
-      my_top.store(k, std::memory_order_seq_cst);
-      if (k + other_top.load(std::memory_order_seq_cst) >= meet.value()) break;
+      // In bucket mode the top (the bucket's floor) stays for several vertices: publish changes.
+      if (k != published) my_top.key.store(published = k, std::memory_order_seq_cst);
+      if (k + other_top.key.load(std::memory_order_seq_cst) >= meet.value()) break;
       settleNext<kForward, SharedAccess>(view, me, &other, &meet, ZeroPotential{});
     }
     stop.store(true, std::memory_order_release);

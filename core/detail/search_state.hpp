@@ -369,12 +369,14 @@ class FrontierQueue {
 /// the touched entries are reset, so a search costs O(work), not O(N S). There is no "settled"
 /// flag: a heap entry is current iff key == dist + potential (labels only decrease strictly), and
 /// a settled vertex always fails the relaxation test dist + potential <= key of the popped vertex.
-struct Frontier {
+struct alignas(64) Frontier {
   // Read at random once per relaxed arc: huge pages where available (core/detail/huge_pages.hpp).
   std::vector<double, HugePageAllocator<double>> dist;  ///< tentative distance; +inf = unlabelled
   /// Predecessor in this direction (kNoProductVertex: source).
   std::vector<ProductVertex, HugePageAllocator<ProductVertex>> parent;
-  std::vector<ProductVertex> touched;  ///< every id whose dist is finite
+  /// Every id whose dist is finite. On its own cache line: the opposite direction reads `dist`
+  /// on another thread (bidijkstra-par) while this one appends here.
+  alignas(64) std::vector<ProductVertex> touched;
   FrontierQueue heap;
   std::uint64_t settled_count = 0, relaxed_count = 0;
   CostCounter costs;
