@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <random>
 #include <set>
 #include <vector>
@@ -12,54 +13,71 @@
 namespace strm::core::detail {
 namespace {
 
-/// Drives a RadixHeap and a std::multimap (the reference) with the same monotone sequence: each
-/// push at or above the last popped key (with ties, and with keys on both sides of zero), pops in
-/// between. Every pop must give the reference's least key, and hints only ids the heap holds.
-void replayMonotone(std::uint32_t seed, double lo, double spread, bool ties) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> step(0.0, spread);
+/// Drives `queue` and a std::multimap (the reference) with the same sequence of 20000 actions, 6
+/// in 10 of them pushes (of key `next_key(last popped key, least held key or none)`) and the
+/// others pops. Before each pop every hint must name a held id, and `check(top, least held key)`
+/// must hold; the pop removes the entry the queue gave among equal keys. Returns the pops made
+/// (stops at the first failed check).
+template <class Queue, class NextKey, class Check>
+std::uint64_t replay(Queue& queue, std::mt19937& rng, double last, NextKey next_key, Check check) {
   std::uniform_int_distribution<int> action(0, 9);
-  RadixHeap heap;
   std::multimap<double, ProductVertex> ref;
-  double last = lo;
   std::set<ProductVertex> held;  // the ids in ref
   ProductVertex next_id = 0;
   std::uint64_t pops = 0;
   for (int i = 0; i < 20000; ++i) {
     if (ref.empty() || action(rng) < 6) {
-      double key = last + step(rng);
-      if (ties && action(rng) < 3) key = ref.empty() ? last : ref.begin()->first;
-      heap.push({key, next_id, 0});
+      const double key = next_key(last, ref.empty() ? std::optional<double>() : ref.begin()->first);
+      queue.push({key, next_id, 0});
       held.insert(next_id);
       ref.emplace(key, next_id++);
     } else {
-      heap.hints([&](ProductVertex id) { EXPECT_TRUE(held.count(id)) << id; });
-      const HeapEntry top = heap.top();
-      ASSERT_EQ(top.key, ref.begin()->first) << "pop " << pops;
-      // Among equal keys any may come first: remove the one the heap gave.
-      auto [first, end] = ref.equal_range(top.key);
-      bool found = false;
-      for (auto it = first; it != end; ++it)
-        if (it->second == top.id) {
-          ref.erase(it);
-          found = true;
-          break;
-        }
-      ASSERT_TRUE(found) << top.id;
+      queue.hints([&](ProductVertex id) { EXPECT_TRUE(held.count(id)) << id; });
+      const HeapEntry top = queue.top();
+      if (!check(top, ref.begin()->first)) {
+        ADD_FAILURE() << "pop " << pops;
+        return pops;
+      }
+      auto [it, end] = ref.equal_range(top.key);
+      while (it != end && it->second != top.id) ++it;
+      if (it == end) {
+        ADD_FAILURE() << "the queue gave id " << top.id << ", which it does not hold";
+        return pops;
+      }
+      ref.erase(it);
       held.erase(top.id);
-      heap.pop();
+      queue.pop();
       last = top.key;
       ++pops;
     }
-    ASSERT_EQ(heap.size(), ref.size());
+    if (queue.size() != ref.size()) {
+      ADD_FAILURE() << "size " << queue.size() << " against " << ref.size();
+      return pops;
+    }
   }
-  while (!ref.empty()) {
-    ASSERT_EQ(heap.top().key, ref.begin()->first);
-    heap.pop();
-    ref.erase(ref.begin());
+  return pops;
+}
+
+/// A RadixHeap driven by a monotone sequence: each push at or above the last popped key (with
+/// ties, and with keys on both sides of zero). Every pop must give the reference's least key.
+void replayMonotone(std::uint32_t seed, double lo, double spread, bool ties) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> step(0.0, spread);
+  std::uniform_int_distribution<int> tie(0, 9);
+  RadixHeap heap;
+  const auto next_key = [&](double last, std::optional<double> least) {
+    if (ties && tie(rng) < 3) return least.value_or(last);
+    return last + step(rng);
+  };
+  const auto check = [](const HeapEntry& top, double least) {
+    EXPECT_EQ(top.key, least);
+    return top.key == least;
+  };
+  EXPECT_GT(replay(heap, rng, lo, next_key, check), 5000u);
+  for (double key = -INFINITY; !heap.empty(); heap.pop()) {  // the rest, in order
+    EXPECT_LE(key, heap.top().key);
+    key = heap.top().key;
   }
-  EXPECT_TRUE(heap.empty());
-  EXPECT_GT(pops, 5000u);
 }
 
 TEST(RadixHeap, PopsInKeyOrderLikeASortedReference) {
@@ -165,41 +183,19 @@ TEST(FrontierQueue, APopIsWithinOneWidthOfTheLeastKeyAndHintsNameHeldIds) {
   for (std::uint32_t seed = 1; seed <= 3; ++seed) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> cost(0.0, 1.0);
-    std::uniform_int_distribution<int> action(0, 9);
     const double width = 0.25;
     FrontierQueue queue;
     queue.setWidth(width);
-    std::multimap<double, ProductVertex> ref;
-    std::set<ProductVertex> held;
-    ProductVertex next = 0;
-    double last = 0.0;
-    std::uint64_t pops = 0;
-    for (int i = 0; i < 20000; ++i) {
-      if (ref.empty() || action(rng) < 6) {
-        const double c = cost(rng);  // a tenth of the pushes far beyond the window
-        const double key = last + width + (c < 0.9 ? 4.0 * c : 5000.0 * width * c);
-        queue.push({key, next, 0});
-        held.insert(next);
-        ref.emplace(key, next++);
-      } else {
-        queue.hints([&](ProductVertex id) { EXPECT_TRUE(held.count(id)) << id; });
-        const HeapEntry top = queue.top();
-        const double least = ref.begin()->first;
-        ASSERT_LT(top.key, least + width) << "pop " << pops;
-        ASSERT_LE(queue.floor(), least);
-        auto [first, end] = ref.equal_range(top.key);
-        auto it = first;
-        while (it != end && it->second != top.id) ++it;
-        ASSERT_NE(it, end) << top.id;
-        ref.erase(it);
-        held.erase(top.id);
-        queue.pop();
-        last = top.key;
-        ++pops;
-      }
-      ASSERT_EQ(queue.size(), ref.size());
-    }
-    EXPECT_GT(pops, 5000u);
+    const auto next_key = [&](double last, std::optional<double>) {
+      const double c = cost(rng);  // a tenth of the pushes far beyond the window
+      return last + width + (c < 0.9 ? 4.0 * c : 5000.0 * width * c);
+    };
+    const auto check = [&](const HeapEntry& top, double least) {
+      EXPECT_LT(top.key, least + width);
+      EXPECT_LE(queue.floor(), least);
+      return top.key < least + width && queue.floor() <= least;
+    };
+    EXPECT_GT(replay(queue, rng, 0.0, next_key, check), 5000u);
     queue.clear();
     EXPECT_TRUE(queue.empty());
     queue.push({1.0, 7, 0});  // after a clear, from the bottom again: a key below the last

@@ -29,7 +29,7 @@ namespace strm::variants {
 struct BiAStar {
   static constexpr std::string_view kName = "biastar";
   static constexpr std::string_view kDoc =
-      "bidirectional A* with per-step lower bounds as potentials (ours)";
+      "bidirectional A* with per-step lower bounds as potentials, scaled to keep buckets (ours)";
 
   /// p(s) for s = 0..S-1 as above, times `scale` (zeros if the view is not step-monotone).
   template <core::ProductView V>
