@@ -296,8 +296,8 @@ SearchResult runBidirectional(const V& view, const SearchQuery& q, SearchWorkspa
 
 /// Bidirectional Dijkstra with the forward search on the calling thread and the backward search on
 /// a second thread (paper §IV-C), the workspace's kept Worker. Each side publishes its top key
-/// (topKey, a lower bound on its keys; seq_cst) before settling a vertex and stops when its top +
-/// the other's last published top >= mu.
+/// (topKey, a lower bound on its keys; seq_cst) whenever it changes, before settling the next
+/// vertex, and stops when its top + the other's last published top >= mu.
 /// Published tops only grow, so a stale value is conservative; labels are stored and cross-read
 /// seq_cst, so for every vertex labelled by both sides at least one side records the meeting before
 /// it publishes a larger top.

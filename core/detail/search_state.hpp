@@ -122,7 +122,10 @@ class QuaternaryHeap {
 ///
 /// A key below the last popped (a search with potentials, off by rounding) is kept in bucket 0 as
 /// if it were equal: it comes out next, as it would from any heap, since it is below every other.
-/// Entries of equal key come out last in, first out.
+/// Entries of equal key come out last in, first out. top() may refill too, making its entry's key
+/// the "last popped" while the entry stays: a push below the current top() is then kept as equal
+/// to it and comes out out of order, so no push may go below top() either (the searches push only
+/// after popping their top).
 class RadixHeap {
   static constexpr int kBuckets = 65;  // bucket b >= 1: keys whose highest differing bit is b - 1
 
@@ -207,14 +210,17 @@ class RadixHeap {
 /// last entry of the lowest bucket: no comparisons between keys, where the radix heap moves each
 /// entry between buckets about five times (BM_Search dijkstra, N 1000) to keep key order.
 ///
-/// The buckets form a window of kWindow widths above the lowest; entries beyond it wait in a
-/// radix heap and join the window as it moves up. The width is shrunk by a relative 1e-6 so that
-/// rounding in an entry's bucket number can never put an arc's target in its tail's bucket.
-/// Buckets count from the first key pushed (a search's source, whose key is the least a search
-/// with consistent potentials can push; keys may be negative). Entries leave in key order only up
-/// to a bucket: `floor()` is a lower bound on every key in the queue (the lowest bucket's bottom;
-/// in radix mode the least key itself), which is what the searches' stopping rules compare.
-/// Width 0 (or not finite): a radix heap only.
+/// The buckets form a window of kWindow widths above the lowest; entries beyond it wait in a 4-ary
+/// heap (pushed in any order: a radix heap would take those below its least for equal to it) and
+/// join the window as it moves up. When the window runs empty, its bottom moves to the least
+/// waiting key, so bucket numbers stay small whatever the keys. The width is shrunk by a relative
+/// 1e-6 so that rounding in an entry's bucket number cannot put an arc's target in its tail's
+/// bucket while keys are within 1e9 widths of the window's bottom. Buckets count from the first key
+/// pushed (a search's source, whose key is the least a search with consistent potentials can push;
+/// keys may be negative). Entries leave in key order only up to a bucket: `floor()` is a lower
+/// bound on every key in the queue (the lowest bucket's bottom; in radix mode the least key
+/// itself), which is what the searches' stopping rules compare. Width 0 (or not finite): a radix
+/// heap only.
 class FrontierQueue {
  public:
   static constexpr std::size_t kWindow = 4096;  ///< buckets in the window (a power of two)
@@ -233,37 +239,35 @@ class FrontierQueue {
   }
   /// 0 in radix mode.
   double width() const { return width_; }
-  bool empty() const { return near_ == 0 && far_.empty(); }
-  std::size_t size() const { return near_ + far_.size(); }
+  bool empty() const { return near_ == 0 && far_.empty() && order_.empty(); }
+  std::size_t size() const { return near_ + far_.size() + order_.size(); }
   /// An entry whose label is final once every entry of lower key has been settled (bucket mode:
   /// one of the lowest bucket's; radix mode: one of least key). The queue must not be empty.
   const HeapEntry& top() {
-    if (width_ != 0.0 && ring_[k0_ & kMask].empty()) advance();
-    if (width_ == 0.0) return far_.top();
+    if (width_ == 0.0) return order_.top();
+    if (ring_[k0_ & kMask].empty()) advance();
     return ring_[k0_ & kMask].back();
   }
   void pop() {
-    if (width_ != 0.0 && ring_[k0_ & kMask].empty()) advance();
-    if (width_ == 0.0) return far_.pop();
+    if (width_ == 0.0) return order_.pop();
+    if (ring_[k0_ & kMask].empty()) advance();
     std::vector<HeapEntry>& bucket = ring_[k0_ & kMask];
     bucket.pop_back();
     --near_;
     if (bucket.empty()) bits_[(k0_ & kMask) >> 6] &= ~(std::uint64_t{1} << (k0_ & 63));
   }
   void push(const HeapEntry& e) {
-    if (width_ == 0.0) return far_.push(e);
+    if (width_ == 0.0) return order_.push(e);
     if (!has_origin_) origin_ = e.key, has_origin_ = true;
     const double x = (e.key - origin_) * inv_;
-    if (!(x < end_)) {  // beyond the window (or not a number the window holds)
-      far_.push(e);
-      far_min_ = std::min(far_min_, x);
-      return;
-    }
-    place(e, x);
+    if (x < end_)
+      place(e, x);
+    else
+      far_.push(e);  // beyond the window
   }
   /// A lower bound on the key of every entry (the queue must not be empty; call after top()).
   double floor() {
-    if (width_ == 0.0) return far_.top().key;
+    if (width_ == 0.0) return order_.top().key;
     const double above = static_cast<double>(k0_) * floor_width_;
     // Less a margin for the rounding of the sum and of the keys' differences to the origin.
     return origin_ + above - 1e-12 * (std::abs(origin_) + above);
@@ -276,7 +280,7 @@ class FrontierQueue {
     bits_.fill(0);
     near_ = 0;
     far_.clear();
-    far_min_ = kFarEmpty;
+    order_.clear();
     k0_ = 0;
     end_ = static_cast<double>(kWindow);
     has_origin_ = false;
@@ -285,7 +289,7 @@ class FrontierQueue {
   /// lowest non-empty buckets. Reads only.
   template <class F>
   void hints(F&& f) const {
-    if (width_ == 0.0) return far_.hints(f);
+    if (width_ == 0.0) return order_.hints(f);
     int given = 0;
     std::size_t at = k0_ & kMask;
     for (int b = 0; b < 2 && given < 4 && near_ > 0; ++b) {
@@ -299,7 +303,6 @@ class FrontierQueue {
   static constexpr std::size_t kMask = kWindow - 1;
   static constexpr std::size_t kWords = kWindow / 64;
   static_assert((kWindow & kMask) == 0 && kWindow % 64 == 0);
-  static constexpr double kFarEmpty = std::numeric_limits<double>::infinity();
 
   /// Files e (bucket number x, below the window's end) in its bucket; a number below the lowest
   /// bucket (rounding, or a key below the origin) goes to the lowest.
@@ -322,47 +325,41 @@ class FrontierQueue {
     }
     return (w << 6) + static_cast<std::size_t>(std::countr_zero(word));
   }
-  /// Moves the lowest bucket up to the next non-empty one (the lowest is empty, the queue not).
+  /// Moves the lowest bucket up to the next non-empty one (the lowest is empty, the queue not):
+  /// within the window, or, when the window is empty, to the least waiting key, which becomes
+  /// bucket 0's bottom (every key still to come is above it).
   void advance() {
     if (near_ == 0) {
-      const double x = (far_.top().key - origin_) * inv_;
-      if (!(x < 0x1p62)) {  // keys too large for bucket numbers: key order from here on
-        width_ = 0.0;
-        return;
-      }
-      k0_ = std::max(k0_, static_cast<std::uint64_t>(x));
+      origin_ = far_.top().key;
+      k0_ = 0;
     } else {
       const std::size_t from = k0_ & kMask;
       k0_ += (nextNonEmpty(from) - from) & kMask;
     }
     end_ = static_cast<double>(k0_ + kWindow);
-    if (far_min_ < end_) pull();
+    pull();
   }
-  /// Moves the far entries that the window now covers into their buckets.
+  /// Moves the waiting entries that the window now covers into their buckets.
   void pull() {
     while (!far_.empty()) {
-      const HeapEntry e = far_.top();
+      const HeapEntry& e = far_.top();
       const double x = (e.key - origin_) * inv_;
-      if (!(x < end_)) {
-        far_min_ = x;
-        return;
-      }
-      far_.pop();
+      if (!(x < end_)) return;
       place(e, x);
+      far_.pop();
     }
-    far_min_ = kFarEmpty;
   }
 
   double width_ = 0.0, inv_ = 0.0, floor_width_ = 0.0;
-  double origin_ = 0.0;  ///< the first key pushed since clear(): bucket 0's bottom
+  double origin_ = 0.0;  ///< bucket 0's bottom: the first key pushed, or the least when moved
   bool has_origin_ = false;
   std::vector<std::vector<HeapEntry>> ring_;   ///< kWindow buckets once a width was set
   std::array<std::uint64_t, kWords> bits_{};   ///< bit i: ring_[i] is not empty
   std::size_t near_ = 0;                       ///< entries in the ring
-  std::uint64_t k0_ = 0;                       ///< number of the lowest bucket (key / width)
+  std::uint64_t k0_ = 0;                       ///< number of the lowest bucket, from the origin
   double end_ = static_cast<double>(kWindow);  ///< k0_ + kWindow: the window's end
-  RadixHeap far_;               ///< entries at or beyond the window's end (all, in radix mode)
-  double far_min_ = kFarEmpty;  ///< a lower bound on the far entries' bucket numbers
+  QuaternaryHeap far_;                         ///< bucket mode: entries beyond the window
+  RadixHeap order_;                            ///< radix mode (width 0): every entry
 };
 
 /// Labels of one search direction over product vertices. Arrays only grow; between searches only

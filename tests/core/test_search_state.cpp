@@ -151,7 +151,8 @@ std::vector<double> bucketDijkstra(double width, double queue_width, std::uint32
     last_floor = floor;
     queue.pop();
     if (e.key != dist[e.id]) continue;  // stale
-    EXPECT_FALSE(settled[e.id]);
+    EXPECT_FALSE(settled[e.id]) << "settled twice: " << e.id;
+    if (settled[e.id]) continue;  // as a search: never scanned again, so a wrong order shows
     settled[e.id] = true;
     for (auto [w, c] : arcs[e.id]) {
       const double nd = e.key + c;
@@ -205,7 +206,33 @@ TEST(FrontierQueue, APopIsWithinOneWidthOfTheLeastKeyAndHintsNameHeldIds) {
   }
 }
 
-TEST(FrontierQueue, WidthZeroIsKeyOrderAndKeysTooLargeForBucketsFallBackToIt) {
+// Found in review: entries beyond the window, pushed after the window moved up to the least of
+// them and left a larger one behind, below that one and in decreasing order. The queue kept them
+// in a radix heap, whose peek at its least entry had fixed the order below which a push is taken
+// as equal: they came out last in, first out, and the floor passed a key still queued.
+// The `dijkstra` search then stopped at a goal 48.5 above the cheapest (9250 for 9201.5).
+TEST(FrontierQueue, EntriesBeyondTheWindowComeOutInOrderWhicheverOrderTheyCameIn) {
+  FrontierQueue queue;
+  queue.setWidth(1.0);
+  queue.push({0.0, 0, 0});
+  queue.pop();
+  queue.push({5000.5, 1, 0});  // both beyond the window of 4096 buckets
+  queue.push({10000.5, 2, 0});
+  EXPECT_EQ(queue.top().id, 1u);  // the window moves up to 5000 and takes entry 1 in
+  queue.pop();
+  for (auto [key, id] : {std::pair{9250.0, 3u}, {9200.5, 4u}, {9300.5, 5u}})
+    queue.push({key, id, 0});  // beyond the window again (9096), below entry 2
+  for (ProductVertex want : {4u, 3u, 5u, 2u}) {
+    ASSERT_FALSE(queue.empty());
+    const HeapEntry top = queue.top();
+    EXPECT_EQ(top.id, want) << "key " << top.key;
+    EXPECT_LE(queue.floor(), top.key);
+    queue.pop();
+  }
+  EXPECT_TRUE(queue.empty());
+}
+
+TEST(FrontierQueue, WidthZeroIsKeyOrderAndSoIsAWidthTooSmallForTheKeys) {
   FrontierQueue order;
   order.setWidth(0.0);
   EXPECT_EQ(order.width(), 0.0);
@@ -217,16 +244,17 @@ TEST(FrontierQueue, WidthZeroIsKeyOrderAndKeysTooLargeForBucketsFallBackToIt) {
     EXPECT_EQ(order.floor(), k);  // key order: the floor is the least key itself
     order.pop();
   }
-  // A width so small that keys' bucket numbers overflow: the queue turns to key order.
+  // A width so small that every key but the source's is beyond the window: each comes out of the
+  // waiting heap, in key order, as the window's bottom moves to it.
   FrontierQueue tiny;
   tiny.setWidth(1e-300);
   ASSERT_GT(tiny.width(), 0.0);
-  for (double k : {5.0, 4.0, 6.0}) tiny.push({k, static_cast<ProductVertex>(k), 0});
-  for (double k : {4.0, 5.0, 6.0}) {
+  for (double k : {4.0, 7.0, 6.0, 5.0, 1e300}) tiny.push({k, static_cast<ProductVertex>(k), 0});
+  for (double k : {4.0, 5.0, 6.0, 7.0, 1e300}) {
     EXPECT_EQ(tiny.top().key, k);
+    EXPECT_LE(tiny.floor(), k);
     tiny.pop();
   }
-  EXPECT_EQ(tiny.width(), 0.0);
   EXPECT_TRUE(tiny.empty());
 }
 

@@ -4,6 +4,8 @@
 
 #include <cstdio>
 #include <map>
+#include <random>
+#include <string_view>
 
 #include "core/detail/search_engine.hpp"
 #include "tests/support/search_fixtures.hpp"
@@ -141,6 +143,79 @@ TEST(Search, ColdWarmAndStaleCostsAllGiveTheExactOptimumOfBgl) {
     }
   }
   EXPECT_GT(compared, 40);
+}
+
+/// A sparse random digraph as a product view of one step, its arcs as costs, `width` its stated
+/// least arc cost: long arcs (up to 20000 widths) make the searches' frontiers wait beyond their
+/// bucket window and come back into it (core/detail/search_state.hpp, FrontierQueue).
+struct SparseView {
+  static constexpr std::string_view kName = "sparse";
+  static constexpr bool kStepMonotone = false;
+  std::vector<std::vector<std::pair<core::ProductVertex, double>>> out, in;
+  std::vector<bool> goal;
+  double width = 0.0;
+  int states() const { return 1; }
+  std::size_t productSize() const { return out.size(); }
+  core::ProductVertex startVertex(const SearchQuery& q, core::CostCounter&) const {
+    return q.start;
+  }
+  bool isGoal(core::ProductVertex u, const SearchQuery&, core::CostCounter&) const {
+    return goal[u];
+  }
+  double stepLowerBound(int) const { return 0.0; }
+  double arcCostLowerBound() const { return width; }
+  template <class F>
+  void forEachGoal(const SearchQuery&, core::CostCounter&, F&& f) const {
+    for (core::ProductVertex g = 0; g < goal.size(); ++g)
+      if (goal[g]) f(g);
+  }
+  template <class F>
+  void forEachOut(core::ProductVertex u, core::CostCounter&, F&& f) const {
+    for (auto [w, c] : out[u]) f(w, 0, [c = c] { return c; });
+  }
+  template <class F>
+  void forEachIn(core::ProductVertex u, core::CostCounter&, F&& f) const {
+    for (auto [w, c] : in[u]) f(w, 0, [c = c] { return c; });
+  }
+};
+static_assert(core::ProductView<SparseView>);
+
+TEST(Search, FrontiersInBucketsGiveTheOptimumOfKeyOrderOnGraphsWithVeryLongArcs) {
+  core::SearchWorkspace ws;
+  int graphs_with_a_path = 0;
+  for (std::uint32_t seed = 0; seed < 3000; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    SparseView view;
+    const int n = 20 + static_cast<int>(rng() % 60);
+    view.out.resize(n);
+    view.in.resize(n);
+    view.goal.assign(n, false);
+    const double spread = seed % 2 == 0 ? 8000.0 : 20000.0;  // widths; the window holds 4096
+    for (int i = 0, m = n * (1 + static_cast<int>(rng() % 3)); i < m; ++i) {
+      const auto a = static_cast<core::ProductVertex>(rng() % n);
+      const auto b = static_cast<core::ProductVertex>(rng() % n);
+      if (a == b) continue;
+      const double c = 1.0 + (unit(rng) < 0.3 ? 50.0 : spread) * unit(rng);
+      view.out[a].push_back({b, c});
+      view.in[b].push_back({a, c});
+    }
+    for (int g = 0, goals = 1 + static_cast<int>(rng() % 4); g < goals; ++g)
+      view.goal[1 + rng() % (n - 1)] = true;
+    const SearchQuery q{.start = 0};
+    view.width = 0.0;  // key order: the reference
+    const double want = core::detail::runUnidirectional(view, q, ws).cost;
+    view.width = 1.0;
+    const double got[] = {
+        core::detail::runUnidirectional(view, q, ws).cost,
+        core::detail::runBidirectional(view, q, ws, core::detail::ZeroPotential{}).cost,
+        core::detail::runBidirectionalParallel(view, q, ws).cost};
+    for (int k = 0; k < 3; ++k)
+      ASSERT_TRUE(std::isinf(want) ? std::isinf(got[k]) : testing::relClose(got[k], want))
+          << "seed " << seed << " driver " << k << ": " << got[k] << " against " << want;
+    graphs_with_a_path += std::isfinite(want) ? 1 : 0;
+  }
+  EXPECT_GT(graphs_with_a_path, 1500);
 }
 
 TEST(Search, NoPathIsReportedExactlyWhenTheGoalIsUnreachable) {
