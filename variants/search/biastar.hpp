@@ -45,9 +45,9 @@ struct BiAStar {
   }
   /// alpha as above: the share of the potential given up for buckets of the least arc cost (0 when
   /// the view states no least arc cost, or it is not step-monotone).
+  /// `w`: the view's arcCostLowerBound.
   template <core::ProductView V>
-  static double bucketShare(const V& view) {
-    const double w = core::arcCostLowerBound(view);
+  static double bucketShare(const V& view, double w) {
     if (!V::kStepMonotone || !(w > 0.0)) return 0.0;
     double least = std::numeric_limits<double>::infinity();
     for (int k = 1; k < view.states(); ++k) least = std::min(least, view.stepLowerBound(k));
@@ -57,10 +57,11 @@ struct BiAStar {
   template <core::ProductView V>
   core::SearchResult search(const V& view, const core::SearchQuery& query,
                             core::SearchWorkspace& workspace) const {
-    const double alpha = bucketShare(view);
+    const double least_arc = core::arcCostLowerBound(view);
+    const double alpha = bucketShare(view, least_arc);
     const std::vector<double> p = potentials(view, 1.0 - alpha);
     // With alpha 0 (no least arc cost stated) the width is 0 too: key order.
-    const double width = alpha > 0.0 ? core::arcCostLowerBound(view) : 0.0;
+    const double width = alpha > 0.0 ? least_arc : 0.0;
     return core::detail::runBidirectional(view, query, workspace,
                                           core::detail::StepPotential{p.data(), 1.0}, width);
   }
