@@ -152,6 +152,15 @@ def load_run(run_dir: str | Path) -> Run:
     return Run(path=path, trials=trials, cycles=cycles, meta=meta, summary=summary)
 
 
+def load_trials(run_dir: str | Path) -> pd.DataFrame:
+    """trials.csv of a run folder, checked as load_run checks it, without reading cycles.csv
+    (a reference folder's per-cycle data is most of its size). Raises RunFolderError."""
+    path = Path(run_dir)
+    if not path.is_dir():
+        raise RunFolderError(f"{path}: not a directory")
+    return _read_csv(path / "trials.csv", TRIAL_COLUMNS, _TRIAL_TEXT)
+
+
 # ---------------------------------------------------------------------------------------------
 # Variants and the paper's numbers
 

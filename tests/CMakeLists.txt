@@ -105,3 +105,30 @@ if(TARGET strm_bench)
                    $<TARGET_FILE:strm_bench>)
   set_tests_properties(bench.json_compare PROPERTIES LABELS bench SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+
+# docs/: the guides' example programs (docs/adding-a-policy.md, docs/adding-a-scenario.md) built
+# and run, the guides' copies of their code checked against the files, and the results index and
+# README headline tables checked against results/reference/ (analysis/reference_index.py).
+# The examples run whole trials, which the release build covers; sanitized builds skip them.
+if(NOT STRM_SANITIZE)
+  add_executable(example_search_policy ${PROJECT_SOURCE_DIR}/docs/examples/custom_search_policy.cpp)
+  add_executable(example_scenario ${PROJECT_SOURCE_DIR}/docs/examples/custom_scenario.cpp)
+  foreach(example example_search_policy example_scenario)
+    target_link_libraries(${example} PRIVATE strm_experiments)
+  endforeach()
+  add_test(NAME docs.example_policy
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_examples.sh policy
+                   $<TARGET_FILE:example_search_policy> $<TARGET_FILE:strm>)
+  add_test(NAME docs.example_scenario
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_examples.sh scenario
+                   $<TARGET_FILE:example_scenario>)
+  set_tests_properties(docs.example_policy docs.example_scenario PROPERTIES LABELS docs TIMEOUT 300)
+endif()
+add_test(NAME docs.guide_snippets
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/guide_snippets.py --check
+                 ${PROJECT_SOURCE_DIR})
+add_test(NAME analysis.reference_index
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/analysis/reference_index.py --check
+                 --source ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.guide_snippets analysis.reference_index PROPERTIES LABELS analysis
+                     TIMEOUT 120)

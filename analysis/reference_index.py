@@ -1,0 +1,296 @@
+#!/usr/bin/env python3
+"""The index of results/reference/ and the README's headline tables, generated from the folders.
+
+results/reference/ holds one current run folder per shipped spec (experiments/specs/NAME.json),
+named after the spec. This script reads each folder's meta.json and trials.csv and writes
+
+  results/reference/README.md   one entry per folder: spec, commit, date, machine, seeds, and per
+                                variant the success with its 95% Wilson interval, pauses and the
+                                update period;
+  README.md                     the headline tables (Fig. 9 with `fast`, the 2D experiment)
+                                between the markers <!-- headline:begin --> and
+                                <!-- headline:end -->.
+
+Usage: /usr/bin/python3 analysis/reference_index.py [--check] [--source DIR] [--out-index FILE]
+  --check        write nothing; exit 1 naming what differs if either file is not what this
+                 script generates now, or if a folder is not a shipped spec's
+  --source DIR   the repository (default: the parent of this script's folder)
+  --out-index F  write the index to F instead (the README is then left alone)
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import statistics
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import strm_results as sr  # noqa: E402
+
+BEGIN = "<!-- headline:begin -->\n"
+END = "<!-- headline:end -->"
+INDEX_NAME = "README.md"
+
+#: The README's 2D-experiment table: these folders, in this order, each labelled by its obstacle
+#: placement (the spec's params.placement, recorded in meta.json).
+NAV2D_FOLDERS = ("nav2d", "nav2d-fast", "nav2d-clear-loop", "nav2d-clear-loop-fast")
+FIG9_FOLDER = "fig9"
+
+
+class IndexError_(Exception):
+    """A reference folder that cannot be indexed; the message is one line."""
+
+
+def fail(message: str) -> None:
+    print(f"reference_index: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
+def read_folder(folder: Path) -> tuple[dict, "sr.pd.DataFrame"]:
+    meta_path = folder / "meta.json"
+    if not meta_path.is_file():
+        raise IndexError_(f"{folder}: no meta.json")
+    try:
+        meta = json.loads(meta_path.read_text())
+    except json.JSONDecodeError as e:
+        raise IndexError_(f"{meta_path}: invalid JSON: {e.msg} at line {e.lineno}") from None
+    try:
+        trials = sr.load_trials(folder)
+    except sr.RunFolderError as e:
+        raise IndexError_(str(e)) from None
+    return meta, trials
+
+
+def seeds_text(meta: dict) -> str:
+    seeds = meta.get("spec", {}).get("seeds", [])
+    kind = sr.seed_set_of(meta)
+    if not seeds:
+        return kind
+    if seeds == list(range(seeds[0], seeds[0] + len(seeds))):
+        span = f"{seeds[0]}–{seeds[-1]}"
+    else:
+        span = ", ".join(str(s) for s in seeds)
+    return f"{kind}, {span} ({len(seeds)})"
+
+
+def commit_text(meta: dict) -> str:
+    sha = str(meta.get("git_sha", "unknown"))
+    dirty = sha.endswith("+dirty")
+    short = sha.removesuffix("+dirty")[:7]
+    return f"`{short}` (uncommitted changes in the build)" if dirty else f"`{short}`"
+
+
+def machine_text(meta: dict) -> str:
+    cpu = str(meta.get("cpu", "unknown CPU"))
+    threads = meta.get("hardware_threads")
+    return f"{cpu}, {threads} hardware threads" if threads else cpu
+
+
+def median_of(values) -> float:
+    v = [float(x) for x in values if isinstance(x, (int, float)) and math.isfinite(x)]
+    return statistics.median(v) if v else math.nan
+
+
+def variant_rows(trials) -> list[dict]:
+    """Per variant (and per n0 when a folder has several): counts, success, pauses and update
+    periods, in the variant display order."""
+    agg = sr.aggregate(trials, by=("scenario", "variant", "n0"))
+    rows = []
+    for _, r in agg.iterrows():
+        g = trials[(trials["variant"] == r["variant"]) & (trials["n0"] == r["n0"])
+                   & (trials["scenario"] == r["scenario"])]
+        rows.append(dict(
+            scenario=r["scenario"], variant=r["variant"], n0=int(r["n0"]),
+            trials=int(r["trials"]), successes=int(r["successes"]),
+            pauses=int(g["pauses"].sum()), pauses_mean=float(r["pauses_mean"]),
+            update_mean=float(r["update_ms"]),
+            update_median=median_of(g["update_median_ms"]),
+            homotopy=(f"{int(r['homotopy_changed'])} of {int(r['homotopy_known'])}"
+                      if r.get("homotopy_known", 0) else ""),
+            failures=sr.fmt_failures(r["failures"])))
+    return rows
+
+
+def ms(x: float) -> str:
+    if math.isnan(x):
+        return "–"
+    return f"{x:.2f} ms" if x < 10 else f"{x:.1f} ms"
+
+
+def success_cell(r: dict) -> str:
+    return sr.fmt_success(r["successes"], r["trials"])
+
+
+def index_text(ref: Path, entries: list[tuple[str, dict, list[dict]]]) -> str:
+    out = [
+        "# Reference runs",
+        "",
+        "<!-- Generated by analysis/reference_index.py from each folder's meta.json and "
+        "trials.csv; do not edit. -->",
+        "",
+        "One current run folder per shipped spec (`experiments/specs/NAME.json` → `NAME/`), each a "
+        "`strm sweep` of that spec by a release build. Older reruns stay in git history. Every "
+        "trial is on the seeds the spec names; success is k/n with its 95% Wilson interval; "
+        "pauses are cycles after the first over the 250 ms deadline, summed over the trials; the "
+        "update period is a whole replanning cycle's wall time (mean: the mean of the trials' "
+        "means, the paper's \"Avg. Update\"; median: the median of the trials' medians). "
+        "`results/README.md` documents the files and columns.",
+        "",
+        sr.markdown_table(
+            ["folder", "spec", "commit", "date", "machine", "seeds", "per-cycle data"],
+            [[f"[`{name}/`]({name}/summary.md)", f"`experiments/specs/{name}.json`",
+              commit_text(meta), str(meta.get("date", "")), machine_text(meta), seeds_text(meta),
+              "`cycles.csv.gz`" if (ref / name / "cycles.csv.gz").is_file()
+              else "`cycles.csv`" if (ref / name / "cycles.csv").is_file() else "not committed"]
+             for name, meta, _ in entries],
+            align=["l"] * 7).rstrip("\n"),
+        "",
+    ]
+    for name, meta, rows in entries:
+        params = meta.get("spec", {}).get("params", {})
+        scenario = meta.get("spec", {}).get("scenario", "")
+        setting = f"{scenario}, clock {params.get('clock', '?')}"
+        if "placement" in params:
+            setting += f", placement {params['placement']}"
+        out += [f"## `{name}`", "", f"{setting}. {commit_text(meta)}, {meta.get('date', '')}.", ""]
+        with_n0 = len({r["n0"] for r in rows}) > 1
+        out.append(sr.markdown_table(
+            ["variant"] + (["n0"] if with_n0 else []) +
+            ["trials", "success", "pauses", "mean update", "median update", "failures"],
+            [[f"`{r['variant']}`"] + ([r["n0"]] if with_n0 else []) +
+             [r["trials"], success_cell(r), r["pauses"], ms(r["update_mean"]),
+              ms(r["update_median"]), r["failures"]] for r in rows],
+            align=["l"] + ["r"] * (5 + with_n0) + ["l"]).rstrip("\n"))
+        out.append("")
+    return "\n".join(out)
+
+
+def paper_success(scenario: str, variant: str) -> str:
+    p = sr.paper_row(scenario, variant)
+    return sr.fmt_success(p.successes, p.trials) if p and p.successes is not None else ""
+
+
+def paper_number(value, unit: str = "") -> str:
+    return "" if value is None else f"{value:g}{unit}"
+
+
+def headline_text(entries: dict[str, tuple[dict, list[dict]]]) -> str:
+    out = []
+    if FIG9_FOLDER in entries:
+        meta, rows = entries[FIG9_FOLDER]
+        out += [f"**Powder transfer, Fig. 9** ([`results/reference/{FIG9_FOLDER}/`]"
+                f"(results/reference/{FIG9_FOLDER}/summary.md), "
+                f"{rows[0]['trials']} Baxter cases a row; `fast` is ours):", ""]
+        body = []
+        for r in rows:
+            p = sr.paper_row("baxter", r["variant"])
+            body.append([f"{sr.variant_label(r['variant'])} (`{r['variant']}`)", success_cell(r),
+                         paper_success("baxter", r["variant"]), f"{r['pauses_mean']:.1f}",
+                         paper_number(p.pauses if p else None), ms(r["update_mean"]),
+                         paper_number(p.update_ms if p else None, " ms"),
+                         ms(r["update_median"])])
+        out.append(sr.markdown_table(
+            ["variant", "success", "paper", "pauses a trial", "paper", "mean update", "paper",
+             "median update"], body).rstrip("\n"))
+        out.append("")
+    present = [n for n in NAV2D_FOLDERS if n in entries]
+    if present:
+        out += ["**2D navigation, §V-A** (the paper's placement: obstacles anywhere but over the "
+                "start, the goal and the beacon disc; clear-loop: none within 2.1 m of the beacon):",
+                ""]
+        body = []
+        for name in present:
+            meta, rows = entries[name]
+            placement = meta.get("spec", {}).get("params", {}).get("placement", "?")
+            for r in rows:
+                body.append([f"[`{name}`](results/reference/{name}/summary.md)", placement,
+                             f"`{r['variant']}`", success_cell(r),
+                             paper_success("nav2d", r["variant"]) if placement == "paper" else "",
+                             r["pauses"], ms(r["update_mean"]), ms(r["update_median"]),
+                             r["homotopy"]])
+        out.append(sr.markdown_table(
+            ["run", "placement", "variant", "success", "paper", "pauses (all trials)",
+             "mean update", "median update", "changed homotopy class"], body,
+            align=["l", "l", "l"] + ["r"] * 6).rstrip("\n"))
+        out.append("")
+    return "\n".join(out)
+
+
+def collect(source: Path) -> tuple[list[tuple[str, dict, list[dict]]], list[str]]:
+    """Every folder's entry, and the problems found (folders that are not a shipped spec's)."""
+    ref = source / "results" / "reference"
+    specs = {p.stem for p in (source / "experiments" / "specs").glob("*.json")}
+    entries, problems = [], []
+    for folder in sorted(p for p in ref.iterdir() if p.is_dir()):
+        meta, trials = read_folder(folder)
+        spec_name = meta.get("spec", {}).get("name")
+        if spec_name != folder.name:
+            problems.append(f"{folder}: meta.json's spec is '{spec_name}', not the folder's name")
+        if folder.name not in specs:
+            problems.append(f"{folder}: no experiments/specs/{folder.name}.json")
+        entries.append((folder.name, meta, variant_rows(trials)))
+    return entries, problems
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--check", action="store_true")
+    ap.add_argument("--source", default=str(Path(__file__).resolve().parent.parent))
+    ap.add_argument("--out-index")
+    args = ap.parse_args()
+    source = Path(args.source)
+    ref = source / "results" / "reference"
+    if not ref.is_dir():
+        fail(f"{ref}: not a directory")
+    try:
+        entries, problems = collect(source)
+    except IndexError_ as e:
+        fail(str(e))
+    index = index_text(ref, entries)
+    if args.out_index and not args.check:
+        Path(args.out_index).write_text(index)
+        return 0
+    headline = headline_text({n: (m, r) for n, m, r in entries})
+    readme_path = source / "README.md"
+    readme = readme_path.read_text() if readme_path.is_file() else ""
+    b, e = readme.find(BEGIN), readme.find(END)
+    if b < 0 or e < b:
+        fail(f"{readme_path}: no {BEGIN.strip()} ... {END} markers")
+    new_readme = readme[:b + len(BEGIN)] + headline + readme[e:]
+
+    if args.check:
+        for p in problems:
+            print(f"reference_index: {p}", file=sys.stderr)
+        index_path = ref / INDEX_NAME
+        have = index_path.read_text() if index_path.is_file() else ""
+        ok = not problems
+        if have != index:
+            ok = False
+            listed = {line.split("`")[1].rstrip("/") for line in have.splitlines()
+                      if line.startswith("| [`")}
+            for name, _, _ in entries:
+                if name not in listed:
+                    print(f"reference_index: {index_path}: no entry for {name}/", file=sys.stderr)
+            print(f"reference_index: {index_path} differs from what the folders give; "
+                  "regenerate with /usr/bin/python3 analysis/reference_index.py", file=sys.stderr)
+        if new_readme != readme:
+            ok = False
+            print(f"reference_index: {readme_path}'s headline tables differ from "
+                  "results/reference/; regenerate with /usr/bin/python3 analysis/reference_index.py",
+                  file=sys.stderr)
+        return 0 if ok else 1
+
+    if problems:
+        for p in problems:
+            print(f"reference_index: {p}", file=sys.stderr)
+        return 2
+    (ref / INDEX_NAME).write_text(index)
+    if new_readme != readme:
+        readme_path.write_text(new_readme)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
