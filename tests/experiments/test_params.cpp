@@ -1,5 +1,5 @@
 // The one declaration per trial parameter (experiments/params.hpp) drives the spec parser, the
-// command-line flags, --help, the README's table and the resolved spec; these tests hold them to
+// command-line flags, --help, docs/specs.md's table and the resolved spec; these tests hold them to
 // it.
 #include "experiments/params.hpp"
 
@@ -174,16 +174,16 @@ TEST(Params, N0AboveMaxVerticesIsRefusedNotClamped) {
                InputError);
 }
 
-TEST(Params, TheReadmeCarriesExactlyTheGeneratedTable) {
-  std::ifstream in(std::string(STRM_SOURCE_DIR) + "/README.md");
+TEST(Params, TheSpecsDocCarriesExactlyTheGeneratedTable) {
+  std::ifstream in(std::string(STRM_SOURCE_DIR) + "/docs/specs.md");
   std::stringstream text;
   text << in.rdbuf();
-  const std::string readme = text.str();
+  const std::string doc = text.str();
   const std::string begin = "<!-- params-table:begin -->\n", end = "<!-- params-table:end -->";
-  const auto b = readme.find(begin), e = readme.find(end);
+  const auto b = doc.find(begin), e = doc.find(end);
   ASSERT_NE(b, std::string::npos);
   ASSERT_NE(e, std::string::npos);
-  EXPECT_EQ(readme.substr(b + begin.size(), e - b - begin.size()), paramsMarkdown())
+  EXPECT_EQ(doc.substr(b + begin.size(), e - b - begin.size()), paramsMarkdown())
       << "regenerate with: strm params --markdown";
 }
 

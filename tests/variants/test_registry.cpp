@@ -46,8 +46,8 @@ const Registry& toyRegistry() {
   return kToy;
 }
 
-std::string readme() {
-  std::ifstream in(std::string(STRM_SOURCE_DIR) + "/README.md");
+std::string sourceFile(const std::string& path) {
+  std::ifstream in(std::string(STRM_SOURCE_DIR) + "/" + path);
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
@@ -116,17 +116,18 @@ TEST(Registry, TheLoopAndBackendAxesAreTheirPoliciesEffects) {
 }
 
 TEST(Registry, TheReadmeCarriesExactlyTheGeneratedTableOfAxes) {
-  const std::string text = readme();
+  const std::string text = sourceFile("README.md");
   const std::string begin = "<!-- axes-table:begin -->\n", end = "<!-- axes-table:end -->";
   const auto b = text.find(begin), e = text.find(end);
   ASSERT_NE(b, std::string::npos);
   ASSERT_NE(e, std::string::npos);
   EXPECT_EQ(text.substr(b + begin.size(), e - b - begin.size()), axesMarkdown(registry()))
       << "regenerate with: strm variants --markdown";
-  // The spec table's variant row names every axis field, in order.
+  // The spec table's variant row (docs/specs.md) names every axis field, in order.
   std::string fields = "`{\"name\"";
   for (const VariantAxis& a : registry().axes()) fields += ", \"" + a.name + "\"";
-  EXPECT_NE(text.find("| `variants` | names from `strm variants`, or objects " + fields + "}`"),
+  EXPECT_NE(sourceFile("docs/specs.md")
+                .find("| `variants` | names from `strm variants`, or objects " + fields + "}`"),
             std::string::npos)
       << fields;
 }
