@@ -167,6 +167,17 @@ def index_text(ref: Path, entries: list[tuple[str, dict, list[dict]]]) -> str:
     return "\n".join(out)
 
 
+def short_cpu(meta: dict) -> str:
+    return " ".join(str(meta.get("cpu", "?")).replace("(R)", "").replace("Processor ", "").split())
+
+
+def label(variant: str) -> str:
+    """The paper's name of a Fig. 9 row; strm's own variants are marked as ours."""
+    if sr.paper_row("baxter", variant) is not None:
+        return f"{sr.variant_label(variant)} (`{variant}`)"
+    return f"`{variant}` (ours)"
+
+
 def paper_success(scenario: str, variant: str) -> str:
     p = sr.paper_row(scenario, variant)
     return sr.fmt_success(p.successes, p.trials) if p and p.successes is not None else ""
@@ -182,11 +193,11 @@ def headline_text(entries: dict[str, tuple[dict, list[dict]]]) -> str:
         meta, rows = entries[FIG9_FOLDER]
         out += [f"**Powder transfer, Fig. 9** ([`results/reference/{FIG9_FOLDER}/`]"
                 f"(results/reference/{FIG9_FOLDER}/summary.md), "
-                f"{rows[0]['trials']} Baxter cases a row; `fast` is ours):", ""]
+                f"{rows[0]['trials']} Baxter cases a row, {short_cpu(meta)}):", ""]
         body = []
         for r in rows:
             p = sr.paper_row("baxter", r["variant"])
-            body.append([f"{sr.variant_label(r['variant'])} (`{r['variant']}`)", success_cell(r),
+            body.append([label(r["variant"]), success_cell(r),
                          paper_success("baxter", r["variant"]), f"{r['pauses_mean']:.1f}",
                          paper_number(p.pauses if p else None), ms(r["update_mean"]),
                          paper_number(p.update_ms if p else None, " ms"),
@@ -205,15 +216,16 @@ def headline_text(entries: dict[str, tuple[dict, list[dict]]]) -> str:
             meta, rows = entries[name]
             placement = meta.get("spec", {}).get("params", {}).get("placement", "?")
             for r in rows:
-                body.append([f"[`{name}`](results/reference/{name}/summary.md)", placement,
+                body.append([f"[`{name}`](results/reference/{name}/summary.md)", short_cpu(meta),
+                             placement,
                              f"`{r['variant']}`", success_cell(r),
                              paper_success("nav2d", r["variant"]) if placement == "paper" else "",
                              r["pauses"], ms(r["update_mean"]), ms(r["update_median"]),
                              r["homotopy"]])
         out.append(sr.markdown_table(
-            ["run", "placement", "variant", "success", "paper", "pauses (all trials)",
+            ["run", "machine", "placement", "variant", "success", "paper", "pauses (all trials)",
              "mean update", "median update", "changed homotopy class"], body,
-            align=["l", "l", "l"] + ["r"] * 6).rstrip("\n"))
+            align=["l", "l", "l", "l"] + ["r"] * 6).rstrip("\n"))
         out.append("")
     return "\n".join(out)
 
