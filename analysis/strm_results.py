@@ -1,4 +1,4 @@
-"""Loading, checking and aggregating strm run folders (DESIGN §9, results/README.md).
+"""Loading, checking and aggregating strm run folders (docs/design.md §9, results/README.md).
 
 A run folder holds trials.csv (a row per trial), cycles.csv (a row per replanning cycle),
 summary.md and meta.json. The column names are fixed by experiments/schema.hpp; this module
@@ -372,7 +372,7 @@ def fmt_success(successes: int, n: int) -> str:
 
 
 def seed_set_of(meta: dict) -> str:
-    """The run's seed set (DESIGN §12) from meta.json: 'report', 'development' or 'mixed';
+    """The run's seed set (docs/design.md §12) from meta.json: 'report', 'development' or 'mixed';
     older folders, whose specs did not say, are judged by their seeds (report >= 100000,
     development < 1000)."""
     spec = meta.get("spec", {}) if isinstance(meta, dict) else {}

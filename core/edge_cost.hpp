@@ -1,5 +1,5 @@
 #pragma once
-// Edge costs of the spatiotemporal roadmap (paper §IV-B, DESIGN §3 and the §10 hint).
+// Edge costs of the spatiotemporal roadmap (paper §IV-B, docs/design.md §3 and the §10 hint).
 //
 //   spatial  (q_i, s) -> (q_j, s):   w_s * |q_j - q_i| * integral_0^1 c_s(q(t)) dt  - log a_ss
 //   temporal (q, s)   -> (q, s+1):   c_{s+1}(q) - log a_{s,s+1}

@@ -22,7 +22,8 @@ class Environment {
 
   /// Dimension k of the task point p(q) (2 for a planar point, 3 for a tool tip).
   virtual int pointDim() const = 0;
-  /// p(q): the task point whose position relative to the landmarks enters the features (DESIGN §3).
+  /// p(q): the task point whose position relative to the landmarks enters the features
+  /// (docs/design.md §3).
   virtual Vec taskPoint(const Vec& q) const = 0;
   /// p(q) written to out[0, pointDim()): the same values as taskPoint without its allocation (the
   /// edge moments take one at every quadrature node). The default copies taskPoint's result.

@@ -1,6 +1,6 @@
 #pragma once
-// The closed-loop executor (paper §IV-C, Fig. 5; DESIGN §7): a simulator that owns the true world
-// (a Scenario) and drives a ReplanningPlanner cycle after cycle.
+// The closed-loop executor (paper §IV-C, Fig. 5; docs/design.md §7): a simulator that owns the true
+// world (a Scenario) and drives a ReplanningPlanner cycle after cycle.
 #include <functional>
 #include <string>
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
-// Motion features phi(q, a) = [ q ; p(q) - a_l for each used landmark l ] (paper §III-B, DESIGN
-// §3).
+// Motion features phi(q, a) = [ q ; p(q) - a_l for each used landmark l ] (paper §III-B,
+// docs/design.md §3).
 #include <vector>
 
 #include "core/types.hpp"

@@ -1,6 +1,6 @@
 #pragma once
-// The guiding trajectory of biased sampling (paper §IV-C "Expansion", DESIGN §6): the locally
-// optimal configuration sequence for the sensed landmarks, obstacles ignored.
+// The guiding trajectory of biased sampling (paper §IV-C "Expansion", docs/design.md §6): the
+// locally optimal configuration sequence for the sensed landmarks, obstacles ignored.
 #include <vector>
 
 #include "core/environment.hpp"

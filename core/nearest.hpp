@@ -1,5 +1,5 @@
 #pragma once
-// Nearest-neighbour search for the spatial roadmap (paper §IV-A, DESIGN §4): an incremental
+// Nearest-neighbour search for the spatial roadmap (paper §IV-A, docs/design.md §4): an incremental
 // bucket k-d tree over Euclidean configuration space. No OMPL in core/.
 #include <cstdint>
 #include <optional>

@@ -1,7 +1,7 @@
 #pragma once
-// Product graphs of the spatial roadmap and the temporal roadmap (paper §IV-A, Fig. 4; DESIGN §4),
-// walked implicitly: a view enumerates the out- and in-arcs of a product vertex on demand and never
-// materialises the graph. Concrete views live in variants/roadmap/.
+// Product graphs of the spatial roadmap and the temporal roadmap (paper §IV-A, Fig. 4;
+// docs/design.md §4), walked implicitly: a view enumerates the out- and in-arcs of a product vertex
+// on demand and never materialises the graph. Concrete views live in variants/roadmap/.
 #include <concepts>
 #include <cstdint>
 #include <deque>
@@ -30,21 +30,22 @@ struct PathPoint {
   friend bool operator==(const PathPoint&, const PathPoint&) = default;
 };
 
-/// Start and goal of a search (DESIGN §3): start at (start, start_step) — (q_start, 0) for a fresh
-/// plan, the robot's current (q, s) when replanning; the view maps it to its product vertex. Goal
-/// either the given vertex at step S-1, or (no goal) any vertex at step S-1, a virtual sink.
+/// Start and goal of a search (docs/design.md §3): start at (start, start_step) — (q_start, 0) for
+/// a fresh plan, the robot's current (q, s) when replanning; the view maps it to its product
+/// vertex. Goal either the given vertex at step S-1, or (no goal) any vertex at step S-1, a virtual
+/// sink.
 struct SearchQuery {
   VertexId start = 0;
   int start_step = 0;                           ///< 0 <= start_step < S
   std::optional<VertexId> goal = std::nullopt;  ///< nothing = any vertex at the last step
 };
 
-/// The cost of an arc whose motion may not be checked yet (lazy validity; DESIGN §14), as a view
-/// hands it to a search: calling it gives the cost, +inf for an invalid motion (checked first);
-/// `unchecked()` is the cost the arc has if its motion is valid, `valid()` checks the motion (once
-/// per edge: the roadmap remembers). A search that compares unchecked() first checks only the
-/// arcs that would improve a label (arcCostUnchecked, arcValid), where calling it checks every
-/// arc the search considers (on Baxter, ~100 a vertex).
+/// The cost of an arc whose motion may not be checked yet (lazy validity; docs/design.md §14), as a
+/// view hands it to a search: calling it gives the cost, +inf for an invalid motion (checked
+/// first); `unchecked()` is the cost the arc has if its motion is valid, `valid()` checks the
+/// motion (once per edge: the roadmap remembers). A search that compares unchecked() first checks
+/// only the arcs that would improve a label (arcCostUnchecked, arcValid), where calling it checks
+/// every arc the search considers (on Baxter, ~100 a vertex).
 template <class Cost, class Valid>
 struct ArcCost {
   Cost unchecked;

@@ -1,8 +1,9 @@
 #pragma once
-// The spatial roadmap (paper §IV-A, DESIGN §4): a PRM with a fixed connection radius eps that grows
-// incrementally and never needs rebuilding. Obstacles are static, so every motion is validated
-// at most once, through the Environment: at insertion (eager, the paper's PRM) or when a search
-// first asks for the edge's cost (lazy; DESIGN §14), the answer memoised for the roadmap's life.
+// The spatial roadmap (paper §IV-A, docs/design.md §4): a PRM with a fixed connection radius eps
+// that grows incrementally and never needs rebuilding. Obstacles are static, so every motion is
+// validated at most once, through the Environment: at insertion (eager, the paper's PRM) or when a
+// search first asks for the edge's cost (lazy; docs/design.md §14), the answer memoised for the
+// roadmap's life.
 #include <atomic>
 #include <cstdint>
 #include <exception>
@@ -23,7 +24,7 @@ namespace strm::core {
 using VertexId = std::uint32_t;  ///< index of a spatial roadmap vertex, dense from 0
 using EdgeId = std::uint32_t;    ///< index of an (undirected) spatial edge, dense from 0
 
-/// When a new edge's motion is validated (a policy axis; DESIGN §14).
+/// When a new edge's motion is validated (a policy axis; docs/design.md §14).
 enum class EdgeValidity {
   kEager,  ///< at insertion: only valid motions become edges (the paper's PRM)
   kLazy,   ///< every pair within eps becomes an edge of unknown validity, checked once when a
@@ -31,7 +32,7 @@ enum class EdgeValidity {
            ///< then remembered
 };
 
-/// Which existing vertices a new vertex is joined to (a planner setting; DESIGN §4).
+/// Which existing vertices a new vertex is joined to (a planner setting; docs/design.md §4).
 enum class Connection {
   kRadius,    ///< every vertex within eps (at most max_neighbors of them): the paper's PRM
   kKNearest,  ///< its connect_k nearest vertices, at any distance (k-nearest PRM)
@@ -76,8 +77,8 @@ struct RoadmapEdge {
 /// packed moments), per edge its length and packed quadrature moments of x along the segment
 /// (core/edge_cost.hpp), all computed once at insertion.
 ///
-/// A *temporary* vertex (the robot's current configuration, DESIGN §4) can be joined each cycle
-/// with validated edges to its neighbours within eps and removed again; it is always the last
+/// A *temporary* vertex (the robot's current configuration, docs/design.md §4) can be joined each
+/// cycle with validated edges to its neighbours within eps and removed again; it is always the last
 /// vertex and its edges the last edges. Adding a regular vertex while it exists is a logic error.
 /// Not thread-safe for mutation; const access is safe from several threads.
 class Roadmap {

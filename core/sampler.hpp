@@ -1,5 +1,5 @@
 #pragma once
-// The sampling axis of the planner (paper §IV-C "Expansion", DESIGN §6).
+// The sampling axis of the planner (paper §IV-C "Expansion", docs/design.md §6).
 #include <concepts>
 #include <string_view>
 

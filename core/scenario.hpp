@@ -1,7 +1,7 @@
 #pragma once
-// A test case as the closed-loop simulator sees it (DESIGN §7): the true world, the start, the
-// scripted landmark motion and the success checker. Environments implement it per family;
-// a scenario is a pure function of (seed, parameters) and one object serves one trial.
+// A test case as the closed-loop simulator sees it (docs/design.md §7): the true world, the start,
+// the scripted landmark motion and the success checker. Environments implement it per family; a
+// scenario is a pure function of (seed, parameters) and one object serves one trial.
 #include <memory>
 #include <string>
 #include <vector>

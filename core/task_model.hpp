@@ -1,6 +1,6 @@
 #pragma once
 // The learned task model: a left-to-right HMM of Gaussians over motion features (paper §III-B,
-// DESIGN §3), and its cost c_s.
+// docs/design.md §3), and its cost c_s.
 #include <Eigen/Cholesky>
 #include <string>
 #include <vector>
@@ -14,7 +14,7 @@ namespace strm::core {
 /// A left-to-right HMM with S states ("time steps"). State s emits features from N(mu_s, Sigma_s)
 /// and moves only s -> s (probability a_ss) or s -> s+1 (1 - a_ss).
 ///
-/// Cost of a product state (q, s) (DESIGN §3):
+/// Cost of a product state (q, s) (docs/design.md §3):
 ///   c_s(phi) = 0.5 (phi - mu_s)^T Sigma_s^-1 (phi - mu_s) + 0.5 log det Sigma_s - k_min,
 /// with k_min = min_s 0.5 log det Sigma_s, so every cost is >= 0; a path from step 0 to S-1
 /// crosses exactly S-1 temporal edges, so the shift changes no optimum.
@@ -90,7 +90,7 @@ class TaskModel {
   std::vector<double> clearance_;
 };
 
-/// Settings of segmental k-means learning (DESIGN §3).
+/// Settings of segmental k-means learning (docs/design.md §3).
 struct LearnSettings {
   int states = 20;           ///< S, number of HMM states (time steps); >= 2
   double shrinkage = 1e-4;   ///< lambda added to each covariance diagonal, feature units^2; > 0

@@ -1,6 +1,6 @@
 #pragma once
-// The result schema of a run folder (DESIGN §9): column names of trials.csv and cycles.csv, in
-// order. results/README.md documents every column; tests/experiments/test_schema.cpp pins them.
+// The result schema of a run folder (docs/design.md §9): column names of trials.csv and cycles.csv,
+// in order. results/README.md documents every column; tests/experiments/test_schema.cpp pins them.
 #include <array>
 #include <string_view>
 

@@ -105,11 +105,11 @@ Spec parseSpec(const std::string& text, const std::string& where, const std::str
       spec.seed_set = string(j["seed_set"], where + ": seed_set");
       if (spec.seed_set == "report" && *lo < kFirstReportSeed)
         throw InputError(where + ": seed_set \"report\" needs every seed >= " +
-                         std::to_string(kFirstReportSeed) + " (DESIGN §12), but seed " +
+                         std::to_string(kFirstReportSeed) + " (docs/design.md §12), but seed " +
                          std::to_string(*lo) + " is listed");
       if (spec.seed_set == "development" && *hi >= kDevelopmentSeedEnd)
         throw InputError(where + ": seed_set \"development\" needs every seed < " +
-                         std::to_string(kDevelopmentSeedEnd) + " (DESIGN §12), but seed " +
+                         std::to_string(kDevelopmentSeedEnd) + " (docs/design.md §12), but seed " +
                          std::to_string(*hi) + " is listed");
       if (spec.seed_set != "report" && spec.seed_set != "development")
         throw InputError(where + ": seed_set: must be \"report\" or \"development\", got \"" +

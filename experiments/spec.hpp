@@ -1,6 +1,6 @@
 #pragma once
-// Experiment specs (DESIGN §9): which scenario family, seeds, variants and parameters a sweep runs,
-// and where it writes. Parsed from JSON once, at the edge; every error names the field.
+// Experiment specs (docs/design.md §9): which scenario family, seeds, variants and parameters a
+// sweep runs, and where it writes. Parsed from JSON once, at the edge; every error names the field.
 #include <string>
 #include <vector>
 
@@ -19,8 +19,8 @@ namespace strm::experiments {
 ///                  {"name", "search", "sampling", "view", "loop", "collision", "validity",
 ///                  "backend"} where every axis not given takes the value of "full" (required)
 ///   seed_set       string   "report" (every seed >= kFirstReportSeed: seeds no setting was tuned
-///                  on, DESIGN §12) or "development" (every seed < kDevelopmentSeedEnd); when
-///                  absent it is inferred from the seeds ("mixed" if they are of neither set)
+///                  on, docs/design.md §12) or "development" (every seed < kDevelopmentSeedEnd);
+///                  when absent it is inferred from the seeds ("mixed" if they are of neither set)
 ///   demo_seed      int      seed of the demonstrator whose demonstrations are learned (default 0)
 ///   params         object   overrides of the family's defaults, all optional:
 ///       n0 (int >= 1), k (int >= 0), eps (> 0), states (int >= 2), shrinkage (> 0),
@@ -34,8 +34,8 @@ namespace strm::experiments {
 ///                  or both): every variant x seed is run at each n0 x slowdown; a slowdown axis
 ///                  needs the scaled clock
 ///   output         string   run folder (default "results/runs/<name>")
-/// DESIGN §12: settings are tuned on development seeds [0, kDevelopmentSeedEnd); reported figures
-/// come from report seeds [kFirstReportSeed, ...).
+/// docs/design.md §12: settings are tuned on development seeds [0, kDevelopmentSeedEnd); reported
+/// figures come from report seeds [kFirstReportSeed, ...).
 inline constexpr long kDevelopmentSeedEnd = 1000;
 inline constexpr long kFirstReportSeed = 100000;
 

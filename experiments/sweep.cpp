@@ -472,10 +472,10 @@ std::string writeSummary(const std::string& folder, const Spec& spec) {
                               std::to_string(spec.seeds.size()) + " seeds";
     if (spec.seed_set == "report")
       md << "Seeds: report seeds (" << range << "), none of which any setting was tuned on "
-         << "(DESIGN §12).\n\n";
+         << "(docs/design.md §12).\n\n";
     else if (spec.seed_set == "development")
       md << "Seeds: **development seeds** (" << range << ") — settings were tuned on seeds "
-         << "0-999; these are not report results (DESIGN §12).\n\n";
+         << "0-999; these are not report results (docs/design.md §12).\n\n";
     else
       md << "Seeds: **neither report nor development seeds** (" << range << ").\n\n";
   }

@@ -1,7 +1,7 @@
 #pragma once
-// The sweep runner (DESIGN §9): variants x n0 values x seeds into a run folder that survives
-// interruption (results/README.md): one trial after another, or --jobs worker processes for
-// fixed-clock sweeps; a shard of the grid for clusters; merge and status of shard folders.
+// The sweep runner (docs/design.md §9): variants x n0 values x seeds into a run folder that
+// survives interruption (results/README.md): one trial after another, or --jobs worker processes
+// for fixed-clock sweeps; a shard of the grid for clusters; merge and status of shard folders.
 #include <string>
 #include <vector>
 

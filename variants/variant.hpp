@@ -1,5 +1,5 @@
 #pragma once
-// A planner variant: one choice per policy axis (DESIGN §5–§7, Fig. 9), and the planner's
+// A planner variant: one choice per policy axis (docs/design.md §5–§7, Fig. 9), and the planner's
 // numeric settings.
 #include <string>
 #include <vector>
@@ -25,7 +25,7 @@ struct VariantSpec {
   friend bool operator==(const VariantSpec&, const VariantSpec&) = default;
 };
 
-/// The planner's numeric settings (paper §IV; DESIGN §4, §6).
+/// The planner's numeric settings (paper §IV; docs/design.md §4, §6).
 struct PlannerSettings {
   int initial_samples = 2000;      ///< N0: valid samples in the initial roadmap
   int samples_per_cycle = 30;      ///< K: valid samples added every cycle
@@ -36,11 +36,11 @@ struct PlannerSettings {
   core::Connection connection = core::Connection::kRadius;
   int connect_k = 15;                ///< neighbours of a new vertex under the k-nearest rule, >= 1
   int max_attempts_per_sample = 50;  ///< rejection-sampling cap: attempts per wanted sample
-  /// Where plans end: false = any roadmap vertex at step S-1 (a virtual sink, DESIGN §3);
-  /// true = the vertex with the lowest last-state cost c_{S-1}(q) (DESIGN's "given configuration
-  /// at step S-1", chosen afresh every cycle for the sensed landmarks), falling back to the sink
-  /// when that vertex cannot be reached. With the sink, nothing rewards moving once the last
-  /// state is entered, so the robot stops where it first enters it.
+  /// Where plans end: false = any roadmap vertex at step S-1 (a virtual sink, docs/design.md §3);
+  /// true = the vertex with the lowest last-state cost c_{S-1}(q) (docs/design.md §3's "given
+  /// configuration at step S-1", chosen afresh every cycle for the sensed landmarks), falling back
+  /// to the sink when that vertex cannot be reached. With the sink, nothing rewards moving once the
+  /// last state is entered, so the robot stops where it first enters it.
   bool best_final_goal = true;
   /// When the sensed landmarks move, this many extra valid samples are added around the new
   /// guiding path, at most `move_samples_per_cycle` per cycle (paper §IV-C: expansion matters most

@@ -1,6 +1,6 @@
 #pragma once
-// The `incremental` search (DESIGN §14; our addition, beyond the paper): goal-rooted backward
-// Dijkstra labels kept between replanning cycles and repaired instead of recomputed.
+// The `incremental` search (docs/design.md §14; our addition, beyond the paper): goal-rooted
+// backward Dijkstra labels kept between replanning cycles and repaired instead of recomputed.
 //
 // Between landmark moves the product graph only grows (new roadmap vertices and their edges; an
 // edge's validity never changes) and the goal stays put, so distances to the goal only fall. The

@@ -1,12 +1,12 @@
 #pragma once
-// The one Dijkstra engine behind every search policy (DESIGN §5). A direction settles vertices in
-// key order (key = distance + potential), or in buckets of keys as wide as the least reduced arc
-// cost when the view states one (FrontierQueue: within a bucket no vertex can lower another), with
-// lazy deletion, and skips an arc before evaluating its cost whenever its target is labelled at or
-// below the current key (reduced costs are >= 0; in key order every settled vertex is; in a bucket
-// one settled with a larger key is not skipped, but no arc improves it either). Drivers:
-// unidirectional, bidirectional alternating (optionally with consistent average potentials:
-// bidirectional A*), and bidirectional on two threads.
+// The one Dijkstra engine behind every search policy (docs/design.md §5). A direction settles
+// vertices in key order (key = distance + potential), or in buckets of keys as wide as the least
+// reduced arc cost when the view states one (FrontierQueue: within a bucket no vertex can lower
+// another), with lazy deletion, and skips an arc before evaluating its cost whenever its target is
+// labelled at or below the current key (reduced costs are >= 0; in key order every settled vertex
+// is; in a bucket one settled with a larger key is not skipped, but no arc improves it either).
+// Drivers: unidirectional, bidirectional alternating (optionally with consistent average
+// potentials: bidirectional A*), and bidirectional on two threads.
 #include <algorithm>
 #include <atomic>
 #include <chrono>

@@ -1,7 +1,7 @@
 #pragma once
-// The Baxter powder-transfer task (paper §V-B, Figs. 7-9; DESIGN §8): Baxter's left arm with a
-// spoon scoops powder from a fixed bucket and dumps it into a bowl (the landmark) that is moved
-// once mid-task, avoiding a paper-towel roll and a hanging lamp shade.
+// The Baxter powder-transfer task (paper §V-B, Figs. 7-9; docs/design.md §8): Baxter's left arm
+// with a spoon scoops powder from a fixed bucket and dumps it into a bowl (the landmark) that is
+// moved once mid-task, avoiding a paper-towel roll and a hanging lamp shade.
 //
 //   Params                       every number (params.hpp)
 //   Arm                          URDF kinematics, spoon-tip Jacobian, DLS IK (kinematics.hpp)
@@ -26,8 +26,8 @@ namespace strm::environments::baxter {
 /// (landmark 0 = bowl centre at rim height): n = 10, as in the paper.
 core::FeatureSpec featureSpec();
 
-/// The synthetic demonstrator (DESIGN §8): Params::demonstrations demonstrations, each with the
-/// bowl at a random permissible location. Keyframes relative to the bucket and the bowl (above
+/// The synthetic demonstrator (docs/design.md §8): Params::demonstrations demonstrations, each with
+/// the bowl at a random permissible location. Keyframes relative to the bucket and the bowl (above
 /// the bucket, dip in tilted, scoop level, lift, carry level, over the bowl, tilt to dump, back
 /// level, retreat) are solved by damped-least-squares IK, each seeded by the previous solution,
 /// and joined by a cubic Hermite spline in joint space sampled every Params::dt, with random

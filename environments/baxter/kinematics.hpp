@@ -1,5 +1,5 @@
 #pragma once
-// Baxter arm kinematics from the public URDF (baxter_common 1.2.0, see reference/baxter.md):
+// Baxter arm kinematics from the public URDF (baxter_common 1.2.0, see docs/baxter.md):
 // forward kinematics of every link frame, the hand and a spoon tip, the spoon-tip Jacobian, the
 // capsule collision model of the links, and damped-least-squares inverse kinematics.
 //

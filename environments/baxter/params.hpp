@@ -1,8 +1,8 @@
 #pragma once
-// Every number of the Baxter powder-transfer task (paper §V-B, Figs. 7-9; DESIGN §8): robot, scene,
-// demonstrator, scenario generator and success checker. Positions are in Baxter's base frame
-// (x forward, y to the robot's left, z up), metres; angles in radians unless the name says deg.
-// Defaults follow reference/baxter.md's "reachable powder-transfer scene".
+// Every number of the Baxter powder-transfer task (paper §V-B, Figs. 7-9; docs/design.md §8):
+// robot, scene, demonstrator, scenario generator and success checker. Positions are in Baxter's
+// base frame (x forward, y to the robot's left, z up), metres; angles in radians unless the name
+// says deg. Defaults follow docs/baxter.md's "powder-transfer scene".
 
 #include <numbers>
 

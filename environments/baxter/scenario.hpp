@@ -1,5 +1,6 @@
 #pragma once
-// A seeded test case of the powder-transfer task (paper §V-B; DESIGN §8) and its success checker.
+// A seeded test case of the powder-transfer task (paper §V-B; docs/design.md §8) and its success
+// checker.
 #include <Eigen/Core>
 #include <memory>
 #include <string>

@@ -137,7 +137,7 @@ Scene::Scene(const Params& p, const Layout& layout)
   if (p.bucket_segments < 6) throw core::InputError("baxter: bucket_segments must be >= 6");
   if (!(p.collision_margin >= 0.0) || !(p.planning_margin >= 0.0))
     throw core::InputError("baxter: collision_margin and planning_margin must be >= 0");
-  // The robot's body (reference/baxter.md).
+  // The robot's body (docs/baxter.md).
   objects_.push_back(box("torso_lower", ObjectKind::kBody, -0.22, 0.20, -0.34, 0.34, -0.06, 0.30));
   objects_.push_back(box("torso_upper", ObjectKind::kBody, -0.22, 0.12, -0.23, 0.23, 0.30, 0.60));
   objects_.push_back(box("pedestal", ObjectKind::kBody, -0.50, 0.42, -0.42, 0.42, -0.92, -0.06));

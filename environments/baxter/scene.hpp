@@ -1,6 +1,6 @@
 #pragma once
 // The Baxter kinematic scene: the arm's capsule model against an FCL world of fixed objects
-// (paper §V-B, Fig. 8; DESIGN §8).
+// (paper §V-B, Fig. 8; docs/design.md §8).
 //
 // Collision model (what is checked against what):
 //  - every arm capsule (10 URDF links + hand) and the spoon shaft against the table, the bucket's

@@ -1,4 +1,4 @@
-// nav2d synthetic demonstrator (paper §V-A, Fig. 6a; DESIGN §8).
+// nav2d synthetic demonstrator (paper §V-A, Fig. 6a; docs/design.md §8).
 #include <algorithm>
 #include <cmath>
 #include <numbers>

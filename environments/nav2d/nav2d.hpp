@@ -228,8 +228,8 @@ class AnalyticWorld : public core::Environment {
 /// The features of the task: FeatureSpec{config_dim 2, point_dim 2, use_config, landmarks {0, 1}}.
 core::FeatureSpec featureSpec();
 
-/// The synthetic demonstrator (DESIGN §8): `params.demonstrations` demonstrations, each with a
-/// beacon and a goal drawn uniformly from their regions. Each path starts at params.start,
+/// The synthetic demonstrator (docs/design.md §8): `params.demonstrations` demonstrations, each
+/// with a beacon and a goal drawn uniformly from their regions. Each path starts at params.start,
 /// spirals in counter-clockwise to a loop of radius in [loop_radius_min, loop_radius_max] * r_b
 /// that starts and ends at the angle theta0 = (angle of goal from beacon) - 90 deg (+ noise), goes
 /// once around (radius growing by up to loop_growth, so the path crosses itself where the loop
@@ -297,7 +297,7 @@ class Nav2dScenario : public core::Scenario {
   void advance(const core::Vec& q, int step, int states, double time) override;
   bool landmarksMoved() const override { return moved_; }
 
-  /// Success (DESIGN §8). Checks, in this order, reporting the first failure:
+  /// Success (docs/design.md §8). Checks, in this order, reporting the first failure:
   ///  1. in time order over the samples, "collision" (a segment between consecutive samples leaves
   ///     the world or meets an obstacle, exact) and "entered-beacon" (a sample strictly inside the
   ///     beacon disc of its own time, or a segment meeting the disc that held during it);

@@ -1,5 +1,5 @@
 // nav2d test cases: random obstacles, the scripted beacon jump and the success checker
-// (paper §V-A; DESIGN §8).
+// (paper §V-A; docs/design.md §8).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

@@ -1,7 +1,7 @@
 #pragma once
-// OMPL 1.5 baselines on strm's learned cost (DESIGN §10): PRM*, LazyPRM*, BIT*, RRT* and T-RRT
-// plan the initial query of a trial in the time-augmented space of time_space.hpp, and strm's own
-// planner plans the same query; both are sampled as cost reached against wall time.
+// OMPL 1.5 baselines on strm's learned cost (docs/design.md §10): PRM*, LazyPRM*, BIT*, RRT* and
+// T-RRT plan the initial query of a trial in the time-augmented space of time_space.hpp, and strm's
+// own planner plans the same query; both are sampled as cost reached against wall time.
 #include <limits>
 #include <memory>
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
-// The baselines through OMPL's own benchmarking (DESIGN §10): strm (StrmPlanner) and the OMPL
-// planners of baseline.hpp run in ompl::tools::Benchmark on one query, and the experiment is
+// The baselines through OMPL's own benchmarking (docs/design.md §10): strm (StrmPlanner) and the
+// OMPL planners of baseline.hpp run in ompl::tools::Benchmark on one query, and the experiment is
 // written in OMPL's benchmark log format (Benchmark::saveResultsToStream, the format
 // ompl_benchmark_statistics.py and Planner Arena read; OMPL's doc/markdown/benchmark.md).
 #include <limits>

@@ -1,6 +1,6 @@
 #pragma once
-// strm's planner as an OMPL planner (DESIGN §10): it answers the initial query of a trial in the
-// time-augmented space of time_space.hpp, so strm can stand next to OMPL's planners in
+// strm's planner as an OMPL planner (docs/design.md §10): it answers the initial query of a trial
+// in the time-augmented space of time_space.hpp, so strm can stand next to OMPL's planners in
 // ompl::tools::Benchmark (ompl_benchmark.hpp) and in any code written against
 // ompl::base::Planner.
 #include <atomic>

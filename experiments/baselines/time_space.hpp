@@ -1,8 +1,8 @@
 #pragma once
-// The time-augmented planning problem the OMPL baselines solve (DESIGN §10): states (q, tau) with
-// q a configuration and tau in [0, S-1] continuous task time, motions straight segments in (q, tau)
-// along which tau never decreases, and the learned cost of strm's product graph (paper §IV-B,
-// core/edge_cost.hpp) extended to continuous time.
+// The time-augmented planning problem the OMPL baselines solve (docs/design.md §10): states (q,
+// tau) with q a configuration and tau in [0, S-1] continuous task time, motions straight segments
+// in (q, tau) along which tau never decreases, and the learned cost of strm's product graph (paper
+// §IV-B, core/edge_cost.hpp) extended to continuous time.
 //
 // Continuous-time cost. The HMM step of task time tau is s(tau) = min(floor(tau), S-1). A motion
 // (q_a, t_a) -> (q_b, t_b), t_b >= t_a, is split at every integer k with s(t_a) < k <= s(t_b)

@@ -1,6 +1,6 @@
-// Learned task costs on the real tasks (DESIGN §3, §10): the state cost c_s three ways and the
-// spatial edge's line integral by moments against the direct quadrature, on nav2d (d = 2, k = 2,
-// n = 6: q, p - beacon, p - goal) and Baxter (d = 7, k = 3, n = 10) with models learned from the
+// Learned task costs on the real tasks (docs/design.md §3, §10): the state cost c_s three ways and
+// the spatial edge's line integral by moments against the direct quadrature, on nav2d (d = 2, k =
+// 2, n = 6: q, p - beacon, p - goal) and Baxter (d = 7, k = 3, n = 10) with models learned from the
 // families' demonstrators. The roadmap is the family's (connection radius, 5 quadrature nodes,
 // neighbour cap) over 1500 valid vertices drawn around the demonstrations, as biased sampling
 // places them.

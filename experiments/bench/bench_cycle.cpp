@@ -1,6 +1,6 @@
-// One whole replanning cycle of the full planner or of `fast` (DESIGN §7, §10, §14): expand (K
-// samples around the guiding path), re-evaluate for the sensed landmarks, search from the robot's
-// state to the end of the task. The planner is the registry's "full" variant composed by
+// One whole replanning cycle of the full planner or of `fast` (docs/design.md §7, §10, §14): expand
+// (K samples around the guiding path), re-evaluate for the sensed landmarks, search from the
+// robot's state to the end of the task. The planner is the registry's "full" variant composed by
 // makePlanner on a family's test case with the family's settings (nav2d case 1, Baxter case 0),
 // initialised once (untimed), warmed up for 3 cycles, then timed for a fixed number of cycles from
 // the start configuration at step 0 (the longest search of a trial).

@@ -1,7 +1,7 @@
-// Robot and world queries (DESIGN §10): Baxter forward kinematics (every link frame; the spoon tip;
-// the tip Jacobian) and state and motion validity in the Baxter FCL scene, the same scene through
-// the analytic capsule kernel, and the nav2d Box2D world, each on a pool of seeded configurations
-// that are known to be free or colliding.
+// Robot and world queries (docs/design.md §10): Baxter forward kinematics (every link frame; the
+// spoon tip; the tip Jacobian) and state and motion validity in the Baxter FCL scene, the same
+// scene through the analytic capsule kernel, and the nav2d Box2D world, each on a pool of seeded
+// configurations that are known to be free or colliding.
 //
 // Validity arguments: free (0) = valid states / valid motions; colliding (1) = invalid states /
 // motions between two valid ends that cross an obstacle. Motions are straight segments of at

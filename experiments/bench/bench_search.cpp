@@ -1,7 +1,7 @@
-// Search policies on fixed seeded roadmaps (DESIGN §10): ns per relaxed product arc, settled
-// vertices and cost evaluations, for the Cartesian view of the plane world (unit square, 16 disc
-// obstacles, synthetic S-state loop task), N in {1k, 5k, 20k} and S in {20, 50}; plus edge cost
-// evaluation by the moments fast path against the direct quadrature; and the same search by
+// Search policies on fixed seeded roadmaps (docs/design.md §10): ns per relaxed product arc,
+// settled vertices and cost evaluations, for the Cartesian view of the plane world (unit square, 16
+// disc obstacles, synthetic S-state loop task), N in {1k, 5k, 20k} and S in {20, 50}; plus edge
+// cost evaluation by the moments fast path against the direct quadrature; and the same search by
 // textbook code on the materialised graph (BM_SearchReference).
 //
 // Arguments: policy index (dijkstra, bidijkstra, bidijkstra-par, biastar), N, S, goal (0 = any

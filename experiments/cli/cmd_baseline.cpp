@@ -1,5 +1,5 @@
 // strm baseline: OMPL planners and strm's planner on the same initial query and learned cost,
-// cost reached against wall time (DESIGN §10; experiments/baselines/).
+// cost reached against wall time (docs/design.md §10; experiments/baselines/).
 #include <ompl/util/RandomNumbers.h>
 #include <algorithm>
 #include <cmath>

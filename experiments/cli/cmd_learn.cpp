@@ -1,4 +1,4 @@
-// strm learn: demonstrations -> task model (DESIGN §3).
+// strm learn: demonstrations -> task model (docs/design.md §3).
 #include <cstdio>
 #include <string>
 
@@ -13,7 +13,8 @@ namespace strm::cli {
 
 int cmdLearn(int argc, char** argv, const variants::Registry&) {
   Args args("learn", "(--demos FILE | --task NAME) --out MODEL.json [options]",
-            "Learns a left-to-right HMM task model by segmental k-means (DESIGN §3) and writes it\n"
+            "Learns a left-to-right HMM task model by segmental k-means (docs/design.md §3) and "
+            "writes it\n"
             "as JSON: from a demonstrations file (format: core/demonstration.hpp), or from a\n"
             "scenario family's own demonstrator (--task), with that family's learning settings\n"
             "unless --states / --shrinkage say otherwise. --save-demos writes the demonstrations.");

@@ -1,6 +1,6 @@
 // strm plan: one search on a scenario's roadmap with a chosen search policy and product view
-// (DESIGN §4, §5); --dump-graph writes the materialised product graph and the query so that an
-// independent solver can check the result.
+// (docs/design.md §4, §5); --dump-graph writes the materialised product graph and the query so that
+// an independent solver can check the result.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>

@@ -42,7 +42,7 @@ std::string traceCsv(const core::ExecutedTrace& t, const core::Environment& env)
 int cmdRun(int argc, char** argv, const variants::Registry& registry) {
   Args args(
       "run", "[--scenario FAMILY] [--seed N] [--variant NAME] [options]",
-      "Runs one closed-loop trial (DESIGN §7): learns the task model from the family's\n"
+      "Runs one closed-loop trial (docs/design.md §7): learns the task model from the family's\n"
       "demonstrator, generates test case SEED, and executes it with the chosen variant while\n"
       "the landmarks move. Prints success (or why not), cycles, pauses, update periods and\n"
       "roadmap size; --json prints one JSON object instead, with keys:\n"

@@ -135,7 +135,8 @@ int cmdReproduce(int argc, char** argv, const variants::Registry&) {
   Args args("reproduce", "[--full] [--output DIR]",
             "The main job: reproduces the paper's 2D navigation experiment (§V-A) and Fig. 9's\n"
             "table, each printed with the paper's figures beside ours (success with 95% Wilson\n"
-            "intervals). Every spec runs on report seeds (100000 on, DESIGN §12). The default is\n"
+            "intervals). Every spec runs on report seeds (100000 on, docs/design.md §12). The "
+            "default is\n"
             "a quick profile (experiments/specs/quick-*.json: 15 nav2d cases, 3 per Fig. 9 row);\n"
             "--full runs the report's counts: 50 nav2d cases under the paper's obstacle\n"
             "placement (nav2d.json) and the same 50 with ours, fast (nav2d-fast.json), 20 under\n"
@@ -158,7 +159,7 @@ int cmdReproduce(int argc, char** argv, const variants::Registry&) {
     if (specs.back().second.seed_set != "report")
       throw core::InputError(path +
                              ": reproduce runs report seeds only (seed_set \"report\", "
-                             "DESIGN §12); this spec's seeds are " +
+                             "docs/design.md §12); this spec's seeds are " +
                              specs.back().second.seed_set);
   }
   std::vector<std::string> summaries;

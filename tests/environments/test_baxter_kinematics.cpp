@@ -1,4 +1,4 @@
-// Baxter kinematics against the URDF test vectors of reference/baxter.md.
+// Baxter kinematics against the URDF test vectors of docs/baxter.md.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -29,7 +29,7 @@ TEST(Spec, EveryShippedSpecSaysWhichSeedSetItUsesAndReproduceHasTheReportCounts)
     const auto raw = core::json_io::parse(core::json_io::readFile(path), path);
     EXPECT_TRUE(raw.contains("seed_set")) << path << " does not say which seeds it uses";
     const Spec s = loadSpec(path);
-    EXPECT_EQ(s.seed_set, "report") << path;  // every shipped spec reports (DESIGN §12)
+    EXPECT_EQ(s.seed_set, "report") << path;  // every shipped spec reports (docs/design.md §12)
   }
   EXPECT_GE(n, 7);
   // strm reproduce --full: at least 50 nav2d cases with the paper's placement (20 with the

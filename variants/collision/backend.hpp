@@ -1,6 +1,6 @@
 #pragma once
 // The backend axis: which collision checker the planner validates with — the scenario's reference
-// library (FCL for Baxter, Box2D for nav2d) or its closed-form kernel (DESIGN §14).
+// library (FCL for Baxter, Box2D for nav2d) or its closed-form kernel (docs/design.md §14).
 #include <string_view>
 
 #include "core/scenario.hpp"

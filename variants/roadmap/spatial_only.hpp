@@ -1,7 +1,8 @@
 #pragma once
-// "No temporal roadmap" (paper Fig. 6b; DESIGN §4): the spatial roadmap alone, each configuration
-// given the time step sigma(q) = argmin_s c_s(q) (our reading of the temporal alignment heuristic
-// of the paper's ref. [1]). Product vertex of roadmap vertex v: (v, sigma(q_v)).
+// "No temporal roadmap" (paper Fig. 6b; docs/design.md §4): the spatial roadmap alone, each
+// configuration given the time step sigma(q) = argmin_s c_s(q) (our reading of the temporal
+// alignment heuristic of the paper's ref. [1]). Product vertex of roadmap vertex v: (v,
+// sigma(q_v)).
 //
 // Arc cost (our choice): an edge q_i <-> q_j costs the mean of its spatial costs at both endpoints'
 // steps, 0.5 (spatial(e, sigma_i) + spatial(e, sigma_j)), with spatial(e, s) = w_s |dq| integral

@@ -1,6 +1,6 @@
 #pragma once
-// Biased sampling around the guiding trajectory (the paper's, §IV-C "Expansion"; DESIGN §6):
-// a mixture over states s of N(q*_s, gamma * Sigma_s[config block]), where q* is the locally
+// Biased sampling around the guiding trajectory (the paper's, §IV-C "Expansion"; docs/design.md
+// §6): a mixture over states s of N(q*_s, gamma * Sigma_s[config block]), where q* is the locally
 // optimal guiding path for the sensed landmarks.
 #include <Eigen/Cholesky>
 #include <cstdio>

@@ -1,5 +1,6 @@
 #pragma once
-// The validity axis: when the roadmap checks an edge's motion (core/roadmap.hpp, DESIGN §14).
+// The validity axis: when the roadmap checks an edge's motion (core/roadmap.hpp, docs/design.md
+// §14).
 #include <string_view>
 
 #include "core/roadmap.hpp"
