@@ -132,8 +132,8 @@ template <int W>
 STRM_STEP_CLONES void evaluateSteps(const double* coef_t, const double* constant, int states,
                                     int stride, const double* moments, double* out) {
   // The widest chunks first: a chunk's W sums are its independent chains (24 steps, Baxter's
-  // model: one chunk of six 4-wide chains; chunks of 16 + 4 + 4 took 2.3 times as long,
-  // BM_EvaluateAll).
+  // model: one chunk of six 4-wide chains, much faster in BM_EvaluateAll than chunks of
+  // 16 + 4 + 4).
   int s = 0;
   for (; s + 32 <= states; s += 32)
     evaluateChunk<32>(coef_t, constant, states, stride, moments, out, s);

@@ -49,7 +49,7 @@ struct ExecutorSettings {
   std::vector<double> replay_periods;  ///< replay clock: s of simulated time of cycle 0, 1, ...
   double time_cap = 120.0;             ///< s of simulated time before the trial is cut off
   /// Cap on replanning cycles. A fast planner replans back to back thousands of times a second
-  /// under the real clock (nav2d's 18 s task at 0.3 ms a cycle is 60,000 cycles).
+  /// under the real clock: a trial can take tens of thousands of cycles.
   int max_cycles = 1000000;
   /// s: under the real (or scaled) clock, a cycle starts no sooner than this after the previous one
   /// started (a sensor's rate; the update period recorded is still the cycle's own wall time). 0:

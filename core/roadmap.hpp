@@ -204,7 +204,7 @@ class Roadmap {
   std::vector<RoadmapEdge> edges_;
   mutable std::vector<std::uint8_t> edge_state_;  ///< kUnknown / kValid / kInvalid, per edge
   // Tens of MB on Baxter, written once per edge as the roadmap grows: huge pages where available
-  // cut the page faults of the build (most of its time outside collision checking, measured).
+  // cut the page faults of the build, which are most of its time outside collision checking.
   std::vector<double, detail::HugePageAllocator<double>> edge_moments_, vertex_moments_;
   std::optional<VertexId> temporary_;
   std::optional<EdgeId> deferred_from_;  ///< first edge whose moments are deferred, if any

@@ -42,7 +42,7 @@ CostedRoadmap::CostedRoadmap(const Environment& env, const TaskModel& model,
 namespace {
 /// Replaces `units` by `fresh` zero units holding a copy of its first `used`. `any` false: no
 /// cost was ever cached, so all are zero and nothing is copied (the initial build grows the
-/// arrays several times before any search; copying their zeros faulted in every page).
+/// arrays several times before any search; copying their zeros would fault in every page).
 template <class Units>
 void grow(Units& units, std::size_t used, std::size_t fresh, bool any) {
   Units grown(fresh);

@@ -66,7 +66,7 @@ class CostedRoadmap {
   std::uint32_t epoch() const { return epoch_; }
 
   // ---- lazy costs (thread-safe; each miss adds one to `counter`). The hit path is forced inline:
-  // the searches ask once per relaxed arc, and out of line it was a call per arc.
+  // the searches ask once per relaxed arc, and out of line it would be a call per arc.
   /// c_s(q_v) >= 0.
   [[gnu::always_inline]] double vertexCost(VertexId v, int s, CostCounter& counter) const {
     Line& line = vertex_lines_[lineIndex(v, s)];
@@ -161,7 +161,7 @@ class CostedRoadmap {
     std::uint32_t unused = 0;
   };
   /// The costs of kPerLine consecutive ids at one step, in one cache line: 9.1 bytes a cost
-  /// against 16 for a stamped slot each, so a batch fill faults in 43% fewer pages and a search
+  /// against 16 for a stamped slot each, so a batch fill faults in fewer pages and a search
   /// keeps more costs in cache. All-zero bytes = never computed (epoch 0).
   static constexpr std::size_t kPerLine = 7;
   static constexpr double kNotComputed = -1.0;  ///< costs are >= 0 (or +inf), never NaN
@@ -242,7 +242,7 @@ class CostedRoadmap {
   /// True when the task-point chord a -> b comes inside a landmark's learned keep-out radius.
   bool violatesClearance(VertexId a, VertexId b) const;
   /// violatesClearance of edge e / vertex v, cached per epoch: the answer is the same at every
-  /// step, and recomputing it for each of the S steps was about 40% of a cost miss (nav2d).
+  /// step, and recomputing it for each of the S steps would be a large part of a cost miss.
   bool edgeViolatesClearance(EdgeId e) const;
   bool vertexViolatesClearance(VertexId v) const;
 

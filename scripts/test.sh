@@ -16,11 +16,10 @@ start=$SECONDS
 # Each pass's wall time goes to stderr as it ends, so CI's log shows where the time went.
 phase_start=$SECONDS
 phase() { echo "test.sh: $1 took $((SECONDS - phase_start)) s" >&2; phase_start=$SECONDS; }
-# Unity batches here too (the sanitizer presets' 16 files a batch; strm_bench opts out): on the
-# AMD VM a release build took 4m15s (no ccache) against 4m57s file by file (ccache filling), and
-# ctest passed 265/265 on it.
-# The test files at -O1 (the libraries and strm keep -O3; tests/CMakeLists.txt): at 00e3f50 their
-# objects took 355 CPU s against 567, and ctest passed 275/275 in 200 s against 237.
+# Unity batches here too (the sanitizer presets' 16 files a batch; strm_bench opts out): a fresh
+# build compiles in less time than file by file. The test files at -O1 (the libraries and strm
+# keep -O3; tests/CMakeLists.txt) compile in much less time and run the suite about as fast.
+# docs/history.md has the timings.
 cmake --preset release -DSTRM_TEST_PCH=ON -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 \
   -DSTRM_TEST_COMPILE_OPTIONS=-O1 >/dev/null  # tests/CMakeLists.txt
 cmake --build --preset release

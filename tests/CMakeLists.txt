@@ -14,9 +14,9 @@ set(strm_test_pch_owner "")
 # child process many times).
 set(STRM_SKIP_TEST_LABELS "" CACHE STRING "ctest-labels of test files this build does not compile")
 # Compile options of the test files only, after the build type's (last wins): the asan preset and
-# scripts/test.sh's release build compile them at -O1, which GCC 12 compiles in about 40% less
-# time than -O2 (the planner test under ASan+UBSan: 79 s against 126 s). The libraries and strm
-# keep the build type's optimisation.
+# scripts/test.sh's release build compile them at -O1, which GCC 12 compiles in much less time
+# than -O2, while the tests run about as fast. The libraries and strm keep the build type's
+# optimisation.
 set(STRM_TEST_COMPILE_OPTIONS "" CACHE STRING "Extra compile options of the test files")
 foreach(src ${STRM_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)

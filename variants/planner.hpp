@@ -115,9 +115,9 @@ class ComposedPlanner final : public core::ReplanningPlanner {
       // it is within goal_hysteresis nats of the best (and the landmarks have not moved). Not
       // when the best is the robot's own configuration (the plan then ends where the robot
       // stands, as without hysteresis), nor in the last state: there the goal is where the trace
-      // ends, and a new goal's labels cover only the final approach. Otherwise the robot drove
-      // past better end points to a kept vertex up to goal_hysteresis worse (a flat final-state
-      // cost: nav2d development seed 5 ended 0.571 m from the goal after passing 0.543 m).
+      // ends, and a new goal's labels cover only the final approach. Otherwise the robot can drive
+      // past better end points to a kept vertex up to goal_hysteresis worse (where the final
+      // state's cost is flat, ending farther from the goal than it had been).
       if (composition_.keep_goal && goal_ && goal_epoch_ == graph_.epoch() && query.goal != start &&
           step < graph_.states() - 1) {
         core::CostCounter counter;
@@ -220,9 +220,9 @@ class ComposedPlanner final : public core::ReplanningPlanner {
   }
   /// The roadmap size the arrays are reserved for (reserveBoundedGrowth, reserveForGrowth):
   /// max_vertices plus the move and exploration samples. Exploration, re-armed in every cycle
-  /// whose best final vertex is out of reach, stops there: in a trial that never reaches it
-  /// (Baxter report seed 100023, `fast`, 1.5 ms cycles) it otherwise grew the roadmap to 350 k
-  /// vertices in 60 s, and the arrays' reallocations made 100-300 ms cycles.
+  /// whose best final vertex is out of reach, stops there: in a trial that never reaches it, it
+  /// would otherwise grow the roadmap without end, and the arrays' reallocations would make
+  /// cycles that miss the deadline.
   std::size_t exploreLimit() const {
     return static_cast<std::size_t>(settings_.max_vertices) +
            static_cast<std::size_t>(settings_.move_samples) +
@@ -251,11 +251,10 @@ class ComposedPlanner final : public core::ReplanningPlanner {
   /// within eps (no bound per vertex, so reserveBoundedGrowth reserved nothing): reserves what
   /// reserveForGrowth would for a roadmap of `vertices` vertices with the edges extrapolated from
   /// those so far (a fixed-radius graph over independent samples grows as n^2), with a margin. A
-  /// build that outgrows it grows by doubling as before; otherwise neither the build nor
+  /// build that outgrows it still grows by doubling; otherwise neither the build nor
   /// reserveForGrowth copies the arrays as they fill (copies, their page faults and pauses of
-  /// the pipelined moments). Capacity only: no result changes. nav2d `fast`, first plans on the
-  /// report seeds 100000-100002 (the share and margin were set beforehand, not tuned): 44 ms
-  /// median before, 33 ms after (results/baselines/README.md).
+  /// the pipelined moments). Capacity only: no result changes. The share and margin were set
+  /// beforehand, not tuned.
   void reserveEstimated(int vertices) {
     const core::Roadmap& rm = graph_.roadmap();
     if (vertices < kEstimateMinSamples || rm.edgeCount() == 0) return;
@@ -264,16 +263,15 @@ class ComposedPlanner final : public core::ReplanningPlanner {
   }
 
   /// Reserves the roadmap's arrays for the size it is expected to grow to, so that no cycle pays
-  /// for a reallocation: growing the cost caches by doubling mid-run copied and page-faulted
-  /// 100-250 MB in one cycle (measured: Baxter's cycle whose edges crossed 2^16 took 250-300 ms,
-  /// nav2d's crossing 2^18 took 800-990 ms, against ~30 ms). Vertices: max_vertices plus the
+  /// for a reallocation: growing the cost caches by doubling mid-run copies and page-faults
+  /// hundreds of MB in one cycle, which then misses the deadline. Vertices: max_vertices plus the
   /// uncapped move and exploration samples; edges: the initial density grown quadratically with
   /// the vertex count (every neighbour within eps), or by at most max_neighbors per new vertex.
   /// Both are capped at 16 times the initial roadmap (beyond, the arrays still grow by doubling).
   /// Before the initial build, when a new vertex joins a bounded number of neighbours
   /// (max_neighbors, knearest, PRM*), reserves the whole run's vertices times that bound, so that
-  /// neither the build nor reserveForGrowth() copies the arrays as they fill (measured: on Baxter
-  /// the copies and their page faults were about half the initial roadmap's time). The
+  /// neither the build nor reserveForGrowth() copies the arrays as they fill (on Baxter the copies
+  /// and their page faults would be a large share of the initial roadmap's time). The
   /// reservation is address space: a page is faulted in when first written.
   /// Returns whether it reserved.
   bool reserveBoundedGrowth() {

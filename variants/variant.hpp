@@ -73,8 +73,8 @@ struct PlannerSettings {
   /// The robot's vertex joins, besides its neighbours under the connection rule, the vertices of
   /// the last plan within eps of it, so that the plan made from a hand-over point on a plan edge
   /// can finish that edge. With max_neighbors, a point just past a vertex V on the edge V->X
-  /// has V among its nearest but often not X; every plan from there then went back through V, and
-  /// with cycles shorter than ~15 ms the robot (Baxter, `fast`) oscillated about V forever.
+  /// has V among its nearest but often not X; every plan from there would go back through V, and
+  /// with short cycles the robot (Baxter, `fast`) could oscillate about V forever.
   bool join_committed = true;
   int guide_vertices_per_cycle = 20;
   BiasedSamplingSettings biased;  ///< gamma and the guiding-path optimiser

@@ -18,15 +18,14 @@
 namespace strm::core::detail {
 
 /// Requests from kMappingMin up get their own mapping (4 KiB pages), from kHugeMin up a 2 MiB-
-/// aligned one, rounded up to whole huge pages, advised for huge pages: under virtualisation the
-/// first write into a 4 KiB page cost 1-9 us here, into a 2 MiB page (zeroing it) ~0.1 ms, so a
-/// huge page pays from a few hundred KiB written (measured: 14 MB on this VM, 15-31 ms in 4 KiB
-/// pages with MADV_POPULATE_WRITE or without, 0.5 ms in huge pages; the labels of nav2d's first
-/// search, 8 arrays of 0.25-0.5 MB, were a fifth of it). Below kMappingMin, calloc. Not calloc
-/// above it: glibc raises its mmap threshold to the size of each mmapped chunk it frees (up to 32
-/// MiB), so an array grown by doubling came from the heap after its first growth, and calloc then
-/// wrote every byte of it (measured: the cost caches' regrowth while nav2d's initial roadmap is
-/// built, two thirds of that build in memset and its page faults).
+/// aligned one, rounded up to whole huge pages, advised for huge pages: under virtualisation a
+/// first write into a 4 KiB page costs microseconds and one into a 2 MiB page (zeroing it) about
+/// a hundred times that, so a huge page pays from a few hundred KiB written (docs/history.md has
+/// the figures). Below kMappingMin, calloc. Not calloc above it: glibc raises its mmap threshold
+/// to the size of each mmapped chunk it frees (up to 32 MiB), so an array grown by doubling comes
+/// from the heap after its first growth, and calloc then writes every byte of it (the cost
+/// caches' regrowth while the initial roadmap is built would spend most of that build in memset
+/// and its page faults).
 inline constexpr std::size_t kHugePage = std::size_t{2} << 20;
 inline constexpr std::size_t kSmallPage = std::size_t{4} << 10;
 inline constexpr std::size_t kMappingMin = std::size_t{64} << 10;

@@ -17,16 +17,15 @@
 // Landmark moves (a new cost epoch), another goal, view or roadmap reset the labels; labels for a
 // given goal and for any vertex at the last step are kept apart (IncrementalState). Rebuilding
 // them is a unidirectional backward Dijkstra over everything nearer the goal than the robot, which
-// after a landmark move evaluates every arc's new cost (nav2d: 10 M arcs, 1.6 s in one cycle);
-// so a rebuild is spread over cycles. The reset search itself is answered from scratch by the
-// parallel bidirectional search and rebuilds nothing (after a landmark move it first fills the
-// whole cost cache in one batch when the last reset reached far: IncrementalState::batch_share);
-// each later search until the rebuild covers the start spends a budget of work on it
-// (IncrementalState::rebuild_budget, rebuild_share, rebuild_cap) and is then answered from
-// scratch too. Exact: every
-// label below the heap's top key is a shortest distance (the decrease-only argument of dynamic
-// SSSP), which the tests check cycle by cycle against a from-scratch Dijkstra and Boost Graph
-// Library.
+// after a landmark move evaluates every arc's new cost (on nav2d, millions of arcs: far over the
+// deadline in one cycle); so a rebuild is spread over cycles. The reset search itself is answered
+// from scratch by the parallel bidirectional search and rebuilds nothing (after a landmark move it
+// first fills the whole cost cache in one batch when the last reset reached far:
+// IncrementalState::batch_share); each later search until the rebuild covers the start spends a
+// budget of work on it (IncrementalState::rebuild_budget, rebuild_share, rebuild_cap) and is then
+// answered from scratch too. Exact: every label below the heap's top key is a shortest distance
+// (the decrease-only argument of dynamic SSSP), which the tests check cycle by cycle against a
+// from-scratch Dijkstra and Boost Graph Library.
 #include <algorithm>
 #include <chrono>
 #include <utility>
@@ -209,8 +208,8 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
   // A robot with no valid motion to any neighbour (its configuration judged in collision, e.g. a
   // hand-over point between the samples at which a plan edge was checked) reaches only its own
   // product vertices, none of them the goal (a goal at t was handled above): no path, answered
-  // without scanning. Otherwise an infinite bound would scan the whole graph (Baxter: 5 M arcs,
-  // 0.4-1.7 s, a pause) before saying so. Checked only while the bound is infinite.
+  // without scanning. Otherwise an infinite bound would scan the whole graph (on Baxter, millions
+  // of arcs and a pause) before saying so. Checked only while the bound is infinite.
   bool temp_checked = false;
   const auto robotStuck = [&] {
     if (temp_checked || !isTemp(start) || !q.goal) return false;

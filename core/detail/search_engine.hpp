@@ -136,9 +136,9 @@ ProductVertex settleNext(const V& view, Frontier& me, const Frontier* other, Mee
   const double ku = top.key;
   // Warm (Frontier::warm): every arc's cached cost is read whether or not the arc is open,
   // so that the loop has no branch on `open` (true about half the time, in no order a predictor
-  // learns). A cost not cached is computed only for an open arc, as before. Cold, only open arcs
-  // read their costs: reading the others' too found nothing to use and, on two threads, read
-  // lines the other side was filling (bidijkstra-par with fresh landmarks 1.1-1.6x slower).
+  // learns). A cost not cached is still computed only for an open arc. Cold, only open arcs
+  // read their costs: reading the others' too finds nothing to use and, on two threads, reads
+  // lines the other side is filling, which slows bidijkstra-par with fresh landmarks.
   const std::uint64_t evaluations = me.costs.evaluations;
   auto scan = [&]<bool kWarm>() {
     auto visit = [&](ProductVertex w, int sw, auto&& cost) {

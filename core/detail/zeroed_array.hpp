@@ -2,14 +2,12 @@
 // A fixed-length array whose fresh storage is zero bytes: for large lengths its own mapping of
 // fresh zero pages (huge_pages.hpp), so an element costs nothing until it is first written: no
 // initialisation pass and no page faults up front. The cost caches reserve a whole run's worth of
-// slots when the initial roadmap is built; with std::vector that value-initialised ~100 MB there
-// (measured: about a third of Baxter's initial roadmap time), here a page is faulted in when a
-// cost is first stored in it. Huge pages from 256 KiB up (huge_pages.hpp), as the caches use a
-// dense prefix of the array (CostedRoadmap's tiles): under virtualisation the first write into a
-// 4 KiB page cost 1-9 us (a 14 MB batch fill of nav2d's initial roadmap, 3600 pages: 15-31 ms,
-// with MADV_POPULATE_WRITE or without), into a 2 MiB page ~0.1 ms.
-// (When the caches were step-major rows of the whole run's capacity, a fill touched a little of
-// every row, and a huge page zeroed all of it: 4 KiB pages were the better choice then.)
+// slots when the initial roadmap is built; std::vector would value-initialise ~100 MB there (a
+// large share of Baxter's initial roadmap time), here a page is faulted in when a cost is first
+// stored in it. Huge pages from 256 KiB up (huge_pages.hpp), as the caches use a dense prefix of
+// the array (CostedRoadmap's tiles): under virtualisation a first write into a 4 KiB page is
+// costly, and one huge page replaces hundreds of those faults. (A layout that touched a little of
+// many far-apart rows would be better served by 4 KiB pages: a huge page zeroes all of itself.)
 #include <cstddef>
 #include <cstring>
 #include <type_traits>

@@ -3,7 +3,7 @@
 // primitives by closed-form distance tests (capsule_geometry.hpp), without FCL. It answers the
 // same questions as Scene — same collision model (Scene's objects with their margins, the same
 // capsule-vs-kind filter and self-collision pairs, see scene.hpp), same bounds, task point, travel
-// time and motion sampling — 7 to 10 times faster (strm_bench; README, "choices").
+// time and motion sampling — several times faster (strm_bench; docs/design.md §14).
 //
 // Exactness: capsule-box, capsule-sphere and capsule-capsule tests are exact distance tests;
 // capsule-cylinder tests bound the distance to within 1e-10 m and count a capsule closer than

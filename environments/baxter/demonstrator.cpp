@@ -48,9 +48,9 @@ std::vector<Keyframe> keyframes(const Params& p, const Eigen::Vector2d& bowl, co
         (1 - f) * lift + f * over_bowl + Eigen::Vector3d(0, 0, 0.02) + jitter(0.5);
     k.push_back({w, 0.0, 0.0, false, 0.0, 0.4});
   }
-  // A 1 s level hover over the bowl before tipping (0.4 s before): the model then keeps level
-  // states after the spoon arrives, and a plan re-aiming at a bowl moved at that moment can
-  // travel in them instead of tipping on the way (fixed clock, seeds 0..9: 8/10 vs 7/10).
+  // A 1 s level hover over the bowl before tipping: the model then keeps level states after the
+  // spoon arrives, and a plan re-aiming at a bowl moved at that moment can travel in them instead
+  // of tipping on the way.
   k.push_back({over_bowl, 0.0, 0.0, true, 1.0, 0.6});
   k.push_back({over_bowl, 0.5 * dump, lean, false, 0.0, 0.5});
   k.push_back({over_bowl, dump, lean, true, 0.5, 0.5});
@@ -156,8 +156,8 @@ core::LearnSettings learnSettings() {
   // 1e-3 ((0.03 rad)^2, (3 cm)^2), not 1e-4: the demonstrations span a 2-D family (the bowl's
   // position) in a 10-D feature space, so with 1e-4 the states' Gaussians are ~1 cm / 0.01 rad
   // thin across it. No 7-D roadmap of a few thousand vertices follows such a thin tube, and the
-  // cheapest plan then stacks the remaining temporal edges wherever the robot is (measured: a
-  // plan from the carry jumping from step 9 to step 23 at 0.3 m from the bowl, "no-dump").
+  // cheapest plan then stacks the remaining temporal edges wherever the robot is (a plan from
+  // the carry skipping to the last step far from the bowl: "no-dump").
   s.shrinkage = 1e-3;
   return s;
 }

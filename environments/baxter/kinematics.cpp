@@ -25,11 +25,12 @@ Eigen::Isometry3d alongZ(double offset) {
 }
 
 // sin and cos of every joint angle, to within an ulp or two for |q_i| <= 4 rad (the limits'
-// range; std::sin and std::cos beyond it), about 5 times faster than those: q = k pi/2 + r with
+// range; std::sin and std::cos beyond it), much faster than those: q = k pi/2 + r with
 // |r| <= pi/4 (k in -3..3; for |k| <= 2, k * kHalfPiHi and the subtraction are exact), then Taylor
 // series of degree 15 and 16, whose truncation error (pi/4)^17 / 17! < 5e-17 is below half an ulp
 // of the result. The angles are independent, so one loop over all of them lets their polynomials
-// overlap (two to an SSE2 register) where a call per joint in the FK chain ran them in turn.
+// overlap (two to an SSE2 register), where a call per joint in the FK chain would run them one
+// after another.
 void jointSinCos(const Joints& q, Joints& sin_q, Joints& cos_q) {
   constexpr double kHalfPiHi = 1.57079632679489655800e+00;  // nearest double to pi/2
   constexpr double kHalfPiLo = 6.12323399573676603587e-17;  // pi/2 - kHalfPiHi

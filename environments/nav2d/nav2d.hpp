@@ -184,8 +184,8 @@ class World : public core::Environment {
 class AnalyticWorld : public core::Environment {
  public:
   /// Clearance (m) kept from every obstacle. Without it, `fast`'s millisecond cycles (thousands of
-  /// robot joins a trial) found motions the double-precision test passes and Box2D's float test
-  /// rejects (nav2d report seeds 100001, 100018, 100020: "collision" at t = 19 s).
+  /// robot joins a trial) find motions the double-precision test passes and Box2D's float test
+  /// rejects, and the trial ends in "collision".
   static constexpr double kMargin = 1e-3;
 
   /// The robot and world of `world` (copied; `world` need not outlive this object).

@@ -240,13 +240,13 @@ Nav2dScenario::Nav2dScenario(const Params& params, long seed)
     if (paper ? !hasLoopCorridor(params_, obstacles, beacon_before_, goal_)
               : !connected(params_, obstacles, beacon_before_, goal_))
       continue;
-    // The jump directions come after the obstacles in the seeded stream (as before the paper
-    // placement existed, so clear_loop cases are unchanged).
+    // The jump directions come after the obstacles in the seeded stream, so that clear_loop's
+    // cases do not depend on what the paper placement draws.
     world_ = World(params_, obstacles);
     jump_directions_.clear();
     for (int i = 0; i < kJumpCandidates; ++i) jump_directions_.push_back(angle(rng));
     jump_ok = nominalJump(nominal_after_);
-    ok = jump_ok || !paper;  // clear_loop reports a missing direction below, as before
+    ok = jump_ok || !paper;  // clear_loop reports a missing direction below
     if (ok && paper) {
       // Only directions whose landing disc also leaves a loop corridor stay candidates, so the
       // direction advance() picks for the robot's position was checked like the nominal one.

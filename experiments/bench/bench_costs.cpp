@@ -101,8 +101,8 @@ BENCHMARK(BM_EdgeCostTask)->ArgNames({"family", "direct"})->ArgsProduct({{0, 1},
 
 /// An edge's packed quadrature moments (core::segmentMoments: the task point at each of the
 /// roadmap's 5 nodes, an FK for Baxter), every edge of the instance in turn; items are edges.
-/// alloc:1 takes the task point through taskPoint's returned Vec instead of taskPointTo, as
-/// segmentMoments did before: the allocation per node that taskPointTo saves.
+/// alloc:1 takes the task point through taskPoint's returned Vec instead of taskPointTo: the
+/// allocation per node that taskPointTo saves.
 void BM_EdgeMoments(benchmark::State& state) {
   CostInstance& inst = costInstance(static_cast<int>(state.range(0)));
   const core::Roadmap& r = inst.graph->roadmap();
@@ -153,8 +153,8 @@ BENCHMARK(BM_EvaluateAll)
     ->Unit(benchmark::kMillisecond);
 
 /// Segmental k-means' emission matrix for one demonstration (demo seed 0's first): log N of every
-/// frame under every state, a column at a time (TaskModel::logLikelihood, what learning did before)
-/// or a state's whole row at once (logLikelihoods, what it does now). Items are (frame, state).
+/// frame under every state, a column at a time (TaskModel::logLikelihood) or a state's whole row at
+/// once (logLikelihoods, what learning uses). Items are (frame, state).
 void BM_Emissions(benchmark::State& state) {
   const int family = static_cast<int>(state.range(0));
   bench::FamilyCase& c = bench::familyCase(kFamilyNames[family], family == 0 ? 1 : 0);

@@ -57,7 +57,7 @@ assert sr.seed_set_of({'spec': {'seeds': [100000]}}) == 'report'
 
 # The bootstrap interval of a mean: within the values, around the mean, the same on every call;
 # for one trial that holds most of a mean (a skewed, positive quantity) it stays above zero, where
-# the normal approximation's reached below it (mean 3.3, half-width 4.9: Fig. 9 fast at 4d9d3ec).
+# the normal approximation's reaches below it (a mean of 3.3 with a half-width of 4.9).
 $py -c "
 import sys; sys.path.insert(0, '$src/analysis'); import strm_results as sr
 import math, pandas as pd

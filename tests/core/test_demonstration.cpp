@@ -102,7 +102,7 @@ TEST(DemoFile, EveryBadInputGivesAOneLineErrorNamingTheFileAndField) {
        },
        "points"},
       {"unsupported version", [](json& j) { j["version"] = 2; }, "version"},
-      // Integers are range-checked before conversion: 2^32 + 2 used to become 2.
+      // Integers are range-checked before conversion: 2^32 + 2 must not become 2.
       {"dimension 2^32 + 2", [](json& j) { j["config_dim"] = 4294967298ULL; },
        "config_dim: must be an integer in [1, 1000], got 4294967298"},
       {"dimension 2.5", [](json& j) { j["config_dim"] = 2.5; },

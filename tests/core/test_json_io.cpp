@@ -22,7 +22,7 @@ std::string integerError(const std::string& text, long long lo, long long hi) {
 }
 
 TEST(JsonIntegers, AreRangeCheckedBeforeTheyAreConverted) {
-  // Each of these used to wrap silently: 2^32+2 -> 2, 2^63 -> 0, 1e300 -> -2^31.
+  // Each of these would wrap silently if converted first: 2^32+2 -> 2, 2^63 -> 0, 1e300 -> -2^31.
   EXPECT_EQ(integerError("4294967298", 1, 1000),
             "f.json: n: must be an integer in [1, 1000], got 4294967298");
   EXPECT_EQ(integerError("9223372036854775808", 0, 1LL << 53),

@@ -37,7 +37,7 @@ TrialSetup smallSetup(const std::string& variant, long seed) {
 
 TEST(ClosedLoop, AUniformBaxterRoadmapWithNoEdgeEndsNeverMovedAndSaysTheRoadmapIsDisconnected) {
   // Fig. 9's old "no biased sampling" row: 1200 uniform samples in 7-D, none within eps of
-  // another, so the only plan is the start vertex's temporal arcs. It used to end "reached-end".
+  // another, so the only plan is the start vertex's temporal arcs: not "reached-end".
   const Family& f = family("baxter");
   static const core::TaskModel model = core::learnTaskModel(f.demonstrations(0), f.learn);
   TrialSetup s;

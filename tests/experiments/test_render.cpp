@@ -126,7 +126,7 @@ TEST_F(RenderBaxter, NamesWithXmlCharactersAreEscaped) {
 
 TEST_F(RenderBaxter, KeepingOnePlanKeepsTheFirst) {
   TrialSetup setup = shortTrial(0);
-  setup.executor.keep_plans = 1;  // divided by keep_plans - 1 = 0 before
+  setup.executor.keep_plans = 1;  // keep_plans - 1 = 0: the stride must not divide by it
   const TrialOutcome outcome = runTrial(setup);
   ASSERT_GT(outcome.result.cycles.size(), 1u);
   ASSERT_EQ(outcome.result.plans.size(), 1u);

@@ -94,7 +94,7 @@ TEST(Spec, ASlowdownAxisUnderTheScaledClockNestsInsideN0AndNamesItsTrials) {
   EXPECT_EQ(again.slowdown_sweep, s.slowdown_sweep);
   EXPECT_EQ(again.n0_sweep, s.n0_sweep);
   EXPECT_EQ(again.planner.connection, core::Connection::kKNearest);
-  // Without the axis the name is as before.
+  // Without the axis the name has no slowdown part.
   const Spec plain = parseSpec(kValid, "spec.json", "spec");
   EXPECT_EQ(trialName(expandGrid(plain)[0]), "full seed 1 n0 100");
 }

@@ -29,7 +29,7 @@ namespace strm::experiments {
 namespace {
 
 // 6 fixed-clock nav2d trials on one search thread (every row repeats), 12 time steps so the model
-// is learned fast: about 2 s in all.
+// is learned fast: the test runs strm many times.
 const char* kSpec = R"({"name": "faults", "scenario": "nav2d", "seeds": [1, 2, 3],
   "variants": ["full-serial", {"name": "open", "search": "bidijkstra", "loop": "open-loop"}],
   "params": {"n0": 200, "clock": "fixed", "fixed_period_ms": 250, "time_cap_s": 30,

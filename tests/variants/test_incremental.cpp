@@ -290,8 +290,8 @@ TEST(Incremental, ARobotWithNoValidMotionHasNoPathAndLeavesTheKeptLabelsExact) {
 TEST(Incremental, AGivenGoalAndAnyGoalInOneCycleKeepBothLabelsAndStayExact) {
   // The planner's cycle when the best final vertex is out of reach: that goal first, then any
   // vertex at the last step. Each kind keeps its own labels, so after the first cycle neither
-  // resets (before, each search reset the labels the other had built: two searches from scratch
-  // a cycle). Every answer equals a from-scratch Dijkstra's.
+  // resets (with one set of labels, each search would reset the labels the other had built: two
+  // searches from scratch a cycle). Every answer equals a from-scratch Dijkstra's.
   for (long seed = 1; seed <= 3; ++seed) {
     GrowingPlane plane(seed, core::EdgeValidity::kLazy);
     core::CostedRoadmap& g = plane.graph;

@@ -341,8 +341,8 @@ TEST(JoinCommitted, ARobotInsideThePlanningMarginOnItsCheckedEdgeFinishesTheEdge
     const StuckOnTheEdge r = planFromInsideTheMargin(true, search);
     ASSERT_TRUE(r.first.found) << search;
     ASSERT_TRUE(r.from_p.found) << search;
-    // It moves on: some point of the plan is not P (before, every motion from P was invalid and
-    // the only plan left walked through the remaining states standing at P).
+    // It moves on: some point of the plan is not P (without the unchecked join every motion from
+    // P is invalid, and the only plan left walks through the remaining states standing at P).
     EXPECT_TRUE(std::any_of(r.from_p.q.begin(), r.from_p.q.end(), [&](const core::Vec& q) {
       return (q - r.p).norm() > 1e-9;
     })) << search;

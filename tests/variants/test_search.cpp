@@ -289,7 +289,8 @@ TEST(Search, OnALazyRoadmapEveryPolicyIsExactAndChecksOnlyTheMotionsThatWouldLow
   std::printf("%d paths; %llu motions checked by the searches, of %llu edges\n", found,
               static_cast<unsigned long long>(checks), static_cast<unsigned long long>(edges));
   EXPECT_GT(found, 100);
-  // When written: 74,863 of 264,360; 160,236 when every arc a search considered was checked.
+  // Checking only the arcs that would lower a label stays well under a third of the edges here;
+  // checking every arc a search considers would check more than half of them.
   EXPECT_LT(checks, edges / 3);
 }
 
