@@ -1,8 +1,8 @@
 #pragma once
-// A policy axis declared as a compile-time list of policy types (STYLE §2-§3): every type carries
-// its name `kName` and a one-line `kDoc`, and everything a user sees of the axis — the valid names,
-// the "known: ..." of an error, the --help text, `strm variants`, the README's table — is derived
-// from the list. Dispatch by name is a fold over the list, with no default branch.
+// A policy axis declared as a compile-time list of policy types (docs/design.md §2): every type
+// carries its name `kName` and a one-line `kDoc`, and everything a user sees of the axis — the
+// valid names, the "known: ..." of an error, the --help text, `strm variants`, the README's table —
+// is derived from the list. Dispatch by name is a fold over the list, with no default branch.
 #include <array>
 #include <concepts>
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
 // A search policy and a product view chosen by name once, as a plain function the planner calls
-// every cycle (the one run-time boundary on the search and view axes; STYLE §3).
+// every cycle (the one run-time boundary on the search and view axes; docs/design.md §2).
 #include <string_view>
 #include <type_traits>
 
