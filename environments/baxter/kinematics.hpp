@@ -135,7 +135,7 @@ class Arm {
   Eigen::Isometry3d mount_;
   std::array<Eigen::Isometry3d, kJoints> origin_;  ///< parent -> joint frame, before Rz(q)
   Eigen::Isometry3d hand_offset_, tip_offset_;
-  Eigen::Isometry3d elbow_visual_, forearm_visual_;  ///< fixed second parts (see reference)
+  Eigen::Isometry3d elbow_visual_, forearm_visual_;  ///< fixed second parts (docs/baxter.md)
   std::array<CapsuleSpec, kCapsules> specs_;
   /// The hand and tip offsets keep the tip on w2's axis (z): w2's angle then moves the tip only
   /// through products with exact zeros (tipPosition skips it).

@@ -51,7 +51,7 @@ TEST(BaxterKinematics, RightArmMirrorsTheLeftMount) {
 }
 
 TEST(BaxterKinematics, DenavitHartenbergFormAgreesWithTheUrdfChain) {
-  // The reference's standard DH rows (theta, d, a, alpha) after the DH base.
+  // docs/baxter.md's standard DH rows (theta, d, a, alpha) after the DH base.
   const double pi = M_PI;
   const Joints q = joints({0.3, -0.7, 0.4, 1.2, -0.5, 0.8, 1.1});
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
