@@ -1,12 +1,12 @@
 #pragma once
-// The one Dijkstra engine behind every search policy (DESIGN §5). A direction settles vertices in
-// key order (key = distance + potential), or in buckets of keys as wide as the least reduced arc
-// cost when the view states one (FrontierQueue: within a bucket no vertex can lower another), with
-// lazy deletion, and skips an arc before evaluating its cost whenever its target is labelled at or
-// below the current key (reduced costs are >= 0; in key order every settled vertex is; in a bucket
-// one settled with a larger key is not skipped, but no arc improves it either). Drivers:
-// unidirectional, bidirectional alternating (optionally with consistent average potentials:
-// bidirectional A*), and bidirectional on two threads.
+// The one Dijkstra engine behind every search policy (docs/design.md §5). A direction settles
+// vertices in key order (key = distance + potential), or in buckets of keys as wide as the least
+// reduced arc cost when the view states one (FrontierQueue: within a bucket no vertex can lower
+// another), with lazy deletion, and skips an arc before evaluating its cost whenever its target is
+// labelled at or below the current key (reduced costs are >= 0; in key order every settled vertex
+// is; in a bucket one settled with a larger key is not skipped, but no arc improves it either).
+// Drivers: unidirectional, bidirectional alternating (optionally with consistent average
+// potentials: bidirectional A*), and bidirectional on two threads.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -136,9 +136,9 @@ ProductVertex settleNext(const V& view, Frontier& me, const Frontier* other, Mee
   const double ku = top.key;
   // Warm (Frontier::warm): every arc's cached cost is read whether or not the arc is open,
   // so that the loop has no branch on `open` (true about half the time, in no order a predictor
-  // learns). A cost not cached is computed only for an open arc, as before. Cold, only open arcs
-  // read their costs: reading the others' too found nothing to use and, on two threads, read
-  // lines the other side was filling (bidijkstra-par with fresh landmarks 1.1-1.6x slower).
+  // learns). A cost not cached is still computed only for an open arc. Cold, only open arcs
+  // read their costs: reading the others' too finds nothing to use and, on two threads, reads
+  // lines the other side is filling, which slows bidijkstra-par with fresh landmarks.
   const std::uint64_t evaluations = me.costs.evaluations;
   auto scan = [&]<bool kWarm>() {
     auto visit = [&](ProductVertex w, int sw, auto&& cost) {

@@ -1,6 +1,6 @@
-// Learned task costs on the real tasks (DESIGN §3, §10): the state cost c_s three ways and the
-// spatial edge's line integral by moments against the direct quadrature, on nav2d (d = 2, k = 2,
-// n = 6: q, p - beacon, p - goal) and Baxter (d = 7, k = 3, n = 10) with models learned from the
+// Learned task costs on the real tasks (docs/design.md §3, §10): the state cost c_s three ways and
+// the spatial edge's line integral by moments against the direct quadrature, on nav2d (d = 2, k =
+// 2, n = 6: q, p - beacon, p - goal) and Baxter (d = 7, k = 3, n = 10) with models learned from the
 // families' demonstrators. The roadmap is the family's (connection radius, 5 quadrature nodes,
 // neighbour cap) over 1500 valid vertices drawn around the demonstrations, as biased sampling
 // places them.
@@ -101,8 +101,8 @@ BENCHMARK(BM_EdgeCostTask)->ArgNames({"family", "direct"})->ArgsProduct({{0, 1},
 
 /// An edge's packed quadrature moments (core::segmentMoments: the task point at each of the
 /// roadmap's 5 nodes, an FK for Baxter), every edge of the instance in turn; items are edges.
-/// alloc:1 takes the task point through taskPoint's returned Vec instead of taskPointTo, as
-/// segmentMoments did before: the allocation per node that taskPointTo saves.
+/// alloc:1 takes the task point through taskPoint's returned Vec instead of taskPointTo: the
+/// allocation per node that taskPointTo saves.
 void BM_EdgeMoments(benchmark::State& state) {
   CostInstance& inst = costInstance(static_cast<int>(state.range(0)));
   const core::Roadmap& r = inst.graph->roadmap();
@@ -153,8 +153,8 @@ BENCHMARK(BM_EvaluateAll)
     ->Unit(benchmark::kMillisecond);
 
 /// Segmental k-means' emission matrix for one demonstration (demo seed 0's first): log N of every
-/// frame under every state, a column at a time (TaskModel::logLikelihood, what learning did before)
-/// or a state's whole row at once (logLikelihoods, what it does now). Items are (frame, state).
+/// frame under every state, a column at a time (TaskModel::logLikelihood) or a state's whole row at
+/// once (logLikelihoods, what learning uses). Items are (frame, state).
 void BM_Emissions(benchmark::State& state) {
   const int family = static_cast<int>(state.range(0));
   bench::FamilyCase& c = bench::familyCase(kFamilyNames[family], family == 0 ? 1 : 0);
