@@ -33,7 +33,7 @@ std::string defaultSpecsDir() {
 int cmdSweep(int argc, char** argv, const variants::Registry&) {
   Args args(
       "sweep", "SPEC.json [--output DIR] [--shard I/N] [--jobs J] [--max-trials N] [--dry-run]",
-      "Runs an experiment spec (format: experiments/spec.hpp, README 'Experiment specs'):\n"
+      "Runs an experiment spec (format: experiments/spec.hpp, docs/specs.md):\n"
       "every variant x n0 x slowdown x seed into a run folder with trials.csv, cycles.csv,\n"
       "summary.md and meta.json (schema: results/README.md). Run again on the same folder, it "
       "resumes:\n"
