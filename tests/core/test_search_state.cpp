@@ -249,7 +249,8 @@ TEST(FrontierQueue, WidthZeroIsKeyOrderAndSoIsAWidthTooSmallForTheKeys) {
   FrontierQueue tiny;
   tiny.setWidth(1e-300);
   ASSERT_GT(tiny.width(), 0.0);
-  for (double k : {4.0, 7.0, 6.0, 5.0, 1e300}) tiny.push({k, static_cast<ProductVertex>(k), 0});
+  ProductVertex id = 0;  // 1e300 has no vertex id of its own: casting it would be undefined
+  for (double k : {4.0, 7.0, 6.0, 5.0, 1e300}) tiny.push({k, id++, 0});
   for (double k : {4.0, 5.0, 6.0, 7.0, 1e300}) {
     EXPECT_EQ(tiny.top().key, k);
     EXPECT_LE(tiny.floor(), k);

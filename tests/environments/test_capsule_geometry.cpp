@@ -66,8 +66,10 @@ TEST(CapsuleGeometry, SegmentSegmentDistanceMatchesDenseSampling) {
     auto [c, d] = randomSegment(rng);
     if (n % 10 == 0) d = c + (b - a) * 0.7;  // parallel segments
     const double exact = std::sqrt(segmentSegmentDistance2(a, b, c, d));
+    // Named copies: clang 14 cannot capture structured bindings in a lambda.
+    const V3 c0 = c, d0 = d;
     const double sampled = sampledMinimum(
-        a, b, [&](const V3& x) { return std::sqrt(pointSegmentDistance2(x, c, d)); });
+        a, b, [&](const V3& x) { return std::sqrt(pointSegmentDistance2(x, c0, d0)); });
     expectWithinSampling(exact, sampled, a, b);
   }
 }
