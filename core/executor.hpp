@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/planner.hpp"
+#include "core/replanning_planner.hpp"
 #include "core/scenario.hpp"
 
 namespace strm::core {

@@ -1,7 +1,7 @@
 #pragma once
 // Product graphs of the spatial roadmap and the temporal roadmap (paper §IV-A, Fig. 4; DESIGN §4),
 // walked implicitly: a view enumerates the out- and in-arcs of a product vertex on demand and never
-// materialises the graph. Concrete views live in variants/roadmap/.
+// materialises the graph. Concrete views live in variants/view/.
 #include <concepts>
 #include <cstdint>
 #include <deque>

@@ -1,6 +1,6 @@
 #pragma once
 // The spatial roadmap together with its lazily evaluated, epoch-cached task costs (paper §IV-B,
-// §IV-C "re-evaluation"; DESIGN §3, §5). Product views (variants/roadmap/) read costs from here.
+// §IV-C "re-evaluation"; DESIGN §3, §5). Product views (variants/view/) read costs from here.
 #include <atomic>
 #include <cstdint>
 #include <limits>

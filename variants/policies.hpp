@@ -2,14 +2,14 @@
 // Every policy on every axis, declared once: a new policy is its own header plus one entry in the
 // list of its axis below. Names, --help text, `strm variants`, the README's table of axes and the
 // "unknown ... (known: ...)" errors are all derived from these lists (variants/policy_list.hpp).
-#include "variants/collision/backend.hpp"
+#include "variants/backend/backend.hpp"
 #include "variants/collision/checked.hpp"
 #include "variants/collision/ignored.hpp"
 #include "variants/loop/loop.hpp"
 #include "variants/policy_list.hpp"
-#include "variants/roadmap/cartesian.hpp"
-#include "variants/roadmap/spatial_only.hpp"
-#include "variants/roadmap/tensor.hpp"
+#include "variants/view/cartesian.hpp"
+#include "variants/view/spatial_only.hpp"
+#include "variants/view/tensor.hpp"
 #include "variants/sampling/biased.hpp"
 #include "variants/sampling/uniform.hpp"
 #include "variants/search/biastar.hpp"

@@ -11,7 +11,7 @@
 
 #include "core/environment.hpp"
 #include "core/executor.hpp"
-#include "core/planner.hpp"
+#include "core/replanning_planner.hpp"
 #include "core/scenario.hpp"
 #include "core/task_model.hpp"
 #include "variants/policy_list.hpp"

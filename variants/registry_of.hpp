@@ -6,7 +6,7 @@
 #include <memory>
 #include <type_traits>
 
-#include "variants/planner.hpp"
+#include "variants/composed_planner.hpp"
 #include "variants/policies.hpp"
 #include "variants/registry.hpp"
 #include "variants/search/dispatch.hpp"

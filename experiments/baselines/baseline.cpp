@@ -17,7 +17,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
 
-#include "core/planner.hpp"
+#include "core/replanning_planner.hpp"
 #include "experiments/trial.hpp"
 #include "variants/registry.hpp"
 

@@ -11,7 +11,7 @@
 #include <ompl/geometric/PathGeometric.h>
 
 #include "core/environment.hpp"
-#include "core/planner.hpp"
+#include "core/replanning_planner.hpp"
 #include "core/scenario.hpp"
 #include "core/task_model.hpp"
 #include "experiments/baselines/time_space.hpp"

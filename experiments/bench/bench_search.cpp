@@ -21,7 +21,7 @@
 #include "core/search.hpp"
 #include "environments/plane/plane.hpp"
 #include "experiments/bench/bench_util.hpp"
-#include "variants/roadmap/cartesian.hpp"
+#include "variants/view/cartesian.hpp"
 #include "variants/search/registry.hpp"
 
 namespace {

@@ -1,5 +1,5 @@
 // The composed planner's expansion: the guiding path joining the roadmap (guide_vertices).
-#include "variants/planner.hpp"
+#include "variants/composed_planner.hpp"
 
 #include <gtest/gtest.h>
 

@@ -9,9 +9,9 @@
 
 #include "core/detail/search_engine.hpp"
 #include "tests/support/search_fixtures.hpp"
-#include "variants/roadmap/cartesian.hpp"
-#include "variants/roadmap/spatial_only.hpp"
-#include "variants/roadmap/tensor.hpp"
+#include "variants/view/cartesian.hpp"
+#include "variants/view/spatial_only.hpp"
+#include "variants/view/tensor.hpp"
 #include "variants/search/registry.hpp"
 
 namespace strm::variants {

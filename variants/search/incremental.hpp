@@ -15,7 +15,7 @@ struct Incremental {
   static constexpr std::string_view kDoc =
       "goal-rooted labels kept and repaired between cycles (ours)";
   /// Its labels survive only for one goal: the planner keeps the previous cycle's goal vertex
-  /// within PlannerSettings::goal_hysteresis (variants/planner.hpp).
+  /// within PlannerSettings::goal_hysteresis (variants/composed_planner.hpp).
   static constexpr bool kKeepsGoal = true;
   template <core::detail::GraphBackedView V>
   core::SearchResult search(const V& view, const core::SearchQuery& query,

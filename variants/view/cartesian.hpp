@@ -9,7 +9,7 @@
 
 #include "core/product_view.hpp"
 #include "core/roadmap_costs.hpp"
-#include "variants/roadmap/detail/layered_view.hpp"
+#include "variants/view/detail/layered_view.hpp"
 
 namespace strm::variants {
 

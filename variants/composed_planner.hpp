@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/planner.hpp"
+#include "core/replanning_planner.hpp"
 #include "core/roadmap_costs.hpp"
 #include "core/sampler.hpp"
 #include "core/search.hpp"
