@@ -1,7 +1,7 @@
 #pragma once
 // Exact shortest-path search over product views (paper §IV-C; DESIGN §5): the result type, the
 // reusable workspace and the search-policy concept. Policies (variants/search/) share one engine
-// (core/detail/search_engine.hpp).
+// (core/detail/search_step.hpp).
 #include <concepts>
 #include <cstdint>
 #include <limits>

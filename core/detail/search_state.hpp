@@ -396,7 +396,7 @@ struct alignas(64) Frontier {
 };
 
 /// Goal-rooted backward labels over the regular roadmap vertices' product vertices that the
-/// `incremental` search keeps between searches (core/detail/incremental_engine.hpp), valid for one
+/// `incremental` search keeps between searches (variants/search/detail/incremental_engine.hpp), valid for one
 /// (roadmap, view, landmark epoch, goal).
 struct IncrementalLabels {
   // What the labels are for; any change resets them.

@@ -1,6 +1,6 @@
 #pragma once
 // A kept second thread: the parallel bidirectional search's other direction
-// (core/detail/search_engine.hpp) and the other half of a batch cost fill
+// (core/detail/search_step.hpp) and the other half of a batch cost fill
 // (CostedRoadmap::evaluateAll).
 #include <condition_variable>
 #include <functional>

@@ -7,7 +7,7 @@
 #include <random>
 #include <string_view>
 
-#include "core/detail/search_engine.hpp"
+#include "core/detail/search_step.hpp"
 #include "tests/support/search_fixtures.hpp"
 #include "variants/view/cartesian.hpp"
 #include "variants/view/spatial_only.hpp"
@@ -86,7 +86,7 @@ TEST(Search, EveryPolicyOnEveryViewReturnsTheExactOptimumOfBgl) {
 }
 
 // The arc loop reads costs one way while its scans find them cached and another while they
-// compute them (core/detail/search_engine.hpp, Frontier::warm). Each policy searches with no cost
+// compute them (core/detail/search_step.hpp, Frontier::warm). Each policy searches with no cost
 // cached, then again with its own costs cached, then after the landmarks move (every cost stale,
 // the frontier still warm from the search before); every answer against BGL on the graph of the
 // costs of that moment (materialised after the searches, so that they find no cost BGL's

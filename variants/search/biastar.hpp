@@ -21,7 +21,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/detail/search_engine.hpp"
+#include "core/detail/search_step.hpp"
 #include "core/search.hpp"
 
 namespace strm::variants {

@@ -3,7 +3,7 @@
 // settles; stops when top_f + top_b >= mu (the best meeting cost), which is exact.
 #include <string_view>
 
-#include "core/detail/search_engine.hpp"
+#include "core/detail/search_step.hpp"
 #include "core/search.hpp"
 
 namespace strm::variants {

@@ -1,10 +1,10 @@
 #pragma once
 // `bidijkstra-par`: the paper's search (§IV-C) — bidirectional Dijkstra with the forward search on
 // the calling thread and the backward search on a second thread, sharing the lazy cost cache.
-// Stopping rule and memory ordering: core/detail/search_engine.hpp (runBidirectionalParallel).
+// Stopping rule and memory ordering: core/detail/search_step.hpp (runBidirectionalParallel).
 #include <string_view>
 
-#include "core/detail/search_engine.hpp"
+#include "core/detail/search_step.hpp"
 #include "core/search.hpp"
 
 namespace strm::variants {

@@ -3,7 +3,7 @@
 // "No Bidirectional Search" row (Fig. 9). Exact for non-negative costs.
 #include <string_view>
 
-#include "core/detail/search_engine.hpp"
+#include "core/detail/search_step.hpp"
 #include "core/search.hpp"
 
 namespace strm::variants {

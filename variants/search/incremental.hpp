@@ -2,10 +2,10 @@
 // `incremental` (ours, beyond the paper; DESIGN §14): goal-rooted backward Dijkstra labels kept in
 // the workspace between replanning cycles and repaired as the roadmap grows, reset when the
 // landmarks move or the goal changes; a moved robot start is an overlay plus a path read-out.
-// Exact: core/detail/incremental_engine.hpp.
+// Exact: variants/search/detail/incremental_engine.hpp.
 #include <string_view>
 
-#include "core/detail/incremental_engine.hpp"
+#include "variants/search/detail/incremental_engine.hpp"
 #include "core/search.hpp"
 
 namespace strm::variants {

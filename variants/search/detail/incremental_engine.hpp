@@ -31,7 +31,7 @@
 #include <chrono>
 #include <utility>
 
-#include "core/detail/search_engine.hpp"
+#include "core/detail/search_step.hpp"
 #include "core/detail/search_state.hpp"
 #include "core/product_view.hpp"
 #include "core/roadmap_costs.hpp"
