@@ -1,10 +1,11 @@
 #pragma once
-// Exact shortest-path search over product views (paper §IV-C; DESIGN §5): the result type, the
-// reusable workspace and the search-policy concept. Policies (variants/search/) share one engine
-// (core/detail/search_step.hpp).
+// Exact shortest-path search over product views (paper §IV-C; docs/design.md §5): the result type,
+// the reusable workspace and the search-policy concept. The policies (variants/search/) are built
+// of one shared search step (core/detail/search_step.hpp).
 #include <concepts>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <string_view>
 #include <vector>
 
@@ -27,11 +28,33 @@ struct SearchResult {
   bool from_scratch = false;
 };
 
+namespace detail {
+/// One object per type, whose address names the type (SearchWorkspace::kept).
+template <class T>
+inline constexpr char kTypeTag = 0;
+}  // namespace detail
+
 /// Labels and heaps reused across searches (one per planner; not shared by concurrent searches).
 struct SearchWorkspace {
   detail::Frontier forward, backward;
-  detail::IncrementalState incremental;  ///< kept between searches by `incremental`
-  detail::Worker worker;                 ///< the second thread of `bidijkstra-par`
+  detail::Worker worker;  ///< the second thread of `bidijkstra-par`
+
+  /// What a policy keeps between searches, of the policy's own type T (`incremental`'s labels,
+  /// variants/search/detail/incremental_state.hpp): value-initialised on first use; asking for
+  /// another type replaces it.
+  template <class T>
+  T& kept() {
+    if (kept_type_ != &detail::kTypeTag<T>) {
+      kept_ = std::unique_ptr<void, void (*)(void*)>(new T(),
+                                                     [](void* p) { delete static_cast<T*>(p); });
+      kept_type_ = &detail::kTypeTag<T>;
+    }
+    return *static_cast<T*>(kept_.get());
+  }
+
+ private:
+  std::unique_ptr<void, void (*)(void*)> kept_{nullptr, [](void*) {}};
+  const void* kept_type_ = nullptr;
 };
 
 /// A search policy: `search(view, query, workspace)` returns the exact minimum-cost path of the

@@ -28,6 +28,9 @@ struct Composition {
   /// within PlannerSettings::goal_hysteresis.
   bool keep_goal = false;
   core::EdgeValidity validity = core::EdgeValidity::kEager;  ///< when edges are checked
+  /// The policy's settings into the workspace before the first search (a policy's `configure`,
+  /// e.g. Incremental's); nullptr: none.
+  void (*configure)(core::SearchWorkspace&, const PlannerSettings&) = nullptr;
 };
 
 template <core::Sampler S>
@@ -48,7 +51,9 @@ class ComposedPlanner final : public core::ReplanningPlanner {
                                      settings.max_neighbors, composition.validity,
                                      settings.connection, settings.connect_k}),
         sampler_(std::move(sampler)),
-        explorer_(env) {}
+        explorer_(env) {
+    if (composition_.configure != nullptr) composition_.configure(workspace_, settings_);
+  }
 
   std::string name() const override { return spec_.name; }
   int states() const override { return graph_.states(); }

@@ -83,6 +83,24 @@ int Registry::threads(const VariantSpec& spec) const {
   return threads_(spec);
 }
 
+SearchFn Registry::searchFunction(std::string_view policy, std::string_view view) const {
+  return search_(policy, view);
+}
+
+core::SearchResult Registry::search(std::string_view policy, std::string_view view,
+                                    const core::CostedRoadmap& graph,
+                                    const core::SearchQuery& query,
+                                    core::SearchWorkspace& workspace) const {
+  return search_(policy, view)(graph, query, workspace);
+}
+
+core::MaterialisedGraph Registry::materialise(std::string_view view,
+                                              const core::CostedRoadmap& graph,
+                                              const core::SearchQuery& query,
+                                              core::CostCounter& counter) const {
+  return materialise_(view, graph, query, counter);
+}
+
 std::unique_ptr<core::ReplanningPlanner> Registry::makePlanner(
     const VariantSpec& spec, const core::TaskModel& model, const core::Environment& env,
     const PlannerSettings& settings) const {
@@ -108,6 +126,36 @@ std::unique_ptr<core::ReplanningPlanner> makePlanner(const VariantSpec& spec,
                                                      const core::Environment& env,
                                                      const PlannerSettings& settings) {
   return registry().makePlanner(spec, model, env, settings);
+}
+
+namespace {
+std::vector<std::string> choiceNames(const char* axis) {
+  std::vector<std::string> out;
+  for (const PolicyInfo& p : registry().axis(axis)->choices) out.push_back(p.name);
+  return out;
+}
+}  // namespace
+
+const std::vector<std::string>& searchPolicyNames() {
+  static const std::vector<std::string> kNames = choiceNames("search");
+  return kNames;
+}
+
+const std::vector<std::string>& productViewNames() {
+  static const std::vector<std::string> kNames = choiceNames("view");
+  return kNames;
+}
+
+core::SearchResult runSearch(std::string_view policy, std::string_view view,
+                             const core::CostedRoadmap& graph, const core::SearchQuery& query,
+                             core::SearchWorkspace& workspace) {
+  return registry().search(policy, view, graph, query, workspace);
+}
+
+core::MaterialisedGraph materialiseView(std::string_view view, const core::CostedRoadmap& graph,
+                                        const core::SearchQuery& query,
+                                        core::CostCounter& counter) {
+  return registry().materialise(view, graph, query, counter);
 }
 
 std::string axesMarkdown(const Registry& registry) {

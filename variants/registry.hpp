@@ -3,7 +3,8 @@
 // lists (variants/policies.hpp): the axes with their choices and docs, the validation of a
 // VariantSpec, and the factory that composes a planner from it. Registered explicitly: the default
 // registry is built from DefaultPolicies; another (a test's, with a toy policy appended) is built
-// by Registry::of<Policies<...>>() (variants/registry_of.hpp) and handed to cli::run.
+// by Registry::of<Policies<...>>() (variants/registry_of.hpp) and handed to cli::run. The one
+// search of a roadmap by policy and view name (strm plan, benchmarks, tests) goes through it too.
 #include <memory>
 #include <string>
 #include <string_view>
@@ -11,10 +12,14 @@
 
 #include "core/environment.hpp"
 #include "core/executor.hpp"
+#include "core/product_view.hpp"
 #include "core/replanning_planner.hpp"
+#include "core/roadmap_costs.hpp"
 #include "core/scenario.hpp"
+#include "core/search.hpp"
 #include "core/task_model.hpp"
 #include "variants/policy_list.hpp"
+#include "variants/search/dispatch.hpp"
 #include "variants/variant.hpp"
 
 namespace strm::variants {
@@ -58,6 +63,17 @@ class Registry {
   void applyLoop(const VariantSpec& spec, core::ExecutorSettings& settings) const;
   /// Cores a trial of `spec` keeps busy (its search policy's kThreads, else 1).
   int threads(const VariantSpec& spec) const;
+  /// Search policy `policy` on product view `view`, as a function of a costed roadmap; InputError
+  /// naming an unknown view (checked first) or policy, with the known names.
+  SearchFn searchFunction(std::string_view policy, std::string_view view) const;
+  /// One search of `graph` by policy `policy` on view `view` (searchFunction).
+  core::SearchResult search(std::string_view policy, std::string_view view,
+                            const core::CostedRoadmap& graph, const core::SearchQuery& query,
+                            core::SearchWorkspace& workspace) const;
+  /// The part of view `view` of `graph` reachable from the query's start, every cost evaluated.
+  core::MaterialisedGraph materialise(std::string_view view, const core::CostedRoadmap& graph,
+                                      const core::SearchQuery& query,
+                                      core::CostCounter& counter) const;
   /// Composes the planner: search policy x product view x sampler are static (templates), the
   /// collision axis wraps the environment, validity sets the roadmap's edge checks (the loop and
   /// backend axes are the executor's and the scenario's: applyLoop, collisionBackend). `env` and
@@ -76,6 +92,9 @@ class Registry {
   core::CollisionBackend (*backend_)(const VariantSpec&) = nullptr;
   void (*apply_loop_)(const VariantSpec&, core::ExecutorSettings&) = nullptr;
   int (*threads_)(const VariantSpec&) = nullptr;
+  SearchFn (*search_)(std::string_view policy, std::string_view view) = nullptr;
+  core::MaterialisedGraph (*materialise_)(std::string_view, const core::CostedRoadmap&,
+                                          const core::SearchQuery&, core::CostCounter&) = nullptr;
 };
 
 /// The registry of DefaultPolicies (variants/policies.hpp): what strm runs.
@@ -89,6 +108,16 @@ std::unique_ptr<core::ReplanningPlanner> makePlanner(const VariantSpec& spec,
                                                      const core::TaskModel& model,
                                                      const core::Environment& env,
                                                      const PlannerSettings& settings);
+
+/// The names of the default registry's search policies and product views, in order.
+const std::vector<std::string>& searchPolicyNames();
+const std::vector<std::string>& productViewNames();
+/// registry().search(...) and registry().materialise(...).
+core::SearchResult runSearch(std::string_view policy, std::string_view view,
+                             const core::CostedRoadmap& graph, const core::SearchQuery& query,
+                             core::SearchWorkspace& workspace);
+core::MaterialisedGraph materialiseView(std::string_view view, const core::CostedRoadmap& graph,
+                                        const core::SearchQuery& query, core::CostCounter& counter);
 
 /// The README's table of axes (Markdown: axis, policy, meaning; ending in a newline).
 std::string axesMarkdown(const Registry& registry);

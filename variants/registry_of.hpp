@@ -19,6 +19,17 @@ Composition composition(const VariantSpec& spec) {
   Composition c;
   c.search = searchFunction<typename P::search, typename P::view>(spec.search, spec.view);
   c.keep_goal = keepsGoal<typename P::search>(spec.search);
+  c.configure = dispatch<typename P::search>(
+      "search policy", spec.search, []<class S>(std::type_identity<S>) {
+        using Configure = void (*)(core::SearchWorkspace&, const PlannerSettings&);
+        if constexpr (requires(core::SearchWorkspace & w, const PlannerSettings& s) {
+                        S::configure(w, s);
+                      })
+          return Configure{
+              [](core::SearchWorkspace& w, const PlannerSettings& s) { S::configure(w, s); }};
+        else
+          return Configure{nullptr};
+      });
   c.validity = dispatch<typename P::validity>(
       "validity", spec.validity, []<class V>(std::type_identity<V>) { return V::kValidity; });
   return c;
@@ -95,6 +106,14 @@ Registry Registry::of() {
   r.apply_loop_ = [](const VariantSpec& spec, core::ExecutorSettings& settings) {
     dispatch<typename P::loop>("loop", spec.loop,
                                [&]<class L>(std::type_identity<L>) { L::apply(settings); });
+  };
+  r.search_ = &variants::searchFunction<typename P::search, typename P::view>;
+  r.materialise_ = [](std::string_view view, const core::CostedRoadmap& graph,
+                      const core::SearchQuery& query, core::CostCounter& counter) {
+    return dispatch<typename P::view>("roadmap product view", view,
+                                      [&]<class V>(std::type_identity<V>) {
+                                        return core::materialise(V(graph), query, counter);
+                                      });
   };
   r.threads_ = [](const VariantSpec& spec) {
     return dispatch<typename P::search>("search", spec.search, []<class S>(std::type_identity<S>) {

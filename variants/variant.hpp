@@ -6,6 +6,7 @@
 
 #include "core/roadmap.hpp"
 #include "variants/sampling/biased.hpp"
+#include "variants/search/incremental_settings.hpp"
 
 namespace strm::variants {
 
@@ -77,7 +78,8 @@ struct PlannerSettings {
   /// with cycles shorter than ~15 ms the robot (Baxter, `fast`) oscillated about V forever.
   bool join_committed = true;
   int guide_vertices_per_cycle = 20;
-  BiasedSamplingSettings biased;  ///< gamma and the guiding-path optimiser
+  BiasedSamplingSettings biased;    ///< gamma and the guiding-path optimiser
+  IncrementalSettings incremental;  ///< the `incremental` search's rebuild
 };
 
 }  // namespace strm::variants

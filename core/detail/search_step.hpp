@@ -1,12 +1,13 @@
 #pragma once
-// The one Dijkstra engine behind every search policy (DESIGN §5). A direction settles vertices in
-// key order (key = distance + potential), or in buckets of keys as wide as the least reduced arc
-// cost when the view states one (FrontierQueue: within a bucket no vertex can lower another), with
-// lazy deletion, and skips an arc before evaluating its cost whenever its target is labelled at or
-// below the current key (reduced costs are >= 0; in key order every settled vertex is; in a bucket
-// one settled with a larger key is not skipped, but no arc improves it either). Drivers:
-// unidirectional, bidirectional alternating (optionally with consistent average potentials:
-// bidirectional A*), and bidirectional on two threads.
+// The step every search policy's loop is made of (docs/design.md §5): labels, the settle-and-relax
+// scan, the meeting of two frontiers, the query's checks and the read-out of a path. A direction
+// settles vertices in key order (key = distance + potential), or in buckets of keys as wide as the
+// least reduced arc cost when the view states one (FrontierQueue: within a bucket no vertex can
+// lower another), with lazy deletion, and skips an arc before evaluating its cost whenever its
+// target is labelled at or below the current key (reduced costs are >= 0; in key order every
+// settled vertex is; in a bucket one settled with a larger key is not skipped, but no arc improves
+// it either). The searches built of it are the policies' own (variants/search/: dijkstra.hpp,
+// bidijkstra.hpp, bidijkstra_par.hpp, biastar.hpp, incremental.hpp).
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -214,36 +215,6 @@ inline void finish(SearchResult& r, const SearchWorkspace& ws, bool bidirectiona
           .count();
 }
 
-/// Dijkstra from the start until no vertex left to settle can reach a goal cheaper than the best
-/// goal settled (in key order, the first goal settled; in bucket mode, the cheapest of its
-/// bucket's). Goals are not scanned.
-template <ProductView V>
-SearchResult runUnidirectional(const V& view, const SearchQuery& q, SearchWorkspace& ws) {
-  const auto t0 = std::chrono::steady_clock::now();
-  checkQuery(view, q);
-  Frontier& f = ws.forward;
-  f.prepare(view.productSize(), frontierWidth<ZeroPotential>(view));
-  ws.backward.prepare(0);
-  const ProductVertex s = view.startVertex(q, f.costs);
-  label(f, s, static_cast<int>(s % view.states()), 0.0, 0.0, kNoProductVertex);
-  ProductVertex goal = kNoProductVertex;
-  double cost = kInf;
-  while (topKey(f) < cost) {  // +inf when the frontier is empty
-    const ProductVertex u = f.heap.top().id;
-    if (view.isGoal(u, q, f.costs)) {
-      f.heap.pop();
-      ++f.settled_count;
-      if (f.dist[u] < cost) goal = u, cost = f.dist[u];
-      continue;
-    }
-    settleNext<true, LocalAccess>(view, f, nullptr, static_cast<Meeting<false>*>(nullptr),
-                                  ZeroPotential{});
-  }
-  SearchResult r;
-  finish(r, ws, false, view.states(), goal, cost, t0);
-  return r;
-}
-
 /// Labels both sources; the backward sources (goals) check the forward start for a meeting.
 /// `width`: the frontiers' bucket width (FrontierQueue::setWidth), a lower bound on every reduced
 /// arc cost under `pot`.
@@ -262,75 +233,6 @@ void initBidirectional(const V& view, const SearchQuery& q, SearchWorkspace& ws,
     label(ws.backward, g, sg, 0.0, -pot(sg), kNoProductVertex);
     if (ws.forward.dist[g] != kInf) meet.offer(ws.forward.dist[g], g);
   });
-}
-
-/// Bidirectional search on one thread, strictly alternating sides, with forward potential `pot`
-/// (backward potential -pot: consistent average potentials, Ikeda et al. / Goldberg–Harrelson).
-/// Stops when top_f + top_b >= mu, which (keys include the potentials) is exact; the tops may be
-/// lower bounds on each side's keys (topKey), since every vertex either side has settled has its
-/// final label. `width`: a lower bound on every arc's reduced cost under `pot` (0: none known; the
-/// frontiers then settle in key order).
-template <ProductView V, class Pot>
-SearchResult runBidirectional(const V& view, const SearchQuery& q, SearchWorkspace& ws, Pot pot,
-                              double width) {
-  const auto t0 = std::chrono::steady_clock::now();
-  Meeting<false> meet;
-  initBidirectional(view, q, ws, pot, meet, width);
-  const auto back = [&](int step) { return -pot(step); };
-  for (bool forward_turn = true;; forward_turn = !forward_turn) {
-    const double kf = topKey(ws.forward, pot), kb = topKey(ws.backward, back);
-    if (kf + kb >= meet.mu) break;  // also when either side is exhausted (+inf)
-    if (forward_turn)
-      settleNext<true, LocalAccess>(view, ws.forward, &ws.backward, &meet, pot);
-    else
-      settleNext<false, LocalAccess>(view, ws.backward, &ws.forward, &meet, back);
-  }
-  SearchResult r;
-  finish(r, ws, true, view.states(), meet.vertex, meet.mu, t0);
-  return r;
-}
-/// The same, its frontiers in buckets as wide as the view's least arc cost without potentials.
-template <ProductView V, class Pot>
-SearchResult runBidirectional(const V& view, const SearchQuery& q, SearchWorkspace& ws, Pot pot) {
-  return runBidirectional(view, q, ws, pot, frontierWidth<Pot>(view));
-}
-
-/// Bidirectional Dijkstra with the forward search on the calling thread and the backward search on
-/// a second thread (paper §IV-C), the workspace's kept Worker. Each side publishes its top key
-/// (topKey, a lower bound on its keys; seq_cst) whenever it changes, before settling the next
-/// vertex, and stops when its top + the other's last published top >= mu.
-/// Published tops only grow, so a stale value is conservative; labels are stored and cross-read
-/// seq_cst, so for every vertex labelled by both sides at least one side records the meeting before
-/// it publishes a larger top.
-template <ProductView V>
-SearchResult runBidirectionalParallel(const V& view, const SearchQuery& q, SearchWorkspace& ws) {
-  const auto t0 = std::chrono::steady_clock::now();
-  Meeting<true> meet;
-  initBidirectional(view, q, ws, ZeroPotential{}, meet, frontierWidth<ZeroPotential>(view));
-  // Each top on a cache line of its own, apart from `stop` and the meeting that both only read
-  // while searching: a thread's publishing then takes no line the other reads for anything else.
-  struct alignas(64) Top {
-    std::atomic<double> key;
-  };
-  Top top_f{topKey(ws.forward)}, top_b{topKey(ws.backward)};
-  alignas(64) std::atomic<bool> stop{false};
-  auto loop = [&]<bool kForward>(Frontier& me, Frontier& other, Top& my_top, Top& other_top) {
-    double published = my_top.key.load(std::memory_order_relaxed);
-    while (!stop.load(std::memory_order_acquire)) {
-      const double k = topKey<SharedAccess>(me);
-      // In bucket mode the top (the bucket's floor) stays for several vertices: publish changes.
-      if (k != published) my_top.key.store(published = k, std::memory_order_seq_cst);
-      if (k + other_top.key.load(std::memory_order_seq_cst) >= meet.value()) break;
-      settleNext<kForward, SharedAccess>(view, me, &other, &meet, ZeroPotential{});
-    }
-    stop.store(true, std::memory_order_release);
-  };
-  ws.worker.run([&] { loop.template operator()<false>(ws.backward, ws.forward, top_b, top_f); });
-  loop.template operator()<true>(ws.forward, ws.backward, top_f, top_b);
-  ws.worker.wait();
-  SearchResult r;
-  finish(r, ws, true, view.states(), meet.vertex, meet.mu, t0);
-  return r;
 }
 
 }  // namespace strm::core::detail

@@ -21,8 +21,8 @@
 #include "core/search.hpp"
 #include "environments/plane/plane.hpp"
 #include "experiments/bench/bench_util.hpp"
+#include "variants/registry.hpp"
 #include "variants/view/cartesian.hpp"
-#include "variants/search/registry.hpp"
 
 namespace {
 

@@ -19,7 +19,6 @@
 #include "tests/support/cli.hpp"
 #include "tests/support/nav2d_initial_plan.hpp"
 #include "variants/registry.hpp"
-#include "variants/search/registry.hpp"
 
 namespace strm::experiments::baselines {
 namespace {

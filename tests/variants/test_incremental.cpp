@@ -9,18 +9,24 @@
 
 #include "tests/support/sanitized.hpp"
 #include "tests/support/search_fixtures.hpp"
-#include "variants/search/registry.hpp"
+#include "variants/registry.hpp"
+#include "variants/search/incremental.hpp"
 
 namespace strm::variants {
 namespace {
+
+/// What `incremental` keeps in a workspace between searches.
+engine::IncrementalState& state(core::SearchWorkspace& ws) {
+  return ws.kept<engine::IncrementalState>();
+}
 
 struct Replay {
   long seed;
   core::EdgeValidity validity;
   const char* view;
   std::uint64_t rebuild_budget;  ///< small: rebuilds span cycles answered from scratch meanwhile
-  double rebuild_share = 0.0;    ///< IncrementalState::rebuild_share (0: the budget alone)
-  double batch_share = 0.03;     ///< IncrementalState::batch_share (0: every cost lazily)
+  double rebuild_share = 0.0;    ///< IncrementalSettings::rebuild_share (0: the budget alone)
+  double batch_share = 0.03;     ///< IncrementalSettings::batch_share (0: every cost lazily)
 };
 
 /// What the replays grow: a plane world of 8 discs, a synthetic 6-state task, a lazy or eager
@@ -68,9 +74,9 @@ void replay(const Replay& c, int* compared, int* kept_cycles, int* from_scratch,
   const int S = GrowingPlane::kStates;
   const auto sample = [&] { return plane.sample(); };
   core::SearchWorkspace kept;
-  kept.incremental.rebuild_budget = c.rebuild_budget;
-  kept.incremental.rebuild_share = c.rebuild_share;
-  kept.incremental.batch_share = c.batch_share;
+  state(kept).rebuild_budget = c.rebuild_budget;
+  state(kept).rebuild_share = c.rebuild_share;
+  state(kept).batch_share = c.batch_share;
   core::Vec robot = sample();
   int step = 0;
   std::optional<core::VertexId> goal;
@@ -92,11 +98,11 @@ void replay(const Replay& c, int* compared, int* kept_cycles, int* from_scratch,
     q.start = t;
     q.start_step = step;
     q.goal = goal;
-    const std::uint64_t resets = kept.incremental.resets, scratch = kept.incremental.from_scratch;
+    const std::uint64_t resets = state(kept).resets, scratch = state(kept).from_scratch;
     const core::SearchResult inc = runSearch("incremental", c.view, g, q, kept);
-    if (kept.incremental.resets == resets) ++*kept_cycles;
+    if (state(kept).resets == resets) ++*kept_cycles;
     // The result says whether it came from scratch (what a planner's cycle statistics report).
-    EXPECT_EQ(inc.from_scratch, kept.incremental.from_scratch == scratch + 1) << where;
+    EXPECT_EQ(inc.from_scratch, state(kept).from_scratch == scratch + 1) << where;
     core::SearchWorkspace fresh;
     const core::SearchResult ref = runSearch("dijkstra", c.view, g, q, fresh);
     core::CostCounter counter;
@@ -121,8 +127,8 @@ void replay(const Replay& c, int* compared, int* kept_cycles, int* from_scratch,
     }
     g.removeTemporary();
   }
-  *from_scratch += static_cast<int>(kept.incremental.from_scratch);
-  if (batches != nullptr) *batches += static_cast<int>(kept.incremental.batches);
+  *from_scratch += static_cast<int>(state(kept).from_scratch);
+  if (batches != nullptr) *batches += static_cast<int>(state(kept).batches);
 }
 
 TEST(Incremental, EveryCycleEqualsAFromScratchDijkstraAndBgl) {
@@ -173,9 +179,9 @@ TEST(Incremental, AResetSearchRebuildsNothingAndALaterOneAtMostItsCap) {
   // The largest rebuild work of a search answered from scratch, over two landmark moves.
   const auto largest = [&](std::uint64_t cap) {
     core::SearchWorkspace kept;
-    kept.incremental.rebuild_budget = 200;
-    kept.incremental.rebuild_share = 0.5;
-    kept.incremental.rebuild_cap = cap;
+    state(kept).rebuild_budget = 200;
+    state(kept).rebuild_share = 0.5;
+    state(kept).rebuild_cap = cap;
     std::uint64_t most = 0;
     const auto cycle = [&](double x, double y, int step) {
       core::Vec robot(2);
@@ -192,7 +198,7 @@ TEST(Incremental, AResetSearchRebuildsNothingAndALaterOneAtMostItsCap) {
         EXPECT_NEAR(inc.cost, ref.cost, 1e-9 * std::max(1.0, ref.cost)) << x << " " << y;
       }
       g.removeTemporary();
-      if (inc.from_scratch) most = std::max(most, kept.incremental.rebuild_work);
+      if (inc.from_scratch) most = std::max(most, state(kept).rebuild_work);
       return inc;
     };
     core::Landmarks a = g.landmarks();
@@ -200,10 +206,10 @@ TEST(Incremental, AResetSearchRebuildsNothingAndALaterOneAtMostItsCap) {
       // The reset search answers from scratch and leaves the rebuild to the next searches: only
       // the goal's product vertices are labelled (a budget of 200 arcs labels more).
       EXPECT_TRUE(cycle(0.1, 0.1, 0).from_scratch);
-      EXPECT_LE(kept.incremental.given.touched.size(), 6u);
-      for (int i = 0; i < 300 && kept.incremental.given.building; ++i)
+      EXPECT_LE(state(kept).given.touched.size(), 6u);
+      for (int i = 0; i < 300 && state(kept).given.building; ++i)
         cycle(0.1 + 0.001 * i, 0.1 + 0.0005 * i, std::min(5, i / 60));
-      EXPECT_FALSE(kept.incremental.given.building);
+      EXPECT_FALSE(state(kept).given.building);
       a(0, 0) += 0.1;
       g.setLandmarks(a);
     }
@@ -233,7 +239,7 @@ TEST(Incremental, AGoalAtTheRobotsOwnVertexIsSearchedFromScratch) {
   const core::SearchResult ref = runSearch("dijkstra", "cartesian", g, query, fresh);
   ASSERT_EQ(inc.found, ref.found);
   EXPECT_NEAR(inc.cost, ref.cost, 1e-9 * std::max(1.0, ref.cost));
-  EXPECT_EQ(ws.incremental.resets, 0u);  // nothing was kept for a one-cycle goal
+  EXPECT_EQ(state(ws).resets, 0u);  // nothing was kept for a one-cycle goal
 }
 
 TEST(Incremental, ARobotWithNoValidMotionHasNoPathAndLeavesTheKeptLabelsExact) {
@@ -280,10 +286,10 @@ TEST(Incremental, ARobotWithNoValidMotionHasNoPathAndLeavesTheKeptLabelsExact) {
     const core::SearchResult stuck = cycle(0.5, 0.52);
     EXPECT_FALSE(stuck.found);
     EXPECT_EQ(stuck.settled, 0u);
-    const std::uint64_t resets = kept.incremental.resets;
+    const std::uint64_t resets = state(kept).resets;
     EXPECT_TRUE(cycle(0.9, 0.15).found);
     EXPECT_TRUE(cycle(0.12, 0.1).found);
-    EXPECT_EQ(kept.incremental.resets, resets) << "the labels were kept";
+    EXPECT_EQ(state(kept).resets, resets) << "the labels were kept";
   }
 }
 
@@ -298,7 +304,7 @@ TEST(Incremental, AGivenGoalAndAnyGoalInOneCycleKeepBothLabelsAndStayExact) {
     const int S = GrowingPlane::kStates;
     const auto sample = [&] { return plane.sample(); };
     core::SearchWorkspace kept;
-    kept.incremental.rebuild_budget = std::uint64_t{1} << 40;  // rebuilds end in one search
+    state(kept).rebuild_budget = std::uint64_t{1} << 40;  // rebuilds end in one search
     const auto goal = static_cast<core::VertexId>(60);
     std::uint64_t resets_after_first = 0, scratch_after_first = 0;
     for (int cycle = 0; cycle < 12; ++cycle) {
@@ -319,13 +325,13 @@ TEST(Incremental, AGivenGoalAndAnyGoalInOneCycleKeepBothLabelsAndStayExact) {
       }
       g.removeTemporary();
       if (cycle == 1) {
-        resets_after_first = kept.incremental.resets;
-        scratch_after_first = kept.incremental.from_scratch;
+        resets_after_first = state(kept).resets;
+        scratch_after_first = state(kept).from_scratch;
       }
     }
     EXPECT_EQ(resets_after_first, 2u) << "seed " << seed << ": one reset for each kind of goal";
-    EXPECT_EQ(kept.incremental.resets, resets_after_first) << "seed " << seed;
-    EXPECT_EQ(kept.incremental.from_scratch, scratch_after_first) << "seed " << seed;
+    EXPECT_EQ(state(kept).resets, resets_after_first) << "seed " << seed;
+    EXPECT_EQ(state(kept).from_scratch, scratch_after_first) << "seed " << seed;
   }
 }
 

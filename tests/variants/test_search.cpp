@@ -7,12 +7,12 @@
 #include <random>
 #include <string_view>
 
-#include "core/detail/search_step.hpp"
 #include "tests/support/search_fixtures.hpp"
+#include "variants/policies.hpp"
+#include "variants/registry.hpp"
 #include "variants/view/cartesian.hpp"
 #include "variants/view/spatial_only.hpp"
 #include "variants/view/tensor.hpp"
-#include "variants/search/registry.hpp"
 
 namespace strm::variants {
 namespace {
@@ -204,12 +204,11 @@ TEST(Search, FrontiersInBucketsGiveTheOptimumOfKeyOrderOnGraphsWithVeryLongArcs)
       view.goal[1 + rng() % (n - 1)] = true;
     const SearchQuery q{.start = 0};
     view.width = 0.0;  // key order: the reference
-    const double want = core::detail::runUnidirectional(view, q, ws).cost;
+    const double want = engine::runUnidirectional(view, q, ws).cost;
     view.width = 1.0;
-    const double got[] = {
-        core::detail::runUnidirectional(view, q, ws).cost,
-        core::detail::runBidirectional(view, q, ws, core::detail::ZeroPotential{}).cost,
-        core::detail::runBidirectionalParallel(view, q, ws).cost};
+    const double got[] = {engine::runUnidirectional(view, q, ws).cost,
+                          engine::runBidirectional(view, q, ws, engine::ZeroPotential{}).cost,
+                          engine::runBidirectionalParallel(view, q, ws).cost};
     for (int k = 0; k < 3; ++k)
       ASSERT_TRUE(std::isinf(want) ? std::isinf(got[k]) : testing::relClose(got[k], want))
           << "seed " << seed << " driver " << k << ": " << got[k] << " against " << want;
@@ -417,7 +416,7 @@ TEST(Search, LazyEvaluationEvaluatesFarFewerCostsThanTheProductGraphHasArcs) {
     core::SearchWorkspace ws;
     // `incremental` fills the whole cache on its first search (IncrementalState::batch_share,
     // tested in test_edge_cost); here its lazy path.
-    ws.incremental.batch_share = 0.0;
+    ws.kept<engine::IncrementalState>().batch_share = 0.0;
     for (const std::string& policy : searchPolicyNames()) {
       auto fresh = testing::makePlaneInstance(31, 800, 20, 0.06, 10);
       const SearchResult r = runSearch(policy, view, *fresh.graph, q, ws);
@@ -499,7 +498,7 @@ static_assert(core::ProductView<HugeView>);
 TEST(Search, AProductGraphBeyond32BitIdsIsAnInputErrorNamingItsSize) {
   core::SearchWorkspace ws;
   try {
-    core::detail::runUnidirectional(HugeView{}, core::SearchQuery{}, ws);
+    engine::runUnidirectional(HugeView{}, core::SearchQuery{}, ws);
     FAIL() << "accepted a product graph of 2^32 vertices";
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("4294967296 vertices"), std::string::npos) << e.what();

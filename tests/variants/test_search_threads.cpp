@@ -5,7 +5,8 @@
 
 #include "tests/support/sanitized.hpp"
 #include "tests/support/search_fixtures.hpp"
-#include "variants/search/registry.hpp"
+#include "variants/registry.hpp"
+#include "variants/search/incremental.hpp"
 
 namespace strm::variants {
 namespace {
@@ -95,7 +96,7 @@ TEST(IncrementalSearch, BatchCostFillsOnTwoThreadsThenExactAnswers) {
       ASSERT_TRUE(testing::relClose(res.cost, want[r % 2])) << "run " << r;
     }
   }
-  EXPECT_EQ(ws.incremental.batches, static_cast<std::uint64_t>(repeats));
+  EXPECT_EQ(ws.kept<engine::IncrementalState>().batches, static_cast<std::uint64_t>(repeats));
 }
 
 }  // namespace

@@ -21,8 +21,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/detail/search_step.hpp"
 #include "core/search.hpp"
+#include "variants/search/bidijkstra.hpp"
 
 namespace strm::variants {
 
@@ -62,8 +62,8 @@ struct BiAStar {
     const std::vector<double> p = potentials(view, 1.0 - alpha);
     // With alpha 0 (no least arc cost stated) the width is 0 too: key order.
     const double width = alpha > 0.0 ? least_arc : 0.0;
-    return core::detail::runBidirectional(view, query, workspace,
-                                          core::detail::StepPotential{p.data(), 1.0}, width);
+    return engine::runBidirectional(view, query, workspace, engine::StepPotential{p.data(), 1.0},
+                                    width);
   }
 };
 static_assert(core::SearchPolicy<BiAStar>);

@@ -14,7 +14,7 @@
 #include <strm/core/search.hpp>
 #include <strm/core/task_model.hpp>
 #include <strm/environments/nav2d/nav2d.hpp>
-#include <strm/variants/search/registry.hpp>
+#include <strm/variants/registry.hpp>
 
 int main(int argc, char** argv) try {
   if (argc < 3 || argc > 4) {

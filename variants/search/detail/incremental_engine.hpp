@@ -20,24 +20,27 @@
 // after a landmark move evaluates every arc's new cost (nav2d: 10 M arcs, 1.6 s in one cycle);
 // so a rebuild is spread over cycles. The reset search itself is answered from scratch by the
 // parallel bidirectional search and rebuilds nothing (after a landmark move it first fills the
-// whole cost cache in one batch when the last reset reached far: IncrementalState::batch_share);
+// whole cost cache in one batch when the last reset reached far: IncrementalSettings::batch_share);
 // each later search until the rebuild covers the start spends a budget of work on it
-// (IncrementalState::rebuild_budget, rebuild_share, rebuild_cap) and is then answered from
+// (IncrementalSettings::rebuild_budget, rebuild_share, rebuild_cap) and is then answered from
 // scratch too. Exact: every
 // label below the heap's top key is a shortest distance (the decrease-only argument of dynamic
 // SSSP), which the tests check cycle by cycle against a from-scratch Dijkstra and Boost Graph
 // Library.
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <utility>
 
-#include "core/detail/search_step.hpp"
-#include "core/detail/search_state.hpp"
 #include "core/product_view.hpp"
 #include "core/roadmap_costs.hpp"
 #include "core/search.hpp"
+#include "variants/search/bidijkstra.hpp"
+#include "variants/search/bidijkstra_par.hpp"
+#include "variants/search/detail/engine.hpp"
+#include "variants/search/detail/incremental_state.hpp"
 
-namespace strm::core::detail {
+namespace strm::variants::engine {
 
 /// A view that exposes the costed roadmap it walks (for the epoch, vertex counts and the
 /// temporary vertex); product vertex (v, s) must be v * S + s.
@@ -55,7 +58,7 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
   const std::optional<VertexId> temp = g.roadmap().temporaryVertex();
   // A goal at the robot's own vertex lives for one cycle: nothing to keep.
   if (q.goal && temp && *q.goal == *temp) return runBidirectional(view, q, ws, ZeroPotential{});
-  IncrementalState& st = ws.incremental;
+  IncrementalState& st = ws.kept<IncrementalState>();
   IncrementalLabels& L = st.labelsFor(q.goal);  // this query's kind of goal
   const std::size_t regular = temp ? *temp : g.roadmap().vertexCount();  // t is the last vertex
   // t's product vertices are [t S, t S + S): a range test, not a division per arc.
@@ -131,7 +134,7 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
     L.scratch_relaxed = 0;
     ++st.resets;
     // New costs: fill the whole cache at once when the last reset's search reached far enough
-    // for that to pay (IncrementalState::batch_share).
+    // for that to pay (IncrementalSettings::batch_share).
     if (new_costs && st.batch_share > 0.0 &&
         (first || static_cast<double>(st.reset_relaxed) >=
                       st.batch_share * static_cast<double>(g.costEntries()))) {
@@ -228,13 +231,14 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
                                                 static_cast<double>(costs.evaluations));
   };
   const std::uint64_t budget =
-      reset ? 0
-            : std::max<std::uint64_t>(
-                  st.rebuild_budget,
-                  std::min<std::uint64_t>(
-                      st.rebuild_cap,
-                      static_cast<std::uint64_t>(st.rebuild_share *
-                                                 static_cast<double>(L.scratch_relaxed))));
+      reset
+          ? 0
+          : std::max<std::uint64_t>(
+                st.rebuild_budget,
+                std::min<std::uint64_t>(
+                    st.rebuild_cap > 0 ? st.rebuild_cap : std::numeric_limits<std::uint64_t>::max(),
+                    static_cast<std::uint64_t>(st.rebuild_share *
+                                               static_cast<double>(L.scratch_relaxed))));
   const auto spent = [&] { return L.building && work() >= budget; };
   for (long batch = 256;; batch *= 2) {
     const double bound = startBound();
@@ -326,4 +330,4 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
   return r;
 }
 
-}  // namespace strm::core::detail
+}  // namespace strm::variants::engine
