@@ -222,6 +222,10 @@ BaselineRun runOmplBaseline(const std::string& planner_name, const BaselineQuery
 
 namespace {
 using Clock = std::chrono::steady_clock;
+const variants::Registry& orDefault(const variants::Registry* registry) {
+  return registry != nullptr ? *registry : variants::registry();
+}
+
 double secondsSince(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -230,11 +234,11 @@ double secondsSince(Clock::time_point t0) {
 StrmSession::StrmSession(const core::Scenario& scenario, const core::TaskModel& model,
                          const variants::VariantSpec& variant,
                          const variants::PlannerSettings& settings, long seed,
-                         const core::Vec* start)
+                         const core::Vec* start, const variants::Registry* registry)
     : settings_(settings),
-      planner_(variants::makePlanner(
-          variant, model, scenario.planningEnvironment(variants::collisionBackend(variant)),
-          settings_)),
+      planner_(orDefault(registry).makePlanner(
+          variant, model,
+          scenario.planningEnvironment(orDefault(registry).collisionBackend(variant)), settings_)),
       // The trial's generator (experiments/trial.cpp), so the first plan is the trial's first plan.
       rng_(static_cast<std::uint64_t>(seed) * 0x9E3779B97F4A7C15ull + 0x5EEDull),
       start_(start != nullptr ? *start : scenario.start()),
@@ -273,8 +277,8 @@ StrmPlan StrmSession::cycle() {
 std::vector<StrmPlan> runStrmPlans(const core::Scenario& scenario, const core::TaskModel& model,
                                    const variants::VariantSpec& variant,
                                    const variants::PlannerSettings& settings, long seed,
-                                   double budget_s) {
-  StrmSession session(scenario, model, variant, settings, seed);
+                                   double budget_s, const variants::Registry& registry) {
+  StrmSession session(scenario, model, variant, settings, seed, nullptr, &registry);
   session.initialize();
   std::vector<StrmPlan> out;
   do {

@@ -16,6 +16,7 @@
 #include "core/task_model.hpp"
 #include "experiments/baselines/time_space.hpp"
 #include "experiments/families.hpp"
+#include "variants/registry.hpp"
 #include "variants/variant.hpp"
 
 namespace strm::experiments::baselines {
@@ -139,10 +140,12 @@ struct StrmPlan {
 /// it. `scenario` and `model` must outlive it.
 class StrmSession {
  public:
-  /// `start` = the scenario's start configuration unless given.
+  /// `start` = the scenario's start configuration unless given; the variant's names refer to
+  /// `registry`'s policies (nullptr: variants::registry(), strm's own).
   StrmSession(const core::Scenario& scenario, const core::TaskModel& model,
               const variants::VariantSpec& variant, const variants::PlannerSettings& settings,
-              long seed, const core::Vec* start = nullptr);
+              long seed, const core::Vec* start = nullptr,
+              const variants::Registry* registry = nullptr);
   ~StrmSession();
   StrmSession(const StrmSession&) = delete;
   StrmSession& operator=(const StrmSession&) = delete;
@@ -172,11 +175,12 @@ class StrmSession {
 /// of a trial, exactly as runTrial does them for the seed (the same generator), then further
 /// cycles from the same state with the same landmarks (each adds K samples around the guiding
 /// path and searches again) until `budget_s` of cumulative wall time is spent. The first element
-/// is the initial plan; there is always one.
+/// is the initial plan; there is always one. The variant's names refer to `registry`'s policies.
 std::vector<StrmPlan> runStrmPlans(const core::Scenario& scenario, const core::TaskModel& model,
                                    const variants::VariantSpec& variant,
                                    const variants::PlannerSettings& settings, long seed,
-                                   double budget_s);
+                                   double budget_s,
+                                   const variants::Registry& registry = variants::registry());
 /// The initial plan only (runStrmPlans with no budget for further cycles).
 StrmPlan runStrmInitialPlan(const core::Scenario& scenario, const core::TaskModel& model,
                             const variants::VariantSpec& variant,

@@ -47,8 +47,9 @@ std::vector<OmplBenchmarkPlanner> runOmplBenchmark(std::ostream& log,
   const auto learned = std::make_shared<LearnedCostObjective>(problem.si, problem.cost);
 
   std::vector<std::pair<ob::PlannerPtr, ob::OptimizationObjectivePtr>> entries;
-  const auto strm_planner = std::make_shared<StrmPlanner>(problem.si, *strm.scenario, *query.model,
-                                                          strm.variant, strm.settings, strm.seed);
+  const auto strm_planner =
+      std::make_shared<StrmPlanner>(problem.si, *strm.scenario, *query.model, strm.variant,
+                                    strm.settings, strm.seed, strm.registry);
   entries.emplace_back(strm_planner, learned);
   for (const std::string& name : planners)
     entries.emplace_back(makeOmplPlanner(name, problem.si), plannerObjective(name, problem));

@@ -10,6 +10,7 @@
 
 #include "core/scenario.hpp"
 #include "experiments/baselines/baseline.hpp"
+#include "variants/registry.hpp"
 #include "variants/variant.hpp"
 
 namespace strm::experiments::baselines {
@@ -28,6 +29,8 @@ struct StrmPlannerConfig {
   variants::VariantSpec variant;
   variants::PlannerSettings settings;
   long seed = 1;  ///< the test case's seed (seeds strm's generator as a trial does)
+  /// The policies the variant's names refer to; nullptr: variants::registry(), strm's own.
+  const variants::Registry* registry = nullptr;
 };
 
 /// One planner's runs as the log holds them.

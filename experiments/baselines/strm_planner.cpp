@@ -43,13 +43,15 @@ int checkTimeSpace(const ob::SpaceInformationPtr& si, const core::Environment& e
 
 StrmPlanner::StrmPlanner(const ob::SpaceInformationPtr& si, const core::Scenario& scenario,
                          const core::TaskModel& model, variants::VariantSpec variant,
-                         variants::PlannerSettings settings, long seed)
+                         variants::PlannerSettings settings, long seed,
+                         const variants::Registry* registry)
     : ob::Planner(si, "strm"),
       scenario_(&scenario),
       model_(&model),
       variant_(std::move(variant)),
       settings_(std::move(settings)),
       seed_(seed),
+      registry_(registry),
       dim_(checkTimeSpace(si, scenario.environment(), model.states())),
       best_cost_(std::numeric_limits<double>::infinity()),
       progress_best_cost_(std::numeric_limits<double>::infinity()) {
@@ -116,7 +118,8 @@ ob::PlannerStatus StrmPlanner::solve(const ob::PlannerTerminationCondition& ptc)
       OMPL_ERROR("%s: the start must lie at task time 0 (tau = %g)", getName().c_str(), s.tau);
       return ob::PlannerStatus::INVALID_START;
     }
-    session_ = std::make_unique<StrmSession>(*scenario_, *model_, variant_, settings_, seed_, &s.q);
+    session_ = std::make_unique<StrmSession>(*scenario_, *model_, variant_, settings_, seed_, &s.q,
+                                             registry_);
     session_->initialize();
     record(session_->cycle());  // the initial plan, whatever the time
   }

@@ -14,6 +14,7 @@
 #include "core/scenario.hpp"
 #include "core/task_model.hpp"
 #include "experiments/baselines/baseline.hpp"
+#include "variants/registry.hpp"
 #include "variants/variant.hpp"
 
 namespace strm::experiments::baselines {
@@ -50,7 +51,8 @@ class StrmPlanner : public ompl::base::Planner {
   /// strm's generator as a trial does). Named "strm".
   StrmPlanner(const ompl::base::SpaceInformationPtr& si, const core::Scenario& scenario,
               const core::TaskModel& model, variants::VariantSpec variant,
-              variants::PlannerSettings settings, long seed);
+              variants::PlannerSettings settings, long seed,
+              const variants::Registry* registry = nullptr);
   ~StrmPlanner() override;
 
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
@@ -75,6 +77,7 @@ class StrmPlanner : public ompl::base::Planner {
   variants::VariantSpec variant_;
   variants::PlannerSettings settings_;
   long seed_;
+  const variants::Registry* registry_;  ///< nullptr: variants::registry()
   int dim_;
   std::unique_ptr<StrmSession> session_;
   std::vector<StrmPlan> plans_;

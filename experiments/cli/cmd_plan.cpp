@@ -18,7 +18,7 @@
 #include "experiments/cli/args.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/params.hpp"
-#include "variants/search/registry.hpp"
+#include "variants/registry.hpp"
 
 namespace strm::cli {
 
@@ -72,23 +72,21 @@ PlanProblem makeProblem(const std::string& family, long seed, const Args& args) 
   return p;
 }
 
-}  // namespace
+/// The names of `registry`'s policies on axis `axis`, joined by `sep`.
+std::string choicesOf(const variants::Registry& registry, const char* axis, const char* sep) {
+  std::string out;
+  for (const variants::PolicyInfo& p : registry.axis(axis)->choices)
+    out += (out.empty() ? "" : sep) + p.name;
+  return out;
+}
 
-int cmdPlan(int argc, char** argv, const variants::Registry&) {
-  Args args("plan",
-            "[--scenario nav2d|plane] [--seed N] [--policy P] [--view V] [--samples N] "
-            "[--dump-graph DIR]",
-            "Builds a roadmap of the scenario's start plus N uniform valid samples, learns (or "
-            "loads) the task model,\nand searches once from (start, 0) to the last step with the "
-            "chosen policy and product view.\n--dump-graph DIR writes DIR/edges.csv (from,to,cost: "
-            "every arc of the product graph reachable\nfrom the start, product ids v*S+s) and "
-            "DIR/query.json ({start, goals, cost, path, policy, view}).");
+void declareOptions(Args& args, const variants::Registry& registry) {
   args.option("scenario", "NAME", "scenario family: nav2d, or plane (small built-in world)",
               "nav2d")
       .option("seed", "N", "scenario seed (world, landmarks) and roadmap sampling seed", "1")
-      .option("policy", "NAME", "search policy: dijkstra, bidijkstra, bidijkstra-par, biastar",
+      .option("policy", "NAME", "search policy: " + choicesOf(registry, "search", ", "),
               "bidijkstra-par")
-      .option("view", "NAME", "product view: cartesian, tensor, spatial-only", "cartesian")
+      .option("view", "NAME", "product view: " + choicesOf(registry, "view", ", "), "cartesian")
       .option("samples", "N", "valid uniform samples in the roadmap (besides the start)", "1000")
       .option("radius", "EPS",
               "connection radius eps (configuration units; default: W/12 for "
@@ -98,54 +96,79 @@ int cmdPlan(int argc, char** argv, const variants::Registry&) {
       .option("demo-seed", "N", "seed of the demonstrations the model is learned from", "1")
       .option("goal-vertex", "ID", "plan to this roadmap vertex at step S-1 (default: any vertex)")
       .option("dump-graph", "DIR", "write edges.csv and query.json to DIR");
-  if (!args.parse(argc, argv)) return 0;
-  const std::string family = args.str("scenario");
-  const long seed = static_cast<long>(args.integer("seed", 0, experiments::kMaxSeed));
-  const std::string policy = args.str("policy"), view = args.str("view");
-  const long samples = static_cast<long>(args.integer("samples", 0, 10000000));
+}
+
+/// What the command line asks for, every value checked before any work.
+struct PlanRequest {
+  std::string family, policy, view;
+  long seed = 1, samples = 0;
+};
+
+PlanRequest readRequest(const Args& args, const variants::Registry& registry) {
+  PlanRequest r;
+  r.family = args.str("scenario");
+  r.seed = static_cast<long>(args.integer("seed", 0, experiments::kMaxSeed));
+  r.policy = args.str("policy");
+  r.view = args.str("view");
+  r.samples = static_cast<long>(args.integer("samples", 0, 10000000));
   if (args.given("states")) (void)args.integer("states", 2, 10000);
   if (args.given("demo-seed")) (void)args.integer("demo-seed", 0, experiments::kMaxSeed);
   if (args.given("radius") && !(args.number("radius") > 0.0))
     throw core::InputError("--radius must be positive, got " + args.str("radius"));
   if (args.given("dump-graph")) checkFolder(args.str("dump-graph"));
-  // Validate the names before any work.
-  {
-    const auto& ps = variants::searchPolicyNames();
-    const auto& vs = variants::productViewNames();
-    if (std::find(ps.begin(), ps.end(), policy) == ps.end())
-      throw core::InputError("unknown --policy '" + policy +
-                             "' (known: dijkstra, bidijkstra, bidijkstra-par, biastar)");
-    if (std::find(vs.begin(), vs.end(), view) == vs.end())
-      throw core::InputError("unknown --view '" + view +
-                             "' (known: cartesian, tensor, spatial-only)");
-  }
+  const auto known = [&](const char* axis, const std::string& name) {
+    for (const variants::PolicyInfo& p : registry.axis(axis)->choices)
+      if (p.name == name) return true;
+    return false;
+  };
+  if (!known("search", r.policy))
+    throw core::InputError("unknown --policy '" + r.policy +
+                           "' (known: " + choicesOf(registry, "search", ", ") + ")");
+  if (!known("view", r.view))
+    throw core::InputError("unknown --view '" + r.view +
+                           "' (known: " + choicesOf(registry, "view", ", ") + ")");
+  return r;
+}
 
-  PlanProblem p = makeProblem(family, seed, args);
-  core::RoadmapSettings rs;
-  const double width = p.env->upperBounds()[0] - p.env->lowerBounds()[0];
-  rs.connection_radius =
-      args.given("radius") ? args.number("radius") : (family == "plane" ? 0.08 : width / 12.0);
-  // Product vertices are 32-bit ids v*S+s: refuse a roadmap too large for them as bad input.
-  if (static_cast<std::uint64_t>(samples + 1) * static_cast<std::uint64_t>(p.model->states()) >
-      std::uint64_t{0xFFFFFFFFu})
-    throw core::InputError("--samples " + std::to_string(samples) + " x " +
-                           std::to_string(p.model->states()) +
-                           " states is more product vertices than 32-bit ids hold (4294967295)");
-  core::CostedRoadmap graph(*p.env, *p.model, rs);
+/// The problem's start plus `samples` valid uniform samples, joined within eps (--radius, else
+/// W/12 for nav2d and 0.08 for plane), with the problem's landmarks set. Returns the start's id.
+core::VertexId buildRoadmap(const PlanProblem& p, const PlanRequest& r,
+                            core::CostedRoadmap& graph) {
   const auto start = graph.addVertex(p.start);
   if (!start) throw core::InputError("the scenario's start configuration is invalid");
-  core::Rng rng(static_cast<std::uint64_t>(seed) * 7919u + 17u);
+  core::Rng rng(static_cast<std::uint64_t>(r.seed) * 7919u + 17u);
   const core::Vec& lo = p.env->lowerBounds();
   const core::Vec& hi = p.env->upperBounds();
   std::uniform_real_distribution<double> u(0.0, 1.0);
   long added = 0;
-  for (long attempt = 0; added < samples && attempt < 100 * (samples + 1); ++attempt) {
+  for (long attempt = 0; added < r.samples && attempt < 100 * (r.samples + 1); ++attempt) {
     core::Vec q(p.env->dim());
     for (int k = 0; k < q.size(); ++k) q[k] = lo[k] + u(rng) * (hi[k] - lo[k]);
     if (graph.addVertex(q)) ++added;
   }
   graph.setLandmarks(p.landmarks);
-  core::SearchQuery query{.start = *start};
+  return *start;
+}
+
+core::RoadmapSettings roadmapSettings(const Args& args, const PlanProblem& p,
+                                      const PlanRequest& r) {
+  core::RoadmapSettings rs;
+  const double width = p.env->upperBounds()[0] - p.env->lowerBounds()[0];
+  rs.connection_radius =
+      args.given("radius") ? args.number("radius") : (r.family == "plane" ? 0.08 : width / 12.0);
+  // Product vertices are 32-bit ids v*S+s: refuse a roadmap too large for them as bad input.
+  if (static_cast<std::uint64_t>(r.samples + 1) * static_cast<std::uint64_t>(p.model->states()) >
+      std::uint64_t{0xFFFFFFFFu})
+    throw core::InputError("--samples " + std::to_string(r.samples) + " x " +
+                           std::to_string(p.model->states()) +
+                           " states is more product vertices than 32-bit ids hold (4294967295)");
+  return rs;
+}
+
+/// From the start at step 0 to --goal-vertex at step S-1, or to any vertex there.
+core::SearchQuery makeQuery(const Args& args, const core::CostedRoadmap& graph,
+                            core::VertexId start) {
+  core::SearchQuery query{.start = start};
   if (args.given("goal-vertex")) {
     const long g = static_cast<long>(args.integer("goal-vertex", 0, 0xFFFFFFFFL));
     if (g < 0 || g >= static_cast<long>(graph.roadmap().vertexCount()))
@@ -154,50 +177,80 @@ int cmdPlan(int argc, char** argv, const variants::Registry&) {
                              std::to_string(graph.roadmap().vertexCount() - 1) + ")");
     query.goal = static_cast<core::VertexId>(g);
   }
+  return query;
+}
 
-  core::SearchWorkspace ws;
-  const core::SearchResult r = variants::runSearch(policy, view, graph, query, ws);
-  std::printf("%s seed %ld: roadmap %zu vertices, %zu edges (eps %.4g), S = %d\n", family.c_str(),
-              seed, graph.roadmap().vertexCount(), graph.roadmap().edgeCount(),
-              rs.connection_radius, graph.states());
-  std::printf("%s on %s: %s", policy.c_str(), view.c_str(), r.found ? "found" : "no path");
+void printResult(const PlanRequest& req, const core::CostedRoadmap& graph, double radius,
+                 const core::SearchResult& r) {
+  std::printf("%s seed %ld: roadmap %zu vertices, %zu edges (eps %.4g), S = %d\n",
+              req.family.c_str(), req.seed, graph.roadmap().vertexCount(),
+              graph.roadmap().edgeCount(), radius, graph.states());
+  std::printf("%s on %s: %s", req.policy.c_str(), req.view.c_str(), r.found ? "found" : "no path");
   if (r.found) std::printf(", cost %.6f, %zu points", r.cost, r.path.size());
   std::printf("\nsettled %llu, relaxed %llu, cost evaluations %llu, %.3f ms\n",
               static_cast<unsigned long long>(r.settled),
               static_cast<unsigned long long>(r.relaxed),
               static_cast<unsigned long long>(r.cost_evaluations), r.nanoseconds * 1e-6);
+}
 
-  if (args.given("dump-graph")) {
-    const std::filesystem::path dir = args.str("dump-graph");
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) throw core::InputError("cannot create --dump-graph " + dir.string());
-    core::CostCounter counter;
-    const core::MaterialisedGraph m = variants::materialiseView(view, graph, query, counter);
-    std::ofstream edges(dir / "edges.csv");
-    if (!edges) throw core::InputError("cannot write " + (dir / "edges.csv").string());
-    edges << "from,to,cost\n";
-    char line[96];
-    for (const auto& [from, to, cost] : m.arcs) {
-      std::snprintf(line, sizeof line, "%u,%u,%.17g\n", from, to, cost);
-      edges << line;
-    }
-    const auto S = static_cast<core::ProductVertex>(graph.states());
-    nlohmann::json j;
-    j["start"] = m.start;
-    j["goals"] = m.goals;
-    j["cost"] = r.found ? nlohmann::json(r.cost) : nlohmann::json(nullptr);
-    std::vector<core::ProductVertex> path;
-    for (const core::PathPoint& pt : r.path)
-      path.push_back(pt.vertex * S + static_cast<core::ProductVertex>(pt.step));
-    j["path"] = path;
-    j["policy"] = policy;
-    j["view"] = view;
-    j["states"] = graph.states();
-    std::ofstream(dir / "query.json") << j.dump(1) << "\n";
-    std::printf("wrote %s/edges.csv (%zu arcs) and query.json\n", dir.string().c_str(),
-                m.arcs.size());
+/// --dump-graph: DIR/edges.csv (every arc of the view reachable from the start) and
+/// DIR/query.json (start, goals, cost, path, policy, view, states).
+void dumpGraph(const std::filesystem::path& dir, const variants::Registry& registry,
+               const PlanRequest& req, const core::CostedRoadmap& graph,
+               const core::SearchQuery& query, const core::SearchResult& r) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw core::InputError("cannot create --dump-graph " + dir.string());
+  core::CostCounter counter;
+  const core::MaterialisedGraph m = registry.materialise(req.view, graph, query, counter);
+  std::ofstream edges(dir / "edges.csv");
+  if (!edges) throw core::InputError("cannot write " + (dir / "edges.csv").string());
+  edges << "from,to,cost\n";
+  char line[96];
+  for (const auto& [from, to, cost] : m.arcs) {
+    std::snprintf(line, sizeof line, "%u,%u,%.17g\n", from, to, cost);
+    edges << line;
   }
+  const auto S = static_cast<core::ProductVertex>(graph.states());
+  nlohmann::json j;
+  j["start"] = m.start;
+  j["goals"] = m.goals;
+  j["cost"] = r.found ? nlohmann::json(r.cost) : nlohmann::json(nullptr);
+  std::vector<core::ProductVertex> path;
+  for (const core::PathPoint& pt : r.path)
+    path.push_back(pt.vertex * S + static_cast<core::ProductVertex>(pt.step));
+  j["path"] = path;
+  j["policy"] = req.policy;
+  j["view"] = req.view;
+  j["states"] = graph.states();
+  std::ofstream(dir / "query.json") << j.dump(1) << "\n";
+  std::printf("wrote %s/edges.csv (%zu arcs) and query.json\n", dir.string().c_str(),
+              m.arcs.size());
+}
+
+}  // namespace
+
+int cmdPlan(int argc, char** argv, const variants::Registry& registry) {
+  Args args("plan",
+            "[--scenario nav2d|plane] [--seed N] [--policy P] [--view V] [--samples N] "
+            "[--dump-graph DIR]",
+            "Builds a roadmap of the scenario's start plus N uniform valid samples, learns (or "
+            "loads) the task model,\nand searches once from (start, 0) to the last step with the "
+            "chosen policy and product view.\n--dump-graph DIR writes DIR/edges.csv (from,to,cost: "
+            "every arc of the product graph reachable\nfrom the start, product ids v*S+s) and "
+            "DIR/query.json ({start, goals, cost, path, policy, view}).");
+  declareOptions(args, registry);
+  if (!args.parse(argc, argv)) return 0;
+  const PlanRequest req = readRequest(args, registry);
+  PlanProblem p = makeProblem(req.family, req.seed, args);
+  const core::RoadmapSettings rs = roadmapSettings(args, p, req);
+  core::CostedRoadmap graph(*p.env, *p.model, rs);
+  const core::VertexId start = buildRoadmap(p, req, graph);
+  const core::SearchQuery query = makeQuery(args, graph, start);
+  core::SearchWorkspace ws;
+  const core::SearchResult r = registry.search(req.policy, req.view, graph, query, ws);
+  printResult(req, graph, rs.connection_radius, r);
+  if (args.given("dump-graph")) dumpGraph(args.str("dump-graph"), registry, req, graph, query, r);
   return 0;
 }
 

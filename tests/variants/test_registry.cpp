@@ -1,7 +1,7 @@
 // The policy lists (variants/policies.hpp) are the one declaration of every axis: the registry,
 // `strm variants`, `strm run --help`, the README's table and the errors are derived from them, and
 // a registry extended outside variants/ (here by a toy search policy) runs the new policy by name
-// through strm run's own code.
+// through strm run's and strm plan's own code.
 #include "variants/registry.hpp"
 
 #include <gtest/gtest.h>
@@ -177,6 +177,35 @@ TEST(Registry, AToyPolicyFromTheTestTreeIsListedAndRunByNameThroughStrmRun) {
   EXPECT_GT(cycles, 0);
   EXPECT_GE(toy_searches.load(), cycles);
   EXPECT_LE(toy_searches.load(), 2 * cycles);  // at most one fallback search per cycle
+}
+
+TEST(Registry, AToyPolicyFromTheTestTreeSearchesOneRoadmapThroughStrmPlan) {
+  std::string out, err;
+  const std::vector<std::string> plan = {
+      "plan",     "--scenario", "plane",    "--seed", "4",        "--samples", "150",
+      "--states", "6",          "--radius", "0.12",   "--policy", "toy"};
+  EXPECT_EQ(testing::runCli(plan, &out, &err), 2);
+  EXPECT_NE(err.find("unknown --policy 'toy' (known: dijkstra, bidijkstra, bidijkstra-par, "
+                     "biastar, incremental)"),
+            std::string::npos)
+      << err;
+  toy_searches = 0;
+  ASSERT_EQ(testing::runCli(plan, &out, &err, toyRegistry()), 0) << err;
+  EXPECT_EQ(toy_searches.load(), 1);  // strm plan's one search is the toy's
+  // ... and it finds what Dijkstra finds on the same roadmap: "<policy> on cartesian: found, cost
+  // C, P points".
+  std::vector<std::string> dijkstra = plan;
+  dijkstra.back() = "dijkstra";
+  std::string want;
+  ASSERT_EQ(testing::runCli(dijkstra, &want, &err), 0) << err;
+  const auto answer = [](const std::string& text, const std::string& policy) {
+    const std::size_t at = text.find(policy + " on cartesian: ");
+    return at == std::string::npos
+               ? std::string()
+               : text.substr(at + policy.size(), text.find('\n', at) - at - policy.size());
+  };
+  EXPECT_NE(answer(out, "toy").find("found, cost"), std::string::npos) << out;
+  EXPECT_EQ(answer(out, "toy"), answer(want, "dijkstra"));
 }
 
 }  // namespace
