@@ -1,10 +1,29 @@
 #include "experiments/families.hpp"
 
+#include <stdexcept>
+
 #include "environments/baxter/baxter.hpp"
 #include "environments/nav2d/nav2d.hpp"
+#include "experiments/params.hpp"
 
 namespace strm::experiments {
 namespace {
+
+/// Sets f's settings from its table of values (Family::values), each through its trial
+/// parameter's own range check, as a spec's value would be.
+void applyValues(Family& f) {
+  TrialSettings s{f.planner, f.learn, f.executor, f.scenario_settings};
+  for (const FamilyValue& v : f.values) {
+    const Param* p = findParam(v.param);
+    if (p == nullptr || !appliesTo(*p, f.name))
+      throw std::logic_error("family " + f.name + ": no parameter '" + v.param + "'");
+    p->set(s, readParam(*p, v.value, "family " + f.name + ": " + v.param));
+  }
+  f.planner = s.planner;
+  f.learn = s.learn;
+  f.executor = s.executor;
+  f.scenario_settings = s.scenario;
+}
 
 Family nav2dFamily() {
   namespace nav = environments::nav2d;
@@ -21,14 +40,17 @@ Family nav2dFamily() {
   };
   f.task_point = [](const core::Vec& q) { return q; };
   f.learn = nav::learnSettings();
-  f.learn.clearance_factor = 0.9;  // the beacon is "never touched" in every demonstration
-  f.planner.initial_samples = 1500;
-  f.planner.samples_per_cycle = 10;
-  f.planner.connection_radius = 0.5;
-  f.planner.max_vertices = 4000;
-  f.planner.move_samples = 600;
-  f.planner.biased.gamma = 2.0;
-  f.executor.time_cap = 120.0;
+  f.values = {
+      {"clearance_factor", 0.9},  // the beacon is "never touched" in every demonstration
+      {"n0", 1500},
+      {"k", 10},
+      {"eps", 0.5},
+      {"max_vertices", 4000},
+      {"move_samples", 600},
+      {"gamma", 2.0},
+      {"time_cap_s", 120.0},
+  };
+  applyValues(f);
   for (long s = 1; s <= 15; ++s) f.default_seeds.push_back(s);
   return f;
 }
@@ -46,17 +68,21 @@ Family baxterFamily() {
   auto scene = std::make_shared<bx::Scene>(params, bx::Layout{});
   f.task_point = [scene](const core::Vec& q) { return scene->taskPoint(q); };
   f.learn = bx::learnSettings();
-  f.planner.initial_samples = 1200;
-  f.planner.samples_per_cycle = 5;
-  f.planner.connection_radius = 0.3;
-  // Biased samples crowd the task's narrow band: within 0.3 rad a vertex has 150-230 neighbours.
-  // The 80 nearest keep 9/10 of seeds 0..9 (fixed clock) while halving the update period.
-  f.planner.max_neighbors = 80;
-  f.planner.max_vertices = 3000;
-  f.planner.guide_vertices = true;
-  f.planner.move_samples = 300;
-  f.planner.move_samples_per_cycle = 10;
-  f.executor.time_cap = 90.0;
+  f.values = {
+      {"n0", 1200},
+      {"k", 5},
+      {"eps", 0.3},
+      // Biased samples crowd the task's narrow band: within 0.3 rad a vertex has 150-230
+      // neighbours. The 80 nearest keep 9/10 of seeds 0..9 (fixed clock) while halving the update
+      // period.
+      {"max_neighbors", 80},
+      {"max_vertices", 3000},
+      {"guide_vertices", true},
+      {"move_samples", 300},
+      {"move_samples_per_cycle", 10},
+      {"time_cap_s", 90.0},
+  };
+  applyValues(f);
   f.default_seeds = bx::defaultSeeds(params);
   return f;
 }

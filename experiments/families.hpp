@@ -1,6 +1,11 @@
 #pragma once
 // The scenario families an experiment can name ("nav2d", "baxter"): each brings its demonstrator,
 // test-case generator, learning settings and planner defaults. Registered explicitly.
+//
+// Defaults, each written once: a trial parameter's default (experiments/params.cpp) is its
+// setting's initializer (PlannerSettings, ExecutorSettings, ..., and for learning the
+// environment's learnSettings()) unless a family's table of values (Family::values, in
+// families.cpp) gives it another; `strm params` shows the result per family.
 #include <functional>
 #include <memory>
 #include <string>
@@ -8,6 +13,7 @@
 
 #include "core/demonstration.hpp"
 #include "core/executor.hpp"
+#include "core/json_io.hpp"
 #include "core/scenario.hpp"
 #include "core/task_model.hpp"
 #include "variants/variant.hpp"
@@ -26,6 +32,12 @@ struct ScenarioSettings {
   Nav2dPlacement nav2d_placement = Nav2dPlacement::paper;  ///< nav2d only
 };
 
+/// A family's value of one trial parameter, by the parameter's spec name, in its spec spelling.
+struct FamilyValue {
+  std::string param;
+  core::json_io::Json value;
+};
+
 struct Family {
   std::string name;
   std::string description;
@@ -39,6 +51,9 @@ struct Family {
   variants::PlannerSettings planner;
   core::ExecutorSettings executor;
   ScenarioSettings scenario_settings;
+  /// Where the family departs from the settings' defaults; learn, planner, executor and
+  /// scenario_settings above are the defaults with these applied.
+  std::vector<FamilyValue> values;
   std::vector<long> default_seeds;
 };
 

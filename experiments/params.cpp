@@ -111,6 +111,7 @@ using LS = core::LearnSettings;
 using ES = core::ExecutorSettings;
 using BS = variants::BiasedSamplingSettings;
 using GS = core::GuidingPathSettings;
+using IS = variants::IncrementalSettings;
 using SS = ScenarioSettings;
 constexpr ParamGroup kLearn = ParamGroup::learn, kPlanner = ParamGroup::planner,
                      kExecutor = ParamGroup::executor, kScenario = ParamGroup::scenario;
@@ -185,6 +186,52 @@ std::vector<Param> makeParams() {
       bind<&TS::planner, &PS::biased, &BS::guiding, &GS::smoothness>(
           number("smoothness", "smoothness", kPlanner, "", 0, false, 1e6,
                  "guiding path: beta = smoothness x w^2")),
+      bind<&TS::planner, &PS::biased, &BS::guiding, &GS::max_iterations>(
+          integer("guiding_iterations", "guiding-iterations", kPlanner, 0, 1e6,
+                  "guiding path: Levenberg-Marquardt iterations for new landmarks")),
+      bind<&TS::planner, &PS::biased, &BS::guiding, &GS::warm_iterations>(
+          integer("guiding_warm_iterations", "guiding-warm-iterations", kPlanner, 0, 1e6,
+                  "guiding path: iterations when the landmarks are those of the last call")),
+      bind<&TS::planner, &PS::biased, &BS::guiding, &GS::initial_damping>(
+          number("guiding_damping", "guiding-damping", kPlanner, "", 0, true, 1e6,
+                 "guiding path: initial Levenberg-Marquardt damping, relative to the diagonal")),
+      bind<&TS::planner, &PS::biased, &BS::guiding, &GS::tolerance>(
+          number("guiding_tolerance", "guiding-tolerance", kPlanner, "", 0, false, 1,
+                 "guiding path: stop when the objective falls by less than this share")),
+      bind<&TS::planner, &PS::guide_vertices_per_cycle>(
+          integer("guide_vertices_per_cycle", "guide-vertices-per-cycle", kPlanner, 0, 1e6,
+                  "guide_vertices: at most this many guide points join per cycle after a move")),
+      bind<&TS::planner, &PS::max_attempts_per_sample>(
+          integer("max_attempts_per_sample", "max-attempts-per-sample", kPlanner, 1, 1e6,
+                  "rejection sampling: draws per wanted valid sample before giving up")),
+      bind<&TS::planner, &PS::best_final_goal>(
+          boolean("best_final_goal", "best-final-goal", kPlanner,
+                  "plans end at the vertex of least last-state cost (off: at any vertex of the "
+                  "last step)")),
+      bind<&TS::planner, &PS::final_cost_slack>(
+          number("final_cost_slack", "final-cost-slack", kPlanner, "nats", 0, false, 1e9,
+                 "best_final_goal: a plan to another last-step vertex is taken only if it ends at "
+                 "most this above the best")),
+      bind<&TS::planner, &PS::explore_samples>(
+          integer("explore_samples", "explore-samples", kPlanner, 0, 1e7,
+                  "uniform samples added after a cycle whose best final vertex was out of reach")),
+      bind<&TS::planner, &PS::incremental, &IS::rebuild_budget>(
+          integer("rebuild_budget", "rebuild-budget", kPlanner, 0, 1e12,
+                  "incremental search: rebuild work per search while its labels are rebuilt")),
+      bind<&TS::planner, &PS::incremental, &IS::rebuild_share>(
+          number("rebuild_share", "rebuild-share", kPlanner, "", 0, false, 1e6,
+                 "incremental search: rebuild work per search, at least this share of the last "
+                 "from-scratch answer's arcs")),
+      bind<&TS::planner, &PS::incremental, &IS::rebuild_cap>(
+          integer("rebuild_cap", "rebuild-cap", kPlanner, 0, 1e12,
+                  "incremental search: at most this much rebuild work per search (0: no cap)")),
+      bind<&TS::planner, &PS::incremental, &IS::evaluation_weight>(
+          number("evaluation_weight", "evaluation-weight", kPlanner, "", 0, false, 1e6,
+                 "incremental search: a cost evaluation counts as this many arcs of rebuild work")),
+      bind<&TS::planner, &PS::incremental, &IS::batch_share>(
+          number("batch_share", "batch-share", kPlanner, "", 0, false, 1e6,
+                 "incremental search: on new landmarks fill every cost at once if the last reset "
+                 "relaxed this many arcs per cost (0: never)")),
       bind<&TS::executor, &ES::deadline>(number("deadline_ms", "deadline-ms", kExecutor, "ms", 0,
                                                 true, 1e7, "replanning deadline"),
                                          1000.0),

@@ -71,6 +71,24 @@ TEST(Params, EverySpecKeyAndItsFlagSetTheSameSetting) {
   }
 }
 
+// Each default is written once: a family's planner, executor and scenario settings are the
+// settings' own initializers except exactly where its table of values (Family::values) says, and
+// no entry there repeats an initializer.
+TEST(Params, AFamilyDepartsFromTheSettingsDefaultsExactlyWhereItsTableSays) {
+  for (const Family& f : families()) {
+    ASSERT_FALSE(f.values.empty()) << f.name;
+    const TrialSettings own{f.planner, f.learn, f.executor, f.scenario_settings};
+    const TrialSettings defaults{variants::PlannerSettings{}, f.learn, core::ExecutorSettings{},
+                                 ScenarioSettings{}};
+    for (const Param& p : params()) {
+      if (p.group == ParamGroup::learn || !appliesTo(p, f.name)) continue;
+      bool listed = false;
+      for (const FamilyValue& v : f.values) listed = listed || v.param == p.name;
+      EXPECT_EQ(listed, paramToJson(p, own) != paramToJson(p, defaults)) << f.name << " " << p.name;
+    }
+  }
+}
+
 TEST(Params, OutOfRangeValuesAreRefusedNamingTheFieldAndTheRange) {
   for (const Param& p : params()) {
     if (p.kind == ParamKind::boolean) continue;
