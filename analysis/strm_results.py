@@ -201,19 +201,24 @@ class PaperRow:
     source: str = ""
 
 
+#: The paper's figures and the z of the Wilson intervals: experiments/paper_figures.json, the one
+#: copy, which strm compiles in (experiments/paper.cpp).
+PAPER_FIGURES_PATH = Path(__file__).resolve().parent.parent / "experiments" / "paper_figures.json"
+_PAPER_FIGURES = json.loads(PAPER_FIGURES_PATH.read_text(encoding="utf-8"))
+WILSON_Z: float = float(_PAPER_FIGURES["wilson_z"])
+
+
+def _paper_rows(scenario: str) -> tuple[PaperRow, ...]:
+    return tuple(PaperRow(r["variant"], r["label"], r["success_rate"], r["pauses"], r["update_ms"],
+                          r["successes"], r["trials"], r["source"])
+                 for r in _PAPER_FIGURES["rows"] if r["scenario"] == scenario)
+
+
 #: Fig. 9 (powder transfer with the Baxter robot; 10 trials per row in the paper's text).
-PAPER_FIG9: tuple[PaperRow, ...] = (
-    PaperRow("full", "Full Method", 0.80, 0, 89, 8, 10, "Fig. 9"),
-    PaperRow("no-bidirectional", "No Bidirectional Search", 0.50, 16, 174, 5, 10, "Fig. 9"),
-    PaperRow("no-obstacle-avoidance", "No Obstacle Avoidance", 0.10, 0, 85, 1, 10, "Fig. 9"),
-    PaperRow("no-biased-sampling", "No Biased Sampling", 0.0, None, None, 0, 10, "Fig. 9"),
-    PaperRow("no-replanning", "No Replanning", 0.0, None, None, 0, 10, "Fig. 9"),
-)
+PAPER_FIG9: tuple[PaperRow, ...] = _paper_rows("baxter")
 
 #: §V-A, the simulated 2D navigation task: the full method succeeded in all 15 test cases.
-PAPER_NAV2D: tuple[PaperRow, ...] = (
-    PaperRow("full", "Full Method", 1.0, None, None, 15, 15, "§V-A"),
-)
+PAPER_NAV2D: tuple[PaperRow, ...] = _paper_rows("nav2d")
 
 PAPER: dict[str, dict[str, PaperRow]] = {
     "baxter": {r.variant: r for r in PAPER_FIG9},
@@ -228,8 +233,10 @@ def paper_row(scenario: str, variant: str) -> PaperRow | None:
 # ---------------------------------------------------------------------------------------------
 # Aggregation
 
-def wilson_interval(successes: int, n: int, z: float = 1.96) -> tuple[float, float]:
-    """95% Wilson score interval of a success fraction (sensible at 0 and n successes)."""
+def wilson_interval(successes: int, n: int, z: float = WILSON_Z) -> tuple[float, float]:
+    """95% Wilson score interval of a success fraction (sensible at 0 and n successes), as strm's
+    wilsonInterval (experiments/paper.hpp; tests/experiments/test_paper.cpp compares the two).
+    No trials: NaN, where strm prints [0, 1]."""
     if n == 0:
         return (math.nan, math.nan)
     p = successes / n

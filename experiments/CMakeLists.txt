@@ -3,8 +3,15 @@
 file(GLOB STRM_EXPERIMENTS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/baselines/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 list(REMOVE_ITEM STRM_EXPERIMENTS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
+# The paper's figures: one JSON file that analysis/ reads too, compiled in as a string.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/paper_figures.json STRM_PAPER_FIGURES_JSON)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/paper_figures.cpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/paper_figures.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${CMAKE_CURRENT_SOURCE_DIR}/paper_figures.json)
 add_library(strm_experiments STATIC ${STRM_EXPERIMENTS_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp
-                                    ${CMAKE_CURRENT_BINARY_DIR}/git_sha.cpp)
+                                    ${CMAKE_CURRENT_BINARY_DIR}/git_sha.cpp
+                                    ${CMAKE_CURRENT_BINARY_DIR}/paper_figures.cpp)
 # OMPL 1.5.2 exports variables, not a target: strm_ompl wraps them here, and the installed
 # package's strmConfig.cmake makes the same target, strm::ompl, from the consumer's find_package.
 target_link_libraries(strm_experiments PUBLIC strm_variants strm_environments

@@ -4,7 +4,52 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/json_io.hpp"
+
 namespace strm::experiments {
+
+namespace detail {
+extern const char* const kPaperFiguresJson;  // paper_figures.cpp, generated from the JSON file
+}  // namespace detail
+
+namespace {
+
+namespace jio = core::json_io;
+
+std::optional<double> optionalNumber(const jio::Json& row, const char* key) {
+  const jio::Json& v = row.at(key);
+  if (v.is_null()) return std::nullopt;
+  return v.get<double>();
+}
+
+struct PaperFigures {
+  double z = 0.0;
+  std::vector<PaperRow> rows;
+};
+
+const PaperFigures& figures() {
+  static const PaperFigures kFigures = [] {
+    const jio::Json j = jio::parse(detail::kPaperFiguresJson, "experiments/paper_figures.json");
+    PaperFigures f;
+    f.z = j.at("wilson_z").get<double>();
+    for (const jio::Json& r : j.at("rows"))
+      f.rows.push_back(PaperRow{
+          r.at("scenario").get<std::string>(), r.at("variant").get<std::string>(),
+          r.at("label").get<std::string>(), r.at("success_rate").get<double>(),
+          optionalNumber(r, "pauses"), optionalNumber(r, "update_ms"), r.at("trials").get<int>(),
+          r.at("successes").get<int>(), r.at("source").get<std::string>()});
+    return f;
+  }();
+  return kFigures;
+}
+
+}  // namespace
+
+const std::vector<PaperRow>& paperRows() { return figures().rows; }
+
+double wilsonZ() { return figures().z; }
+
+Interval wilsonInterval(int successes, int n) { return wilsonInterval(successes, n, wilsonZ()); }
 
 Interval wilsonInterval(int successes, int n, double z) {
   if (n <= 0) return {0.0, 1.0};
@@ -24,19 +69,8 @@ std::string successText(int successes, int n) {
 }
 
 std::optional<PaperRow> paperRow(const std::string& family, const std::string& variant) {
-  if (family == "baxter") {  // Fig. 9, 10 tests each
-    if (variant == "full") return PaperRow{"Full Method", 0.8, 0.0, 89.0, 10};
-    if (variant == "no-bidirectional")
-      return PaperRow{"No Bidirectional Search", 0.5, 16.0, 174.0, 10};
-    if (variant == "no-obstacle-avoidance")
-      return PaperRow{"No Obstacle Avoidance", 0.1, 0.0, 85.0, 10};
-    if (variant == "no-biased-sampling")
-      return PaperRow{"No Biased Sampling", 0.0, std::nullopt, std::nullopt, 10};
-    if (variant == "no-replanning")
-      return PaperRow{"No Replanning", 0.0, std::nullopt, std::nullopt, 10};
-  }
-  if (family == "nav2d" && variant == "full")  // §V-A: "successfully accomplished ... all 15"
-    return PaperRow{"Full Method (2D)", 1.0, std::nullopt, std::nullopt, 15};
+  for (const PaperRow& r : paperRows())
+    if (r.scenario == family && r.variant == variant) return r;
   return std::nullopt;
 }
 
