@@ -48,7 +48,6 @@ Family nav2dFamily() {
       {"max_vertices", 4000},
       {"move_samples", 600},
       {"gamma", 2.0},
-      {"time_cap_s", 120.0},
   };
   applyValues(f);
   for (long s = 1; s <= 15; ++s) f.default_seeds.push_back(s);

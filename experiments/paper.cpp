@@ -57,7 +57,9 @@ Interval wilsonInterval(int successes, int n, double z) {
   const double z2 = z * z, denom = 1.0 + z2 / nn;
   const double centre = (p + z2 / (2.0 * nn)) / denom;
   const double half = z * std::sqrt(p * (1.0 - p) / nn + z2 / (4.0 * nn * nn)) / denom;
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  // At k = 0 and k = n one end is 0 or 1 exactly (rounding would leave it an ulp inside).
+  return {successes <= 0 ? 0.0 : std::max(0.0, centre - half),
+          successes >= n ? 1.0 : std::min(1.0, centre + half)};
 }
 
 std::string successText(int successes, int n) {

@@ -32,8 +32,9 @@ struct Interval {
 
 /// The Wilson score interval of a success fraction k / n (z = 1.96: 95%), sensible at k = 0 and
 /// k = n: centre (p + z^2 / 2n) / (1 + z^2 / n), half-width
-/// z sqrt(p (1 - p) / n + z^2 / 4n^2) / (1 + z^2 / n). n = 0 gives [0, 1]. analysis/strm_results.py
-/// computes the same (tests/experiments/test_paper.cpp runs both).
+/// z sqrt(p (1 - p) / n + z^2 / 4n^2) / (1 + z^2 / n), and exactly 0 at k = 0, 1 at k = n. n = 0
+/// gives [0, 1]. analysis/strm_results.py computes the same (tests/experiments/test_paper.cpp runs
+/// both).
 Interval wilsonInterval(int successes, int n);
 Interval wilsonInterval(int successes, int n, double z);
 
