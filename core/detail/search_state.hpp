@@ -1,5 +1,6 @@
 #pragma once
-// Per-direction search state reused across searches (internal to core/search).
+// Per-direction search state reused across searches: the frontier queues and the labels every
+// search policy settles (core/search.hpp, core/detail/search_step.hpp).
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -8,8 +9,6 @@
 #include <cstdint>
 #include <limits>
 #include <new>
-#include <optional>
-#include <string_view>
 #include <vector>
 
 #include "core/detail/huge_pages.hpp"
@@ -393,86 +392,6 @@ struct alignas(64) Frontier {
     settled_count = relaxed_count = 0;
     costs = {};
   }
-};
-
-/// Goal-rooted backward labels over the regular roadmap vertices' product vertices that the
-/// `incremental` search keeps between searches (core/detail/incremental_engine.hpp), valid for one
-/// (roadmap, view, landmark epoch, goal).
-struct IncrementalLabels {
-  // What the labels are for; any change resets them.
-  const void* graph = nullptr;
-  std::string_view view;
-  std::uint32_t epoch = 0;
-  std::optional<VertexId> goal;
-  int states = 0;
-  bool valid = false;
-  std::size_t known_vertices = 0;  ///< regular vertices whose product vertices are labelled
-  std::vector<double, HugePageAllocator<double>> dist;  ///< distance to the goal set; +inf = none
-  /// Next product vertex towards the goal.
-  std::vector<ProductVertex, HugePageAllocator<ProductVertex>> next;
-  std::vector<ProductVertex> touched;
-  QuaternaryHeap heap;  ///< vertices whose label fell since they were last scanned
-  /// After a reset the labels are rebuilt over several searches, a budget of arc relaxations
-  /// each, while a from-scratch bidirectional search answers; false once they cover the start.
-  bool building = false;
-  std::uint64_t scratch_relaxed = 0;  ///< arcs the last from-scratch answer relaxed (0: none yet)
-};
-
-/// What the `incremental` search keeps between searches: two sets of labels, one for a given goal
-/// vertex and one for "any vertex at the last step", so that a planner that asks for both in one
-/// cycle (the best final vertex, then any, when the best is out of reach) keeps both rather than
-/// resetting each for the other; a per-search overlay for the robot's temporary vertex, cleared
-/// after every search; the rebuild's settings, and diagnostics over both sets.
-struct IncrementalState {
-  IncrementalLabels given;  ///< for queries with a goal vertex
-  IncrementalLabels any;    ///< for queries without (any vertex at the last step)
-  IncrementalLabels& labelsFor(const std::optional<VertexId>& goal) { return goal ? given : any; }
-  // Overlay: labels lowered through the robot's temporary vertex in this search only.
-  std::vector<double, HugePageAllocator<double>> odist;
-  std::vector<ProductVertex, HugePageAllocator<ProductVertex>> onext;
-  std::vector<ProductVertex> otouched;
-  QuaternaryHeap oheap;
-  std::uint64_t resets = 0;  ///< times either set of labels was rebuilt (diagnostics)
-  /// The cost epoch (of `batch_graph`) under which a reset last decided whether to fill the cost
-  /// cache in one batch (batch_share): once per epoch, so the other set's reset under the same
-  /// costs does not fill it again.
-  const void* batch_graph = nullptr;
-  std::uint32_t batch_epoch = 0;
-  /// Rebuild work per search while rebuilding, in arcs relaxed plus evaluation_weight per cost
-  /// evaluated; the reset search itself (answered from scratch) rebuilds nothing.
-  std::uint64_t rebuild_budget = 200000;
-  /// After the reset search (whose from-scratch answer evaluates the new epoch's costs), the
-  /// budget is at least this share of the last from-scratch answer's arc relaxations: with most
-  /// costs cached by then, the rebuild ends in fewer searches, each of which pays for a
-  /// from-scratch answer. A larger share relaxes fewer arcs in all after a jump but makes the
-  /// largest of those cycles larger (docs/history.md, 2026-12-17).
-  double rebuild_share = 0.2;
-  /// ... but at most this much work per search. None by default: a fixed cap makes a rebuild of R
-  /// arcs take R / cap searches, each also answered from scratch, so on large roadmaps the labels
-  /// never catch up (BM_ReplanCycleBySize: with a cap, `fast` answers every cycle from scratch on
-  /// large roadmaps). The share alone ends a rebuild in a few searches at any size.
-  std::uint64_t rebuild_cap = std::numeric_limits<std::uint64_t>::max();
-  /// A cost evaluation counted as this many arc relaxations in the rebuild's work. 0: the work is
-  /// the arcs relaxed. Counting evaluations (each costs several arc relaxations' time) spends the
-  /// budget sooner, so the rebuild takes more searches, each answered from scratch too; on
-  /// Baxter, whose bowl moves often, it then rarely covers the start before the next move, and
-  /// both tasks relax more arcs in all (docs/history.md, 2026-12-18).
-  double evaluation_weight = 0.0;
-  /// On a reset with new costs (the first search, a landmark move), the whole cost cache is
-  /// filled at once on both threads (CostedRoadmap::evaluateAll) before the from-scratch answer,
-  /// if the last reset's answer relaxed at least this many arcs per cost entry (always on the
-  /// first search). A batch computes every entry in a few ns, a lazy search only the entries it
-  /// reaches but at tens of ns each (a miss on the entry and on the edge's moments). The
-  /// threshold sits below what reset answers reach on both tasks' development seeds before a
-  /// landmark move, with a margin; a landmark moving every cycle keeps the lazy path only where
-  /// its searches stay local. The fill shortens the first cycle and the cycle after a landmark
-  /// move on both tasks (docs/history.md, 2026-12-18). 0: never (every cost lazily, as the
-  /// paper).
-  double batch_share = 0.03;
-  std::uint64_t reset_relaxed = 0;  ///< arcs the last reset search's answer relaxed
-  std::uint64_t batches = 0;        ///< batch fills so far (diagnostics)
-  std::uint64_t rebuild_work = 0;   ///< the last search's rebuild work (diagnostics)
-  std::uint64_t from_scratch = 0;   ///< searches answered from scratch while rebuilding
 };
 
 /// Label access for a direction that no other thread reads.

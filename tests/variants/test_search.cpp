@@ -1,4 +1,4 @@
-// Search policies x product views (variants/search, variants/roadmap) against an independent BGL
+// Search policies x product views (variants/search, variants/view) against an independent BGL
 // Dijkstra on the materialised product graph, on many seeded random roadmaps and task models.
 #include <gtest/gtest.h>
 
@@ -7,12 +7,12 @@
 #include <random>
 #include <string_view>
 
-#include "core/detail/search_engine.hpp"
 #include "tests/support/search_fixtures.hpp"
-#include "variants/roadmap/cartesian.hpp"
-#include "variants/roadmap/spatial_only.hpp"
-#include "variants/roadmap/tensor.hpp"
-#include "variants/search/registry.hpp"
+#include "variants/policies.hpp"
+#include "variants/registry.hpp"
+#include "variants/view/cartesian.hpp"
+#include "variants/view/spatial_only.hpp"
+#include "variants/view/tensor.hpp"
 
 namespace strm::variants {
 namespace {
@@ -86,7 +86,7 @@ TEST(Search, EveryPolicyOnEveryViewReturnsTheExactOptimumOfBgl) {
 }
 
 // The arc loop reads costs one way while its scans find them cached and another while they
-// compute them (core/detail/search_engine.hpp, Frontier::warm). Each policy searches with no cost
+// compute them (core/detail/search_step.hpp, Frontier::warm). Each policy searches with no cost
 // cached, then again with its own costs cached, then after the landmarks move (every cost stale,
 // the frontier still warm from the search before); every answer against BGL on the graph of the
 // costs of that moment (materialised after the searches, so that they find no cost BGL's
@@ -204,12 +204,11 @@ TEST(Search, FrontiersInBucketsGiveTheOptimumOfKeyOrderOnGraphsWithVeryLongArcs)
       view.goal[1 + rng() % (n - 1)] = true;
     const SearchQuery q{.start = 0};
     view.width = 0.0;  // key order: the reference
-    const double want = core::detail::runUnidirectional(view, q, ws).cost;
+    const double want = engine::runUnidirectional(view, q, ws).cost;
     view.width = 1.0;
-    const double got[] = {
-        core::detail::runUnidirectional(view, q, ws).cost,
-        core::detail::runBidirectional(view, q, ws, core::detail::ZeroPotential{}).cost,
-        core::detail::runBidirectionalParallel(view, q, ws).cost};
+    const double got[] = {engine::runUnidirectional(view, q, ws).cost,
+                          engine::runBidirectional(view, q, ws, engine::ZeroPotential{}).cost,
+                          engine::runBidirectionalParallel(view, q, ws).cost};
     for (int k = 0; k < 3; ++k)
       ASSERT_TRUE(std::isinf(want) ? std::isinf(got[k]) : testing::relClose(got[k], want))
           << "seed " << seed << " driver " << k << ": " << got[k] << " against " << want;
@@ -418,7 +417,7 @@ TEST(Search, LazyEvaluationEvaluatesFarFewerCostsThanTheProductGraphHasArcs) {
     core::SearchWorkspace ws;
     // `incremental` fills the whole cache on its first search (IncrementalState::batch_share,
     // tested in test_edge_cost); here its lazy path.
-    ws.incremental.batch_share = 0.0;
+    ws.kept<engine::IncrementalState>().batch_share = 0.0;
     for (const std::string& policy : searchPolicyNames()) {
       auto fresh = testing::makePlaneInstance(31, 800, 20, 0.06, 10);
       const SearchResult r = runSearch(policy, view, *fresh.graph, q, ws);
@@ -500,7 +499,7 @@ static_assert(core::ProductView<HugeView>);
 TEST(Search, AProductGraphBeyond32BitIdsIsAnInputErrorNamingItsSize) {
   core::SearchWorkspace ws;
   try {
-    core::detail::runUnidirectional(HugeView{}, core::SearchQuery{}, ws);
+    engine::runUnidirectional(HugeView{}, core::SearchQuery{}, ws);
     FAIL() << "accepted a product graph of 2^32 vertices";
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("4294967296 vertices"), std::string::npos) << e.what();
