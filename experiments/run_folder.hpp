@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "experiments/csv.hpp"
 #include "experiments/spec.hpp"
 
 namespace strm::experiments {
@@ -85,13 +86,6 @@ class RunFolderLock {
 /// The pid holding DIR's lock, or 0 when no process holds it.
 long lockHolder(const std::string& folder);
 
-/// Splits one CSV line (RFC 4180 quoting: a field with a comma or quote is quoted, a quote inside
-/// doubled); nullopt when a quote is left open.
-std::optional<std::vector<std::string>> splitCsv(const std::string& line);
-
-/// Writes a file whole and durably: DIR/name.tmp, fsync, rename, fsync of the folder. Every
-/// call is checked; on failure the temporary is removed and an InputError names the file.
-void writeFileDurably(const std::string& path, const std::string& text);
 /// Appends `cycles` to DIR/cycles.csv, then `trial` to DIR/trials.csv, each fsynced. On any
 /// failure both files are cut back to their previous length (no partial row is left) and an
 /// InputError names the file and the system's reason. SIGINT/SIGTERM are held meanwhile.

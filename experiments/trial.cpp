@@ -12,14 +12,6 @@
 
 namespace strm::experiments {
 
-std::string csvNumber(double v) {
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  if (std::isnan(v)) return "nan";
-  char buf[64];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, end);
-}
-
 namespace {
 
 std::string csvText(std::string s) {
@@ -27,16 +19,6 @@ std::string csvText(std::string s) {
   std::replace(s.begin(), s.end(), ',', ';');
   std::replace(s.begin(), s.end(), '\n', ' ');
   return s;
-}
-
-template <class It>
-std::string join(It begin, It end) {
-  std::string out;
-  for (It it = begin; it != end; ++it) {
-    if (it != begin) out += ',';
-    out += *it;
-  }
-  return out;
 }
 
 std::string connectionName(core::Connection c) {
@@ -57,15 +39,8 @@ double mean(const std::vector<double>& v) {
 
 }  // namespace
 
-std::string csvQuoted(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
-std::string trialHeader() { return join(kTrialColumns.begin(), kTrialColumns.end()); }
-std::string cycleHeader() { return join(kCycleColumns.begin(), kCycleColumns.end()); }
+std::string trialHeader() { return csvHeader(kTrialColumns); }
+std::string cycleHeader() { return csvHeader(kCycleColumns); }
 
 UpdateStats updateStats(const std::vector<core::CycleRecord>& cycles) {
   std::vector<double> w;
@@ -141,76 +116,88 @@ std::string trialRow(const TrialSetup& s, const TrialOutcome& o) {
   }
   const bool moved = !r.cycles.empty() && r.cycles.back().landmarks_moved;
   const core::CycleRecord last = r.cycles.empty() ? core::CycleRecord{} : r.cycles.back();
-  const std::vector<std::string> f = {
-      std::to_string(kSchemaVersion),
-      csvQuoted(s.variant.name),
-      s.family->name,
-      std::to_string(s.seed),
-      r.verdict.success ? "1" : "0",
-      csvText(r.verdict.reason),
-      r.end,
-      std::to_string(r.pauses),
-      std::to_string(r.cycles.size()),
-      std::to_string(no_plan),
-      csvNumber(u.mean),
-      csvNumber(u.median),
-      csvNumber(u.p95),
-      csvNumber(u.max),
-      csvNumber(mean(search)),
-      csvNumber(mean(expand)),
-      csvNumber(mean(reeval)),
-      csvNumber(mean(settled)),
-      csvNumber(mean(relaxed)),
-      csvNumber(mean(evals)),
-      csvNumber(r.sim_time),
-      std::to_string(last.roadmap_vertices),
-      std::to_string(last.roadmap_edges),
-      csvNumber(first_cost),
-      csvNumber(last_cost),
-      moved ? "1" : "0",
-      homotopyChanged(o),
-      r.left_start ? "1" : "0",
-      s.variant.search,
-      s.variant.sampling,
-      s.variant.view,
-      s.variant.loop,
-      s.variant.collision,
-      s.variant.validity,
-      s.variant.backend,
-      std::to_string(s.planner.initial_samples),
-      std::to_string(s.planner.samples_per_cycle),
-      csvNumber(s.planner.connection_radius),
-      connectionName(s.planner.connection),
-      std::to_string(s.planner.connect_k),
-      std::to_string(s.model->states()),
-      csvNumber(s.executor.deadline * 1000.0),
-      core::clockName(s.executor.clock),
-      csvNumber(s.executor.fixed_period * 1000.0),
-      csvNumber(s.executor.slowdown),
-      csvNumber(s.executor.time_cap),
-      csvNumber(r.initialize_ms),
-      csvNumber(s.learn_ms),
-      csvNumber(s.executor.record_wall_times ? o.trial_wall_s : 0.0)};
+  CsvRow row;
+  row.integer(kSchemaVersion)
+      .text(s.variant.name)
+      .text(s.family->name)
+      .integer(s.seed)
+      .flag(r.verdict.success)
+      .cell(csvText(r.verdict.reason))
+      .text(r.end)
+      .integer(r.pauses)
+      .integer(static_cast<long long>(r.cycles.size()))
+      .integer(no_plan)
+      .number(u.mean)
+      .number(u.median)
+      .number(u.p95)
+      .number(u.max)
+      .number(mean(search))
+      .number(mean(expand))
+      .number(mean(reeval))
+      .number(mean(settled))
+      .number(mean(relaxed))
+      .number(mean(evals))
+      .number(r.sim_time)
+      .integer(last.roadmap_vertices)
+      .integer(last.roadmap_edges)
+      .number(first_cost)
+      .number(last_cost)
+      .flag(moved)
+      .cell(homotopyChanged(o))
+      .flag(r.left_start)
+      .text(s.variant.search)
+      .text(s.variant.sampling)
+      .text(s.variant.view)
+      .text(s.variant.loop)
+      .text(s.variant.collision)
+      .text(s.variant.validity)
+      .text(s.variant.backend)
+      .integer(s.planner.initial_samples)
+      .integer(s.planner.samples_per_cycle)
+      .number(s.planner.connection_radius)
+      .cell(connectionName(s.planner.connection))
+      .integer(s.planner.connect_k)
+      .integer(s.model->states())
+      .number(s.executor.deadline * 1000.0)
+      .cell(core::clockName(s.executor.clock))
+      .number(s.executor.fixed_period * 1000.0)
+      .number(s.executor.slowdown)
+      .number(s.executor.time_cap)
+      .number(r.initialize_ms)
+      .number(s.learn_ms)
+      .number(s.executor.record_wall_times ? o.trial_wall_s : 0.0);
   static_assert(kTrialColumns.size() == 49);
-  return join(f.begin(), f.end());
+  return row.str();
 }
 
 std::string cycleRows(const TrialSetup& s, const TrialOutcome& o) {
   std::string out;
-  const std::string key = std::to_string(kSchemaVersion) + "," + csvQuoted(s.variant.name) + "," +
-                          s.family->name + "," + std::to_string(s.seed) + "," +
-                          std::to_string(s.planner.initial_samples) + "," +
-                          csvNumber(s.executor.slowdown) + ",";
-  for (const auto& c : o.result.cycles) {
-    out += key + std::to_string(c.cycle) + "," + csvNumber(c.sim_time) + "," +
-           csvNumber(c.wall_ms) + "," + csvNumber(c.expand_ms) + "," + csvNumber(c.reevaluate_ms) +
-           "," + csvNumber(c.search_ms) + "," + std::to_string(c.settled) + "," +
-           std::to_string(c.relaxed) + "," + std::to_string(c.cost_evaluations) + "," +
-           std::to_string(c.roadmap_vertices) + "," + std::to_string(c.roadmap_edges) + "," +
-           (c.found ? "1" : "0") + "," + csvNumber(c.plan_cost) + "," +
-           (c.deadline_missed ? "1" : "0") + "," + std::to_string(c.step) + "," +
-           (c.landmarks_moved ? "1" : "0") + "\n";
-  }
+  for (const auto& c : o.result.cycles)
+    out += CsvRow()
+               .integer(kSchemaVersion)
+               .text(s.variant.name)
+               .text(s.family->name)
+               .integer(s.seed)
+               .integer(s.planner.initial_samples)
+               .number(s.executor.slowdown)
+               .integer(c.cycle)
+               .number(c.sim_time)
+               .number(c.wall_ms)
+               .number(c.expand_ms)
+               .number(c.reevaluate_ms)
+               .number(c.search_ms)
+               .integer(c.settled)
+               .integer(c.relaxed)
+               .integer(c.cost_evaluations)
+               .integer(c.roadmap_vertices)
+               .integer(c.roadmap_edges)
+               .flag(c.found)
+               .number(c.plan_cost)
+               .flag(c.deadline_missed)
+               .integer(c.step)
+               .flag(c.landmarks_moved)
+               .line();
+  static_assert(kCycleColumns.size() == 22);
   return out;
 }
 

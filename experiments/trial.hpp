@@ -6,6 +6,7 @@
 
 #include "core/executor.hpp"
 #include "core/task_model.hpp"
+#include "experiments/csv.hpp"
 #include "experiments/families.hpp"
 #include "variants/variant.hpp"
 
@@ -62,12 +63,5 @@ std::string cycleRows(const TrialSetup& setup, const TrialOutcome& outcome);
 /// The CSV header line for trials.csv / cycles.csv (no newline).
 std::string trialHeader();
 std::string cycleHeader();
-
-/// A text field for CSV: as is, or quoted (RFC 4180, quotes doubled) when it holds a comma, a
-/// quote or a line break (variant names; the sweep refuses names with a line break).
-std::string csvQuoted(const std::string& s);
-
-/// A number formatted for CSV: shortest round-trip form, "inf" for infinity.
-std::string csvNumber(double v);
 
 }  // namespace strm::experiments

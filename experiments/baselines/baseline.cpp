@@ -1,10 +1,12 @@
 #include "experiments/baselines/baseline.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <memory>
 #include <set>
+#include <string_view>
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
@@ -18,6 +20,7 @@
 #include <ompl/util/Exception.h>
 
 #include "core/planner.hpp"
+#include "experiments/csv.hpp"
 #include "experiments/trial.hpp"
 #include "variants/registry.hpp"
 
@@ -290,15 +293,24 @@ StrmPlan runStrmInitialPlan(const core::Scenario& scenario, const core::TaskMode
 }
 
 std::string baselineHeader() {
-  return "planner,scenario,seed,time_s,best_cost,solved,symmetric_cost,rejected_paths";
+  return csvHeader(std::array<std::string_view, 8>{"planner", "scenario", "seed", "time_s",
+                                                   "best_cost", "solved", "symmetric_cost",
+                                                   "rejected_paths"});
 }
 
 std::string baselineRows(const BaselineRun& run, const std::string& scenario, long seed) {
   std::string out;
-  const std::string key = run.planner + "," + scenario + "," + std::to_string(seed) + ",";
   for (const CostSample& s : run.samples)
-    out += key + csvNumber(s.time_s) + "," + csvNumber(s.best_cost) + "," + (s.solved ? "1" : "0") +
-           "," + csvNumber(s.symmetric_cost) + "," + std::to_string(s.rejected_paths) + "\n";
+    out += CsvRow()
+               .text(run.planner)
+               .text(scenario)
+               .integer(seed)
+               .number(s.time_s)
+               .number(s.best_cost)
+               .flag(s.solved)
+               .number(s.symmetric_cost)
+               .integer(s.rejected_paths)
+               .line();
   return out;
 }
 
@@ -312,9 +324,16 @@ std::string strmRows(const std::vector<StrmPlan>& plans, const std::string& scen
   for (const StrmPlan& p : plans) {
     if (p.found && have_goal && (p.path.back().q - goal).norm() <= goal_radius)
       best = std::min(best, p.objective_cost);
-    out += "strm," + scenario + "," + std::to_string(seed) + "," + csvNumber(p.time_s) + "," +
-           csvNumber(best) + "," + (std::isfinite(best) ? "1" : "0") + "," + csvNumber(p.cost) +
-           ",0\n";
+    out += CsvRow()
+               .text("strm")
+               .text(scenario)
+               .integer(seed)
+               .number(p.time_s)
+               .number(best)
+               .flag(std::isfinite(best))
+               .number(p.cost)
+               .integer(0)
+               .line();
   }
   return out;
 }

@@ -14,27 +14,28 @@ namespace {
 
 // The executed trajectory as CSV text (see --trace).
 std::string traceCsv(const core::ExecutedTrace& t, const core::Environment& env) {
-  std::ostringstream out;
   const int d = env.dim(), k = env.pointDim();
-  out << "time_s,step";
-  for (int i = 0; i < d; ++i) out << ",q" << i;
-  for (int i = 0; i < k; ++i) out << ",p" << i;
+  const auto name = [](std::string prefix, int i) { return prefix.append(std::to_string(i)); };
+  experiments::CsvRow header;
+  header.cell("time_s").cell("step");
+  for (int i = 0; i < d; ++i) header.cell(name("q", i));
+  for (int i = 0; i < k; ++i) header.cell(name("p", i));
   const core::Landmarks& a0 = t.landmarks.empty() ? core::Landmarks() : t.landmarks.front();
   for (int l = 0; l < a0.cols(); ++l)
-    for (int i = 0; i < a0.rows(); ++i) out << ",a" << l << "_" << i;
-  out << "\n";
-  out.precision(9);
+    for (int i = 0; i < a0.rows(); ++i) header.cell(name(name("a", l) + "_", i));
+  std::string out = header.line();
   for (std::size_t n = 0; n < t.q.size(); ++n) {
-    out << t.time[n] << "," << t.step[n];
-    for (int i = 0; i < d; ++i) out << "," << t.q[n][i];
+    experiments::CsvRow row;
+    row.number(t.time[n]).integer(t.step[n]);
+    for (int i = 0; i < d; ++i) row.number(t.q[n][i]);
     const core::Vec p = env.taskPoint(t.q[n]);
-    for (int i = 0; i < k; ++i) out << "," << p[i];
+    for (int i = 0; i < k; ++i) row.number(p[i]);
     if (n < t.landmarks.size() && t.landmarks[n].size() == a0.size())
       for (int l = 0; l < a0.cols(); ++l)
-        for (int i = 0; i < a0.rows(); ++i) out << "," << t.landmarks[n](i, l);
-    out << "\n";
+        for (int i = 0; i < a0.rows(); ++i) row.number(t.landmarks[n](i, l));
+    out += row.line();
   }
-  return out.str();
+  return out;
 }
 
 }  // namespace
@@ -89,7 +90,7 @@ int cmdRun(int argc, char** argv, const variants::Registry& registry) {
   const core::CycleRecord last = r.cycles.empty() ? core::CycleRecord{} : r.cycles.back();
   // Written whole after the trial (temp file + rename): a trial that fails leaves no trace file.
   if (args.given("trace"))
-    core::json_io::writeFile(args.str("trace"), traceCsv(r.trace, o.scenario->environment()));
+    experiments::writeFileDurably(args.str("trace"), traceCsv(r.trace, o.scenario->environment()));
   if (args.isSet("json")) {
     nlohmann::json j = {
         {"variant", s.variant.name},

@@ -15,6 +15,7 @@
 #include "core/search.hpp"
 #include "experiments/baselines/baseline.hpp"
 #include "experiments/baselines/time_space.hpp"
+#include "experiments/csv.hpp"
 #include "experiments/families.hpp"
 #include "tests/support/cli.hpp"
 #include "tests/support/nav2d_initial_plan.hpp"
@@ -139,9 +140,7 @@ TEST_F(Nav2dBaseline, FurtherStrmCyclesStartFromTheInitialPlanAndOnlyImproveOnIt
   double previous = INFINITY;
   int n = 0;
   while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ls(line);
-    for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
+    const std::vector<std::string> f = splitCsv(line).value();
     ASSERT_EQ(f.size(), 8u) << line;
     EXPECT_EQ(f[0], "strm");
     const double best = std::stod(f[4]);
