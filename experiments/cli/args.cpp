@@ -178,11 +178,19 @@ void checkFolder(const std::string& path) {
     throw InputError(path + ": '" + up.string() + "' is not writable");
 }
 
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> out;
+  if (text.empty()) return out;
+  std::size_t start = 0;
+  for (std::size_t comma; (comma = text.find(',', start)) != std::string::npos; start = comma + 1)
+    out.push_back(text.substr(start, comma - start));
+  out.push_back(text.substr(start));
+  return out;
+}
+
 std::vector<double> parseNumberList(const std::string& text, const std::string& what) {
   std::vector<double> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
+  for (const std::string& item : splitList(text)) {
     std::size_t used = 0;
     double v = 0.0;
     try {

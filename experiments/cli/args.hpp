@@ -54,7 +54,12 @@ class Args {
   std::vector<std::string> positional_values_;
 };
 
-/// Parses "a,b,c" into numbers; an InputError names `what` if any entry is not a finite number.
+/// Splits a command-line list "a,b,c" at every comma: the one list splitter of the command line.
+/// The empty text is the empty list; items are as written, so "a,,b" and "a," hold an empty item
+/// for the caller to refuse or skip.
+std::vector<std::string> splitList(const std::string& text);
+/// Parses "a,b,c" into numbers (an empty item is not a number); an InputError names `what` if any
+/// entry is not a finite number.
 std::vector<double> parseNumberList(const std::string& text, const std::string& what);
 /// Refuses, before any work, an output file that cannot be written: a folder, a missing or
 /// unwritable parent folder, an existing read-only file. InputError names the path.
