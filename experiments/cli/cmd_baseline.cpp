@@ -5,29 +5,18 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "experiments/baselines/baseline.hpp"
 #include "experiments/baselines/ompl_benchmark.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/cli/trial_flags.hpp"
+#include "experiments/csv.hpp"
 #include "experiments/families.hpp"
 #include "experiments/params.hpp"
 
 namespace strm::cli {
-
-namespace {
-
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
-}  // namespace
 
 int cmdBaseline(int argc, char** argv, const variants::Registry&) {
   Args args(
@@ -76,7 +65,9 @@ int cmdBaseline(int argc, char** argv, const variants::Registry&) {
 
   // Validate everything before any work.
   (void)experiments::family(args.str("scenario"));
-  const std::vector<std::string> planners = splitList(args.str("planners"));
+  std::vector<std::string> planners;
+  for (const std::string& p : splitList(args.str("planners")))
+    if (!p.empty()) planners.push_back(p);
   if (planners.empty()) throw core::InputError("--planners is empty");
   for (const std::string& p : planners) experiments::baselines::validatePlanner(p);
   experiments::baselines::BaselineSettings settings;
@@ -100,8 +91,7 @@ int cmdBaseline(int argc, char** argv, const variants::Registry&) {
   }
   std::vector<long> seeds;
   if (args.given("seeds")) {
-    std::stringstream in(args.str("seeds"));
-    for (std::string item; std::getline(in, item, ',');)
+    for (const std::string& item : splitList(args.str("seeds")))
       seeds.push_back(static_cast<long>(parseInteger(item, "--seeds", 0, experiments::kMaxSeed)));
     if (seeds.empty()) throw core::InputError("--seeds is empty");
   } else if (args.given("seed")) {
@@ -140,13 +130,9 @@ int cmdBaseline(int argc, char** argv, const variants::Registry&) {
   // leaves no file behind.
   PreparedTrial prep;
   prepareTrial(args, prep);
-  std::ofstream csv;
-  if (args.given("out")) {
-    const bool append = args.isSet("append");
-    csv.open(args.str("out"), append ? std::ios::app : std::ios::trunc);
-    if (!csv) throw core::InputError("cannot write --out " + args.str("out"));
-    if (!append) csv << experiments::baselines::baselineHeader() << "\n";
-  }
+  std::optional<experiments::CsvFile> csv;
+  if (args.given("out"))
+    csv.emplace(args.str("out"), experiments::baselines::baselineHeader(), args.isSet("append"));
   ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(ompl_seed));
 
   const experiments::TrialSetup& s = prep.setup;
@@ -175,7 +161,7 @@ int cmdBaseline(int argc, char** argv, const variants::Registry&) {
             : "no plan";
     std::printf("%-12s %-7s %4ld %12.3f %12.4f %12.4f %8d  %s\n", "strm", scenario.c_str(), seed,
                 plan.time_s, plan.objective_cost, strm_best, 0, note.c_str());
-    if (csv.is_open()) csv << experiments::baselines::strmRows(plans, scenario, seed, radius);
+    if (csv) csv->append(experiments::baselines::strmRows(plans, scenario, seed, radius));
     if (!plan.found) {
       std::printf("  (no strm plan: the OMPL goal q* is undefined; seed %ld skipped)\n", seed);
       continue;
@@ -204,7 +190,7 @@ int cmdBaseline(int argc, char** argv, const variants::Registry&) {
       std::printf("%-12s %-7s %4ld %12.3f %12.4f %12.4f %8d  %s\n", name.c_str(), scenario.c_str(),
                   seed, first_s, first_cost, best, rejected, note.c_str());
       std::fflush(stdout);
-      if (csv.is_open()) csv << experiments::baselines::baselineRows(run, scenario, seed);
+      if (csv) csv->append(experiments::baselines::baselineRows(run, scenario, seed));
     }
     if (ompl_log) {
       experiments::baselines::StrmPlannerConfig strm;
