@@ -120,7 +120,7 @@ std::string isoDate() {
 }  // namespace
 
 std::string fingerprint(const Spec& spec) {
-  json s = json::parse(spec.source_json);
+  json s = core::json_io::parse(spec.source_json, "the resolved spec");
   s.erase("output");
   json fp = buildJson();
   fp["schema_version"] = kSchemaVersion;
@@ -131,8 +131,8 @@ std::string fingerprint(const Spec& spec) {
 std::vector<std::string> fingerprintDifferences(const std::string& recorded,
                                                 const std::string& current) {
   std::map<std::string, std::string> a, b;
-  flatten(json::parse(recorded), "", a);
-  flatten(json::parse(current), "", b);
+  flatten(core::json_io::parse(recorded, "the recorded fingerprint"), "", a);
+  flatten(core::json_io::parse(current, "the fingerprint"), "", b);
   std::vector<std::string> out;
   std::set<std::string> keys;
   for (const auto& [k, v] : a) keys.insert(k);
@@ -151,12 +151,7 @@ std::optional<RunMeta> readMeta(const std::string& folder) {
   const std::string path = folder + "/meta.json";
   if (!fs::exists(path)) return std::nullopt;
   const std::string text = core::json_io::readFile(path);
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::exception&) {
-    throw InputError(path + ": not valid JSON (damaged?)");
-  }
+  const json j = core::json_io::parse(text, path);
   if (!j.is_object() || !j.contains("fingerprint") || !j.contains("spec") || !j.contains("shard"))
     throw InputError(path + ": has no fingerprint (written by an older strm); use a fresh folder");
   RunMeta m;
@@ -183,9 +178,9 @@ std::string metaJson(const Spec& spec, const Shard& shard, double learn_ms,
   j["date"] = isoDate();
   j["learn_ms"] = learn_ms;
   j["shard"] = {{"index", shard.index}, {"count", shard.count}};
-  j["fingerprint"] = json::parse(fingerprint(spec));
-  j["spec"] = json::parse(spec.source_json);
-  if (!extra.empty()) j.update(json::parse(extra));
+  j["fingerprint"] = core::json_io::parse(fingerprint(spec), "the fingerprint");
+  j["spec"] = core::json_io::parse(spec.source_json, "the resolved spec");
+  if (!extra.empty()) j.update(core::json_io::parse(extra, "meta.json's extra fields"));
   return j.dump(1) + "\n";
 }
 

@@ -246,16 +246,13 @@ void refuseNameWithLineBreak(const Spec& spec) {
                        "' holds a line break (not allowed in CSV rows)");
 }
 
-}  // namespace
+// --- the steps of a sweep -----------------------------------------------------------------------
 
-SweepReport runSweep(const Spec& spec, const SweepOptions& options) {
-  SweepReport report;
-  report.folder = options.output.empty() ? spec.output : options.output;
+/// Refuses, before anything is touched, options the sweep cannot honour.
+void checkOptions(const Spec& spec, const SweepOptions& options) {
   if (options.jobs < 1) throw InputError("--jobs must be at least 1");
   if (options.max_trials < -1) throw InputError("max_trials must be >= 0 (or -1 for all)");
   refuseNameWithLineBreak(spec);
-  const StopSignals signals(
-      options.handle_signals);  // from the start: a signal never kills mid-write
   const int threads = threadsPerTrial(spec);
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (options.jobs > 1 && core::measuresWallTime(spec.executor.clock) &&
@@ -265,56 +262,59 @@ SweepReport runSweep(const Spec& spec, const SweepOptions& options) {
                      " per trial), and this machine has " + std::to_string(cores) +
                      " cores; use --jobs " + std::to_string(std::max(1, cores / threads)) +
                      " or less, or the fixed clock");
-  {
-    std::error_code ec;
-    fs::create_directories(report.folder, ec);
-    if (ec)
-      throw InputError(report.folder + ": cannot create the run folder (" + ec.message() + ")");
-  }
-  const RunFolderLock lock(report.folder, options.progress);
+}
 
-  // Which spec and build wrote this folder: resume only into the same.
-  const std::optional<RunMeta> meta = readMeta(report.folder);
-  if (meta) {
-    const auto diff = fingerprintDifferences(meta->fingerprint, fingerprint(spec));
+/// What a run folder holds for a sweep to resume: its meta.json (none in a new folder) and its
+/// finished rows.
+struct Resumable {
+  std::optional<RunMeta> meta;
+  FolderRows rows;
+};
+
+/// Reads what the folder holds, read-only; an InputError when the sweep may not resume into it:
+/// another spec, build or shard wrote it, its rows are of another schema or damaged, or it has
+/// rows but no meta.json.
+Resumable readResumable(const std::string& folder, const Spec& spec, const Shard& shard) {
+  Resumable r;
+  r.meta = readMeta(folder);
+  if (r.meta) {
+    const auto diff = fingerprintDifferences(r.meta->fingerprint, fingerprint(spec));
     if (!diff.empty()) {
       std::string list;
       for (const std::string& d : diff) list += (list.empty() ? "" : "; ") + d;
-      throw InputError(report.folder + ": written by another spec or build (" + list +
+      throw InputError(folder + ": written by another spec or build (" + list +
                        "); use a fresh output folder");
     }
-    if (meta->shard.count != options.shard.count || meta->shard.index != options.shard.index)
-      throw InputError(report.folder + ": holds shard " + std::to_string(meta->shard.index) + "/" +
-                       std::to_string(meta->shard.count) + ", not " +
-                       std::to_string(options.shard.index) + "/" +
-                       std::to_string(options.shard.count));
+    if (r.meta->shard.count != shard.count || r.meta->shard.index != shard.index)
+      throw InputError(folder + ": holds shard " + std::to_string(r.meta->shard.index) + "/" +
+                       std::to_string(r.meta->shard.count) + ", not " +
+                       std::to_string(shard.index) + "/" + std::to_string(shard.count));
   }
-  const FolderRows rows = readFolderRows(report.folder, spec, options.shard);
-  if (!meta && !rows.done.empty())
-    throw InputError(report.folder + ": trials.csv has rows but there is no meta.json; " +
+  r.rows = readFolderRows(folder, spec, shard);
+  if (!r.meta && !r.rows.done.empty())
+    throw InputError(folder + ": trials.csv has rows but there is no meta.json; " +
                      "use a fresh output folder");
-  // Keep the finished trials' rows, drop cut lines and the cycles of unfinished trials.
-  if (!rows.has_files || rows.cut_lines > 0 || rows.unfinished_cycle_rows > 0) {
-    std::string trials = trialHeader() + "\n", cycles = cycleHeader() + "\n";
-    for (std::size_t idx : rows.done) {
-      trials += rows.trial_line.at(idx) + "\n";
-      cycles += rows.cycle_lines.count(idx) ? rows.cycle_lines.at(idx) : "";
-    }
-    writeFileDurably(report.folder + "/cycles.csv", cycles);
-    writeFileDurably(report.folder + "/trials.csv", trials);
+  return r;
+}
+
+/// Rewrites trials.csv and cycles.csv with the finished trials' rows when they are missing or
+/// hold cut lines or the cycles of unfinished trials.
+void keepFinishedRows(const std::string& folder, const FolderRows& rows) {
+  if (rows.has_files && rows.cut_lines == 0 && rows.unfinished_cycle_rows == 0) return;
+  std::string trials = trialHeader() + "\n", cycles = cycleHeader() + "\n";
+  for (std::size_t idx : rows.done) {
+    trials += rows.trial_line.at(idx) + "\n";
+    cycles += rows.cycle_lines.count(idx) ? rows.cycle_lines.at(idx) : "";
   }
+  writeFileDurably(folder + "/cycles.csv", cycles);
+  writeFileDurably(folder + "/trials.csv", trials);
+}
+
+/// The grid indices this call runs, in grid order: the shard's trials not done yet, at most
+/// max_trials of them. Counts the shard's trials and the skipped ones into `report`.
+std::vector<std::size_t> trialsToRun(const std::vector<GridTrial>& grid, const FolderRows& rows,
+                                     const SweepOptions& options, SweepReport& report) {
   const std::set<std::size_t> done(rows.done.begin(), rows.done.end());
-
-  const Family& fam = family(spec.scenario);
-  const auto t_learn = std::chrono::steady_clock::now();
-  const core::TaskModel model =
-      core::learnTaskModel(fam.demonstrations(spec.demo_seed), spec.learn);
-  const double learn_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_learn).count();
-  if (!meta)
-    writeFileDurably(report.folder + "/meta.json", metaJson(spec, options.shard, learn_ms));
-
-  const std::vector<GridTrial> grid = expandGrid(spec);
   std::vector<std::size_t> todo;
   for (const GridTrial& t : grid) {
     if (!options.shard.holds(t.index)) continue;
@@ -326,111 +326,201 @@ SweepReport runSweep(const Spec& spec, const SweepOptions& options) {
   }
   if (options.max_trials >= 0 && todo.size() > static_cast<std::size_t>(options.max_trials))
     todo.resize(static_cast<std::size_t>(options.max_trials));
+  return todo;
+}
+
+/// Writes each finished trial's rows durably, counts it and prints its progress line.
+class TrialRecorder {
+ public:
+  TrialRecorder(SweepReport& report, const SweepOptions& options,
+                const std::vector<GridTrial>& grid, std::size_t todo)
+      : report_(report), options_(options), grid_(grid), todo_(todo) {}
+
+  void operator()(std::size_t idx, const TrialRows& r) {
+    appendTrialDurably(report_.folder, r.cycles, r.trial);
+    ++report_.trials_run;
+    if (r.success) ++successes_;
+    if (options_.progress) printProgress(idx, r);
+  }
+
+ private:
+  void printProgress(std::size_t idx, const TrialRows& r) const {
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double left = elapsed / report_.trials_run *
+                        static_cast<double>(todo_ - static_cast<std::size_t>(report_.trials_run));
+    const int width = 24;
+    const int done_now = report_.trials_skipped + report_.trials_run;
+    const int filled = width * done_now / std::max(1, report_.trials_total);
+    std::fprintf(stderr, "[%s%s] %d/%d  %s: %s%s  (%d/%d ok, %.0f ms/update, %s left)\n",
+                 std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
+                 done_now, report_.trials_total, trialName(grid_[idx]).c_str(),
+                 r.success ? "success" : "fail", r.success ? "" : (" (" + r.reason + ")").c_str(),
+                 successes_, report_.trials_run, r.update_mean_ms, duration(left).c_str());
+  }
+
+  SweepReport& report_;
+  const SweepOptions& options_;
+  const std::vector<GridTrial>& grid_;
+  const std::size_t todo_;
+  const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  int successes_ = 0;
+};
+
+/// What every trial of a sweep shares: the spec, its family and the learned model.
+struct SweepContext {
+  const Spec& spec;
+  const Family& fam;
+  const core::TaskModel& model;
+  double learn_ms;
+  const std::vector<GridTrial>& grid;
+};
+
+/// Hands the next trial of `todo` to every idle worker (none once stopping); false when no
+/// worker is busy afterwards.
+bool dispatch(WorkerPool& pool, const std::vector<std::size_t>& todo, std::size_t& next,
+              bool stopping, std::vector<pollfd>& fds, std::vector<Worker*>& polled) {
+  fds.clear();
+  polled.clear();
+  for (Worker& w : pool.workers()) {
+    if (!w.busy && !stopping && next < todo.size()) {
+      const std::uint64_t idx = todo[next++];
+      if (!writeFd(w.cmd, &idx, sizeof idx))
+        throw std::runtime_error("sweep worker " + std::to_string(w.pid) + " is gone");
+      w.busy = true;
+    }
+    if (w.busy) {
+      fds.push_back({w.res, POLLIN, 0});
+      polled.push_back(&w);
+    }
+  }
+  return !fds.empty();
+}
+
+/// Reads a worker's answer (its grid index and rows) and marks it idle; a worker that died or
+/// whose trial threw ends the sweep.
+std::pair<std::size_t, TrialRows> collect(Worker& w, const std::vector<GridTrial>& grid,
+                                          const std::map<std::size_t, std::size_t>& position) {
+  char kind = 0, ok = 0;
+  std::uint64_t idx = 0;
+  TrialRows r;
+  if (!readFd(w.res, &kind, 1) || !readFd(w.res, &idx, sizeof idx) || !readFd(w.res, &ok, 1) ||
+      !readString(w.res, r.trial) || !readString(w.res, r.cycles) || !readString(w.res, r.reason) ||
+      !readFd(w.res, &r.update_mean_ms, sizeof r.update_mean_ms) || !position.count(idx))
+    throw std::runtime_error("sweep worker " + std::to_string(w.pid) +
+                             " ended in the middle of a trial");
+  if (kind == 'E') throw std::runtime_error("trial '" + trialName(grid[idx]) + "': " + r.reason);
+  r.success = ok != 0;
+  w.busy = false;
+  return {position.at(idx), std::move(r)};
+}
+
+/// Runs `todo` one trial after another in this process.
+void runHere(const SweepContext& c, const std::vector<std::size_t>& todo,
+             const SweepOptions& options, TrialRecorder& record) {
+  for (std::size_t idx : todo) {
+    if (g_stop && options.handle_signals) break;
+    record(idx, runOne(c.spec, c.fam, c.model, c.learn_ms, c.grid[idx]));
+  }
+}
+
+/// Runs `todo` in worker processes. They run trials in any order; rows are written in grid order
+/// (a finished trial waits for the ones before it), so the files are those a one-process sweep
+/// writes.
+void runInWorkers(const SweepContext& c, const std::vector<std::size_t>& todo, int lock_fd,
+                  const SweepOptions& options, TrialRecorder& record) {
+  WorkerPool pool(std::min<int>(options.jobs, static_cast<int>(todo.size())), lock_fd, c.spec,
+                  c.fam, c.model, c.learn_ms, c.grid);
+  std::size_t next_dispatch = 0, next_write = 0;
+  std::map<std::size_t, TrialRows> finished;  // by position in todo
+  std::map<std::size_t, std::size_t> position;
+  for (std::size_t p = 0; p < todo.size(); ++p) position[todo[p]] = p;
+  std::vector<pollfd> fds;
+  std::vector<Worker*> polled;
+  while (next_write < todo.size()) {
+    const bool stopping = options.handle_signals && g_stop;
+    if (!dispatch(pool, todo, next_dispatch, stopping, fds, polled))
+      break;  // stopping, nothing in progress
+    if (::poll(fds.data(), fds.size(), -1) < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
+    }
+    for (std::size_t i = 0; i < fds.size(); ++i)
+      if (fds[i].revents) finished.insert(collect(*polled[i], c.grid, position));
+    while (finished.count(next_write)) {
+      record(todo[next_write], finished.at(next_write));
+      finished.erase(next_write++);
+    }
+  }
+  pool.setAbort(false);
+}
+
+}  // namespace
+
+SweepReport runSweep(const Spec& spec, const SweepOptions& options) {
+  SweepReport report;
+  report.folder = options.output.empty() ? spec.output : options.output;
+  checkOptions(spec, options);
+  const StopSignals signals(options.handle_signals);  // from here on no signal kills mid-write
+  // A sweep refused for what the folder holds leaves it as it was: checked before the lock is
+  // made, then read again under it (another sweep may have written in between).
+  (void)readResumable(report.folder, spec, options.shard);
+  {
+    std::error_code ec;
+    fs::create_directories(report.folder, ec);
+    if (ec)
+      throw InputError(report.folder + ": cannot create the run folder (" + ec.message() + ")");
+  }
+  const RunFolderLock lock(report.folder, options.progress);
+  const Resumable folder = readResumable(report.folder, spec, options.shard);
+  keepFinishedRows(report.folder, folder.rows);
+
+  const Family& fam = family(spec.scenario);
+  const auto t_learn = std::chrono::steady_clock::now();
+  const core::TaskModel model =
+      core::learnTaskModel(fam.demonstrations(spec.demo_seed), spec.learn);
+  const double learn_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_learn).count();
+  if (!folder.meta)
+    writeFileDurably(report.folder + "/meta.json", metaJson(spec, options.shard, learn_ms));
+
+  const std::vector<GridTrial> grid = expandGrid(spec);
+  const std::vector<std::size_t> todo = trialsToRun(grid, folder.rows, options, report);
   if (report.trials_skipped > 0 && options.progress)
     std::fprintf(stderr, "sweep: resuming %s: %d of %d trials already done\n",
                  report.folder.c_str(), report.trials_skipped, report.trials_total);
-
-  const auto t_start = std::chrono::steady_clock::now();
-  int successes = 0;
-  const auto record = [&](std::size_t idx, const TrialRows& r) {
-    appendTrialDurably(report.folder, r.cycles, r.trial);
-    ++report.trials_run;
-    if (r.success) ++successes;
-    if (!options.progress) return;
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-    const double left =
-        elapsed / report.trials_run *
-        static_cast<double>(todo.size() - static_cast<std::size_t>(report.trials_run));
-    const int width = 24;
-    const int done_now = report.trials_skipped + report.trials_run;
-    const int filled = width * done_now / std::max(1, report.trials_total);
-    std::fprintf(stderr, "[%s%s] %d/%d  %s: %s%s  (%d/%d ok, %.0f ms/update, %s left)\n",
-                 std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
-                 done_now, report.trials_total, trialName(grid[idx]).c_str(),
-                 r.success ? "success" : "fail", r.success ? "" : (" (" + r.reason + ")").c_str(),
-                 successes, report.trials_run, r.update_mean_ms, duration(left).c_str());
-  };
-
-  if (options.jobs == 1 || todo.size() <= 1) {
-    for (std::size_t idx : todo) {
-      if (g_stop && options.handle_signals) break;
-      record(idx, runOne(spec, fam, model, learn_ms, grid[idx]));
-    }
-  } else {
-    // Workers run trials in any order; rows are written in grid order (a finished trial waits
-    // for the ones before it), so the files are those a one-process sweep writes.
-    WorkerPool pool(std::min<int>(options.jobs, static_cast<int>(todo.size())), lock.fd(), spec,
-                    fam, model, learn_ms, grid);
-    std::size_t next_dispatch = 0, next_write = 0;
-    std::map<std::size_t, TrialRows> finished;  // by position in todo
-    std::map<std::size_t, std::size_t> position;
-    for (std::size_t p = 0; p < todo.size(); ++p) position[todo[p]] = p;
-    while (next_write < todo.size()) {
-      const bool stopping = options.handle_signals && g_stop;
-      std::vector<pollfd> fds;
-      std::vector<Worker*> polled;
-      for (Worker& w : pool.workers()) {
-        if (!w.busy && !stopping && next_dispatch < todo.size()) {
-          const std::uint64_t idx = todo[next_dispatch++];
-          if (!writeFd(w.cmd, &idx, sizeof idx))
-            throw std::runtime_error("sweep worker " + std::to_string(w.pid) + " is gone");
-          w.busy = true;
-        }
-        if (w.busy) {
-          fds.push_back({w.res, POLLIN, 0});
-          polled.push_back(&w);
-        }
-      }
-      if (fds.empty()) break;  // stopping, nothing in progress
-      if (::poll(fds.data(), fds.size(), -1) < 0) {
-        if (errno == EINTR) continue;
-        throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
-      }
-      for (std::size_t i = 0; i < fds.size(); ++i) {
-        if (!fds[i].revents) continue;
-        Worker& w = *polled[i];
-        char kind = 0, ok = 0;
-        std::uint64_t idx = 0;
-        TrialRows r;
-        if (!readFd(w.res, &kind, 1) || !readFd(w.res, &idx, sizeof idx) ||
-            !readFd(w.res, &ok, 1) || !readString(w.res, r.trial) || !readString(w.res, r.cycles) ||
-            !readString(w.res, r.reason) ||
-            !readFd(w.res, &r.update_mean_ms, sizeof r.update_mean_ms) || !position.count(idx))
-          throw std::runtime_error("sweep worker " + std::to_string(w.pid) +
-                                   " ended in the middle of a trial");
-        if (kind == 'E')
-          throw std::runtime_error("trial '" + trialName(grid[idx]) + "': " + r.reason);
-        r.success = ok != 0;
-        w.busy = false;
-        finished[position.at(idx)] = std::move(r);
-      }
-      while (finished.count(next_write)) {
-        record(todo[next_write], finished.at(next_write));
-        finished.erase(next_write++);
-      }
-    }
-    pool.setAbort(false);
-  }
+  TrialRecorder record(report, options, grid, todo.size());
+  const SweepContext context{spec, fam, model, learn_ms, grid};
+  if (options.jobs == 1 || todo.size() <= 1)
+    runHere(context, todo, options, record);
+  else
+    runInWorkers(context, todo, lock.fd(), options, record);
   if (options.handle_signals) report.stopped_by = g_stop;
   writeSummary(report.folder, spec);
   return report;
 }
 
-std::string writeSummary(const std::string& folder, const Spec& spec) {
-  const std::vector<GridTrial> grid = expandGrid(spec);
-  const std::optional<RunMeta> meta = readMeta(folder);
-  const FolderRows rows = readFolderRows(folder, spec, meta ? meta->shard : Shard{});
-  if (!rows.has_files) throw InputError(folder + "/trials.csv: missing");
-  struct Agg {
-    int n = 0, ok = 0, homotopy_known = 0, homotopy_changed = 0;
-    double pauses = 0, update = 0, p95 = 0, vertices = 0, settled = 0;
-  };
-  std::map<std::string, Agg> agg;  // key: variant|n0|slowdown
+namespace {
+
+/// One row of summary.md: the trials of one variant x n0 x slowdown, summed.
+struct Aggregate {
+  int n = 0, ok = 0, homotopy_known = 0, homotopy_changed = 0;
+  double pauses = 0, update = 0, p95 = 0, vertices = 0, settled = 0;
+};
+
+/// The finished trials summed per variant x n0 x slowdown, in grid order.
+struct Aggregates {
+  std::map<std::string, Aggregate> by_key;  // key: variant|n0|slowdown
   std::vector<std::tuple<std::string, int, double>> order;
-  const auto keyOf = [](const std::string& v, int n0, double x) {
+  static std::string key(const std::string& v, int n0, double x) {
     return v + "|" + std::to_string(n0) + "|" + csvNumber(x);
-  };
+  }
+  const Aggregate& at(const std::string& v, int n0, double x) const {
+    return by_key.at(key(v, n0, x));
+  }
+};
+
+Aggregates aggregate(const std::vector<GridTrial>& grid, const FolderRows& rows) {
   const auto cell = [](const std::vector<std::string>& row,
                        std::string_view name) -> const std::string& {
     for (std::size_t i = 0; i < kTrialColumns.size(); ++i)
@@ -440,12 +530,13 @@ std::string writeSummary(const std::string& folder, const Spec& spec) {
   const auto get = [&](const std::vector<std::string>& row, std::string_view name) {
     return std::stod(cell(row, name));
   };
+  Aggregates out;
   for (const GridTrial& t : grid) {
     if (!rows.trial_line.count(t.index)) continue;
     const auto row = *splitCsv(rows.trial_line.at(t.index));
-    const std::string key = keyOf(t.variant->name, t.n0, t.slowdown);
-    if (!agg.count(key)) order.emplace_back(t.variant->name, t.n0, t.slowdown);
-    Agg& a = agg[key];
+    const std::string key = Aggregates::key(t.variant->name, t.n0, t.slowdown);
+    if (!out.by_key.count(key)) out.order.emplace_back(t.variant->name, t.n0, t.slowdown);
+    Aggregate& a = out.by_key[key];
     ++a.n;
     a.ok += rows.success.at(t.index);
     a.pauses += get(row, "pauses");
@@ -459,26 +550,28 @@ std::string writeSummary(const std::string& folder, const Spec& spec) {
       a.homotopy_changed += h == "1";
     }
   }
-  std::ostringstream md;
-  char buf[512];
+  return out;
+}
+
+/// What the summary says about the spec before its table: the paper's figure, the seeds, the
+/// obstacle placement, the clock.
+void summaryPreamble(std::ostringstream& md, const Spec& spec) {
   md << "# " << spec.name << " (" << spec.scenario << ")\n\n";
   md << "Ours beside the paper's (Bowen & Alterovitz 2014"
      << (spec.scenario == "baxter" ? ", Fig. 9" : ", §V-A") << "). Update period = wall time of a "
      << "whole replanning cycle; pauses = cycles past the " << spec.executor.deadline * 1000
      << " ms deadline.\n\n";
-  {
-    const auto [lo, hi] = std::minmax_element(spec.seeds.begin(), spec.seeds.end());
-    const std::string range = std::to_string(*lo) + "-" + std::to_string(*hi) + ", " +
-                              std::to_string(spec.seeds.size()) + " seeds";
-    if (spec.seed_set == "report")
-      md << "Seeds: report seeds (" << range << "), none of which any setting was tuned on "
-         << "(docs/design.md §12).\n\n";
-    else if (spec.seed_set == "development")
-      md << "Seeds: **development seeds** (" << range << ") — settings were tuned on seeds "
-         << "0-999; these are not report results (docs/design.md §12).\n\n";
-    else
-      md << "Seeds: **neither report nor development seeds** (" << range << ").\n\n";
-  }
+  const auto [lo, hi] = std::minmax_element(spec.seeds.begin(), spec.seeds.end());
+  const std::string range = std::to_string(*lo) + "-" + std::to_string(*hi) + ", " +
+                            std::to_string(spec.seeds.size()) + " seeds";
+  if (spec.seed_set == "report")
+    md << "Seeds: report seeds (" << range << "), none of which any setting was tuned on "
+       << "(docs/design.md §12).\n\n";
+  else if (spec.seed_set == "development")
+    md << "Seeds: **development seeds** (" << range << ") — settings were tuned on seeds "
+       << "0-999; these are not report results (docs/design.md §12).\n\n";
+  else
+    md << "Seeds: **neither report nor development seeds** (" << range << ").\n\n";
   if (spec.scenario == "nav2d")
     md << "Obstacle placement: "
        << (spec.scenario_settings.nav2d_placement == Nav2dPlacement::paper
@@ -490,14 +583,22 @@ std::string writeSummary(const std::string& folder, const Spec& spec) {
     md << "Scaled clock: a row's variant says its slowdown X; simulated time advanced X x each "
           "cycle's measured wall time, and the update periods shown are the measured ones (the "
           "simulated machine's are X times longer).\n\n";
+}
+
+std::string rowLabel(const Spec& spec, const std::string& variant, double slowdown) {
+  return spec.slowdown_sweep.empty() ? variant
+                                     : variant + " (slowdown " + csvNumber(slowdown) + ")";
+}
+
+/// The table: ours beside the paper's, one row per variant x n0 x slowdown.
+void summaryTable(std::ostringstream& md, const Spec& spec, const Aggregates& aggs) {
   md << "| variant | n0 | trials | success | paper success | pauses | paper pauses | update ms "
         "(mean) "
         "| paper update ms | update ms (p95) | settled/search | roadmap size |\n";
   md << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (const auto& [variant, n0, x] : order) {
-    const Agg& a = agg[keyOf(variant, n0, x)];
-    const std::string label =
-        spec.slowdown_sweep.empty() ? variant : variant + " (slowdown " + csvNumber(x) + ")";
+  char buf[512];
+  for (const auto& [variant, n0, x] : aggs.order) {
+    const Aggregate& a = aggs.at(variant, n0, x);
     const auto paper = paperRow(spec.scenario, variant);
     const std::string ps =
         paper ? successText(static_cast<int>(std::lround(paper->success_rate * paper->trials)),
@@ -508,25 +609,40 @@ std::string writeSummary(const std::string& folder, const Spec& spec) {
         paper && paper->update_ms ? csvNumber(*paper->update_ms) : (paper ? "–" : "");
     std::snprintf(buf, sizeof buf,
                   "| %s | %d | %d | %s | %s | %.1f | %s | %.1f | %s | %.1f | %.0f | %.0f |\n",
-                  label.c_str(), n0, a.n, successText(a.ok, a.n).c_str(), ps.c_str(),
-                  a.pauses / a.n, pp.c_str(), a.update / a.n, pu.c_str(), a.p95 / a.n,
+                  rowLabel(spec, variant, x).c_str(), n0, a.n, successText(a.ok, a.n).c_str(),
+                  ps.c_str(), a.pauses / a.n, pp.c_str(), a.update / a.n, pu.c_str(), a.p95 / a.n,
                   a.settled / a.n, a.vertices / a.n);
     md << buf;
   }
+}
+
+/// How often the homotopy class changed after the beacon's jump (nav2d trials that jumped).
+void summaryHomotopy(std::ostringstream& md, const Spec& spec, const Aggregates& aggs) {
   bool any_homotopy = false;
-  for (const auto& [key, a] : agg) any_homotopy = any_homotopy || a.homotopy_known > 0;
-  if (any_homotopy) {
-    md << "\nHomotopy class changed after the beacon's jump (executed path vs the plan followed "
-          "at the jump, relative to the obstacles; trials that jumped and reached the end; the "
-          "paper: \"most\"):\n\n";
-    for (const auto& [variant, n0, x] : order) {
-      const Agg& a = agg[keyOf(variant, n0, x)];
-      const std::string label =
-          spec.slowdown_sweep.empty() ? variant : variant + " (slowdown " + csvNumber(x) + ")";
-      md << "- " << label << " (n0 " << n0 << "): " << a.homotopy_changed << " of "
-         << a.homotopy_known << "\n";
-    }
+  for (const auto& [key, a] : aggs.by_key) any_homotopy = any_homotopy || a.homotopy_known > 0;
+  if (!any_homotopy) return;
+  md << "\nHomotopy class changed after the beacon's jump (executed path vs the plan followed "
+        "at the jump, relative to the obstacles; trials that jumped and reached the end; the "
+        "paper: \"most\"):\n\n";
+  for (const auto& [variant, n0, x] : aggs.order) {
+    const Aggregate& a = aggs.at(variant, n0, x);
+    md << "- " << rowLabel(spec, variant, x) << " (n0 " << n0 << "): " << a.homotopy_changed
+       << " of " << a.homotopy_known << "\n";
   }
+}
+
+}  // namespace
+
+std::string writeSummary(const std::string& folder, const Spec& spec) {
+  const std::vector<GridTrial> grid = expandGrid(spec);
+  const std::optional<RunMeta> meta = readMeta(folder);
+  const FolderRows rows = readFolderRows(folder, spec, meta ? meta->shard : Shard{});
+  if (!rows.has_files) throw InputError(folder + "/trials.csv: missing");
+  const Aggregates aggs = aggregate(grid, rows);
+  std::ostringstream md;
+  summaryPreamble(md, spec);
+  summaryTable(md, spec, aggs);
+  summaryHomotopy(md, spec, aggs);
   md << "\nReproduce: `strm sweep " << spec.name << ".json` (resolved spec in meta.json).\n";
   const std::string text = md.str();
   writeFileDurably(folder + "/summary.md", text);
@@ -548,17 +664,17 @@ std::string nameList(const std::vector<std::string>& names) {
   return out;
 }
 
-}  // namespace
+/// A shard folder being merged.
+struct Part {
+  std::string folder;
+  RunMeta meta;
+  FolderRows rows;
+};
 
-MergeReport mergeRuns(const std::string& out, const std::vector<std::string>& folders) {
-  if (folders.empty()) throw InputError("merge: no shard folder given");
-  struct Part {
-    std::string folder;
-    RunMeta meta;
-    FolderRows rows;
-  };
+/// The shard folders and the spec they ran; refused unless every folder is a finished-writing run
+/// folder of the first one's spec and build.
+std::vector<Part> readParts(const std::vector<std::string>& folders, std::optional<Spec>& spec) {
   std::vector<Part> parts;
-  std::optional<Spec> spec;
   for (const std::string& f : folders) {
     if (!fs::is_directory(f)) throw InputError(f + ": not a folder");
     const std::optional<RunMeta> meta = readMeta(f);
@@ -575,16 +691,20 @@ MergeReport mergeRuns(const std::string& out, const std::vector<std::string>& fo
   }
   // This build must be the shards' too: the merged meta.json names one build. (The spec part is
   // the shards' own, taken as recorded.)
-  {
-    std::vector<std::string> diff;
-    for (const std::string& d :
-         fingerprintDifferences(parts.front().meta.fingerprint, fingerprint(*spec)))
-      if (d.rfind("spec.", 0) != 0) diff.push_back(d);
-    if (!diff.empty())
-      throw InputError(parts.front().folder + ": written by another build than this strm (" +
-                       nameList(diff) + "); merge with the strm that ran the shards");
-  }
-  const std::vector<GridTrial> grid = expandGrid(*spec);
+  std::vector<std::string> diff;
+  for (const std::string& d :
+       fingerprintDifferences(parts.front().meta.fingerprint, fingerprint(*spec)))
+    if (d.rfind("spec.", 0) != 0) diff.push_back(d);
+  if (!diff.empty())
+    throw InputError(parts.front().folder + ": written by another build than this strm (" +
+                     nameList(diff) + "); merge with the strm that ran the shards");
+  return parts;
+}
+
+/// The part holding each trial of the grid; refused when a trial is in two parts or in none
+/// (naming the trials and the shards no folder holds).
+std::map<std::size_t, const Part*> ownerOfEachTrial(const std::vector<Part>& parts,
+                                                    const std::vector<GridTrial>& grid) {
   std::map<std::size_t, const Part*> owner;
   std::vector<std::string> duplicates, missing;
   for (const Part& p : parts)
@@ -614,24 +734,21 @@ MergeReport mergeRuns(const std::string& out, const std::vector<std::string>& fo
         "merge: " + std::to_string(missing.size()) + " trials missing: " + nameList(missing) +
         (why.empty() ? " (their shards are unfinished)" : " (no folder holds shard " + why + ")"));
   }
-  {
-    std::error_code ec;
-    fs::create_directories(out, ec);
-    if (ec) throw InputError(out + ": cannot create the run folder (" + ec.message() + ")");
-  }
-  const RunFolderLock lock(out);
+  return owner;
+}
+
+/// Refuses a merge into a folder that holds a run already.
+void refuseARunIn(const std::string& out) {
   for (const char* f : {"trials.csv", "cycles.csv", "meta.json"})
     if (fs::exists(out + "/" + f))
       throw InputError(out + ": holds a run already (" + f + "); merge into a fresh folder");
-  std::string trials = trialHeader() + "\n", cycles = cycleHeader() + "\n";
-  for (const GridTrial& t : grid) {
-    const Part& p = *owner.at(t.index);
-    trials += p.rows.trial_line.at(t.index) + "\n";
-    if (p.rows.cycle_lines.count(t.index)) cycles += p.rows.cycle_lines.at(t.index);
-  }
+}
+
+/// The merged folder's meta.json: the first part's, with where every part came from.
+std::string mergedMeta(const Spec& spec, const std::vector<Part>& parts) {
   nlohmann::json extra, from = nlohmann::json::array();
   for (const Part& p : parts) {
-    const nlohmann::json m = nlohmann::json::parse(p.meta.json);
+    const nlohmann::json m = core::json_io::parse(p.meta.json, p.folder + "/meta.json");
     from.push_back({{"folder", fs::absolute(p.folder).string()},
                     {"shard", m["shard"]},
                     {"cpu", m.value("cpu", "")},
@@ -640,13 +757,41 @@ MergeReport mergeRuns(const std::string& out, const std::vector<std::string>& fo
                     {"learn_ms", m.value("learn_ms", 0.0)}});
   }
   extra["merged_from"] = from;
-  extra["fingerprint"] = nlohmann::json::parse(parts.front().meta.fingerprint);
-  extra["spec"] = nlohmann::json::parse(parts.front().meta.spec_json);
-  const nlohmann::json first = nlohmann::json::parse(parts.front().meta.json);
+  const std::string first_meta = parts.front().folder + "/meta.json";
+  extra["fingerprint"] = core::json_io::parse(parts.front().meta.fingerprint, first_meta);
+  extra["spec"] = core::json_io::parse(parts.front().meta.spec_json, first_meta);
+  const nlohmann::json first = core::json_io::parse(parts.front().meta.json, first_meta);
+  return metaJson(spec, Shard{}, first.value("learn_ms", 0.0), extra.dump());
+}
+
+}  // namespace
+
+MergeReport mergeRuns(const std::string& out, const std::vector<std::string>& folders) {
+  if (folders.empty()) throw InputError("merge: no shard folder given");
+  std::optional<Spec> spec;
+  const std::vector<Part> parts = readParts(folders, spec);
+  const std::vector<GridTrial> grid = expandGrid(*spec);
+  const std::map<std::size_t, const Part*> owner = ownerOfEachTrial(parts, grid);
+  // Refused before the folder and its lock are made (a refusal changes nothing), and again under
+  // the lock.
+  refuseARunIn(out);
+  {
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (ec) throw InputError(out + ": cannot create the run folder (" + ec.message() + ")");
+  }
+  const RunFolderLock lock(out);
+  refuseARunIn(out);
+  std::string trials = trialHeader() + "\n", cycles = cycleHeader() + "\n";
+  for (const GridTrial& t : grid) {
+    const Part& p = *owner.at(t.index);
+    trials += p.rows.trial_line.at(t.index) + "\n";
+    if (p.rows.cycle_lines.count(t.index)) cycles += p.rows.cycle_lines.at(t.index);
+  }
+  const std::string meta = mergedMeta(*spec, parts);
   writeFileDurably(out + "/cycles.csv", cycles);
   writeFileDurably(out + "/trials.csv", trials);
-  writeFileDurably(out + "/meta.json",
-                   metaJson(*spec, Shard{}, first.value("learn_ms", 0.0), extra.dump()));
+  writeFileDurably(out + "/meta.json", meta);
   writeSummary(out, *spec);
   return {static_cast<int>(grid.size()), static_cast<int>(parts.size())};
 }

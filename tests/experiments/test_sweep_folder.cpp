@@ -226,6 +226,74 @@ TEST(RunFolder, TheLockOfAProcessThatDiedIsTakenOver) {
   EXPECT_EQ(runSweep(parseSpec(specText(), "a.json", "folder"), quiet(run, 1)).trials_run, 1);
 }
 
+/// Every file of a folder with its contents: what a refused sweep must leave as it was.
+std::map<std::string, std::string> listing(const std::string& folder) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(folder))
+    files[e.path().filename().string()] = read(e.path().string());
+  return files;
+}
+
+TEST(RunFolder, ASweepRefusedForWhatItsFolderHoldsChangesNothingThereNotEvenALock) {
+  testing::TempDir dir;
+  const Spec spec = parseSpec(specText(), "a.json", "folder");
+  // Run folders as they are copied or shipped: without the lock file a sweep leaves.
+  const std::string other_spec = dir.file("other-spec");
+  runSweep(parseSpec(specText(R"("n0": 300, "clock": "fixed", "eps": 0.75)"), "b.json", "folder"),
+           quiet(other_spec, 1));
+  std::filesystem::remove(other_spec + "/lock");
+  const std::string older = dir.file("older");
+  std::filesystem::create_directories(older);
+  dir.write("older/meta.json", R"({"schema_version": 1, "spec": {}})"
+                               "\n");
+  dir.write("older/trials.csv", "schema_version,variant\n");
+  const std::string other_schema = dir.file("other-schema");
+  std::filesystem::create_directories(other_schema);
+  dir.write("other-schema/meta.json", metaJson(spec, Shard{}, 0.0));
+  dir.write("other-schema/trials.csv", "schema_version,variant,scenario\n");
+  dir.write("other-schema/cycles.csv", cycleHeader() + "\n");
+  for (const auto& [folder, reason] :
+       std::vector<std::pair<std::string, std::string>>{{other_spec, "another spec or build"},
+                                                        {older, "older strm"},
+                                                        {other_schema, "another schema"}}) {
+    const auto before = listing(folder);
+    const std::string msg = errorOf([&] { runSweep(spec, quiet(folder)); });
+    EXPECT_NE(msg.find(reason), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    EXPECT_EQ(listing(folder), before) << folder;
+  }
+  // A merge into a folder that holds a run is refused the same way.
+  const std::string whole = dir.file("whole");
+  runSweep(spec, quiet(whole));
+  const auto before = listing(other_schema);
+  const std::string msg = errorOf([&] { mergeRuns(other_schema, {whole}); });
+  EXPECT_NE(msg.find("holds a run already"), std::string::npos) << msg;
+  EXPECT_EQ(listing(other_schema), before);
+}
+
+TEST(RunFolder, AMetaJsonWithARepeatedKeyIsRefusedInOneLineBySweepMergeAndStatus) {
+  testing::TempDir dir;
+  const Spec spec = parseSpec(specText(), "a.json", "folder");
+  const std::string run = dir.file("run");
+  runSweep(spec, quiet(run, 1));
+  std::filesystem::remove(run + "/lock");
+  // The second "shard" would silently win if the file were read without json_io.
+  std::string meta = read(run + "/meta.json");
+  const std::size_t brace = meta.rfind('}');
+  ASSERT_NE(brace, std::string::npos);
+  meta.insert(brace, ",\n \"shard\": {\"index\": 0, \"count\": 1}\n");
+  dir.write("run/meta.json", meta);
+  const auto before = listing(run);
+  for (const std::string& msg : {errorOf([&] { runSweep(spec, quiet(run)); }),
+                                 errorOf([&] { mergeRuns(dir.file("merged"), {run}); }),
+                                 errorOf([&] { runStatus({run}); })}) {
+    EXPECT_NE(msg.find(run + "/meta.json: duplicate key 'shard'"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  }
+  EXPECT_EQ(listing(run), before);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("merged")));
+}
+
 TEST(RunFolder, ADamagedRowWithTheRightColumnCountIsAOneLineErrorNamingTheLine) {
   testing::TempDir dir;
   const std::string run = dir.file("run");
