@@ -13,17 +13,12 @@ namespace nav = environments::nav2d;
 using svg::Canvas;
 using svg::fmt;
 
-std::string renderNav2d(const TrialSetup& setup, const TrialOutcome& outcome,
-                        const core::DemoSet& demos) {
-  const auto* sc = dynamic_cast<const nav::Nav2dScenario*>(outcome.scenario.get());
-  if (!sc) throw core::InputError("render: the trial is not a nav2d scenario");
-  const nav::Description d = sc->describe();
-  const double margin = 24.0;
-  const Canvas c{.scale = 64.0, .left = margin, .top = margin, .u0 = 0.0, .v1 = d.width};
-  const double side = d.width * c.scale + 2 * margin;
-  const double legend_h = 92.0;
-  std::ostringstream o;
-  o << svg::open(side, side + legend_h);
+namespace {
+
+// The steps of the nav2d picture, drawn in this order (later ones on top).
+
+/// The world's square and the beacon and goal regions.
+void drawField(std::ostringstream& o, const Canvas& c, const nav::Description& d) {
   o << fmt(
       "<rect x='%.1f' y='%.1f' width='%.1f' height='%.1f' fill='#fafafa' stroke='#333' "
       "stroke-width='1.2'/>\n",
@@ -37,7 +32,10 @@ std::string renderNav2d(const TrialSetup& setup, const TrialOutcome& outcome,
   };
   region(d.beacon_region, "#f2c500");
   region(d.goal_region, "#3cb44b");
-  // Roadmap, faint.
+}
+
+/// The final roadmap, faint.
+void drawRoadmap(std::ostringstream& o, const Canvas& c, const TrialOutcome& outcome) {
   // At most ~6000 edges (an even subsample) keep the file small; every vertex is a dot.
   o << "<g fill='#8a8a8a' fill-opacity='0.35'>\n";
   for (const core::Vec& p : outcome.roadmap_vertices)
@@ -53,11 +51,16 @@ std::string renderNav2d(const TrialSetup& setup, const TrialOutcome& outcome,
              c.y(q[1]));
   }
   o << "\n</g>\n";
-  // Obstacles.
+}
+
+void drawObstacles(std::ostringstream& o, const Canvas& c, const nav::Description& d) {
   for (const nav::Circle& ob : d.obstacles)
     o << fmt("<circle cx='%.1f' cy='%.1f' r='%.1f' fill='#d64541' fill-opacity='0.85'/>\n",
              c.x(ob.centre.x()), c.y(ob.centre.y()), ob.radius * c.scale);
-  // Demonstrations (each in its own landmark frame, as recorded).
+}
+
+/// The demonstrations, each in its own landmark frame, as recorded.
+void drawDemonstrations(std::ostringstream& o, const Canvas& c, const core::DemoSet& demos) {
   o << "<g fill='none' stroke='#6f6f9f' stroke-opacity='0.45' stroke-width='1'>\n";
   for (const core::Demonstration& demo : demos.demos) {
     o << "<polyline points='";
@@ -66,7 +69,10 @@ std::string renderNav2d(const TrialSetup& setup, const TrialOutcome& outcome,
     o << "'/>\n";
   }
   o << "</g>\n";
-  // Beacon before (dashed) and after, goal with its tolerance.
+}
+
+/// The beacon before (dashed) and after its jump, the goal with its tolerance.
+void drawBeaconAndGoal(std::ostringstream& o, const Canvas& c, const nav::Description& d) {
   o << fmt(
       "<circle cx='%.1f' cy='%.1f' r='%.1f' fill='none' stroke='#b08d00' stroke-width='2' "
       "stroke-dasharray='5,4'/>\n",
@@ -91,8 +97,10 @@ std::string renderNav2d(const TrialSetup& setup, const TrialOutcome& outcome,
       c.x(d.goal.x()), c.y(d.goal.y()), d.goal_tolerance * c.scale);
   o << fmt("<circle cx='%.1f' cy='%.1f' r='4' fill='#1e7a2c'/>\n", c.x(d.goal.x()),
            c.y(d.goal.y()));
-  // A few plans along the way, dashed.
-  const int S = setup.model->states();
+}
+
+/// A few plans along the way (dashed) and the sampler's last guiding trajectory.
+void drawPlans(std::ostringstream& o, const Canvas& c, const TrialOutcome& outcome) {
   for (const auto& [t, plan] : outcome.result.plans) {
     o << "<polyline fill='none' stroke='#1f5fbf' stroke-opacity='0.55' stroke-width='1.2' "
          "stroke-dasharray='4,3' points='";
@@ -109,22 +117,31 @@ std::string renderNav2d(const TrialSetup& setup, const TrialOutcome& outcome,
       o << fmt("<circle cx='%.1f' cy='%.1f' r='2' fill='#e07b00'/>", c.x(q[0]), c.y(q[1]));
     o << "\n";
   }
-  // The executed path, coloured by task step.
+}
+
+/// The executed path, coloured by task step, and the start.
+void drawExecuted(std::ostringstream& o, const Canvas& c, const nav::Description& d,
+                  const TrialOutcome& outcome, int states) {
   const core::ExecutedTrace& tr = outcome.result.trace;
   std::vector<Eigen::Vector2d> path;
   for (const core::Vec& q : tr.q) path.emplace_back(q[0], q[1]);
-  svg::stepColouredPath(o, c, path, tr.step, S, 3.2);
+  svg::stepColouredPath(o, c, path, tr.step, states, 3.2);
   o << fmt("<circle cx='%.1f' cy='%.1f' r='5' fill='white' stroke='black' stroke-width='2'/>\n",
            c.x(d.start.x()), c.y(d.start.y()));
-  // Legend and title.
+}
+
+/// The title, the trial's figures and the legend below the world.
+void drawNav2dLegend(std::ostringstream& o, double margin, double side, const TrialSetup& setup,
+                     const TrialOutcome& outcome) {
   const core::TrialResult& r = outcome.result;
   const double ly = side + 8;
   svg::titleLine(o, margin, ly + 12, "nav2d", setup.seed, setup.variant.name,
                  svg::verdictText(r.verdict));
-  svg::note(o, margin, ly + 30,
-            fmt("%zu cycles, %d pauses; roadmap %zu vertices; executed path coloured by task step "
-                "0 → %d",
-                r.cycles.size(), r.pauses, outcome.roadmap_vertices.size(), S - 1));
+  svg::note(
+      o, margin, ly + 30,
+      fmt("%zu cycles, %d pauses; roadmap %zu vertices; executed path coloured by task step "
+          "0 → %d",
+          r.cycles.size(), r.pauses, outcome.roadmap_vertices.size(), setup.model->states() - 1));
   svg::rampBar(o, margin, ly + 40);
   const double lx = margin + 210;
   svg::legendLine(o, lx, ly + 45, "stroke='#1f5fbf' stroke-dasharray='4,3' stroke-width='1.5'",
@@ -144,6 +161,29 @@ std::string renderNav2d(const TrialSetup& setup, const TrialOutcome& outcome,
                         "fill-opacity='0.35'/>",
                         lx + 80, ly + 62),
                     "goal (tolerance) and region", 18);
+}
+
+}  // namespace
+
+std::string renderNav2d(const TrialSetup& setup, const TrialOutcome& outcome,
+                        const core::DemoSet& demos) {
+  const auto* sc = dynamic_cast<const nav::Nav2dScenario*>(outcome.scenario.get());
+  if (!sc) throw core::InputError("render: the trial is not a nav2d scenario");
+  const nav::Description d = sc->describe();
+  const double margin = 24.0;
+  const Canvas c{.scale = 64.0, .left = margin, .top = margin, .u0 = 0.0, .v1 = d.width};
+  const double side = d.width * c.scale + 2 * margin;
+  const double legend_h = 92.0;
+  std::ostringstream o;
+  o << svg::open(side, side + legend_h);
+  drawField(o, c, d);
+  drawRoadmap(o, c, outcome);
+  drawObstacles(o, c, d);
+  drawDemonstrations(o, c, demos);
+  drawBeaconAndGoal(o, c, d);
+  drawPlans(o, c, outcome);
+  drawExecuted(o, c, d, outcome, setup.model->states());
+  drawNav2dLegend(o, margin, side, setup, outcome);
   o << svg::close();
   return o.str();
 }

@@ -1,5 +1,6 @@
 // strm render: the Baxter picture of a short fixed-clock trial is a well-formed SVG that draws the
-// executed spoon-tip path sample by sample, the bowl, the demonstrations and the arm; a scenario
+// executed spoon-tip path sample by sample, the bowl, the demonstrations and the arm; the nav2d
+// picture draws the obstacles, the beacon, the goal, the plans and the executed path; a scenario
 // family without a picture is refused in one line.
 #include <gtest/gtest.h>
 
@@ -8,8 +9,10 @@
 #include <vector>
 
 #include "core/task_model.hpp"
+#include "environments/nav2d/nav2d.hpp"
 #include "experiments/render.hpp"
 #include "tests/support/cli.hpp"
+#include "tests/support/nav2d_model.hpp"
 #include "variants/registry.hpp"
 
 namespace strm::experiments {
@@ -137,6 +140,48 @@ TEST_F(RenderBaxter, RefusesATrialOfAnotherFamily) {
   TrialOutcome outcome;  // no scenario at all
   EXPECT_THROW(renderBaxter(setup, outcome, *demos_), core::InputError);
   EXPECT_THROW(renderTrial(setup, outcome, *demos_), core::InputError);
+}
+
+TEST(RenderNav2d, AShortTrialDrawsTheWorldItsPlansAndTheExecutedPath) {
+  const Family& fam = family("nav2d");
+  const core::DemoSet demos = fam.demonstrations(0);
+  TrialSetup s;
+  s.family = &fam;
+  s.model = &testing::nav2dModel();
+  s.variant = variants::namedVariant("full-serial");
+  s.planner = fam.planner;
+  s.planner.initial_samples = 600;
+  s.executor = fam.executor;
+  s.executor.clock = core::ClockKind::fixed;
+  s.executor.record_wall_times = false;
+  s.executor.time_cap = 60.0;
+  s.seed = 1;
+  s.capture_roadmap = true;
+  const TrialOutcome outcome = runTrial(s);
+  ASSERT_GT(outcome.result.trace.q.size(), 10u);
+  const auto& d =
+      dynamic_cast<const environments::nav2d::Nav2dScenario&>(*outcome.scenario).describe();
+  const std::string svg = renderNav2d(s, outcome, demos);
+
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  EXPECT_EQ(count(svg, "<svg"), 1u);
+  EXPECT_EQ(tagNesting(svg), "");
+  // One red disc per obstacle, one faint dot per roadmap vertex.
+  EXPECT_EQ(count(svg, "fill='#d64541' fill-opacity='0.85'/>"), d.obstacles.size());
+  EXPECT_EQ(count(svg, "r='0.9'/>"), outcome.roadmap_vertices.size());
+  // The beacon where it started (dashed) and where it is, an arrow when it jumped; the goal.
+  EXPECT_EQ(count(svg, "stroke='#b08d00' stroke-width='2' stroke-dasharray='5,4'/>"), 1u);
+  EXPECT_EQ(count(svg, "fill='#f2c500' stroke='#8a6d00'"), 1u);
+  EXPECT_EQ(count(svg, "marker-end='url(#arrow)'"), d.moved ? 1u : 0u);
+  EXPECT_EQ(count(svg, "r='4' fill='#1e7a2c'/>"), 1u);
+  // Each demonstration and each kept plan is a polyline; the executed path is drawn in runs of
+  // one task step each, at least one.
+  EXPECT_EQ(count(svg, "stroke-dasharray='4,3' points='"), outcome.result.plans.size());
+  EXPECT_GE(outcome.result.plans.size(), 1u);
+  EXPECT_EQ(count(svg, "<polyline points='"), demos.demos.size());
+  EXPECT_GE(count(svg, "stroke-linejoin='round' points='"), 1u);
+  EXPECT_NE(svg.find("nav2d seed 1"), std::string::npos);
+  EXPECT_EQ(renderTrial(s, outcome, demos), svg);
 }
 
 TEST(CmdRender, UnknownScenarioIsAOneLineError) {
