@@ -60,11 +60,11 @@ foreach(src ${STRM_TEST_SOURCES})
 endforeach()
 
 # analysis/ (Python): plot_run.py on a synthetic run folder built from experiments/schema.hpp.
-# The script exits 77 — reported by ctest as skipped — when /usr/bin/python3 lacks pandas or
-# matplotlib.
+# It fails when /usr/bin/python3 lacks pandas or matplotlib (dependencies scripts/setup.sh
+# installs).
 add_test(NAME analysis.plot_run
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis/run_analysis_test.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(analysis.plot_run PROPERTIES LABELS analysis SKIP_RETURN_CODE 77 TIMEOUT 300)
+set_tests_properties(analysis.plot_run PROPERTIES LABELS analysis TIMEOUT 300)
 
 # slurm/: a single-node Slurm (munged, slurmctld, slurmd started by the script as root, stopped by
 # pid) runs a 4-shard fixed-clock sweep with `strm slurm --submit`; the merged folder must equal a

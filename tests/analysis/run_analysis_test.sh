@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # ctest analysis.plot_run: analysis/plot_run.py on a synthetic run folder built from the real
 # schema (experiments/schema.hpp), and its refusal of a folder with a missing column.
-# usage: run_analysis_test.sh SOURCE_DIR      exit 0 pass, 1 fail, 77 skipped (no pandas/matplotlib)
+# usage: run_analysis_test.sh SOURCE_DIR      exit 0 pass, 1 fail (also when pandas or matplotlib
+# is missing: scripts/setup.sh installs them, so their absence is a broken setup, not a skip)
 set -u
 src=${1:?usage: run_analysis_test.sh SOURCE_DIR}
 py=/usr/bin/python3
 if [[ ! -x $py ]] || ! $py -c 'import pandas, matplotlib' 2>/dev/null; then
-  echo "SKIP: $py with pandas and matplotlib not available"
-  exit 77
+  echo "FAIL: $py with pandas and matplotlib not available (scripts/setup.sh installs them)"
+  exit 1
 fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT

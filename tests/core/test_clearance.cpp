@@ -121,13 +121,28 @@ TEST(Clearance, TheCachedAnswerOfTheRobotsEdgeIsNotReusedByItsNextPosition) {
 }
 
 TEST(Clearance, IsOffWithoutALearnedRadius) {
-  Fixture f(0.0);
-  const VertexId a = f.add(2, 2), b = f.add(4, 2);
-  Landmarks lm(2, 1);
-  lm << 3.0, 2.0;  // on the edge
-  f.graph.setLandmarks(lm);
-  CostCounter n;
-  EXPECT_TRUE(std::isfinite(f.graph.lineIntegral(f.edgeBetween(a, b), 0, n)));
+  // The same model with and without a learned radius: without one, an edge through the landmark
+  // is costed like any other, and every edge costs what it costs with the radius where the
+  // radius keeps nothing out.
+  EXPECT_FALSE(Fixture(0.0).model.hasLandmarkClearance());
+  EXPECT_TRUE(Fixture(0.5).model.hasLandmarkClearance());
+  const auto cost = [](double clearance, double landmark_y, int step) {
+    Fixture f(clearance);
+    const VertexId a = f.add(2, 2), b = f.add(4, 2);
+    Landmarks lm(2, 1);
+    lm << 3.0, landmark_y;
+    f.graph.setLandmarks(lm);
+    CostCounter n;
+    return f.graph.lineIntegral(f.edgeBetween(a, b), step, n);
+  };
+  for (int step : {0, 1}) {
+    // The landmark on the edge: kept out with the radius, costed without.
+    EXPECT_TRUE(std::isfinite(cost(0.0, 2.0, step)));
+    EXPECT_TRUE(std::isinf(cost(0.5, 2.0, step)));
+    // 1 m off the edge, outside the 0.5 m keep-out: the same cost with and without the radius.
+    EXPECT_TRUE(std::isfinite(cost(0.0, 3.0, step)));
+    EXPECT_EQ(cost(0.0, 3.0, step), cost(0.5, 3.0, step));
+  }
 }
 
 }  // namespace

@@ -99,10 +99,11 @@ TEST(BaxterScene, TheToolInsideTheTorsoCollidesWithTheBody) {
   Eigen::Matrix3d back;  // tool pointing towards -x, into the torso
   back << 0, 0, -1, 0, 1, 0, 1, 0, 0;
   const IkResult r = scene.arm().solve(IkTarget{{0.12, 0.15, 0.15}, back, true}, neutral());
+  // The tip 0.12 m in front of the base at 0.15 m height, pointing back: the spoon is the link
+  // inside the body, and the lower torso the part it is in.
   const std::string c = contactOf(scene, r.q);
-  EXPECT_TRUE(c.find("torso") != std::string::npos || c.find("head") != std::string::npos ||
-              c.find("upper_") != std::string::npos || c.find("lower_") != std::string::npos)
-      << c << " tip " << scene.arm().tip(r.q).translation().transpose();
+  EXPECT_EQ(c, "spoon with torso_lower")
+      << " tip " << scene.arm().tip(r.q).translation().transpose();
 }
 
 TEST(BaxterScene, TheLampShadeBlocksARaisedForearm) {

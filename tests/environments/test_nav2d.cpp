@@ -705,10 +705,6 @@ TEST(Nav2dScenarios, TheJumpAvoidsLandingOnTheRobot) {
   }
 }
 
-TEST(Nav2dScenarios, ThePaperPlacementIsTheDefault) {
-  EXPECT_EQ(Params{}.placement, Placement::paper);
-}
-
 TEST(Nav2dScenarios, PaperPlacementKeepsOffStartGoalAndBeaconDiscOnly) {
   const Params p;  // paper placement
   const double zone = p.jump_fraction * p.width + p.beacon_radius + p.beacon_clearance;

@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
+#include "environments/nav2d/nav2d.hpp"
 #include "experiments/families.hpp"
 #include "experiments/run_folder.hpp"
 #include "experiments/schema.hpp"
@@ -68,7 +70,7 @@ TEST(ClosedLoop, AUniformBaxterRoadmapWithNoEdgeEndsNeverMovedAndSaysTheRoadmapI
 
 TEST(ClosedLoop, AShortFixedClockNav2dTrialSucceeds) {
   // One search thread, so the outcome cannot depend on how two threads interleave.
-  const TrialOutcome o = runTrial(smallSetup("full-serial", 1));
+  TrialOutcome o = runTrial(smallSetup("full-serial", 1));
   EXPECT_TRUE(o.result.verdict.success) << o.result.verdict.reason;
   EXPECT_EQ(o.result.end, "reached-end");
   EXPECT_TRUE(o.result.cycles.back().landmarks_moved);  // the beacon jumped during the trial
@@ -77,8 +79,26 @@ TEST(ClosedLoop, AShortFixedClockNav2dTrialSucceeds) {
   ASSERT_GE(o.result.committed_at_move.size(), 2u);
   EXPECT_EQ(o.result.committed_at_move.front(),
             o.result.trace.q[static_cast<std::size_t>(o.result.move_sample)]);
-  const std::string h = homotopyChanged(o);
-  EXPECT_TRUE(h == "0" || h == "1") << h;
+  // homotopy_changed compares the path executed from the jump with the plan committed to at it:
+  // "0" when they are the same path, "1" when one of them loops once around an obstacle.
+  const std::vector<core::Vec> executed(o.result.trace.q.begin() + o.result.move_sample,
+                                        o.result.trace.q.end());
+  o.result.committed_at_move = executed;
+  EXPECT_EQ(homotopyChanged(o), "0");
+  const auto* nav = dynamic_cast<const environments::nav2d::Nav2dScenario*>(o.scenario.get());
+  ASSERT_NE(nav, nullptr);
+  const environments::nav2d::Circle& obstacle = nav->world().obstacles().front();
+  std::vector<core::Vec> detour = {executed.front()};
+  for (int i = 0; i <= 32; ++i) {  // a small circle about the obstacle's centre, then back
+    const double a = 2.0 * M_PI * i / 32;
+    core::Vec q(2);
+    q << obstacle.centre.x() + 0.1 * obstacle.radius * std::cos(a),
+        obstacle.centre.y() + 0.1 * obstacle.radius * std::sin(a);
+    detour.push_back(q);
+  }
+  detour.insert(detour.end(), executed.begin(), executed.end());
+  o.result.committed_at_move = detour;
+  EXPECT_EQ(homotopyChanged(o), "1");
   // Not a nav2d case (here: none at all): empty.
   EXPECT_EQ(homotopyChanged(TrialOutcome{}), "");
 }

@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
 
 #include "core/json_io.hpp"
+#include "environments/nav2d/nav2d.hpp"
 #include "experiments/build_info.hpp"
 #include "experiments/run_folder.hpp"
 #include "experiments/schema.hpp"
@@ -176,10 +178,54 @@ TEST(Spec, RefusesBadSpecsWithAMessageNamingTheField) {
   }
 }
 
+TEST(Spec, ThePaperPlacementIsTheDefault) {
+  // A nav2d spec that names no placement generates the test cases "placement": "paper" does;
+  // "clear-loop" differs wherever the paper placement put an obstacle within its zone.
+  namespace nav2d = environments::nav2d;
+  const auto obstacles = [](const std::string& placement, long seed) {
+    const std::string params = placement.empty() ? "" : R"(, "placement": ")" + placement + R"(")";
+    const Spec spec = parseSpec(
+        R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"], "params": {"clock": "fixed")" +
+            params + "}}",
+        "s.json", "s");
+    const auto scenario = family("nav2d").scenario(seed, spec.scenario_settings);
+    const auto* nav = dynamic_cast<const nav2d::Nav2dScenario*>(scenario.get());
+    EXPECT_NE(nav, nullptr);
+    std::vector<std::array<double, 3>> out;
+    for (const nav2d::Circle& c : nav->describe().obstacles)
+      out.push_back({c.centre.x(), c.centre.y(), c.radius});
+    return out;
+  };
+  const nav2d::Params p;
+  const double zone = p.jump_fraction * p.width + p.beacon_radius + p.beacon_clearance;
+  int differing = 0;
+  for (long seed : {1L, 2L, 3L, 4L, 5L, 100000L, 100001L}) {
+    const auto by_default = obstacles("", seed);
+    EXPECT_EQ(by_default, obstacles("paper", seed)) << "seed " << seed;
+    const auto scenario = family("nav2d").scenario(seed, ScenarioSettings{});
+    const nav2d::Vec2 beacon =
+        dynamic_cast<const nav2d::Nav2dScenario&>(*scenario).describe().beacon_before;
+    bool in_zone = false;
+    for (const auto& [x, y, r] : by_default)
+      in_zone = in_zone || (nav2d::Vec2(x, y) - beacon).norm() - r < zone;
+    if (in_zone) {
+      EXPECT_NE(by_default, obstacles("clear-loop", seed)) << "seed " << seed;
+      ++differing;
+    }
+  }
+  EXPECT_GT(differing, 0);
+}
+
 TEST(BuildInfo, TheCommitIsAFullShaWithADirtyMarkOrUnknown) {
   // Read at build time (experiments/git_sha.cmake), so meta.json names the binary's commit.
+  // "unknown" exactly when the source tree is not a git checkout of its own (a tree unpacked
+  // from an archive, even inside another repository).
   const std::string sha(buildInfo().git_sha);
-  if (sha == "unknown") GTEST_SKIP() << "built outside a git checkout";
+  const bool checkout = std::filesystem::exists(std::filesystem::path(STRM_SOURCE_DIR) / ".git");
+  if (!checkout) {
+    EXPECT_EQ(sha, "unknown");
+    return;
+  }
   const std::string head = sha.substr(0, 40);
   EXPECT_EQ(head.find_first_not_of("0123456789abcdef"), std::string::npos) << sha;
   EXPECT_EQ(head.size(), 40u) << sha;
