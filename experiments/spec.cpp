@@ -50,6 +50,143 @@ variants::VariantSpec parseVariant(const Json& j, const std::string& where) {
   return v;
 }
 
+/// The "seeds" field: an array of seeds or {"first", "count"}, none listed twice.
+std::vector<long> parseSeeds(const Json& j, const std::string& where) {
+  std::vector<long> out;
+  const Json& seeds = jio::field(j, "seeds", where);
+  if (seeds.is_array()) {
+    for (std::size_t i = 0; i < seeds.size(); ++i)
+      out.push_back(static_cast<long>(
+          jio::integer(seeds[i], where + ": seeds[" + std::to_string(i) + "]", 0, kMaxSeed)));
+  } else if (seeds.is_object()) {
+    refuseUnknown(seeds, {"first", "count"}, where + ": seeds");
+    const long long first = jio::integer(jio::field(seeds, "first", where + ": seeds"),
+                                         where + ": seeds.first", 0, kMaxSeed);
+    const long long count = jio::integer(jio::field(seeds, "count", where + ": seeds"),
+                                         where + ": seeds.count", 1, kMaxSeedCount);
+    if (first > kMaxSeed - (count - 1))
+      throw InputError(where + ": seeds: first + count - 1 = " + std::to_string(first) + " + " +
+                       std::to_string(count - 1) + " exceeds the largest seed " +
+                       std::to_string(kMaxSeed));
+    for (long long i = 0; i < count; ++i) out.push_back(static_cast<long>(first + i));
+  } else {
+    throw InputError(where + ": seeds: expected an array of integers or {\"first\", \"count\"}");
+  }
+  if (out.empty()) throw InputError(where + ": seeds: no seed given");
+  if (std::set<long>(out.begin(), out.end()).size() != out.size())
+    throw InputError(where + ": seeds: a seed is listed twice");
+  return out;
+}
+
+/// The "seed_set" field, checked against the seeds, or the set the seeds are of when absent.
+std::string parseSeedSet(const Json& j, const std::string& where, const std::vector<long>& seeds) {
+  std::string set;
+  const auto [lo, hi] = std::minmax_element(seeds.begin(), seeds.end());
+  const std::string inferred = *lo >= kFirstReportSeed     ? "report"
+                               : *hi < kDevelopmentSeedEnd ? "development"
+                                                           : "mixed";
+  if (j.contains("seed_set")) {
+    set = string(j["seed_set"], where + ": seed_set");
+    if (set == "report" && *lo < kFirstReportSeed)
+      throw InputError(
+          where + ": seed_set \"report\" needs every seed >= " + std::to_string(kFirstReportSeed) +
+          " (docs/design.md §12), but seed " + std::to_string(*lo) + " is listed");
+    if (set == "development" && *hi >= kDevelopmentSeedEnd)
+      throw InputError(where + ": seed_set \"development\" needs every seed < " +
+                       std::to_string(kDevelopmentSeedEnd) + " (docs/design.md §12), but seed " +
+                       std::to_string(*hi) + " is listed");
+    if (set != "report" && set != "development")
+      throw InputError(where + ": seed_set: must be \"report\" or \"development\", got \"" + set +
+                       "\"");
+  } else {
+    set = inferred;
+  }
+  return set;
+}
+
+/// The "variants" field: named variants or objects, no name twice.
+std::vector<variants::VariantSpec> parseVariants(const Json& j, const std::string& where) {
+  std::vector<variants::VariantSpec> out;
+  const Json& vars = jio::field(j, "variants", where);
+  if (!vars.is_array() || vars.empty())
+    throw InputError(where + ": variants: expected a non-empty array");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < vars.size(); ++i) {
+    const std::string at = where + ": variants[" + std::to_string(i) + "]";
+    variants::VariantSpec v;
+    try {
+      v = parseVariant(vars[i], at);
+    } catch (const InputError& e) {
+      const std::string msg = e.what();
+      throw InputError(msg.rfind(where, 0) == 0 ? msg : at + ": " + msg);
+    }
+    if (!names.insert(v.name).second)
+      throw InputError(at + ": variant name '" + v.name + "' repeats");
+    out.push_back(v);
+  }
+  return out;
+}
+
+/// The "params" object applied over the family's defaults in `settings`.
+void applyParams(const Json& p, const std::string& where, const std::string& scenario,
+                 TrialSettings& settings) {
+  const std::string at = where + ": params";
+  if (!p.is_object()) throw InputError(at + ": expected an object");
+  for (auto it = p.begin(); it != p.end(); ++it) {
+    const Param* param = findParam(it.key());
+    if (!param) {
+      std::string list;
+      for (const Param& q : params()) list += (list.empty() ? "" : ", ") + q.name;
+      throw InputError(at + ": unknown field '" + it.key() + "' (known: " + list + ")");
+    }
+    if (!appliesTo(*param, scenario))
+      throw InputError(at + "." + it.key() + ": applies to the " + param->family +
+                       " family only, not " + scenario);
+    param->set(settings, readParam(*param, it.value(), at + "." + it.key()));
+  }
+}
+
+/// The "sweep" object: its n0 and slowdown axes, each value checked as the params are.
+void parseSweep(const Json& s, const std::string& where, const TrialSettings& settings,
+                Spec& spec) {
+  const std::string at = where + ": sweep";
+  if (!s.is_object()) throw InputError(at + ": expected an object");
+  refuseUnknown(s, {"n0", "slowdown"}, at);
+  if (s.empty()) throw InputError(at + ": expected an axis (n0, slowdown)");
+  if (s.contains("n0")) {
+    const Json& n0 = s["n0"];
+    if (!n0.is_array() || n0.empty()) throw InputError(at + ".n0: expected a non-empty array");
+    const Param& n0_param = *findParam("n0");
+    for (std::size_t i = 0; i < n0.size(); ++i) {
+      const std::string at_i = at + ".n0[" + std::to_string(i) + "]";
+      TrialSettings point = settings;
+      n0_param.set(point, readParam(n0_param, n0[i], at_i));
+      checkParams(point, at_i);
+      if (std::find(spec.n0_sweep.begin(), spec.n0_sweep.end(), point.planner.initial_samples) !=
+          spec.n0_sweep.end())
+        throw InputError(at_i + ": n0 " + std::to_string(point.planner.initial_samples) +
+                         " is listed twice");
+      spec.n0_sweep.push_back(point.planner.initial_samples);
+    }
+  }
+  if (s.contains("slowdown")) {
+    const Json& x = s["slowdown"];
+    if (!x.is_array() || x.empty()) throw InputError(at + ".slowdown: expected a non-empty array");
+    if (spec.executor.clock != core::ClockKind::scaled)
+      throw InputError(at + ".slowdown: needs \"clock\": \"scaled\" in params (the clock is " +
+                       core::clockName(spec.executor.clock) + ")");
+    const Param& x_param = *findParam("slowdown");
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const std::string at_i = at + ".slowdown[" + std::to_string(i) + "]";
+      const double v = readParam(x_param, x[i], at_i);
+      if (std::find(spec.slowdown_sweep.begin(), spec.slowdown_sweep.end(), v) !=
+          spec.slowdown_sweep.end())
+        throw InputError(at_i + ": slowdown " + shownNumber(v) + " is listed twice");
+      spec.slowdown_sweep.push_back(v);
+    }
+  }
+}
+
 }  // namespace
 
 Spec parseSpec(const std::string& text, const std::string& where, const std::string& default_name) {
@@ -69,140 +206,20 @@ Spec parseSpec(const std::string& text, const std::string& where, const std::str
       throw InputError(where + ": scenario: " + e.what());
     }
   }();
-  spec.planner = fam.planner;
-  spec.learn = fam.learn;
-  spec.executor = fam.executor;
-  spec.scenario_settings = fam.scenario_settings;
-
-  const Json& seeds = jio::field(j, "seeds", where);
-  if (seeds.is_array()) {
-    for (std::size_t i = 0; i < seeds.size(); ++i)
-      spec.seeds.push_back(static_cast<long>(
-          jio::integer(seeds[i], where + ": seeds[" + std::to_string(i) + "]", 0, kMaxSeed)));
-  } else if (seeds.is_object()) {
-    refuseUnknown(seeds, {"first", "count"}, where + ": seeds");
-    const long long first = jio::integer(jio::field(seeds, "first", where + ": seeds"),
-                                         where + ": seeds.first", 0, kMaxSeed);
-    const long long count = jio::integer(jio::field(seeds, "count", where + ": seeds"),
-                                         where + ": seeds.count", 1, kMaxSeedCount);
-    if (first > kMaxSeed - (count - 1))
-      throw InputError(where + ": seeds: first + count - 1 = " + std::to_string(first) + " + " +
-                       std::to_string(count - 1) + " exceeds the largest seed " +
-                       std::to_string(kMaxSeed));
-    for (long long i = 0; i < count; ++i) spec.seeds.push_back(static_cast<long>(first + i));
-  } else {
-    throw InputError(where + ": seeds: expected an array of integers or {\"first\", \"count\"}");
-  }
-  if (spec.seeds.empty()) throw InputError(where + ": seeds: no seed given");
-  if (std::set<long>(spec.seeds.begin(), spec.seeds.end()).size() != spec.seeds.size())
-    throw InputError(where + ": seeds: a seed is listed twice");
-  {
-    const auto [lo, hi] = std::minmax_element(spec.seeds.begin(), spec.seeds.end());
-    const std::string inferred = *lo >= kFirstReportSeed     ? "report"
-                                 : *hi < kDevelopmentSeedEnd ? "development"
-                                                             : "mixed";
-    if (j.contains("seed_set")) {
-      spec.seed_set = string(j["seed_set"], where + ": seed_set");
-      if (spec.seed_set == "report" && *lo < kFirstReportSeed)
-        throw InputError(where + ": seed_set \"report\" needs every seed >= " +
-                         std::to_string(kFirstReportSeed) + " (docs/design.md §12), but seed " +
-                         std::to_string(*lo) + " is listed");
-      if (spec.seed_set == "development" && *hi >= kDevelopmentSeedEnd)
-        throw InputError(where + ": seed_set \"development\" needs every seed < " +
-                         std::to_string(kDevelopmentSeedEnd) + " (docs/design.md §12), but seed " +
-                         std::to_string(*hi) + " is listed");
-      if (spec.seed_set != "report" && spec.seed_set != "development")
-        throw InputError(where + ": seed_set: must be \"report\" or \"development\", got \"" +
-                         spec.seed_set + "\"");
-    } else {
-      spec.seed_set = inferred;
-    }
-  }
-
-  const Json& vars = jio::field(j, "variants", where);
-  if (!vars.is_array() || vars.empty())
-    throw InputError(where + ": variants: expected a non-empty array");
-  std::set<std::string> names;
-  for (std::size_t i = 0; i < vars.size(); ++i) {
-    const std::string at = where + ": variants[" + std::to_string(i) + "]";
-    variants::VariantSpec v;
-    try {
-      v = parseVariant(vars[i], at);
-    } catch (const InputError& e) {
-      const std::string msg = e.what();
-      throw InputError(msg.rfind(where, 0) == 0 ? msg : at + ": " + msg);
-    }
-    if (!names.insert(v.name).second)
-      throw InputError(at + ": variant name '" + v.name + "' repeats");
-    spec.variants.push_back(v);
-  }
+  spec.seeds = parseSeeds(j, where);
+  spec.seed_set = parseSeedSet(j, where, spec.seeds);
+  spec.variants = parseVariants(j, where);
   if (j.contains("demo_seed"))
     spec.demo_seed =
         static_cast<long>(jio::integer(j["demo_seed"], where + ": demo_seed", 0, kMaxSeed));
-
-  TrialSettings settings{spec.planner, spec.learn, spec.executor, spec.scenario_settings};
-  if (j.contains("params")) {
-    const Json& p = j["params"];
-    const std::string at = where + ": params";
-    if (!p.is_object()) throw InputError(at + ": expected an object");
-    for (auto it = p.begin(); it != p.end(); ++it) {
-      const Param* param = findParam(it.key());
-      if (!param) {
-        std::string list;
-        for (const Param& q : params()) list += (list.empty() ? "" : ", ") + q.name;
-        throw InputError(at + ": unknown field '" + it.key() + "' (known: " + list + ")");
-      }
-      if (!appliesTo(*param, spec.scenario))
-        throw InputError(at + "." + it.key() + ": applies to the " + param->family +
-                         " family only, not " + spec.scenario);
-      param->set(settings, readParam(*param, it.value(), at + "." + it.key()));
-    }
-  }
+  TrialSettings settings{fam.planner, fam.learn, fam.executor, fam.scenario_settings};
+  if (j.contains("params")) applyParams(j["params"], where, spec.scenario, settings);
   checkParams(settings, where + ": params");
   spec.planner = settings.planner;
   spec.learn = settings.learn;
   spec.executor = settings.executor;
   spec.scenario_settings = settings.scenario;
-  if (j.contains("sweep")) {
-    const Json& s = j["sweep"];
-    const std::string at = where + ": sweep";
-    if (!s.is_object()) throw InputError(at + ": expected an object");
-    refuseUnknown(s, {"n0", "slowdown"}, at);
-    if (s.empty()) throw InputError(at + ": expected an axis (n0, slowdown)");
-    if (s.contains("n0")) {
-      const Json& n0 = s["n0"];
-      if (!n0.is_array() || n0.empty()) throw InputError(at + ".n0: expected a non-empty array");
-      const Param& n0_param = *findParam("n0");
-      for (std::size_t i = 0; i < n0.size(); ++i) {
-        const std::string at_i = at + ".n0[" + std::to_string(i) + "]";
-        TrialSettings point = settings;
-        n0_param.set(point, readParam(n0_param, n0[i], at_i));
-        checkParams(point, at_i);
-        if (std::find(spec.n0_sweep.begin(), spec.n0_sweep.end(), point.planner.initial_samples) !=
-            spec.n0_sweep.end())
-          throw InputError(at_i + ": n0 " + std::to_string(point.planner.initial_samples) +
-                           " is listed twice");
-        spec.n0_sweep.push_back(point.planner.initial_samples);
-      }
-    }
-    if (s.contains("slowdown")) {
-      const Json& x = s["slowdown"];
-      if (!x.is_array() || x.empty())
-        throw InputError(at + ".slowdown: expected a non-empty array");
-      if (spec.executor.clock != core::ClockKind::scaled)
-        throw InputError(at + ".slowdown: needs \"clock\": \"scaled\" in params (the clock is " +
-                         core::clockName(spec.executor.clock) + ")");
-      const Param& x_param = *findParam("slowdown");
-      for (std::size_t i = 0; i < x.size(); ++i) {
-        const std::string at_i = at + ".slowdown[" + std::to_string(i) + "]";
-        const double v = readParam(x_param, x[i], at_i);
-        if (std::find(spec.slowdown_sweep.begin(), spec.slowdown_sweep.end(), v) !=
-            spec.slowdown_sweep.end())
-          throw InputError(at_i + ": slowdown " + shownNumber(v) + " is listed twice");
-        spec.slowdown_sweep.push_back(v);
-      }
-    }
-  }
+  if (j.contains("sweep")) parseSweep(j["sweep"], where, settings, spec);
   spec.output =
       j.contains("output") ? string(j["output"], where + ": output") : "results/runs/" + spec.name;
   spec.source_json = specToJson(spec);

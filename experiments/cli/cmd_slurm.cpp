@@ -48,6 +48,112 @@ void checkToken(const std::string& value, const std::string& flag, const std::st
                      "' holds a character Slurm does not " + "take there");
 }
 
+/// What the job's scripts say: the spec, the shards, the binary and the Slurm options.
+struct Job {
+  const experiments::Spec& spec;
+  fs::path dir;
+  long shards = 0;
+  int cpus = 1;
+  std::string strm;    ///< this binary
+  std::string common;  ///< the #SBATCH lines both jobs share
+  std::string specPath() const { return (dir / "spec.json").string(); }
+  std::string arrayPath() const { return (dir / "array.sbatch").string(); }
+  std::string mergePath() const { return (dir / "merge.sbatch").string(); }
+  std::string submitPath() const { return (dir / "submit.sh").string(); }
+};
+
+/// Makes DIR/logs and DIR/shards and writes DIR/spec.json; refuses a folder of another spec.
+void prepareJobFolder(const Job& job) {
+  std::error_code ec;
+  fs::create_directories(job.dir / "logs", ec);
+  if (!ec) fs::create_directories(job.dir / "shards", ec);
+  if (ec)
+    throw InputError("strm slurm: " + job.dir.string() + ": cannot create the folder (" +
+                     ec.message() + ")");
+  const std::string resolved = job.spec.source_json + "\n";
+  if (fs::exists(job.specPath()) && core::json_io::readFile(job.specPath()) != resolved)
+    throw InputError("strm slurm: " + job.dir.string() +
+                     " holds the job of another spec (spec.json differs); use a fresh --out");
+  experiments::writeFileDurably(job.specPath(), resolved);
+}
+
+/// The array job: one `strm sweep --shard I/N` per task.
+std::string arrayScript(const Job& job) {
+  const std::string n = std::to_string(job.shards);
+  return "#!/bin/bash\n"
+         "# strm sweep of " +
+         job.spec.name + " as " + n +
+         " shards, one array task each (strm slurm).\n"
+         "#SBATCH --job-name=strm-" +
+         job.spec.name +
+         "\n"
+         "#SBATCH --array=0-" +
+         std::to_string(job.shards - 1) +
+         "\n"
+         "#SBATCH --cpus-per-task=" +
+         std::to_string(job.cpus) + "\n" + job.common +
+         "#SBATCH --output=" + (job.dir / "logs").string() +
+         "/shard-%a.log\n"
+         "set -euo pipefail\n"
+         "exec " +
+         shellQuoted(job.strm) + " sweep " + shellQuoted(job.specPath()) +
+         " --shard \"$SLURM_ARRAY_TASK_ID/" + n + "\" --output " +
+         shellQuoted((job.dir / "shards").string()) + "/\"$SLURM_ARRAY_TASK_ID\"\n";
+}
+
+/// The merge job: `strm merge` of every shard folder.
+std::string mergeScript(const Job& job) {
+  std::string folders;
+  for (long i = 0; i < job.shards; ++i)
+    folders.append(" ").append(shellQuoted((job.dir / "shards" / std::to_string(i)).string()));
+  return "#!/bin/bash\n"
+         "# Merges the shards of " +
+         job.spec.name +
+         " once every array task succeeded (strm slurm).\n"
+         "#SBATCH --job-name=strm-" +
+         job.spec.name +
+         "-merge\n"
+         "#SBATCH --cpus-per-task=1\n" +
+         job.common + "#SBATCH --output=" + (job.dir / "logs").string() +
+         "/merge.log\n"
+         "set -euo pipefail\n"
+         "exec " +
+         shellQuoted(job.strm) + " merge " + shellQuoted((job.dir / "merged").string()) + folders +
+         "\n";
+}
+
+/// submit.sh: the array, then the merge job that waits for all of it to succeed.
+std::string submitScript(const Job& job) {
+  return "#!/bin/bash\n"
+         "# Submits the array, then the merge job that waits for all of it to succeed.\n"
+         "set -euo pipefail\n"
+         "array=$(sbatch --parsable " +
+         shellQuoted(job.arrayPath()) +
+         ")\n"
+         "array=${array%%;*}\n"
+         "merge=$(sbatch --parsable --dependency=afterok:$array " +
+         shellQuoted(job.mergePath()) +
+         ")\n"
+         "echo \"array job $array, merge job ${merge%%;*}\"\n";
+}
+
+/// Submits both jobs with sbatch now and prints their ids.
+void submit(const Job& job) {
+  std::string array_id = runCommand("sbatch --parsable " + shellQuoted(job.arrayPath()), "sbatch");
+  array_id = array_id.substr(0, array_id.find(';'));
+  if (array_id.empty() || array_id.find_first_not_of("0123456789") != std::string::npos)
+    throw InputError("strm slurm: sbatch printed '" + array_id + "', not a job id");
+  std::string merge_id = runCommand(
+      "sbatch --parsable --dependency=afterok:" + array_id + " " + shellQuoted(job.mergePath()),
+      "sbatch (merge job)");
+  merge_id = merge_id.substr(0, merge_id.find(';'));
+  std::printf("array job %s (%ld tasks), merge job %s (afterok:%s)\n", array_id.c_str(), job.shards,
+              merge_id.c_str(), array_id.c_str());
+  std::printf("logs: %s; progress: strm status %s/*; merged run folder: %s\n",
+              (job.dir / "logs").string().c_str(), (job.dir / "shards").string().c_str(),
+              (job.dir / "merged").string().c_str());
+}
+
 }  // namespace
 
 int cmdSlurm(int argc, char** argv, const variants::Registry&) {
@@ -78,99 +184,24 @@ int cmdSlurm(int argc, char** argv, const variants::Registry&) {
                "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.,");
   if (args.given("time")) checkToken(args.str("time"), "time", "0123456789:-");
 
-  std::error_code ec;
-  const fs::path dir = fs::absolute(args.str("out"));
-  fs::create_directories(dir / "logs", ec);
-  if (!ec) fs::create_directories(dir / "shards", ec);
-  if (ec)
-    throw InputError("strm slurm: " + dir.string() + ": cannot create the folder (" + ec.message() +
-                     ")");
-  const std::string spec_path = (dir / "spec.json").string();
-  const std::string resolved = spec.source_json + "\n";
-  if (fs::exists(spec_path) && core::json_io::readFile(spec_path) != resolved)
-    throw InputError("strm slurm: " + dir.string() +
-                     " holds the job of another spec (spec.json differs); use a fresh --out");
-  experiments::writeFileDurably(spec_path, resolved);
-
-  const std::string strm = fs::read_symlink("/proc/self/exe").string();
-  const bool real = core::measuresWallTime(spec.executor.clock);
-  const int cpus = real ? experiments::threadsPerTrial(spec) : 1;
-  std::string common = "#SBATCH --ntasks=1\n";
-  if (args.given("partition")) common += "#SBATCH --partition=" + args.str("partition") + "\n";
-  if (args.given("time")) common += "#SBATCH --time=" + args.str("time") + "\n";
-  const std::string n = std::to_string(shards);
-  const std::string array =
-      "#!/bin/bash\n"
-      "# strm sweep of " +
-      spec.name + " as " + n +
-      " shards, one array task each (strm slurm).\n"
-      "#SBATCH --job-name=strm-" +
-      spec.name +
-      "\n"
-      "#SBATCH --array=0-" +
-      std::to_string(shards - 1) +
-      "\n"
-      "#SBATCH --cpus-per-task=" +
-      std::to_string(cpus) + "\n" + common + "#SBATCH --output=" + (dir / "logs").string() +
-      "/shard-%a.log\n"
-      "set -euo pipefail\n"
-      "exec " +
-      shellQuoted(strm) + " sweep " + shellQuoted(spec_path) + " --shard \"$SLURM_ARRAY_TASK_ID/" +
-      n + "\" --output " + shellQuoted((dir / "shards").string()) + "/\"$SLURM_ARRAY_TASK_ID\"\n";
-  std::string folders;
-  for (long i = 0; i < shards; ++i)
-    folders.append(" ").append(shellQuoted((dir / "shards" / std::to_string(i)).string()));
-  const std::string merge =
-      "#!/bin/bash\n"
-      "# Merges the shards of " +
-      spec.name +
-      " once every array task succeeded (strm slurm).\n"
-      "#SBATCH --job-name=strm-" +
-      spec.name +
-      "-merge\n"
-      "#SBATCH --cpus-per-task=1\n" +
-      common + "#SBATCH --output=" + (dir / "logs").string() +
-      "/merge.log\n"
-      "set -euo pipefail\n"
-      "exec " +
-      shellQuoted(strm) + " merge " + shellQuoted((dir / "merged").string()) + folders + "\n";
-  const std::string array_path = (dir / "array.sbatch").string();
-  const std::string merge_path = (dir / "merge.sbatch").string();
-  const std::string submit =
-      "#!/bin/bash\n"
-      "# Submits the array, then the merge job that waits for all of it to succeed.\n"
-      "set -euo pipefail\n"
-      "array=$(sbatch --parsable " +
-      shellQuoted(array_path) +
-      ")\n"
-      "array=${array%%;*}\n"
-      "merge=$(sbatch --parsable --dependency=afterok:$array " +
-      shellQuoted(merge_path) +
-      ")\n"
-      "echo \"array job $array, merge job ${merge%%;*}\"\n";
-  experiments::writeFileDurably(array_path, array);
-  experiments::writeFileDurably(merge_path, merge);
-  experiments::writeFileDurably((dir / "submit.sh").string(), submit);
-  std::printf("wrote %s, %s and %s (%ld shards, %d CPU%s per task)\n", array_path.c_str(),
-              merge_path.c_str(), (dir / "submit.sh").string().c_str(), shards, cpus,
-              cpus == 1 ? "" : "s");
+  const int cpus =
+      core::measuresWallTime(spec.executor.clock) ? experiments::threadsPerTrial(spec) : 1;
+  Job job{spec, fs::absolute(args.str("out")), shards, cpus, "", "#SBATCH --ntasks=1\n"};
+  prepareJobFolder(job);
+  job.strm = fs::read_symlink("/proc/self/exe").string();
+  if (args.given("partition")) job.common += "#SBATCH --partition=" + args.str("partition") + "\n";
+  if (args.given("time")) job.common += "#SBATCH --time=" + args.str("time") + "\n";
+  experiments::writeFileDurably(job.arrayPath(), arrayScript(job));
+  experiments::writeFileDurably(job.mergePath(), mergeScript(job));
+  experiments::writeFileDurably(job.submitPath(), submitScript(job));
+  std::printf("wrote %s, %s and %s (%ld shards, %d CPU%s per task)\n", job.arrayPath().c_str(),
+              job.mergePath().c_str(), job.submitPath().c_str(), shards, job.cpus,
+              job.cpus == 1 ? "" : "s");
   if (!args.isSet("submit")) {
-    std::printf("submit with: bash %s\n", shellQuoted((dir / "submit.sh").string()).c_str());
+    std::printf("submit with: bash %s\n", shellQuoted(job.submitPath()).c_str());
     return 0;
   }
-  std::string array_id = runCommand("sbatch --parsable " + shellQuoted(array_path), "sbatch");
-  array_id = array_id.substr(0, array_id.find(';'));
-  if (array_id.empty() || array_id.find_first_not_of("0123456789") != std::string::npos)
-    throw InputError("strm slurm: sbatch printed '" + array_id + "', not a job id");
-  std::string merge_id = runCommand(
-      "sbatch --parsable --dependency=afterok:" + array_id + " " + shellQuoted(merge_path),
-      "sbatch (merge job)");
-  merge_id = merge_id.substr(0, merge_id.find(';'));
-  std::printf("array job %s (%ld tasks), merge job %s (afterok:%s)\n", array_id.c_str(), shards,
-              merge_id.c_str(), array_id.c_str());
-  std::printf("logs: %s; progress: strm status %s/*; merged run folder: %s\n",
-              (dir / "logs").string().c_str(), (dir / "shards").string().c_str(),
-              (dir / "merged").string().c_str());
+  submit(job);
   return 0;
 }
 
