@@ -38,6 +38,89 @@ std::string traceCsv(const core::ExecutedTrace& t, const core::Environment& env)
   return out;
 }
 
+/// What both summaries report beside the trial result's own fields.
+struct RunFigures {
+  experiments::UpdateStats update;
+  int no_plan = 0;
+  double last_cost = std::numeric_limits<double>::infinity();
+  core::CycleRecord last;
+};
+
+RunFigures figuresOf(const core::TrialResult& r) {
+  RunFigures f;
+  f.update = experiments::updateStats(r.cycles);
+  for (const auto& c : r.cycles) {
+    if (!c.found)
+      ++f.no_plan;
+    else
+      f.last_cost = c.plan_cost;
+  }
+  f.last = r.cycles.empty() ? core::CycleRecord{} : r.cycles.back();
+  return f;
+}
+
+/// --json: one object (the keys --help lists).
+void printJson(const experiments::TrialSetup& s, const core::TrialResult& r, const RunFigures& f) {
+  const experiments::UpdateStats& u = f.update;
+  const int no_plan = f.no_plan;
+  const double last_cost = f.last_cost;
+  const core::CycleRecord& last = f.last;
+  nlohmann::json j = {
+      {"variant", s.variant.name},
+      {"scenario", s.family->name},
+      {"seed", s.seed},
+      {"success", r.verdict.success},
+      {"failure_reason", r.verdict.reason},
+      {"end", r.end},
+      {"cycles", r.cycles.size()},
+      {"pauses", r.pauses},
+      {"no_plan_cycles", no_plan},
+      {"update_ms", {{"mean", u.mean}, {"median", u.median}, {"p95", u.p95}, {"max", u.max}}},
+      {"roadmap_vertices", last.roadmap_vertices},
+      {"roadmap_edges", last.roadmap_edges},
+      {"sim_time_s", r.sim_time},
+      {"last_plan_cost", std::isinf(last_cost) ? nlohmann::json() : nlohmann::json(last_cost)},
+      {"landmarks_moved", last.landmarks_moved},
+      {"initial_roadmap_ms", r.initialize_ms},
+      {"learn_ms", s.learn_ms},
+      {"search", s.variant.search},
+      {"sampling", s.variant.sampling},
+      {"view", s.variant.view},
+      {"loop", s.variant.loop},
+      {"collision", s.variant.collision},
+      {"n0", s.planner.initial_samples},
+      {"k", s.planner.samples_per_cycle},
+      {"eps", s.planner.connection_radius},
+      {"states", s.model->states()},
+      {"clock", core::clockName(s.executor.clock)},
+      {"slowdown", s.executor.slowdown},
+      {"left_start", r.left_start}};
+  std::printf("%s\n", j.dump().c_str());
+}
+
+/// The text summary.
+void printSummary(const experiments::TrialSetup& s, const core::TrialResult& r,
+                  const RunFigures& f) {
+  const experiments::UpdateStats& u = f.update;
+  const int no_plan = f.no_plan;
+  const core::CycleRecord& last = f.last;
+  std::printf("%s seed %ld, variant %s (%s, %s, %s, %s, %s)\n", s.family->name.c_str(), s.seed,
+              s.variant.name.c_str(), s.variant.search.c_str(), s.variant.sampling.c_str(),
+              s.variant.view.c_str(), s.variant.loop.c_str(), s.variant.collision.c_str());
+  std::printf("  result:   %s%s%s (ended: %s after %.1f s simulated)\n",
+              r.verdict.success ? "SUCCESS" : "FAILURE", r.verdict.success ? "" : " — ",
+              r.verdict.reason.c_str(), r.end.c_str(), r.sim_time);
+  std::printf("  cycles:   %zu (%d without a plan), pauses %d\n", r.cycles.size(), no_plan,
+              r.pauses);
+  std::printf(
+      "  update:   mean %.1f ms, median %.1f ms, p95 %.1f ms, max %.1f ms (deadline %.0f)\n",
+      u.mean, u.median, u.p95, u.max, s.executor.deadline * 1000.0);
+  std::printf(
+      "  roadmap:  %lld vertices, %lld edges (initial build %.0f ms; model learned in %.0f ms)\n",
+      static_cast<long long>(last.roadmap_vertices), static_cast<long long>(last.roadmap_edges),
+      r.initialize_ms, s.learn_ms);
+}
+
 }  // namespace
 
 int cmdRun(int argc, char** argv, const variants::Registry& registry) {
@@ -78,68 +161,13 @@ int cmdRun(int argc, char** argv, const variants::Registry& registry) {
   const experiments::TrialSetup& s = prep.setup;
   const experiments::TrialOutcome o = experiments::runTrial(s);
   const core::TrialResult& r = o.result;
-  const experiments::UpdateStats u = experiments::updateStats(r.cycles);
-  int no_plan = 0;
-  double last_cost = std::numeric_limits<double>::infinity();
-  for (const auto& c : r.cycles) {
-    if (!c.found)
-      ++no_plan;
-    else
-      last_cost = c.plan_cost;
-  }
-  const core::CycleRecord last = r.cycles.empty() ? core::CycleRecord{} : r.cycles.back();
   // Written whole after the trial (temp file + rename): a trial that fails leaves no trace file.
   if (args.given("trace"))
     experiments::writeFileDurably(args.str("trace"), traceCsv(r.trace, o.scenario->environment()));
-  if (args.isSet("json")) {
-    nlohmann::json j = {
-        {"variant", s.variant.name},
-        {"scenario", s.family->name},
-        {"seed", s.seed},
-        {"success", r.verdict.success},
-        {"failure_reason", r.verdict.reason},
-        {"end", r.end},
-        {"cycles", r.cycles.size()},
-        {"pauses", r.pauses},
-        {"no_plan_cycles", no_plan},
-        {"update_ms", {{"mean", u.mean}, {"median", u.median}, {"p95", u.p95}, {"max", u.max}}},
-        {"roadmap_vertices", last.roadmap_vertices},
-        {"roadmap_edges", last.roadmap_edges},
-        {"sim_time_s", r.sim_time},
-        {"last_plan_cost", std::isinf(last_cost) ? nlohmann::json() : nlohmann::json(last_cost)},
-        {"landmarks_moved", last.landmarks_moved},
-        {"initial_roadmap_ms", r.initialize_ms},
-        {"learn_ms", s.learn_ms},
-        {"search", s.variant.search},
-        {"sampling", s.variant.sampling},
-        {"view", s.variant.view},
-        {"loop", s.variant.loop},
-        {"collision", s.variant.collision},
-        {"n0", s.planner.initial_samples},
-        {"k", s.planner.samples_per_cycle},
-        {"eps", s.planner.connection_radius},
-        {"states", s.model->states()},
-        {"clock", core::clockName(s.executor.clock)},
-        {"slowdown", s.executor.slowdown},
-        {"left_start", r.left_start}};
-    std::printf("%s\n", j.dump().c_str());
-    return 0;
-  }
-  std::printf("%s seed %ld, variant %s (%s, %s, %s, %s, %s)\n", s.family->name.c_str(), s.seed,
-              s.variant.name.c_str(), s.variant.search.c_str(), s.variant.sampling.c_str(),
-              s.variant.view.c_str(), s.variant.loop.c_str(), s.variant.collision.c_str());
-  std::printf("  result:   %s%s%s (ended: %s after %.1f s simulated)\n",
-              r.verdict.success ? "SUCCESS" : "FAILURE", r.verdict.success ? "" : " — ",
-              r.verdict.reason.c_str(), r.end.c_str(), r.sim_time);
-  std::printf("  cycles:   %zu (%d without a plan), pauses %d\n", r.cycles.size(), no_plan,
-              r.pauses);
-  std::printf(
-      "  update:   mean %.1f ms, median %.1f ms, p95 %.1f ms, max %.1f ms (deadline %.0f)\n",
-      u.mean, u.median, u.p95, u.max, s.executor.deadline * 1000.0);
-  std::printf(
-      "  roadmap:  %lld vertices, %lld edges (initial build %.0f ms; model learned in %.0f ms)\n",
-      static_cast<long long>(last.roadmap_vertices), static_cast<long long>(last.roadmap_edges),
-      r.initialize_ms, s.learn_ms);
+  if (args.isSet("json"))
+    printJson(s, r, figuresOf(r));
+  else
+    printSummary(s, r, figuresOf(r));
   return 0;
 }
 
