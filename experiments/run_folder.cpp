@@ -292,86 +292,108 @@ const std::set<std::string_view> kTrialText = {
 /// 0/1 columns that may be empty (not applicable to the trial).
 const std::set<std::string_view> kTrialOptionalFlag = {"homotopy_changed"};
 
-}  // namespace
-
-FolderRows readFolderRows(const std::string& folder, const Spec& spec, const Shard& shard) {
-  FolderRows out;
-  const std::string tpath = folder + "/trials.csv", cpath = folder + "/cycles.csv";
-  if (!fs::exists(tpath)) return out;
-  out.has_files = true;
-  const std::vector<GridTrial> grid = expandGrid(spec);
-  // Slowdowns are matched as written (csvNumber's shortest round-trip text).
-  std::map<std::tuple<std::string, long, int, std::string>, std::size_t> index;
-  for (const GridTrial& t : grid)
-    index[{t.variant->name, t.seed, t.n0, csvNumber(t.slowdown)}] = t.index;
-  const auto at = [](const std::string& path, std::size_t line) {
-    return path + " line " + std::to_string(line + 1) + ": ";
-  };
-  const auto lookup = [&](const std::string& where, const std::string& variant,
-                          const std::string& scenario, const std::string& seed,
-                          const std::string& n0, const std::string& slowdown) {
+/// The grid index of a row's trial, looked up by its key columns; an InputError naming the line
+/// for malformed keys or a trial that is not in the spec's grid (or shard).
+class GridIndex {
+ public:
+  GridIndex(const Spec& spec, const Shard& shard, const std::vector<GridTrial>& grid)
+      : spec_(spec), shard_(shard) {
+    // Slowdowns are matched as written (csvNumber's shortest round-trip text).
+    for (const GridTrial& t : grid)
+      index_[{t.variant->name, t.seed, t.n0, csvNumber(t.slowdown)}] = t.index;
+  }
+  std::size_t of(const std::string& where, const std::string& variant, const std::string& scenario,
+                 const std::string& seed, const std::string& n0,
+                 const std::string& slowdown) const {
     if (!isInteger(seed)) throw InputError(where + "seed '" + seed + "' is not an integer");
     if (!isInteger(n0)) throw InputError(where + "n0 '" + n0 + "' is not an integer");
     if (!isNumber(slowdown))
       throw InputError(where + "slowdown '" + slowdown + "' is not a number");
-    if (scenario != spec.scenario)
-      throw InputError(where + "scenario '" + scenario + "' is not the spec's " + spec.scenario);
-    const auto it = index.find({variant, std::stol(seed), std::stoi(n0), slowdown});
-    if (it == index.end() || !shard.holds(it->second))
+    if (scenario != spec_.scenario)
+      throw InputError(where + "scenario '" + scenario + "' is not the spec's " + spec_.scenario);
+    const auto it = index_.find({variant, std::stol(seed), std::stoi(n0), slowdown});
+    if (it == index_.end() || !shard_.holds(it->second))
       throw InputError(where + "trial '" + variant + " seed " + seed + " n0 " + n0 +
-                       (spec.slowdown_sweep.empty() ? "" : " slowdown " + slowdown) +
-                       "' is not in this spec" + (shard.count > 1 ? "'s shard" : ""));
+                       (spec_.slowdown_sweep.empty() ? "" : " slowdown " + slowdown) +
+                       "' is not in this spec" + (shard_.count > 1 ? "'s shard" : ""));
     return it->second;
-  };
+  }
 
+ private:
+  const Spec& spec_;
+  const Shard& shard_;
+  std::map<std::tuple<std::string, long, int, std::string>, std::size_t> index_;
+};
+
+std::string lineOf(const std::string& path, std::size_t line) {
+  return path + " line " + std::to_string(line + 1) + ": ";
+}
+
+/// Checks one trials.csv row's cells: numbers where numbers belong, the schema version, 0/1
+/// flags and an integer cycle count.
+void checkTrialRow(const std::vector<std::string>& r, const std::string& where) {
+  for (std::size_t c = 0; c < kTrialColumns.size(); ++c) {
+    if (kTrialOptionalFlag.count(kTrialColumns[c])) {
+      if (!r[c].empty() && r[c] != "0" && r[c] != "1")
+        throw InputError(where + std::string(kTrialColumns[c]) + " '" + r[c] +
+                         "' is not 0, 1 or empty (damaged row)");
+    } else if (!kTrialText.count(kTrialColumns[c]) && !isNumber(r[c])) {
+      throw InputError(where + std::string(kTrialColumns[c]) + " '" + r[c] +
+                       "' is not a number (damaged row)");
+    }
+  }
+  if (r[0] != std::to_string(kSchemaVersion))
+    throw InputError(where + "schema_version " + r[0] + " is not " +
+                     std::to_string(kSchemaVersion));
+  const std::string& success = r[column("success")];
+  if (success != "0" && success != "1")
+    throw InputError(where + "success '" + success + "' is not 0 or 1 (damaged row)");
+  if (!isInteger(r[column("cycles")]))
+    throw InputError(where + "cycles '" + r[column("cycles")] + "' is not an integer");
+}
+
+/// Reads trials.csv's finished trials into `out`; returns the cycle count each row says, or
+/// nullopt for an empty file (a folder with no rows yet: cycles.csv is not read).
+std::optional<std::map<std::size_t, long>> readTrialRows(const std::string& tpath,
+                                                         const GridIndex& index,
+                                                         const std::vector<GridTrial>& grid,
+                                                         FolderRows& out) {
+  std::map<std::size_t, long> cycles_expected;
   bool cut = false;
   const std::vector<std::string> lines = completeLines(tpath, cut);
   out.cut_lines += cut;
   if (lines.empty()) {
     if (cut) throw InputError(tpath + ": header cut off (damaged); use a fresh output folder");
-    return out;
+    return std::nullopt;
   }
   if (lines[0] != trialHeader())
     throw InputError(tpath + ": written with another schema (header differs from schema version " +
                      std::to_string(kSchemaVersion) + "); use a fresh output folder");
-  std::map<std::size_t, long> cycles_expected;
   for (std::size_t i = 1; i < lines.size(); ++i) {
-    const std::string where = at(tpath, i);
+    const std::string where = lineOf(tpath, i);
     const auto row = splitCsv(lines[i]);
     if (!row) throw InputError(where + "a quote is left open (damaged row)");
     if (row->size() != kTrialColumns.size())
       throw InputError(where + std::to_string(row->size()) + " columns, the schema has " +
                        std::to_string(kTrialColumns.size()) + " (damaged row)");
     const auto& r = *row;
-    for (std::size_t c = 0; c < kTrialColumns.size(); ++c) {
-      if (kTrialOptionalFlag.count(kTrialColumns[c])) {
-        if (!r[c].empty() && r[c] != "0" && r[c] != "1")
-          throw InputError(where + std::string(kTrialColumns[c]) + " '" + r[c] +
-                           "' is not 0, 1 or empty (damaged row)");
-      } else if (!kTrialText.count(kTrialColumns[c]) && !isNumber(r[c])) {
-        throw InputError(where + std::string(kTrialColumns[c]) + " '" + r[c] +
-                         "' is not a number (damaged row)");
-      }
-    }
-    if (r[0] != std::to_string(kSchemaVersion))
-      throw InputError(where + "schema_version " + r[0] + " is not " +
-                       std::to_string(kSchemaVersion));
-    const std::string& success = r[column("success")];
-    if (success != "0" && success != "1")
-      throw InputError(where + "success '" + success + "' is not 0 or 1 (damaged row)");
-    if (!isInteger(r[column("cycles")]))
-      throw InputError(where + "cycles '" + r[column("cycles")] + "' is not an integer");
-    const std::size_t idx = lookup(where, r[column("variant")], r[column("scenario")],
-                                   r[column("seed")], r[column("n0")], r[column("slowdown")]);
+    checkTrialRow(r, where);
+    const std::size_t idx = index.of(where, r[column("variant")], r[column("scenario")],
+                                     r[column("seed")], r[column("n0")], r[column("slowdown")]);
     if (out.trial_line.count(idx))
       throw InputError(where + "trial '" + trialName(grid[idx]) + "' appears twice");
     out.done.push_back(idx);
     out.trial_line[idx] = lines[i];
-    out.success[idx] = success == "1";
+    out.success[idx] = r[column("success")] == "1";
     cycles_expected[idx] = std::stol(r[column("cycles")]);
   }
+  return cycles_expected;
+}
 
-  if (!fs::exists(cpath)) throw InputError(cpath + ": missing (trials.csv is there)");
+/// Reads cycles.csv's rows of the finished trials into `out`; returns how many each has.
+std::map<std::size_t, long> readCycleRows(const std::string& cpath, const GridIndex& index,
+                                          FolderRows& out) {
+  bool cut = false;
   const std::vector<std::string> clines = completeLines(cpath, cut);
   out.cut_lines += cut;
   if (clines.empty() || clines[0] != cycleHeader())
@@ -379,7 +401,7 @@ FolderRows readFolderRows(const std::string& folder, const Spec& spec, const Sha
                      std::to_string(kSchemaVersion) + "); use a fresh output folder");
   std::map<std::size_t, long> cycles_found;
   for (std::size_t i = 1; i < clines.size(); ++i) {
-    const std::string where = at(cpath, i);
+    const std::string where = lineOf(cpath, i);
     const auto row = splitCsv(clines[i]);
     if (!row) throw InputError(where + "a quote is left open (damaged row)");
     if (row->size() != kCycleColumns.size())
@@ -389,7 +411,7 @@ FolderRows readFolderRows(const std::string& folder, const Spec& spec, const Sha
       if (!isNumber((*row)[c]))
         throw InputError(where + std::string(kCycleColumns[c]) + " '" + (*row)[c] +
                          "' is not a number (damaged row)");
-    const std::size_t idx = lookup(where, (*row)[1], (*row)[2], (*row)[3], (*row)[4], (*row)[5]);
+    const std::size_t idx = index.of(where, (*row)[1], (*row)[2], (*row)[3], (*row)[4], (*row)[5]);
     if (!out.trial_line.count(idx)) {
       ++out.unfinished_cycle_rows;  // its trial was cut short: it runs again
       continue;
@@ -397,7 +419,23 @@ FolderRows readFolderRows(const std::string& folder, const Spec& spec, const Sha
     out.cycle_lines[idx] += clines[i] + "\n";
     ++cycles_found[idx];
   }
-  for (const auto& [idx, n] : cycles_expected)
+  return cycles_found;
+}
+
+}  // namespace
+
+FolderRows readFolderRows(const std::string& folder, const Spec& spec, const Shard& shard) {
+  FolderRows out;
+  const std::string tpath = folder + "/trials.csv", cpath = folder + "/cycles.csv";
+  if (!fs::exists(tpath)) return out;
+  out.has_files = true;
+  const std::vector<GridTrial> grid = expandGrid(spec);
+  const GridIndex index(spec, shard, grid);
+  const auto cycles_expected = readTrialRows(tpath, index, grid, out);
+  if (!cycles_expected) return out;
+  if (!fs::exists(cpath)) throw InputError(cpath + ": missing (trials.csv is there)");
+  std::map<std::size_t, long> cycles_found = readCycleRows(cpath, index, out);
+  for (const auto& [idx, n] : *cycles_expected)
     if (cycles_found[idx] != n)
       throw InputError(cpath + ": " + std::to_string(cycles_found[idx]) + " rows of trial '" +
                        trialName(grid[idx]) + "', its trials.csv row says " + std::to_string(n) +

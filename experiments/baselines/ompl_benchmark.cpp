@@ -25,6 +25,49 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 namespace ot = ompl::tools;
 
+namespace {
+
+/// The benchmark's log in OMPL's format, its version line completed.
+std::string benchmarkLog(ot::Benchmark& benchmark) {
+  std::ostringstream text;
+  if (!benchmark.saveResultsToStream(text))
+    throw std::runtime_error("strm baseline: ompl::tools::Benchmark recorded no data");
+  // Debian's libompl 1.5.2 defines OMPL_VERSION as "", so its first line reads "OMPL version ";
+  // it is completed from the version numbers (ompl_benchmark_statistics.py and Planner Arena read
+  // the version from that line).
+  std::string body = text.str();
+  const std::string bare = "OMPL version \n";
+  if (body.rfind(bare, 0) == 0)
+    body.replace(0, bare.size(),
+                 "OMPL version " + std::to_string(OMPL_MAJOR_VERSION) + "." +
+                     std::to_string(OMPL_MINOR_VERSION) + "." + std::to_string(OMPL_PATCH_VERSION) +
+                     "\n");
+  return body;
+}
+
+/// Runs, solved runs, valid runs and the best valid cost of each planner.
+std::vector<OmplBenchmarkPlanner> plannerSummaries(const ot::Benchmark& benchmark) {
+  std::vector<OmplBenchmarkPlanner> out;
+  for (const ot::Benchmark::PlannerExperiment& p : benchmark.getRecordedExperimentData().planners) {
+    OmplBenchmarkPlanner s;
+    s.name = p.name;
+    s.runs = static_cast<int>(p.runs.size());
+    for (const ot::Benchmark::RunProperties& run : p.runs) {
+      const auto solved = run.find("solved BOOLEAN");
+      if (solved != run.end() && solved->second == "1") ++s.solved;
+      const auto cost = run.find("best valid cost REAL");
+      if (cost == run.end()) continue;
+      const double c = std::strtod(cost->second.c_str(), nullptr);
+      if (std::isfinite(c)) ++s.valid;
+      s.best_valid_cost = std::min(s.best_valid_cost, c);
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<OmplBenchmarkPlanner> runOmplBenchmark(std::ostream& log,
                                                    const std::vector<std::string>& planners,
                                                    const BaselineQuery& query,
@@ -98,38 +141,8 @@ std::vector<OmplBenchmarkPlanner> runOmplBenchmark(std::ostream& log,
   benchmark.benchmark(request);
   // Cleared now: OMPL 1.5's LazyPRM leaves its states allocated when destroyed without clear().
   for (const auto& entry : entries) entry.first->clear();
-  std::ostringstream text;
-  if (!benchmark.saveResultsToStream(text))
-    throw std::runtime_error("strm baseline: ompl::tools::Benchmark recorded no data");
-  // Debian's libompl 1.5.2 defines OMPL_VERSION as "", so its first line reads "OMPL version ";
-  // it is completed from the version numbers (ompl_benchmark_statistics.py and Planner Arena read
-  // the version from that line).
-  std::string body = text.str();
-  const std::string bare = "OMPL version \n";
-  if (body.rfind(bare, 0) == 0)
-    body.replace(0, bare.size(),
-                 "OMPL version " + std::to_string(OMPL_MAJOR_VERSION) + "." +
-                     std::to_string(OMPL_MINOR_VERSION) + "." + std::to_string(OMPL_PATCH_VERSION) +
-                     "\n");
-  log << body;
-
-  std::vector<OmplBenchmarkPlanner> out;
-  for (const ot::Benchmark::PlannerExperiment& p : benchmark.getRecordedExperimentData().planners) {
-    OmplBenchmarkPlanner s;
-    s.name = p.name;
-    s.runs = static_cast<int>(p.runs.size());
-    for (const ot::Benchmark::RunProperties& run : p.runs) {
-      const auto solved = run.find("solved BOOLEAN");
-      if (solved != run.end() && solved->second == "1") ++s.solved;
-      const auto cost = run.find("best valid cost REAL");
-      if (cost == run.end()) continue;
-      const double c = std::strtod(cost->second.c_str(), nullptr);
-      if (std::isfinite(c)) ++s.valid;
-      s.best_valid_cost = std::min(s.best_valid_cost, c);
-    }
-    out.push_back(s);
-  }
-  return out;
+  log << benchmarkLog(benchmark);
+  return plannerSummaries(benchmark);
 }
 
 }  // namespace strm::experiments::baselines
