@@ -339,24 +339,10 @@ std::vector<Eigen::Vector3d> chain(const bx::ArmFrames& f) {
   return c;
 }
 
-/// Panel k (kViewIds): grid, scene, bowls, roadmap, demonstrations, the arm, the executed path.
-void panel(std::ostream& o, const Picture& pic, int k) {
-  const bx::Scene& scene = pic.scene;
-  const bx::Arm& arm = pic.arm;
-  const bx::Params& p = pic.p;
-  const core::ExecutedTrace& tr = pic.tr;
-  const View& w = pic.views[static_cast<std::size_t>(k)];
+/// A panel's title, clip, background and 10 cm grid.
+void panelGrid(std::ostream& o, const Picture& pic, const View& w, int k) {
   const Bounds& box = pic.box;
-  const double scale = pic.scale;
-  const std::vector<bx::ArmFrames>& poses = pic.poses;
-  const std::vector<Instant>& instants = pic.instants;
-  const std::optional<std::size_t>&moved = pic.moved, &dump = pic.dump;
-  const bx::BaxterScenario* sc = &pic.sc;
-  const core::DemoSet& demos = pic.demos;
-  const TrialOutcome& outcome = pic.outcome;
-  const int S = pic.S;
   const Canvas& c = w.c;
-  const bool is_top = k == 0;
   o << fmt("<text x='%.1f' y='%.1f' font-size='13' font-weight='bold' fill='#333'>%s</text>\n",
            c.left, c.top - 8, w.title);
   o << fmt("<g clip-path='url(#clip-%s)'>\n", kViewIds[k]);
@@ -371,6 +357,16 @@ void panel(std::ostream& o, const Picture& pic, int k) {
     o << fmt("<line x1='%.1f' y1='%.1f' x2='%.1f' y2='%.1f'/>", c.left, c.y(g), c.left + w.width,
              c.y(g));
   o << "</g>\n";
+}
+
+/// The fixed scene (the lamp shade apart), the demonstrations' bowls and the trial's bowl before
+/// and after, with its move.
+void panelScene(std::ostream& o, const Picture& pic, const View& w, bool is_top) {
+  const bx::Scene& scene = pic.scene;
+  const bx::Params& p = pic.p;
+  const bx::BaxterScenario* sc = &pic.sc;
+  const core::DemoSet& demos = pic.demos;
+  const Canvas& c = w.c;
   // Fixed scene: table and body first, then the bucket and the roll; the lamp shade last (it
   // hangs above everything in the top view).
   for (bx::ObjectKind kind : {bx::ObjectKind::kTable, bx::ObjectKind::kBody,
@@ -397,6 +393,14 @@ void panel(std::ostream& o, const Picture& pic, int k) {
           c.x(a.x() + d.x()), c.y(a.y() + d.y()), c.x(b.x() - d.x()), c.y(b.y() - d.y()));
     }
   }
+}
+
+/// The final roadmap's spoon tips and the demonstrations' spoon-tip paths.
+void panelRoadmapAndDemos(std::ostream& o, const Picture& pic, const View& w) {
+  const bx::Arm& arm = pic.arm;
+  const core::DemoSet& demos = pic.demos;
+  const TrialOutcome& outcome = pic.outcome;
+  const Canvas& c = w.c;
   // The final roadmap's spoon tips, faint.
   o << "<g fill='#8a8a8a' fill-opacity='0.3'>";
   for (const core::Vec& q : outcome.roadmap_vertices) {
@@ -412,6 +416,15 @@ void panel(std::ostream& o, const Picture& pic, int k) {
     o << "<polyline class='demo' points='" << svg::points(c, path) << "'/>\n";
   }
   o << "</g>\n";
+}
+
+/// The arm at the instants, and their labels.
+void panelArm(std::ostream& o, const Picture& pic, const View& w) {
+  const bx::Arm& arm = pic.arm;
+  const double scale = pic.scale;
+  const std::vector<bx::ArmFrames>& poses = pic.poses;
+  const std::vector<Instant>& instants = pic.instants;
+  const Canvas& c = w.c;
   // The arm at the instants: its collision capsules as one faint silhouette per instant (group
   // opacity, so overlapping capsules do not darken), the chain of link frames thin and grey.
   for (std::size_t i = 0; i < poses.size(); ++i) {
@@ -458,6 +471,14 @@ void panel(std::ostream& o, const Picture& pic, int k) {
         "stroke-width='3' paint-order='stroke'>%s</text>\n",
         at.x(), at.y(), armGrey(i, poses.size()).c_str(), instants[i].label.c_str());
   }
+}
+
+/// The executed spoon-tip path, with the bowl's move, the dump, the start and the end marked.
+void panelPath(std::ostream& o, const Picture& pic, const View& w, int k) {
+  const core::ExecutedTrace& tr = pic.tr;
+  const std::optional<std::size_t>&moved = pic.moved, &dump = pic.dump;
+  const int S = pic.S;
+  const Canvas& c = w.c;
   // The executed spoon-tip path: one dark polyline with every trace sample, under the path
   // coloured by task step.
   std::vector<Eigen::Vector2d> path;
@@ -473,6 +494,13 @@ void panel(std::ostream& o, const Picture& pic, int k) {
     o << startDot(c.x(path.front().x()), c.y(path.front().y()));
     o << endSquare(c.x(path.back().x()), c.y(path.back().y())) << "\n";
   }
+}
+
+/// The lamp shade over everything, the panel's border and its axis labels every 20 cm.
+void panelFrame(std::ostream& o, const Picture& pic, const View& w) {
+  const bx::Scene& scene = pic.scene;
+  const Bounds& box = pic.box;
+  const Canvas& c = w.c;
   for (const bx::SceneObject& ob : scene.objects())
     if (ob.kind == bx::ObjectKind::kLamp)
       o << outline(w, ob, objectStyle(ob.kind), ob.name.c_str());
@@ -494,6 +522,17 @@ void panel(std::ostream& o, const Picture& pic, int k) {
            c.left + w.width, c.top + w.height + 26, axis[w.u]);
   o << fmt("<text x='%.1f' y='%.1f' text-anchor='start' font-size='11'>%c (m)</text></g>\n",
            c.left + 4, c.top + 12, axis[w.v]);
+}
+
+/// Panel k (kViewIds): grid, scene, bowls, roadmap, demonstrations, the arm, the executed path.
+void panel(std::ostream& o, const Picture& pic, int k) {
+  const View& w = pic.views[static_cast<std::size_t>(k)];
+  panelGrid(o, pic, w, k);
+  panelScene(o, pic, w, k == 0);
+  panelRoadmapAndDemos(o, pic, w);
+  panelArm(o, pic, w);
+  panelPath(o, pic, w, k);
+  panelFrame(o, pic, w);
 }
 
 /// The legend, right of the top view.
