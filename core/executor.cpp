@@ -171,22 +171,119 @@ const char* clockName(ClockKind clock) {
   return "?";
 }
 
-TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
-                     const ExecutorSettings& settings, Rng& rng, const WallClock& wall_clock) {
+namespace {
+
+void checkSettings(const ExecutorSettings& settings) {
   if (!(settings.deadline > 0.0) || !(settings.fixed_period > 0.0) || !(settings.time_cap > 0.0))
     throw InputError("executor: deadline, fixed_period and time_cap must be positive");
   if (!(settings.slowdown > 0.0) || !std::isfinite(settings.slowdown))
     throw InputError("executor: slowdown must be a positive number");
-  const auto now = [&] { return wall_clock ? wall_clock() : steadySeconds(); };
-  const auto msSince = [&](double t0) { return 1000.0 * (now() - t0); };
-  // Simulated seconds per measured wall second.
-  const double scale = settings.clock == ClockKind::scaled ? settings.slowdown : 1.0;
   if (!(settings.min_period >= 0.0)) throw InputError("executor: min_period must be >= 0");
   if (settings.clock == ClockKind::replay && settings.replay_periods.empty())
     throw InputError("executor: the replay clock needs the recorded cycle periods");
   for (const double p : settings.replay_periods)
     if (!(p >= 0.0) || !std::isfinite(p))
       throw InputError("executor: a replayed cycle period is negative or not a number");
+}
+
+/// The simulated duration of a replanning cycle that took `wall_ms` of wall time.
+double cycleDuration(const ExecutorSettings& settings, int cycle, double wall_ms) {
+  // Simulated seconds per measured wall second.
+  const double scale = settings.clock == ClockKind::scaled ? settings.slowdown : 1.0;
+  if (settings.clock == ClockKind::replay)
+    return static_cast<std::size_t>(cycle) < settings.replay_periods.size()
+               ? settings.replay_periods[static_cast<std::size_t>(cycle)]
+               : settings.fixed_period;
+  return measuresWallTime(settings.clock) ? scale * wall_ms / 1000.0 : settings.fixed_period;
+}
+
+CycleRecord cycleRecord(int cycle, double t, double wall, const CycleStats& stats, const Plan& plan,
+                        double dt, int s_from, const ExecutorSettings& settings,
+                        const Scenario& scenario) {
+  CycleRecord rec;
+  rec.cycle = cycle;
+  rec.sim_time = t;
+  const double keep = settings.record_wall_times ? 1.0 : 0.0;
+  rec.wall_ms = keep * wall;
+  rec.expand_ms = keep * stats.expand_ms;
+  rec.reevaluate_ms = keep * stats.reevaluate_ms;
+  rec.search_ms = keep * stats.search_ms;
+  rec.settled = stats.settled;
+  rec.relaxed = stats.relaxed;
+  rec.cost_evaluations = stats.cost_evaluations;
+  rec.roadmap_vertices = stats.roadmap_vertices;
+  rec.roadmap_edges = stats.roadmap_edges;
+  rec.found = plan.found;
+  rec.plan_cost = plan.cost;
+  rec.deadline_missed = dt > settings.deadline;
+  rec.step = s_from;
+  rec.landmarks_moved = scenario.landmarksMoved();
+  return rec;
+}
+
+/// Plans for pictures: every `stride`-th plan, at most 2 keep_plans of them (the stride doubles
+/// when full), and the last one (at most 2 keep_plans + 1 plans in memory); the kept ones are
+/// spread over the trial at the end.
+class PlanSample {
+ public:
+  explicit PlanSample(int keep_plans) : kept_(static_cast<std::size_t>(std::max(keep_plans, 0))) {}
+
+  void add(double t, Plan plan) {
+    if (kept_ > 0 && count_ % stride_ == 0) {
+      sampled_.emplace_back(t, plan);
+      if (sampled_.size() > 2 * kept_) {
+        std::size_t w = 0;
+        for (std::size_t r = 0; r < sampled_.size(); r += 2, ++w)
+          if (w != r) sampled_[w] = std::move(sampled_[r]);
+        sampled_.resize(w);
+        stride_ *= 2;
+      }
+    }
+    ++count_;
+    last_ = {t, std::move(plan)};
+  }
+
+  /// A spread of the plans, the first and the last among them.
+  std::vector<std::pair<double, Plan>> spread() && {
+    const std::size_t keep = kept_;
+    if (keep > 0 && count_ > 0 && (count_ - 1) % stride_ != 0) sampled_.push_back(std::move(last_));
+    const std::size_t n = sampled_.size();
+    std::vector<std::pair<double, Plan>> out;
+    for (std::size_t k = 0; k < std::min(n, keep); ++k)
+      out.push_back(sampled_[keep >= n ? k : keep == 1 ? 0 : k * (n - 1) / (keep - 1)]);
+    return out;
+  }
+
+ private:
+  std::size_t kept_;
+  std::vector<std::pair<double, Plan>> sampled_;
+  std::pair<double, Plan> last_;
+  std::size_t count_ = 0, stride_ = 1;
+};
+
+/// A failed trial whose robot never moved although it had plans: says why (the plans held it).
+/// Without any plan the checker's reason stands.
+void explainNeverLeftStart(TrialResult& out, int S) {
+  const bool any_plan = std::any_of(out.cycles.begin(), out.cycles.end(),
+                                    [](const CycleRecord& c) { return c.found; });
+  if (out.left_start || !any_plan || (out.end != "never-moved" && out.verdict.success)) return;
+  const std::int64_t edges = out.cycles.empty() ? 0 : out.cycles.back().roadmap_edges;
+  out.verdict.success = false;
+  out.verdict.reason =
+      edges == 0 ? "roadmap-disconnected: the roadmap has no edge, so every plan holds the "
+                   "robot at its start through all " +
+                       std::to_string(S) + " states"
+                 : "plan-never-left-start: every plan held the robot at its start through all " +
+                       std::to_string(S) + " states (" + std::to_string(edges) + " roadmap edges)";
+}
+
+}  // namespace
+
+TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
+                     const ExecutorSettings& settings, Rng& rng, const WallClock& wall_clock) {
+  checkSettings(settings);
+  const auto now = [&] { return wall_clock ? wall_clock() : steadySeconds(); };
+  const auto msSince = [&](double t0) { return 1000.0 * (now() - t0); };
   // Under the fixed clock a cycle lasts fixed_period; otherwise its (measured, scaled or
   // replayed) duration, but at least min_period.
   const bool periodic = settings.clock == ClockKind::fixed;
@@ -196,13 +293,7 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
   const double t_init = now();
   planner.initialize(scenario.start(), scenario.landmarks(), rng);
   out.initialize_ms = settings.record_wall_times ? msSince(t_init) : 0.0;
-  // Plans for pictures: every `stride`-th plan, at most 2 keep_plans of them (the stride doubles
-  // when full), and the last one (at most 2 keep_plans + 1 plans in memory); the kept ones are
-  // spread over the trial at the end.
-  std::vector<std::pair<double, Plan>> sampled_plans;
-  std::pair<double, Plan> last_plan;
-  std::size_t plan_count = 0, plan_stride = 1;
-  const std::size_t plans_kept = static_cast<std::size_t>(std::max(settings.keep_plans, 0));
+  PlanSample plans(settings.keep_plans);
   bool has_plan = false;
   double last_dt = settings.deadline;
   out.end = "time-cap";
@@ -228,49 +319,17 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
       const double t0 = now();
       Plan plan = planner.replan(q_from, s_from, sensed, rng, stats);
       const double wall = msSince(t0);
-      if (settings.clock == ClockKind::replay)
-        dt = static_cast<std::size_t>(cycle) < settings.replay_periods.size()
-                 ? settings.replay_periods[static_cast<std::size_t>(cycle)]
-                 : settings.fixed_period;
-      else
-        dt = measuresWallTime(settings.clock) ? scale * wall / 1000.0 : settings.fixed_period;
-      CycleRecord rec;
-      rec.cycle = cycle;
-      rec.sim_time = t;
-      const double keep = settings.record_wall_times ? 1.0 : 0.0;
-      rec.wall_ms = keep * wall;
-      rec.expand_ms = keep * stats.expand_ms;
-      rec.reevaluate_ms = keep * stats.reevaluate_ms;
-      rec.search_ms = keep * stats.search_ms;
-      rec.settled = stats.settled;
-      rec.relaxed = stats.relaxed;
-      rec.cost_evaluations = stats.cost_evaluations;
-      rec.roadmap_vertices = stats.roadmap_vertices;
-      rec.roadmap_edges = stats.roadmap_edges;
-      rec.found = plan.found;
-      rec.plan_cost = plan.cost;
-      rec.deadline_missed = dt > settings.deadline;
+      dt = cycleDuration(settings, cycle, wall);
+      const CycleRecord rec =
+          cycleRecord(cycle, t, wall, stats, plan, dt, s_from, settings, scenario);
       last_dt = dt;
-      rec.step = s_from;
-      rec.landmarks_moved = scenario.landmarksMoved();
       if (rec.deadline_missed && cycle > 0) ++out.pauses;
       out.cycles.push_back(rec);
       if (plan.found) {
         // Takes effect at the horizon, or when it arrives if that is later.
         sim.install(t + horizon, t + std::max(dt, horizon), plan);
         has_plan = true;
-        if (plans_kept > 0 && plan_count % plan_stride == 0) {
-          sampled_plans.emplace_back(t, plan);
-          if (sampled_plans.size() > 2 * plans_kept) {
-            std::size_t w = 0;
-            for (std::size_t r = 0; r < sampled_plans.size(); r += 2, ++w)
-              if (w != r) sampled_plans[w] = std::move(sampled_plans[r]);
-            sampled_plans.resize(w);
-            plan_stride *= 2;
-          }
-        }
-        ++plan_count;
-        last_plan = {t, std::move(plan)};
+        plans.add(t, std::move(plan));
       }
     }
     if (!replans && has_plan) dt = std::max(dt, sim.timelineEnd() - t + 1e-9);
@@ -295,29 +354,9 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
   }
   out.sim_time = sim.now();
   out.left_start = sim.leftStart();
-  // Keep a spread of plans for pictures, the first and the last among them.
-  const std::size_t keep = plans_kept;
-  if (keep > 0 && plan_count > 0 && (plan_count - 1) % plan_stride != 0)
-    sampled_plans.push_back(std::move(last_plan));
-  const std::size_t n = sampled_plans.size();
-  for (std::size_t k = 0; k < std::min(n, keep); ++k)
-    out.plans.push_back(sampled_plans[keep >= n ? k : keep == 1 ? 0 : k * (n - 1) / (keep - 1)]);
+  out.plans = std::move(plans).spread();
   out.verdict = scenario.judge(out.trace);
-  // A failed trial whose robot never moved although it had plans: say why (the plans held it).
-  // Without any plan the checker's reason stands.
-  const bool any_plan = std::any_of(out.cycles.begin(), out.cycles.end(),
-                                    [](const CycleRecord& c) { return c.found; });
-  if (!out.left_start && any_plan && (out.end == "never-moved" || !out.verdict.success)) {
-    const std::int64_t edges = out.cycles.empty() ? 0 : out.cycles.back().roadmap_edges;
-    out.verdict.success = false;
-    out.verdict.reason =
-        edges == 0
-            ? "roadmap-disconnected: the roadmap has no edge, so every plan holds the "
-              "robot at its start through all " +
-                  std::to_string(S) + " states"
-            : "plan-never-left-start: every plan held the robot at its start through all " +
-                  std::to_string(S) + " states (" + std::to_string(edges) + " roadmap edges)";
-  }
+  explainNeverLeftStart(out, S);
   return out;
 }
 
