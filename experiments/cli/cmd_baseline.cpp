@@ -4,28 +4,20 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "experiments/baselines/baseline.hpp"
 #include "experiments/baselines/ompl_benchmark.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/cli/trial_flags.hpp"
+#include "experiments/csv.hpp"
 #include "experiments/families.hpp"
 #include "experiments/params.hpp"
 
 namespace strm::cli {
 
 namespace {
-
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
 
 void declareOptions(Args& args, const variants::Registry& registry) {
   addTrialFlags(args, registry);
@@ -95,8 +87,7 @@ experiments::baselines::BaselineSettings readSettings(const Args& args, double& 
 std::vector<long> readSeeds(const Args& args) {
   std::vector<long> seeds;
   if (args.given("seeds")) {
-    std::stringstream in(args.str("seeds"));
-    for (std::string item; std::getline(in, item, ',');)
+    for (const std::string& item : splitList(args.str("seeds")))
       seeds.push_back(static_cast<long>(parseInteger(item, "--seeds", 0, experiments::kMaxSeed)));
     if (seeds.empty()) throw core::InputError("--seeds is empty");
   } else if (args.given("seed")) {
@@ -126,7 +117,8 @@ void checkOmplLogs(const Args& args, const std::vector<long>& seeds) {
 BaselineRequest readRequest(const Args& args) {
   (void)experiments::family(args.str("scenario"));
   BaselineRequest r;
-  r.planners = splitList(args.str("planners"));
+  for (const std::string& p : splitList(args.str("planners")))
+    if (!p.empty()) r.planners.push_back(p);
   if (r.planners.empty()) throw core::InputError("--planners is empty");
   for (const std::string& p : r.planners) experiments::baselines::validatePlanner(p);
   r.settings = readSettings(args, r.strm_budget);
@@ -147,7 +139,7 @@ std::vector<experiments::baselines::StrmPlan> runStrm(const experiments::TrialSe
                                                       const core::Scenario& sc,
                                                       const BaselineRequest& req, long seed,
                                                       const variants::Registry& registry,
-                                                      std::ofstream& csv) {
+                                                      std::optional<experiments::CsvFile>& csv) {
   const std::string& scenario = s.family->name;
   std::vector<experiments::baselines::StrmPlan> plans = experiments::baselines::runStrmPlans(
       sc, *s.model, s.variant, s.planner, seed, req.strm_budget, registry);
@@ -168,13 +160,13 @@ std::vector<experiments::baselines::StrmPlan> runStrm(const experiments::TrialSe
           : "no plan";
   std::printf("%-12s %-7s %4ld %12.3f %12.4f %12.4f %8d  %s\n", "strm", scenario.c_str(), seed,
               plan.time_s, plan.objective_cost, strm_best, 0, note.c_str());
-  if (csv.is_open()) csv << experiments::baselines::strmRows(plans, scenario, seed, radius);
+  if (csv) csv->append(experiments::baselines::strmRows(plans, scenario, seed, radius));
   return plans;
 }
 
 /// Each OMPL planner on `query` for the budget: prints its summary row, appends its CSV rows.
 void runOmpl(const BaselineRequest& req, const experiments::baselines::BaselineQuery& query,
-             const std::string& scenario, long seed, std::ofstream& csv) {
+             const std::string& scenario, long seed, std::optional<experiments::CsvFile>& csv) {
   for (const std::string& name : req.planners) {
     const experiments::baselines::BaselineRun run =
         experiments::baselines::runOmplBaseline(name, query, req.settings);
@@ -192,7 +184,7 @@ void runOmpl(const BaselineRequest& req, const experiments::baselines::BaselineQ
     std::printf("%-12s %-7s %4ld %12.3f %12.4f %12.4f %8d  %s\n", name.c_str(), scenario.c_str(),
                 seed, first_s, first_cost, best, rejected, note.c_str());
     std::fflush(stdout);
-    if (csv.is_open()) csv << experiments::baselines::baselineRows(run, scenario, seed);
+    if (csv) csv->append(experiments::baselines::baselineRows(run, scenario, seed));
   }
 }
 
@@ -214,9 +206,7 @@ void writeOmplLog(const Args& args, const BaselineRequest& req, const experiment
   const std::vector<experiments::baselines::OmplBenchmarkPlanner> summary =
       experiments::baselines::runOmplBenchmark(log, req.planners, query, req.settings, strm, bench);
   const std::string path = omplLogPath(args, seed);
-  std::ofstream out(path, std::ios::trunc);
-  out << log.str();
-  if (!out.flush()) throw core::InputError("cannot write --ompl-log " + path);
+  experiments::writeFileDurably(path, log.str());
   std::printf("OMPL benchmark log %s (%s, seed %ld): %u runs of %.3g s per planner\n", path.c_str(),
               scenario.c_str(), seed, req.ompl_runs, req.settings.budget_s);
   for (const auto& p : summary)
@@ -256,13 +246,9 @@ int cmdBaseline(int argc, char** argv, const variants::Registry& registry) {
   // leaves no file behind.
   PreparedTrial prep;
   prepareTrial(args, prep, registry);
-  std::ofstream csv;
-  if (args.given("out")) {
-    const bool append = args.isSet("append");
-    csv.open(args.str("out"), append ? std::ios::app : std::ios::trunc);
-    if (!csv) throw core::InputError("cannot write --out " + args.str("out"));
-    if (!append) csv << experiments::baselines::baselineHeader() << "\n";
-  }
+  std::optional<experiments::CsvFile> csv;
+  if (args.given("out"))
+    csv.emplace(args.str("out"), experiments::baselines::baselineHeader(), args.isSet("append"));
   ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(req.ompl_seed));
 
   const experiments::TrialSetup& s = prep.setup;
