@@ -183,9 +183,13 @@ class World : public core::Environment {
 /// every boundary (tests/environments/test_nav2d.cpp). Immutable and thread-safe.
 class AnalyticWorld : public core::Environment {
  public:
-  /// Clearance (m) kept from every obstacle. Without it, `fast`'s millisecond cycles (thousands of
-  /// robot joins a trial) find motions the double-precision test passes and Box2D's float test
-  /// rejects, and the trial ends in "collision".
+  /// Clearance (m) kept from every obstacle, by this world and by the scenario's reference
+  /// planning world (Box2D with every disc grown by it). Box2D decides in float, so its test of a
+  /// motion and its tests of parts of that motion (the executor's pieces between hand-over points,
+  /// the checker's between trace samples, their ends rounded anew) can disagree near a boundary;
+  /// a motion planned this far from every disc has all its parts valid in the true world. Without
+  /// it robot joins that graze a disc are accepted, and a later hand-over point on one is found
+  /// inside: the trial ends in "collision".
   static constexpr double kMargin = 1e-3;
 
   /// The robot and world of `world` (copied; `world` need not outlive this object).
@@ -284,9 +288,11 @@ class Nav2dScenario : public core::Scenario {
   std::string family() const override { return "nav2d"; }
   long seed() const override { return seed_; }
   const core::Environment& environment() const override { return world_; }
-  using core::Scenario::planningEnvironment;
-  /// kReference: the Box2D world (= planningEnvironment(), no margin); kAnalytic: an
-  /// AnalyticWorld over it.
+  /// A Box2D World over the same obstacles with every radius grown by AnalyticWorld::kMargin:
+  /// whatever it accepts, every part of it included, world() accepts.
+  const core::Environment& planningEnvironment() const override { return planning_; }
+  /// kReference: planningEnvironment(); kAnalytic: an AnalyticWorld over world(), which keeps the
+  /// same margin in closed form.
   const core::Environment& planningEnvironment(core::CollisionBackend backend) const override {
     if (backend == core::CollisionBackend::kAnalytic) return analytic_;
     return planningEnvironment();
@@ -335,6 +341,7 @@ class Nav2dScenario : public core::Scenario {
   Params params_;
   long seed_ = 0;
   World world_;
+  World planning_;          ///< world_ with every disc grown by AnalyticWorld::kMargin
   AnalyticWorld analytic_;  ///< over world_
   Vec2 goal_, beacon_before_, beacon_now_, nominal_after_;
   std::vector<double> jump_directions_;  // seeded candidate angles, rad

@@ -7,6 +7,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "environments/nav2d/detail/common.hpp"
 #include "environments/nav2d/detail/seeding.hpp"
@@ -200,7 +201,7 @@ double windingAngle(const std::vector<Vec2>& q, const std::vector<Vec2>& b, doub
 }
 
 Nav2dScenario::Nav2dScenario(const Params& params, long seed)
-    : params_(params), seed_(seed), world_(params), analytic_(world_) {
+    : params_(params), seed_(seed), world_(params), planning_(params), analytic_(world_) {
   core::Rng rng = detail::seededRng(seed, detail::kScenarioStream);
   beacon_before_ = params_.beacon_region.sample(rng);
   goal_ = params_.goal_region.sample(rng);
@@ -272,6 +273,9 @@ Nav2dScenario::Nav2dScenario(const Params& params, long seed)
     throw core::InputError("nav2d scenario " + std::to_string(seed) +
                            ": cannot place the obstacles with the required clearances and a "
                            "free corridor; lower obstacles or the clearances");
+  std::vector<Circle> grown = world_.obstacles();
+  for (Circle& c : grown) c.radius += AnalyticWorld::kMargin;
+  planning_ = World(params_, std::move(grown));
   analytic_ = AnalyticWorld(world_);
   if (!jump_ok)
     throw core::InputError("nav2d scenario " + std::to_string(seed) +

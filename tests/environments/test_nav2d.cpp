@@ -8,6 +8,7 @@
 #include <functional>
 #include <numbers>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "core/demonstration.hpp"
@@ -142,7 +143,8 @@ TEST(Nav2dAnalyticWorld, IsConservativeAgainstBox2dAndAgreesOutsideItsMargin) {
     const World& box2d = sc.world();
     const auto& analytic = dynamic_cast<const AnalyticWorld&>(
         sc.planningEnvironment(core::CollisionBackend::kAnalytic));
-    EXPECT_EQ(&sc.planningEnvironment(core::CollisionBackend::kReference), &sc.environment());
+    EXPECT_EQ(&sc.planningEnvironment(core::CollisionBackend::kReference),
+              &sc.planningEnvironment());
     core::Rng rng(static_cast<std::uint64_t>(seed) + 40);
     const double w = sc.params().width;
     std::uniform_real_distribution<double> u(-0.2, w + 0.2), angle(0.0, 2 * kPi), exp(-7.0, -2.0);
@@ -185,6 +187,62 @@ TEST(Nav2dAnalyticWorld, IsConservativeAgainstBox2dAndAgreesOutsideItsMargin) {
       "%.1e m\n",
       states, near, motions, differ, band);
   EXPECT_GT(differ, 0) << "the near-boundary draws reach the margin";
+}
+
+TEST(Nav2dScenarios, TheReferencePlanningWorldKeepsTheMarginSoEveryPartOfItsMotionsIsValid) {
+  // Seed 9001: a motion whose closest point lies 1.6e-8 m inside a disc (in double precision),
+  // which Box2D accepts, and a point of it 6.9e-8 m outside the disc, which Box2D finds inside (a
+  // hand-over point of a real-clock `full` trial on that motion). So Box2D accepts a motion and
+  // rejects a part of it. The planning world, each disc grown by kMargin, refuses the motion.
+  {
+    const Nav2dScenario sc(Params{}, 9001);
+    const Vec a = v2(8.0979375014961068, 6.8696906744159536);
+    const Vec b = v2(8.0729069939777567, 7.0545362683718347);
+    const Vec on = v2(8.0909179881225093, 6.9215284614792187);
+    const auto& exact = dynamic_cast<const AnalyticWorld&>(
+        sc.planningEnvironment(core::CollisionBackend::kAnalytic));
+    EXPECT_LT(std::abs(exact.segmentClearance(a, b)), 1e-7);
+    EXPECT_GT(exact.clearance(on), 0.0);
+    EXPECT_LT(exact.clearance(on), 1e-7);
+    EXPECT_TRUE(sc.world().isMotionValid(a, b));
+    EXPECT_FALSE(sc.world().isStateValid(on));
+    EXPECT_FALSE(sc.world().isMotionValid(a, on));
+    EXPECT_FALSE(sc.planningEnvironment().isMotionValid(a, b));
+  }
+  // Motions the planning world accepts, drawn to pass near a disc (their closest point 1e-7 to
+  // 1e-2 m outside its grown boundary, log-uniform): every part of each, cut at points rounded
+  // anew as the executor's hand-over points and trace samples are, is valid in the true world.
+  long accepted = 0, parts = 0;
+  for (const long seed : {0L, 1L, 2L}) {
+    const Nav2dScenario sc(Params{}, seed);
+    const World& truth = sc.world();
+    const core::Environment& planning = sc.planningEnvironment();
+    EXPECT_NE(&planning, &sc.environment());
+    core::Rng rng(static_cast<std::uint64_t>(seed) + 90);
+    std::uniform_real_distribution<double> angle(0.0, 2 * kPi), exp(-7.0, -2.0), len(0.05, 1.0),
+        u(0.0, 1.0);
+    for (int i = 0; i < 20000; ++i) {
+      const Circle& c = truth.obstacles()[rng() % truth.obstacles().size()];
+      const double th = angle(rng);
+      const Vec2 n(std::cos(th), std::sin(th)), t(-n.y(), n.x());
+      const Vec2 p = c.centre + (c.radius + AnalyticWorld::kMargin + std::pow(10.0, exp(rng))) * n;
+      const Vec2 pa = p - len(rng) * t, pb = p + len(rng) * t;
+      const Vec qa = v2(pa.x(), pa.y()), qb = v2(pb.x(), pb.y());
+      if (!planning.isMotionValid(qa, qb)) continue;
+      ++accepted;
+      for (int k = 0; k < 4; ++k) {
+        double u0 = u(rng), u1 = u(rng);
+        if (u0 > u1) std::swap(u0, u1);
+        const Vec from = qa + u0 * (qb - qa), to = qa + u1 * (qb - qa);
+        ++parts;
+        ASSERT_TRUE(truth.isMotionValid(from, to))
+            << "seed " << seed << ": (" << pa.x() << ", " << pa.y() << ") -> (" << pb.x() << ", "
+            << pb.y() << ") accepted, its part from u = " << u0 << " to " << u1 << " not";
+      }
+    }
+  }
+  EXPECT_GT(accepted, 20000);  // most draws miss every other disc too
+  EXPECT_EQ(parts, 4 * accepted);
 }
 
 TEST(Nav2dAnalyticWorld, HasTheWorldsBoundsSettingsAndSizeChecks) {
