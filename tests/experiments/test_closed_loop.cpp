@@ -1,9 +1,11 @@
 // Closed-loop trials on one thread (full-serial and the Baxter no-edge case): a short fixed-clock
-// nav2d trial succeeds and repeats byte for byte, a disconnected roadmap says so, and a timed
-// trial replayed from its cycles.csv rows repeats it.
+// nav2d trial succeeds and repeats byte for byte, a disconnected roadmap says so, a timed trial
+// replayed from its cycles.csv rows repeats it, and a recorded real-clock case that collided
+// replays without a collision.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <string>
 
 #include "experiments/families.hpp"
@@ -139,6 +141,36 @@ TEST(ClosedLoop, ATimedTrialReplayedFromItsCyclesCsvRepeatsIt) {
   const std::string untimed =
       dir.write("fixed.csv", cycleHeader() + "\n" + cycleRows(fixed, runTrial(fixed)));
   EXPECT_NE(refused(untimed, 2).find("record no wall time"), std::string::npos);
+}
+
+TEST(ClosedLoop, TheRealClockRunOfNav2dSeed9001ReplayedFromItsCyclesDoesNotCollide) {
+  // A real-clock `full` trial on a seed outside the project's sets (default settings, 90 s cap),
+  // replayed from its cycles.csv as `strm run --replay-clock` does. Its robot joined the roadmap
+  // by a motion that Box2D accepted 7e-8 m from a disc; the hand-over points of the ~0.5 ms cycles
+  // that followed on it were rounded anew, Box2D found one inside the disc and the executor
+  // stopped there ("collision" at t = 16 s). The one-thread search finds the same plans.
+  const strm::testing::TempDir dir;
+  const std::string csv = dir.file("cycles.csv");
+  const std::string gz = std::string(STRM_SOURCE_DIR) +
+                         "/tests/experiments/data/nav2d-9001-full-collision.cycles.csv.gz";
+  ASSERT_EQ(std::system(("gzip -dc '" + gz + "' > '" + csv + "'").c_str()), 0) << gz;
+  TrialSetup s;
+  s.family = &family("nav2d");
+  s.model = &nav2dModel();
+  s.variant = variants::namedVariant("full-serial");
+  s.planner = s.family->planner;
+  s.executor = s.family->executor;
+  s.scenario = s.family->scenario_settings;
+  s.executor.time_cap = 90.0;
+  s.seed = 9001;
+  s.executor.clock = core::ClockKind::replay;
+  s.executor.replay_periods =
+      recordedCyclePeriods(csv, "full", "nav2d", s.seed, s.planner.initial_samples);
+  ASSERT_GT(s.executor.replay_periods.size(), 3000u);
+  const TrialOutcome o = runTrial(s);
+  EXPECT_NE(o.result.end, "collision") << o.result.verdict.reason;
+  EXPECT_EQ(o.result.verdict.reason.rfind("collision", 0), std::string::npos)
+      << o.result.verdict.reason;
 }
 
 }  // namespace
