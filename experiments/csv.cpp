@@ -83,11 +83,11 @@ std::optional<std::vector<std::string>> splitCsv(const std::string& line) {
 
 // --- durable writes -----------------------------------------------------------------------------
 
-namespace {
-
 std::string sysError(const std::string& path, const std::string& what) {
   return path + ": " + what + " failed (" + std::strerror(errno) + ")";
 }
+
+namespace {
 
 void writeAll(int fd, const std::string& text, const std::string& path) {
   std::size_t done = 0;

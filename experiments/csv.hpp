@@ -48,6 +48,9 @@ std::string csvHeader(const Columns& columns) {
 /// doubled); nullopt when a quote is left open.
 std::optional<std::vector<std::string>> splitCsv(const std::string& line);
 
+/// "PATH: WHAT failed (the errno's message)": the one wording of a failed system call on a file.
+std::string sysError(const std::string& path, const std::string& what);
+
 /// Writes a file whole and durably: DIR/name.tmp, fsync, rename, fsync of the folder. Every
 /// call is checked; on failure the temporary is removed and an InputError names the file.
 void writeFileDurably(const std::string& path, const std::string& text);

@@ -75,10 +75,6 @@ Shard parseShard(const std::string& text) {
 
 namespace {
 
-std::string sysError(const std::string& path, const std::string& what) {
-  return path + ": " + what + " failed (" + std::strerror(errno) + ")";
-}
-
 json buildJson() {
   const BuildInfo& b = buildInfo();
   return {{"git_sha", b.git_sha},

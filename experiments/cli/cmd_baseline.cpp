@@ -19,7 +19,7 @@ namespace strm::cli {
 
 namespace {
 
-void declareOptions(Args& args, const variants::Registry& registry) {
+void declareBaselineOptions(Args& args, const variants::Registry& registry) {
   addTrialFlags(args, registry);
   args.option("seeds", "LIST",
               "comma-separated test-case seeds (default: --seed if given, else 1,2,3)")
@@ -114,7 +114,7 @@ void checkOmplLogs(const Args& args, const std::vector<long>& seeds) {
   }
 }
 
-BaselineRequest readRequest(const Args& args) {
+BaselineRequest readBaselineRequest(const Args& args) {
   (void)experiments::family(args.str("scenario"));
   BaselineRequest r;
   for (const std::string& p : splitList(args.str("planners")))
@@ -239,9 +239,9 @@ int cmdBaseline(int argc, char** argv, const variants::Registry& registry) {
       "query, and the experiment is written in OMPL's benchmark log format (what\n"
       "ompl_benchmark_statistics.py and Planner Arena read), the learned cost as the objective.\n"
       "--seeds overrides --seed; without either, seeds 1,2,3.");
-  declareOptions(args, registry);
+  declareBaselineOptions(args, registry);
   if (!args.parse(argc, argv)) return 0;
-  const BaselineRequest req = readRequest(args);
+  const BaselineRequest req = readBaselineRequest(args);
   // The trial flags and the model are checked (and learned) before --out is opened, so a bad flag
   // leaves no file behind.
   PreparedTrial prep;

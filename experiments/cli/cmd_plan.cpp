@@ -80,7 +80,7 @@ std::string choicesOf(const variants::Registry& registry, const char* axis, cons
   return out;
 }
 
-void declareOptions(Args& args, const variants::Registry& registry) {
+void declarePlanOptions(Args& args, const variants::Registry& registry) {
   args.option("scenario", "NAME", "scenario family: nav2d, or plane (small built-in world)",
               "nav2d")
       .option("seed", "N", "scenario seed (world, landmarks) and roadmap sampling seed", "1")
@@ -104,7 +104,7 @@ struct PlanRequest {
   long seed = 1, samples = 0;
 };
 
-PlanRequest readRequest(const Args& args, const variants::Registry& registry) {
+PlanRequest readPlanRequest(const Args& args, const variants::Registry& registry) {
   PlanRequest r;
   r.family = args.str("scenario");
   r.seed = static_cast<long>(args.integer("seed", 0, experiments::kMaxSeed));
@@ -239,9 +239,9 @@ int cmdPlan(int argc, char** argv, const variants::Registry& registry) {
             "chosen policy and product view.\n--dump-graph DIR writes DIR/edges.csv (from,to,cost: "
             "every arc of the product graph reachable\nfrom the start, product ids v*S+s) and "
             "DIR/query.json ({start, goals, cost, path, policy, view}).");
-  declareOptions(args, registry);
+  declarePlanOptions(args, registry);
   if (!args.parse(argc, argv)) return 0;
-  const PlanRequest req = readRequest(args, registry);
+  const PlanRequest req = readPlanRequest(args, registry);
   PlanProblem p = makeProblem(req.family, req.seed, args);
   const core::RoadmapSettings rs = roadmapSettings(args, p, req);
   core::CostedRoadmap graph(*p.env, *p.model, rs);
