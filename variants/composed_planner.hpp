@@ -81,94 +81,16 @@ class ComposedPlanner final : public core::ReplanningPlanner {
     };
     // Expansion: K samples around the guiding path for the sensed landmarks (paper §IV-C).
     const auto t0 = Clock::now();
-    sampler_.update(a);
-    expand(settings_.samples_per_cycle, rng, true);
-    if (last_landmarks_.size() > 0 &&
-        (last_landmarks_.rows() != a.rows() || last_landmarks_.cols() != a.cols() ||
-         last_landmarks_ != a)) {
-      burst_left_ = settings_.move_samples;
-      queueGuideVertices(step);
-    }
-    last_landmarks_ = a;
-    insertGuideVertices(static_cast<std::size_t>(settings_.guide_vertices_per_cycle));
-    if (burst_left_ > 0) {
-      const int n = std::min(burst_left_, settings_.move_samples_per_cycle);
-      expand(n, rng, false);
-      burst_left_ -= n;
-    }
+    expandForCycle(step, a, rng);
     // Re-evaluation: new landmarks invalidate every landmark-dependent cached cost.
     const auto t1 = Clock::now();
     graph_.setLandmarks(a);
     // Search from the robot's (q, s), joined to the roadmap for this cycle.
     const auto t2 = Clock::now();
-    joined_.clear();
-    if (settings_.join_committed)
-      for (const auto& [config, id] : committed_motion_)
-        if (id && (config - q).norm() <= settings_.connection_radius &&
-            std::find(joined_.begin(), joined_.end(), *id) == joined_.end())
-          joined_.push_back(*id);
-    checkedEnds(q, checked_);
-    const core::VertexId start = graph_.joinTemporary(q, joined_, checked_);
-    core::SearchQuery query;
-    query.start = start;
-    query.start_step = step;
-    core::SearchResult r;
-    double best_final_cost = 0.0;
-    if (settings_.best_final_goal) {
-      query.goal = bestFinalVertex(start, best_final_cost);
-      // The incremental search keeps its labels only for one goal: keep the previous goal while
-      // it is within goal_hysteresis nats of the best (and the landmarks have not moved). Not
-      // when the best is the robot's own configuration (the plan then ends where the robot
-      // stands, as without hysteresis), nor in the last state: there the goal is where the trace
-      // ends, and a new goal's labels cover only the final approach. Otherwise the robot can drive
-      // past better end points to a kept vertex up to goal_hysteresis worse (where the final
-      // state's cost is flat, ending farther from the goal than it had been).
-      if (composition_.keep_goal && goal_ && goal_epoch_ == graph_.epoch() && query.goal != start &&
-          step < graph_.states() - 1) {
-        core::CostCounter counter;
-        if (graph_.vertexCost(*goal_, graph_.states() - 1, counter) <=
-            best_final_cost + settings_.goal_hysteresis)
-          query.goal = goal_;
-      }
-      goal_ = query.goal != start ? query.goal : std::nullopt;  // the robot's vertex goes
-      goal_epoch_ = graph_.epoch();
-      r = composition_.search(graph_, query, workspace_);
-    }
-    if (!r.found) {
-      // The best final vertex is not reachable (or not asked for): any vertex at step S-1, but
-      // with the best-final goal only if the plan ends nearly as well (otherwise the robot would
-      // "finish" the task wherever the roadmap happens to end); then explore uniformly so that
-      // the roadmap connects.
-      const core::SearchResult first = r;
-      query.goal.reset();
-      r = composition_.search(graph_, query, workspace_);
-      r.settled += first.settled;
-      r.relaxed += first.relaxed;
-      r.cost_evaluations += first.cost_evaluations;
-      if (settings_.best_final_goal) {
-        explore_left_ = settings_.explore_samples;
-        core::CostCounter counter;
-        if (r.found && graph_.vertexCost(r.path.back().vertex, graph_.states() - 1, counter) >
-                           best_final_cost + settings_.final_cost_slack)
-          r.found = false;
-      }
-    }
-    core::Plan plan;
-    plan.found = r.found;
-    plan.cost = r.cost;
-    for (const core::PathPoint& p : r.path) {
-      plan.q.push_back(graph_.roadmap().configuration(p.vertex));
-      plan.step.push_back(p.step);
-    }
-    if (r.found) {  // the motion the robot is now committed to
-      committed_motion_.clear();
-      for (const core::PathPoint& p : r.path) {
-        const std::optional<core::VertexId> id =
-            p.vertex == start ? std::nullopt : std::optional(p.vertex);
-        if (committed_motion_.empty() || committed_motion_.back().second != id)
-          committed_motion_.emplace_back(graph_.roadmap().configuration(p.vertex), id);
-      }
-    }
+    const core::VertexId start = joinRobot(q);
+    const core::SearchResult r = searchFrom(start, step);
+    core::Plan plan = planOf(r);
+    if (r.found) commitMotion(r, start);
     graph_.removeTemporary();
     const auto t_searched = Clock::now();
     if (explore_left_ > 0) {  // exploration counts as expansion
@@ -180,12 +102,7 @@ class ComposedPlanner final : public core::ReplanningPlanner {
     stats.expand_ms = ms(t0, t1) + ms(t_searched, t3);
     stats.reevaluate_ms = ms(t1, t2);
     stats.search_ms = ms(t2, t_searched);
-    stats.settled = static_cast<std::int64_t>(r.settled);
-    stats.relaxed = static_cast<std::int64_t>(r.relaxed);
-    stats.cost_evaluations = static_cast<std::int64_t>(r.cost_evaluations);
-    stats.search_from_scratch = r.from_scratch;
-    stats.roadmap_vertices = static_cast<std::int64_t>(graph_.roadmap().vertexCount());
-    stats.roadmap_edges = static_cast<std::int64_t>(graph_.roadmap().edgeCount());
+    recordCounts(r, stats);
     return plan;
   }
 
@@ -336,6 +253,131 @@ class ComposedPlanner final : public core::ReplanningPlanner {
   void insertGuideVertices(std::size_t count) {
     for (std::size_t n = 0; n < count && guide_next_ < guide_queue_.size(); ++n)
       graph_.addVertex(guide_queue_[guide_next_++]);
+  }
+
+  /// The cycle's expansion: the per-cycle samples, and on a landmark move the guide vertices
+  /// from the robot's `step` on and a burst of move samples spread over the following cycles.
+  void expandForCycle(int step, const core::Landmarks& a, core::Rng& rng) {
+    sampler_.update(a);
+    expand(settings_.samples_per_cycle, rng, true);
+    if (last_landmarks_.size() > 0 &&
+        (last_landmarks_.rows() != a.rows() || last_landmarks_.cols() != a.cols() ||
+         last_landmarks_ != a)) {
+      burst_left_ = settings_.move_samples;
+      queueGuideVertices(step);
+    }
+    last_landmarks_ = a;
+    insertGuideVertices(static_cast<std::size_t>(settings_.guide_vertices_per_cycle));
+    if (burst_left_ > 0) {
+      const int n = std::min(burst_left_, settings_.move_samples_per_cycle);
+      expand(n, rng, false);
+      burst_left_ -= n;
+    }
+  }
+
+  /// Joins the robot's configuration q to the roadmap for this cycle (with the committed
+  /// motion's vertices near it, join_committed); returns its temporary vertex.
+  core::VertexId joinRobot(const core::Vec& q) {
+    joined_.clear();
+    if (settings_.join_committed)
+      for (const auto& [config, id] : committed_motion_)
+        if (id && (config - q).norm() <= settings_.connection_radius &&
+            std::find(joined_.begin(), joined_.end(), *id) == joined_.end())
+          joined_.push_back(*id);
+    checkedEnds(q, checked_);
+    return graph_.joinTemporary(q, joined_, checked_);
+  }
+
+  /// The cycle's search from (start, step): to the best final vertex (best_final_goal), and when
+  /// that finds nothing, to any vertex at the last step.
+  core::SearchResult searchFrom(core::VertexId start, int step) {
+    core::SearchQuery query;
+    query.start = start;
+    query.start_step = step;
+    core::SearchResult r;
+    double best_final_cost = 0.0;
+    if (settings_.best_final_goal) {
+      query.goal = chooseGoal(start, step, best_final_cost);
+      r = composition_.search(graph_, query, workspace_);
+    }
+    if (!r.found) {
+      // The best final vertex is not reachable (or not asked for): any vertex at step S-1, but
+      // with the best-final goal only if the plan ends nearly as well (otherwise the robot would
+      // "finish" the task wherever the roadmap happens to end); then explore uniformly so that
+      // the roadmap connects.
+      const core::SearchResult first = r;
+      query.goal.reset();
+      r = composition_.search(graph_, query, workspace_);
+      r.settled += first.settled;
+      r.relaxed += first.relaxed;
+      r.cost_evaluations += first.cost_evaluations;
+      if (settings_.best_final_goal) {
+        explore_left_ = settings_.explore_samples;
+        core::CostCounter counter;
+        if (r.found && graph_.vertexCost(r.path.back().vertex, graph_.states() - 1, counter) >
+                           best_final_cost + settings_.final_cost_slack)
+          r.found = false;
+      }
+    }
+    return r;
+  }
+
+  /// The goal vertex of the best-final search (its final-state cost into best_final_cost), and
+  /// the goal kept for the next cycle.
+  core::VertexId chooseGoal(core::VertexId start, int step, double& best_final_cost) {
+    core::VertexId goal = bestFinalVertex(start, best_final_cost);
+    // The incremental search keeps its labels only for one goal: keep the previous goal while
+    // it is within goal_hysteresis nats of the best (and the landmarks have not moved). Not
+    // when the best is the robot's own configuration (the plan then ends where the robot
+    // stands, as without hysteresis), nor in the last state: there the goal is where the trace
+    // ends, and a new goal's labels cover only the final approach. Otherwise the robot can drive
+    // past better end points to a kept vertex up to goal_hysteresis worse (where the final
+    // state's cost is flat, ending farther from the goal than it had been).
+    if (composition_.keep_goal && goal_ && goal_epoch_ == graph_.epoch() && goal != start &&
+        step < graph_.states() - 1) {
+      core::CostCounter counter;
+      if (graph_.vertexCost(*goal_, graph_.states() - 1, counter) <=
+          best_final_cost + settings_.goal_hysteresis)
+        goal = *goal_;
+    }
+    goal_ = goal != start ? std::optional(goal) : std::nullopt;  // the robot's vertex goes
+    goal_epoch_ = graph_.epoch();
+    return goal;
+  }
+
+  /// The plan of a search result: its configurations (the robot's temporary vertex still joined)
+  /// and steps.
+  core::Plan planOf(const core::SearchResult& r) const {
+    core::Plan plan;
+    plan.found = r.found;
+    plan.cost = r.cost;
+    for (const core::PathPoint& p : r.path) {
+      plan.q.push_back(graph_.roadmap().configuration(p.vertex));
+      plan.step.push_back(p.step);
+    }
+    return plan;
+  }
+
+  /// Records a found path as the motion the robot is now committed to (join_committed), the
+  /// robot's vertex `start` without a vertex id.
+  void commitMotion(const core::SearchResult& r, core::VertexId start) {
+    committed_motion_.clear();
+    for (const core::PathPoint& p : r.path) {
+      const std::optional<core::VertexId> id =
+          p.vertex == start ? std::nullopt : std::optional(p.vertex);
+      if (committed_motion_.empty() || committed_motion_.back().second != id)
+        committed_motion_.emplace_back(graph_.roadmap().configuration(p.vertex), id);
+    }
+  }
+
+  /// The cycle's search counters and roadmap size into `stats`.
+  void recordCounts(const core::SearchResult& r, core::CycleStats& stats) const {
+    stats.settled = static_cast<std::int64_t>(r.settled);
+    stats.relaxed = static_cast<std::int64_t>(r.relaxed);
+    stats.cost_evaluations = static_cast<std::int64_t>(r.cost_evaluations);
+    stats.search_from_scratch = r.from_scratch;
+    stats.roadmap_vertices = static_cast<std::int64_t>(graph_.roadmap().vertexCount());
+    stats.roadmap_edges = static_cast<std::int64_t>(graph_.roadmap().edgeCount());
   }
 
   /// argmin over roadmap vertices (the robot's temporary one included) of c_{S-1}(q_v).
