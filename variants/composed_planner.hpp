@@ -127,8 +127,6 @@ class ComposedPlanner final : public core::ReplanningPlanner {
   const S& sampler() const { return sampler_; }
 
  private:
-  /// Rejection sampling: adds up to `count` valid vertices, giving up after
-  /// count * max_attempts_per_sample draws (a region with no valid configuration must not hang).
   /// Rejection sampling with another sampler (exploration), not capped by max_vertices but
   /// stopping at exploreLimit() vertices.
   template <class Other>
@@ -151,6 +149,8 @@ class ComposedPlanner final : public core::ReplanningPlanner {
            static_cast<std::size_t>(settings_.explore_samples);
   }
 
+  /// Rejection sampling: adds up to `count` valid vertices, giving up after
+  /// count * max_attempts_per_sample draws (a region with no valid configuration must not hang).
   /// `capped`: stop at max_vertices. `estimate_share` > 0 (the initial build): once that share
   /// of `count` is added, reserveEstimated(count). Draws the same samples either way.
   void expand(int count, core::Rng& rng, bool capped, double estimate_share = 0.0) {
@@ -380,7 +380,6 @@ class ComposedPlanner final : public core::ReplanningPlanner {
     stats.roadmap_edges = static_cast<std::int64_t>(graph_.roadmap().edgeCount());
   }
 
-  /// argmin over roadmap vertices (the robot's temporary one included) of c_{S-1}(q_v).
   /// The regular vertices at the ends of the segment of the committed motion that q lies on
   /// (none when q is on none of them, e.g. after a plan that never moved). Every segment of a
   /// plan is a motion the search found valid (the first one leaves the hand-over point it was
@@ -403,6 +402,7 @@ class ComposedPlanner final : public core::ReplanningPlanner {
     }
   }
 
+  /// argmin over roadmap vertices (the robot's temporary one included) of c_{S-1}(q_v).
   core::VertexId bestFinalVertex(core::VertexId fallback, double& best_cost) {
     core::CostCounter counter;
     const int last = graph_.states() - 1;
