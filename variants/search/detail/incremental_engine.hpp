@@ -48,49 +48,65 @@ concept GraphBackedView = ProductView<V> && requires(const V& view) {
   { view.graph() } -> std::same_as<const CostedRoadmap&>;
 };
 
+/// One incremental search's context: the view, the query, the kept state and this search's
+/// counters, with a member function per step of runIncremental (docs above).
 template <GraphBackedView V>
-SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace& ws) {
-  const auto t0 = std::chrono::steady_clock::now();
-  checkQuery(view, q);
-  const CostedRoadmap& g = view.graph();
-  const auto S = static_cast<ProductVertex>(view.states());
-  const std::optional<VertexId> temp = g.roadmap().temporaryVertex();
-  // A goal at the robot's own vertex lives for one cycle: nothing to keep.
-  if (q.goal && temp && *q.goal == *temp) return runBidirectional(view, q, ws, ZeroPotential{});
-  IncrementalState& st = ws.kept<IncrementalState>();
-  IncrementalLabels& L = st.labelsFor(q.goal);  // this query's kind of goal
-  const std::size_t regular = temp ? *temp : g.roadmap().vertexCount();  // t is the last vertex
+struct IncrementalRun {
+  IncrementalRun(const V& view_, const SearchQuery& q_, SearchWorkspace& ws_,
+                 std::chrono::steady_clock::time_point t0_)
+      : view(view_),
+        q(q_),
+        ws(ws_),
+        g(view_.graph()),
+        S(static_cast<ProductVertex>(view_.states())),
+        temp(g.roadmap().temporaryVertex()),
+        st(ws_.kept<IncrementalState>()),
+        L(st.labelsFor(q_.goal)),                           // this query's kind of goal
+        regular(temp ? *temp : g.roadmap().vertexCount()),  // t is the last vertex
+        temp_first(temp ? static_cast<ProductVertex>(*temp) * S : 0),
+        temp_span(temp ? S : 0),
+        n(view_.productSize()),
+        t0(t0_) {}
+
+  const V& view;
+  const SearchQuery& q;
+  SearchWorkspace& ws;
+  const CostedRoadmap& g;
+  const ProductVertex S;
+  const std::optional<VertexId> temp;
+  IncrementalState& st;
+  IncrementalLabels& L;
+  const std::size_t regular;
   // t's product vertices are [t S, t S + S): a range test, not a division per arc.
-  const ProductVertex temp_first = temp ? static_cast<ProductVertex>(*temp) * S : 0;
-  const ProductVertex temp_span = temp ? S : 0;
-  const auto isTemp = [&](ProductVertex x) { return x - temp_first < temp_span; };
-  SearchResult r;
+  const ProductVertex temp_first;
+  const ProductVertex temp_span;
+  const std::size_t n;
+  const std::chrono::steady_clock::time_point t0;
   CostCounter costs;
   std::uint64_t settled = 0, relaxed = 0;
+  std::vector<ProductVertex> nodes;  ///< nodesOf's buffer
+  std::vector<double> chain;         ///< startBound's labels of t's product vertices
+  bool reset = false;                ///< this search reset the labels
+  ProductVertex start = kNoProductVertex;
+  bool temp_checked = false;  ///< robotStuck has looked at t's arcs
+
+  bool isTemp(ProductVertex x) const { return x - temp_first < temp_span; }
+
   // The product vertices a roadmap vertex has in this view, in decreasing step (every step in a
   // layered view; the assigned one in spatial-only), found through the view's own start mapping.
-  std::vector<ProductVertex> nodes;
-  const auto nodesOf = [&](VertexId v) {
+  auto nodesOf(VertexId v) {
     nodes.clear();
     for (int s = static_cast<int>(S); s-- > 0;) {
       const ProductVertex x = view.startVertex(SearchQuery{v, s, std::nullopt}, costs);
       if (std::find(nodes.begin(), nodes.end(), x) == nodes.end()) nodes.push_back(x);
     }
     return nodes;
-  };
+  }
 
-  const std::size_t n = view.productSize();
-  if (L.dist.size() < n) {
-    L.dist.resize(n, kInf);
-    L.next.resize(n, kNoProductVertex);
-  }
-  if (st.odist.size() < n) {
-    st.odist.resize(n, kInf);
-    st.onext.resize(n, kNoProductVertex);
-  }
   // The best out-arc of x into vertices labelled by `distOf` (+inf: not labelled), starting from
   // `best`; costs are evaluated only for arcs that could improve it. Returns (distance, via).
-  const auto bestOut = [&](ProductVertex x, double best, auto&& distOf) {
+  template <class DistOf>
+  std::pair<double, ProductVertex> bestOut(ProductVertex x, double best, DistOf&& distOf) {
     ProductVertex via = kNoProductVertex;
     view.forEachOut(x, costs, [&](ProductVertex w, int, auto&& cost) {
       ++relaxed;
@@ -100,23 +116,43 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
       if (d < best && arcValid(cost)) best = d, via = w;
     });
     return std::pair{best, via};
-  };
-  const auto persistent = [&](ProductVertex w) { return isTemp(w) ? kInf : L.dist[w]; };
+  }
+  // The persistent labels as bestOut's `distOf` (t's product vertices unlabelled).
+  auto persistent() const {
+    return [this](ProductVertex w) { return isTemp(w) ? kInf : L.dist[w]; };
+  }
   // x's step is x % S; the scans pass it (the views give every arc's target step).
-  const auto labelAt = [&](ProductVertex x, int step, double d, ProductVertex via) {
+  void labelAt(ProductVertex x, int step, double d, ProductVertex via) {
     if (L.dist[x] == kInf) L.touched.push_back(x);
     L.dist[x] = d;
     L.next[x] = via;
     L.heap.push({d, x, step});
-  };
-  const auto label = [&](ProductVertex x, double d, ProductVertex via) {
+  }
+  void label(ProductVertex x, double d, ProductVertex via) {
     labelAt(x, static_cast<int>(x % S), d, via);
-  };
+  }
 
-  const bool reset = !L.valid || L.graph != &g || L.view != V::kName || L.epoch != g.epoch() ||
-                     L.goal != q.goal || L.states != static_cast<int>(S) ||
-                     regular < L.known_vertices;
-  if (reset) {
+  // Sizes the persistent and overlay labels for this view's product vertices.
+  void growLabels() {
+    if (L.dist.size() < n) {
+      L.dist.resize(n, kInf);
+      L.next.resize(n, kNoProductVertex);
+    }
+    if (st.odist.size() < n) {
+      st.odist.resize(n, kInf);
+      st.onext.resize(n, kNoProductVertex);
+    }
+  }
+
+  // Whether the kept labels are for another roadmap, view, epoch, goal or a shrunk roadmap.
+  bool needsReset() const {
+    return !L.valid || L.graph != &g || L.view != V::kName || L.epoch != g.epoch() ||
+           L.goal != q.goal || L.states != static_cast<int>(S) || regular < L.known_vertices;
+  }
+
+  // Drops the labels, starts a rebuild from the goal set, and after a landmark move maybe fills
+  // the whole cost cache in one batch.
+  void resetLabels() {
     const bool first = st.resets == 0;
     // New costs, unless the other set's reset already decided on a batch for them.
     const bool new_costs = st.batch_graph != &g || st.batch_epoch != g.epoch();
@@ -146,31 +182,33 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
     view.forEachGoal(q, costs, [&](ProductVertex x) {
       if (!isTemp(x) && L.dist[x] != 0.0) label(x, 0.0, kNoProductVertex);
     });
-  } else {
-    // 1. New vertices: their product vertices from their out-arcs (into labelled vertices).
+  }
+
+  // 1. New vertices: their product vertices from their out-arcs (into labelled vertices).
+  void labelNewVertices() {
     for (std::size_t v = L.known_vertices; v < regular; ++v) {
       for (const ProductVertex x : nodesOf(static_cast<VertexId>(v))) {
         if (view.isGoal(x, q, costs)) {
           if (L.dist[x] != 0.0) label(x, 0.0, kNoProductVertex);
           continue;
         }
-        const auto [best, via] = bestOut(x, L.dist[x], persistent);
+        const auto [best, via] = bestOut(x, L.dist[x], persistent());
         if (via != kNoProductVertex) label(x, best, via);
       }
     }
   }
-  L.known_vertices = regular;
 
-  // 2. Scan the persistent heap up to an upper bound of the start's distance.
-  const auto topKeyP = [&] {
+  // The persistent heap's top key, past stale entries (+inf: empty).
+  double topKeyP() {
     while (!L.heap.empty()) {
       const HeapEntry& e = L.heap.top();
       if (e.key == L.dist[e.id]) return e.key;
       L.heap.pop();
     }
     return kInf;
-  };
-  const auto scanP = [&] {
+  }
+  // Scans the persistent heap's top: relaxes its in-arcs.
+  void scanP() {
     const HeapEntry top = L.heap.top();
     L.heap.pop();
     ++settled;
@@ -187,14 +225,12 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
       if (!(open & (d < dy))) return;
       if (arcValid(cost)) labelAt(y, sy, d, x);
     });
-  };
-  const ProductVertex start = view.startVertex(q, costs);
+  }
   // Upper bound of the start's distance in the graph with t: its persistent label, or for the
   // robot's vertex the best chain of t's own arcs (t's product vertices in decreasing step, which
   // is a topological order of arcs between them in step-monotone views; other arcs between t's
   // vertices are left out, which keeps it an upper bound).
-  std::vector<double> chain;
-  const auto startBound = [&] {
+  double startBound() {
     if (!isTemp(start)) return L.dist[start];
     chain.assign(S, kInf);
     for (const ProductVertex x : nodesOf(*temp)) {
@@ -204,61 +240,64 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
                  }).first;
     }
     return chain[start % S];
-  };
-  // Between bound updates (each costs a pass over t's arcs), batches of scans that double; while
-  // rebuilding, only up to the budget.
-  bool covered = false;
+  }
   // A robot with no valid motion to any neighbour (its configuration judged in collision, e.g. a
   // hand-over point between the samples at which a plan edge was checked) reaches only its own
   // product vertices, none of them the goal (a goal at t was handled above): no path, answered
   // without scanning. Otherwise an infinite bound would scan the whole graph (on Baxter, millions
   // of arcs and a pause) before saying so. Checked only while the bound is infinite.
-  bool temp_checked = false;
-  const auto robotStuck = [&] {
+  bool robotStuck() {
     if (temp_checked || !isTemp(start) || !q.goal) return false;
     temp_checked = true;
     for (const RoadmapArc& arc : g.roadmap().arcs(*temp))
       if (g.roadmap().edgeValid(arc.edge)) return false;
     return true;
-  };
+  }
   // The rebuild's work: arcs relaxed plus evaluation_weight per cost evaluated. Nothing on the
   // reset search itself (its from-scratch answer evaluates the new epoch's costs, which the
   // rebuild then finds cached); then at least rebuild_budget and rebuild_share of the last
   // from-scratch answer's arcs, at most rebuild_cap.
-  const auto work = [&] {
+  std::uint64_t work() const {
     return relaxed + static_cast<std::uint64_t>(st.evaluation_weight *
                                                 static_cast<double>(costs.evaluations));
-  };
-  const std::uint64_t budget =
-      reset
-          ? 0
-          : std::max<std::uint64_t>(
-                st.rebuild_budget,
-                std::min<std::uint64_t>(
-                    st.rebuild_cap > 0 ? st.rebuild_cap : std::numeric_limits<std::uint64_t>::max(),
-                    static_cast<std::uint64_t>(st.rebuild_share *
-                                               static_cast<double>(L.scratch_relaxed))));
-  const auto spent = [&] { return L.building && work() >= budget; };
-  for (long batch = 256;; batch *= 2) {
-    const double bound = startBound();
-    if (topKeyP() >= bound) {
-      covered = true;
-      break;
-    }
-    if (bound == kInf && robotStuck()) {
-      r.settled = settled;
-      r.relaxed = relaxed;
-      r.cost_evaluations = costs.evaluations;
-      r.nanoseconds = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                          std::chrono::steady_clock::now() - t0)
-                          .count();
-      return r;
-    }
-    if (spent()) break;
-    for (long i = 0; i < batch && topKeyP() < bound && !spent(); ++i) scanP();
   }
-  st.rebuild_work = work();
-  if (!covered) {  // still rebuilding: this cycle's answer from scratch
+  std::uint64_t rebuildBudget() const {
+    return reset ? 0
+                 : std::max<std::uint64_t>(
+                       st.rebuild_budget,
+                       std::min<std::uint64_t>(
+                           st.rebuild_cap > 0 ? st.rebuild_cap
+                                              : std::numeric_limits<std::uint64_t>::max(),
+                           static_cast<std::uint64_t>(st.rebuild_share *
+                                                      static_cast<double>(L.scratch_relaxed))));
+  }
+
+  enum class Scan { kCovered, kStuck, kSpent };
+  // 2. Scans the persistent heap up to an upper bound of the start's distance: covered, the
+  // robot stuck, or the rebuild's budget spent first.
+  Scan scanToStartBound() {
+    start = view.startVertex(q, costs);
+    // Between bound updates (each costs a pass over t's arcs), batches of scans that double;
+    // while rebuilding, only up to the budget.
+    bool covered = false;
+    const std::uint64_t budget = rebuildBudget();
+    const auto spent = [&] { return L.building && work() >= budget; };
+    for (long batch = 256;; batch *= 2) {
+      const double bound = startBound();
+      if (topKeyP() >= bound) {
+        covered = true;
+        break;
+      }
+      if (bound == kInf && robotStuck()) return Scan::kStuck;
+      if (spent()) break;
+      for (long i = 0; i < batch && topKeyP() < bound && !spent(); ++i) scanP();
+    }
+    st.rebuild_work = work();
+    return covered ? Scan::kCovered : Scan::kSpent;
+  }
+
+  // Still rebuilding: this cycle's answer from scratch, with the rebuild's counters added.
+  SearchResult fromScratch() {
     ++st.from_scratch;
     SearchResult b = runBidirectionalParallel(view, q, ws);
     b.from_scratch = true;
@@ -272,19 +311,20 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
             .count();
     return b;
   }
-  L.building = false;
 
-  // 3. The overlay: labels that fall through the robot's vertex, for this search only.
-  const auto dist = [&](ProductVertex x) { return std::min(st.odist[x], L.dist[x]); };
-  const auto olabel = [&](ProductVertex x, double d, ProductVertex via) {
+  // A vertex's distance with the robot's vertex: the lower of the overlay's and persistent label.
+  double dist(ProductVertex x) const { return std::min(st.odist[x], L.dist[x]); }
+  void olabel(ProductVertex x, double d, ProductVertex via) {
     if (st.odist[x] == kInf) st.otouched.push_back(x);
     st.odist[x] = d;
     st.onext[x] = via;
     st.oheap.push({d, x, static_cast<int>(x % S)});
-  };
-  if (temp) {
+  }
+  // 3. The overlay: labels that fall through the robot's vertex, for this search only.
+  void overlay() {
+    if (!temp) return;
     for (const ProductVertex x : nodesOf(*temp)) {
-      const auto [best, via] = bestOut(x, view.isGoal(x, q, costs) ? 0.0 : kInf, persistent);
+      const auto [best, via] = bestOut(x, view.isGoal(x, q, costs) ? 0.0 : kInf, persistent());
       if (best < kInf) olabel(x, best, via);
     }
     for (;;) {
@@ -304,29 +344,70 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
     }
   }
 
-  // 4. The path, along the next pointers (the overlay's where it is lower).
-  const double cost = dist(start);
-  if (cost < kInf) {
-    r.found = true;
-    r.cost = cost;
-    ProductVertex x = start;
-    for (std::size_t guard = 0; x != kNoProductVertex && guard <= n; ++guard) {
-      r.path.push_back({x / S, static_cast<int>(x % S)});
-      x = st.odist[x] < L.dist[x] ? st.onext[x] : L.next[x];
+  // 4. The path, along the next pointers (the overlay's where it is lower); drops the overlay.
+  SearchResult readPath() {
+    SearchResult r;
+    const double cost = dist(start);
+    if (cost < kInf) {
+      r.found = true;
+      r.cost = cost;
+      ProductVertex x = start;
+      for (std::size_t guard = 0; x != kNoProductVertex && guard <= n; ++guard) {
+        r.path.push_back({x / S, static_cast<int>(x % S)});
+        x = st.odist[x] < L.dist[x] ? st.onext[x] : L.next[x];
+      }
+      if (x != kNoProductVertex)
+        throw std::logic_error("incremental search: a cycle of next pointers");
     }
-    if (x != kNoProductVertex)
-      throw std::logic_error("incremental search: a cycle of next pointers");
+    for (ProductVertex x : st.otouched) st.odist[x] = kInf, st.onext[x] = kNoProductVertex;
+    st.otouched.clear();
+    st.oheap.clear();
+    count(r);
+    return r;
   }
-  for (ProductVertex x : st.otouched) st.odist[x] = kInf, st.onext[x] = kNoProductVertex;
-  st.otouched.clear();
-  st.oheap.clear();
-  r.settled = settled;
-  r.relaxed = relaxed;
-  r.cost_evaluations = costs.evaluations;
-  r.nanoseconds =
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0)
-          .count();
-  return r;
+
+  // This search's counters and time into r.
+  void count(SearchResult& r) const {
+    r.settled = settled;
+    r.relaxed = relaxed;
+    r.cost_evaluations = costs.evaluations;
+    r.nanoseconds =
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0)
+            .count();
+  }
+};
+
+template <GraphBackedView V>
+SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace& ws) {
+  const auto t0 = std::chrono::steady_clock::now();
+  checkQuery(view, q);
+  const std::optional<VertexId> temp = view.graph().roadmap().temporaryVertex();
+  // A goal at the robot's own vertex lives for one cycle: nothing to keep.
+  if (q.goal && temp && *q.goal == *temp) return runBidirectional(view, q, ws, ZeroPotential{});
+  IncrementalRun<V> run(view, q, ws, t0);
+  run.growLabels();
+  // Another roadmap, view, epoch or goal: the labels start again from the goal set; otherwise
+  // the new vertices are labelled.
+  run.reset = run.needsReset();
+  if (run.reset)
+    run.resetLabels();
+  else
+    run.labelNewVertices();
+  run.L.known_vertices = run.regular;
+  switch (run.scanToStartBound()) {
+    case IncrementalRun<V>::Scan::kStuck: {  // no path, answered without scanning
+      SearchResult r;
+      run.count(r);
+      return r;
+    }
+    case IncrementalRun<V>::Scan::kSpent:  // still rebuilding
+      return run.fromScratch();
+    case IncrementalRun<V>::Scan::kCovered:
+      break;
+  }
+  run.L.building = false;
+  run.overlay();
+  return run.readPath();
 }
 
 }  // namespace strm::variants::engine
