@@ -88,9 +88,13 @@ TEST(Paper, TheAnalysisScriptsReadTheSameFiguresAndComputeTheSameIntervals) {
     EXPECT_EQ(r["label"], row.label);
     EXPECT_EQ(r["success_rate"].get<double>(), row.success_rate);
     EXPECT_EQ(r["pauses"].is_null(), !row.pauses.has_value());
-    if (row.pauses) EXPECT_EQ(r["pauses"].get<double>(), *row.pauses);
+    if (row.pauses) {
+      EXPECT_EQ(r["pauses"].get<double>(), *row.pauses);
+    }
     EXPECT_EQ(r["update_ms"].is_null(), !row.update_ms.has_value());
-    if (row.update_ms) EXPECT_EQ(r["update_ms"].get<double>(), *row.update_ms);
+    if (row.update_ms) {
+      EXPECT_EQ(r["update_ms"].get<double>(), *row.update_ms);
+    }
     EXPECT_EQ(r["successes"], row.successes);
     EXPECT_EQ(r["trials"], row.trials);
     EXPECT_EQ(r["source"], row.source);
