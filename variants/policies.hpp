@@ -7,9 +7,6 @@
 #include "variants/collision/ignored.hpp"
 #include "variants/loop/loop.hpp"
 #include "variants/policy_list.hpp"
-#include "variants/view/cartesian.hpp"
-#include "variants/view/spatial_only.hpp"
-#include "variants/view/tensor.hpp"
 #include "variants/sampling/biased.hpp"
 #include "variants/sampling/uniform.hpp"
 #include "variants/search/biastar.hpp"
@@ -18,6 +15,9 @@
 #include "variants/search/dijkstra.hpp"
 #include "variants/search/incremental.hpp"
 #include "variants/validity/validity.hpp"
+#include "variants/view/cartesian.hpp"
+#include "variants/view/spatial_only.hpp"
+#include "variants/view/tensor.hpp"
 
 namespace strm::variants {
 
