@@ -42,7 +42,9 @@ struct TextbookDijkstra {
     heap.push({0.0, start});
     ProductVertex goal = strm::core::kNoProductVertex;
     while (!heap.empty()) {
-      const auto [d, u] = heap.top();
+      // Named copies, not a structured binding: clang 14 cannot capture a binding in a lambda.
+      const double d = heap.top().first;
+      const ProductVertex u = heap.top().second;
       heap.pop();
       if (d > dist[u]) continue;  // a stale entry
       ++result.settled;

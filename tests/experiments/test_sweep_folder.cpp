@@ -252,10 +252,13 @@ TEST(RunFolder, ASweepRefusedForWhatItsFolderHoldsChangesNothingThereNotEvenALoc
   dir.write("other-schema/meta.json", metaJson(spec, Shard{}, 0.0));
   dir.write("other-schema/trials.csv", "schema_version,variant,scenario\n");
   dir.write("other-schema/cycles.csv", cycleHeader() + "\n");
-  for (const auto& [folder, reason] :
+  // A pair, not a structured binding: clang 14 cannot capture a binding in the lambda below.
+  for (const auto& kept :
        std::vector<std::pair<std::string, std::string>>{{other_spec, "another spec or build"},
                                                         {older, "older strm"},
                                                         {other_schema, "another schema"}}) {
+    const std::string& folder = kept.first;
+    const std::string& reason = kept.second;
     const auto before = listing(folder);
     const std::string msg = errorOf([&] { runSweep(spec, quiet(folder)); });
     EXPECT_NE(msg.find(reason), std::string::npos) << msg;
