@@ -15,6 +15,7 @@
 #include "experiments/schema.hpp"
 #include "experiments/trial.hpp"
 #include "tests/support/nav2d_model.hpp"
+#include "tests/support/sanitized.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "variants/registry.hpp"
 
@@ -169,6 +170,9 @@ TEST(ClosedLoop, TheRealClockRunOfNav2dSeed9001ReplayedFromItsCyclesDoesNotColli
   // by a motion that Box2D accepted 7e-8 m from a disc; the hand-over points of the ~0.5 ms cycles
   // that followed on it were rounded anew, Box2D found one inside the disc and the executor
   // stopped there ("collision" at t = 16 s). The one-thread search finds the same plans.
+  // The collision comes after 3600 cycles, none of which can be left out; the sanitizer passes,
+  // at several times the cost a cycle, leave this one case to the release pass.
+  if (strm::testing::sanitized()) GTEST_SKIP() << "a 3600-cycle replay: the release pass runs it";
   const strm::testing::TempDir dir;
   const std::string csv = dir.file("cycles.csv");
   const std::string gz = std::string(STRM_SOURCE_DIR) +
