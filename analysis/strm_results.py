@@ -23,7 +23,7 @@ import pandas as pd
 # Schema
 
 #: The schema version (experiments/schema.hpp, kSchemaVersion) this module was written for.
-SCHEMA_VERSION = 3
+SCHEMA_VERSION = 4
 
 #: Columns of trials.csv the analysis reads. Kept in the order of kTrialColumns.
 TRIAL_COLUMNS: tuple[str, ...] = (
@@ -33,11 +33,12 @@ TRIAL_COLUMNS: tuple[str, ...] = (
     "update_p95_ms", "update_max_ms", "search_mean_ms", "expand_mean_ms",
     "reevaluate_mean_ms", "settled_mean", "relaxed_mean", "cost_evaluations_mean",
     "sim_time_s", "roadmap_vertices", "roadmap_edges", "first_plan_cost",
-    "last_plan_cost", "landmarks_moved", "homotopy_changed", "left_start", "search", "sampling",
-    "view", "loop", "collision", "validity", "backend", "n0",
+    "last_plan_cost", "landmarks_moved", "reading_changes", "homotopy_changed", "left_start", "search", "sampling",
+    "view", "loop", "collision", "validity", "backend", "prediction", "n0",
     "k", "eps", "connection", "connect_k", "states", "deadline_ms",
     "clock", "fixed_period_ms", "slowdown", "time_cap_s", "initial_roadmap_ms",
-    "learn_ms", "trial_wall_s",
+    "learn_ms", "trial_wall_s", "landmark_motion", "landmark_speed", "reading_period_ms",
+    "sensor_noise", "occlusion_rate", "occlusion_s",
 )
 
 #: Columns of cycles.csv the analysis reads. Kept in the order of kCycleColumns.
@@ -46,12 +47,13 @@ CYCLE_COLUMNS: tuple[str, ...] = (
     "cycle", "sim_time_s", "wall_ms", "expand_ms",
     "reevaluate_ms", "search_ms", "settled", "relaxed",
     "cost_evaluations", "roadmap_vertices", "roadmap_edges", "found",
-    "plan_cost", "deadline_missed", "step", "landmarks_moved",
+    "plan_cost", "deadline_missed", "step", "landmarks_moved", "reading_changed",
 )
 
 #: Text columns; everything else is numeric.
 _TRIAL_TEXT = {"variant", "scenario", "failure_reason", "end", "search", "sampling", "view",
-               "loop", "collision", "validity", "backend", "clock", "connection"}
+               "loop", "collision", "validity", "backend", "clock", "connection", "prediction",
+               "landmark_motion"}
 _CYCLE_TEXT = {"variant", "scenario"}
 
 #: Columns added in schema version 2, with the value every version-1 row implies.
@@ -62,6 +64,13 @@ _ADDED_IN_2 = {"validity": "eager", "backend": "reference"}
 #: so slowdown 1; the radius connection rule.
 _ADDED_IN_3 = {"homotopy_changed": "", "left_start": "", "connection": "radius", "connect_k": "15",
                "slowdown": "1"}
+
+#: Columns added in schema version 4, with the value every version-3 row implies: landmarks moved
+#: only by the scripted jump, read exactly at every cycle and planned for as read. How many
+#: cycles' readings changed was not recorded (empty).
+_ADDED_IN_4 = {"prediction": "none", "reading_changes": "", "landmark_motion": "jump",
+               "landmark_speed": "0.2", "reading_period_ms": "0", "sensor_noise": "0",
+               "occlusion_rate": "0", "occlusion_s": "0.5", "reading_changed": ""}
 
 #: Deadline used when a run folder does not say (the paper's 250 ms update deadline).
 DEFAULT_DEADLINE_MS = 250.0
@@ -103,7 +112,7 @@ def _read_csv(path: Path, columns: Sequence[str], text: set[str]) -> pd.DataFram
     # Older folders are read as the current version, each added column taking the value the
     # older rows imply. Version 1 had no validity/backend columns: every planner then was eager
     # and used the reference checker; version 2 had no scaled clock nor connection rule.
-    for old, added in (("1", _ADDED_IN_2), ("2", _ADDED_IN_3)):
+    for old, added in (("1", _ADDED_IN_2), ("2", _ADDED_IN_3), ("3", _ADDED_IN_4)):
         if "schema_version" in df.columns and set(df["schema_version"]) == {old}:
             for c, v in added.items():
                 if c in columns and c not in df.columns:

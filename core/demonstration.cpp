@@ -37,6 +37,22 @@ void DemoSet::validate(const std::string& where, int min_frames) const {
   }
 }
 
+double meanTaskPointSpeed(const DemoSet& set) {
+  if (!(set.dt > 0.0) || set.demos.empty())
+    throw InputError("demonstrations: the mean task-point speed needs dt > 0 and a demonstration");
+  double total = 0.0;
+  for (const Demonstration& d : set.demos) {
+    if (d.points.cols() < 2)
+      throw InputError(
+          "demonstrations: the mean task-point speed needs two frames a demonstration");
+    double length = 0.0;
+    for (Eigen::Index t = 1; t < d.points.cols(); ++t)
+      length += (d.points.col(t) - d.points.col(t - 1)).norm();
+    total += length / (static_cast<double>(d.points.cols() - 1) * set.dt);
+  }
+  return total / static_cast<double>(set.demos.size());
+}
+
 Mat DemoSet::featureMatrix(std::size_t i) const {
   const Demonstration& demo = demos.at(i);
   Mat f(features.dim(), demo.frames());

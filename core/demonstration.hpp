@@ -45,6 +45,12 @@ struct DemoSet {
   Mat featureMatrix(std::size_t i) const;
 };
 
+/// Mean task-point speed of a set: each demonstration's task-point path length over its duration
+/// ((frames - 1) x dt), averaged over the demonstrations. The unit of the speed settings of moving
+/// objects (core/motion.hpp), the same definition for every task. Throws InputError if dt <= 0 or
+/// a demonstration has fewer than two frames.
+double meanTaskPointSpeed(const DemoSet& set);
+
 /// p(q) supplied by a robot, for files that omit the task points.
 using PointFunction = std::function<Vec(const Vec&)>;
 

@@ -76,22 +76,57 @@ StateQuadratics::StateQuadratics(const TaskModel& model) : model_(&model) {
   constant_.assign(S, 0.0);
 }
 
-void StateQuadratics::setLandmarks(const Landmarks& a) {
+void StateQuadratics::setLandmarks(const Forecast& f) {
   if (model_ == nullptr) throw std::logic_error("StateQuadratics: no task model");
-  const Vec b = model_->features().offset(a);  // throws InputError on a bad annotation
+  const FeatureSpec& spec = model_->features();
+  const Vec b_now = spec.offset(f.now);  // throws InputError on a bad annotation
   const int S = model_->states();
+  if (!f.steps.empty() && static_cast<int>(f.steps.size()) != S)
+    throw InputError("forecast: " + std::to_string(f.steps.size()) + " steps for a model of " +
+                     std::to_string(S) + " states");
+  if (f.variance.size() > 0 && f.variance.rows() != S)
+    throw InputError("forecast: the variance has a row per state");
+  Mat precision, g;
   for (int s = 0; s < S; ++s) {
-    const Vec r = b + model_->mean(s);
-    const Vec pr = model_->precision(s) * r;
+    const Vec r =
+        (f.steps.empty() ? b_now : spec.offset(f.steps[std::size_t(s)])) + model_->mean(s);
+    // A prediction of variance v per coordinate widens the landmark's feature block (docs/design.md
+    // §17): the step's cost is -log of the emission density marginalised over the prediction.
+    const Mat* p = &model_->precision(s);
+    const Mat* gs = &g_[s];
+    double log_det = model_->logDet(s);
+    if (widened(f, s)) {
+      Mat cov = model_->covariance(s);
+      int row = spec.use_config ? spec.config_dim : 0;
+      for (int l : spec.landmarks) {
+        const double v = f.varianceAt(s, l);
+        for (int i = 0; i < spec.point_dim; ++i) cov(row + i, row + i) += v;
+        row += spec.point_dim;
+      }
+      const Eigen::LLT<Mat> llt(cov);
+      precision = llt.solve(Mat::Identity(cov.rows(), cov.cols()));
+      g = selection_.transpose() * precision * selection_;
+      log_det = 2.0 * llt.matrixL().toDenseMatrix().diagonal().array().log().sum();
+      p = &precision;
+      gs = &g;
+    }
+    const Vec pr = *p * r;
     const Vec h = selection_.transpose() * pr;
     double* c = &coef_[std::size_t(s) * stride_];
     int k = 0;
     for (int i = 0; i < m_; ++i)
-      for (int j = i; j < m_; ++j) c[k++] = (i == j ? 0.5 : 1.0) * g_[s](i, j);
+      for (int j = i; j < m_; ++j) c[k++] = (i == j ? 0.5 : 1.0) * (*gs)(i, j);
     for (int i = 0; i < m_; ++i) c[k++] = -h[i];
-    constant_[s] = 0.5 * r.dot(pr) + 0.5 * model_->logDet(s) - model_->kMin();
+    constant_[s] = 0.5 * r.dot(pr) + 0.5 * log_det - model_->kMin();
     for (int i = 0; i < stride_; ++i) coef_t_[std::size_t(i) * S + s] = c[i];
   }
+}
+
+bool StateQuadratics::widened(const Forecast& f, int s) const {
+  if (f.variance.size() == 0) return false;
+  for (int l : model_->features().landmarks)
+    if (l < f.variance.cols() && f.variance(s, l) > 0.0) return true;
+  return false;
 }
 
 namespace {

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/environment.hpp"
+#include "core/sensing.hpp"
 #include "core/task_model.hpp"
 #include "core/types.hpp"
 
@@ -52,9 +53,12 @@ class StateQuadratics {
   /// The model's feature spec fixes d, k and A.
   explicit StateQuadratics(const TaskModel& model);
 
-  /// Recomputes (coef_s, k_s) for every state for landmarks `a` (k x L). Throws InputError if `a`
-  /// lacks a landmark the features use. O(S n^2 m).
-  void setLandmarks(const Landmarks& a);
+  /// Recomputes (coef_s, k_s) for every state for the forecast's landmarks (k x L: one set, or one
+  /// per state) and, where it has a prediction variance v for a landmark the features use, the
+  /// covariance Sigma_s + v I in that landmark's feature block (k_min stays the model's, so every
+  /// cost stays >= 0). Throws InputError if a set lacks a landmark the features use or the
+  /// forecast has the wrong number of states. O(S n^2 m), plus O(S n^3) for widened states.
+  void setLandmarks(const Forecast& f);
 
   /// Mean of c_s over the moments: <coef_s, moments> + k_s * (sum of weights = 1). For a vertex's
   /// moments (weight 1 at x) it is c_s(x) itself. Exact algebra; rounding only.
@@ -71,6 +75,9 @@ class StateQuadratics {
   int states() const { return static_cast<int>(constant_.size()); }
 
  private:
+  /// Whether the forecast widens state s (a positive variance of a landmark the features use).
+  bool widened(const Forecast& f, int s) const;
+
   const TaskModel* model_ = nullptr;
   Mat selection_;       ///< A (n x m)
   std::vector<Mat> g_;  ///< G_s = A^T P_s A, landmark independent

@@ -119,7 +119,11 @@ class Simulator {
  private:
   void sampleSegment(const Vec& qa, const Vec& qb, double ta, double tb, int step_at_end) {
     const double len = (qb - qa).norm();
-    const int pieces = std::max(1, static_cast<int>(std::ceil(len / sc_.traceResolution())));
+    int pieces = std::max(1, static_cast<int>(std::ceil(len / sc_.traceResolution())));
+    // While the world moves on its own, the checker needs samples in time as well.
+    const double interval = sc_.traceInterval();
+    if (std::isfinite(interval) && interval > 0.0)
+      pieces = std::max(pieces, static_cast<int>(std::ceil((tb - ta) / interval)));
     for (int k = 1; k <= pieces; ++k) {
       const double u = static_cast<double>(k) / pieces;
       const int step = k == pieces ? step_at_end : step_;
@@ -290,8 +294,14 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
   TrialResult out;
   const int S = planner.states();
   Simulator sim(scenario, settings, out, S);
+  // The sensor's streams are seeded by the test case alone, apart from the planner's generator.
+  Sensor sensor(settings.sensing, static_cast<std::uint64_t>(scenario.seed()));
+  Predictor predictor(settings.prediction, settings.sensing.noise);
+  const Reading& first = sensor.read(0.0, scenario.landmarks());
+  predictor.observe(first);
+  const auto truth = [&scenario](double at) { return scenario.landmarksAt(at); };
   const double t_init = now();
-  planner.initialize(scenario.start(), scenario.landmarks(), rng);
+  planner.initialize(scenario.start(), first.value, rng);
   out.initialize_ms = settings.record_wall_times ? msSince(t_init) : 0.0;
   PlanSample plans(settings.keep_plans);
   bool has_plan = false;
@@ -307,7 +317,9 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
     if (t >= settings.time_cap) break;
     double dt = 0.0;
     if (replans || !has_plan) {
-      const Landmarks sensed = scenario.landmarks();
+      const Reading& reading = sensor.read(t, scenario.landmarks());
+      predictor.observe(reading);
+      const bool reading_changed = reading.changed;
       // Hand-over horizon: when this cycle's plan is expected to arrive (see the header).
       const double horizon =
           settings.clock == ClockKind::fixed
@@ -317,11 +329,13 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
       const auto [q_from, s_from] = sim.predict(t + horizon);
       CycleStats stats;
       const double t0 = now();
-      Plan plan = planner.replan(q_from, s_from, sensed, rng, stats);
+      const Forecast forecast =
+          predictor.forecast(t + horizon, s_from, S, settings.step_seconds, truth);
+      Plan plan = planner.replan(q_from, s_from, forecast, rng, stats);
       const double wall = msSince(t0);
       dt = cycleDuration(settings, cycle, wall);
-      const CycleRecord rec =
-          cycleRecord(cycle, t, wall, stats, plan, dt, s_from, settings, scenario);
+      CycleRecord rec = cycleRecord(cycle, t, wall, stats, plan, dt, s_from, settings, scenario);
+      rec.reading_changed = reading_changed;
       last_dt = dt;
       if (rec.deadline_missed && cycle > 0) ++out.pauses;
       out.cycles.push_back(rec);

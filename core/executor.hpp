@@ -7,6 +7,7 @@
 
 #include "core/replanning_planner.hpp"
 #include "core/scenario.hpp"
+#include "core/sensing.hpp"
 
 namespace strm::core {
 
@@ -60,6 +61,14 @@ struct ExecutorSettings {
   double horizon_factor = 1.5;    ///< real/scaled: hand-over horizon / previous cycle's duration
   double min_horizon = 0.02;      ///< s, smallest hand-over horizon under the real/scaled clock
   int keep_plans = 12;            ///< plans kept in the result for pictures (spread over the trial)
+  /// What the robot's sensor reports of the landmarks (defaults: the truth at every cycle).
+  SensingSettings sensing;
+  /// What a cycle plans for (the `prediction` axis; default: the last reading).
+  PredictionSettings prediction;
+  /// Expected seconds the robot spends in each task step, for predictions of a step's landmarks
+  /// (the model's expected durations x its frame period); empty: every step is planned for the
+  /// hand-over time.
+  std::vector<double> step_seconds;
 };
 
 /// One replanning cycle's record (a row of cycles.csv).
@@ -75,6 +84,7 @@ struct CycleRecord {
   bool deadline_missed = false;
   int step = 0;                  ///< task step the plan started from
   bool landmarks_moved = false;  ///< the scripted landmark move has happened by this cycle
+  bool reading_changed = false;  ///< the sensor's reading differs from the previous cycle's
 };
 
 /// How a trial ended.

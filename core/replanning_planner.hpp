@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/sensing.hpp"
 #include "core/types.hpp"
 
 namespace strm::core {
@@ -42,9 +43,10 @@ class ReplanningPlanner {
   /// Builds the initial roadmap (N0 samples) for the first sensed landmarks; untimed set-up
   /// before execution starts.
   virtual void initialize(const Vec& start, const Landmarks& a, Rng& rng) = 0;
-  /// One cycle: expand (K samples around the current guiding path), re-evaluate for landmarks
-  /// `a`, and search from (q, step). A plan that does not exist is `found = false`, not an error.
-  virtual Plan replan(const Vec& q, int step, const Landmarks& a, Rng& rng, CycleStats& stats) = 0;
+  /// One cycle: expand (K samples around the current guiding path), re-evaluate for the
+  /// forecast `f` (the sensed landmarks, or a prediction per task step: core/sensing.hpp), and
+  /// search from (q, step). A plan that does not exist is `found = false`, not an error.
+  virtual Plan replan(const Vec& q, int step, const Forecast& f, Rng& rng, CycleStats& stats) = 0;
   /// The spatial roadmap's vertices and edges (for pictures); may be empty.
   /// The current guiding trajectory (one configuration per state), if the sampler has one.
   virtual std::vector<Vec> guidingPath() const { return {}; }

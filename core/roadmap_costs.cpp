@@ -114,12 +114,31 @@ void CostedRoadmap::removeTemporary() {
   syncSlots();
 }
 
-bool CostedRoadmap::setLandmarks(const Landmarks& a) {
-  const Vec b = model_->features().offset(a);  // validates
-  landmarks_ = a;
-  if (has_landmarks_ && b.size() == offset_.size() && b == offset_) return false;
+bool CostedRoadmap::setLandmarks(const Forecast& f) {
+  const FeatureSpec& spec = model_->features();
+  const Vec b = spec.offset(f.now);  // validates
+  std::vector<Vec> step_offsets;
+  for (const Landmarks& a : f.steps) step_offsets.push_back(spec.offset(a));
+  Mat used_variance;
+  if (f.variance.size() > 0) {
+    used_variance = Mat::Zero(f.variance.rows(), static_cast<Eigen::Index>(spec.landmarks.size()));
+    for (std::size_t j = 0; j < spec.landmarks.size(); ++j)
+      if (spec.landmarks[j] < f.variance.cols())
+        used_variance.col(static_cast<Eigen::Index>(j)) = f.variance.col(spec.landmarks[j]);
+  }
+  landmarks_ = f.now;
+  const auto same = [](const Mat& x, const Mat& y) {
+    return x.rows() == y.rows() && x.cols() == y.cols() && x == y;
+  };
+  const bool same_steps =
+      step_offsets.size() == step_offsets_.size() &&
+      std::equal(step_offsets.begin(), step_offsets.end(), step_offsets_.begin(), same);
+  if (has_landmarks_ && same(b, offset_) && same_steps && same(used_variance, used_variance_))
+    return false;
+  quadratics_.setLandmarks(f);  // validates the forecast's shape before anything is kept
   offset_ = b;
-  quadratics_.setLandmarks(a);
+  step_offsets_ = std::move(step_offsets);
+  used_variance_ = std::move(used_variance);
   if (has_landmarks_) {
     if (++epoch_ == 0) {  // wrapped after 2^32 updates: clear every stamp once
       edge_lines_.clear();

@@ -57,9 +57,12 @@ class CostedRoadmap {
   int states() const { return states_; }
 
   // ---- landmarks
-  /// Sets the sensed landmarks (k x L). Returns true if cached costs were invalidated (the first
-  /// call, or a used landmark changed). Throws InputError on a bad annotation.
-  bool setLandmarks(const Landmarks& a);
+  /// Sets the landmarks costs are computed for: a sensed set (k x L) for every step, or a
+  /// forecast with a set and a prediction variance per step (StateQuadratics::setLandmarks).
+  /// Returns true if cached costs were invalidated (the first call, or anything the features use
+  /// changed). The learned keep-out is judged against `f.now`. Throws InputError on a bad
+  /// annotation.
+  bool setLandmarks(const Forecast& f);
   bool hasLandmarks() const { return has_landmarks_; }
   const Landmarks& landmarks() const { return landmarks_; }
   /// Landmark epoch: costs cached under another epoch are stale.
@@ -252,7 +255,11 @@ class CostedRoadmap {
   StateQuadratics quadratics_;
   std::vector<double> stay_cost_, advance_cost_, spatial_weight_;
   Landmarks landmarks_;
-  Vec offset_;  ///< b(a) of the current landmarks
+  Vec offset_;  ///< b(a) of the current landmarks (of f.now)
+  /// Of a forecast with per-step landmarks: b(a_s) of each step; with prediction variances: the
+  /// used landmarks' columns of them (the values the costs depend on, compared for the epoch).
+  std::vector<Vec> step_offsets_;
+  Mat used_variance_;
   bool has_landmarks_ = false;
   std::uint32_t epoch_ = 1;
   // Tiled lines (lineIndex): the arcs of one vertex at one step (edge ids inserted together are

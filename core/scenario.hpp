@@ -2,6 +2,7 @@
 // A test case as the closed-loop simulator sees it (docs/design.md §7): the true world, the start,
 // the scripted landmark motion and the success checker. Environments implement it per family; a
 // scenario is a pure function of (seed, parameters) and one object serves one trial.
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -64,8 +65,19 @@ class Scenario {
   /// time); the scenario moves its landmarks when its scripted trigger fires (e.g. nav2d: the
   /// beacon jumps when s reaches a quarter of the task).
   virtual void advance(const Vec& q, int step, int states, double time) = 0;
-  /// True once the scripted landmark move has happened.
+  /// True once the scripted landmark move has happened (a moving landmark: once it began to move).
   virtual bool landmarksMoved() const = 0;
+  /// The true landmarks at simulated time t >= the last advance(), as the motion stands: a
+  /// motion that has not begun is taken not to begin (the oracle predictor's view of the future;
+  /// docs/design.md §17). The default: landmarks(), for scenarios whose landmarks stay put.
+  virtual Landmarks landmarksAt(double t) const {
+    static_cast<void>(t);
+    return landmarks();
+  }
+  /// Largest gap of simulated time between trace samples the checker needs while something in
+  /// the world moves (+inf: the world moves only when the robot does, so traceResolution()
+  /// suffices).
+  virtual double traceInterval() const { return std::numeric_limits<double>::infinity(); }
 
   /// Judges a whole executed trial.
   virtual Verdict judge(const ExecutedTrace& trace) const = 0;

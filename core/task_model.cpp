@@ -56,6 +56,12 @@ void TaskModel::setLandmarkClearance(std::vector<double> clearance) {
   clearance_ = std::move(clearance);
 }
 
+void TaskModel::setFramePeriod(double seconds) {
+  if (!(seconds >= 0.0) || !std::isfinite(seconds))
+    throw InputError("task model: frame_period must be a finite number >= 0");
+  frame_period_ = seconds;
+}
+
 double TaskModel::mahalanobis2(int s, const Vec& phi) const {
   const Vec z = chol_l_[s].triangularView<Eigen::Lower>().solve(phi - means_[s]);
   return z.squaredNorm();
@@ -114,6 +120,7 @@ std::string TaskModel::toJson() const {
                       {"spatial_weight", spatial_weight_[s]}});
   j["states"] = std::move(states);
   if (!clearance_.empty()) j["landmark_clearance"] = clearance_;
+  if (frame_period_ > 0.0) j["frame_period"] = frame_period_;
   return j.dump(1);
 }
 
@@ -160,6 +167,8 @@ TaskModel TaskModel::fromJson(const std::string& text, const std::string& where)
       const Vec c = vector(*it, where + ": landmark_clearance", -1);
       m.setLandmarkClearance(std::vector<double>(c.data(), c.data() + c.size()));
     }
+    if (auto it = j.find("frame_period"); it != j.end())
+      m.setFramePeriod(number(*it, where + ": frame_period"));
     return m;
   } catch (const InputError& e) {
     const std::string msg = e.what();
@@ -316,6 +325,7 @@ TaskModel learnTaskModel(const DemoSet& demos, const LearnSettings& settings, Le
     }
     model.setLandmarkClearance(std::move(clearance));
   }
+  model.setFramePeriod(demos.dt);
   return model;
 }
 

@@ -60,6 +60,12 @@ class TaskModel {
   /// Sets the keep-out radii (one per landmark index, >= 0). Throws InputError otherwise.
   void setLandmarkClearance(std::vector<double> clearance);
 
+  /// Seconds per demonstration frame (the DemoSet's dt; 0 if unknown): expectedDuration(s) x this
+  /// is the time the demonstrator spent in state s, which predictions of a step's landmarks use.
+  double framePeriod() const { return frame_period_; }
+  /// Sets it (>= 0, finite). Throws InputError otherwise.
+  void setFramePeriod(double seconds);
+
   /// Squared Mahalanobis distance (phi - mu_s)^T Sigma_s^-1 (phi - mu_s).
   double mahalanobis2(int s, const Vec& phi) const;
   /// c_s(phi) >= 0 as above.
@@ -75,7 +81,7 @@ class TaskModel {
 
   /// JSON (`"format": "strm-task-model"`, `"version": 1`): features as in the demonstrations file,
   /// "states": [{"mean", "covariance" (rows), "stay", "spatial_weight"}], and optionally
-  /// "landmark_clearance": [m per landmark index].
+  /// "landmark_clearance": [m per landmark index] and "frame_period" (s).
   std::string toJson() const;
   static TaskModel fromJson(const std::string& text, const std::string& where);
   void save(const std::string& path) const;
@@ -88,6 +94,7 @@ class TaskModel {
   std::vector<double> log_det_, stay_, stay_cost_, advance_cost_, spatial_weight_;
   double k_min_ = 0.0;
   std::vector<double> clearance_;
+  double frame_period_ = 0.0;
 };
 
 /// Settings of segmental k-means learning (docs/design.md §3).

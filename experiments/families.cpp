@@ -1,5 +1,7 @@
 #include "experiments/families.hpp"
 
+#include <memory>
+#include <mutex>
 #include <stdexcept>
 
 #include "environments/baxter/baxter.hpp"
@@ -8,6 +10,16 @@
 
 namespace strm::experiments {
 namespace {
+
+/// Family::task_point_speed of a demonstrator: computed once, on first use.
+std::function<double()> taskPointSpeed(std::function<core::DemoSet(long)> demonstrations) {
+  auto speed = std::make_shared<std::once_flag>();
+  auto value = std::make_shared<double>(0.0);
+  return [demonstrations = std::move(demonstrations), speed, value] {
+    std::call_once(*speed, [&] { *value = core::meanTaskPointSpeed(demonstrations(0)); });
+    return *value;
+  };
+}
 
 /// Sets f's settings from its table of values (Family::values), each through its trial
 /// parameter's own range check, as a spec's value would be.
@@ -32,10 +44,13 @@ Family nav2dFamily() {
   f.description = "point robot, loop counter-clockwise around a moving beacon, stop at the goal";
   const nav::Params params;
   f.demonstrations = [params](long seed) { return nav::makeDemonstrations(params, seed); };
-  f.scenario = [params](long seed, const ScenarioSettings& s) {
+  f.task_point_speed = taskPointSpeed(f.demonstrations);
+  f.scenario = [params, speed = f.task_point_speed](long seed, const ScenarioSettings& s) {
     nav::Params p = params;
     p.placement = s.nav2d_placement == Nav2dPlacement::paper ? nav::Placement::paper
                                                              : nav::Placement::clear_loop;
+    p.landmark_motion = s.landmark_motion;
+    if (s.landmark_motion != core::MotionKind::kJump) p.landmark_speed = s.landmark_speed * speed();
     return nav::makeScenario(p, seed);
   };
   f.task_point = [](const core::Vec& q) { return q; };
@@ -47,6 +62,8 @@ Family nav2dFamily() {
       {"eps", 0.5},
       {"max_vertices", 4000},
       {"move_samples", 600},
+      // A beacon that keeps moving bursts once per 10 cm of travel; the jump (1 m) is one move.
+      {"move_distance", 0.1},
       {"gamma", 2.0},
   };
   applyValues(f);
@@ -61,8 +78,12 @@ Family baxterFamily() {
   f.description = "Baxter's left arm scoops powder from a bucket into a bowl that moves mid-task";
   const bx::Params params;
   f.demonstrations = [params](long seed) { return bx::makeDemonstrations(params, seed); };
-  f.scenario = [params](long seed, const ScenarioSettings&) {
-    return bx::makeScenario(params, seed);
+  f.task_point_speed = taskPointSpeed(f.demonstrations);
+  f.scenario = [params, speed = f.task_point_speed](long seed, const ScenarioSettings& s) {
+    bx::Params p = params;
+    p.landmark_motion = s.landmark_motion;
+    if (s.landmark_motion != core::MotionKind::kJump) p.landmark_speed = s.landmark_speed * speed();
+    return bx::makeScenario(p, seed);
   };
   auto scene = std::make_shared<bx::Scene>(params, bx::Layout{});
   f.task_point = [scene](const core::Vec& q) { return scene->taskPoint(q); };
@@ -78,6 +99,8 @@ Family baxterFamily() {
       {"max_vertices", 3000},
       {"guide_vertices", true},
       {"move_samples", 300},
+      // A bowl that keeps moving bursts once per 10 cm; the scripted move is at least 12 cm.
+      {"move_distance", 0.1},
       {"move_samples_per_cycle", 10},
       {"time_cap_s", 90.0},
   };

@@ -14,6 +14,7 @@
 #include "core/demonstration.hpp"
 #include "core/executor.hpp"
 #include "core/json_io.hpp"
+#include "core/motion.hpp"
 #include "core/scenario.hpp"
 #include "core/task_model.hpp"
 #include "variants/variant.hpp"
@@ -30,6 +31,11 @@ enum class Nav2dPlacement {
 /// `scenario`; each names the one family it applies to). Defaults are the benchmark's.
 struct ScenarioSettings {
   Nav2dPlacement nav2d_placement = Nav2dPlacement::paper;  ///< nav2d only
+  /// How the task's landmark moves from its trigger on (docs/design.md §17).
+  core::MotionKind landmark_motion = core::MotionKind::kJump;
+  /// Speed of a moving landmark, as a fraction of the family's demonstrations' mean task-point
+  /// speed (core::meanTaskPointSpeed of its demonstrations for demo seed 0).
+  double landmark_speed = 0.2;
 };
 
 /// A family's value of one trial parameter, by the parameter's spec name, in its spec spelling.
@@ -47,6 +53,9 @@ struct Family {
       scenario;
   /// p(q) of the family's robot, for demonstration files without task points.
   std::function<core::Vec(const core::Vec&)> task_point;
+  /// Mean task-point speed of the family's demonstrations for demo seed 0, m/s: the unit of the
+  /// speed settings of moving objects. Computed on first use.
+  std::function<double()> task_point_speed;
   core::LearnSettings learn;
   variants::PlannerSettings planner;
   core::ExecutorSettings executor;

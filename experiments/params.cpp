@@ -113,6 +113,8 @@ using BS = variants::BiasedSamplingSettings;
 using GS = core::GuidingPathSettings;
 using IS = variants::IncrementalSettings;
 using SS = ScenarioSettings;
+using SenS = core::SensingSettings;
+using PrS = core::PredictionSettings;
 constexpr ParamGroup kLearn = ParamGroup::learn, kPlanner = ParamGroup::planner,
                      kExecutor = ParamGroup::executor, kScenario = ParamGroup::scenario;
 
@@ -128,6 +130,11 @@ static_assert(static_cast<int>(core::ClockKind::real) == 0 &&
 static_assert(static_cast<int>(Nav2dPlacement::paper) == 0 &&
                   static_cast<int>(Nav2dPlacement::clear_loop) == 1,
               "the placement parameter's choices are listed in Nav2dPlacement's order");
+static_assert(static_cast<int>(core::MotionKind::kJump) == 0 &&
+                  static_cast<int>(core::MotionKind::kConstantVelocity) == 1 &&
+                  static_cast<int>(core::MotionKind::kRandomWalk) == 2 &&
+                  static_cast<int>(core::MotionKind::kSinusoid) == 3,
+              "the landmark_motion parameter's choices are listed in MotionKind's order");
 static_assert(static_cast<int>(core::Connection::kRadius) == 0 &&
                   static_cast<int>(core::Connection::kKNearest) == 1 &&
                   static_cast<int>(core::Connection::kPrmStar) == 2,
@@ -198,6 +205,14 @@ std::vector<Param> makeParams() {
       bind<&TS::planner, &PS::biased, &BS::guiding, &GS::tolerance>(
           number("guiding_tolerance", "guiding-tolerance", kPlanner, "", 0, false, 1,
                  "guiding path: stop when the objective falls by less than this share")),
+      bind<&TS::planner, &PS::move_distance>(
+          number("move_distance", "move-distance", kPlanner, "m", 0, false, 1e6,
+                 "a landmark moves (move_samples, guide vertices) when farther than this from "
+                 "where the last move left it (0: on any change)")),
+      bind<&TS::planner, &PS::landmark_tolerance>(
+          number("landmark_tolerance", "landmark-tolerance", kPlanner, "m", 0, false, 1e6,
+                 "costs are kept while every forecast landmark is within this of the one they "
+                 "were computed for (0: re-evaluate on any change, the paper's)")),
       bind<&TS::planner, &PS::guide_vertices_per_cycle>(
           integer("guide_vertices_per_cycle", "guide-vertices-per-cycle", kPlanner, 0, 1e6,
                   "guide_vertices: at most this many guide points join per cycle after a move")),
@@ -268,6 +283,33 @@ std::vector<Param> makeParams() {
                  "nav2d obstacles: anywhere but over start, goal and beacon disc (paper §V-A), "
                  "or none within ~2.1 m of the beacon (the loop kept clear)"),
           "nav2d")),
+      bind<&TS::scenario, &SS::landmark_motion>(choice(
+          "landmark_motion", "landmark-motion", kScenario, core::motionNames(),
+          "how the landmark moves from its trigger on: the task's scripted jump (the paper's), "
+          "or on and on inside its region (docs/design.md §17)")),
+      bind<&TS::scenario, &SS::landmark_speed>(
+          number("landmark_speed", "landmark-speed", kScenario,
+                 "x the demonstrations' mean task-point speed", 0, false, 100,
+                 "speed of a moving landmark (not of a jump)")),
+      bind<&TS::executor, &ES::sensing, &SenS::reading_period>(
+          number("reading_period_ms", "reading-period-ms", kExecutor, "ms", 0, false, 1e7,
+                 "a landmark is read at most this often (0: every cycle, the paper's)"),
+          1000.0),
+      bind<&TS::executor, &ES::sensing, &SenS::noise>(
+          number("sensor_noise", "sensor-noise", kExecutor, "m", 0, false, 1e3,
+                 "standard deviation of Gaussian noise on each coordinate of a reading")),
+      bind<&TS::executor, &ES::sensing, &SenS::occlusion_rate>(
+          number("occlusion_rate", "occlusion-rate", kExecutor, "", 0, false, 1,
+                 "share of time each landmark is hidden from the sensor (0: never)")),
+      bind<&TS::executor, &ES::sensing, &SenS::occlusion_s>(
+          number("occlusion_s", "occlusion-s", kExecutor, "s", 0, true, 1e6,
+                 "mean length of an interval in which a landmark is hidden")),
+      bind<&TS::executor, &ES::prediction, &PrS::accel_density>(
+          number("kalman_accel", "kalman-accel", kExecutor, "m^2/s^3", 0, false, 1e6,
+                 "prediction kalman: spectral density of the landmark's random acceleration")),
+      bind<&TS::executor, &ES::prediction, &PrS::initial_speed>(
+          number("kalman_initial_speed", "kalman-initial-speed", kExecutor, "m/s", 0, false, 1e6,
+                 "prediction kalman: prior standard deviation of each velocity coordinate")),
   };
 }
 
@@ -400,6 +442,11 @@ void checkParams(const TrialSettings& s, const std::string& where) {
     throw InputError(where +
                      ": slowdown is the scaled clock's (set clock to scaled, or leave "
                      "slowdown at 1)");
+  if (s.scenario.landmark_motion == core::MotionKind::kJump &&
+      s.scenario.landmark_speed != ScenarioSettings{}.landmark_speed)
+    throw InputError(where +
+                     ": landmark_speed is a moving landmark's (set landmark_motion, or leave "
+                     "landmark_speed at its default)");
   if (pl.connection != core::Connection::kKNearest &&
       pl.connect_k != variants::PlannerSettings{}.connect_k)
     throw InputError(where +

@@ -283,8 +283,9 @@ bool isNumber(const std::string& s) {
 }
 
 const std::set<std::string_view> kTrialText = {
-    "variant", "scenario",  "failure_reason", "end",     "search", "sampling",  "view",
-    "loop",    "collision", "validity",       "backend", "clock",  "connection"};
+    "variant",  "scenario", "failure_reason", "end",        "search",
+    "sampling", "view",     "loop",           "collision",  "validity",
+    "backend",  "clock",    "connection",     "prediction", "landmark_motion"};
 /// 0/1 columns that may be empty (not applicable to the trial).
 const std::set<std::string_view> kTrialOptionalFlag = {"homotopy_changed"};
 
@@ -443,13 +444,20 @@ std::vector<double> recordedCyclePeriods(const std::string& path, const std::str
                                          const std::string& scenario, long seed, int n0) {
   bool cut = false;
   const std::vector<std::string> lines = completeLines(path, cut);
-  if (lines.empty() || lines[0] != cycleHeader())
-    throw InputError(path + ": not a cycles.csv of schema version " +
-                     std::to_string(kSchemaVersion) + " (a .csv.gz must be gunzipped first)");
-  const auto column = [](std::string_view name) {
-    return static_cast<std::size_t>(std::find(kCycleColumns.begin(), kCycleColumns.end(), name) -
-                                    kCycleColumns.begin());
+  // Columns by the file's own header: the ones read here are in every schema since version 3.
+  const auto header = lines.empty() ? std::nullopt : splitCsv(lines[0]);
+  const auto column = [&](std::string_view name) {
+    return header ? static_cast<std::size_t>(std::find(header->begin(), header->end(), name) -
+                                             header->begin())
+                  : 0;
   };
+  const bool readable = header && !header->empty() && header->front() == "schema_version" &&
+                        std::all_of(kCycleColumns.begin(), kCycleColumns.begin() + 9,
+                                    [&](std::string_view c) { return column(c) < header->size(); });
+  if (!readable)
+    throw InputError(path +
+                     ": not a cycles.csv (no header of schema version 3 or later; a .csv.gz "
+                     "must be gunzipped first)");
   const std::size_t c_variant = column("variant"), c_scenario = column("scenario"),
                     c_seed = column("seed"), c_n0 = column("n0"), c_slowdown = column("slowdown"),
                     c_cycle = column("cycle"), c_wall = column("wall_ms");
@@ -457,8 +465,8 @@ std::vector<double> recordedCyclePeriods(const std::string& path, const std::str
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const std::string where = path + " line " + std::to_string(i + 1) + ": ";
     const auto row = splitCsv(lines[i]);
-    if (!row || row->size() != kCycleColumns.size())
-      throw InputError(where + "not a row of " + std::to_string(kCycleColumns.size()) +
+    if (!row || row->size() != header->size())
+      throw InputError(where + "not a row of " + std::to_string(header->size()) +
                        " columns (damaged row)");
     const auto& r = *row;
     if (r[c_variant] != variant || r[c_scenario] != scenario || r[c_seed] != std::to_string(seed) ||
@@ -466,8 +474,7 @@ std::vector<double> recordedCyclePeriods(const std::string& path, const std::str
       continue;
     for (const std::size_t c : {c_slowdown, c_cycle, c_wall})
       if (!isNumber(r[c]))
-        throw InputError(where + std::string(kCycleColumns[c]) + " '" + r[c] +
-                         "' is not a number (damaged row)");
+        throw InputError(where + (*header)[c] + " '" + r[c] + "' is not a number (damaged row)");
     const long cycle = std::stol(r[c_cycle]);
     const double period = std::stod(r[c_wall]) * std::stod(r[c_slowdown]) / 1000.0;
     if (!periods.emplace(cycle, period).second)

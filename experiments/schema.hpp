@@ -9,9 +9,12 @@ namespace strm::experiments {
 /// Bumped whenever a column is added, removed, renamed or changes meaning. 3: homotopy_changed,
 /// left_start, connection, connect_k, slowdown (trials.csv) and slowdown (cycles.csv) added; end
 /// may be "never-moved".
-inline constexpr int kSchemaVersion = 3;
+/// 4: prediction, reading_changes and the moving-world settings (landmark_motion, landmark_speed,
+/// reading_period_ms, sensor_noise, occlusion_rate, occlusion_s) in trials.csv, reading_changed in
+/// cycles.csv.
+inline constexpr int kSchemaVersion = 4;
 
-inline constexpr std::array<std::string_view, 49> kTrialColumns = {"schema_version",
+inline constexpr std::array<std::string_view, 57> kTrialColumns = {"schema_version",
                                                                    "variant",
                                                                    "scenario",
                                                                    "seed",
@@ -37,6 +40,7 @@ inline constexpr std::array<std::string_view, 49> kTrialColumns = {"schema_versi
                                                                    "first_plan_cost",
                                                                    "last_plan_cost",
                                                                    "landmarks_moved",
+                                                                   "reading_changes",
                                                                    "homotopy_changed",
                                                                    "left_start",
                                                                    "search",
@@ -46,6 +50,7 @@ inline constexpr std::array<std::string_view, 49> kTrialColumns = {"schema_versi
                                                                    "collision",
                                                                    "validity",
                                                                    "backend",
+                                                                   "prediction",
                                                                    "n0",
                                                                    "k",
                                                                    "eps",
@@ -59,9 +64,15 @@ inline constexpr std::array<std::string_view, 49> kTrialColumns = {"schema_versi
                                                                    "time_cap_s",
                                                                    "initial_roadmap_ms",
                                                                    "learn_ms",
-                                                                   "trial_wall_s"};
+                                                                   "trial_wall_s",
+                                                                   "landmark_motion",
+                                                                   "landmark_speed",
+                                                                   "reading_period_ms",
+                                                                   "sensor_noise",
+                                                                   "occlusion_rate",
+                                                                   "occlusion_s"};
 
-inline constexpr std::array<std::string_view, 22> kCycleColumns = {"schema_version",
+inline constexpr std::array<std::string_view, 23> kCycleColumns = {"schema_version",
                                                                    "variant",
                                                                    "scenario",
                                                                    "seed",
@@ -82,7 +93,8 @@ inline constexpr std::array<std::string_view, 22> kCycleColumns = {"schema_versi
                                                                    "plan_cost",
                                                                    "deadline_missed",
                                                                    "step",
-                                                                   "landmarks_moved"};
+                                                                   "landmarks_moved",
+                                                                   "reading_changed"};
 
 /// The columns of either file that hold wall-clock times: the only ones that differ between two
 /// runs of the same fixed-clock sweep (tests compare everything else).

@@ -71,6 +71,11 @@ TrialOutcome runTrial(const TrialSetup& setup) {
       scenario->planningEnvironment(registry.collisionBackend(setup.variant)), planner_settings);
   core::ExecutorSettings exec = setup.executor;
   registry.applyLoop(setup.variant, exec);
+  registry.applyPrediction(setup.variant, exec);
+  if (exec.prediction.kind != core::PredictionKind::kNone && exec.step_seconds.empty() &&
+      setup.model->framePeriod() > 0.0)
+    for (int s = 0; s < setup.model->states(); ++s)
+      exec.step_seconds.push_back(setup.model->expectedDuration(s) * setup.model->framePeriod());
   core::Rng rng(static_cast<std::uint64_t>(setup.seed) * 0x9E3779B97F4A7C15ull + 0x5EEDull);
   TrialOutcome out;
   out.result = core::runTrial(*scenario, *planner, exec, rng);
@@ -101,7 +106,7 @@ std::string trialRow(const TrialSetup& s, const TrialOutcome& o) {
   const core::TrialResult& r = o.result;
   const UpdateStats u = updateStats(r.cycles);
   std::vector<double> search, expand, reeval, settled, relaxed, evals;
-  int no_plan = 0;
+  int no_plan = 0, reading_changes = 0;
   double first_cost = std::numeric_limits<double>::infinity(), last_cost = first_cost;
   for (const auto& c : r.cycles) {
     search.push_back(c.search_ms);
@@ -111,6 +116,7 @@ std::string trialRow(const TrialSetup& s, const TrialOutcome& o) {
     relaxed.push_back(static_cast<double>(c.relaxed));
     evals.push_back(static_cast<double>(c.cost_evaluations));
     if (!c.found) ++no_plan;
+    if (c.reading_changed) ++reading_changes;
     if (c.found && std::isinf(first_cost)) first_cost = c.plan_cost;
     if (c.found) last_cost = c.plan_cost;
   }
@@ -143,6 +149,7 @@ std::string trialRow(const TrialSetup& s, const TrialOutcome& o) {
       .number(first_cost)
       .number(last_cost)
       .flag(moved)
+      .integer(reading_changes)
       .cell(homotopyChanged(o))
       .flag(r.left_start)
       .text(s.variant.search)
@@ -152,6 +159,7 @@ std::string trialRow(const TrialSetup& s, const TrialOutcome& o) {
       .text(s.variant.collision)
       .text(s.variant.validity)
       .text(s.variant.backend)
+      .text(s.variant.prediction)
       .integer(s.planner.initial_samples)
       .integer(s.planner.samples_per_cycle)
       .number(s.planner.connection_radius)
@@ -165,8 +173,14 @@ std::string trialRow(const TrialSetup& s, const TrialOutcome& o) {
       .number(s.executor.time_cap)
       .number(r.initialize_ms)
       .number(s.learn_ms)
-      .number(s.executor.record_wall_times ? o.trial_wall_s : 0.0);
-  static_assert(kTrialColumns.size() == 49);
+      .number(s.executor.record_wall_times ? o.trial_wall_s : 0.0)
+      .cell(core::motionName(s.scenario.landmark_motion))
+      .number(s.scenario.landmark_speed)
+      .number(s.executor.sensing.reading_period * 1000.0)
+      .number(s.executor.sensing.noise)
+      .number(s.executor.sensing.occlusion_rate)
+      .number(s.executor.sensing.occlusion_s);
+  static_assert(kTrialColumns.size() == 57);
   return row.str();
 }
 
@@ -196,8 +210,9 @@ std::string cycleRows(const TrialSetup& s, const TrialOutcome& o) {
                .flag(c.deadline_missed)
                .integer(c.step)
                .flag(c.landmarks_moved)
+               .flag(c.reading_changed)
                .line();
-  static_assert(kCycleColumns.size() == 22);
+  static_assert(kCycleColumns.size() == 23);
   return out;
 }
 

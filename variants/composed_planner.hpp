@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -73,7 +74,7 @@ class ComposedPlanner final : public core::ReplanningPlanner {
     last_landmarks_ = a;
   }
 
-  core::Plan replan(const core::Vec& q, int step, const core::Landmarks& a, core::Rng& rng,
+  core::Plan replan(const core::Vec& q, int step, const core::Forecast& f, core::Rng& rng,
                     core::CycleStats& stats) override {
     using Clock = std::chrono::steady_clock;
     const auto ms = [](Clock::time_point t0, Clock::time_point t1) {
@@ -81,10 +82,11 @@ class ComposedPlanner final : public core::ReplanningPlanner {
     };
     // Expansion: K samples around the guiding path for the sensed landmarks (paper §IV-C).
     const auto t0 = Clock::now();
-    expandForCycle(step, a, rng);
+    const core::Forecast& planned = plannedForecast(f);
+    expandForCycle(step, planned.now, rng);
     // Re-evaluation: new landmarks invalidate every landmark-dependent cached cost.
     const auto t1 = Clock::now();
-    graph_.setLandmarks(a);
+    graph_.setLandmarks(planned);
     // Search from the robot's (q, s), joined to the roadmap for this cycle.
     const auto t2 = Clock::now();
     const core::VertexId start = joinRobot(q);
@@ -140,9 +142,9 @@ class ComposedPlanner final : public core::ReplanningPlanner {
   }
   /// The roadmap size the arrays are reserved for (reserveBoundedGrowth, reserveForGrowth):
   /// max_vertices plus the move and exploration samples. Exploration, re-armed in every cycle
-  /// whose best final vertex is out of reach, stops there: in a trial that never reaches it, it
-  /// would otherwise grow the roadmap without end, and the arrays' reallocations would make
-  /// cycles that miss the deadline.
+  /// whose best final vertex is out of reach, and the move bursts, re-armed by a landmark that
+  /// keeps moving, stop there: the roadmap would otherwise grow without end, and the arrays'
+  /// reallocations would make cycles that miss the deadline.
   std::size_t exploreLimit() const {
     return static_cast<std::size_t>(settings_.max_vertices) +
            static_cast<std::size_t>(settings_.move_samples) +
@@ -255,23 +257,58 @@ class ComposedPlanner final : public core::ReplanningPlanner {
       graph_.addVertex(guide_queue_[guide_next_++]);
   }
 
-  /// The cycle's expansion: the per-cycle samples, and on a landmark move the guide vertices
-  /// from the robot's `step` on and a burst of move samples spread over the following cycles.
+  /// Largest distance between corresponding landmarks of two sets (+inf if their shapes differ).
+  static double farthest(const core::Landmarks& a, const core::Landmarks& b) {
+    if (a.rows() != b.rows() || a.cols() != b.cols())
+      return std::numeric_limits<double>::infinity();
+    return a.cols() == 0 ? 0.0 : (a - b).colwise().norm().maxCoeff();
+  }
+  /// Largest distance between two forecasts' landmarks at any step, or between their prediction
+  /// standard deviations (+inf if their shapes differ).
+  static double farthest(const core::Forecast& a, const core::Forecast& b) {
+    if (a.steps.size() != b.steps.size() || a.variance.rows() != b.variance.rows() ||
+        a.variance.cols() != b.variance.cols())
+      return std::numeric_limits<double>::infinity();
+    double d = farthest(a.now, b.now);
+    for (std::size_t s = 0; s < a.steps.size(); ++s)
+      d = std::max(d, farthest(a.steps[s], b.steps[s]));
+    if (a.variance.size() > 0)
+      d = std::max(d, (a.variance.cwiseSqrt() - b.variance.cwiseSqrt()).cwiseAbs().maxCoeff());
+    return d;
+  }
+  /// The forecast this cycle's costs are computed for: `f`, or, while every landmark and
+  /// prediction deviation of `f` is within landmark_tolerance of the one the costs were last
+  /// computed for, that one (PlannerSettings::landmark_tolerance).
+  const core::Forecast& plannedForecast(const core::Forecast& f) {
+    if (has_planned_ && settings_.landmark_tolerance > 0.0 &&
+        farthest(f, planned_) <= settings_.landmark_tolerance)
+      return planned_;
+    planned_ = f;
+    has_planned_ = true;
+    return planned_;
+  }
+
+  /// The cycle's expansion: the per-cycle samples, and on a landmark move (farther than
+  /// move_distance from where the last move left them) the guide vertices from the robot's
+  /// `step` on and a burst of move samples spread over the following cycles.
   void expandForCycle(int step, const core::Landmarks& a, core::Rng& rng) {
     sampler_.update(a);
     expand(settings_.samples_per_cycle, rng, true);
-    if (last_landmarks_.size() > 0 &&
-        (last_landmarks_.rows() != a.rows() || last_landmarks_.cols() != a.cols() ||
-         last_landmarks_ != a)) {
+    if (last_landmarks_.size() > 0 && farthest(last_landmarks_, a) > settings_.move_distance) {
       burst_left_ = settings_.move_samples;
       queueGuideVertices(step);
+      last_landmarks_ = a;
     }
-    last_landmarks_ = a;
     insertGuideVertices(static_cast<std::size_t>(settings_.guide_vertices_per_cycle));
     if (burst_left_ > 0) {
-      const int n = std::min(burst_left_, settings_.move_samples_per_cycle);
-      expand(n, rng, false);
-      burst_left_ -= n;
+      // Not past exploreLimit(): a landmark that keeps moving bursts again and again, and the
+      // roadmap would outgrow what its arrays are reserved for.
+      const std::size_t size = graph_.roadmap().vertexCount(), limit = exploreLimit();
+      const int room =
+          size < limit ? static_cast<int>(std::min<std::size_t>(limit - size, 1 << 30)) : 0;
+      const int n = std::min({burst_left_, settings_.move_samples_per_cycle, room});
+      if (n > 0) expand(n, rng, false);
+      burst_left_ = n > 0 ? burst_left_ - n : 0;
     }
   }
 
@@ -423,8 +460,10 @@ class ComposedPlanner final : public core::ReplanningPlanner {
   core::CostedRoadmap graph_;
   S sampler_;
   core::SearchWorkspace workspace_;
-  UniformSampler explorer_;  ///< exploration when the goal is unreachable
-  core::Landmarks last_landmarks_;
+  UniformSampler explorer_;         ///< exploration when the goal is unreachable
+  core::Landmarks last_landmarks_;  ///< where the last move (or the start) left the landmarks
+  core::Forecast planned_;          ///< what the cached costs are for (plannedForecast)
+  bool has_planned_ = false;
   int burst_left_ = 0;
   std::vector<core::Vec> guide_queue_;  ///< guide points still to insert (guide_vertices)
   std::size_t guide_next_ = 0;

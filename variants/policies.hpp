@@ -7,6 +7,7 @@
 #include "variants/collision/ignored.hpp"
 #include "variants/loop/loop.hpp"
 #include "variants/policy_list.hpp"
+#include "variants/prediction/prediction.hpp"
 #include "variants/sampling/biased.hpp"
 #include "variants/sampling/uniform.hpp"
 #include "variants/search/biastar.hpp"
@@ -28,13 +29,15 @@ using LoopPolicies = PolicyList<Replan, OpenLoop>;
 using CollisionPolicies = PolicyList<Checked, Ignored>;
 using ValidityPolicies = PolicyList<EagerValidity, LazyValidity>;
 using CollisionBackends = PolicyList<ReferenceBackend, AnalyticBackend>;
+using PredictionPolicies = PolicyList<NoPrediction, KalmanPrediction, OraclePrediction>;
 
 /// One list per axis, in VariantSpec's order. A registry built from another Policies (say, with a
 /// test's search policy appended: Policies<Append<SearchPolicies, Toy>>) runs that policy by name
 /// through the same code as the default (variants/registry.hpp).
 template <class Search = SearchPolicies, class Sampling = Samplers, class View = ProductViews,
           class Loop = LoopPolicies, class Collision = CollisionPolicies,
-          class Validity = ValidityPolicies, class Backend = CollisionBackends>
+          class Validity = ValidityPolicies, class Backend = CollisionBackends,
+          class Prediction = PredictionPolicies>
 struct Policies {
   using search = Search;
   using sampling = Sampling;
@@ -43,6 +46,7 @@ struct Policies {
   using collision = Collision;
   using validity = Validity;
   using backend = Backend;
+  using prediction = Prediction;
 };
 
 using DefaultPolicies = Policies<>;

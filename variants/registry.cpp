@@ -78,6 +78,11 @@ void Registry::applyLoop(const VariantSpec& spec, core::ExecutorSettings& settin
   apply_loop_(spec, settings);
 }
 
+void Registry::applyPrediction(const VariantSpec& spec, core::ExecutorSettings& settings) const {
+  validate(spec, "variant '" + spec.name + "'");
+  apply_prediction_(spec, settings);
+}
+
 int Registry::threads(const VariantSpec& spec) const {
   validate(spec, "variant '" + spec.name + "'");
   return threads_(spec);

@@ -50,7 +50,7 @@ class Registry {
   static Registry of();
 
   /// Every axis, in VariantSpec's order (search, sampling, view, loop, collision, validity,
-  /// backend).
+  /// backend, prediction).
   const std::vector<VariantAxis>& axes() const { return axes_; }
   /// The axis called `name`, or nullptr.
   const VariantAxis* axis(std::string_view name) const;
@@ -61,6 +61,8 @@ class Registry {
   core::CollisionBackend collisionBackend(const VariantSpec& spec) const;
   /// The loop axis applied to the executor's settings.
   void applyLoop(const VariantSpec& spec, core::ExecutorSettings& settings) const;
+  /// The prediction axis applied to the executor's settings.
+  void applyPrediction(const VariantSpec& spec, core::ExecutorSettings& settings) const;
   /// Cores a trial of `spec` keeps busy (its search policy's kThreads, else 1).
   int threads(const VariantSpec& spec) const;
   /// Search policy `policy` on product view `view`, as a function of a costed roadmap; InputError
@@ -75,8 +77,9 @@ class Registry {
                                       const core::SearchQuery& query,
                                       core::CostCounter& counter) const;
   /// Composes the planner: search policy x product view x sampler are static (templates), the
-  /// collision axis wraps the environment, validity sets the roadmap's edge checks (the loop and
-  /// backend axes are the executor's and the scenario's: applyLoop, collisionBackend). `env` and
+  /// collision axis wraps the environment, validity sets the roadmap's edge checks (the loop,
+  /// prediction and backend axes are the executor's and the scenario's: applyLoop,
+  /// applyPrediction, collisionBackend). `env` and
   /// `model` must outlive the planner.
   std::unique_ptr<core::ReplanningPlanner> makePlanner(const VariantSpec& spec,
                                                        const core::TaskModel& model,
@@ -91,6 +94,7 @@ class Registry {
                                                             const PlannerSettings&) = nullptr;
   core::CollisionBackend (*backend_)(const VariantSpec&) = nullptr;
   void (*apply_loop_)(const VariantSpec&, core::ExecutorSettings&) = nullptr;
+  void (*apply_prediction_)(const VariantSpec&, core::ExecutorSettings&) = nullptr;
   int (*threads_)(const VariantSpec&) = nullptr;
   SearchFn (*search_)(std::string_view policy, std::string_view view) = nullptr;
   core::MaterialisedGraph (*materialise_)(std::string_view, const core::CostedRoadmap&,

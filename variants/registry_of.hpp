@@ -80,7 +80,8 @@ Registry Registry::of() {
   static_assert(distinctNames(typename P::search{}) && distinctNames(typename P::sampling{}) &&
                     distinctNames(typename P::view{}) && distinctNames(typename P::loop{}) &&
                     distinctNames(typename P::collision{}) &&
-                    distinctNames(typename P::validity{}) && distinctNames(typename P::backend{}),
+                    distinctNames(typename P::validity{}) && distinctNames(typename P::backend{}) &&
+                    distinctNames(typename P::prediction{}),
                 "two policies of one axis share a name");
   // Search policies carry static_assert(core::SearchPolicy<...>) next to their declaration (GCC 12
   // mis-evaluates that concept inside this fold).
@@ -97,6 +98,7 @@ Registry Registry::of() {
       detail::axisOf<typename P::collision>("collision", &VS::collision),
       detail::axisOf<typename P::validity>("validity", &VS::validity),
       detail::axisOf<typename P::backend>("backend", &VS::backend),
+      detail::axisOf<typename P::prediction>("prediction", &VS::prediction),
   };
   r.make_planner_ = &detail::composePlanner<P>;
   r.backend_ = [](const VariantSpec& spec) {
@@ -106,6 +108,10 @@ Registry Registry::of() {
   r.apply_loop_ = [](const VariantSpec& spec, core::ExecutorSettings& settings) {
     dispatch<typename P::loop>("loop", spec.loop,
                                [&]<class L>(std::type_identity<L>) { L::apply(settings); });
+  };
+  r.apply_prediction_ = [](const VariantSpec& spec, core::ExecutorSettings& settings) {
+    dispatch<typename P::prediction>("prediction", spec.prediction,
+                                     [&]<class L>(std::type_identity<L>) { L::apply(settings); });
   };
   r.search_ = &variants::searchFunction<typename P::search, typename P::view>;
   r.materialise_ = [](std::string_view view, const core::CostedRoadmap& graph,

@@ -23,6 +23,8 @@ struct VariantSpec {
   /// reference | analytic: the collision checker the planner validates with (the scenario's
   /// reference library — FCL for Baxter, Box2D for nav2d — or its closed-form kernel)
   std::string backend = "reference";
+  /// none | kalman | oracle: what a cycle plans for (the executor's; docs/design.md §17)
+  std::string prediction = "none";
   friend bool operator==(const VariantSpec&, const VariantSpec&) = default;
 };
 
@@ -78,6 +80,16 @@ struct PlannerSettings {
   /// with short cycles the robot (Baxter, `fast`) could oscillate about V forever.
   bool join_committed = true;
   int guide_vertices_per_cycle = 20;
+  /// A landmark "moves" (move_samples, guide vertices) when it is farther than this, m, from
+  /// where the last move left it: a landmark that keeps moving then bursts once per this much
+  /// travel rather than every cycle. 0: on any change (one jump is one move either way).
+  double move_distance = 0.0;
+  /// While every landmark of a cycle's forecast (and every prediction standard deviation) is
+  /// within this, m, of the forecast the costs were last computed for, the planner keeps those
+  /// costs (and its search's labels): a sensor dead band. The searches stay exact for the costs
+  /// they are given; how far the plan may be from one for the current forecast is not bounded
+  /// by it. 0: every change re-evaluates (the paper's).
+  double landmark_tolerance = 0.0;
   BiasedSamplingSettings biased;    ///< gamma and the guiding-path optimiser
   IncrementalSettings incremental;  ///< the `incremental` search's rebuild
 };

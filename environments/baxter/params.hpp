@@ -5,6 +5,7 @@
 // says deg. Defaults follow docs/baxter.md's "powder-transfer scene".
 
 #include <numbers>
+#include "core/motion.hpp"
 
 namespace strm::environments::baxter {
 
@@ -94,6 +95,10 @@ struct Params {
 
   // --- scenarios ---
   int cases = 10;  ///< number of default seeded test cases (paper: 10)
+  /// jump: the scripted move of BaxterScenario; otherwise the bowl starts moving at that move's
+  /// trigger and keeps moving in the bowl region (core::MovingPoint) at landmark_speed m/s.
+  core::MotionKind landmark_motion = core::MotionKind::kJump;
+  double landmark_speed = 0.0;  ///< m/s of a moving bowl (not of the scripted move)
 };
 
 }  // namespace strm::environments::baxter

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "environments/baxter/baxter.hpp"
 
@@ -80,6 +81,7 @@ BaxterScenario::BaxterScenario(const Params& p, long seed) : params_(p), seed_(s
     start_ = start;
     bowl_before_ = bowl;
     bowl_after_ = after;
+    bowl_now_ = bowl;
     return;
   }
   throw core::InputError("baxter: no usable test case in 200 draws for seed " +
@@ -97,7 +99,25 @@ core::Landmarks BaxterScenario::landmarks() const {
   return a;
 }
 
+core::Landmarks BaxterScenario::landmarksAt(double t) const {
+  core::Landmarks a = landmarks();
+  if (moved_ && params_.landmark_motion != core::MotionKind::kJump)
+    a.col(0) = bowlLandmark(params_, motion_.at(t - move_time_));
+  return a;
+}
+
+double BaxterScenario::traceInterval() const {
+  if (params_.landmark_motion == core::MotionKind::kJump || !(params_.landmark_speed > 0.0))
+    return std::numeric_limits<double>::infinity();
+  return 0.25 * params_.bowl_radius / params_.landmark_speed;
+}
+
 void BaxterScenario::advance(const core::Vec& q, int step, int states, double time) {
+  const bool jumps = params_.landmark_motion == core::MotionKind::kJump;
+  if (moved_ && !jumps) {
+    bowl_now_ = motion_.at(time - move_time_);
+    return;
+  }
   if (moved_ || q.size() != kJoints) return;
   if (3 * step < states) return;
   const Eigen::Isometry3d tip = scene_->arm().tip(Joints(q));
@@ -105,6 +125,15 @@ void BaxterScenario::advance(const core::Vec& q, int step, int states, double ti
   if (horizontalDistance(tip.translation(), bowl_before_) > params_.bowl_radius) return;
   moved_ = true;
   move_time_ = time;
+  if (jumps) {
+    bowl_now_ = bowl_after_;
+    return;
+  }
+  const Params& p = params_;
+  motion_ =
+      core::MovingPoint(p.landmark_motion, Eigen::Vector2d(p.bowl_x_min, p.bowl_y_min),
+                        Eigen::Vector2d(p.bowl_x_max, p.bowl_y_max), bowl_before_, p.landmark_speed,
+                        static_cast<std::uint64_t>(seed_) * 0xA24BAED4963EE407ull + 0xB0ull);
 }
 
 core::Verdict BaxterScenario::judge(const core::ExecutedTrace& trace) const {

@@ -37,6 +37,10 @@ bool dumpFeasible(const Scene& scene, const Eigen::Vector2d& bowl_xy);
 /// bowl centre — i.e. the spoon is over the bowl and has not begun to dump — the bowl jumps to its
 /// second position.
 ///
+/// Moving bowl (Params::landmark_motion other than jump): from that trigger on the bowl follows a
+/// core::MovingPoint in the bowl region at Params::landmark_speed, seeded by the case's seed,
+/// instead of moving once.
+///
 /// Success (judge), first failure reported:
 ///  1. "collision: link L with O at sample i" — every trace sample and the straight segments
 ///     between samples at Params::motion_resolution, against the fixed world, and the arm links
@@ -68,6 +72,9 @@ class BaxterScenario : public core::Scenario {
   core::Landmarks landmarks() const override;
   void advance(const core::Vec& q, int step, int states, double time) override;
   bool landmarksMoved() const override { return moved_; }
+  core::Landmarks landmarksAt(double t) const override;
+  /// A moving bowl: the time it takes to move a quarter of its radius; otherwise +inf.
+  double traceInterval() const override;
   core::Verdict judge(const core::ExecutedTrace& trace) const override;
   /// Params::motion_resolution (rad).
   double traceResolution() const override { return params_.motion_resolution; }
@@ -77,7 +84,7 @@ class BaxterScenario : public core::Scenario {
   const Params& params() const { return params_; }
   Eigen::Vector2d bowlBefore() const { return bowl_before_; }
   Eigen::Vector2d bowlAfter() const { return bowl_after_; }
-  Eigen::Vector2d bowlNow() const { return moved_ ? bowl_after_ : bowl_before_; }
+  Eigen::Vector2d bowlNow() const { return bowl_now_; }
   Eigen::Vector2d rollXY() const { return scene_->layout().roll_xy; }
   /// Simulated time of the bowl's move (s), or a negative number before it.
   double moveTime() const { return move_time_; }
@@ -88,7 +95,8 @@ class BaxterScenario : public core::Scenario {
   std::unique_ptr<Scene> scene_, planning_scene_;
   std::unique_ptr<CapsuleScene> analytic_scene_;  ///< over *planning_scene_
   core::Vec start_;
-  Eigen::Vector2d bowl_before_, bowl_after_;
+  Eigen::Vector2d bowl_before_, bowl_after_, bowl_now_;
+  core::MovingPoint motion_;  ///< of a moving bowl, from move_time_ on
   bool moved_ = false;
   double move_time_ = -1.0;
 };

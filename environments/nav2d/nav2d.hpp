@@ -25,6 +25,7 @@
 
 #include "core/demonstration.hpp"
 #include "core/environment.hpp"
+#include "core/motion.hpp"
 #include "core/scenario.hpp"
 #include "core/task_model.hpp"
 #include "core/types.hpp"
@@ -105,6 +106,12 @@ struct Params {
   double trace_resolution = 0.05;   ///< largest gap between trace samples the checker needs, m
   double passage_width = 0.1;       ///< generated cases keep a corridor at least this wide from
                                     ///< start past the beacon to the goal (grid check), m
+
+  // --- a moving beacon (docs/design.md §17) ---
+  /// jump: the scripted jump above; otherwise the beacon starts moving at the jump trigger and
+  /// keeps moving inside beacon_region (core::MovingPoint).
+  core::MotionKind landmark_motion = core::MotionKind::kJump;
+  double landmark_speed = 0.0;  ///< m/s of a moving beacon (not of a jump)
 };
 
 /// Throws core::InputError naming the field if a setting is out of range or the regions do not
@@ -274,6 +281,11 @@ struct Description {
 ///    leave no corridor from the start via the beacon to the goal are redrawn.
 /// Beacon and goal are drawn independently from their regions.
 ///
+/// Moving beacon (landmark_motion other than jump): from the first advance() with step >=
+/// jump_trigger * S on, the beacon follows a core::MovingPoint in beacon_region at
+/// landmark_speed, seeded by the case's seed; the checker judges each trace sample against the
+/// beacon of its time.
+///
 /// Scripted motion: when advance() first sees step >= jump_trigger * S, the beacon jumps
 /// jump_fraction * W in a direction drawn from the seed: the first of a seeded sequence of
 /// directions for which the new disc stays inside the world, clear of obstacles, start and goal by
@@ -302,6 +314,9 @@ class Nav2dScenario : public core::Scenario {
   core::Landmarks landmarks() const override;
   void advance(const core::Vec& q, int step, int states, double time) override;
   bool landmarksMoved() const override { return moved_; }
+  core::Landmarks landmarksAt(double t) const override;
+  /// A moving beacon: a quarter of trace_resolution at landmark_speed; otherwise +inf.
+  double traceInterval() const override;
 
   /// Success (docs/design.md §8). Checks, in this order, reporting the first failure:
   ///  1. in time order over the samples, "collision" (a segment between consecutive samples leaves
@@ -345,6 +360,7 @@ class Nav2dScenario : public core::Scenario {
   AnalyticWorld analytic_;  ///< over world_
   Vec2 goal_, beacon_before_, beacon_now_, nominal_after_;
   std::vector<double> jump_directions_;  // seeded candidate angles, rad
+  core::MovingPoint motion_;             // of a moving beacon, from jump_time_ on
   bool moved_ = false;
   double jump_time_ = -1.0;
   int jump_step_ = -1;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <stdexcept>
@@ -305,8 +306,36 @@ core::Landmarks Nav2dScenario::landmarks() const {
   return a;
 }
 
+core::Landmarks Nav2dScenario::landmarksAt(double t) const {
+  core::Landmarks a = landmarks();
+  if (moved_ && params_.landmark_motion != core::MotionKind::kJump)
+    a.col(0) = motion_.at(t - jump_time_);
+  return a;
+}
+
+double Nav2dScenario::traceInterval() const {
+  if (params_.landmark_motion == core::MotionKind::kJump || !(params_.landmark_speed > 0.0))
+    return std::numeric_limits<double>::infinity();
+  return 0.25 * params_.trace_resolution / params_.landmark_speed;
+}
+
 void Nav2dScenario::advance(const core::Vec& q, int step, int states, double time) {
+  const bool jumps = params_.landmark_motion == core::MotionKind::kJump;
+  if (moved_ && !jumps) {
+    beacon_now_ = motion_.at(time - jump_time_);
+    return;
+  }
   if (moved_ || states <= 0 || static_cast<double>(step) < params_.jump_trigger * states) return;
+  if (!jumps) {
+    const Region& r = params_.beacon_region;
+    motion_ = core::MovingPoint(
+        params_.landmark_motion, r.lo, r.hi, beacon_before_, params_.landmark_speed,
+        static_cast<std::uint64_t>(seed_) * 0xA24BAED4963EE407ull + 0xBEAull);
+    moved_ = true;
+    jump_time_ = time;
+    jump_step_ = step;
+    return;
+  }
   const double jump = params_.jump_fraction * params_.width;
   if (q.size() != 2)
     throw std::invalid_argument("nav2d advance: the configuration must have 2 entries, got " +

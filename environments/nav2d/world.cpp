@@ -73,6 +73,7 @@ void validate(const Params& p) {
     if (!(v >= 0.0) || !std::isfinite(v)) fail(field, "must be a non-negative number");
   };
   positive(p.width, "width");
+  nonNegative(p.landmark_speed, "landmark_speed");
   positive(p.max_speed, "max_speed");
   positive(p.beacon_radius, "beacon_radius");
   positive(p.motion_resolution, "motion_resolution");

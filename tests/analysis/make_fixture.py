@@ -74,7 +74,7 @@ def trial(rng: random.Random, version: int, scenario: str, variant: str, seed: i
             "roadmap_vertices": vertices, "roadmap_edges": vertices * 12, "found": found,
             "plan_cost": round(rng.uniform(50, 80), 3) if found else "inf",
             "deadline_missed": int(wall > 250.0), "step": min(c, 40),
-            "landmarks_moved": int(c >= n // 4),
+            "landmarks_moved": int(c >= n // 4), "reading_changed": int(c == n // 4),
         })
     walls = sorted(x["wall_ms"] for x in cycles)
     success = int(rng.random() < p_success)
@@ -96,19 +96,21 @@ def trial(rng: random.Random, version: int, scenario: str, variant: str, seed: i
         "sim_time_s": round(0.25 * n, 3), "roadmap_vertices": vertices,
         "roadmap_edges": vertices * 12, "first_plan_cost": round(rng.uniform(60, 90), 3),
         "last_plan_cost": "inf" if variant == "no-biased-sampling" else round(rng.uniform(50, 60), 3),
-        "landmarks_moved": 1,
+        "landmarks_moved": 1, "reading_changes": 1,
         "homotopy_changed": (rng.choice([0, 1, 1]) if scenario == "nav2d" and success else ""),
         "left_start": 1,
         "search": "dijkstra" if variant == "no-bidirectional" else "bidijkstra",
         "sampling": "uniform" if variant == "no-biased-sampling" else "biased",
         "view": "cartesian", "loop": "open-loop" if open_loop else "replan",
         "collision": "ignored" if variant == "no-obstacle-avoidance" else "checked",
-        "validity": "eager", "backend": "reference",
+        "validity": "eager", "backend": "reference", "prediction": "none",
         "n0": n0, "k": 50, "eps": 0.35 if scenario == "baxter" else 0.08,
         "connection": "radius", "connect_k": 15, "states": 40,
         "deadline_ms": 250, "clock": "real", "fixed_period_ms": 0, "slowdown": 1, "time_cap_s": 120,
         "initial_roadmap_ms": round(rng.uniform(500, 3000), 3), "learn_ms": 40.0,
         "trial_wall_s": round(rng.uniform(5, 30), 3),
+        "landmark_motion": "jump", "landmark_speed": 0.2, "reading_period_ms": 0,
+        "sensor_noise": 0, "occlusion_rate": 0, "occlusion_s": 0.5,
     }
     return trial_row, cycles
 

@@ -50,7 +50,7 @@ class CreepingPlanner final : public ReplanningPlanner {
   std::string name() const override { return "creep"; }
   int states() const override { return 2; }
   void initialize(const Vec&, const Landmarks&, Rng&) override {}
-  Plan replan(const Vec& q, int, const Landmarks&, Rng&, CycleStats&) override {
+  Plan replan(const Vec& q, int, const Forecast&, Rng&, CycleStats&) override {
     if (clock_) clock_->now += clock_->cycle_s;
     Plan p;
     p.found = true;
@@ -76,7 +76,7 @@ class StayingPlanner final : public ReplanningPlanner {
   std::string name() const override { return "stay"; }
   int states() const override { return 3; }
   void initialize(const Vec&, const Landmarks&, Rng&) override {}
-  Plan replan(const Vec& q, int step, const Landmarks&, Rng&, CycleStats& stats) override {
+  Plan replan(const Vec& q, int step, const Forecast&, Rng&, CycleStats& stats) override {
     stats.roadmap_edges = edges_;
     Plan p;
     p.found = true;
@@ -97,7 +97,7 @@ class HopelessPlanner final : public ReplanningPlanner {
   std::string name() const override { return "hopeless"; }
   int states() const override { return 3; }
   void initialize(const Vec&, const Landmarks&, Rng&) override {}
-  Plan replan(const Vec&, int, const Landmarks&, Rng&, CycleStats&) override { return {}; }
+  Plan replan(const Vec&, int, const Forecast&, Rng&, CycleStats&) override { return {}; }
   void roadmapSnapshot(std::vector<Vec>&, std::vector<std::pair<int, int>>&) const override {}
 };
 

@@ -95,6 +95,17 @@ spec_case("clock unknown", params(clock="slow"), "params.clock")
 spec_case("guide_vertices a string", params(guide_vertices="yes"), "guide_vertices")
 spec_case("quadrature_points 33", params(quadrature_points=33), "quadrature_points")
 spec_case("unknown parameter", params(bogus=1), "unknown field 'bogus'")
+spec_case("unknown landmark motion", params(landmark_motion="teleport"), "constant-velocity")
+spec_case("negative landmark speed", params(landmark_motion="sinusoid", landmark_speed=-0.1),
+          "params.landmark_speed")
+spec_case("landmark speed of a jump", params(landmark_speed=0.5), "moving landmark")
+spec_case("negative sensor noise", params(sensor_noise=-0.01), "params.sensor_noise")
+spec_case("occlusion rate above 1", params(occlusion_rate=1.5), "params.occlusion_rate")
+spec_case("occlusion rate below 0", params(occlusion_rate=-0.2), "params.occlusion_rate")
+spec_case("occlusion interval 0 s", params(occlusion_s=0), "params.occlusion_s")
+spec_case("negative reading period", params(reading_period_ms=-5), "params.reading_period_ms")
+spec_case("unknown prediction", spec(variants=[{"name": "p", "prediction": "psychic"}]),
+          "none, kalman, oracle")
 spec_case("product graph beyond 32-bit ids", params(max_vertices=10000000, states=10000), "32-bit")
 spec_case("demo_seed 1e300", '{"scenario": "nav2d", "seeds": [1], "variants": ["full"], '
           '"demo_seed": 1e300}', "demo_seed")
@@ -174,6 +185,12 @@ for name, argv, word in [
     ("--eps nan", ["run", "--eps", "nan"], "--eps"),
     ("--deadline-ms 0", ["run", "--deadline-ms", "0"], "--deadline-ms"),
     ("--clock slow", ["run", "--clock", "slow"], "--clock"),
+    ("--landmark-speed -1", ["run", "--landmark-motion", "sinusoid", "--landmark-speed", "-1"],
+     "--landmark-speed"),
+    ("--landmark-motion teleport", ["run", "--landmark-motion", "teleport"], "--landmark-motion"),
+    ("--sensor-noise -1", ["run", "--sensor-noise", "-1"], "--sensor-noise"),
+    ("--occlusion-rate 2", ["run", "--occlusion-rate", "2"], "--occlusion-rate"),
+    ("--prediction psychic", ["run", "--prediction", "psychic"], "prediction"),
     ("--guide-vertices maybe", ["run", "--guide-vertices", "maybe"], "--guide-vertices"),
     ("--max-vertices below n0", ["run", "--max-vertices", "100"], "exceeds max_vertices"),
     ("--slowdown without the scaled clock", ["run", "--slowdown", "4"], "scaled clock"),

@@ -46,6 +46,7 @@ std::string specWith(const std::string& key, const Json& value) {
   // Settings of one mode only: set the mode too (checkParams refuses them otherwise).
   if (key == "connect_k") j["params"]["connection"] = "knearest";
   if (key == "slowdown") j["params"]["clock"] = "scaled";
+  if (key == "landmark_speed") j["params"]["landmark_motion"] = "sinusoid";
   return j.dump();
 }
 

@@ -81,13 +81,13 @@ TEST(PolicyList, DispatchRoutesEachNameToItsTypeAndRefusesOthersListingTheKnownO
 
 TEST(Registry, EveryAxisIsItsListInVariantSpecOrder) {
   const std::vector<VariantAxis>& axes = registry().axes();
-  ASSERT_EQ(axes.size(), 7u);
+  ASSERT_EQ(axes.size(), 8u);
   const std::vector<std::vector<PolicyInfo>> lists = {
-      infos<SearchPolicies>(),   infos<Samplers>(),          infos<ProductViews>(),
-      infos<LoopPolicies>(),     infos<CollisionPolicies>(), infos<ValidityPolicies>(),
-      infos<CollisionBackends>()};
-  const std::vector<std::string> names = {"search",    "sampling", "view",   "loop",
-                                          "collision", "validity", "backend"};
+      infos<SearchPolicies>(),    infos<Samplers>(),          infos<ProductViews>(),
+      infos<LoopPolicies>(),      infos<CollisionPolicies>(), infos<ValidityPolicies>(),
+      infos<CollisionBackends>(), infos<PredictionPolicies>()};
+  const std::vector<std::string> names = {"search",    "sampling", "view",    "loop",
+                                          "collision", "validity", "backend", "prediction"};
   for (std::size_t i = 0; i < axes.size(); ++i) {
     EXPECT_EQ(axes[i].name, names[i]);
     EXPECT_EQ(axes[i].choices, lists[i]) << axes[i].name;
