@@ -318,12 +318,20 @@ std::string baselineRows(const BaselineRun& run, const std::string& scenario, lo
   return out;
 }
 
+int firstFoundPlan(const std::vector<StrmPlan>& plans) {
+  for (std::size_t i = 0; i < plans.size(); ++i)
+    if (plans[i].found && !plans[i].path.empty()) return static_cast<int>(i);
+  return -1;
+}
+
 std::string strmRows(const std::vector<StrmPlan>& plans, const std::string& scenario, long seed,
                      double goal_radius) {
   std::string out;
   if (plans.empty()) return out;
-  const bool have_goal = plans.front().found;
-  const core::Vec goal = have_goal ? plans.front().path.back().q : core::Vec();
+  const int first = firstFoundPlan(plans);
+  const bool have_goal = first >= 0;
+  const core::Vec goal =
+      have_goal ? plans[static_cast<std::size_t>(first)].path.back().q : core::Vec();
   double best = std::numeric_limits<double>::infinity();
   for (const StrmPlan& p : plans) {
     if (p.found && have_goal && (p.path.back().q - goal).norm() <= goal_radius)

@@ -174,8 +174,9 @@ class StrmSession {
 /// strm's planner on the initial query: the roadmap build (initialize) and first replanning cycle
 /// of a trial, exactly as runTrial does them for the seed (the same generator), then further
 /// cycles from the same state with the same landmarks (each adds K samples around the guiding
-/// path and searches again) until `budget_s` of cumulative wall time is spent. The first element
-/// is the initial plan; there is always one. The variant's names refer to `registry`'s policies.
+/// path and searches again) until `budget_s` of cumulative wall time is spent, whether or not the
+/// first cycles found a plan. The first element is the initial plan (found or not); there is
+/// always one. The variant's names refer to `registry`'s policies.
 std::vector<StrmPlan> runStrmPlans(const core::Scenario& scenario, const core::TaskModel& model,
                                    const variants::VariantSpec& variant,
                                    const variants::PlannerSettings& settings, long seed,
@@ -192,10 +193,16 @@ StrmPlan runStrmInitialPlan(const core::Scenario& scenario, const core::TaskMode
 std::string baselineHeader();
 /// One row per sample of an OMPL run (each ending in a newline).
 std::string baselineRows(const BaselineRun& run, const std::string& scenario, long seed);
+/// The index in `plans` of the first plan that found a path (the baselines' q* is its last
+/// configuration); -1 when none did. A hard case may need many cycles, each adding samples, before
+/// its first plan, as in a trial.
+int firstFoundPlan(const std::vector<StrmPlan>& plans);
+
 /// strm's rows, one per plan: time_s = StrmPlan::time_s; best_cost = the lowest objective_cost so
-/// far among the plans that end within `goal_radius` of the first plan's last configuration (the
-/// OMPL planners' goal; strm re-chooses its best final vertex every cycle, and a plan to another
-/// one answers another query); symmetric_cost = the cost strm's search reports for this plan.
+/// far among the plans that end within `goal_radius` of the first found plan's last configuration
+/// (the OMPL planners' goal; strm re-chooses its best final vertex every cycle, and a plan to
+/// another one answers another query), inf before the first found plan; symmetric_cost = the cost
+/// strm's search reports for this plan.
 std::string strmRows(const std::vector<StrmPlan>& plans, const std::string& scenario, long seed,
                      double goal_radius);
 

@@ -134,7 +134,9 @@ BaselineRequest readBaselineRequest(const Args& args) {
   return r;
 }
 
-/// strm's plans on the seed's initial query: prints its summary row, appends its CSV rows.
+/// strm's plans on the seed's initial query: prints its summary row, appends its CSV rows. The
+/// row's first_s and first_cost are those of the first plan found (after as many cycles as it
+/// took, each adding samples as a trial's cycles do), and the note says after how many cycles.
 std::vector<experiments::baselines::StrmPlan> runStrm(const experiments::TrialSetup& s,
                                                       const core::Scenario& sc,
                                                       const BaselineRequest& req, long seed,
@@ -143,23 +145,30 @@ std::vector<experiments::baselines::StrmPlan> runStrm(const experiments::TrialSe
   const std::string& scenario = s.family->name;
   std::vector<experiments::baselines::StrmPlan> plans = experiments::baselines::runStrmPlans(
       sc, *s.model, s.variant, s.planner, seed, req.strm_budget, registry);
-  const experiments::baselines::StrmPlan& plan = plans.front();
+  const int first = experiments::baselines::firstFoundPlan(plans);
   const double radius = experiments::baselines::goalRadius(req.settings, sc.environment());
-  double strm_best = plan.objective_cost;
-  int to_goal = 0;
-  for (const auto& p : plans)
-    if (p.found && plan.found && (p.path.back().q - plan.path.back().q).norm() <= radius) {
-      ++to_goal;
-      strm_best = std::min(strm_best, p.objective_cost);
-    }
-  const std::string note =
-      plan.found
-          ? "roadmap " + std::to_string(plan.roadmap_vertices) + " vertices; strm's own cost " +
-                std::to_string(plan.cost) + "; " + std::to_string(plans.size()) + " plans in " +
-                std::to_string(plans.back().time_s) + " s, " + std::to_string(to_goal) + " to q*"
-          : "no plan";
-  std::printf("%-12s %-7s %4ld %12.3f %12.4f %12.4f %8d  %s\n", "strm", scenario.c_str(), seed,
-              plan.time_s, plan.objective_cost, strm_best, 0, note.c_str());
+  const std::string spent =
+      std::to_string(plans.size()) + " cycles in " + std::to_string(plans.back().time_s) + " s";
+  if (first < 0) {
+    std::printf("%-12s %-7s %4ld %12s %12s %12s %8d  no plan in %s\n", "strm", scenario.c_str(),
+                seed, "-", "inf", "inf", 0, spent.c_str());
+  } else {
+    const experiments::baselines::StrmPlan& plan = plans[static_cast<std::size_t>(first)];
+    double strm_best = plan.objective_cost;
+    int to_goal = 0;
+    for (const auto& p : plans)
+      if (p.found && (p.path.back().q - plan.path.back().q).norm() <= radius) {
+        ++to_goal;
+        strm_best = std::min(strm_best, p.objective_cost);
+      }
+    const std::string note = "first plan at cycle " + std::to_string(first + 1) + "; roadmap " +
+                             std::to_string(plan.roadmap_vertices) + " vertices; strm's own cost " +
+                             std::to_string(plan.cost) + "; " + std::to_string(to_goal) +
+                             " plans to q* in " + spent;
+    std::printf("%-12s %-7s %4ld %12.3f %12.4f %12.4f %8d  %s\n", "strm", scenario.c_str(), seed,
+                plan.time_s, plan.objective_cost, strm_best, 0, note.c_str());
+  }
+  std::fflush(stdout);
   if (csv) csv->append(experiments::baselines::strmRows(plans, scenario, seed, radius));
   return plans;
 }
@@ -224,7 +233,8 @@ int cmdBaseline(int argc, char** argv, const variants::Registry& registry) {
       "[--out FILE [--append]] [--ompl-log FILE [--ompl-runs N]] [trial options]",
       "Plans the initial query of a trial (start at task step 0, landmarks where they start)\n"
       "with strm's planner (roadmap build + first search, as `strm run` does, then further\n"
-      "cycles from the start until --strm-budget) and with OMPL\n"
+      "cycles from the start until --strm-budget, as a trial's cycles, until a plan comes if the\n"
+      "first search finds none) and with OMPL\n"
       "1.5 planners in the time-augmented space (configuration x task time tau in [0, S-1],\n"
       "tau never decreasing) on the same learned cost (experiments/baselines/time_space.hpp).\n"
       "The OMPL goal is step S-1 within --goal-radius of q*, the last configuration of strm's\n"
@@ -238,7 +248,8 @@ int cmdBaseline(int argc, char** argv, const variants::Registry& registry) {
       "--ompl-runs times each for --budget seconds through ompl::tools::Benchmark on the same\n"
       "query, and the experiment is written in OMPL's benchmark log format (what\n"
       "ompl_benchmark_statistics.py and Planner Arena read), the learned cost as the objective.\n"
-      "--seeds overrides --seed; without either, seeds 1,2,3.");
+      "--seeds overrides --seed; without either, seeds 1,2,3. A seed is skipped (no OMPL goal)\n"
+      "only when strm found no plan within --strm-budget; the last line counts the skipped seeds.");
   declareBaselineOptions(args, registry);
   if (!args.parse(argc, argv)) return 0;
   const BaselineRequest req = readBaselineRequest(args);
@@ -254,12 +265,18 @@ int cmdBaseline(int argc, char** argv, const variants::Registry& registry) {
   const experiments::TrialSetup& s = prep.setup;
   std::printf("%-12s %-7s %4s %12s %12s %12s %8s  %s\n", "planner", "scenario", "seed", "first_s",
               "first_cost", "best_cost", "rejected", "note");
+  std::vector<long> skipped;
   for (long seed : req.seeds) {
     const std::unique_ptr<core::Scenario> sc = s.family->scenario(seed, s.scenario);
     const std::vector<experiments::baselines::StrmPlan> plans =
         runStrm(s, *sc, req, seed, registry, csv);
-    if (!plans.front().found) {
-      std::printf("  (no strm plan: the OMPL goal q* is undefined; seed %ld skipped)\n", seed);
+    const int first = experiments::baselines::firstFoundPlan(plans);
+    if (first < 0) {
+      std::printf(
+          "  (no strm plan in its whole budget: the OMPL goal q* is undefined; seed %ld "
+          "skipped)\n",
+          seed);
+      skipped.push_back(seed);
       continue;
     }
     experiments::baselines::BaselineQuery query;
@@ -267,11 +284,19 @@ int cmdBaseline(int argc, char** argv, const variants::Registry& registry) {
     query.model = s.model;
     query.landmarks = sc->landmarks();
     query.start = sc->start();
-    query.goal = plans.front().path.back().q;
+    query.goal = plans[static_cast<std::size_t>(first)].path.back().q;
     query.quadrature_points = s.planner.quadrature_points;
     runOmpl(req, query, s.family->name, seed, csv);
     if (req.ompl_log) writeOmplLog(args, req, s, *sc, query, seed, registry);
   }
+  // Skipping the seeds where strm is slowest would bias any ratio in strm's favour: say how many.
+  std::string list;
+  for (long seed : skipped) {
+    list.append(list.empty() ? " (no strm plan within --strm-budget: " : ",");
+    list.append(std::to_string(seed));
+  }
+  if (!list.empty()) list.append(")");
+  std::printf("seeds: %zu, skipped %zu%s\n", req.seeds.size(), skipped.size(), list.c_str());
   return 0;
 }
 

@@ -11,6 +11,7 @@
 #include <random>
 #include <sstream>
 
+#include "core/json_io.hpp"
 #include "core/roadmap_costs.hpp"
 #include "core/search.hpp"
 #include "experiments/baselines/baseline.hpp"
@@ -253,6 +254,55 @@ TEST_F(Nav2dBaseline, EveryPlannerReturnsACheckedForwardInTimePathOrNone) {
     EXPECT_LE(last.symmetric_cost, last.best_cost);
   }
   EXPECT_GE(solved, 1) << "no planner solved the query in its budget";
+}
+
+// nav2d seed 1 with a 20-sample initial roadmap: the first searches find no plan, and a later
+// cycle (each adds K samples around the guiding path, as a trial's cycles do) finds one. The seed
+// must not be skipped, and strm's row reports when its first plan came.
+TEST(Baselines, AHardCaseWhoseFirstSearchFindsNoPlanIsNotSkipped) {
+  const std::string dir = ::testing::TempDir();
+  const std::string csv = dir + "/hard_case.csv";
+  const std::vector<std::string> hard = {
+      "baseline", "--scenario", "nav2d",   "--seeds",  "1",   "--variant",     "fast", "--n0",
+      "20",       "--planners", "rrtstar", "--budget", "0.1", "--strm-budget", "0.5"};
+  std::vector<std::string> with_out = hard;
+  with_out.insert(with_out.end(), {"--out", csv});
+  std::string out, err;
+  ASSERT_EQ(strm::testing::runCli(with_out, &out, &err), 0) << err;
+  EXPECT_EQ(out.find("skipped)"), std::string::npos) << out;
+  EXPECT_NE(out.find("seeds: 1, skipped 0"), std::string::npos) << out;
+  const std::size_t at = out.find("first plan at cycle ");
+  ASSERT_NE(at, std::string::npos) << out;
+  EXPECT_GT(std::stoi(out.substr(at + 20)), 1) << "the first search found a plan: not a hard case";
+  // The CSV: strm's rows before its first plan have no cost, the OMPL planner ran on the seed.
+  std::istringstream in(core::json_io::readFile(csv));
+  std::string line;
+  std::getline(in, line);  // header
+  int strm_rows = 0, unsolved_first = 0, rrtstar_rows = 0;
+  bool solved_yet = false;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> f = splitCsv(line).value();
+    if (f[0] == "rrtstar") ++rrtstar_rows;
+    if (f[0] != "strm") continue;
+    ++strm_rows;
+    if (f[5] == "1") solved_yet = true;
+    if (!solved_yet) {
+      ++unsolved_first;
+      EXPECT_TRUE(std::isinf(std::stod(f[4]))) << line;
+    }
+  }
+  EXPECT_GT(unsolved_first, 0);
+  EXPECT_TRUE(solved_yet);
+  EXPECT_GT(strm_rows, unsolved_first);
+  EXPECT_GT(rrtstar_rows, 0) << "the seed was skipped";
+  // With no budget past the initial plan the same case has no plan: skipped, and counted.
+  std::vector<std::string> no_budget = hard;
+  no_budget.back() = "0";
+  ASSERT_EQ(strm::testing::runCli(no_budget, &out, &err), 0) << err;
+  EXPECT_NE(out.find("seed 1 skipped"), std::string::npos) << out;
+  EXPECT_NE(out.find("seeds: 1, skipped 1 (no strm plan within --strm-budget: 1)"),
+            std::string::npos)
+      << out;
 }
 
 TEST(Baselines, UnknownPlannerIsAnInputError) {
