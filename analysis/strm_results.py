@@ -5,6 +5,9 @@ summary.md and meta.json. The column names are fixed by experiments/schema.hpp; 
 knows which schema version it understands and which columns it needs, and refuses anything
 else with a one-line error (RunFolderError; command-line tools turn it into exit code 2).
 
+A results database (`strm db OUT.sqlite RUN_FOLDER...`) is read as a folder is: load_run and
+load_trials take either, and give the same rows (the database keeps each folder's own columns).
+
 Also here: the paper's numbers (Bowen & Alterovitz, IROS 2014, §V and Fig. 9) as data, the
 per-variant aggregation and a small Markdown table writer. Only pandas (and its numpy) is needed.
 """
@@ -100,6 +103,13 @@ def _read_csv(path: Path, columns: Sequence[str], text: set[str]) -> pd.DataFram
     except (pd.errors.ParserError, UnicodeDecodeError) as e:
         first = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
         raise RunFolderError(f"{path}: cannot parse CSV: {first}") from None
+    return _checked(df, path, columns, text)
+
+
+def _checked(df: pd.DataFrame, path: Path | str, columns: Sequence[str],
+             text: set[str]) -> pd.DataFrame:
+    """A frame of text cells (as read from a CSV file) checked and converted: older schema
+    versions upgraded, the needed columns present, numbers where numbers belong."""
     # Older folders are read as the current version, each added column taking the value the
     # older rows imply. Version 1 had no validity/backend columns: every planner then was eager
     # and used the reference checker; version 2 had no scaled clock nor connection rule.
@@ -129,11 +139,119 @@ def _read_csv(path: Path, columns: Sequence[str], text: set[str]) -> pd.DataFram
     return df
 
 
-def load_run(run_dir: str | Path) -> Run:
-    """Loads and checks a run folder. Raises RunFolderError with a one-line message."""
+# ---------------------------------------------------------------------------------------------
+# Results databases (strm db)
+
+_SQLITE_MAGIC = b"SQLite format 3\x00"
+
+
+def is_database(path: str | Path) -> bool:
+    """True when `path` is a SQLite file (what `strm db` writes)."""
+    p = Path(path)
+    if not p.is_file():
+        return False
+    with open(p, "rb") as f:
+        return f.read(len(_SQLITE_MAGIC)) == _SQLITE_MAGIC
+
+
+def _connect(path: Path):
+    import sqlite3
+    con = sqlite3.connect(f"file:{path}?mode=ro", uri=True)
+    try:
+        names = {r[0] for r in con.execute("SELECT name FROM sqlite_master WHERE type='table'")}
+    except sqlite3.DatabaseError as e:
+        con.close()
+        raise RunFolderError(f"{path}: not a readable SQLite database ({e})") from None
+    if not {"runs", "trials", "cycles"} <= names:
+        con.close()
+        raise RunFolderError(f"{path}: not a strm results database (strm db writes one): no "
+                             f"{', '.join(sorted({'runs', 'trials', 'cycles'} - names))} table")
+    return con
+
+
+def list_runs(db: str | Path) -> pd.DataFrame:
+    """The runs table of a results database: one row per imported folder (run_id, folder, name,
+    scenario, shard, schema_version, trials, cycles, imported, fingerprint, meta_json, ...)."""
+    path = Path(db)
+    con = _connect(path)
+    try:
+        return pd.read_sql_query("SELECT * FROM runs ORDER BY run_id", con)
+    finally:
+        con.close()
+
+
+def _cell_text(v) -> str:
+    """A database value as the CSV cell it was: NULL empty, floats in shortest round-trip form."""
+    if v is None:
+        return ""
+    if isinstance(v, float):
+        if math.isnan(v):
+            return ""
+        if math.isinf(v):
+            return "inf" if v > 0 else "-inf"
+        return repr(v)
+    return str(v)
+
+
+def _runs_of(con, path: Path, run: int | str | None) -> list[tuple]:
+    rows = con.execute("SELECT run_id, name, meta_json, trials_columns, cycles_columns FROM runs "
+                       "ORDER BY run_id").fetchall()
+    if run is None:
+        chosen = rows
+    else:
+        chosen = [r for r in rows if r[0] == run or r[1] == run or str(r[0]) == str(run)]
+        if not chosen:
+            raise RunFolderError(f"{path}: no run {run!r} (its runs: "
+                                 f"{', '.join(f'{r[0]} {r[1]}' for r in rows) or 'none'})")
+    if not chosen:
+        raise RunFolderError(f"{path}: holds no run")
+    return chosen
+
+
+def _db_table(con, path: Path, table: str, runs: list[tuple], column_field: int,
+              columns: Sequence[str], text: set[str]) -> pd.DataFrame:
+    frames = []
+    for r in runs:
+        names = [c for c in r[column_field].split(",") if c]
+        select = ", ".join(f'"{c}"' for c in names)
+        cur = con.execute(f'SELECT {select} FROM "{table}" WHERE run_id = ? ORDER BY rowid',
+                          (r[0],))
+        data = [[_cell_text(v) for v in row] for row in cur]
+        df = pd.DataFrame(data, columns=names, dtype=str)
+        frames.append(_checked(df, f"{path} run {r[0]} {table}", columns, text))
+    out = pd.concat(frames, ignore_index=True) if len(frames) > 1 else frames[0]
+    if len(runs) > 1:
+        out.insert(0, "run_id", np.repeat([r[0] for r in runs], [len(f) for f in frames]))
+    return out
+
+
+def _load_db(path: Path, run: int | str | None, with_cycles: bool) -> Run:
+    con = _connect(path)
+    try:
+        runs = _runs_of(con, path, run)
+        trials = _db_table(con, path, "trials", runs, 3, TRIAL_COLUMNS, _TRIAL_TEXT)
+        cycles = (_db_table(con, path, "cycles", runs, 4, CYCLE_COLUMNS, _CYCLE_TEXT)
+                  if with_cycles else pd.DataFrame(columns=list(CYCLE_COLUMNS)))
+    finally:
+        con.close()
+    metas = [json.loads(r[2]) for r in runs]
+    meta = metas[0] if len(metas) == 1 else {**metas[0], "runs": metas}
+    return Run(path=path, trials=trials, cycles=cycles, meta=meta, summary="")
+
+
+# ---------------------------------------------------------------------------------------------
+# Loading
+
+def load_run(run_dir: str | Path, run: int | str | None = None) -> Run:
+    """Loads and checks a run folder, or a results database (`strm db`): there `run` picks one
+    imported folder by run_id or spec name; without it every run's rows come back, with a run_id
+    column first when there are several (meta is then the first run's, with "runs": every run's
+    meta.json). Raises RunFolderError with a one-line message."""
     path = Path(run_dir)
+    if is_database(path):
+        return _load_db(path, run, with_cycles=True)
     if not path.is_dir():
-        raise RunFolderError(f"{path}: not a directory")
+        raise RunFolderError(f"{path}: not a directory (nor a strm results database)")
     trials = _read_csv(path / "trials.csv", TRIAL_COLUMNS, _TRIAL_TEXT)
     # A committed reference folder may hold its (large) cycles.csv gzipped; pandas reads either.
     cycles_path = path / "cycles.csv"
@@ -152,12 +270,15 @@ def load_run(run_dir: str | Path) -> Run:
     return Run(path=path, trials=trials, cycles=cycles, meta=meta, summary=summary)
 
 
-def load_trials(run_dir: str | Path) -> pd.DataFrame:
-    """trials.csv of a run folder, checked as load_run checks it, without reading cycles.csv
-    (a reference folder's per-cycle data is most of its size). Raises RunFolderError."""
+def load_trials(run_dir: str | Path, run: int | str | None = None) -> pd.DataFrame:
+    """trials.csv of a run folder (or the trials of a results database, `run` as in load_run),
+    checked as load_run checks it, without reading cycles (a reference folder's per-cycle data is
+    most of its size). Raises RunFolderError."""
     path = Path(run_dir)
+    if is_database(path):
+        return _load_db(path, run, with_cycles=False).trials
     if not path.is_dir():
-        raise RunFolderError(f"{path}: not a directory")
+        raise RunFolderError(f"{path}: not a directory (nor a strm results database)")
     return _read_csv(path / "trials.csv", TRIAL_COLUMNS, _TRIAL_TEXT)
 
 

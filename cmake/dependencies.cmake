@@ -21,6 +21,10 @@ strm_require(OMPL_FOUND "OMPL" "libompl-dev libboost-serialization-dev libboost-
 find_package(Boost 1.74 QUIET COMPONENTS serialization filesystem system)
 strm_require(Boost_FOUND "Boost (graph, serialization, filesystem, system)"
              "libboost-dev libboost-graph-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev")
+find_package(SQLite3 QUIET)
+strm_require(SQLite3_FOUND "SQLite3" libsqlite3-dev)
+find_package(ZLIB QUIET)
+strm_require(ZLIB_FOUND "zlib" zlib1g-dev)
 find_package(Threads REQUIRED)
 if(STRM_BUILD_TESTS)
   find_package(GTest QUIET)

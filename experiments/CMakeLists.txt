@@ -16,6 +16,8 @@ add_library(strm_experiments STATIC ${STRM_EXPERIMENTS_SOURCES} ${CMAKE_CURRENT_
 # package's strmConfig.cmake makes the same target, strm::ompl, from the consumer's find_package.
 target_link_libraries(strm_experiments PUBLIC strm_variants strm_environments
                       $<BUILD_INTERFACE:strm_ompl> $<INSTALL_INTERFACE:strm::ompl>)
+# strm db (results_db.cpp): SQLite for the database, zlib for a gzipped cycles.csv.gz.
+target_link_libraries(strm_experiments PRIVATE SQLite::SQLite3 ZLIB::ZLIB)
 # Default location of experiments/specs for `strm reproduce` (overridable with --specs).
 target_compile_definitions(strm_experiments PRIVATE STRM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The commit is read at every build, not at configure time (meta.json must name the commit the

@@ -18,6 +18,7 @@ const std::vector<Command>& commands() {
       {"sweep", "run an experiment spec into a run folder (resumable)", cmdSweep},
       {"merge", "merge the shard folders of a sweep into one run folder", cmdMerge},
       {"status", "finished, failed and remaining trials of run folders", cmdStatus},
+      {"db", "run folders into one SQLite database (trials, cycles, runs)", cmdDb},
       {"slurm", "a Slurm job array (one task per shard) and its merge job", cmdSlurm},
       {"reproduce", "the paper's tables, side by side with the paper (the main job)", cmdReproduce},
       {"variants", "list named variants, policy axes and scenario families", cmdVariants},

@@ -23,6 +23,7 @@ int cmdVariants(int argc, char** argv, const variants::Registry& registry);
 int cmdParams(int argc, char** argv, const variants::Registry&);
 int cmdPlan(int argc, char** argv, const variants::Registry&);
 int cmdBaseline(int argc, char** argv, const variants::Registry&);
+int cmdDb(int argc, char** argv, const variants::Registry&);
 
 struct Command {
   const char* name;

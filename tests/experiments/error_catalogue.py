@@ -246,6 +246,41 @@ for name, argv, word, files in [
     case("output: " + name, argv, word, files)
 
 
+# strm db: a small run folder as strm writes one (its meta.json, trials.csv and cycles.csv).
+def run_folder(name="run", trials="schema_version,variant,seed\n3,full,1\n",
+               cycles="schema_version,variant,seed,cycle\n3,full,1,0\n", meta=None):
+    files = {name + "/meta.json": json.dumps(meta or {"fingerprint": {"schema_version": 3},
+                                                       "spec": {"name": name}})}
+    if trials is not None:
+        files[name + "/trials.csv"] = trials
+    if cycles is not None:
+        files[name + "/cycles.csv"] = cycles
+    return files
+
+
+for name, argv, word, files in [
+    ("no run folder", ["db", "o.sqlite"], "missing OUT.sqlite RUN_FOLDER", {}),
+    ("a folder that is not a run folder", ["db", "o.sqlite", "adir"], "no meta.json", {"adir/": None}),
+    ("a run folder that does not exist", ["db", "o.sqlite", "nope"], "not a folder", {}),
+    ("OUT is a folder", ["db", "adir", "run"], "a folder, not a database file",
+     dict(run_folder(), **{"adir/": None})),
+    ("OUT is not a SQLite file", ["db", "o.sqlite", "run"], "not a database",
+     dict(run_folder(), **{"o.sqlite": "a text file, not a database\n" * 40})),
+    ("the same folder twice (nothing is added)", ["db", "o.sqlite", "run", "run"], "already in o.sqlite",
+     run_folder()),
+    ("no cycles.csv", ["db", "o.sqlite", "run"], "neither cycles.csv nor cycles.csv.gz",
+     run_folder(cycles=None)),
+    ("no trials.csv", ["db", "o.sqlite", "run"], "trials.csv: missing", run_folder(trials=None)),
+    ("meta.json without a fingerprint", ["db", "o.sqlite", "run"], "no fingerprint",
+     run_folder(meta={"spec": {}})),
+    ("a row with a cell too many", ["db", "o.sqlite", "run"], "line 3: 4 cells, the header has 3",
+     run_folder(trials="schema_version,variant,seed\n3,full,1\n3,full,2,9\n")),
+    ("a column name that is not a name", ["db", "o.sqlite", "run"], "column name 'plan cost'",
+     run_folder(cycles="schema_version,plan cost\n3,1\n")),
+]:
+    case("db: " + name, argv, word, files)
+
+
 def snapshot(root):
     out = {}
     for dirpath, dirnames, filenames in os.walk(root):
