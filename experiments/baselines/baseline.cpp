@@ -110,12 +110,40 @@ std::vector<TimedPoint> timedPath(const og::PathGeometric& path, int dim) {
   return out;
 }
 
+namespace {
+
+/// OMPL 1.5's T-RRT declares no progress property, so ompl::tools::Benchmark would record no cost
+/// against time for it. This one adds "best cost REAL": the lowest cost, under the problem's
+/// objective, of the exact solutions so far (the problem definition hands out a copy of its
+/// solutions under its own lock, so the benchmark's progress thread may read them while T-RRT
+/// plans); inf before the first.
+class TRRTWithProgress : public og::TRRT {
+ public:
+  explicit TRRTWithProgress(const ob::SpaceInformationPtr& si) : og::TRRT(si) {
+    addPlannerProgressProperty("best cost REAL", [this] { return bestCost(); });
+  }
+
+ private:
+  std::string bestCost() const {
+    double best = std::numeric_limits<double>::infinity();
+    if (pdef_ && pdef_->hasOptimizationObjective()) {
+      const ob::OptimizationObjectivePtr& objective = pdef_->getOptimizationObjective();
+      for (const ob::PlannerSolution& sol : pdef_->getSolutions())
+        if (!sol.approximate_ && sol.path_)
+          best = std::min(best, sol.path_->cost(objective).value());
+    }
+    return csvNumber(best);
+  }
+};
+
+}  // namespace
+
 ob::PlannerPtr makeOmplPlanner(const std::string& name, const ob::SpaceInformationPtr& si) {
   if (name == "prmstar") return std::make_shared<og::PRMstar>(si);
   if (name == "lazyprmstar") return std::make_shared<og::LazyPRMstar>(si);
   if (name == "bitstar") return std::make_shared<og::BITstar>(si);
   if (name == "rrtstar") return std::make_shared<og::RRTstar>(si);
-  if (name == "trrt") return std::make_shared<og::TRRT>(si);
+  if (name == "trrt") return std::make_shared<TRRTWithProgress>(si);
   validatePlanner(name);
   return nullptr;
 }

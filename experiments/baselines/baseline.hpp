@@ -102,7 +102,9 @@ struct TimedProblem {
 /// Builds the problem of `query`; InputError when the budget is not a positive number of seconds
 /// or the start or goal configuration is invalid.
 TimedProblem makeTimedProblem(const BaselineQuery& query, const BaselineSettings& settings);
-/// A new OMPL planner by name (validatePlanner) on `si`, OMPL's default parameters.
+/// A new OMPL planner by name (validatePlanner) on `si`, OMPL's default parameters. T-RRT, which
+/// declares no progress property in OMPL 1.5, gets "best cost REAL" (the problem objective's cost
+/// of its best exact solution so far), as the other planners have their own.
 ompl::base::PlannerPtr makeOmplPlanner(const std::string& name,
                                        const ompl::base::SpaceInformationPtr& si);
 /// The objective `planner` plans on (see runOmplBaseline): LearnedMechanicalWorkObjective for

@@ -52,6 +52,9 @@ std::vector<OmplBenchmarkPlanner> plannerSummaries(const ot::Benchmark& benchmar
     OmplBenchmarkPlanner s;
     s.name = p.name;
     s.runs = static_cast<int>(p.runs.size());
+    s.progress_properties = p.progressPropertyNames;
+    for (const ot::Benchmark::RunProgressData& run : p.runsProgressData)
+      s.progress_samples += static_cast<int>(run.size());
     for (const ot::Benchmark::RunProperties& run : p.runs) {
       const auto solved = run.find("solved BOOLEAN");
       if (solved != run.end() && solved->second == "1") ++s.solved;

@@ -42,6 +42,10 @@ struct OmplBenchmarkPlanner {
   int valid = 0;
   /// Lowest "best valid cost REAL" over the runs; inf if none.
   double best_valid_cost = std::numeric_limits<double>::infinity();
+  /// Progress samples over all runs (the log's progress lines: what ompl_benchmark_statistics
+  /// puts in its progress table), and the planner's progress properties ("best cost REAL", ...).
+  int progress_samples = 0;
+  std::vector<std::string> progress_properties;
 };
 
 /// Runs strm's planner and then each of `planners` (plannerNames()) `bench.runs` times for

@@ -218,9 +218,16 @@ void writeOmplLog(const Args& args, const BaselineRequest& req, const experiment
   experiments::writeFileDurably(path, log.str());
   std::printf("OMPL benchmark log %s (%s, seed %ld): %u runs of %.3g s per planner\n", path.c_str(),
               scenario.c_str(), seed, req.ompl_runs, req.settings.budget_s);
-  for (const auto& p : summary)
-    std::printf("  %-22s runs %3d  solved %3d  valid %3d  best valid cost %12.4f\n", p.name.c_str(),
-                p.runs, p.solved, p.valid, p.best_valid_cost);
+  for (const auto& p : summary) {
+    std::string properties;
+    for (const std::string& name : p.progress_properties)
+      if (name != "time REAL") properties.append(properties.empty() ? "" : ", ").append(name);
+    std::printf(
+        "  %-22s runs %3d  solved %3d  valid %3d  best valid cost %12.4f  progress %4d samples "
+        "(%s)\n",
+        p.name.c_str(), p.runs, p.solved, p.valid, p.best_valid_cost, p.progress_samples,
+        properties.empty() ? "none" : properties.c_str());
+  }
   std::fflush(stdout);
 }
 
