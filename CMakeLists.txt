@@ -20,6 +20,18 @@ if(STRM_FUZZ)
   set(STRM_BUILD_BENCH OFF)
 endif()
 set(STRM_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address,undefined' or 'thread'")
+# `import strm` (experiments/python/, docs/python.md): a pybind11 module linking the static
+# libraries, which must then be position-independent. Not in sanitized or fuzzing builds (the
+# interpreter would need the sanitizer runtime preloaded).
+if(STRM_SANITIZE OR STRM_FUZZ)
+  set(_strm_python_default OFF)
+else()
+  set(_strm_python_default ON)
+endif()
+option(STRM_BUILD_PYTHON "Build the Python module (import strm)" ${_strm_python_default})
+if(STRM_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 include(cmake/dependencies.cmake)
 
@@ -48,6 +60,9 @@ if(STRM_FUZZ)
 endif()
 add_subdirectory(experiments)
 include(cmake/install.cmake)  # cmake --install: headers, libraries, strm, strmConfig.cmake
+if(STRM_BUILD_PYTHON)
+  add_subdirectory(experiments/python)
+endif()
 
 if(STRM_BUILD_TESTS)
   enable_testing()

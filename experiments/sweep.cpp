@@ -341,6 +341,22 @@ class TrialRecorder {
     ++report_.trials_run;
     if (r.success) ++successes_;
     if (options_.progress) printProgress(idx, r);
+    if (options_.on_trial) {
+      SweepProgress p;
+      p.done = report_.trials_skipped + report_.trials_run;
+      p.total = report_.trials_total;
+      p.run_now = report_.trials_run;
+      p.successes_now = successes_;
+      p.trial = trialName(grid_[idx]);
+      p.success = r.success;
+      p.failure_reason = r.reason;
+      p.update_mean_ms = r.update_mean_ms;
+      if (!options_.on_trial(p)) report_.stopped_by_callback = true;
+    }
+  }
+  /// A signal (when the sweep handles them) or the callback asked to stop.
+  bool stopping() const {
+    return (options_.handle_signals && g_stop != 0) || report_.stopped_by_callback;
   }
 
  private:
@@ -416,10 +432,10 @@ std::pair<std::size_t, TrialRows> collect(Worker& w, const std::vector<GridTrial
 }
 
 /// Runs `todo` one trial after another in this process.
-void runHere(const SweepContext& c, const std::vector<std::size_t>& todo,
-             const SweepOptions& options, TrialRecorder& record) {
+void runHere(const SweepContext& c, const std::vector<std::size_t>& todo, const SweepOptions&,
+             TrialRecorder& record) {
   for (std::size_t idx : todo) {
-    if (g_stop && options.handle_signals) break;
+    if (record.stopping()) break;
     record(idx, runOne(c.spec, c.fam, c.model, c.learn_ms, c.grid[idx]));
   }
 }
@@ -438,7 +454,7 @@ void runInWorkers(const SweepContext& c, const std::vector<std::size_t>& todo, i
   std::vector<pollfd> fds;
   std::vector<Worker*> polled;
   while (next_write < todo.size()) {
-    const bool stopping = options.handle_signals && g_stop;
+    const bool stopping = record.stopping();
     if (!dispatch(pool, todo, next_dispatch, stopping, fds, polled))
       break;  // stopping, nothing in progress
     if (::poll(fds.data(), fds.size(), -1) < 0) {

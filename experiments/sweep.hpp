@@ -2,6 +2,7 @@
 // The sweep runner (docs/design.md §9): variants x n0 values x seeds into a run folder that
 // survives interruption (results/README.md): one trial after another, or --jobs worker processes
 // for fixed-clock sweeps; a shard of the grid for clusters; merge and status of shard folders.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,17 @@
 #include "experiments/spec.hpp"
 
 namespace strm::experiments {
+
+/// A trial the sweep has just written, for SweepOptions::on_trial.
+struct SweepProgress {
+  int done = 0;   ///< trials of the shard now in the folder (resumed ones included)
+  int total = 0;  ///< trials of the shard
+  int run_now = 0, successes_now = 0;  ///< trials run by this call, and of those successes
+  std::string trial;                   ///< its name, as progress lines say it
+  bool success = false;
+  std::string failure_reason;
+  double update_mean_ms = 0.0;
+};
 
 struct SweepOptions {
   bool progress = true;  ///< progress lines on stderr
@@ -21,13 +33,17 @@ struct SweepOptions {
   /// SIGINT/SIGTERM stop the sweep after the trial(s) in progress (a second signal drops them
   /// and exits at once); the report says which signal. For the CLI.
   bool handle_signals = false;
+  /// Called after each trial's rows are written (in grid order); returning false stops the sweep
+  /// after the trial(s) in progress, as a signal does. For strm's Python module.
+  std::function<bool(const SweepProgress&)> on_trial;
 };
 
 struct SweepReport {
-  int trials_total = 0;    ///< trials in the spec (this shard's)
-  int trials_skipped = 0;  ///< already in trials.csv (resumed)
-  int trials_run = 0;      ///< run now
-  int stopped_by = 0;      ///< the signal that stopped the sweep early, 0 if none
+  int trials_total = 0;              ///< trials in the spec (this shard's)
+  int trials_skipped = 0;            ///< already in trials.csv (resumed)
+  int trials_run = 0;                ///< run now
+  int stopped_by = 0;                ///< the signal that stopped the sweep early, 0 if none
+  bool stopped_by_callback = false;  ///< SweepOptions::on_trial returned false
   std::string folder;
 };
 

@@ -10,6 +10,9 @@ packages=(
   libbenchmark-tools python3-scipy  # Google Benchmark's compare.py (scripts/bench.sh compare)
   clang-14 libclang-rt-14-dev
   python3 python3-pandas python3-matplotlib
+  libsqlite3-dev zlib1g-dev             # strm db
+  pybind11-dev python3-pybind11 python3-pytest python3-numpy  # import strm (experiments/python/)
+  ompl-demos                            # ompl_benchmark_statistics (the --ompl-log progress test)
   slurm-wlm munge
 )
 missing=()

@@ -132,3 +132,22 @@ add_test(NAME analysis.reference_index
                  --source ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.guide_snippets analysis.reference_index PROPERTIES LABELS analysis
                      TIMEOUT 120)
+
+# python/: pytest (Debian's python3-pytest) on strm's Python module (docs/python.md), the results
+# database (strm db) round trip, the notebook-sized example in docs/examples/, and OMPL's own
+# ompl_benchmark_statistics (Debian's ompl-demos) reading strm baseline's --ompl-log progress.
+# PYTHONPATH is the build's python/ folder, as the README's quick start says.
+if(STRM_BUILD_PYTHON)
+  foreach(entry "python.module:test_module.py" "python.sweep:test_sweep.py"
+                "db.round_trip:test_db.py" "docs.python_example:test_example.py"
+                "baseline.ompl_progress:test_ompl_progress.py")
+    string(REPLACE ":" ";" entry ${entry})
+    list(GET entry 0 name)
+    list(GET entry 1 file)
+    add_test(NAME ${name}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/python/${file})
+    set_tests_properties(${name} PROPERTIES LABELS python TIMEOUT 900 ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;STRM_BINARY=$<TARGET_FILE:strm>;STRM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
+endif()

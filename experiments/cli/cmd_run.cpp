@@ -5,12 +5,11 @@
 
 #include "core/json_io.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/cli/run_output.hpp"
 #include "experiments/cli/trial_flags.hpp"
 #include "experiments/run_folder.hpp"
 
 namespace strm::cli {
-
-namespace {
 
 // The executed trajectory as CSV text (see --trace).
 std::string traceCsv(const core::ExecutedTrace& t, const core::Environment& env) {
@@ -38,6 +37,8 @@ std::string traceCsv(const core::ExecutedTrace& t, const core::Environment& env)
   return out;
 }
 
+namespace {
+
 /// What both summaries report beside the trial result's own fields.
 struct RunFigures {
   experiments::UpdateStats update;
@@ -59,8 +60,10 @@ RunFigures figuresOf(const core::TrialResult& r) {
   return f;
 }
 
-/// --json: one object (the keys --help lists).
-void printJson(const experiments::TrialSetup& s, const core::TrialResult& r, const RunFigures& f) {
+}  // namespace
+
+nlohmann::json trialJson(const experiments::TrialSetup& s, const core::TrialResult& r) {
+  const RunFigures f = figuresOf(r);
   const experiments::UpdateStats& u = f.update;
   const int no_plan = f.no_plan;
   const double last_cost = f.last_cost;
@@ -95,8 +98,10 @@ void printJson(const experiments::TrialSetup& s, const core::TrialResult& r, con
       {"clock", core::clockName(s.executor.clock)},
       {"slowdown", s.executor.slowdown},
       {"left_start", r.left_start}};
-  std::printf("%s\n", j.dump().c_str());
+  return j;
 }
+
+namespace {
 
 /// The text summary.
 void printSummary(const experiments::TrialSetup& s, const core::TrialResult& r,
@@ -165,7 +170,7 @@ int cmdRun(int argc, char** argv, const variants::Registry& registry) {
   if (args.given("trace"))
     experiments::writeFileDurably(args.str("trace"), traceCsv(r.trace, o.scenario->environment()));
   if (args.isSet("json"))
-    printJson(s, r, figuresOf(r));
+    std::printf("%s\n", trialJson(s, r).dump().c_str());
   else
     printSummary(s, r, figuresOf(r));
   return 0;
