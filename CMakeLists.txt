@@ -41,6 +41,12 @@ target_include_directories(strm_options INTERFACE ${PROJECT_SOURCE_DIR})
 if(STRM_WERROR)
   target_compile_options(strm_options INTERFACE -Werror)
 endif()
+if(CMAKE_POSITION_INDEPENDENT_CODE)
+  # Position-independent code (for the Python module) would otherwise let every exported function
+  # be interposed at load time, which keeps the compiler from inlining calls to it within its own
+  # file; strm relies on no such interposition, so its -fPIC code is optimised as -fPIE code is.
+  target_compile_options(strm_options INTERFACE -fno-semantic-interposition)
+endif()
 if(STRM_FUZZ)
   # Instrument everything for coverage and memory errors; the fuzzer's main is linked per target.
   target_compile_options(strm_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined

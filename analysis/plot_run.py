@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Renders every figure of a strm run folder, and a Markdown file of tables.
 
-usage: /usr/bin/python3 analysis/plot_run.py RUN_DIR [--out DIR]
+usage: /usr/bin/python3 analysis/plot_run.py RUN_DIR|DB.sqlite [--run ID|NAME] [--out DIR]
 
 For each scenario family in the run (nav2d, baxter):
   <scenario>_variants.{png,svg}      success rate, mean pauses and mean update period per
@@ -462,15 +462,25 @@ def write_tables(run: sr.Run, out_dir: Path, figures: dict[str, list[str]]) -> P
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description="Render the figures and tables of a strm run folder.")
-    ap.add_argument("run_dir", type=Path, help="run folder (trials.csv, cycles.csv, meta.json)")
-    ap.add_argument("--out", type=Path, default=None, help="output folder (RUN_DIR/figures)")
+    ap.add_argument("run_dir", type=Path, help="run folder (trials.csv, cycles.csv, meta.json), "
+                    "or a results database (strm db)")
+    ap.add_argument("--out", type=Path, default=None,
+                    help="output folder (RUN_DIR/figures; for a database DB-figures beside it)")
+    ap.add_argument("--run", default=None,
+                    help="in a database: the run (run_id or spec name; default: every run)")
     args = ap.parse_args(argv)
     try:
-        run = sr.load_run(args.run_dir)
+        run = sr.load_run(args.run_dir, run=int(args.run) if args.run and args.run.isdigit()
+                          else args.run)
     except sr.RunFolderError as e:
         print(f"plot_run: error: {e}", file=sys.stderr)
         return 2
-    out_dir = args.out or args.run_dir / "figures"
+    if args.out:
+        out_dir = args.out
+    elif sr.is_database(args.run_dir):
+        out_dir = args.run_dir.parent / (args.run_dir.stem + "-figures")
+    else:
+        out_dir = args.run_dir / "figures"
     out_dir.mkdir(parents=True, exist_ok=True)
     apply_style()
     written: list[Path] = []

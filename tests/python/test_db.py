@@ -83,3 +83,16 @@ def test_columns_come_from_each_header(tmp_path, folder):
     assert list(t["extra_column"]) == [7.5, 7.5]
     t, _ = strm.load(db, run=1)
     assert "extra_column" not in t.columns
+
+
+def test_the_plotting_script_draws_from_a_database(tmp_path, folder):
+    import subprocess
+    import sys
+    from conftest import SOURCE
+    db = tmp_path / "r.sqlite"
+    strm_cli("db", db, folder)
+    p = subprocess.run([sys.executable, str(SOURCE / "analysis" / "plot_run.py"), str(db),
+                        "--run", "py-small"], capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stderr
+    tables = (tmp_path / "r-figures" / "tables.md").read_text()
+    assert "serial" in tables

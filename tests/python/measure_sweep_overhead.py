@@ -3,7 +3,7 @@
 fresh folder, alternating, REPEAT times each; prints every wall time and the ratio of the medians.
 A measurement, not a test (docs/python.md reports what it printed).
 
-usage: PYTHONPATH=build/release/python /usr/bin/python3 experiments/python/time_overhead.py \
+usage: PYTHONPATH=build/release/python /usr/bin/python3 tests/python/measure_sweep_overhead.py \
            STRM_BINARY [SPEC.json] [--repeat 3] [--jobs 1]
 """
 import argparse
@@ -16,8 +16,10 @@ from pathlib import Path
 
 import strm
 
+#: Six nav2d cases, fixed clock, a sequential search (one core a trial: less noise from the machine).
 DEFAULT_SPEC = {"name": "overhead", "scenario": "nav2d", "seeds": {"first": 1, "count": 6},
-                "variants": ["fast"], "params": {"clock": "fixed"}}
+                "variants": [{"name": "serial", "search": "bidijkstra", "validity": "lazy",
+                              "backend": "analytic"}], "params": {"clock": "fixed"}}
 
 parser = argparse.ArgumentParser()
 parser.add_argument("strm_binary")
