@@ -31,6 +31,12 @@ endif()
 option(STRM_BUILD_PYTHON "Build the Python module (import strm)" ${_strm_python_default})
 if(STRM_BUILD_PYTHON)
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  # Debian's interpreter, which has Debian's numpy, pandas and pytest: another python3 first on
+  # PATH (a pyenv one, say) would have the module built for its own headers and the tests run
+  # without those packages.
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+  endif()
 endif()
 
 include(cmake/dependencies.cmake)

@@ -143,8 +143,12 @@ def test_learn_from_a_demonstrations_document(tmp_path):
 
 
 def test_plan_is_the_trials_first_plan_and_cycles_on():
-    plans = strm.plan("nav2d", 1, "fast", budget=0.3)
+    only_first = strm.plan("nav2d", 1, "fast")
+    assert len(only_first) == 1
+    # A budget well past what the first cycle took, so that further cycles run on a busy machine.
+    plans = strm.plan("nav2d", 1, "fast", budget=3 * only_first[0].time_s + 0.5)
     assert len(plans) >= 2
+    assert plans[0].cost == only_first[0].cost  # the same generator for the seed
     first = next(p for p in plans if p.found)
     assert first.path.shape[1] == 3  # q0, q1, step
     assert first.path[0, 2] == 0 and np.isfinite(first.objective_cost)

@@ -13,13 +13,14 @@ from __future__ import annotations
 
 import io
 import json
+import operator
 import os
 import sqlite3
 import tempfile
 import threading
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable, Iterable, Mapping, Sequence
+from typing import Any, Callable, Iterable, Mapping
 
 from . import _strm
 
@@ -82,8 +83,12 @@ def _trial_argv(command: str, scenario: str, seed: int, variant: str, demo_seed:
                 model: Any, overrides: Mapping[str, Any], tmp: list[str]) -> list[str]:
     """The command-line arguments of a trial; keyword arguments are parameters (by spec name) or
     policy-axis overrides. A TaskModel is handed over as a temporary file (``--model``)."""
-    if not isinstance(seed, int) or isinstance(seed, bool):
-        raise InputError(f"strm {command}: seed must be an integer, got {seed!r}")
+    try:
+        if isinstance(seed, bool):
+            raise TypeError
+        seed = operator.index(seed)  # int, numpy integers
+    except TypeError:
+        raise InputError(f"strm {command}: seed must be an integer, got {seed!r}") from None
     argv = ["--scenario", str(scenario), "--seed", str(seed), "--variant", str(variant)]
     if demo_seed is not None:
         argv += ["--demo-seed", str(demo_seed)]
