@@ -148,7 +148,10 @@ def test_plan_is_the_trials_first_plan_and_cycles_on():
     # A budget well past what the first cycle took, so that further cycles run on a busy machine.
     plans = strm.plan("nav2d", 1, "fast", budget=3 * only_first[0].time_s + 0.5)
     assert len(plans) >= 2
-    assert plans[0].cost == only_first[0].cost  # the same generator for the seed
+    # The same generator for the seed: the same plan (fast's parallel search may sum its cost in
+    # another order, so to the last bits only).
+    assert plans[0].cost == pytest.approx(only_first[0].cost, rel=1e-12)
+    assert plans[0].roadmap_vertices == only_first[0].roadmap_vertices
     first = next(p for p in plans if p.found)
     assert first.path.shape[1] == 3  # q0, q1, step
     assert first.path[0, 2] == 0 and np.isfinite(first.objective_cost)
