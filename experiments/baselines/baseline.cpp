@@ -110,12 +110,40 @@ std::vector<TimedPoint> timedPath(const og::PathGeometric& path, int dim) {
   return out;
 }
 
+namespace {
+
+/// OMPL 1.5's T-RRT declares no progress property, so ompl::tools::Benchmark would record no cost
+/// against time for it. This one adds "best cost REAL": the lowest cost, under the problem's
+/// objective, of the exact solutions so far (the problem definition hands out a copy of its
+/// solutions under its own lock, so the benchmark's progress thread may read them while T-RRT
+/// plans); inf before the first.
+class TRRTWithProgress : public og::TRRT {
+ public:
+  explicit TRRTWithProgress(const ob::SpaceInformationPtr& si) : og::TRRT(si) {
+    addPlannerProgressProperty("best cost REAL", [this] { return bestCost(); });
+  }
+
+ private:
+  std::string bestCost() const {
+    double best = std::numeric_limits<double>::infinity();
+    if (pdef_ && pdef_->hasOptimizationObjective()) {
+      const ob::OptimizationObjectivePtr& objective = pdef_->getOptimizationObjective();
+      for (const ob::PlannerSolution& sol : pdef_->getSolutions())
+        if (!sol.approximate_ && sol.path_)
+          best = std::min(best, sol.path_->cost(objective).value());
+    }
+    return csvNumber(best);
+  }
+};
+
+}  // namespace
+
 ob::PlannerPtr makeOmplPlanner(const std::string& name, const ob::SpaceInformationPtr& si) {
   if (name == "prmstar") return std::make_shared<og::PRMstar>(si);
   if (name == "lazyprmstar") return std::make_shared<og::LazyPRMstar>(si);
   if (name == "bitstar") return std::make_shared<og::BITstar>(si);
   if (name == "rrtstar") return std::make_shared<og::RRTstar>(si);
-  if (name == "trrt") return std::make_shared<og::TRRT>(si);
+  if (name == "trrt") return std::make_shared<TRRTWithProgress>(si);
   validatePlanner(name);
   return nullptr;
 }
@@ -318,12 +346,20 @@ std::string baselineRows(const BaselineRun& run, const std::string& scenario, lo
   return out;
 }
 
+int firstFoundPlan(const std::vector<StrmPlan>& plans) {
+  for (std::size_t i = 0; i < plans.size(); ++i)
+    if (plans[i].found && !plans[i].path.empty()) return static_cast<int>(i);
+  return -1;
+}
+
 std::string strmRows(const std::vector<StrmPlan>& plans, const std::string& scenario, long seed,
                      double goal_radius) {
   std::string out;
   if (plans.empty()) return out;
-  const bool have_goal = plans.front().found;
-  const core::Vec goal = have_goal ? plans.front().path.back().q : core::Vec();
+  const int first = firstFoundPlan(plans);
+  const bool have_goal = first >= 0;
+  const core::Vec goal =
+      have_goal ? plans[static_cast<std::size_t>(first)].path.back().q : core::Vec();
   double best = std::numeric_limits<double>::infinity();
   for (const StrmPlan& p : plans) {
     if (p.found && have_goal && (p.path.back().q - goal).norm() <= goal_radius)
