@@ -38,6 +38,10 @@ struct SearchQuery {
   VertexId start = 0;
   int start_step = 0;                           ///< 0 <= start_step < S
   std::optional<VertexId> goal = std::nullopt;  ///< nothing = any vertex at the last step
+  /// A hint from the planner: the costs changed in this cycle and the one before (a landmark that
+  /// keeps moving), so labels kept for the next cycle would likely be dropped unused. Policies that
+  /// keep nothing ignore it; no answer depends on it.
+  bool costs_volatile = false;
 };
 
 /// The cost of an arc whose motion may not be checked yet (lazy validity; docs/design.md §14), as a

@@ -86,7 +86,9 @@ class ComposedPlanner final : public core::ReplanningPlanner {
     expandForCycle(step, planned.now, rng);
     // Re-evaluation: new landmarks invalidate every landmark-dependent cached cost.
     const auto t1 = Clock::now();
-    graph_.setLandmarks(planned);
+    const bool new_costs = graph_.setLandmarks(planned);
+    costs_volatile_ = new_costs && new_costs_last_;
+    new_costs_last_ = new_costs;
     // Search from the robot's (q, s), joined to the roadmap for this cycle.
     const auto t2 = Clock::now();
     const core::VertexId start = joinRobot(q);
@@ -331,6 +333,7 @@ class ComposedPlanner final : public core::ReplanningPlanner {
     core::SearchQuery query;
     query.start = start;
     query.start_step = step;
+    query.costs_volatile = costs_volatile_;
     core::SearchResult r;
     double best_final_cost = 0.0;
     if (settings_.best_final_goal) {
@@ -464,6 +467,9 @@ class ComposedPlanner final : public core::ReplanningPlanner {
   core::Landmarks last_landmarks_;  ///< where the last move (or the start) left the landmarks
   core::Forecast planned_;          ///< what the cached costs are for (plannedForecast)
   bool has_planned_ = false;
+  /// Whether this cycle's and the last cycle's re-evaluation changed the costs
+  /// (SearchQuery::costs_volatile).
+  bool new_costs_last_ = false, costs_volatile_ = false;
   int burst_left_ = 0;
   std::vector<core::Vec> guide_queue_;  ///< guide points still to insert (guide_vertices)
   std::size_t guide_next_ = 0;

@@ -1,4 +1,5 @@
 // strm run: one closed-loop trial, summarised.
+#include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -97,7 +98,16 @@ nlohmann::json trialJson(const experiments::TrialSetup& s, const core::TrialResu
       {"states", s.model->states()},
       {"clock", core::clockName(s.executor.clock)},
       {"slowdown", s.executor.slowdown},
-      {"left_start", r.left_start}};
+      {"left_start", r.left_start},
+      {"validity", s.variant.validity},
+      {"backend", s.variant.backend},
+      {"prediction", s.variant.prediction},
+      {"landmark_motion", core::motionName(s.scenario.landmark_motion)},
+      {"landmark_speed", s.scenario.landmark_speed},
+      {"sensor_noise", s.executor.sensing.noise},
+      {"reading_changes",
+       std::count_if(r.cycles.begin(), r.cycles.end(),
+                     [](const core::CycleRecord& c) { return c.reading_changed; })}};
   return j;
 }
 
@@ -139,7 +149,8 @@ int cmdRun(int argc, char** argv, const variants::Registry& registry) {
       "  no_plan_cycles, update_ms {mean, median, p95, max}, roadmap_vertices,\n"
       "  roadmap_edges, sim_time_s, last_plan_cost, landmarks_moved (bool), initial_roadmap_ms,\n"
       "  learn_ms, search, sampling, view, loop, collision, n0, k, eps, states, clock,\n"
-      "  slowdown, left_start (bool).");
+      "  slowdown, left_start (bool), validity, backend, prediction, landmark_motion,\n"
+      "  landmark_speed, sensor_noise, reading_changes (cycles whose reading changed).");
   addTrialFlags(args, registry);
   args.flag("json", "print one JSON object on stdout instead of the text summary");
   args.option("trace", "FILE",

@@ -27,6 +27,9 @@ struct Replay {
   std::uint64_t rebuild_budget;  ///< small: rebuilds span cycles answered from scratch meanwhile
   double rebuild_share = 0.0;    ///< IncrementalSettings::rebuild_share (0: the budget alone)
   double batch_share = 0.03;     ///< IncrementalSettings::batch_share (0: every cost lazily)
+  /// The landmark moves every cycle, planned for as a forecast: landmarks per step along its
+  /// motion and a prediction variance growing with the step (every cost changes every cycle).
+  bool moving = false;
 };
 
 /// What the replays grow: a plane world of 8 discs, a synthetic 6-state task, a lazy or eager
@@ -85,7 +88,18 @@ void replay(const Replay& c, int* compared, int* kept_cycles, int* from_scratch,
   for (int cycle = 0; cycle < 40; ++cycle) {
     const std::string where = where0 + " cycle " + std::to_string(cycle);
     for (int i = 0; i < 4; ++i) g.addVertex(sample());
-    if (cycle % 13 == 12) {  // a landmark moves
+    if (c.moving) {
+      a(0, 0) = 0.3 + 0.01 * cycle;
+      core::Forecast f(a);
+      f.variance = core::Mat::Zero(S, 2);
+      for (int s = 0; s < S; ++s) {
+        core::Landmarks at = a;
+        at(0, 0) += 0.02 * s;
+        f.steps.push_back(at);
+        f.variance(s, 0) = 1e-4 * (1 + s) * (1 + cycle % 3);
+      }
+      EXPECT_TRUE(g.setLandmarks(f)) << where;  // every cycle: new costs
+    } else if (cycle % 13 == 12) {              // a landmark moves
       a(0, 0) = 0.3 + 0.4 * plane.uniform();
       g.setLandmarks(a);
     }
@@ -98,11 +112,17 @@ void replay(const Replay& c, int* compared, int* kept_cycles, int* from_scratch,
     q.start = t;
     q.start_step = step;
     q.goal = goal;
-    const std::uint64_t resets = state(kept).resets, scratch = state(kept).from_scratch;
+    // The planner's hint that costs change every cycle, on every other cycle of a moving
+    // landmark: both the from-scratch short cut and the reset path are compared.
+    q.costs_volatile = c.moving && cycle % 2 == 1;
+    const std::uint64_t resets = state(kept).resets, scratch = state(kept).from_scratch,
+                        shortcuts = state(kept).volatile_searches;
     const core::SearchResult inc = runSearch("incremental", c.view, g, q, kept);
-    if (state(kept).resets == resets) ++*kept_cycles;
+    const bool shortcut = state(kept).volatile_searches != shortcuts;
+    if (state(kept).resets == resets && !shortcut) ++*kept_cycles;
     // The result says whether it came from scratch (what a planner's cycle statistics report).
-    EXPECT_EQ(inc.from_scratch, state(kept).from_scratch == scratch + 1) << where;
+    EXPECT_EQ(inc.from_scratch, shortcut || state(kept).from_scratch == scratch + 1) << where;
+    if (shortcut) ++*from_scratch;
     core::SearchWorkspace fresh;
     const core::SearchResult ref = runSearch("dijkstra", c.view, g, q, fresh);
     core::CostCounter counter;
@@ -155,6 +175,23 @@ TEST(Incremental, EveryCycleEqualsAFromScratchDijkstraAndBgl) {
   EXPECT_GT(from_scratch, 50);  // the small budget spreads rebuilds over cycles
   EXPECT_GT(compared, 300);
   EXPECT_GT(kept, 300);  // most cycles reuse the labels: the test exercises the repair
+}
+
+TEST(Incremental, ALandmarkThatMovesEveryCycleKeepsEveryAnswerEqualToDijkstraAndBgl) {
+  // Every cost changes every cycle (per-step landmarks and widened Gaussians from a forecast):
+  // the kept labels never survive a cycle, and every answer must still be the optimum.
+  int compared = 0, kept = 0, from_scratch = 0;
+  for (long seed = 1; seed <= testing::unlessSanitized(3, 1); ++seed)
+    for (auto validity : {core::EdgeValidity::kEager, core::EdgeValidity::kLazy})
+      for (const char* view : {"cartesian", "tensor", "spatial-only"})
+        for (double batch : {0.03, 0.0}) {
+          Replay r{seed, validity, view, std::uint64_t{300}, 0.5, batch};
+          r.moving = true;
+          replay(r, &compared, &kept, &from_scratch);
+        }
+  EXPECT_GT(compared, 100);
+  EXPECT_EQ(kept, 0);  // no cycle searched on the last cycle's labels
+  EXPECT_GT(from_scratch, 0);
 }
 
 TEST(Incremental, ARebuildGivenAShareOfTheFromScratchAnswersWorkEndsInFewerSearches) {

@@ -384,6 +384,17 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
   const std::optional<VertexId> temp = view.graph().roadmap().temporaryVertex();
   // A goal at the robot's own vertex lives for one cycle: nothing to keep.
   if (q.goal && temp && *q.goal == *temp) return runBidirectional(view, q, ws, ZeroPotential{});
+  // Costs that change every cycle (SearchQuery::costs_volatile) and labels not for these costs:
+  // labels built now would be dropped at the next cycle, so it is answered from scratch alone,
+  // every cost lazily (no batch fill, no rebuild), and the kept labels wait for costs that last
+  // (they are reset then, as after any move).
+  IncrementalState& st = ws.kept<IncrementalState>();
+  if (q.costs_volatile && st.labelsFor(q.goal).epoch != view.graph().epoch()) {
+    ++st.volatile_searches;
+    SearchResult r = runBidirectionalParallel(view, q, ws);
+    r.from_scratch = true;
+    return r;
+  }
   IncrementalRun<V> run(view, q, ws, t0);
   run.growLabels();
   // Another roadmap, view, epoch or goal: the labels start again from the goal set; otherwise

@@ -67,8 +67,11 @@ struct IncrementalState : IncrementalSettings {
   std::uint32_t batch_epoch = 0;
   std::uint64_t reset_relaxed = 0;  ///< arcs the last reset search's answer relaxed
   std::uint64_t batches = 0;        ///< batch fills so far (diagnostics)
-  std::uint64_t rebuild_work = 0;   ///< the last search's rebuild work (diagnostics)
-  std::uint64_t from_scratch = 0;   ///< searches answered from scratch while rebuilding
+  /// Searches answered from scratch alone because the costs change every cycle
+  /// (SearchQuery::costs_volatile; diagnostics).
+  std::uint64_t volatile_searches = 0;
+  std::uint64_t rebuild_work = 0;  ///< the last search's rebuild work (diagnostics)
+  std::uint64_t from_scratch = 0;  ///< searches answered from scratch while rebuilding
 };
 
 }  // namespace engine
