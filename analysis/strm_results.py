@@ -34,11 +34,12 @@ TRIAL_COLUMNS: tuple[str, ...] = (
     "reevaluate_mean_ms", "settled_mean", "relaxed_mean", "cost_evaluations_mean",
     "sim_time_s", "roadmap_vertices", "roadmap_edges", "first_plan_cost",
     "last_plan_cost", "landmarks_moved", "reading_changes", "homotopy_changed", "left_start", "search", "sampling",
-    "view", "loop", "collision", "validity", "backend", "prediction", "n0",
+    "view", "loop", "collision", "validity", "backend", "prediction", "revalidation", "n0",
     "k", "eps", "connection", "connect_k", "states", "deadline_ms",
     "clock", "fixed_period_ms", "slowdown", "time_cap_s", "initial_roadmap_ms",
     "learn_ms", "trial_wall_s", "landmark_motion", "landmark_speed", "reading_period_ms",
-    "sensor_noise", "occlusion_rate", "occlusion_s",
+    "sensor_noise", "occlusion_rate", "occlusion_s", "moving_obstacles", "obstacle_motion",
+    "obstacle_speed", "moving_clearance_m", "obstacle_checks_mean",
 )
 
 #: Columns of cycles.csv the analysis reads. Kept in the order of kCycleColumns.
@@ -48,12 +49,13 @@ CYCLE_COLUMNS: tuple[str, ...] = (
     "reevaluate_ms", "search_ms", "settled", "relaxed",
     "cost_evaluations", "roadmap_vertices", "roadmap_edges", "found",
     "plan_cost", "deadline_missed", "step", "landmarks_moved", "reading_changed",
+    "edges_invalidated", "obstacle_checks",
 )
 
 #: Text columns; everything else is numeric.
 _TRIAL_TEXT = {"variant", "scenario", "failure_reason", "end", "search", "sampling", "view",
                "loop", "collision", "validity", "backend", "clock", "connection", "prediction",
-               "landmark_motion"}
+               "landmark_motion", "revalidation", "obstacle_motion"}
 _CYCLE_TEXT = {"variant", "scenario"}
 
 #: Columns added in schema version 2, with the value every version-1 row implies.
@@ -66,11 +68,16 @@ _ADDED_IN_3 = {"homotopy_changed": "", "left_start": "", "connection": "radius",
                "slowdown": "1"}
 
 #: Columns added in schema version 4, with the value every version-3 row implies: landmarks moved
-#: only by the scripted jump, read exactly at every cycle and planned for as read. How many
-#: cycles' readings changed was not recorded (empty).
+#: only by the scripted jump, read exactly at every cycle and planned for as read, and no obstacle
+#: moved (so nothing was revalidated and no clearance to a moving one measured). How many cycles'
+#: readings changed was not recorded (empty).
 _ADDED_IN_4 = {"prediction": "none", "reading_changes": "", "landmark_motion": "jump",
                "landmark_speed": "0.2", "reading_period_ms": "0", "sensor_noise": "0",
-               "occlusion_rate": "0", "occlusion_s": "0.5", "reading_changed": ""}
+               "occlusion_rate": "0", "occlusion_s": "0.5", "reading_changed": "",
+               "revalidation": "static", "moving_obstacles": "0",
+               "obstacle_motion": "constant-velocity", "obstacle_speed": "0.3",
+               "moving_clearance_m": "inf", "obstacle_checks_mean": "0",
+               "edges_invalidated": "0", "obstacle_checks": "0"}
 
 #: Deadline used when a run folder does not say (the paper's 250 ms update deadline).
 DEFAULT_DEADLINE_MS = 250.0

@@ -1,11 +1,13 @@
 #pragma once
 // The robot-and-world interface that the planner sees. Robots implement it in environments/;
 // nothing in core/ knows a specific robot.
+#include "core/obstacles.hpp"
 #include "core/types.hpp"
 
 namespace strm::core {
 
-/// A configuration space with bounds, a task point p(q) and (static) obstacles.
+/// A configuration space with bounds, a task point p(q) and static obstacles; a robot that can
+/// meet moving ones (docs/design.md §18) also answers whether a motion keeps clear of a ball.
 ///
 /// Distances are Euclidean in configuration space and motions are straight segments, as in the
 /// paper's roadmap (§IV-A). Implementations must be safe to call concurrently from several
@@ -55,6 +57,21 @@ class Environment {
   /// implementations may skip re-checking the ends. The default is isMotionValid.
   virtual bool isMotionValidBetweenValid(const Vec& a, const Vec& b) const {
     return isMotionValid(a, b);
+  }
+  /// Whether the straight motion a -> b keeps the robot clear of the closed ball (c, r) in the
+  /// task point's space (a moving obstacle where the sensor saw it). The default: true, for a
+  /// robot with no model of moving obstacles (they are then judged, never avoided).
+  virtual bool motionClearOfBall(const Vec& a, const Vec& b, const Vec& c, double r) const {
+    static_cast<void>(a), static_cast<void>(b), static_cast<void>(c), static_cast<void>(r);
+    return true;
+  }
+  /// An axis-aligned box [lo, hi] of the task point's space (pointDim() entries each) that holds
+  /// the whole robot along the straight motion a -> b: the revalidation axis re-checks only the
+  /// edges whose box meets a moved obstacle. The default: false (unknown: every edge is a
+  /// candidate).
+  virtual bool sweptBox(const Vec& a, const Vec& b, double* lo, double* hi) const {
+    static_cast<void>(a), static_cast<void>(b), static_cast<void>(lo), static_cast<void>(hi);
+    return false;
   }
   /// Configuration-space step used by discretised motion checks.
   virtual double motionResolution() const = 0;

@@ -88,7 +88,7 @@ class Simulator {
         now_ = t_next;
         return false;
       }
-      sampleSegment(qa, qb, now_, t_next, sb);
+      if (!sampleSegment(qa, qb, now_, t_next, sb)) return false;  // a moving obstacle's contact
       now_ = t_next;
       if (reachedEnd()) return true;
       if (t_next >= t_end) break;
@@ -117,18 +117,31 @@ class Simulator {
   bool leftStart() const { return left_start_; }
 
  private:
-  void sampleSegment(const Vec& qa, const Vec& qb, double ta, double tb, int step_at_end) {
+  /// Records the motion qa -> qb over [ta, tb]; false (recorded up to the sample where it
+  /// happened, time then at that sample) when the robot meets a moving obstacle.
+  bool sampleSegment(const Vec& qa, const Vec& qb, double ta, double tb, int step_at_end) {
     const double len = (qb - qa).norm();
     int pieces = std::max(1, static_cast<int>(std::ceil(len / sc_.traceResolution())));
     // While the world moves on its own, the checker needs samples in time as well.
     const double interval = sc_.traceInterval();
     if (std::isfinite(interval) && interval > 0.0)
       pieces = std::max(pieces, static_cast<int>(std::ceil((tb - ta) / interval)));
+    const bool moving = sc_.movingObstacleCount() > 0;
     for (int k = 1; k <= pieces; ++k) {
       const double u = static_cast<double>(k) / pieces;
       const int step = k == pieces ? step_at_end : step_;
-      record(ta + u * (tb - ta), qa + u * (qb - qa), step);
+      const double t = ta + u * (tb - ta);
+      record(t, qa + u * (qb - qa), step);
+      if (moving) {
+        const std::size_t n = out_.trace.q.size();
+        if (sc_.movingClearance(out_.trace.q[n - 2], out_.trace.time[n - 2], out_.trace.q[n - 1],
+                                t) < 0.0) {
+          now_ = t;
+          return false;
+        }
+      }
     }
+    return true;
   }
   void record(double t, const Vec& q, int step) {
     step_ = std::max(step_, step);
@@ -222,6 +235,8 @@ CycleRecord cycleRecord(int cycle, double t, double wall, const CycleStats& stat
   rec.deadline_missed = dt > settings.deadline;
   rec.step = s_from;
   rec.landmarks_moved = scenario.landmarksMoved();
+  rec.edges_invalidated = stats.edges_invalidated;
+  rec.obstacle_checks = stats.obstacle_checks;
   return rec;
 }
 
@@ -297,6 +312,16 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
   // The sensor's streams are seeded by the test case alone, apart from the planner's generator.
   Sensor sensor(settings.sensing, static_cast<std::uint64_t>(scenario.seed()));
   Predictor predictor(settings.prediction, settings.sensing.noise);
+  // Moving obstacles: their centres read like landmarks by a second sensor, seeded apart; their
+  // radii are known.
+  const int obstacles = scenario.movingObstacleCount();
+  Sensor obstacle_sensor(settings.sensing,
+                         static_cast<std::uint64_t>(scenario.seed()) ^ 0x0B57AC1E5ull);
+  const auto senseObstacles = [&](double at) {
+    Balls b = scenario.movingObstaclesAt(at);
+    if (obstacles > 0) b.centres = obstacle_sensor.read(at, b.centres).value;
+    return b;
+  };
   const Reading& first = sensor.read(0.0, scenario.landmarks());
   predictor.observe(first);
   const auto truth = [&scenario](double at) { return scenario.landmarksAt(at); };
@@ -329,8 +354,8 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
       const auto [q_from, s_from] = sim.predict(t + horizon);
       CycleStats stats;
       const double t0 = now();
-      const Forecast forecast =
-          predictor.forecast(t + horizon, s_from, S, settings.step_seconds, truth);
+      Forecast forecast = predictor.forecast(t + horizon, s_from, S, settings.step_seconds, truth);
+      if (obstacles > 0) forecast.obstacles = senseObstacles(t);
       Plan plan = planner.replan(q_from, s_from, forecast, rng, stats);
       const double wall = msSince(t0);
       dt = cycleDuration(settings, cycle, wall);
@@ -344,6 +369,12 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
         sim.install(t + horizon, t + std::max(dt, horizon), plan);
         has_plan = true;
         plans.add(t, std::move(plan));
+      } else if (obstacles > 0 && has_plan) {
+        Plan hold;
+        hold.found = true;
+        hold.q = {q_from};
+        hold.step = {s_from};
+        sim.install(t + horizon, t + std::max(dt, horizon), hold);
       }
     }
     if (!replans && has_plan) dt = std::max(dt, sim.timelineEnd() - t + 1e-9);
@@ -370,6 +401,14 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
   out.left_start = sim.leftStart();
   out.plans = std::move(plans).spread();
   out.verdict = scenario.judge(out.trace);
+  if (obstacles > 0)
+    for (std::size_t i = 0; i < out.trace.q.size(); ++i) {
+      const std::size_t a = i == 0 ? 0 : i - 1;
+      out.verdict.moving_clearance =
+          std::min(out.verdict.moving_clearance,
+                   scenario.movingClearance(out.trace.q[a], out.trace.time[a], out.trace.q[i],
+                                            out.trace.time[i]));
+    }
   explainNeverLeftStart(out, S);
   return out;
 }

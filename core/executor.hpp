@@ -85,6 +85,8 @@ struct CycleRecord {
   int step = 0;                  ///< task step the plan started from
   bool landmarks_moved = false;  ///< the scripted landmark move has happened by this cycle
   bool reading_changed = false;  ///< the sensor's reading differs from the previous cycle's
+  /// Moving obstacles (CycleStats): edges re-checked or marked, exact edge-obstacle tests.
+  std::int64_t edges_invalidated = 0, obstacle_checks = 0;
 };
 
 /// How a trial ended.
@@ -126,7 +128,11 @@ struct TrialResult {
 /// The robot follows plans at its velocity limits (Environment::travelTime); its task progress is
 /// the step of the last plan point it has reached. The trial ends when the robot is at step S-1
 /// with no motion left on its plan, on the time or cycle cap, or when its motion collides with
-/// the true obstacles. The first cycle (robot at rest) is not counted as a pause.
+/// the true obstacles or (at a trace sample, or between two: Scenario::movingClearance) a moving
+/// one. The first cycle (robot at rest) is not counted as a pause. Moving obstacles are read by a
+/// second sensor with the landmarks' settings (seeded apart) into Forecast::obstacles; with any,
+/// a cycle that finds no plan holds the robot at its hand-over point (going on along a plan
+/// that an obstacle now blocks would drive into it).
 /// CycleRecord::wall_ms is always the measured time (`wall_clock`), unscaled.
 TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
                      const ExecutorSettings& settings, Rng& rng, const WallClock& wall_clock = {});

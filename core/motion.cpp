@@ -15,13 +15,15 @@ const char* motionName(MotionKind kind) {
       return "random-walk";
     case MotionKind::kSinusoid:
       return "sinusoid";
+    case MotionKind::kCrossing:
+      return "crossing";
   }
   return "?";
 }
 
 std::vector<std::string> motionNames() {
   return {motionName(MotionKind::kJump), motionName(MotionKind::kConstantVelocity),
-          motionName(MotionKind::kRandomWalk), motionName(MotionKind::kSinusoid)};
+          motionName(MotionKind::kRandomWalk), motionName(MotionKind::kSinusoid), motionName(MotionKind::kCrossing)};
 }
 
 namespace {
@@ -54,6 +56,13 @@ MovingPoint::MovingPoint(MotionKind kind, Vec lo, Vec hi, Vec start, double spee
     if (!(lo_[i] <= start_[i] && start_[i] <= hi_[i]))
       throw InputError("moving point: the start lies outside its region");
   direction_ = unitGaussian(rng_, lo_.size());
+  if (kind_ == MotionKind::kCrossing) {
+    Eigen::Index axis = 0;
+    (hi_ - lo_).maxCoeff(&axis);
+    const double sense = direction_[axis] < 0.0 ? -1.0 : 1.0;
+    direction_.setZero();
+    direction_[axis] = sense;
+  }
   if (kind_ == MotionKind::kSinusoid) {
     amplitude_ = 0.25 * (hi_ - lo_).minCoeff();
     // A sine of amplitude A and angular frequency w covers 4A a period 2 pi / w: mean speed
@@ -71,6 +80,7 @@ Vec MovingPoint::unbounded(double tau) const {
     case MotionKind::kJump:
       return start_;
     case MotionKind::kConstantVelocity:
+    case MotionKind::kCrossing:
       return start_ + speed_ * tau * direction_;
     case MotionKind::kSinusoid:
       return start_ + amplitude_ * std::sin(omega_ * tau) * direction_;

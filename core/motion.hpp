@@ -19,9 +19,12 @@ enum class MotionKind {
                       ///< MovingPoint::kTurnInterval
   kSinusoid,          ///< "sinusoid": back and forth along a seeded direction, with the set mean
                       ///< speed and an amplitude of a quarter of the region's smallest side
+  kCrossing,          ///< "crossing": to and fro along the region's longest side at the set
+                      ///< speed, first in a seeded sense (a thin region across a corridor: an
+                      ///< obstacle that keeps crossing it)
 };
 
-/// "jump" | "constant-velocity" | "random-walk" | "sinusoid".
+/// "jump" | "constant-velocity" | "random-walk" | "sinusoid" | "crossing".
 const char* motionName(MotionKind kind);
 /// The names above in MotionKind's order (spec choices).
 std::vector<std::string> motionNames();

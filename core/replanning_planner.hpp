@@ -31,6 +31,10 @@ struct CycleStats {
   std::int64_t roadmap_vertices = 0;  ///< spatial roadmap size after expansion
   std::int64_t roadmap_edges = 0;
   bool search_from_scratch = false;  ///< SearchResult::from_scratch of the cycle's search
+  /// Moving obstacles (docs/design.md §18): edges the revalidation policy re-checked or marked
+  /// unknown at the cycle's start, and exact edge-against-obstacle tests in the whole cycle.
+  std::int64_t edges_invalidated = 0;
+  std::int64_t obstacle_checks = 0;
 };
 
 class ReplanningPlanner {

@@ -24,7 +24,12 @@ Roadmap::Roadmap(const Environment& env, RoadmapSettings settings)
       settings_(settings),
       rule_(QuadratureRule::gaussLegendre(settings.quadrature_points)),
       stride_(packedMomentSize(env.dim() + env.pointDim())),
-      tree_(env.dim()) {
+      tree_(env.dim()),
+      k_(env.pointDim()) {
+  if (!(settings.cell_size > 0.0) || !std::isfinite(settings.cell_size))
+    throw InputError("roadmap: cell_size must be a positive number");
+  if (!(settings.obstacle_margin >= 0.0) || !std::isfinite(settings.obstacle_margin))
+    throw InputError("roadmap: obstacle_margin must be a number >= 0");
   if (!(settings.connection_radius > 0.0))
     throw InputError("roadmap: connection_radius must be positive");
   if (settings.connection == Connection::kKNearest && settings.connect_k < 1)
@@ -66,10 +71,202 @@ bool Roadmap::motionValid(VertexId a, VertexId b) const {
 }
 
 bool Roadmap::checkEdge(EdgeId e) const {
-  const bool ok = motionValid(edges_[e].a, edges_[e].b);
-  std::atomic_ref<std::uint8_t>(edge_state_[e])
-      .store(ok ? kValid : kInvalid, std::memory_order_release);
-  return ok;
+  std::atomic_ref<std::uint8_t> state(edge_state_[e]);
+  const std::uint8_t was = state.load(std::memory_order_acquire);
+  if (was == kUnknown && !motionValid(edges_[e].a, edges_[e].b)) {
+    state.store(kInvalid, std::memory_order_release);
+    return false;
+  }
+  const bool clear = !revalidates() || clearOfBalls(e);
+  state.store(clear ? kValid : kBlocked, std::memory_order_release);
+  return clear;
+}
+
+bool Roadmap::clearOfBalls(EdgeId e) const {
+  if (balls_.empty()) return true;
+  const RoadmapEdge& edge = edges_[e];
+  const bool own = temporary_ && (edge.a == *temporary_ || edge.b == *temporary_);
+  const double* box = edgeBox(e);
+  for (int j = 0; j < balls_.count(); ++j) {
+    const double* ball = &ball_boxes_[std::size_t(j) * 2 * k_];
+    if (!boxesOverlap(box, box + k_, ball, ball + k_, k_)) continue;
+    obstacle_checks_.fetch_add(1, std::memory_order_relaxed);
+    const double r = own ? own_radii_[std::size_t(j)]
+                         : balls_.radii[std::size_t(j)] + settings_.obstacle_margin;
+    if (!env_->motionClearOfBall(configs_[edge.a], configs_[edge.b], balls_.centre(j), r))
+      return false;
+  }
+  return true;
+}
+
+void Roadmap::setOwnRadii(const Vec& q) {
+  own_radii_.clear();
+  for (int j = 0; j < balls_.count(); ++j) {
+    const double r = balls_.radii[std::size_t(j)];
+    double hi = r + settings_.obstacle_margin;
+    if (!env_->motionClearOfBall(q, q, balls_.centre(j), hi)) {
+      // The robot is inside the margin: the largest radius it clears (bisection), at least
+      // the true one, so that it may move away but no nearer.
+      double lo = r;
+      for (int i = 0; i < 12; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (env_->motionClearOfBall(q, q, balls_.centre(j), mid) ? lo : hi) = mid;
+      }
+      hi = lo;
+    }
+    own_radii_.push_back(hi);
+  }
+}
+
+void Roadmap::appendEdgeBox(EdgeId e) {
+  const std::size_t at = edge_boxes_.size();
+  edge_boxes_.resize(at + 2 * k_);
+  double* lo = &edge_boxes_[at];
+  if (!env_->sweptBox(configs_[edges_[e].a], configs_[edges_[e].b], lo, lo + k_))
+    for (int i = 0; i < k_; ++i) {
+      lo[i] = -std::numeric_limits<double>::infinity();
+      lo[k_ + i] = std::numeric_limits<double>::infinity();
+    }
+}
+
+namespace {
+
+constexpr int kCellBits = 21;
+constexpr std::int64_t kCellOffset = std::int64_t{1} << (kCellBits - 1);
+
+std::int64_t cellCoordinate(double x, double size) {
+  const double c = std::floor(x / size);
+  return static_cast<std::int64_t>(
+      std::clamp(c, -static_cast<double>(kCellOffset), static_cast<double>(kCellOffset - 1)));
+}
+
+}  // namespace
+
+template <class F>
+void Roadmap::forCells(const double* lo, const double* hi, F&& f) const {
+  const double size = settings_.cell_size;
+  std::int64_t first[3] = {0, 0, 0}, last[3] = {0, 0, 0};
+  for (int i = 0; i < k_; ++i) {
+    first[i] = cellCoordinate(lo[i], size);
+    last[i] = cellCoordinate(hi[i], size);
+  }
+  std::int64_t c[3] = {first[0], first[1], first[2]};
+  for (;;) {
+    std::uint64_t key = 0;
+    for (int i = 0; i < k_; ++i)
+      key |= static_cast<std::uint64_t>(c[i] + kCellOffset) << (kCellBits * i);
+    f(key);
+    int i = 0;
+    while (i < k_ && c[i] == last[i]) c[i] = first[i], ++i;
+    if (i == k_) return;
+    ++c[i];
+  }
+}
+
+void Roadmap::addToCells(EdgeId e) {
+  const double* box = edgeBox(e);
+  bool bounded = k_ <= 3;
+  for (int i = 0; i < k_ && bounded; ++i) bounded = std::isfinite(box[i]) && std::isfinite(box[k_ + i]);
+  if (!bounded) {
+    unbounded_edges_.push_back(e);
+    ++cell_entries_;
+    return;
+  }
+  forCells(box, box + k_, [&](std::uint64_t key) {
+    cells_[key].push_back(e);
+    ++cell_entries_;
+  });
+}
+
+std::size_t Roadmap::cellMapBytes() const {
+  // An unordered_map node holds the key, the vector header and the next pointer; a bucket a
+  // pointer.
+  constexpr std::size_t kNode = sizeof(void*) + sizeof(std::uint64_t) + sizeof(std::vector<EdgeId>);
+  std::size_t bytes = cells_.bucket_count() * sizeof(void*) + cells_.size() * kNode;
+  for (const auto& [key, list] : cells_) bytes += list.capacity() * sizeof(EdgeId);
+  return bytes + unbounded_edges_.capacity() * sizeof(EdgeId);
+}
+
+std::size_t Roadmap::setMovingObstacles(const Balls& balls) {
+  if (!revalidates()) return 0;
+  if (temporary_) throw std::logic_error("Roadmap::setMovingObstacles: remove the temporary vertex first");
+  if (!balls.empty() && balls.centres.rows() != k_)
+    throw InputError("roadmap: moving obstacles must have pointDim() coordinates");
+  const double margin = settings_.obstacle_margin;
+  // The box each changed obstacle swept: its old and new balls, grown by the margin.
+  std::vector<double> regions;
+  const int n = std::max(balls.count(), balls_.count());
+  for (int j = 0; j < n; ++j) {
+    const bool had = j < balls_.count(), has = j < balls.count();
+    if (had && has && balls_.radii[std::size_t(j)] == balls.radii[std::size_t(j)] &&
+        balls_.centres.col(j) == balls.centres.col(j))
+      continue;
+    const std::size_t at = regions.size();
+    regions.resize(at + 2 * k_);
+    for (int i = 0; i < k_; ++i) {
+      regions[at + i] = std::numeric_limits<double>::infinity();
+      regions[at + k_ + i] = -std::numeric_limits<double>::infinity();
+    }
+    for (const Balls* b : {had ? &balls_ : static_cast<const Balls*>(nullptr),
+                           has ? &balls : static_cast<const Balls*>(nullptr)}) {
+      if (b == nullptr) continue;
+      const double r = b->radii[std::size_t(j)] + margin;
+      for (int i = 0; i < k_; ++i) {
+        regions[at + i] = std::min(regions[at + i], b->centres(i, j) - r);
+        regions[at + k_ + i] = std::max(regions[at + k_ + i], b->centres(i, j) + r);
+      }
+    }
+  }
+  balls_ = balls;
+  ball_boxes_.resize(std::size_t(balls_.count()) * 2 * k_);
+  for (int j = 0; j < balls_.count(); ++j)
+    for (int i = 0; i < k_; ++i) {
+      const double r = balls_.radii[std::size_t(j)] + margin;
+      ball_boxes_[std::size_t(j) * 2 * k_ + i] = balls_.centres(i, j) - r;
+      ball_boxes_[std::size_t(j) * 2 * k_ + k_ + i] = balls_.centres(i, j) + r;
+    }
+  if (regions.empty()) return 0;
+  ++validity_epoch_;
+  const std::size_t m = regions.size() / (2 * k_);
+  std::size_t touched = 0;
+  // An edge statically invalid stays so; one never checked (lazy validity) is checked in full
+  // when first asked anyway.
+  const auto take = [&](EdgeId e) {
+    std::uint8_t& state = edge_state_[e];
+    if (state == kInvalid || state == kUnknown) return;
+    const double* box = edgeBox(e);
+    bool near = false;
+    for (std::size_t r = 0; r < m && !near; ++r)
+      near = boxesOverlap(box, box + k_, &regions[r * 2 * k_], &regions[r * 2 * k_ + k_], k_);
+    if (!near) return;
+    ++touched;
+    if (settings_.revalidation == Revalidation::kAll)
+      state = clearOfBalls(e) ? kValid : kBlocked;
+    else
+      state = kRecheck;
+  };
+  if (settings_.revalidation == Revalidation::kCellMap) {
+    if (++update_ == 0) {  // wrapped: clear every stamp once
+      std::fill(stamp_.begin(), stamp_.end(), 0u);
+      update_ = 1;
+    }
+    stamp_.resize(edges_.size(), 0u);
+    const auto once = [&](EdgeId e) {
+      if (stamp_[e] == update_) return;
+      stamp_[e] = update_;
+      take(e);
+    };
+    for (std::size_t r = 0; r < m; ++r)
+      forCells(&regions[r * 2 * k_], &regions[r * 2 * k_ + k_], [&](std::uint64_t key) {
+        const auto it = cells_.find(key);
+        if (it != cells_.end())
+          for (const EdgeId e : it->second) once(e);
+      });
+    for (const EdgeId e : unbounded_edges_) once(e);
+  } else {
+    for (std::size_t e = 0; e < edges_.size(); ++e) take(static_cast<EdgeId>(e));
+  }
+  return touched;
 }
 
 VertexId Roadmap::insert(const Vec& q, bool temporary, std::span<const VertexId> also,
@@ -85,6 +282,7 @@ VertexId Roadmap::insert(const Vec& q, bool temporary, std::span<const VertexId>
     if (pipeline_ != nullptr) paused = pausePipeline();
   }
   if (temporary) temporary_ = v;  // before its edges are checked: its end is rechecked
+  if (temporary && revalidates()) setOwnRadii(q);
   configs_.push_back(q);
   lifted_.push_back(liftedPoint(*env_, q));
   adjacency_.emplace_back();
@@ -130,6 +328,19 @@ VertexId Roadmap::insert(const Vec& q, bool temporary, std::span<const VertexId>
       if (pipeline_ != nullptr) paused = pausePipeline();
     }
     edges_.push_back({u, v, (q - configs_[u]).norm()});
+    if (revalidates()) {
+      appendEdgeBox(e);
+      if (!temporary && settings_.revalidation == Revalidation::kCellMap) addToCells(e);
+      // Against the obstacles now sensed: the robot's own edges and kAll's at once, the others
+      // when first asked.
+      if (state == kValid && !balls_.empty()) {
+        if (temporary || settings_.revalidation == Revalidation::kAll) {
+          state = clearOfBalls(e) ? kValid : kBlocked;
+        } else {
+          state = kRecheck;
+        }
+      }
+    }
     edge_state_.push_back(state);
     edge_moments_.resize(edge_moments_.size() + stride_);
     if (!deferred_from_)
@@ -152,6 +363,7 @@ void Roadmap::reserve(std::size_t vertices, std::size_t edges) {
   vertex_moments_.reserve(vertices * stride_);
   edges_.reserve(edges);
   edge_state_.reserve(edges);
+  if (revalidates()) edge_boxes_.reserve(edges * 2 * k_);
   edge_moments_.reserve(edges * stride_);
   resumePipeline(paused);
 }
@@ -262,6 +474,7 @@ void Roadmap::removeTemporary() {
   const std::size_t first_edge = adjacency_[t].empty() ? edges_.size() : adjacency_[t].front().edge;
   edges_.resize(first_edge);
   edge_state_.resize(first_edge);
+  if (revalidates()) edge_boxes_.resize(first_edge * 2 * k_);
   edge_moments_.resize(first_edge * stride_);
   // Ids past first_edge go to the next edges, whose moments are not computed yet.
   if (deferred_from_ && *deferred_from_ > first_edge)

@@ -1,13 +1,15 @@
 #pragma once
 // The spatial roadmap (paper §IV-A, docs/design.md §4): a PRM with a fixed connection radius eps
-// that grows incrementally and never needs rebuilding. Obstacles are static, so every motion is
-// validated at most once, through the Environment: at insertion (eager, the paper's PRM) or when a
-// search first asks for the edge's cost (lazy; docs/design.md §14), the answer memoised for the
-// roadmap's life.
+// that grows incrementally and never needs rebuilding. Against the static obstacles every motion
+// is validated at most once, through the Environment: at insertion (eager, the paper's PRM) or
+// when a search first asks for the edge's cost (lazy; docs/design.md §14), the answer memoised for
+// the roadmap's life. Moving obstacles (docs/design.md §18) make a second, revisable judgement per
+// edge, kept up by the revalidation policy.
 #include <atomic>
 #include <cstdint>
 #include <exception>
 #include <optional>
+#include <unordered_map>
 #include <span>
 #include <vector>
 
@@ -30,6 +32,21 @@ enum class EdgeValidity {
   kLazy,   ///< every pair within eps becomes an edge of unknown validity, checked once when a
            ///< search would first lower a label through it (Roadmap::edgeValid, core::ArcCost),
            ///< then remembered
+};
+
+/// How edges keep up with moving obstacles (the revalidation axis; docs/design.md §18). Validity
+/// depends on q alone, so one judgement of an edge serves every task step of the product graph.
+enum class Revalidation {
+  kStatic,  ///< moving obstacles ignored: edges checked once, the world taken as still (the
+            ///< paper's assumption)
+  kAll,     ///< each update re-checks at once every edge whose swept box meets the box swept by
+            ///< a moved obstacle (found by a scan of every edge)
+  kLazy,    ///< each update marks those edges (found by the same scan) unknown; a search that
+            ///< asks for one re-checks it then
+  /// a workspace grid maps each cell to the edges whose swept box touches it, built as edges
+  /// are added; an update marks unknown the edges of the cells a moved obstacle swept, without
+  /// a scan of every edge (a dynamic roadmap: Leven & Hutchinson, IJRR 2002)
+  kCellMap,
 };
 
 /// Which existing vertices a new vertex is joined to (a planner setting; docs/design.md §4).
@@ -55,6 +72,12 @@ struct RoadmapSettings {
   EdgeValidity validity = EdgeValidity::kEager;  ///< when edges are validated
   Connection connection = Connection::kRadius;   ///< which vertices a new vertex is joined to
   int connect_k = 15;                            ///< k of Connection::kKNearest, >= 1
+  Revalidation revalidation = Revalidation::kStatic;  ///< how edges follow moving obstacles
+  /// m added to every moving obstacle's radius (for the robot's own edges, joined each cycle,
+  /// less where the robot is already inside the margin: at least the true radius, at most its
+  /// distance, so that it may move away but no nearer).
+  double obstacle_margin = 0.0;
+  double cell_size = 0.25;  ///< m, side of kCellMap's cells, > 0
 };
 
 /// The vertices a new vertex joins when the roadmap holds n: k(n) of Connection::kPrmStar in
@@ -155,17 +178,44 @@ class Roadmap {
   /// Whether edge e's motion is valid (always true when validity is not checked). Under the lazy
   /// policy the first call checks it through the Environment and remembers the answer; safe to
   /// call from several threads at once (two may check the same edge; both store the same answer).
+  /// Under a revalidation policy an edge is valid only if it also keeps clear of the moving
+  /// obstacles of the last setMovingObstacles(); an edge that policy marked unknown is re-checked
+  /// against them (not against the static obstacles again) on the first call.
   bool edgeValid(EdgeId e) const {
     const std::uint8_t state =
         std::atomic_ref<std::uint8_t>(edge_state_[e]).load(std::memory_order_acquire);
-    if (state != kUnknown) return state == kValid;
+    if (state == kValid) [[likely]]
+      return true;
+    if (state == kInvalid || state == kBlocked) return false;
     return checkEdge(e);
   }
-  /// Whether edge e's validity is known yet (always, under the eager policy).
+  /// Whether edge e's validity is known yet (always, under the eager policy without moving
+  /// obstacles).
   bool edgeChecked(EdgeId e) const {
-    return std::atomic_ref<std::uint8_t>(edge_state_[e]).load(std::memory_order_acquire) !=
-           kUnknown;
+    const std::uint8_t state =
+        std::atomic_ref<std::uint8_t>(edge_state_[e]).load(std::memory_order_acquire);
+    return state != kUnknown && state != kRecheck;
   }
+
+  /// The moving obstacles as now sensed (docs/design.md §18). Under kStatic: ignored. Otherwise
+  /// every obstacle whose ball differs from the last call's (a new one, a gone one) has swept
+  /// the box holding its old and new balls (grown by obstacle_margin); the edges whose swept
+  /// box meets one are re-checked at once (kAll) or marked unknown (kLazy, kCellMap), and
+  /// validityEpoch() advances. Returns how many edges were re-checked or marked. Call it with
+  /// no temporary vertex; not concurrently with queries.
+  std::size_t setMovingObstacles(const Balls& balls);
+  /// Advances whenever a setMovingObstacles() may have changed some edge's validity: labels a
+  /// search keeps across cycles (the incremental search) are stale under another epoch.
+  std::uint32_t validityEpoch() const { return validity_epoch_; }
+  /// Exact edge-against-moving-obstacle tests so far (the policy's cost; all threads).
+  std::uint64_t obstacleChecks() const {
+    return obstacle_checks_.load(std::memory_order_relaxed);
+  }
+  /// kCellMap: (cell, edge) entries and cells in use, and the bytes the map holds (its entries,
+  /// buckets and nodes, estimated from their sizes).
+  std::size_t cellEntries() const { return cell_entries_; }
+  std::size_t cellCount() const { return cells_.size(); }
+  std::size_t cellMapBytes() const;
 
   /// Packed moments (core/edge_cost.hpp) of x along edge e, momentSize() doubles.
   const double* edgeMoments(EdgeId e) const { return &edge_moments_[std::size_t(e) * stride_]; }
@@ -187,7 +237,24 @@ class Roadmap {
   std::uint64_t motionChecks() const { return motion_checks_.load(std::memory_order_relaxed); }
 
  private:
-  static constexpr std::uint8_t kUnknown = 0, kValid = 1, kInvalid = 2;
+  // kBlocked: valid against the static obstacles, not clear of a moving one; kRecheck: valid
+  // against the static obstacles, to be checked against the moving ones.
+  static constexpr std::uint8_t kUnknown = 0, kValid = 1, kInvalid = 2, kBlocked = 3, kRecheck = 4;
+  bool revalidates() const { return settings_.revalidation != Revalidation::kStatic; }
+  /// Whether edge e keeps clear of every moving obstacle whose box meets its swept box (each
+  /// exact test counted in obstacle_checks_).
+  bool clearOfBalls(EdgeId e) const;
+  /// The radii the temporary vertex at q checks its edges with (RoadmapSettings::obstacle_margin).
+  void setOwnRadii(const Vec& q);
+  std::vector<double> own_radii_;
+  /// The swept box of edge e (2 pointDim doubles: lo then hi) into edge_boxes_ at insertion.
+  void appendEdgeBox(EdgeId e);
+  const double* edgeBox(EdgeId e) const { return &edge_boxes_[std::size_t(e) * 2 * k_]; }
+  /// kCellMap: registers regular edge e in the cells its box touches.
+  void addToCells(EdgeId e);
+  /// Calls f(cell key) for every cell the box [lo, hi] touches.
+  template <class F>
+  void forCells(const double* lo, const double* hi, F&& f) const;
   VertexId insert(const Vec& q, bool temporary, std::span<const VertexId> also = {},
                   std::span<const VertexId> checked = {});
   /// Checks a motion between vertex a and vertex b; only the temporary vertex's end is rechecked.
@@ -224,6 +291,20 @@ class Roadmap {
   std::atomic<bool> stop_pipeline_{false};
   std::exception_ptr pipeline_failed_;  ///< the job's exception, rethrown by the next call
   mutable std::atomic<std::uint64_t> motion_checks_{0};
+  // Moving obstacles (revalidation): the last sensed balls, their boxes grown by the margin
+  // (2 k each), each edge's swept box (2 k each; +-inf where the environment cannot bound it),
+  // kCellMap's cells (key: packed cell coordinates) with the edges of unbounded boxes apart.
+  int k_ = 0;
+  Balls balls_;
+  std::vector<double> ball_boxes_;
+  std::vector<double> edge_boxes_;
+  std::unordered_map<std::uint64_t, std::vector<EdgeId>> cells_;
+  std::vector<EdgeId> unbounded_edges_;
+  std::size_t cell_entries_ = 0;
+  std::vector<std::uint32_t> stamp_;  ///< per edge: the update that last took it (dedupe)
+  std::uint32_t update_ = 0;
+  std::uint32_t validity_epoch_ = 0;
+  mutable std::atomic<std::uint64_t> obstacle_checks_{0};
   std::uint64_t reallocations_ = 0;
   std::vector<std::uint32_t> scratch_;
 };

@@ -53,6 +53,8 @@ class CostedRoadmap {
     roadmap_.computeDeferredMoments(worker);
   }
   const Roadmap& roadmap() const { return roadmap_; }
+  /// Roadmap::setMovingObstacles (edge validity only: no cost changes).
+  std::size_t setMovingObstacles(const Balls& balls) { return roadmap_.setMovingObstacles(balls); }
   const TaskModel& model() const { return *model_; }
   int states() const { return states_; }
 

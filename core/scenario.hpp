@@ -28,6 +28,10 @@ struct ExecutedTrace {
 struct Verdict {
   bool success = false;
   std::string reason;  ///< empty on success
+  /// Least clearance (m) between the robot and a moving obstacle over the trace (+inf: none);
+  /// a measurement beside the judgement, filled in by the executor (trials.csv's
+  /// moving_clearance_m).
+  double moving_clearance = std::numeric_limits<double>::infinity();
 };
 
 /// Which collision checker a planning environment uses: the reference (FCL, Box2D: the general
@@ -78,6 +82,22 @@ class Scenario {
   /// the world moves (+inf: the world moves only when the robot does, so traceResolution()
   /// suffices).
   virtual double traceInterval() const { return std::numeric_limits<double>::infinity(); }
+
+  /// Moving obstacles (docs/design.md §18): how many there are (0, the default: none).
+  virtual int movingObstacleCount() const { return 0; }
+  /// Their true balls at simulated time t (a pure function of the seed and t; count() ==
+  /// movingObstacleCount()).
+  virtual Balls movingObstaclesAt(double t) const {
+    static_cast<void>(t);
+    return {};
+  }
+  /// Least clearance (m) between the robot moving straight from qa at time ta to qb at tb and
+  /// every moving obstacle over that interval, negative on contact (+inf without any). The
+  /// executor ends a trial at a contact; the checker reports it as "collision-moving".
+  virtual double movingClearance(const Vec& qa, double ta, const Vec& qb, double tb) const {
+    static_cast<void>(qa), static_cast<void>(ta), static_cast<void>(qb), static_cast<void>(tb);
+    return std::numeric_limits<double>::infinity();
+  }
 
   /// Judges a whole executed trial.
   virtual Verdict judge(const ExecutedTrace& trace) const = 0;

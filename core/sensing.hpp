@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/obstacles.hpp"
 #include "core/types.hpp"
 
 namespace strm::core {
@@ -90,6 +91,9 @@ struct Forecast {
   Landmarks now;
   std::vector<Landmarks> steps;  ///< empty, or one per task step
   Mat variance;                  ///< empty, or states x landmarks: m^2 in each coordinate
+  /// The moving obstacles as last read (docs/design.md §18; empty without any): the planner's
+  /// revalidation axis checks edges against them. Not part of the costs (sameForecast).
+  Balls obstacles;
   Forecast() = default;
   // Implicit: a plain reading is a forecast that plans every step for it.
   Forecast(Landmarks a) : now(std::move(a)) {}  // NOLINT(google-explicit-constructor)

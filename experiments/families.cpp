@@ -51,6 +51,9 @@ Family nav2dFamily() {
                                                              : nav::Placement::clear_loop;
     p.landmark_motion = s.landmark_motion;
     if (s.landmark_motion != core::MotionKind::kJump) p.landmark_speed = s.landmark_speed * speed();
+    p.moving_obstacles = s.moving_obstacles;
+    p.obstacle_motion = s.obstacle_motion;
+    if (s.moving_obstacles > 0) p.obstacle_speed = s.obstacle_speed * speed();
     return nav::makeScenario(p, seed);
   };
   f.task_point = [](const core::Vec& q) { return q; };

@@ -36,6 +36,11 @@ struct ScenarioSettings {
   /// Speed of a moving landmark, as a fraction of the family's demonstrations' mean task-point
   /// speed (core::meanTaskPointSpeed of its demonstrations for demo seed 0).
   double landmark_speed = 0.2;
+  /// Moving obstacles (docs/design.md §18): how many (0: none, the paper's world), how they move
+  /// and their speed, in the same unit as landmark_speed.
+  int moving_obstacles = 0;
+  core::MotionKind obstacle_motion = core::MotionKind::kConstantVelocity;
+  double obstacle_speed = 0.3;
 };
 
 /// A family's value of one trial parameter, by the parameter's spec name, in its spec spelling.

@@ -133,7 +133,8 @@ static_assert(static_cast<int>(Nav2dPlacement::paper) == 0 &&
 static_assert(static_cast<int>(core::MotionKind::kJump) == 0 &&
                   static_cast<int>(core::MotionKind::kConstantVelocity) == 1 &&
                   static_cast<int>(core::MotionKind::kRandomWalk) == 2 &&
-                  static_cast<int>(core::MotionKind::kSinusoid) == 3,
+                  static_cast<int>(core::MotionKind::kSinusoid) == 3 &&
+                  static_cast<int>(core::MotionKind::kCrossing) == 4,
               "the landmark_motion parameter's choices are listed in MotionKind's order");
 static_assert(static_cast<int>(core::Connection::kRadius) == 0 &&
                   static_cast<int>(core::Connection::kKNearest) == 1 &&
@@ -291,6 +292,23 @@ std::vector<Param> makeParams() {
           number("landmark_speed", "landmark-speed", kScenario,
                  "x the demonstrations' mean task-point speed", 0, false, 100,
                  "speed of a moving landmark (not of a jump)")),
+      bind<&TS::scenario, &SS::moving_obstacles>(
+          integer("moving_obstacles", "moving-obstacles", kScenario, 0, 64,
+                  "obstacles that move on their own from the start (nav2d discs; 0: none, the "
+                  "paper's; docs/design.md §18)")),
+      bind<&TS::scenario, &SS::obstacle_motion>(
+          choice("obstacle_motion", "obstacle-motion", kScenario, core::motionNames(),
+                 "how a moving obstacle moves: constant-velocity (bouncing), random-walk, "
+                 "sinusoid or crossing (to and fro across the task's corridor); not jump")),
+      bind<&TS::scenario, &SS::obstacle_speed>(
+          number("obstacle_speed", "obstacle-speed", kScenario,
+                 "x the demonstrations' mean task-point speed", 0, false, 100,
+                 "speed of a moving obstacle")),
+      bind<&TS::planner, &PS::obstacle_margin>(
+          number("obstacle_margin", "obstacle-margin", kPlanner, "m", 0, false, 100,
+                 "revalidation: added to a moving obstacle's radius for the roadmap's edges")),
+      bind<&TS::planner, &PS::cell_size>(number("cell_size", "cell-size", kPlanner, "m", 0, true,
+                                                1e6, "revalidation cell-map: side of a cell")),
       bind<&TS::executor, &ES::sensing, &SenS::reading_period>(
           number("reading_period_ms", "reading-period-ms", kExecutor, "ms", 0, false, 1e7,
                  "a landmark is read at most this often (0: every cycle, the paper's)"),
@@ -447,6 +465,16 @@ void checkParams(const TrialSettings& s, const std::string& where) {
     throw InputError(where +
                      ": landmark_speed is a moving landmark's (set landmark_motion, or leave "
                      "landmark_speed at its default)");
+  if (s.scenario.obstacle_motion == core::MotionKind::kJump)
+    throw InputError(where +
+                     ": obstacle_motion jump is the landmark's scripted move; a moving obstacle "
+                     "is constant-velocity, random-walk, sinusoid or crossing");
+  if (s.scenario.moving_obstacles == 0 &&
+      (s.scenario.obstacle_speed != ScenarioSettings{}.obstacle_speed ||
+       s.scenario.obstacle_motion != ScenarioSettings{}.obstacle_motion))
+    throw InputError(where +
+                     ": obstacle_speed and obstacle_motion are the moving obstacles' (set "
+                     "moving_obstacles, or leave them at their defaults)");
   if (pl.connection != core::Connection::kKNearest &&
       pl.connect_k != variants::PlannerSettings{}.connect_k)
     throw InputError(where +

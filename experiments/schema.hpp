@@ -11,10 +11,12 @@ namespace strm::experiments {
 /// may be "never-moved".
 /// 4: prediction, reading_changes and the moving-world settings (landmark_motion, landmark_speed,
 /// reading_period_ms, sensor_noise, occlusion_rate, occlusion_s) in trials.csv, reading_changed in
-/// cycles.csv.
+/// cycles.csv; moving obstacles: revalidation, moving_obstacles, obstacle_motion, obstacle_speed,
+/// moving_clearance_m and obstacle_checks_mean in trials.csv, edges_invalidated and
+/// obstacle_checks in cycles.csv.
 inline constexpr int kSchemaVersion = 4;
 
-inline constexpr std::array<std::string_view, 57> kTrialColumns = {"schema_version",
+inline constexpr std::array<std::string_view, 63> kTrialColumns = {"schema_version",
                                                                    "variant",
                                                                    "scenario",
                                                                    "seed",
@@ -51,6 +53,7 @@ inline constexpr std::array<std::string_view, 57> kTrialColumns = {"schema_versi
                                                                    "validity",
                                                                    "backend",
                                                                    "prediction",
+                                                                   "revalidation",
                                                                    "n0",
                                                                    "k",
                                                                    "eps",
@@ -70,9 +73,14 @@ inline constexpr std::array<std::string_view, 57> kTrialColumns = {"schema_versi
                                                                    "reading_period_ms",
                                                                    "sensor_noise",
                                                                    "occlusion_rate",
-                                                                   "occlusion_s"};
+                                                                   "occlusion_s",
+                                                                   "moving_obstacles",
+                                                                   "obstacle_motion",
+                                                                   "obstacle_speed",
+                                                                   "moving_clearance_m",
+                                                                   "obstacle_checks_mean"};
 
-inline constexpr std::array<std::string_view, 23> kCycleColumns = {"schema_version",
+inline constexpr std::array<std::string_view, 25> kCycleColumns = {"schema_version",
                                                                    "variant",
                                                                    "scenario",
                                                                    "seed",
@@ -94,7 +102,9 @@ inline constexpr std::array<std::string_view, 23> kCycleColumns = {"schema_versi
                                                                    "deadline_missed",
                                                                    "step",
                                                                    "landmarks_moved",
-                                                                   "reading_changed"};
+                                                                   "reading_changed",
+                                                                   "edges_invalidated",
+                                                                   "obstacle_checks"};
 
 /// The columns of either file that hold wall-clock times: the only ones that differ between two
 /// runs of the same fixed-clock sweep (tests compare everything else).

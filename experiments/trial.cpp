@@ -105,7 +105,7 @@ std::string homotopyChanged(const TrialOutcome& o) {
 std::string trialRow(const TrialSetup& s, const TrialOutcome& o) {
   const core::TrialResult& r = o.result;
   const UpdateStats u = updateStats(r.cycles);
-  std::vector<double> search, expand, reeval, settled, relaxed, evals;
+  std::vector<double> search, expand, reeval, settled, relaxed, evals, obstacle_checks;
   int no_plan = 0, reading_changes = 0;
   double first_cost = std::numeric_limits<double>::infinity(), last_cost = first_cost;
   for (const auto& c : r.cycles) {
@@ -115,6 +115,7 @@ std::string trialRow(const TrialSetup& s, const TrialOutcome& o) {
     settled.push_back(static_cast<double>(c.settled));
     relaxed.push_back(static_cast<double>(c.relaxed));
     evals.push_back(static_cast<double>(c.cost_evaluations));
+    obstacle_checks.push_back(static_cast<double>(c.obstacle_checks));
     if (!c.found) ++no_plan;
     if (c.reading_changed) ++reading_changes;
     if (c.found && std::isinf(first_cost)) first_cost = c.plan_cost;
@@ -160,6 +161,7 @@ std::string trialRow(const TrialSetup& s, const TrialOutcome& o) {
       .text(s.variant.validity)
       .text(s.variant.backend)
       .text(s.variant.prediction)
+      .text(s.variant.revalidation)
       .integer(s.planner.initial_samples)
       .integer(s.planner.samples_per_cycle)
       .number(s.planner.connection_radius)
@@ -179,8 +181,13 @@ std::string trialRow(const TrialSetup& s, const TrialOutcome& o) {
       .number(s.executor.sensing.reading_period * 1000.0)
       .number(s.executor.sensing.noise)
       .number(s.executor.sensing.occlusion_rate)
-      .number(s.executor.sensing.occlusion_s);
-  static_assert(kTrialColumns.size() == 57);
+      .number(s.executor.sensing.occlusion_s)
+      .integer(s.scenario.moving_obstacles)
+      .cell(core::motionName(s.scenario.obstacle_motion))
+      .number(s.scenario.obstacle_speed)
+      .number(r.verdict.moving_clearance)
+      .number(mean(obstacle_checks));
+  static_assert(kTrialColumns.size() == 63);
   return row.str();
 }
 
@@ -211,8 +218,10 @@ std::string cycleRows(const TrialSetup& s, const TrialOutcome& o) {
                .integer(c.step)
                .flag(c.landmarks_moved)
                .flag(c.reading_changed)
+               .integer(c.edges_invalidated)
+               .integer(c.obstacle_checks)
                .line();
-  static_assert(kCycleColumns.size() == 23);
+  static_assert(kCycleColumns.size() == 25);
   return out;
 }
 

@@ -29,6 +29,8 @@ struct Composition {
   /// within PlannerSettings::goal_hysteresis.
   bool keep_goal = false;
   core::EdgeValidity validity = core::EdgeValidity::kEager;  ///< when edges are checked
+  /// How edges follow moving obstacles.
+  core::Revalidation revalidation = core::Revalidation::kStatic;
   /// The policy's settings into the workspace before the first search (a policy's `configure`,
   /// e.g. Incremental's); nullptr: none.
   void (*configure)(core::SearchWorkspace&, const PlannerSettings&) = nullptr;
@@ -50,7 +52,9 @@ class ComposedPlanner final : public core::ReplanningPlanner {
         graph_(env, model,
                core::RoadmapSettings{settings.connection_radius, true, settings.quadrature_points,
                                      settings.max_neighbors, composition.validity,
-                                     settings.connection, settings.connect_k}),
+                                     settings.connection, settings.connect_k,
+                                     composition.revalidation, settings.obstacle_margin,
+                                     settings.cell_size}),
         sampler_(std::move(sampler)),
         explorer_(env) {
     if (composition_.configure != nullptr) composition_.configure(workspace_, settings_);
@@ -81,6 +85,10 @@ class ComposedPlanner final : public core::ReplanningPlanner {
       return std::chrono::duration<double, std::milli>(t1 - t0).count();
     };
     // Expansion: K samples around the guiding path for the sensed landmarks (paper §IV-C).
+    // Revalidation first: the cycle's new edges are then judged against these obstacles too.
+    const auto t_moving = Clock::now();
+    const std::uint64_t checks_before = graph_.roadmap().obstacleChecks();
+    stats.edges_invalidated = static_cast<std::int64_t>(graph_.setMovingObstacles(f.obstacles));
     const auto t0 = Clock::now();
     const core::Forecast& planned = plannedForecast(f);
     expandForCycle(step, planned.now, rng);
@@ -102,7 +110,9 @@ class ComposedPlanner final : public core::ReplanningPlanner {
     }
     const auto t3 = Clock::now();
     stats.expand_ms = ms(t0, t1) + ms(t_searched, t3);
-    stats.reevaluate_ms = ms(t1, t2);
+    stats.reevaluate_ms = ms(t1, t2) + ms(t_moving, t0);
+    stats.obstacle_checks =
+        static_cast<std::int64_t>(graph_.roadmap().obstacleChecks() - checks_before);
     stats.search_ms = ms(t2, t_searched);
     recordCounts(r, stats);
     return plan;

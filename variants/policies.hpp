@@ -8,6 +8,7 @@
 #include "variants/loop/loop.hpp"
 #include "variants/policy_list.hpp"
 #include "variants/prediction/prediction.hpp"
+#include "variants/revalidation/revalidation.hpp"
 #include "variants/sampling/biased.hpp"
 #include "variants/sampling/uniform.hpp"
 #include "variants/search/biastar.hpp"
@@ -30,6 +31,8 @@ using CollisionPolicies = PolicyList<Checked, Ignored>;
 using ValidityPolicies = PolicyList<EagerValidity, LazyValidity>;
 using CollisionBackends = PolicyList<ReferenceBackend, AnalyticBackend>;
 using PredictionPolicies = PolicyList<NoPrediction, KalmanPrediction, OraclePrediction>;
+using RevalidationPolicies =
+    PolicyList<StaticRevalidation, AllRevalidation, LazyRevalidation, CellMapRevalidation>;
 
 /// One list per axis, in VariantSpec's order. A registry built from another Policies (say, with a
 /// test's search policy appended: Policies<Append<SearchPolicies, Toy>>) runs that policy by name
@@ -37,7 +40,7 @@ using PredictionPolicies = PolicyList<NoPrediction, KalmanPrediction, OraclePred
 template <class Search = SearchPolicies, class Sampling = Samplers, class View = ProductViews,
           class Loop = LoopPolicies, class Collision = CollisionPolicies,
           class Validity = ValidityPolicies, class Backend = CollisionBackends,
-          class Prediction = PredictionPolicies>
+          class Prediction = PredictionPolicies, class Revalidation = RevalidationPolicies>
 struct Policies {
   using search = Search;
   using sampling = Sampling;
@@ -47,6 +50,7 @@ struct Policies {
   using validity = Validity;
   using backend = Backend;
   using prediction = Prediction;
+  using revalidation = Revalidation;
 };
 
 using DefaultPolicies = Policies<>;

@@ -32,6 +32,9 @@ Composition composition(const VariantSpec& spec) {
       });
   c.validity = dispatch<typename P::validity>(
       "validity", spec.validity, []<class V>(std::type_identity<V>) { return V::kValidity; });
+  c.revalidation = dispatch<typename P::revalidation>(
+      "revalidation", spec.revalidation,
+      []<class V>(std::type_identity<V>) { return V::kRevalidation; });
   return c;
 }
 
@@ -81,7 +84,8 @@ Registry Registry::of() {
                     distinctNames(typename P::view{}) && distinctNames(typename P::loop{}) &&
                     distinctNames(typename P::collision{}) &&
                     distinctNames(typename P::validity{}) && distinctNames(typename P::backend{}) &&
-                    distinctNames(typename P::prediction{}),
+                    distinctNames(typename P::prediction{}) &&
+                    distinctNames(typename P::revalidation{}),
                 "two policies of one axis share a name");
   // Search policies carry static_assert(core::SearchPolicy<...>) next to their declaration (GCC 12
   // mis-evaluates that concept inside this fold).
@@ -99,6 +103,7 @@ Registry Registry::of() {
       detail::axisOf<typename P::validity>("validity", &VS::validity),
       detail::axisOf<typename P::backend>("backend", &VS::backend),
       detail::axisOf<typename P::prediction>("prediction", &VS::prediction),
+      detail::axisOf<typename P::revalidation>("revalidation", &VS::revalidation),
   };
   r.make_planner_ = &detail::composePlanner<P>;
   r.backend_ = [](const VariantSpec& spec) {

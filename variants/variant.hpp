@@ -25,6 +25,8 @@ struct VariantSpec {
   std::string backend = "reference";
   /// none | kalman | oracle: what a cycle plans for (the executor's; docs/design.md §17)
   std::string prediction = "none";
+  /// static | all | lazy | cell-map: how edges keep up with moving obstacles (docs/design.md §18)
+  std::string revalidation = "static";
   friend bool operator==(const VariantSpec&, const VariantSpec&) = default;
 };
 
@@ -90,6 +92,10 @@ struct PlannerSettings {
   /// they are given; how far the plan may be from one for the current forecast is not bounded
   /// by it. 0: every change re-evaluates (the paper's).
   double landmark_tolerance = 0.0;
+  /// m added to a moving obstacle's radius for the roadmap's edges under a revalidation policy
+  /// (core::RoadmapSettings::obstacle_margin): how far it may move between a plan and the next.
+  double obstacle_margin = 0.1;
+  double cell_size = 0.25;  ///< m, the cell-map revalidation's grid
   BiasedSamplingSettings biased;    ///< gamma and the guiding-path optimiser
   IncrementalSettings incremental;  ///< the `incremental` search's rebuild
 };

@@ -79,4 +79,13 @@ double AnalyticWorld::segmentClearance(const core::Vec& a, const core::Vec& b) c
   return least;
 }
 
+bool AnalyticWorld::motionClearOfBall(const core::Vec& a, const core::Vec& b, const core::Vec& c,
+                              double r) const {
+  return detail::segmentClearOfDisc(a, b, c, r);
+}
+
+bool AnalyticWorld::sweptBox(const core::Vec& a, const core::Vec& b, double* lo, double* hi) const {
+  return detail::segmentBox(a, b, lo, hi);
+}
+
 }  // namespace strm::environments::nav2d

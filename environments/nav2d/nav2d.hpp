@@ -112,6 +112,14 @@ struct Params {
   /// keeps moving inside beacon_region (core::MovingPoint).
   core::MotionKind landmark_motion = core::MotionKind::kJump;
   double landmark_speed = 0.0;  ///< m/s of a moving beacon (not of a jump)
+
+  // --- moving obstacles (docs/design.md §18) ---
+  int moving_obstacles = 0;  ///< discs that move on their own from the start of the trial
+  /// constant-velocity (bouncing in their region), random-walk, or crossing (to and fro along a
+  /// line across the corridor from the start past the beacon to the goal); not jump
+  core::MotionKind obstacle_motion = core::MotionKind::kConstantVelocity;
+  double obstacle_speed = 0.0;   ///< m/s of each moving disc
+  double moving_radius = 0.35;   ///< m, radius of each moving disc
 };
 
 /// Throws core::InputError naming the field if a setting is out of range or the regions do not
@@ -156,6 +164,11 @@ class World : public core::Environment {
   bool isStateValid(const core::Vec& q) const override;
   /// Exact for a point robot (see the class comment).
   bool isMotionValid(const core::Vec& a, const core::Vec& b) const override;
+  /// The segment's distance from c exceeds r (exact, in double).
+  bool motionClearOfBall(const core::Vec& a, const core::Vec& b, const core::Vec& c,
+                         double r) const override;
+  /// The segment's bounding box (a point robot sweeps the segment).
+  bool sweptBox(const core::Vec& a, const core::Vec& b, double* lo, double* hi) const override;
   double motionResolution() const override { return params_.motion_resolution; }
   /// Distance / max_speed, s.
   double travelTime(const core::Vec& a, const core::Vec& b) const override;
@@ -216,6 +229,10 @@ class AnalyticWorld : public core::Environment {
   bool isStateValid(const core::Vec& q) const override;
   /// Both ends in the square and the segment meets no closed disc (exact).
   bool isMotionValid(const core::Vec& a, const core::Vec& b) const override;
+  /// As World's.
+  bool motionClearOfBall(const core::Vec& a, const core::Vec& b, const core::Vec& c,
+                         double r) const override;
+  bool sweptBox(const core::Vec& a, const core::Vec& b, double* lo, double* hi) const override;
   double motionResolution() const override { return params_.motion_resolution; }
   /// Distance / max_speed, s.
   double travelTime(const core::Vec& a, const core::Vec& b) const override;
@@ -286,6 +303,16 @@ struct Description {
 /// landmark_speed, seeded by the case's seed; the checker judges each trace sample against the
 /// beacon of its time.
 ///
+/// Moving obstacles (moving_obstacles > 0; docs/design.md §18): discs of radius moving_radius
+/// that move from time 0 at obstacle_speed, each a core::MovingPoint seeded by the case's seed
+/// and its index. Their centres stay in the box [start + d, goal_region.lo - d] in each
+/// coordinate, d = moving_radius + start_clearance, so a disc never covers the start or the
+/// goal region; constant-velocity and random-walk ones start anywhere in it, crossing ones on a
+/// seeded horizontal or vertical line through it, going to and fro along it (across the
+/// diagonal corridor from the start past the beacon to the goal). The checker fails a trial with
+/// "collision-moving" where a segment between trace samples, taken with each disc's centre
+/// moving straight between the samples' times, comes within a disc's radius.
+///
 /// Scripted motion: when advance() first sees step >= jump_trigger * S, the beacon jumps
 /// jump_fraction * W in a direction drawn from the seed: the first of a seeded sequence of
 /// directions for which the new disc stays inside the world, clear of obstacles, start and goal by
@@ -315,12 +342,18 @@ class Nav2dScenario : public core::Scenario {
   void advance(const core::Vec& q, int step, int states, double time) override;
   bool landmarksMoved() const override { return moved_; }
   core::Landmarks landmarksAt(double t) const override;
-  /// A moving beacon: a quarter of trace_resolution at landmark_speed; otherwise +inf.
+  /// A quarter of trace_resolution at the speed of a moving beacon or of the moving discs (the
+  /// faster); +inf when nothing moves on its own.
   double traceInterval() const override;
+  int movingObstacleCount() const override { return static_cast<int>(moving_.size()); }
+  core::Balls movingObstaclesAt(double t) const override;
+  double movingClearance(const core::Vec& qa, double ta, const core::Vec& qb,
+                         double tb) const override;
 
   /// Success (docs/design.md §8). Checks, in this order, reporting the first failure:
   ///  1. in time order over the samples, "collision" (a segment between consecutive samples leaves
-  ///     the world or meets an obstacle, exact) and "entered-beacon" (a sample strictly inside the
+  ///     the world or meets an obstacle, exact), "collision-moving" (it meets a moving disc; see
+  ///     above) and "entered-beacon" (a sample strictly inside the
   ///     beacon disc of its own time, or a segment meeting the disc that held during it);
   ///  2. "not-finished" if !trace.reached_end (or the trace is empty);
   ///  3. "no-loop": the robot's angle about the beacon is accumulated over consecutive samples i-1,
@@ -361,6 +394,7 @@ class Nav2dScenario : public core::Scenario {
   Vec2 goal_, beacon_before_, beacon_now_, nominal_after_;
   std::vector<double> jump_directions_;  // seeded candidate angles, rad
   core::MovingPoint motion_;             // of a moving beacon, from jump_time_ on
+  std::vector<core::MovingPoint> moving_;  // the moving discs' centres, from time 0
   bool moved_ = false;
   double jump_time_ = -1.0;
   int jump_step_ = -1;

@@ -282,6 +282,43 @@ Nav2dScenario::Nav2dScenario(const Params& params, long seed)
     throw core::InputError("nav2d scenario " + std::to_string(seed) +
                            ": no admissible beacon jump direction; check the regions and "
                            "jump_fraction");
+  // Moving discs from a stream of their own: the static case above is the same with or without.
+  if (params_.moving_obstacles > 0) {
+    core::Rng mrng = detail::seededRng(seed, detail::kMovingStream);
+    const double d = params_.moving_radius + params_.start_clearance;
+    const core::Vec lo = (params_.start.array() + d).matrix();
+    const core::Vec hi = (params_.goal_region.lo.array() - d).matrix();
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (int j = 0; j < params_.moving_obstacles; ++j) {
+      const double ux = unit(mrng), uy = unit(mrng);
+      core::Vec start = lo + (hi - lo).cwiseProduct(core::Vec(Vec2(ux, uy)));
+      core::Vec box_lo = lo, box_hi = hi;
+      if (params_.obstacle_motion == core::MotionKind::kCrossing) {
+        const int across = unit(mrng) < 0.5 ? 0 : 1;  // the coordinate held fixed
+        box_lo[across] = box_hi[across] = start[across];
+      }
+      moving_.emplace_back(params_.obstacle_motion, box_lo, box_hi, start, params_.obstacle_speed,
+                           static_cast<std::uint64_t>(mrng()));
+    }
+  }
+}
+
+core::Balls Nav2dScenario::movingObstaclesAt(double t) const {
+  core::Balls b;
+  b.centres.resize(2, static_cast<Eigen::Index>(moving_.size()));
+  for (std::size_t j = 0; j < moving_.size(); ++j) {
+    b.centres.col(static_cast<Eigen::Index>(j)) = moving_[j].at(t);
+    b.radii.push_back(params_.moving_radius);
+  }
+  return b;
+}
+
+double Nav2dScenario::movingClearance(const core::Vec& qa, double ta, const core::Vec& qb,
+                                      double tb) const {
+  double least = std::numeric_limits<double>::infinity();
+  for (const core::MovingPoint& m : moving_)
+    least = std::min(least, core::sweptClearance(qa, qb, m.at(ta), m.at(tb), params_.moving_radius));
+  return least;
 }
 
 bool Nav2dScenario::jumpAllowed(const Vec2& to, const Vec2* robot) const {
@@ -314,9 +351,11 @@ core::Landmarks Nav2dScenario::landmarksAt(double t) const {
 }
 
 double Nav2dScenario::traceInterval() const {
-  if (params_.landmark_motion == core::MotionKind::kJump || !(params_.landmark_speed > 0.0))
-    return std::numeric_limits<double>::infinity();
-  return 0.25 * params_.trace_resolution / params_.landmark_speed;
+  double speed = 0.0;
+  if (params_.landmark_motion != core::MotionKind::kJump) speed = params_.landmark_speed;
+  if (!moving_.empty()) speed = std::max(speed, params_.obstacle_speed);
+  if (!(speed > 0.0)) return std::numeric_limits<double>::infinity();
+  return 0.25 * params_.trace_resolution / speed;
 }
 
 void Nav2dScenario::advance(const core::Vec& q, int step, int states, double time) {
@@ -377,7 +416,19 @@ core::Verdict Nav2dScenario::judge(const core::ExecutedTrace& trace) const {
   };
 
   // 1. Safety, in time order.
+  const auto failMoving = [&](std::size_t i) {
+    if (i == 0)
+      return fail("collision-moving: first sample " + fmt(q[0]) + " is in a moving obstacle" +
+                  at(0));
+    return fail("collision-moving: motion " + fmt(q[i - 1]) + " -> " + fmt(q[i]) +
+                " meets a moving obstacle" + at(i));
+  };
   for (std::size_t i = 0; i < n; ++i) {
+    if (!moving_.empty()) {
+      const std::size_t a = i == 0 ? 0 : i - 1;
+      if (movingClearance(trace.q[a], trace.time[a], trace.q[i], trace.time[i]) < 0.0)
+        return failMoving(i);
+    }
     if (i == 0) {
       if (!world_.isStateValid(trace.q[0]))
         return fail("collision: first sample " + fmt(q[0]) +

@@ -92,6 +92,17 @@ void validate(const Params& p) {
   nonNegative(p.jump_fraction, "jump_fraction");
   nonNegative(p.robot_jump_margin, "robot_jump_margin");
   nonNegative(p.passage_width, "passage_width");
+  nonNegative(p.obstacle_speed, "obstacle_speed");
+  positive(p.moving_radius, "moving_radius");
+  if (p.moving_obstacles < 0) fail("moving_obstacles", "must be non-negative");
+  if (p.obstacle_motion == core::MotionKind::kJump)
+    fail("obstacle_motion", "must be a motion that goes on (jump is the beacon's)");
+  if (p.moving_obstacles > 0) {
+    const double d = p.moving_radius + p.start_clearance;
+    for (int i = 0; i < 2; ++i)
+      if (!(p.start[i] + d < p.goal_region.lo[i] - d))
+        fail("moving_radius", "leaves no room for moving discs between the start and the goal");
+  }
   if (p.loop_radius_max < p.loop_radius_min) fail("loop_radius_max", "must be >= loop_radius_min");
   if (p.loop_radius_min <= 1.0) fail("loop_radius_min", "must exceed 1 (loops outside the beacon)");
   if (p.demo_speed_max < p.demo_speed_min) fail("demo_speed_max", "must be >= demo_speed_min");
@@ -211,6 +222,15 @@ core::LearnSettings learnSettings() {
   s.states = 40;
   s.shrinkage = 1e-3;
   return s;
+}
+
+bool World::motionClearOfBall(const core::Vec& a, const core::Vec& b, const core::Vec& c,
+                              double r) const {
+  return detail::segmentClearOfDisc(a, b, c, r);
+}
+
+bool World::sweptBox(const core::Vec& a, const core::Vec& b, double* lo, double* hi) const {
+  return detail::segmentBox(a, b, lo, hi);
 }
 
 }  // namespace strm::environments::nav2d

@@ -241,14 +241,17 @@ TEST(Schema, TheCsvHeadersArePinned) {
             "search_mean_ms,expand_mean_ms,reevaluate_mean_ms,settled_mean,relaxed_mean,"
             "cost_evaluations_mean,sim_time_s,roadmap_vertices,roadmap_edges,first_plan_cost,"
             "last_plan_cost,landmarks_moved,reading_changes,homotopy_changed,left_start,search,"
-            "sampling,view,loop,collision,validity,backend,prediction,n0,k,eps,connection,"
+            "sampling,view,loop,collision,validity,backend,prediction,revalidation,n0,k,eps,"
+            "connection,"
             "connect_k,states,deadline_ms,clock,fixed_period_ms,slowdown,time_cap_s,"
             "initial_roadmap_ms,learn_ms,trial_wall_s,landmark_motion,landmark_speed,"
-            "reading_period_ms,sensor_noise,occlusion_rate,occlusion_s");
+            "reading_period_ms,sensor_noise,occlusion_rate,occlusion_s,moving_obstacles,"
+            "obstacle_motion,obstacle_speed,moving_clearance_m,obstacle_checks_mean");
   EXPECT_EQ(cycleHeader(),
             "schema_version,variant,scenario,seed,n0,slowdown,cycle,sim_time_s,wall_ms,expand_ms,"
             "reevaluate_ms,search_ms,settled,relaxed,cost_evaluations,roadmap_vertices,"
-            "roadmap_edges,found,plan_cost,deadline_missed,step,landmarks_moved,reading_changed");
+            "roadmap_edges,found,plan_cost,deadline_missed,step,landmarks_moved,reading_changed,"
+            "edges_invalidated,obstacle_checks");
 }
 
 TEST(Registry, EveryNamedVariantIsValidAndNamedUniquely) {

@@ -10,6 +10,7 @@ namespace strm::environments::nav2d::detail {
 
 inline constexpr std::uint32_t kDemonstrationStream = 0x6e617664;  // "navd"
 inline constexpr std::uint32_t kScenarioStream = 0x6e617673;       // "navs"
+inline constexpr std::uint32_t kMovingStream = 0x6e61766d;         // "navm"
 
 /// A generator seeded from (seed, stream) through std::seed_seq.
 inline core::Rng seededRng(long seed, std::uint32_t stream) {

@@ -14,7 +14,9 @@
 //     (a path that leaves the robot's configuration and comes back to it later in the task) is
 //     propagated in a second heap whose labels are dropped after the search,
 //  4. reads the path along the `next` pointers.
-// Landmark moves (a new cost epoch), another goal, view or roadmap reset the labels; labels for a
+// Landmark moves (a new cost epoch), moving obstacles that may have made an edge invalid (a cost
+// increase: Roadmap::validityEpoch; the labels are reset, not repaired LPA*-style), another goal,
+// view or roadmap reset the labels; labels for a
 // given goal and for any vertex at the last step are kept apart (IncrementalState). Rebuilding
 // them is a unidirectional backward Dijkstra over everything nearer the goal than the robot, which
 // after a landmark move evaluates every arc's new cost (on nav2d, millions of arcs: far over the
@@ -144,9 +146,11 @@ struct IncrementalRun {
     }
   }
 
-  // Whether the kept labels are for another roadmap, view, epoch, goal or a shrunk roadmap.
+  // Whether the kept labels are for another roadmap, view, epoch (of costs or of the moving
+  // obstacles' edge validity), goal or a shrunk roadmap.
   bool needsReset() const {
     return !L.valid || L.graph != &g || L.view != V::kName || L.epoch != g.epoch() ||
+           L.validity != g.roadmap().validityEpoch() ||
            L.goal != q.goal || L.states != static_cast<int>(S) || regular < L.known_vertices;
   }
 
@@ -162,6 +166,7 @@ struct IncrementalRun {
     L.graph = &g;
     L.view = V::kName;
     L.epoch = g.epoch();
+    L.validity = g.roadmap().validityEpoch();
     L.goal = q.goal;
     L.states = static_cast<int>(S);
     L.valid = true;

@@ -29,6 +29,10 @@ struct IncrementalLabels {
   const void* graph = nullptr;
   std::string_view view;
   std::uint32_t epoch = 0;
+  /// Roadmap::validityEpoch the labels were built under: a moved obstacle may have made an
+  /// edge invalid (a cost increase, which the decrease-only repair cannot follow), so the labels
+  /// are reset rather than repaired.
+  std::uint32_t validity = 0;
   std::optional<VertexId> goal;
   int states = 0;
   bool valid = false;
