@@ -23,7 +23,8 @@ const char* motionName(MotionKind kind) {
 
 std::vector<std::string> motionNames() {
   return {motionName(MotionKind::kJump), motionName(MotionKind::kConstantVelocity),
-          motionName(MotionKind::kRandomWalk), motionName(MotionKind::kSinusoid), motionName(MotionKind::kCrossing)};
+          motionName(MotionKind::kRandomWalk), motionName(MotionKind::kSinusoid),
+          motionName(MotionKind::kCrossing)};
 }
 
 namespace {

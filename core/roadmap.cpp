@@ -91,8 +91,8 @@ bool Roadmap::clearOfBalls(EdgeId e) const {
     const double* ball = &ball_boxes_[std::size_t(j) * 2 * k_];
     if (!boxesOverlap(box, box + k_, ball, ball + k_, k_)) continue;
     obstacle_checks_.fetch_add(1, std::memory_order_relaxed);
-    const double r = own ? own_radii_[std::size_t(j)]
-                         : balls_.radii[std::size_t(j)] + settings_.obstacle_margin;
+    const double r =
+        own ? own_radii_[std::size_t(j)] : balls_.radii[std::size_t(j)] + settings_.obstacle_margin;
     if (!env_->motionClearOfBall(configs_[edge.a], configs_[edge.b], balls_.centre(j), r))
       return false;
   }
@@ -166,7 +166,8 @@ void Roadmap::forCells(const double* lo, const double* hi, F&& f) const {
 void Roadmap::addToCells(EdgeId e) {
   const double* box = edgeBox(e);
   bool bounded = k_ <= 3;
-  for (int i = 0; i < k_ && bounded; ++i) bounded = std::isfinite(box[i]) && std::isfinite(box[k_ + i]);
+  for (int i = 0; i < k_ && bounded; ++i)
+    bounded = std::isfinite(box[i]) && std::isfinite(box[k_ + i]);
   if (!bounded) {
     unbounded_edges_.push_back(e);
     ++cell_entries_;
@@ -189,7 +190,8 @@ std::size_t Roadmap::cellMapBytes() const {
 
 std::size_t Roadmap::setMovingObstacles(const Balls& balls) {
   if (!revalidates()) return 0;
-  if (temporary_) throw std::logic_error("Roadmap::setMovingObstacles: remove the temporary vertex first");
+  if (temporary_)
+    throw std::logic_error("Roadmap::setMovingObstacles: remove the temporary vertex first");
   if (!balls.empty() && balls.centres.rows() != k_)
     throw InputError("roadmap: moving obstacles must have pointDim() coordinates");
   const double margin = settings_.obstacle_margin;

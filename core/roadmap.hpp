@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <exception>
 #include <optional>
-#include <unordered_map>
 #include <span>
+#include <unordered_map>
 #include <vector>
 
 #include "core/detail/huge_pages.hpp"
@@ -69,9 +69,9 @@ struct RoadmapSettings {
   /// at most its n nearest neighbours within eps (older vertices may end with more), which bounds
   /// motion checks and arcs where biased samples crowd together.
   int max_neighbors = 0;
-  EdgeValidity validity = EdgeValidity::kEager;  ///< when edges are validated
-  Connection connection = Connection::kRadius;   ///< which vertices a new vertex is joined to
-  int connect_k = 15;                            ///< k of Connection::kKNearest, >= 1
+  EdgeValidity validity = EdgeValidity::kEager;       ///< when edges are validated
+  Connection connection = Connection::kRadius;        ///< which vertices a new vertex is joined to
+  int connect_k = 15;                                 ///< k of Connection::kKNearest, >= 1
   Revalidation revalidation = Revalidation::kStatic;  ///< how edges follow moving obstacles
   /// m added to every moving obstacle's radius (for the robot's own edges, joined each cycle,
   /// less where the robot is already inside the margin: at least the true radius, at most its
@@ -208,9 +208,7 @@ class Roadmap {
   /// search keeps across cycles (the incremental search) are stale under another epoch.
   std::uint32_t validityEpoch() const { return validity_epoch_; }
   /// Exact edge-against-moving-obstacle tests so far (the policy's cost; all threads).
-  std::uint64_t obstacleChecks() const {
-    return obstacle_checks_.load(std::memory_order_relaxed);
-  }
+  std::uint64_t obstacleChecks() const { return obstacle_checks_.load(std::memory_order_relaxed); }
   /// kCellMap: (cell, edge) entries and cells in use, and the bytes the map holds (its entries,
   /// buckets and nodes, estimated from their sizes).
   std::size_t cellEntries() const { return cell_entries_; }

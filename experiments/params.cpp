@@ -300,10 +300,9 @@ std::vector<Param> makeParams() {
           choice("obstacle_motion", "obstacle-motion", kScenario, core::motionNames(),
                  "how a moving obstacle moves: constant-velocity (bouncing), random-walk, "
                  "sinusoid or crossing (to and fro across the task's corridor); not jump")),
-      bind<&TS::scenario, &SS::obstacle_speed>(
-          number("obstacle_speed", "obstacle-speed", kScenario,
-                 "x the demonstrations' mean task-point speed", 0, false, 100,
-                 "speed of a moving obstacle")),
+      bind<&TS::scenario, &SS::obstacle_speed>(number("obstacle_speed", "obstacle-speed", kScenario,
+                                                      "x the demonstrations' mean task-point speed",
+                                                      0, false, 100, "speed of a moving obstacle")),
       bind<&TS::planner, &PS::obstacle_margin>(
           number("obstacle_margin", "obstacle-margin", kPlanner, "m", 0, false, 100,
                  "revalidation: added to a moving obstacle's radius for the roadmap's edges")),

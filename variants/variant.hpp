@@ -95,7 +95,7 @@ struct PlannerSettings {
   /// m added to a moving obstacle's radius for the roadmap's edges under a revalidation policy
   /// (core::RoadmapSettings::obstacle_margin): how far it may move between a plan and the next.
   double obstacle_margin = 0.1;
-  double cell_size = 0.25;  ///< m, the cell-map revalidation's grid
+  double cell_size = 0.25;          ///< m, the cell-map revalidation's grid
   BiasedSamplingSettings biased;    ///< gamma and the guiding-path optimiser
   IncrementalSettings incremental;  ///< the `incremental` search's rebuild
 };

@@ -80,7 +80,7 @@ double AnalyticWorld::segmentClearance(const core::Vec& a, const core::Vec& b) c
 }
 
 bool AnalyticWorld::motionClearOfBall(const core::Vec& a, const core::Vec& b, const core::Vec& c,
-                              double r) const {
+                                      double r) const {
   return detail::segmentClearOfDisc(a, b, c, r);
 }
 

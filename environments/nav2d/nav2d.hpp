@@ -118,8 +118,8 @@ struct Params {
   /// constant-velocity (bouncing in their region), random-walk, or crossing (to and fro along a
   /// line across the corridor from the start past the beacon to the goal); not jump
   core::MotionKind obstacle_motion = core::MotionKind::kConstantVelocity;
-  double obstacle_speed = 0.0;   ///< m/s of each moving disc
-  double moving_radius = 0.35;   ///< m, radius of each moving disc
+  double obstacle_speed = 0.0;  ///< m/s of each moving disc
+  double moving_radius = 0.35;  ///< m, radius of each moving disc
 };
 
 /// Throws core::InputError naming the field if a setting is out of range or the regions do not
@@ -392,8 +392,8 @@ class Nav2dScenario : public core::Scenario {
   World planning_;          ///< world_ with every disc grown by AnalyticWorld::kMargin
   AnalyticWorld analytic_;  ///< over world_
   Vec2 goal_, beacon_before_, beacon_now_, nominal_after_;
-  std::vector<double> jump_directions_;  // seeded candidate angles, rad
-  core::MovingPoint motion_;             // of a moving beacon, from jump_time_ on
+  std::vector<double> jump_directions_;    // seeded candidate angles, rad
+  core::MovingPoint motion_;               // of a moving beacon, from jump_time_ on
   std::vector<core::MovingPoint> moving_;  // the moving discs' centres, from time 0
   bool moved_ = false;
   double jump_time_ = -1.0;

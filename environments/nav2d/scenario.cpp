@@ -317,7 +317,8 @@ double Nav2dScenario::movingClearance(const core::Vec& qa, double ta, const core
                                       double tb) const {
   double least = std::numeric_limits<double>::infinity();
   for (const core::MovingPoint& m : moving_)
-    least = std::min(least, core::sweptClearance(qa, qb, m.at(ta), m.at(tb), params_.moving_radius));
+    least =
+        std::min(least, core::sweptClearance(qa, qb, m.at(ta), m.at(tb), params_.moving_radius));
   return least;
 }
 

@@ -19,6 +19,22 @@ bool PlaneWorld::isStateValid(const core::Vec& q) const {
   return true;
 }
 
+bool PlaneWorld::motionClearOfBall(const core::Vec& a, const core::Vec& b, const core::Vec& c,
+                                   double r) const {
+  const core::Vec ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((c - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - c).squaredNorm() > r * r;
+}
+
+bool PlaneWorld::sweptBox(const core::Vec& a, const core::Vec& b, double* lo, double* hi) const {
+  for (int i = 0; i < 2; ++i) {
+    lo[i] = std::min(a[i], b[i]);
+    hi[i] = std::max(a[i], b[i]);
+  }
+  return true;
+}
+
 bool PlaneWorld::isMotionValid(const core::Vec& a, const core::Vec& b) const {
   if (!isStateValid(a) || !isStateValid(b)) return false;  // the square is convex
   const double dx = b[0] - a[0], dy = b[1] - a[1];

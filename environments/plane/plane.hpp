@@ -29,6 +29,11 @@ class PlaneWorld final : public core::Environment {
   }
   bool isStateValid(const core::Vec& q) const override;
   bool isMotionValid(const core::Vec& a, const core::Vec& b) const override;
+  /// The segment a -> b keeps farther than r from c (a point robot; exact).
+  bool motionClearOfBall(const core::Vec& a, const core::Vec& b, const core::Vec& c,
+                         double r) const override;
+  /// The segment's bounding box.
+  bool sweptBox(const core::Vec& a, const core::Vec& b, double* lo, double* hi) const override;
   double motionResolution() const override { return 1e-3; }
   double travelTime(const core::Vec& a, const core::Vec& b) const override {
     return (b - a).norm() / speed_;

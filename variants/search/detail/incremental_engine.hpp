@@ -150,8 +150,8 @@ struct IncrementalRun {
   // obstacles' edge validity), goal or a shrunk roadmap.
   bool needsReset() const {
     return !L.valid || L.graph != &g || L.view != V::kName || L.epoch != g.epoch() ||
-           L.validity != g.roadmap().validityEpoch() ||
-           L.goal != q.goal || L.states != static_cast<int>(S) || regular < L.known_vertices;
+           L.validity != g.roadmap().validityEpoch() || L.goal != q.goal ||
+           L.states != static_cast<int>(S) || regular < L.known_vertices;
   }
 
   // Drops the labels, starts a rebuild from the goal set, and after a landmark move maybe fills
