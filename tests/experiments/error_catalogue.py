@@ -106,6 +106,17 @@ spec_case("occlusion interval 0 s", params(occlusion_s=0), "params.occlusion_s")
 spec_case("negative reading period", params(reading_period_ms=-5), "params.reading_period_ms")
 spec_case("unknown prediction", spec(variants=[{"name": "p", "prediction": "psychic"}]),
           "none, kalman, oracle")
+spec_case("unknown revalidation", spec(variants=[{"name": "r", "revalidation": "psychic"}]),
+          "static, all, lazy, cell-map")
+spec_case("negative moving obstacles", params(moving_obstacles=-1), "params.moving_obstacles")
+spec_case("negative obstacle speed", params(moving_obstacles=2, obstacle_speed=-0.3),
+          "params.obstacle_speed")
+spec_case("unknown obstacle motion", params(moving_obstacles=2, obstacle_motion="teleport"),
+          "crossing")
+spec_case("obstacle motion jump", params(moving_obstacles=2, obstacle_motion="jump"),
+          "obstacle_motion jump")
+spec_case("obstacle speed without obstacles", params(obstacle_speed=0.5), "moving_obstacles")
+spec_case("cell size 0", params(cell_size=0), "params.cell_size")
 spec_case("product graph beyond 32-bit ids", params(max_vertices=10000000, states=10000), "32-bit")
 spec_case("demo_seed 1e300", '{"scenario": "nav2d", "seeds": [1], "variants": ["full"], '
           '"demo_seed": 1e300}', "demo_seed")
@@ -191,6 +202,12 @@ for name, argv, word in [
     ("--sensor-noise -1", ["run", "--sensor-noise", "-1"], "--sensor-noise"),
     ("--occlusion-rate 2", ["run", "--occlusion-rate", "2"], "--occlusion-rate"),
     ("--prediction psychic", ["run", "--prediction", "psychic"], "prediction"),
+    ("--revalidation psychic", ["run", "--revalidation", "psychic"], "revalidation"),
+    ("--moving-obstacles -1", ["run", "--moving-obstacles", "-1"], "--moving-obstacles"),
+    ("--obstacle-speed -1", ["run", "--moving-obstacles", "2", "--obstacle-speed", "-1"],
+     "--obstacle-speed"),
+    ("--obstacle-motion teleport", ["run", "--moving-obstacles", "2", "--obstacle-motion",
+                                    "teleport"], "--obstacle-motion"),
     ("--guide-vertices maybe", ["run", "--guide-vertices", "maybe"], "--guide-vertices"),
     ("--max-vertices below n0", ["run", "--max-vertices", "100"], "exceeds max_vertices"),
     ("--slowdown without the scaled clock", ["run", "--slowdown", "4"], "scaled clock"),
