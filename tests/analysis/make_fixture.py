@@ -75,6 +75,7 @@ def trial(rng: random.Random, version: int, scenario: str, variant: str, seed: i
             "plan_cost": round(rng.uniform(50, 80), 3) if found else "inf",
             "deadline_missed": int(wall > 250.0), "step": min(c, 40),
             "landmarks_moved": int(c >= n // 4), "reading_changed": int(c == n // 4),
+            "edges_invalidated": 0, "obstacle_checks": 0,
         })
     walls = sorted(x["wall_ms"] for x in cycles)
     success = int(rng.random() < p_success)
@@ -110,7 +111,9 @@ def trial(rng: random.Random, version: int, scenario: str, variant: str, seed: i
         "initial_roadmap_ms": round(rng.uniform(500, 3000), 3), "learn_ms": 40.0,
         "trial_wall_s": round(rng.uniform(5, 30), 3),
         "landmark_motion": "jump", "landmark_speed": 0.2, "reading_period_ms": 0,
-        "sensor_noise": 0, "occlusion_rate": 0, "occlusion_s": 0.5,
+        "sensor_noise": 0, "occlusion_rate": 0, "occlusion_s": 0.5, "revalidation": "static",
+        "moving_obstacles": 0, "obstacle_motion": "constant-velocity", "obstacle_speed": 0.3,
+        "moving_clearance_m": "inf", "obstacle_checks_mean": 0,
     }
     return trial_row, cycles
 

@@ -33,6 +33,7 @@ Json otherValue(const Param& p) {
     case ParamKind::boolean:
       return Json(v == 0.0);
     case ParamKind::choice:
+      if (p.name == "obstacle_motion") return Json("random-walk");  // jump is not an obstacle's
       return Json(p.choices.at(v == 0.0 ? 1 : 0));
   }
   return Json();
@@ -47,6 +48,7 @@ std::string specWith(const std::string& key, const Json& value) {
   if (key == "connect_k") j["params"]["connection"] = "knearest";
   if (key == "slowdown") j["params"]["clock"] = "scaled";
   if (key == "landmark_speed") j["params"]["landmark_motion"] = "sinusoid";
+  if (key == "obstacle_speed" || key == "obstacle_motion") j["params"]["moving_obstacles"] = 1;
   return j.dump();
 }
 

@@ -319,7 +319,8 @@ TEST(RunFolder, ADamagedRowWithTheRightColumnCountIsAOneLineErrorNamingTheLine) 
   garbage.replace(last_comma + 1, end_line2 - last_comma - 1, "12abc");
   core::json_io::writeFile(run + "/trials.csv", garbage);
   const std::string msg2 = errorOf([&] { runSweep(spec, quiet(run)); });
-  EXPECT_NE(msg2.find("line 2: occlusion_s '12abc' is not a number"), std::string::npos) << msg2;
+  EXPECT_NE(msg2.find("line 2: obstacle_checks_mean '12abc' is not a number"), std::string::npos)
+      << msg2;
   core::json_io::writeFile(run + "/trials.csv", good);
   EXPECT_EQ(runSweep(spec, quiet(run)).trials_run, 1);
 }

@@ -81,13 +81,14 @@ TEST(PolicyList, DispatchRoutesEachNameToItsTypeAndRefusesOthersListingTheKnownO
 
 TEST(Registry, EveryAxisIsItsListInVariantSpecOrder) {
   const std::vector<VariantAxis>& axes = registry().axes();
-  ASSERT_EQ(axes.size(), 8u);
+  ASSERT_EQ(axes.size(), 9u);
   const std::vector<std::vector<PolicyInfo>> lists = {
-      infos<SearchPolicies>(),    infos<Samplers>(),          infos<ProductViews>(),
-      infos<LoopPolicies>(),      infos<CollisionPolicies>(), infos<ValidityPolicies>(),
-      infos<CollisionBackends>(), infos<PredictionPolicies>()};
-  const std::vector<std::string> names = {"search",    "sampling", "view",    "loop",
-                                          "collision", "validity", "backend", "prediction"};
+      infos<SearchPolicies>(),    infos<Samplers>(),           infos<ProductViews>(),
+      infos<LoopPolicies>(),      infos<CollisionPolicies>(),  infos<ValidityPolicies>(),
+      infos<CollisionBackends>(), infos<PredictionPolicies>(), infos<RevalidationPolicies>()};
+  const std::vector<std::string> names = {"search",  "sampling",   "view",
+                                          "loop",    "collision",  "validity",
+                                          "backend", "prediction", "revalidation"};
   for (std::size_t i = 0; i < axes.size(); ++i) {
     EXPECT_EQ(axes[i].name, names[i]);
     EXPECT_EQ(axes[i].choices, lists[i]) << axes[i].name;
