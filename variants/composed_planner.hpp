@@ -29,6 +29,8 @@ struct Composition {
   /// within PlannerSettings::goal_hysteresis.
   bool keep_goal = false;
   core::EdgeValidity validity = core::EdgeValidity::kEager;  ///< when edges are checked
+  /// How edges follow moving obstacles.
+  core::Revalidation revalidation = core::Revalidation::kStatic;
   /// The policy's settings into the workspace before the first search (a policy's `configure`,
   /// e.g. Incremental's); nullptr: none.
   void (*configure)(core::SearchWorkspace&, const PlannerSettings&) = nullptr;
@@ -47,10 +49,12 @@ class ComposedPlanner final : public core::ReplanningPlanner {
         owned_env_(std::move(owned_env)),
         env_(env),
         settings_(settings),
-        graph_(env, model,
-               core::RoadmapSettings{settings.connection_radius, true, settings.quadrature_points,
-                                     settings.max_neighbors, composition.validity,
-                                     settings.connection, settings.connect_k}),
+        graph_(
+            env, model,
+            core::RoadmapSettings{settings.connection_radius, true, settings.quadrature_points,
+                                  settings.max_neighbors, composition.validity, settings.connection,
+                                  settings.connect_k, composition.revalidation,
+                                  settings.obstacle_margin, settings.cell_size}),
         sampler_(std::move(sampler)),
         explorer_(env) {
     if (composition_.configure != nullptr) composition_.configure(workspace_, settings_);
@@ -81,12 +85,18 @@ class ComposedPlanner final : public core::ReplanningPlanner {
       return std::chrono::duration<double, std::milli>(t1 - t0).count();
     };
     // Expansion: K samples around the guiding path for the sensed landmarks (paper §IV-C).
+    // Revalidation first: the cycle's new edges are then judged against these obstacles too.
+    const auto t_moving = Clock::now();
+    const std::uint64_t checks_before = graph_.roadmap().obstacleChecks();
+    const std::uint32_t validity_before = graph_.roadmap().validityEpoch();
+    stats.edges_invalidated = static_cast<std::int64_t>(graph_.setMovingObstacles(f.obstacles));
     const auto t0 = Clock::now();
     const core::Forecast& planned = plannedForecast(f);
     expandForCycle(step, planned.now, rng);
     // Re-evaluation: new landmarks invalidate every landmark-dependent cached cost.
     const auto t1 = Clock::now();
-    const bool new_costs = graph_.setLandmarks(planned);
+    const bool new_costs = graph_.setLandmarks(planned) ||
+                           graph_.roadmap().validityEpoch() != validity_before;
     costs_volatile_ = new_costs && new_costs_last_;
     new_costs_last_ = new_costs;
     // Search from the robot's (q, s), joined to the roadmap for this cycle.
@@ -104,7 +114,9 @@ class ComposedPlanner final : public core::ReplanningPlanner {
     }
     const auto t3 = Clock::now();
     stats.expand_ms = ms(t0, t1) + ms(t_searched, t3);
-    stats.reevaluate_ms = ms(t1, t2);
+    stats.reevaluate_ms = ms(t1, t2) + ms(t_moving, t0);
+    stats.obstacle_checks =
+        static_cast<std::int64_t>(graph_.roadmap().obstacleChecks() - checks_before);
     stats.search_ms = ms(t2, t_searched);
     recordCounts(r, stats);
     return plan;
@@ -467,8 +479,8 @@ class ComposedPlanner final : public core::ReplanningPlanner {
   core::Landmarks last_landmarks_;  ///< where the last move (or the start) left the landmarks
   core::Forecast planned_;          ///< what the cached costs are for (plannedForecast)
   bool has_planned_ = false;
-  /// Whether this cycle's and the last cycle's re-evaluation changed the costs
-  /// (SearchQuery::costs_volatile).
+  /// Whether this cycle's and the last cycle's re-evaluation changed the costs or a moved
+  /// obstacle the edges' validity (SearchQuery::costs_volatile).
   bool new_costs_last_ = false, costs_volatile_ = false;
   int burst_left_ = 0;
   std::vector<core::Vec> guide_queue_;  ///< guide points still to insert (guide_vertices)
