@@ -74,7 +74,7 @@ std::vector<std::string> predictionNames();
 struct PredictionSettings {
   PredictionKind kind = PredictionKind::kNone;
   /// kalman: spectral density of the white-noise acceleration of each coordinate, m^2/s^3.
-  double accel_density = 0.01;
+  double accel_density = 1e-4;
   /// kalman: prior standard deviation of each velocity coordinate at the first reading, m/s.
   double initial_speed = 0.3;
   /// kalman: floor on the measurement standard deviation, m (the sensor's noise when larger):
