@@ -103,13 +103,13 @@ TEST(Spec, ASlowdownAxisUnderTheScaledClockNestsInsideN0AndNamesItsTrials) {
 
 TEST(Spec, EverySpecInTheRepositoryParses) {
   int parsed = 0;
-  for (const auto& entry :
-       std::filesystem::directory_iterator(std::string(STRM_SOURCE_DIR) + "/experiments/specs")) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(
+           std::string(STRM_SOURCE_DIR) + "/experiments/specs")) {
     if (entry.path().extension() != ".json") continue;
     EXPECT_NO_THROW(loadSpec(entry.path().string())) << entry.path();
     ++parsed;
   }
-  EXPECT_GE(parsed, 8);
+  EXPECT_GE(parsed, 30);  // the folders of specs (moving-landmarks/) included
 }
 
 TEST(Spec, RefusesBadSpecsWithAMessageNamingTheField) {
