@@ -17,8 +17,8 @@ namespace strm::experiments {
 ///   seeds          [int] or {"first": int, "count": int}   test-case seeds          (required)
 ///   variants       [string | object]  named variants (see `strm variants`) or objects
 ///                  {"name", "search", "sampling", "view", "loop", "collision", "validity",
-///                  "backend", "prediction", "revalidation"} where every axis not given takes the value of
-///                  "full" (required)
+///                  "backend", "prediction", "revalidation"} where every axis not given takes the
+///                  value of "full" (required)
 ///   seed_set       string   "report" (every seed >= kFirstReportSeed: seeds no setting was tuned
 ///                  on, docs/design.md §12) or "development" (every seed < kDevelopmentSeedEnd);
 ///                  when absent it is inferred from the seeds ("mixed" if they are of neither set)

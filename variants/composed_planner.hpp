@@ -95,8 +95,8 @@ class ComposedPlanner final : public core::ReplanningPlanner {
     expandForCycle(step, planned.now, rng);
     // Re-evaluation: new landmarks invalidate every landmark-dependent cached cost.
     const auto t1 = Clock::now();
-    const bool new_costs = graph_.setLandmarks(planned) ||
-                           graph_.roadmap().validityEpoch() != validity_before;
+    const bool new_costs =
+        graph_.setLandmarks(planned) || graph_.roadmap().validityEpoch() != validity_before;
     costs_volatile_ = new_costs && new_costs_last_;
     new_costs_last_ = new_costs;
     // Search from the robot's (q, s), joined to the roadmap for this cycle.
