@@ -98,17 +98,6 @@ void PredictionSettings::validate() const {
     throw InputError("prediction: the measurement noise floor must be > 0");
 }
 
-bool sameForecast(const Forecast& a, const Forecast& b) {
-  const auto same = [](const Mat& x, const Mat& y) {
-    return x.rows() == y.rows() && x.cols() == y.cols() && x == y;
-  };
-  if (!same(a.now, b.now) || !same(a.variance, b.variance) || a.steps.size() != b.steps.size())
-    return false;
-  for (std::size_t s = 0; s < a.steps.size(); ++s)
-    if (!same(a.steps[s], b.steps[s])) return false;
-  return true;
-}
-
 Predictor::Predictor(const PredictionSettings& settings, double sensor_noise)
     : settings_(settings) {
   settings_.validate();

@@ -92,7 +92,7 @@ struct Forecast {
   std::vector<Landmarks> steps;  ///< empty, or one per task step
   Mat variance;                  ///< empty, or states x landmarks: m^2 in each coordinate
   /// The moving obstacles as last read (docs/design.md §18; empty without any): the planner's
-  /// revalidation axis checks edges against them. Not part of the costs (sameForecast).
+  /// revalidation axis checks edges against them. Not part of the costs.
   Balls obstacles;
   Forecast() = default;
   // Implicit: a plain reading is a forecast that plans every step for it.
@@ -103,10 +103,7 @@ struct Forecast {
   }
   /// The prediction variance of landmark l at step s (0 without one).
   double varianceAt(int s, int l) const { return variance.size() ? variance(s, l) : 0.0; }
-  bool perStep() const { return !steps.empty() || variance.size() > 0; }
 };
-/// Exact equality of every entry (a cost cache keyed on a forecast must see any change).
-bool sameForecast(const Forecast& a, const Forecast& b);
 
 /// Turns readings into forecasts (one object per trial).
 class Predictor {
