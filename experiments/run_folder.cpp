@@ -38,16 +38,21 @@ std::vector<GridTrial> expandGrid(const Spec& spec) {
   const bool swept = !spec.slowdown_sweep.empty();
   const std::vector<double> xs =
       swept ? spec.slowdown_sweep : std::vector<double>{spec.executor.slowdown};
+  const std::vector<std::vector<double>> points = paramPoints(spec);
   std::vector<GridTrial> grid;
   for (const auto& v : spec.variants)
-    for (int n0 : n0s)
-      for (double x : xs)
-        for (long seed : spec.seeds) grid.push_back({grid.size(), &v, n0, x, swept, seed});
+    for (std::size_t p = 0; p < points.size(); ++p) {
+      const std::string name = v.name + pointLabel(spec, points[p]);
+      for (int n0 : n0s)
+        for (double x : xs)
+          for (long seed : spec.seeds)
+            grid.push_back({grid.size(), &v, p, name, n0, x, swept, seed});
+    }
   return grid;
 }
 
 std::string trialName(const GridTrial& t) {
-  return t.variant->name + " seed " + std::to_string(t.seed) + " n0 " + std::to_string(t.n0) +
+  return t.name + " seed " + std::to_string(t.seed) + " n0 " + std::to_string(t.n0) +
          (t.slowdown_swept ? " slowdown " + csvNumber(t.slowdown) : "");
 }
 
@@ -296,8 +301,7 @@ class GridIndex {
   GridIndex(const Spec& spec, const Shard& shard, const std::vector<GridTrial>& grid)
       : spec_(spec), shard_(shard) {
     // Slowdowns are matched as written (csvNumber's shortest round-trip text).
-    for (const GridTrial& t : grid)
-      index_[{t.variant->name, t.seed, t.n0, csvNumber(t.slowdown)}] = t.index;
+    for (const GridTrial& t : grid) index_[{t.name, t.seed, t.n0, csvNumber(t.slowdown)}] = t.index;
   }
   std::size_t of(const std::string& where, const std::string& variant, const std::string& scenario,
                  const std::string& seed, const std::string& n0,

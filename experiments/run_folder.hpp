@@ -15,12 +15,15 @@
 
 namespace strm::experiments {
 
-/// One trial of a spec's grid: variants x n0 values x slowdowns x seeds, nested in that order;
+/// One trial of a spec's grid: variants x parameter points x n0 values x slowdowns x seeds,
+/// nested in that order;
 /// `index` is the
 /// position in that order (what `--shard I/N` takes modulo N).
 struct GridTrial {
   std::size_t index = 0;
   const variants::VariantSpec* variant = nullptr;
+  std::size_t point = 0;  ///< into paramPoints(spec)
+  std::string name;       ///< the variant's label in results: its name and the point's values
   int n0 = 0;
   double slowdown = 1.0;        ///< the scaled clock's (the spec's when it does not sweep it)
   bool slowdown_swept = false;  ///< the spec sweeps slowdown: the trial's name says it

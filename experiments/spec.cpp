@@ -146,13 +146,40 @@ void applyParams(const Json& p, const std::string& where, const std::string& sce
   }
 }
 
-/// The "sweep" object: its n0 and slowdown axes, each value checked as the params are.
+/// An axis of "sweep" over any parameter but n0 and slowdown: each value read as in "params",
+/// none listed twice.
+ParamAxis parseParamAxis(const Json& values, const Param& param, const std::string& at,
+                         const std::string& scenario) {
+  if (!appliesTo(param, scenario))
+    throw InputError(at + ": applies to the " + param.family + " family only, not " + scenario);
+  if (!values.is_array() || values.empty()) throw InputError(at + ": expected a non-empty array");
+  ParamAxis axis{param.name, {}};
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const std::string at_i = at + "[" + std::to_string(i) + "]";
+    const double v = readParam(param, values[i], at_i);
+    if (std::find(axis.values.begin(), axis.values.end(), v) != axis.values.end())
+      throw InputError(at_i + ": " + values[i].dump() + " is listed twice");
+    axis.values.push_back(v);
+  }
+  return axis;
+}
+
+/// The "sweep" object: its n0 and slowdown axes and any parameter's, each value checked as the
+/// params are, and every point of their product checked as a whole.
 void parseSweep(const Json& s, const std::string& where, const TrialSettings& settings,
                 Spec& spec) {
   const std::string at = where + ": sweep";
   if (!s.is_object()) throw InputError(at + ": expected an object");
-  refuseUnknown(s, {"n0", "slowdown"}, at);
-  if (s.empty()) throw InputError(at + ": expected an axis (n0, slowdown)");
+  if (s.empty()) throw InputError(at + ": expected an axis (n0, slowdown or a parameter)");
+  for (auto it = s.begin(); it != s.end(); ++it) {
+    if (it.key() == "n0" || it.key() == "slowdown") continue;
+    const Param* param = findParam(it.key());
+    if (!param)
+      throw InputError(at + ": unknown axis '" + it.key() +
+                       "' (an axis is n0, slowdown or a parameter: `strm params` lists them)");
+    spec.param_sweep.push_back(
+        parseParamAxis(it.value(), *param, at + "." + it.key(), spec.scenario));
+  }
   if (s.contains("n0")) {
     const Json& n0 = s["n0"];
     if (!n0.is_array() || n0.empty()) throw InputError(at + ".n0: expected a non-empty array");
@@ -183,6 +210,19 @@ void parseSweep(const Json& s, const std::string& where, const TrialSettings& se
           spec.slowdown_sweep.end())
         throw InputError(at_i + ": slowdown " + shownNumber(v) + " is listed twice");
       spec.slowdown_sweep.push_back(v);
+    }
+  }
+  if (spec.param_sweep.empty()) return;
+  for (const std::vector<double>& point : paramPoints(spec)) {
+    const std::string at_point = at + " at" + pointLabel(spec, point);
+    TrialSettings s_point = settingsAt(spec, point);
+    if (!spec.slowdown_sweep.empty() && s_point.executor.clock != core::ClockKind::scaled)
+      throw InputError(at_point + ": slowdown is an axis but the clock is " +
+                       core::clockName(s_point.executor.clock) + " (it needs \"scaled\")");
+    for (int n0 : spec.n0_sweep.empty() ? std::vector<int>{s_point.planner.initial_samples}
+                                        : spec.n0_sweep) {
+      s_point.planner.initial_samples = n0;
+      checkParams(s_point, at_point);
     }
   }
 }
@@ -226,6 +266,44 @@ Spec parseSpec(const std::string& text, const std::string& where, const std::str
   return spec;
 }
 
+std::vector<std::vector<double>> paramPoints(const Spec& spec) {
+  std::vector<std::vector<double>> points{{}};
+  for (const ParamAxis& axis : spec.param_sweep) {
+    std::vector<std::vector<double>> next;
+    for (const std::vector<double>& p : points)
+      for (double v : axis.values) {
+        next.push_back(p);
+        next.back().push_back(v);
+      }
+    points = std::move(next);
+  }
+  return points;
+}
+
+TrialSettings settingsAt(const Spec& spec, const std::vector<double>& point) {
+  TrialSettings s{spec.planner, spec.learn, spec.executor, spec.scenario_settings};
+  for (std::size_t i = 0; i < point.size(); ++i)
+    findParam(spec.param_sweep.at(i).name)->set(s, point[i]);
+  return s;
+}
+
+std::string pointLabel(const Spec& spec, const std::vector<double>& point) {
+  const TrialSettings s = settingsAt(spec, point);
+  std::string label;
+  for (std::size_t i = 0; i < point.size(); ++i) {
+    const Param& param = *findParam(spec.param_sweep[i].name);
+    const Json v = paramToJson(param, s);
+    label += " " + param.name + "=" + (v.is_string() ? v.get<std::string>() : v.dump());
+  }
+  return label;
+}
+
+bool sweepsLearning(const Spec& spec) {
+  return std::any_of(spec.param_sweep.begin(), spec.param_sweep.end(), [](const ParamAxis& a) {
+    return findParam(a.name)->group == ParamGroup::learn;
+  });
+}
+
 Spec loadSpec(const std::string& path) {
   return parseSpec(jio::readFile(path), path, std::filesystem::path(path).stem().string());
 }
@@ -252,6 +330,16 @@ std::string specToJson(const Spec& spec) {
   j["params"] = p;
   if (!spec.n0_sweep.empty()) j["sweep"]["n0"] = spec.n0_sweep;
   if (!spec.slowdown_sweep.empty()) j["sweep"]["slowdown"] = spec.slowdown_sweep;
+  for (const ParamAxis& axis : spec.param_sweep) {
+    const Param& param = *findParam(axis.name);
+    Json values = Json::array();
+    for (double v : axis.values) {
+      TrialSettings at = settings;
+      param.set(at, v);
+      values.push_back(paramToJson(param, at));
+    }
+    j["sweep"][axis.name] = values;
+  }
   j["output"] = spec.output;
   return j.dump(1);
 }

@@ -7,6 +7,7 @@
 #include "core/executor.hpp"
 #include "core/task_model.hpp"
 #include "experiments/families.hpp"
+#include "experiments/params.hpp"
 #include "variants/variant.hpp"
 
 namespace strm::experiments {
@@ -31,14 +32,23 @@ namespace strm::experiments {
 ///       max_neighbors (int >= 0, 0 = every neighbour within eps), guide_vertices (bool),
 ///       max_vertices (int >= 1; the roadmap stops growing there, so every n0 must be <= it),
 ///       placement (nav2d only: "paper" | "clear-loop"); `strm params` lists them all
-///   sweep          object   optional axes {"n0": [int, ...], "slowdown": [number, ...]} (either
-///                  or both): every variant x seed is run at each n0 x slowdown; a slowdown axis
-///                  needs the scaled clock
+///   sweep          object   optional axes {"n0": [int, ...], "slowdown": [number, ...], "<param>":
+///                  [value, ...], ...}: every variant x seed is run at each point of their product;
+///                  a slowdown axis needs the scaled clock; any other parameter of "params" may be
+///                  an axis (values checked as there), and a trial's variant label then carries
+///                  its point ("fast landmark_speed=0.4 sensor_noise=0.02")
 ///   output         string   run folder (default "results/runs/<name>")
 /// docs/design.md §12: settings are tuned on development seeds [0, kDevelopmentSeedEnd); reported
 /// figures come from report seeds [kFirstReportSeed, ...).
 inline constexpr long kDevelopmentSeedEnd = 1000;
 inline constexpr long kFirstReportSeed = 100000;
+
+/// A "sweep" axis over a parameter other than n0 and slowdown: its values in the unit shown
+/// (`Param::get`'s), in the spec's order.
+struct ParamAxis {
+  std::string name;
+  std::vector<double> values;
+};
 
 struct Spec {
   std::string name;
@@ -53,6 +63,8 @@ struct Spec {
   ScenarioSettings scenario_settings;
   std::vector<int> n0_sweep;           ///< empty: just planner.initial_samples
   std::vector<double> slowdown_sweep;  ///< empty: just executor.slowdown
+  /// The other axes, in the spec's order; their points are the product, the last axis fastest.
+  std::vector<ParamAxis> param_sweep;
   std::string output;
   std::string source_json;  ///< the resolved spec, as written to meta.json
 };
@@ -61,6 +73,17 @@ struct Spec {
 /// applied before the overrides in "params".
 Spec parseSpec(const std::string& text, const std::string& where, const std::string& default_name);
 Spec loadSpec(const std::string& path);
+
+/// The points of `spec.param_sweep` (one empty point when it has none): one value per axis.
+std::vector<std::vector<double>> paramPoints(const Spec& spec);
+/// The settings of a point of paramPoints (the spec's, with the point's values set).
+TrialSettings settingsAt(const Spec& spec, const std::vector<double>& point);
+/// " landmark_speed=0.4 prediction=kalman" for a point ("" for the empty one): what a variant's
+/// label in results appends.
+std::string pointLabel(const Spec& spec, const std::vector<double>& point);
+/// True when an axis of `spec.param_sweep` changes what is learned (a learn parameter), so each
+/// point learns its own model.
+bool sweepsLearning(const Spec& spec);
 
 /// The resolved spec as JSON (every field explicit), for meta.json and `strm sweep --dry-run`.
 std::string specToJson(const Spec& spec);

@@ -86,19 +86,43 @@ struct TrialRows {
   double update_mean_ms = 0.0;
 };
 
-TrialRows runOne(const Spec& spec, const Family& fam, const core::TaskModel& model, double learn_ms,
-                 const GridTrial& t) {
+/// The models a sweep's trials plan with: one, or one per parameter point when an axis of the
+/// sweep is a learning parameter; learned before any trial (and any worker) starts.
+struct Models {
+  std::vector<core::TaskModel> model;
+  std::vector<double> learn_ms;
+  std::size_t of(const GridTrial& t) const { return model.size() == 1 ? 0 : t.point; }
+};
+
+Models learnModels(const Spec& spec, const Family& fam) {
+  Models m;
+  const std::vector<std::vector<double>> points = paramPoints(spec);
+  const std::size_t count = sweepsLearning(spec) ? points.size() : 1;
+  for (std::size_t p = 0; p < count; ++p) {
+    const auto t0 = std::chrono::steady_clock::now();
+    m.model.push_back(core::learnTaskModel(fam.demonstrations(spec.demo_seed),
+                                           settingsAt(spec, points[p]).learn));
+    m.learn_ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return m;
+}
+
+TrialRows runOne(const Spec& spec, const Family& fam, const Models& models, const GridTrial& t) {
+  const std::vector<double> point = paramPoints(spec).at(t.point);
+  const TrialSettings settings = settingsAt(spec, point);
   TrialSetup setup;
   setup.family = &fam;
-  setup.model = &model;
+  setup.model = &models.model.at(models.of(t));
   setup.variant = *t.variant;
-  setup.planner = spec.planner;
+  setup.variant.name = t.name;
+  setup.planner = settings.planner;
   setup.planner.initial_samples = t.n0;
-  setup.executor = spec.executor;
-  setup.scenario = spec.scenario_settings;
+  setup.executor = settings.executor;
+  setup.scenario = settings.scenario;
   setup.executor.slowdown = t.slowdown;
   setup.seed = t.seed;
-  setup.learn_ms = learn_ms;
+  setup.learn_ms = models.learn_ms.at(models.of(t));
   const TrialOutcome outcome = runTrial(setup);
   TrialRows rows;
   rows.trial = trialRow(setup, outcome) + "\n";
@@ -151,8 +175,7 @@ bool readString(int fd, std::string& s) {
 /// A forked worker: reads grid indices from `cmd`, answers each with 'R' + its rows (or 'E' + a
 /// message) on `res`; ends at end of file. Never returns.
 [[noreturn]] void workerMain(int cmd, int res, const Spec& spec, const Family& fam,
-                             const core::TaskModel& model, double learn_ms,
-                             const std::vector<GridTrial>& grid) {
+                             const Models& models, const std::vector<GridTrial>& grid) {
   ::signal(SIGINT, SIG_IGN);  // the parent decides when to stop
   ::signal(SIGTERM, SIG_IGN);
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
@@ -162,7 +185,7 @@ bool readString(int fd, std::string& s) {
     char kind = 'R';
     TrialRows rows;
     try {
-      rows = runOne(spec, fam, model, learn_ms, grid.at(idx));
+      rows = runOne(spec, fam, models, grid.at(idx));
     } catch (const std::exception& e) {
       kind = 'E';
       rows.reason = e.what();
@@ -186,8 +209,8 @@ struct Worker {
 /// J forked workers; the destructor ends them (closing their input, then SIGKILL if `abort`).
 class WorkerPool {
  public:
-  WorkerPool(int jobs, int lock_fd, const Spec& spec, const Family& fam,
-             const core::TaskModel& model, double learn_ms, const std::vector<GridTrial>& grid) {
+  WorkerPool(int jobs, int lock_fd, const Spec& spec, const Family& fam, const Models& models,
+             const std::vector<GridTrial>& grid) {
     std::fflush(nullptr);
     for (int j = 0; j < jobs; ++j) {
       int c[2], r[2];
@@ -203,7 +226,7 @@ class WorkerPool {
         }
         ::close(c[1]);
         ::close(r[0]);
-        workerMain(c[0], r[1], spec, fam, model, learn_ms, grid);
+        workerMain(c[0], r[1], spec, fam, models, grid);
       }
       ::close(c[0]);
       ::close(r[1]);
@@ -255,8 +278,11 @@ void checkOptions(const Spec& spec, const SweepOptions& options) {
   refuseNameWithLineBreak(spec);
   const int threads = threadsPerTrial(spec);
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (options.jobs > 1 && core::measuresWallTime(spec.executor.clock) &&
-      options.jobs * threads > cores)
+  const auto points = paramPoints(spec);
+  const bool wall = std::any_of(points.begin(), points.end(), [&](const std::vector<double>& p) {
+    return core::measuresWallTime(settingsAt(spec, p).executor.clock);
+  });
+  if (options.jobs > 1 && wall && options.jobs * threads > cores)
     throw InputError("--jobs " + std::to_string(options.jobs) + ": a real-clock sweep's timings " +
                      "need a core per search thread (" + std::to_string(threads) +
                      " per trial), and this machine has " + std::to_string(cores) +
@@ -387,8 +413,7 @@ class TrialRecorder {
 struct SweepContext {
   const Spec& spec;
   const Family& fam;
-  const core::TaskModel& model;
-  double learn_ms;
+  const Models& models;
   const std::vector<GridTrial>& grid;
 };
 
@@ -436,7 +461,7 @@ void runHere(const SweepContext& c, const std::vector<std::size_t>& todo, const 
              TrialRecorder& record) {
   for (std::size_t idx : todo) {
     if (record.stopping()) break;
-    record(idx, runOne(c.spec, c.fam, c.model, c.learn_ms, c.grid[idx]));
+    record(idx, runOne(c.spec, c.fam, c.models, c.grid[idx]));
   }
 }
 
@@ -446,7 +471,7 @@ void runHere(const SweepContext& c, const std::vector<std::size_t>& todo, const 
 void runInWorkers(const SweepContext& c, const std::vector<std::size_t>& todo, int lock_fd,
                   const SweepOptions& options, TrialRecorder& record) {
   WorkerPool pool(std::min<int>(options.jobs, static_cast<int>(todo.size())), lock_fd, c.spec,
-                  c.fam, c.model, c.learn_ms, c.grid);
+                  c.fam, c.models, c.grid);
   std::size_t next_dispatch = 0, next_write = 0;
   std::map<std::size_t, TrialRows> finished;  // by position in todo
   std::map<std::size_t, std::size_t> position;
@@ -492,13 +517,10 @@ SweepReport runSweep(const Spec& spec, const SweepOptions& options) {
   keepFinishedRows(report.folder, folder.rows);
 
   const Family& fam = family(spec.scenario);
-  const auto t_learn = std::chrono::steady_clock::now();
-  const core::TaskModel model =
-      core::learnTaskModel(fam.demonstrations(spec.demo_seed), spec.learn);
-  const double learn_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_learn).count();
+  const Models models = learnModels(spec, fam);
   if (!folder.meta)
-    writeFileDurably(report.folder + "/meta.json", metaJson(spec, options.shard, learn_ms));
+    writeFileDurably(report.folder + "/meta.json",
+                     metaJson(spec, options.shard, models.learn_ms.front()));
 
   const std::vector<GridTrial> grid = expandGrid(spec);
   const std::vector<std::size_t> todo = trialsToRun(grid, folder.rows, options, report);
@@ -506,7 +528,7 @@ SweepReport runSweep(const Spec& spec, const SweepOptions& options) {
     std::fprintf(stderr, "sweep: resuming %s: %d of %d trials already done\n",
                  report.folder.c_str(), report.trials_skipped, report.trials_total);
   TrialRecorder record(report, options, grid, todo.size());
-  const SweepContext context{spec, fam, model, learn_ms, grid};
+  const SweepContext context{spec, fam, models, grid};
   if (options.jobs == 1 || todo.size() <= 1)
     runHere(context, todo, options, record);
   else
@@ -550,8 +572,8 @@ Aggregates aggregate(const std::vector<GridTrial>& grid, const FolderRows& rows)
   for (const GridTrial& t : grid) {
     if (!rows.trial_line.count(t.index)) continue;
     const auto row = *splitCsv(rows.trial_line.at(t.index));
-    const std::string key = Aggregates::key(t.variant->name, t.n0, t.slowdown);
-    if (!out.by_key.count(key)) out.order.emplace_back(t.variant->name, t.n0, t.slowdown);
+    const std::string key = Aggregates::key(t.name, t.n0, t.slowdown);
+    if (!out.by_key.count(key)) out.order.emplace_back(t.name, t.n0, t.slowdown);
     Aggregate& a = out.by_key[key];
     ++a.n;
     a.ok += rows.success.at(t.index);

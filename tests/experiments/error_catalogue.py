@@ -125,6 +125,11 @@ spec_case("duplicate key", '{"scenario": "nav2d", "seeds": [1], "seeds": [2], "v
 spec_case("sweep.n0 repeated", spec(sweep={"n0": [500, 500]}), "listed twice")
 spec_case("sweep.n0 empty", spec(sweep={"n0": []}), "sweep.n0")
 spec_case("sweep.n0 above max_vertices", spec(sweep={"n0": [500, 6000]}), "exceeds max_vertices")
+spec_case("sweep: unknown axis", spec(sweep={"landmark_sped": [0.2]}), "unknown axis 'landmark_sped'")
+spec_case("sweep: a parameter axis's bad value", spec(sweep={"sensor_noise": [0, -0.1]}),
+          "sweep.sensor_noise[1]")
+spec_case("sweep: a point that breaks a rule between parameters",
+          spec(sweep={"max_vertices": [4000, 100]}), "at max_vertices=100")
 spec_case("number 1e999", '{"scenario": "nav2d", "seeds": [1e999], "variants": ["full"]}',
           "invalid JSON")
 case("spec: a folder", ["sweep", "adir", "--output", "out"], "is a folder", {"adir/": None})

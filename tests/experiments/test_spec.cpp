@@ -101,6 +101,55 @@ TEST(Spec, ASlowdownAxisUnderTheScaledClockNestsInsideN0AndNamesItsTrials) {
   EXPECT_EQ(trialName(expandGrid(plain)[0]), "full seed 1 n0 100");
 }
 
+TEST(Spec, AParameterAxisRunsEveryVariantAtEachPointOfTheProductAndLabelsItsTrials) {
+  const Spec s = parseSpec(R"({"scenario": "nav2d", "seeds": [1, 2], "variants": ["full", "fast"],
+    "params": {"clock": "fixed", "landmark_motion": "random-walk", "landmark_speed": 0.7},
+    "sweep": {"n0": [100, 200], "landmark_speed": [0.1, 0.4],
+              "landmark_motion": ["constant-velocity", "sinusoid"]}})",
+                           "spec.json", "spec");
+  ASSERT_EQ(s.param_sweep.size(), 2u);
+  EXPECT_EQ(s.param_sweep[0].name, "landmark_motion");  // the spec's object, read in key order
+  EXPECT_EQ(s.param_sweep[1].values, (std::vector<double>{0.1, 0.4}));
+  const auto points = paramPoints(s);
+  ASSERT_EQ(points.size(), 4u);  // the last axis varies fastest
+  EXPECT_EQ(points[1][1], 0.4);
+  EXPECT_EQ(pointLabel(s, points[3]), " landmark_motion=sinusoid landmark_speed=0.4");
+  // A point's settings are the spec's with the point's values; the axis overrides "params".
+  const TrialSettings at = settingsAt(s, points[2]);
+  EXPECT_EQ(at.scenario.landmark_motion, core::MotionKind::kSinusoid);
+  EXPECT_DOUBLE_EQ(at.scenario.landmark_speed, 0.1);
+  EXPECT_EQ(at.executor.clock, core::ClockKind::fixed);
+  EXPECT_DOUBLE_EQ(s.scenario_settings.landmark_speed, 0.7);
+  EXPECT_FALSE(sweepsLearning(s));
+  // variants x points x n0 x seeds; every trial of a point carries its label.
+  const std::vector<GridTrial> grid = expandGrid(s);
+  ASSERT_EQ(grid.size(), 2u * 4u * 2u * 2u);
+  EXPECT_EQ(grid[4].point, 1u);
+  EXPECT_EQ(grid[4].name, "full landmark_motion=constant-velocity landmark_speed=0.4");
+  EXPECT_EQ(trialName(grid[5]),
+            "full landmark_motion=constant-velocity landmark_speed=0.4 seed 2 n0 100");
+  EXPECT_EQ(grid[16].variant->name, "fast");
+  EXPECT_EQ(grid[16].point, 0u);
+  // The resolved spec keeps the axes, spelt as in "params".
+  const Spec again = parseSpec(s.source_json, "meta.json", "spec");
+  ASSERT_EQ(again.param_sweep.size(), 2u);
+  EXPECT_EQ(again.param_sweep[0].values, s.param_sweep[0].values);
+  EXPECT_EQ(again.param_sweep[1].values, s.param_sweep[1].values);
+  EXPECT_NE(s.source_json.find(R"("sinusoid")"), std::string::npos);
+  // Without a parameter axis there is one empty point and the names are the variants'.
+  const Spec plain = parseSpec(kValid, "spec.json", "spec");
+  EXPECT_EQ(paramPoints(plain).size(), 1u);
+  EXPECT_EQ(expandGrid(plain)[0].name, "full");
+}
+
+TEST(Spec, AnAxisOverALearningParameterLearnsAModelAPoint) {
+  const Spec s = parseSpec(R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"],
+    "sweep": {"states": [10, 20]}})",
+                           "spec.json", "spec");
+  EXPECT_TRUE(sweepsLearning(s));
+  EXPECT_EQ(settingsAt(s, paramPoints(s)[1]).learn.states, 20);
+}
+
 TEST(Spec, EverySpecInTheRepositoryParses) {
   int parsed = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(
@@ -157,6 +206,26 @@ TEST(Spec, RefusesBadSpecsWithAMessageNamingTheField) {
        "listed twice"},
       {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"], "sweep": {}})",
        "expected an axis"},
+      {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"], "sweep": {"speed": [1]}})",
+       "unknown axis 'speed'"},
+      {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"],
+          "sweep": {"landmark_speed": []}})",
+       "sweep.landmark_speed: expected a non-empty array"},
+      {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"],
+          "sweep": {"landmark_speed": [0.2, -1]}})",
+       "sweep.landmark_speed[1]"},
+      {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"],
+          "sweep": {"sensor_noise": [0.02, 0.02]}})",
+       "listed twice"},
+      {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"],
+          "sweep": {"landmark_motion": ["jump", "orbit"]}})",
+       "sweep.landmark_motion[1]"},
+      {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"],
+          "sweep": {"max_vertices": [4000, 100]}})",
+       "at max_vertices=100"},
+      {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"], "params": {"clock": "scaled"},
+          "sweep": {"slowdown": [2], "clock": ["scaled", "fixed"]}})",
+       "slowdown is an axis but the clock is fixed"},
       {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"], "params": {"slowdown": 0}})",
        "params.slowdown"},
       {R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"],

@@ -203,6 +203,52 @@ TEST(RunFolder, ASlowdownSweepResumesTrialByTrialAndItsRowsSayTheirSlowdown) {
   EXPECT_NE(read(run + "/summary.md").find("| open (slowdown 2.5) |"), std::string::npos);
 }
 
+TEST(RunFolder, AParameterSweepResumesTrialByTrialAndItsRowsCarryTheirPoint) {
+  testing::TempDir dir;
+  const std::string run = dir.file("run");
+  // sensor_noise is a column of trials.csv; states is a learning parameter, so each point
+  // learns its own model.
+  const Spec spec = parseSpec(R"({"name": "folder", "scenario": "nav2d", "seeds": [1, 2],
+    "variants": [{"name": "open", "search": "bidijkstra", "loop": "open-loop"}],
+    "params": {"n0": 300, "clock": "fixed"},
+    "sweep": {"sensor_noise": [0, 0.05], "states": [30, 40]}})",
+                              "s.json", "folder");
+  runSweep(spec, quiet(run, 5));
+  EXPECT_EQ(readFolderRows(run, spec, Shard{}).done.size(), 5u);
+  runSweep(spec, quiet(run));  // resumes the last three
+  const FolderRows rows = readFolderRows(run, spec, Shard{});
+  ASSERT_EQ(rows.done.size(), 8u);
+  const auto column = [](std::string_view name) {
+    return std::find(kTrialColumns.begin(), kTrialColumns.end(), name) - kTrialColumns.begin();
+  };
+  const auto points = paramPoints(spec);
+  for (const GridTrial& t : expandGrid(spec)) {
+    const auto cells = *splitCsv(rows.trial_line.at(t.index));
+    EXPECT_EQ(cells[column("variant")], t.name);
+    EXPECT_EQ(cells[column("sensor_noise")], csvNumber(points[t.point][0])) << trialName(t);
+    EXPECT_EQ(cells[column("states")], csvNumber(points[t.point][1])) << trialName(t);
+  }
+  // A point's trial is the trial of a spec that sets the point's values as params.
+  const std::string plain_run = dir.file("plain");
+  const Spec plain = parseSpec(R"({"name": "folder", "scenario": "nav2d", "seeds": [1, 2],
+    "variants": [{"name": "open", "search": "bidijkstra", "loop": "open-loop"}],
+    "params": {"n0": 300, "clock": "fixed", "sensor_noise": 0.05, "states": 30}})",
+                               "p.json", "folder");
+  runSweep(plain, quiet(plain_run));
+  const FolderRows plain_rows = readFolderRows(plain_run, plain, Shard{});
+  for (long seed : {1L, 2L}) {
+    const std::size_t swept = seed == 1 ? 4 : 5;  // point (0.05, 30) is the third, after 2 x 2
+    auto a = *splitCsv(rows.trial_line.at(swept));
+    auto b = *splitCsv(plain_rows.trial_line.at(static_cast<std::size_t>(seed - 1)));
+    for (auto name : kWallTimeColumns)
+      if (const auto i = static_cast<std::size_t>(column(name)); i < a.size()) a[i] = b[i] = "";
+    a[column("variant")] = b[column("variant")] = "";
+    EXPECT_EQ(a, b) << "seed " << seed;
+  }
+  EXPECT_NE(read(run + "/summary.md").find("| open sensor_noise=0.05 states=40 |"),
+            std::string::npos);
+}
+
 TEST(RunFolder, ASecondSweepOnAFolderIsRefusedNamingTheHoldersPid) {
   testing::TempDir dir;
   const std::string run = dir.file("run");
