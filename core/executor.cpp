@@ -4,53 +4,10 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/detail/timeline.hpp"
+
 namespace strm::core {
 namespace {
-
-/// The robot's committed motion: timed waypoints, piecewise linear; after the last one the robot
-/// holds still.
-struct Timeline {
-  struct Point {
-    double t;
-    Vec q;
-    int step;
-  };
-  std::vector<Point> points;
-
-  /// Index of the last point with time <= t (points sorted by time; -1 if none).
-  int lastAtOrBefore(double t) const {
-    auto it = std::upper_bound(points.begin(), points.end(), t,
-                               [](double x, const Point& p) { return x < p.t; });
-    return static_cast<int>(it - points.begin()) - 1;
-  }
-  /// Configuration and task step at time t.
-  std::pair<Vec, int> at(double t) const {
-    const int i = lastAtOrBefore(t);
-    if (i < 0) return {points.front().q, points.front().step};
-    if (i + 1 >= static_cast<int>(points.size())) return {points[i].q, points[i].step};
-    const Point& a = points[i];
-    const Point& b = points[i + 1];
-    const double span = b.t - a.t;
-    const double u = span > 0.0 ? (t - a.t) / span : 1.0;
-    return {a.q + u * (b.q - a.q), a.step};
-  }
-  /// Replaces the motion after `from` by: hold still until `start`, then follow `plan`.
-  void install(double from, double start, const Plan& plan, const Environment& env) {
-    auto [q0, s0] = at(from);
-    const int i = lastAtOrBefore(from);
-    points.resize(static_cast<std::size_t>(std::max(i + 1, 0)));
-    if (points.empty() || points.back().t < from) points.push_back({from, q0, s0});
-    if (start > from) points.push_back({start, q0, s0});
-    double t = start;
-    Vec prev = q0;
-    for (std::size_t k = 0; k < plan.q.size(); ++k) {
-      t += env.travelTime(prev, plan.q[k]);
-      points.push_back({t, plan.q[k], plan.step[k]});
-      prev = plan.q[k];
-    }
-  }
-  double endTime() const { return points.back().t; }
-};
 
 double steadySeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -108,8 +65,15 @@ class Simulator {
   }
 
   std::pair<Vec, int> predict(double t) const { return timeline_.at(t); }
+  /// See Timeline::stepTimes; `from_plan` false: the pace alone.
+  std::vector<double> stepTimes(double t_from, int s_from, bool from_plan,
+                                const std::vector<double>& step_seconds) const {
+    return from_plan && has_plan_ ? timeline_.stepTimes(t_from, s_from, states_, step_seconds)
+                                  : stepTimesAtPace(t_from, s_from, states_, step_seconds);
+  }
   void install(double from, double start, const Plan& plan) {
     timeline_.install(from, start, plan, env_);
+    has_plan_ = true;
   }
   double now() const { return now_; }
   double timelineEnd() const { return timeline_.endTime(); }
@@ -166,7 +130,8 @@ class Simulator {
   const ExecutorSettings& set_;
   TrialResult& out_;
   int states_;
-  Timeline timeline_;
+  detail::Timeline timeline_;
+  bool has_plan_ = false;  // a plan was installed: the timeline says when steps come
   double now_ = 0.0;
   int step_ = 0;
   bool left_start_ = false;
@@ -354,7 +319,11 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
       const auto [q_from, s_from] = sim.predict(t + horizon);
       CycleStats stats;
       const double t0 = now();
-      Forecast forecast = predictor.forecast(t + horizon, s_from, S, settings.step_seconds, truth);
+      Forecast forecast = predictor.forecast(
+          t + horizon,
+          sim.stepTimes(t + horizon, s_from, settings.prediction.timing == StepTiming::kPlan,
+                        settings.step_seconds),
+          truth);
       if (obstacles > 0) forecast.obstacles = senseObstacles(t);
       Plan plan = planner.replan(q_from, s_from, forecast, rng, stats);
       const double wall = msSince(t0);

@@ -84,6 +84,14 @@ const char* predictionName(PredictionKind kind) {
   return "?";
 }
 
+const char* stepTimingName(StepTiming timing) {
+  return timing == StepTiming::kPlan ? "plan" : "pace";
+}
+
+std::vector<std::string> stepTimingNames() {
+  return {stepTimingName(StepTiming::kPlan), stepTimingName(StepTiming::kPace)};
+}
+
 std::vector<std::string> predictionNames() {
   return {predictionName(PredictionKind::kNone), predictionName(PredictionKind::kKalman),
           predictionName(PredictionKind::kOracle)};
@@ -150,15 +158,20 @@ void Predictor::observe(const Reading& reading) {
   last_ = reading;
 }
 
-Forecast Predictor::forecast(double t_from, int s_from, int states,
-                             const std::vector<double>& step_seconds,
-                             const std::function<Landmarks(double)>& truth) const {
-  if (settings_.kind == PredictionKind::kNone) return Forecast(last_.value);
+std::vector<double> stepTimesAtPace(double t_from, int s_from, int states,
+                                    const std::vector<double>& step_seconds) {
   std::vector<double> when(static_cast<std::size_t>(std::max(states, 0)), t_from);
-  for (int s = s_from + 1; s < states; ++s) {
+  for (int s = std::max(s_from, 0) + 1; s < states; ++s) {
     const auto i = static_cast<std::size_t>(s);
     when[i] = when[i - 1] + (i - 1 < step_seconds.size() ? step_seconds[i - 1] : 0.0);
   }
+  return when;
+}
+
+Forecast Predictor::forecast(double t_from, const std::vector<double>& when,
+                             const std::function<Landmarks(double)>& truth) const {
+  if (settings_.kind == PredictionKind::kNone) return Forecast(last_.value);
+  const int states = static_cast<int>(when.size());
   Forecast f;
   if (settings_.kind == PredictionKind::kOracle) {
     f.now = truth(t_from);

@@ -71,8 +71,20 @@ const char* predictionName(PredictionKind kind);
 /// Those names in PredictionKind's order.
 std::vector<std::string> predictionNames();
 
+/// When a look-ahead predictor expects each task step (docs/design.md §17).
+enum class StepTiming {
+  kPlan,  ///< "plan": when the plan being executed reaches the step; later steps, and every step
+          ///< before the first plan, at the demonstrations' pace from there
+  kPace,  ///< "pace": the demonstrations' pace from the hand-over (each step's expected duration)
+};
+/// "plan" | "pace".
+const char* stepTimingName(StepTiming timing);
+/// Those names in StepTiming's order.
+std::vector<std::string> stepTimingNames();
+
 struct PredictionSettings {
   PredictionKind kind = PredictionKind::kNone;
+  StepTiming timing = StepTiming::kPlan;
   /// kalman: spectral density of the white-noise acceleration of each coordinate, m^2/s^3.
   double accel_density = 1e-4;
   /// kalman: prior standard deviation of each velocity coordinate at the first reading, m/s.
@@ -105,6 +117,12 @@ struct Forecast {
   double varianceAt(int s, int l) const { return variance.size() ? variance(s, l) : 0.0; }
 };
 
+/// The times of `states` task steps at the demonstrations' pace from t_from: step s > s_from at
+/// t_from + sum of step_seconds[s_from .. s-1], steps up to s_from (and every step when
+/// step_seconds is empty) at t_from.
+std::vector<double> stepTimesAtPace(double t_from, int s_from, int states,
+                                    const std::vector<double>& step_seconds);
+
 /// Turns readings into forecasts (one object per trial).
 class Predictor {
  public:
@@ -112,11 +130,10 @@ class Predictor {
   Predictor(const PredictionSettings& settings, double sensor_noise);
   /// Takes in a reading: the landmarks read since the last call update the filter.
   void observe(const Reading& reading);
-  /// The forecast for a plan that takes over at t_from from task step s_from, of `states` steps.
-  /// Step s >= s_from is expected at t_from + sum of step_seconds[s_from .. s-1] (steps before
-  /// s_from, and every step when step_seconds is empty, at t_from). `truth(t)`: the true landmarks
-  /// at time t (the oracle's; unused otherwise).
-  Forecast forecast(double t_from, int s_from, int states, const std::vector<double>& step_seconds,
+  /// The forecast for a plan that takes over at t_from; `step_times[s]` is when task step s is
+  /// expected (one per step, e.g. stepTimesAtPace's). `truth(t)`: the true landmarks at time t
+  /// (the oracle's; unused otherwise).
+  Forecast forecast(double t_from, const std::vector<double>& step_times,
                     const std::function<Landmarks(double)>& truth) const;
   PredictionKind kind() const { return settings_.kind; }
 

@@ -136,6 +136,9 @@ static_assert(static_cast<int>(core::MotionKind::kJump) == 0 &&
                   static_cast<int>(core::MotionKind::kSinusoid) == 3 &&
                   static_cast<int>(core::MotionKind::kCrossing) == 4,
               "the landmark_motion parameter's choices are listed in MotionKind's order");
+static_assert(static_cast<int>(core::StepTiming::kPlan) == 0 &&
+                  static_cast<int>(core::StepTiming::kPace) == 1,
+              "the prediction_timing parameter's choices are listed in StepTiming's order");
 static_assert(static_cast<int>(core::Connection::kRadius) == 0 &&
                   static_cast<int>(core::Connection::kKNearest) == 1 &&
                   static_cast<int>(core::Connection::kPrmStar) == 2,
@@ -324,6 +327,10 @@ std::vector<Param> makeParams() {
       bind<&TS::executor, &ES::prediction, &PrS::accel_density>(
           number("kalman_accel", "kalman-accel", kExecutor, "m^2/s^3", 0, false, 1e6,
                  "prediction kalman: spectral density of the landmark's random acceleration")),
+      bind<&TS::executor, &ES::prediction, &PrS::timing>(
+          choice("prediction_timing", "prediction-timing", kExecutor, core::stepTimingNames(),
+                 "prediction kalman/oracle: when each task step is expected: when the executed "
+                 "plan reaches it (plan) or at the demonstrations' pace (pace)")),
       bind<&TS::executor, &ES::prediction, &PrS::initial_speed>(
           number("kalman_initial_speed", "kalman-initial-speed", kExecutor, "m/s", 0, false, 1e6,
                  "prediction kalman: prior standard deviation of each velocity coordinate")),

@@ -147,7 +147,7 @@ TEST(Predictor, KalmanAgreesWithATextbookMatrixFilter) {
   }
   // Steps 0..3 expected 0.5 s apart from t_from = 4 s (the robot at step 1: step 0 at t_from too).
   const double t_from = 4.0;
-  const Forecast f = k.forecast(t_from, 1, 4, {0.5, 0.5, 0.5, 0.5}, {});
+  const Forecast f = k.forecast(t_from, stepTimesAtPace(t_from, 1, 4, {0.5, 0.5, 0.5, 0.5}), {});
   ASSERT_EQ(f.steps.size(), 4u);
   const double when[4] = {t_from, t_from, t_from + 0.5, t_from + 1.0};
   for (int s = 0; s < 4; ++s) {
@@ -172,14 +172,15 @@ TEST(Predictor, NoneIsTheLastReadingAndOracleTheTruthAtEachStepsTime) {
   Sensor sensor(SensingSettings{}, 1);
   Predictor none(PredictionSettings{}, 0.0);
   none.observe(sensor.read(0.0, at(1, 1)));
-  const Forecast n = none.forecast(2.0, 0, 3, {1.0, 1.0, 1.0}, {});
+  const Forecast n = none.forecast(2.0, stepTimesAtPace(2.0, 0, 3, {1.0, 1.0, 1.0}), {});
   EXPECT_TRUE(n.steps.empty());
   EXPECT_EQ(n.at(2), at(1, 1));
   PredictionSettings os;
   os.kind = PredictionKind::kOracle;
   Predictor oracle(os, 0.0);
   oracle.observe(sensor.read(0.5, at(1, 1)));
-  const Forecast o = oracle.forecast(2.0, 0, 3, {1.0, 1.0, 1.0}, [](double t) { return at(t, 0); });
+  const Forecast o = oracle.forecast(2.0, stepTimesAtPace(2.0, 0, 3, {1.0, 1.0, 1.0}),
+                                     [](double t) { return at(t, 0); });
   EXPECT_EQ(o.now, at(2.0, 0));
   EXPECT_EQ(o.at(0), at(2.0, 0));
   EXPECT_EQ(o.at(1), at(3.0, 0));
