@@ -88,8 +88,9 @@ void StateQuadratics::setLandmarks(const Forecast& f) {
     throw InputError("forecast: the variance has a row per state");
   Mat precision, g;
   for (int s = 0; s < S; ++s) {
-    const Vec r =
-        (f.steps.empty() ? b_now : spec.offset(f.steps[std::size_t(s)])) + model_->mean(s);
+    // b(a) + mu_s(a): a TP-GMM's fused mean moves with the step's landmarks (TaskModel::meanAt).
+    const Landmarks& a = f.steps.empty() ? f.now : f.steps[std::size_t(s)];
+    const Vec r = (f.steps.empty() ? b_now : spec.offset(a)) + model_->meanAt(s, a);
     // A prediction of variance v per coordinate widens the landmark's feature block (docs/design.md
     // §17): the step's cost is -log of the emission density marginalised over the prediction.
     const Mat* p = &model_->precision(s);
@@ -188,7 +189,7 @@ void StateQuadratics::evaluateAll(const double* moments, double* out) const {
 
 double referenceStateCost(const TaskModel& model, const Environment& env, const Vec& q,
                           const Landmarks& a, int s) {
-  return model.stateCost(s, model.features().phi(q, env.taskPoint(q), a));
+  return model.stateCost(s, model.features().phi(q, env.taskPoint(q), a), a);
 }
 
 double referenceLineIntegral(const TaskModel& model, const Environment& env, const Vec& qa,

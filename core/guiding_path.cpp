@@ -16,7 +16,7 @@ double GuidingPath::objective(const std::vector<Vec>& path, const Landmarks& a) 
   const FeatureSpec& f = model_.features();
   double F = 0.0;
   for (int s = 0; s < model_.states(); ++s)
-    F += model_.stateCost(s, f.phi(path[s], env_.taskPoint(path[s]), a));
+    F += model_.stateCost(s, f.phi(path[s], env_.taskPoint(path[s]), a), a);
   for (int s = 0; s + 1 < model_.states(); ++s) F += beta_ * (path[s + 1] - path[s]).squaredNorm();
   return F;
 }
@@ -26,10 +26,12 @@ double GuidingPath::optimise(const Landmarks& a) {
   const FeatureSpec& f = model_.features();
   const Vec& lo = env_.lowerBounds();
   const Vec& hi = env_.upperBounds();
+  std::vector<Vec> means(S);  // mu_s(a): a TP-GMM's move with the landmarks
+  for (int s = 0; s < S; ++s) means[s] = model_.meanAt(s, a);
   if (!warm_) {
     path_.assign(S, 0.5 * (lo + hi));
     if (f.use_config)
-      for (int s = 0; s < S; ++s) path_[s] = model_.mean(s).head(d).cwiseMax(lo).cwiseMin(hi);
+      for (int s = 0; s < S; ++s) path_[s] = means[s].head(d).cwiseMax(lo).cwiseMin(hi);
   }
   const Mat A = f.selection();
   const Mat Aq = A.leftCols(d), Ap = A.rightCols(f.point_dim);
@@ -50,7 +52,7 @@ double GuidingPath::optimise(const Landmarks& a) {
     for (int s = 0; s < S; ++s) {
       const Vec p = env_.taskPoint(path_[s]);
       const Vec r = model_.choleskyL(s).triangularView<Eigen::Lower>().solve(f.phi(path_[s], p, a) -
-                                                                             model_.mean(s));
+                                                                             means[s]);
       const Mat J = model_.choleskyL(s).triangularView<Eigen::Lower>().solve(
           Aq + Ap * env_.taskPointJacobian(path_[s]));  // n x d
       D[s] = J.transpose() * J;

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "core/json_io.hpp"
+#include "core/tp_gmm.hpp"
 
 namespace strm::core {
 
@@ -62,6 +63,48 @@ void TaskModel::setFramePeriod(double seconds) {
   frame_period_ = seconds;
 }
 
+Vec TaskModel::meanAt(int s, const Landmarks& a) const {
+  if (gain_.empty()) return means_[s];
+  const int k = features_.point_dim;
+  if (a.rows() != k || a.cols() < features_.landmarksRequired())
+    throw InputError("features: annotation has the wrong landmark dimension or count");
+  Vec stacked(k * static_cast<int>(features_.landmarks.size()));
+  for (std::size_t i = 0; i < features_.landmarks.size(); ++i)
+    stacked.segment(static_cast<Eigen::Index>(i) * k, k) = a.col(features_.landmarks[i]);
+  return means_[s] + gain_[s] * stacked;
+}
+
+void TaskModel::setLandmarkGain(std::vector<Mat> gain) {
+  const int n = featureDim();
+  const int cols = features_.point_dim * static_cast<int>(features_.landmarks.size());
+  if (!gain.empty() && static_cast<int>(gain.size()) != states())
+    throw InputError("task model: landmark gain needs one matrix per state");
+  for (const Mat& g : gain)
+    if (g.rows() != n || g.cols() != cols || !g.allFinite())
+      throw InputError("task model: landmark gain has the wrong shape or a non-finite entry");
+  gain_ = std::move(gain);
+}
+
+void TaskModel::setLogDets(std::vector<double> log_det) {
+  if (static_cast<int>(log_det.size()) != states())
+    throw InputError("task model: needs one log-determinant per state");
+  double k_min = std::numeric_limits<double>::infinity();
+  for (double v : log_det) {
+    if (!std::isfinite(v)) throw InputError("task model: log-determinant is not finite");
+    k_min = std::min(k_min, 0.5 * v);
+  }
+  log_det_ = std::move(log_det);
+  k_min_ = k_min;
+}
+
+double TaskModel::stateCost(int s, const Vec& phi, const Landmarks& a) const {
+  if (gain_.empty()) return stateCost(s, phi);
+  const Vec z = chol_l_[s].triangularView<Eigen::Lower>().solve(phi - meanAt(s, a));
+  return 0.5 * z.squaredNorm() + 0.5 * log_det_[s] - k_min_;
+}
+
+const char* modelKindName(ModelKind kind) { return kind == ModelKind::kTpGmm ? "tp-gmm" : "hmm"; }
+
 double TaskModel::mahalanobis2(int s, const Vec& phi) const {
   const Vec z = chol_l_[s].triangularView<Eigen::Lower>().solve(phi - means_[s]);
   return z.squaredNorm();
@@ -106,9 +149,12 @@ Eigen::RowVectorXd TaskModel::logLikelihoods(int s, const Mat& phis) const {
 }
 
 std::string TaskModel::toJson() const {
+  if (landmarkDependent())
+    throw InputError("task model: a TP-GMM's step Gaussians are not an HMM file; save the TP-GMM");
   Json j;
   j["format"] = "strm-task-model";
   j["version"] = 1;
+  j["kind"] = "hmm";
   j["config_dim"] = features_.config_dim;
   j["point_dim"] = features_.point_dim;
   j["features"] = {{"config", features_.use_config}, {"landmarks", features_.landmarks}};
@@ -132,6 +178,7 @@ TaskModel TaskModel::fromJson(const std::string& text, const std::string& where)
     throw InputError(where + ": field 'format' must be \"strm-task-model\"");
   if (integer(field(j, "version", where), where + ": version", 0, 1000000) != 1)
     throw InputError(where + ": unsupported version (this build reads version 1)");
+  checkModelKind(j, "hmm", where);
   FeatureSpec f;
   f.config_dim = static_cast<int>(integer(field(j, "config_dim", where), where + ": config_dim", 1,
                                           FeatureSpec::kMaxDimension));
@@ -252,34 +299,53 @@ Estimate estimate(const std::vector<Mat>& feats, const std::vector<std::vector<i
 
 }  // namespace
 
-TaskModel learnTaskModel(const DemoSet& demos, const LearnSettings& settings, LearnReport* report) {
-  if (settings.states < 2) throw InputError("learn: states must be at least 2");
-  if (!(settings.shrinkage > 0.0) || !std::isfinite(settings.shrinkage))
-    throw InputError("learn: shrinkage must be a positive number");
-  if (settings.max_iterations < 1) throw InputError("learn: max_iterations must be at least 1");
-  if (!(settings.clearance_factor >= 0.0 && settings.clearance_factor < 1.0))
-    throw InputError("learn: clearance_factor must be in [0, 1)");
-  if (!(settings.min_stay > 0.0 && settings.min_stay <= settings.max_stay &&
-        settings.max_stay < 1.0))
-    throw InputError("learn: need 0 < min_stay <= max_stay < 1");
-  demos.validate("demonstrations", settings.states);
-  const int S = settings.states;
+DemoSet firstDemonstrations(const DemoSet& demos, int count) {
+  if (count < 0) throw InputError("learn: demonstrations must be >= 0 (0: all)");
+  const int available = static_cast<int>(demos.demos.size());
+  if (count > available)
+    throw InputError("learn: demonstrations " + std::to_string(count) + " but the set holds " +
+                     std::to_string(available));
+  DemoSet first = demos;
+  if (count > 0) first.demos.resize(static_cast<std::size_t>(count));
+  return first;
+}
 
+double spatialWeightOf(const DemoSet& demos, int states) {
+  double total_length = 0.0;
+  for (const Demonstration& d : demos.demos) {
+    const Mat& q = d.configurations;
+    for (int t = 0; t + 1 < d.frames(); ++t) total_length += (q.col(t + 1) - q.col(t)).norm();
+  }
+  const double mean_length = total_length / static_cast<double>(demos.demos.size());
+  return mean_length > 0.0 ? states / mean_length : 1.0;
+}
+
+std::vector<double> learnedClearance(const DemoSet& demos, double factor) {
+  std::vector<double> clearance(demos.features.landmarksRequired(), 0.0);
+  for (int l : demos.features.landmarks) {
+    double closest = std::numeric_limits<double>::infinity();
+    for (const Demonstration& d : demos.demos)
+      for (int t = 0; t < d.frames(); ++t)
+        closest = std::min(closest, (d.points.col(t) - d.landmarks.col(l)).norm());
+    clearance[l] = factor * closest;
+  }
+  return clearance;
+}
+
+namespace {
+
+TaskModel learnHmm(const DemoSet& demos, const LearnSettings& settings, LearnReport* report) {
+  const int S = settings.states;
   std::vector<Mat> feats;
   std::vector<std::vector<int>> seg;
-  double total_length = 0.0;
   for (std::size_t i = 0; i < demos.demos.size(); ++i) {
     feats.push_back(demos.featureMatrix(i));
-    const Mat& q = demos.demos[i].configurations;
     const int T = demos.demos[i].frames();
-    for (int t = 0; t + 1 < T; ++t) total_length += (q.col(t + 1) - q.col(t)).norm();
     std::vector<int> s(T);
     for (int t = 0; t < T; ++t) s[t] = static_cast<int>((static_cast<long>(t) * S) / T);
     seg.push_back(std::move(s));
   }
-  const double mean_length = total_length / static_cast<double>(demos.demos.size());
-  const double w = mean_length > 0.0 ? S / mean_length : 1.0;
-
+  const double w = spatialWeightOf(demos, S);
   LearnReport local;
   LearnReport& rep = report ? *report : local;
   rep = LearnReport{};
@@ -314,19 +380,40 @@ TaskModel learnTaskModel(const DemoSet& demos, const LearnSettings& settings, Le
   rep.segmentation = seg;
   rep.mean_durations = est.durations;
   TaskModel model(demos.features, est.means, est.covs, est.stay, std::vector<double>(S, w));
-  if (settings.clearance_factor > 0.0) {
-    std::vector<double> clearance(demos.features.landmarksRequired(), 0.0);
-    for (int l : demos.features.landmarks) {
-      double closest = std::numeric_limits<double>::infinity();
-      for (const Demonstration& d : demos.demos)
-        for (int t = 0; t < d.frames(); ++t)
-          closest = std::min(closest, (d.points.col(t) - d.landmarks.col(l)).norm());
-      clearance[l] = settings.clearance_factor * closest;
-    }
-    model.setLandmarkClearance(std::move(clearance));
-  }
+  if (settings.clearance_factor > 0.0)
+    model.setLandmarkClearance(learnedClearance(demos, settings.clearance_factor));
   model.setFramePeriod(demos.dt);
   return model;
+}
+
+}  // namespace
+
+void checkLearnSettings(const LearnSettings& settings) {
+  if (settings.states < 2) throw InputError("learn: states must be at least 2");
+  if (!(settings.shrinkage > 0.0) || !std::isfinite(settings.shrinkage))
+    throw InputError("learn: shrinkage must be a positive number");
+  if (settings.max_iterations < 1) throw InputError("learn: max_iterations must be at least 1");
+  if (!(settings.clearance_factor >= 0.0 && settings.clearance_factor < 1.0))
+    throw InputError("learn: clearance_factor must be in [0, 1)");
+  if (!(settings.min_stay > 0.0 && settings.min_stay <= settings.max_stay &&
+        settings.max_stay < 1.0))
+    throw InputError("learn: need 0 < min_stay <= max_stay < 1");
+  if (!(settings.em_tolerance >= 0.0) || !std::isfinite(settings.em_tolerance))
+    throw InputError("learn: em_tolerance must be a finite number >= 0");
+}
+
+TaskModel learnTaskModel(const DemoSet& demos, const LearnSettings& settings, LearnReport* report) {
+  checkLearnSettings(settings);
+  if (settings.demonstrations != 0 &&
+      settings.demonstrations != static_cast<int>(demos.demos.size())) {
+    LearnSettings all = settings;
+    all.demonstrations = 0;
+    return learnTaskModel(firstDemonstrations(demos, settings.demonstrations), all, report);
+  }
+  demos.validate("demonstrations", settings.states);
+  if (settings.model == ModelKind::kTpGmm)
+    return learnTpGmm(demos, settings, report).stepGaussians();
+  return learnHmm(demos, settings, report);
 }
 
 }  // namespace strm::core

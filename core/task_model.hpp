@@ -30,7 +30,21 @@ class TaskModel {
   int featureDim() const { return features_.dim(); }
   const FeatureSpec& features() const { return features_; }
 
+  /// mu_s at landmarks all zero; meanAt gives it for any landmarks.
   const Vec& mean(int s) const { return means_[s]; }
+  /// mu_s(a) = mu_s + G_s [a_l for each used landmark l] (stacked): the step's mean for sensed
+  /// landmarks a. An HMM's means do not depend on a (no G_s: this returns mean(s) itself); a
+  /// TP-GMM's fused means do (core/tp_gmm.hpp), and the planner's cost reads them from here
+  /// whenever the landmarks change (StateQuadratics::setLandmarks).
+  Vec meanAt(int s, const Landmarks& a) const;
+  /// True when some G_s is set (the means move with the landmarks).
+  bool landmarkDependent() const { return !gain_.empty(); }
+  /// Sets G_s (n x k|landmarks| each, one per state, finite). Throws InputError otherwise.
+  void setLandmarkGain(std::vector<Mat> gain);
+  /// Replaces 0.5 log det of every step's normalisation by 0.5 `log_det[s]` (and k_min with it):
+  /// a TP-GMM's step density is the fused Gaussian, whose determinant is not the one of the
+  /// block covariance the cost's quadratic is written with (core/tp_gmm.hpp).
+  void setLogDets(std::vector<double> log_det);
   const Mat& covariance(int s) const { return covs_[s]; }
   /// Lower Cholesky factor L_s of Sigma_s (Sigma_s = L_s L_s^T), computed once.
   const Mat& choleskyL(int s) const { return chol_l_[s]; }
@@ -72,6 +86,8 @@ class TaskModel {
   double stateCost(int s, const Vec& phi) const {
     return 0.5 * mahalanobis2(s, phi) + 0.5 * log_det_[s] - k_min_;
   }
+  /// c_s(phi) for landmarks a: with meanAt(s, a) in place of mean(s).
+  double stateCost(int s, const Vec& phi, const Landmarks& a) const;
   /// log N(phi; mu_s, Sigma_s), the emission log-likelihood used by Viterbi.
   double logLikelihood(int s, const Vec& phi) const;
   /// logLikelihood(s, .) of every column of phis (featureDim() x T), without an allocation a
@@ -79,10 +95,12 @@ class TaskModel {
   /// solve's sums may differ), so learning's segmentation uses it and planning's costs do not.
   Eigen::RowVectorXd logLikelihoods(int s, const Mat& phis) const;
 
-  /// JSON (`"format": "strm-task-model"`, `"version": 1`): features as in the demonstrations file,
-  /// "states": [{"mean", "covariance" (rows), "stay", "spatial_weight"}], and optionally
-  /// "landmark_clearance": [m per landmark index] and "frame_period" (s).
+  /// JSON (`"format": "strm-task-model"`, `"version": 1`, `"kind": "hmm"`): features as in the
+  /// demonstrations file, "states": [{"mean", "covariance" (rows), "stay", "spatial_weight"}], and
+  /// optionally "landmark_clearance": [m per landmark index] and "frame_period" (s).
   std::string toJson() const;
+  /// Reads an HMM file; a file of another kind (e.g. "tp-gmm") is refused with a one-line
+  /// InputError naming it (a file without "kind" is an HMM: files written before kinds existed).
   static TaskModel fromJson(const std::string& text, const std::string& where);
   void save(const std::string& path) const;
   static TaskModel load(const std::string& path);
@@ -95,7 +113,16 @@ class TaskModel {
   double k_min_ = 0.0;
   std::vector<double> clearance_;
   double frame_period_ = 0.0;
+  std::vector<Mat> gain_;
 };
+
+/// Which model learning builds (docs/models.md).
+enum class ModelKind {
+  kHmm,    ///< "hmm": the paper's left-to-right HMM, segmental k-means
+  kTpGmm,  ///< "tp-gmm": a task-parameterized left-to-right HMM, EM over every frame at once
+};
+/// "hmm" | "tp-gmm".
+const char* modelKindName(ModelKind kind);
 
 /// Settings of segmental k-means learning (docs/design.md §3).
 struct LearnSettings {
@@ -109,6 +136,12 @@ struct LearnSettings {
   /// 0 disables it. It turns "the demonstrator never touched the beacon" into a hard constraint
   /// that the soft Gaussian cost alone cannot guarantee when a landmark jumps next to the robot.
   double clearance_factor = 0.0;
+  ModelKind model = ModelKind::kHmm;  ///< which model learnTaskModel builds
+  /// Learn from the first N demonstrations of the set (0: all of them); a set with fewer is an
+  /// InputError. The families' demonstrators make exactly this many (experiments/families.hpp).
+  int demonstrations = 0;
+  /// tp-gmm: EM stops when the penalised log-likelihood gains less than this per frame.
+  double em_tolerance = 1e-6;
 };
 
 /// What learning did.
@@ -120,7 +153,10 @@ struct LearnReport {
   std::vector<double> mean_durations;          ///< frames per state, averaged over demonstrations
 };
 
-/// Learns a left-to-right HMM by segmental k-means: uniform initial segmentation, then repeat
+/// Learns settings.model from the (first settings.demonstrations) demonstrations: an HMM as below,
+/// or a TP-GMM (core/tp_gmm.hpp) whose step Gaussians are returned.
+///
+/// HMM: learns a left-to-right HMM by segmental k-means: uniform initial segmentation, then repeat
 /// {per-state mean and shrunk full covariance; transition probabilities from mean durations;
 /// Viterbi re-segmentation} until the segmentation stops changing. The spatial weight is
 /// w = S / (mean configuration-space path length of a demonstration), equal for every state:
@@ -128,6 +164,19 @@ struct LearnReport {
 /// Throws InputError if the set is invalid or a demonstration has fewer than S frames.
 TaskModel learnTaskModel(const DemoSet& demos, const LearnSettings& settings,
                          LearnReport* report = nullptr);
+
+/// Throws InputError naming the setting if `settings` are out of range.
+void checkLearnSettings(const LearnSettings& settings);
+
+/// The first `count` demonstrations of the set (all if count is 0). Throws InputError if the set
+/// holds fewer or count < 0.
+DemoSet firstDemonstrations(const DemoSet& demos, int count);
+
+/// The spatial weight w = S / (mean configuration-space path length of a demonstration), 1 for
+/// demonstrations that do not move.
+double spatialWeightOf(const DemoSet& demos, int states);
+/// Keep-out radii (LearnSettings::clearance_factor) per landmark index, from the demonstrations.
+std::vector<double> learnedClearance(const DemoSet& demos, double factor);
 
 /// Most likely left-to-right state sequence s_0 = 0, ..., s_{T-1} = S-1 with s_{t+1} in
 /// {s_t, s_t + 1}. `log_emission` is S x T; log_stay[s] = log a_ss, log_advance[s] = log a_{s,s+1}.

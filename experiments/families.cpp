@@ -44,6 +44,11 @@ Family nav2dFamily() {
   f.description = "point robot, loop counter-clockwise around a moving beacon, stop at the goal";
   const nav::Params params;
   f.demonstrations = [params](long seed) { return nav::makeDemonstrations(params, seed); };
+  f.demonstrations_of = [params](long seed, int count) {
+    nav::Params p = params;
+    p.demonstrations = count;
+    return nav::makeDemonstrations(p, seed);
+  };
   f.task_point_speed = taskPointSpeed(f.demonstrations);
   f.scenario = [params, speed = f.task_point_speed](long seed, const ScenarioSettings& s) {
     nav::Params p = params;
@@ -59,6 +64,7 @@ Family nav2dFamily() {
   f.task_point = [](const core::Vec& q) { return q; };
   f.learn = nav::learnSettings();
   f.values = {
+      {"demonstrations", params.demonstrations},
       {"clearance_factor", 0.9},  // the beacon is "never touched" in every demonstration
       {"n0", 1500},
       {"k", 10},
@@ -81,6 +87,11 @@ Family baxterFamily() {
   f.description = "Baxter's left arm scoops powder from a bucket into a bowl that moves mid-task";
   const bx::Params params;
   f.demonstrations = [params](long seed) { return bx::makeDemonstrations(params, seed); };
+  f.demonstrations_of = [params](long seed, int count) {
+    bx::Params p = params;
+    p.demonstrations = count;
+    return bx::makeDemonstrations(p, seed);
+  };
   f.task_point_speed = taskPointSpeed(f.demonstrations);
   f.scenario = [params, speed = f.task_point_speed](long seed, const ScenarioSettings& s) {
     bx::Params p = params;
@@ -92,6 +103,7 @@ Family baxterFamily() {
   f.task_point = [scene](const core::Vec& q) { return scene->taskPoint(q); };
   f.learn = bx::learnSettings();
   f.values = {
+      {"demonstrations", params.demonstrations},
       {"n0", 1200},
       {"k", 5},
       {"eps", 0.3},
@@ -113,6 +125,11 @@ Family baxterFamily() {
 }
 
 }  // namespace
+
+core::DemoSet familyDemonstrations(const Family& f, long seed, const core::LearnSettings& learn) {
+  if (learn.demonstrations <= 0) return f.demonstrations(seed);
+  return f.demonstrations_of(seed, learn.demonstrations);
+}
 
 const std::vector<Family>& families() {
   static const std::vector<Family> kFamilies = {nav2dFamily(), baxterFamily()};

@@ -53,6 +53,9 @@ struct Family {
   std::string name;
   std::string description;
   std::function<core::DemoSet(long seed)> demonstrations;
+  /// The demonstrator making `count` (>= 1) demonstrations instead of its default number; the
+  /// `demonstrations` parameter (learn.demonstrations) picks it (familyDemonstrations).
+  std::function<core::DemoSet(long seed, int count)> demonstrations_of;
   /// The test case of a seed, generated with `settings` (the fields of other families ignored).
   std::function<std::unique_ptr<core::Scenario>(long seed, const ScenarioSettings& settings)>
       scenario;
@@ -70,6 +73,10 @@ struct Family {
   std::vector<FamilyValue> values;
   std::vector<long> default_seeds;
 };
+
+/// The demonstrations a trial learns from: `learn.demonstrations` of them (0 or the family's
+/// default number: Family::demonstrations itself) for `seed`.
+core::DemoSet familyDemonstrations(const Family& f, long seed, const core::LearnSettings& learn);
 
 /// Every family, in a fixed order.
 const std::vector<Family>& families();

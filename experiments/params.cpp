@@ -136,6 +136,9 @@ static_assert(static_cast<int>(core::MotionKind::kJump) == 0 &&
                   static_cast<int>(core::MotionKind::kSinusoid) == 3 &&
                   static_cast<int>(core::MotionKind::kCrossing) == 4,
               "the landmark_motion parameter's choices are listed in MotionKind's order");
+static_assert(static_cast<int>(core::ModelKind::kHmm) == 0 &&
+                  static_cast<int>(core::ModelKind::kTpGmm) == 1,
+              "the model parameter's choices are listed in ModelKind's order");
 static_assert(static_cast<int>(core::Connection::kRadius) == 0 &&
                   static_cast<int>(core::Connection::kKNearest) == 1 &&
                   static_cast<int>(core::Connection::kPrmStar) == 2,
@@ -153,6 +156,13 @@ std::vector<Param> makeParams() {
       bind<&TS::learn, &LS::clearance_factor>(
           number("clearance_factor", "clearance-factor", kLearn, "", 0, false, 1e3,
                  "landmark keep-out: factor x the smallest demonstrated distance (0: off)")),
+      bind<&TS::learn, &LS::model>(choice("model", "task-model", kLearn, {"hmm", "tp-gmm"},
+                                          "the task model learned: the paper's HMM or a "
+                                          "task-parameterized GMM (docs/models.md)")),
+      bind<&TS::learn, &LS::demonstrations>(
+          integer("demonstrations", "demonstrations", kLearn, 0, 10000,
+                  "demonstrations learned from (the family's demonstrator makes this many; 0: "
+                  "all in the file)")),
       bind<&TS::planner, &PS::initial_samples>(
           integer("n0", "n0", kPlanner, 1, 1e7,
                   "N0, valid samples in the initial roadmap (at most max_vertices)")),

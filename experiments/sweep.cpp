@@ -494,7 +494,7 @@ SweepReport runSweep(const Spec& spec, const SweepOptions& options) {
   const Family& fam = family(spec.scenario);
   const auto t_learn = std::chrono::steady_clock::now();
   const core::TaskModel model =
-      core::learnTaskModel(fam.demonstrations(spec.demo_seed), spec.learn);
+      core::learnTaskModel(familyDemonstrations(fam, spec.demo_seed, spec.learn), spec.learn);
   const double learn_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_learn).count();
   if (!folder.meta)

@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "core/tp_gmm.hpp"
 #include "experiments/families.hpp"
 #include "experiments/params.hpp"
 #include "variants/registry.hpp"
@@ -78,9 +79,10 @@ void prepareTrial(const Args& args, PreparedTrial& out, const variants::Registry
   s.scenario = settings.scenario;
   const auto t0 = std::chrono::steady_clock::now();
   if (args.given("model")) {
-    out.model = core::TaskModel::load(args.str("model"));
+    out.model = core::loadStepGaussians(args.str("model"));
   } else {
-    out.model = core::learnTaskModel(fam.demonstrations(demo_seed), settings.learn);
+    out.model = core::learnTaskModel(
+        experiments::familyDemonstrations(fam, demo_seed, settings.learn), settings.learn);
   }
   s.learn_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

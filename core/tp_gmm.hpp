@@ -1,0 +1,120 @@
+#pragma once
+// A task-parameterized left-to-right HMM over the task's feature blocks (docs/models.md): one
+// Gaussian per state and frame, learned by EM in every frame at once, fused at run time by a
+// product of Gaussians at the sensed landmarks into the per-step Gaussians the planner's cost
+// reads (core::TaskModel).
+//
+// Frames. The features are phi = [q ; p - a_l for each used landmark l] (core/features.hpp), and
+// each block is the demonstration seen from one frame: the configuration block from the world's
+// (the robot's own coordinates; a joint configuration has no landmark frame), block l from
+// landmark l's, which is a point, so its frame is the world's translated to a_l. Frame j observes
+// C_j y - o_j of y = [q (if the features use it) ; p (if they use a landmark)], with o_j = 0 for
+// the world and a_l for landmark l.
+#include <string>
+#include <vector>
+
+#include "core/demonstration.hpp"
+#include "core/features.hpp"
+#include "core/json_io.hpp"
+#include "core/task_model.hpp"
+#include "core/types.hpp"
+
+namespace strm::core {
+
+/// A Gaussian N(mean, covariance).
+struct Gaussian {
+  Vec mean;
+  Mat covariance;
+};
+
+/// The product of Gaussians over one space, renormalised: covariance (sum_j Sigma_j^-1)^-1 and
+/// mean covariance x sum_j Sigma_j^-1 mu_j. Throws InputError on an empty list, mismatched
+/// dimensions or a covariance that is not positive definite.
+Gaussian productOfGaussians(const std::vector<Gaussian>& factors);
+
+/// Throws InputError naming `where` unless the model file's "kind" is `expected` (a file without
+/// "kind" is an "hmm", as every file was before kinds existed).
+void checkModelKind(const json_io::Json& file, const std::string& expected,
+                    const std::string& where);
+
+class TpGmm {
+ public:
+  TpGmm() = default;
+  /// `means[s][j]` and `covariances[s][j]` of state s in frame j (frames in feature-block order:
+  /// the world's if the features use the configuration, then each used landmark's), symmetric
+  /// positive definite; 0 < stay < 1; spatial_weight > 0. Throws InputError.
+  TpGmm(FeatureSpec features, std::vector<std::vector<Vec>> means,
+        std::vector<std::vector<Mat>> covariances, std::vector<double> stay,
+        std::vector<double> spatial_weight);
+
+  int states() const { return static_cast<int>(means_.size()); }
+  int frames() const { return static_cast<int>(frame_dims_.size()); }
+  const FeatureSpec& features() const { return features_; }
+  /// "world" or "landmark L".
+  std::string frameName(int j) const;
+  const Vec& mean(int s, int j) const { return means_[s][j]; }
+  const Mat& covariance(int s, int j) const { return covs_[s][j]; }
+  double stayProbability(int s) const { return stay_[s]; }
+
+  void setLandmarkClearance(std::vector<double> clearance) { clearance_ = std::move(clearance); }
+  void setFramePeriod(double seconds) { frame_period_ = seconds; }
+
+  /// Dimension of y (see the top of this file).
+  int globalDim() const;
+  /// Step s's Gaussian over y for landmarks a: the product over frames of frame j's Gaussian
+  /// moved to the landmark's pose, N(C_j y; mu_sj + o_j(a), Sigma_sj).
+  Gaussian fuse(int s, const Landmarks& a) const;
+  /// The per-step Gaussians in feature space (TaskModel): covariance blockdiag(Sigma_sj), mean
+  /// affine in the landmarks (TaskModel::meanAt) so that the cost's quadratic is the fused
+  /// Gaussian's, and normalisation log det of the fused covariance. Landmarks that move change
+  /// only the means, which the planner re-reads when it is given new landmarks.
+  TaskModel stepGaussians() const;
+  /// Sum over frames of log N(block_j(phi); mu_sj, Sigma_sj) for every column of `phis`.
+  Eigen::RowVectorXd logEmissions(int s, const Mat& phis) const;
+
+  /// JSON (`"format": "strm-task-model"`, `"version": 1`, `"kind": "tp-gmm"`): features as the
+  /// HMM's, "frames": [names], "states": [{"frames": [{"mean", "covariance"}], "stay",
+  /// "spatial_weight"}], optionally "landmark_clearance" and "frame_period".
+  std::string toJson() const;
+  /// Reads a "tp-gmm" file; a file of another kind is refused with a one-line InputError.
+  static TpGmm fromJson(const std::string& text, const std::string& where);
+  void save(const std::string& path) const;
+  static TpGmm load(const std::string& path);
+
+ private:
+  int frameOffset(int j) const;  ///< first row of frame j's block in phi
+  FeatureSpec features_;
+  std::vector<int> frame_dims_;
+  std::vector<std::vector<Vec>> means_;
+  std::vector<std::vector<Mat>> covs_, chol_;
+  std::vector<std::vector<double>> log_det_;
+  std::vector<double> stay_, spatial_weight_, clearance_;
+  double frame_period_ = 0.0;
+};
+
+/// What EM did.
+struct TpGmmReport {
+  int iterations = 0;  ///< E-steps run after the initial estimate
+  bool converged = false;
+  /// The penalised log-likelihood after each E-step: sum over demonstrations of log p(X_i) minus
+  /// the covariance prior's 0.5 tr(Psi Sigma_sj^-1). EM cannot decrease it.
+  std::vector<double> objective;
+  double log_likelihood = 0.0;  ///< sum_i log p(X_i) of the last E-step
+};
+
+/// Learns a TP-GMM (docs/models.md): initial per-state estimate from the uniform segmentation
+/// (the HMM's), then EM (forward-backward over the left-to-right chain that starts in state 0
+/// and ends in state S-1; per-frame weighted means and covariances with the fixed prior
+/// Psi = shrinkage x frames / S on every diagonal; stays from the expected transitions, clamped
+/// to [min_stay, max_stay]) until the objective gains less than em_tolerance per frame or
+/// max_iterations. The last state's stay, which the chain that must end there does not
+/// identify, is 1 - 1 / (its expected frames per demonstration), as the HMM's. Spatial weight,
+/// clearance and frame period as the HMM's. `report` also gets, per frame, the most probable
+/// state and the expected frames per state.
+TpGmm learnTpGmm(const DemoSet& demos, const LearnSettings& settings, LearnReport* report = nullptr,
+                 TpGmmReport* em = nullptr);
+
+/// Loads a model file of either kind and returns its per-step Gaussians.
+TaskModel loadStepGaussians(const std::string& path);
+
+}  // namespace strm::core
