@@ -127,6 +127,7 @@ bool CostedRoadmap::setLandmarks(const Forecast& f) {
         used_variance.col(static_cast<Eigen::Index>(j)) = f.variance.col(spec.landmarks[j]);
   }
   landmarks_ = f.now;
+  step_landmarks_ = f.steps;
   const auto same = [](const Mat& x, const Mat& y) {
     return x.rows() == y.rows() && x.cols() == y.cols() && x == y;
   };
@@ -151,7 +152,7 @@ bool CostedRoadmap::setLandmarks(const Forecast& f) {
   return true;
 }
 
-bool CostedRoadmap::violatesClearance(VertexId a, VertexId b) const {
+bool CostedRoadmap::violatesClearance(VertexId a, VertexId b, const Landmarks& at) const {
   // On the chord between the endpoints' task points: exact where p is affine in q (nav2d), an
   // approximation for an arm. Motions from the robot's own (temporary) vertex only may not go
   // deeper than the robot already is, so a robot that a jumping landmark has landed next to can
@@ -164,10 +165,10 @@ bool CostedRoadmap::violatesClearance(VertexId a, VertexId b) const {
   const Point pa = roadmap_.lifted(a).tail(k), pb = roadmap_.lifted(b).tail(k);
   const Point ab = pb - pa;
   const double len2 = ab.squaredNorm();
-  for (int l = 0; l < landmarks_.cols(); ++l) {
+  for (int l = 0; l < at.cols(); ++l) {
     double r = model_->landmarkClearance(l);
     if (r <= 0.0) continue;
-    const Point c = landmarks_.col(l);
+    const Point c = at.col(l);
     if (from_robot) r = std::min(r, (roadmap_.lifted(*t).tail(k) - c).norm() - 1e-9);
     if (a == b && from_robot) continue;
     const double u = len2 > 0.0 ? std::clamp((c - pa).dot(ab) / len2, 0.0, 1.0) : 0.0;
@@ -199,14 +200,17 @@ bool CostedRoadmap::vertexViolatesClearance(VertexId v) const {
 
 double CostedRoadmap::computeVertexCost(VertexId v, int s) const {
   if (!has_landmarks_) throw std::logic_error("CostedRoadmap: setLandmarks before asking costs");
-  if (model_->hasLandmarkClearance() && vertexViolatesClearance(v))
+  if (model_->hasLandmarkClearance() &&
+      (vertexViolatesClearance(v) || stepViolatesClearance(v, v, s)))
     return std::numeric_limits<double>::infinity();
   return std::max(0.0, quadratics_.evaluate(s, roadmap_.vertexMoments(v)));
 }
 
 double CostedRoadmap::computeLineIntegral(EdgeId e, int s) const {
   if (!has_landmarks_) throw std::logic_error("CostedRoadmap: setLandmarks before asking costs");
-  if (model_->hasLandmarkClearance() && edgeViolatesClearance(e))
+  if (model_->hasLandmarkClearance() &&
+      (edgeViolatesClearance(e) ||
+       stepViolatesClearance(roadmap_.edge(e).a, roadmap_.edge(e).b, s)))
     return std::numeric_limits<double>::infinity();
   // The mean of c_s over the segment is >= 0 exactly; clamp rounding below zero.
   const double mean = std::max(0.0, quadratics_.evaluate(s, roadmap_.edgeMoments(e)));
@@ -333,6 +337,15 @@ void CostedRoadmap::fillRange(std::size_t lo, std::size_t hi, double* buffer) co
             out[s] = spatial_weight_[s] * length * std::max(0.0, out[s]);
         } else {
           for (std::size_t s = 0; s < S; ++s) out[s] = std::max(0.0, out[s]);
+        }
+        if (clearance && !step_landmarks_.empty()) {
+          const auto [a, b] = kEdges
+                                  ? std::pair{roadmap_.edge(static_cast<EdgeId>(id)).a,
+                                              roadmap_.edge(static_cast<EdgeId>(id)).b}
+                                  : std::pair{static_cast<VertexId>(id), static_cast<VertexId>(id)};
+          for (std::size_t s = 0; s < S; ++s)
+            if (stepViolatesClearance(a, b, static_cast<int>(s)))
+              out[s] = std::numeric_limits<double>::infinity();
         }
       });
 }

@@ -244,8 +244,19 @@ class CostedRoadmap {
   /// of kTileIds, a tile at a time; `buffer` holds kTileIds x states doubles.
   template <bool kEdges>
   void fillRange(std::size_t lo, std::size_t hi, double* buffer) const;
-  /// True when the task-point chord a -> b comes inside a landmark's learned keep-out radius.
-  bool violatesClearance(VertexId a, VertexId b) const;
+  /// True when the task-point chord a -> b comes inside a landmark's learned keep-out radius,
+  /// the landmarks at `at` (the current ones, or a step's forecast).
+  bool violatesClearance(VertexId a, VertexId b, const Landmarks& at) const;
+  bool violatesClearance(VertexId a, VertexId b) const {
+    return violatesClearance(a, b, landmarks_);
+  }
+  /// Of a forecast with per-step landmarks: whether a -> b at step s comes inside the keep-out of
+  /// the landmarks forecast for s (where the landmark will be when the robot is there; the
+  /// current ones are checked for every step by the cached forms below). False without them.
+  bool stepViolatesClearance(VertexId a, VertexId b, int s) const {
+    return !step_landmarks_.empty() &&
+           violatesClearance(a, b, step_landmarks_[static_cast<std::size_t>(s)]);
+  }
   /// violatesClearance of edge e / vertex v, cached per epoch: the answer is the same at every
   /// step, and recomputing it for each of the S steps would be a large part of a cost miss.
   bool edgeViolatesClearance(EdgeId e) const;
@@ -257,7 +268,8 @@ class CostedRoadmap {
   StateQuadratics quadratics_;
   std::vector<double> stay_cost_, advance_cost_, spatial_weight_;
   Landmarks landmarks_;
-  Vec offset_;  ///< b(a) of the current landmarks (of f.now)
+  std::vector<Landmarks> step_landmarks_;  ///< a forecast's per-step landmarks (empty: none)
+  Vec offset_;                             ///< b(a) of the current landmarks (of f.now)
   /// Of a forecast with per-step landmarks: b(a_s) of each step; with prediction variances: the
   /// used landmarks' columns of them (the values the costs depend on, compared for the epoch).
   std::vector<Vec> step_offsets_;

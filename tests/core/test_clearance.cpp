@@ -81,6 +81,32 @@ TEST(Clearance, BlocksEdgesAndVerticesInsideTheKeepOutOnly) {
   EXPECT_TRUE(std::isfinite(f.graph.vertexCost(c, 1, n)));
 }
 
+TEST(Clearance, AForecastKeepsEachStepOutOfWhereItsLandmarkWillBeAndTheBatchAgrees) {
+  for (const bool batch : {false, true}) {
+    Fixture f(1.0);
+    const VertexId a = f.add(2, 2), b = f.add(4, 2), c = f.add(3, 6), d = f.add(3, 2.8);
+    Forecast forecast;
+    forecast.now = Landmarks::Constant(2, 1, 9.0);  // far from everything now
+    forecast.steps = {Landmarks::Constant(2, 1, 9.0), Landmarks(2, 1)};
+    forecast.steps[1] << 3.0, 2.3;  // step 1's landmark 0.3 off the chord a-b
+    f.graph.setLandmarks(forecast);
+    if (batch) f.graph.evaluateAll();
+    CostCounter n;
+    EXPECT_TRUE(std::isfinite(f.graph.lineIntegral(f.edgeBetween(a, b), 0, n))) << batch;
+    EXPECT_TRUE(std::isinf(f.graph.lineIntegral(f.edgeBetween(a, b), 1, n))) << batch;
+    EXPECT_TRUE(std::isfinite(f.graph.vertexCost(d, 0, n))) << batch;
+    EXPECT_TRUE(std::isinf(f.graph.vertexCost(d, 1, n))) << batch;     // 0.5 from it
+    EXPECT_TRUE(std::isfinite(f.graph.vertexCost(a, 1, n))) << batch;  // 1.04 from it
+    EXPECT_TRUE(std::isfinite(f.graph.vertexCost(c, 1, n))) << batch;
+    // The current landmark keeps every step out, as without a forecast.
+    forecast.now << 3.0, 6.2;
+    f.graph.setLandmarks(forecast);
+    if (batch) f.graph.evaluateAll();
+    EXPECT_TRUE(std::isinf(f.graph.vertexCost(c, 0, n))) << batch;
+    EXPECT_TRUE(std::isinf(f.graph.vertexCost(c, 1, n))) << batch;
+  }
+}
+
 TEST(Clearance, LetsTheRobotMoveAwayButNotDeeper) {
   Fixture f(1.0);
   const VertexId away = f.add(3, 4.5), deeper = f.add(3.4, 2.6);
