@@ -1,6 +1,8 @@
 #pragma once
 // The robot-and-world interface that the planner sees. Robots implement it in environments/;
 // nothing in core/ knows a specific robot.
+#include <vector>
+
 #include "core/obstacles.hpp"
 #include "core/types.hpp"
 
@@ -71,6 +73,14 @@ class Environment {
   /// candidate).
   virtual bool sweptBox(const Vec& a, const Vec& b, double* lo, double* hi) const {
     static_cast<void>(a), static_cast<void>(b), static_cast<void>(lo), static_cast<void>(hi);
+    return false;
+  }
+  /// Axis-aligned boxes of the task point's space (2 pointDim() doubles each, lo then hi,
+  /// appended to `boxes`) whose union holds every part of the robot that motionClearOfBall tests
+  /// along a -> b: a finer cover than one box for a robot with links (the cell map registers an
+  /// edge in the cells these touch). The default: false (none; sweptBox alone).
+  virtual bool sweptCover(const Vec& a, const Vec& b, std::vector<double>& boxes) const {
+    static_cast<void>(a), static_cast<void>(b), static_cast<void>(boxes);
     return false;
   }
   /// Configuration-space step used by discretised motion checks.

@@ -122,7 +122,24 @@ void Roadmap::appendEdgeBox(EdgeId e) {
   const std::size_t at = edge_boxes_.size();
   edge_boxes_.resize(at + 2 * k_);
   double* lo = &edge_boxes_[at];
-  if (!env_->sweptBox(configs_[edges_[e].a], configs_[edges_[e].b], lo, lo + k_))
+  cover_.clear();
+  const Vec& qa = configs_[edges_[e].a];
+  const Vec& qb = configs_[edges_[e].b];
+  if (env_->sweptCover(qa, qb, cover_) && !cover_.empty()) {
+    // The edge's box: the union of its cover (addToCells then registers the cover's cells).
+    for (int i = 0; i < k_; ++i) {
+      lo[i] = std::numeric_limits<double>::infinity();
+      lo[k_ + i] = -std::numeric_limits<double>::infinity();
+    }
+    for (std::size_t b = 0; b < cover_.size(); b += 2 * std::size_t(k_))
+      for (int i = 0; i < k_; ++i) {
+        lo[i] = std::min(lo[i], cover_[b + i]);
+        lo[k_ + i] = std::max(lo[k_ + i], cover_[b + k_ + i]);
+      }
+    return;
+  }
+  cover_.clear();
+  if (!env_->sweptBox(qa, qb, lo, lo + k_))
     for (int i = 0; i < k_; ++i) {
       lo[i] = -std::numeric_limits<double>::infinity();
       lo[k_ + i] = std::numeric_limits<double>::infinity();
@@ -173,10 +190,21 @@ void Roadmap::addToCells(EdgeId e) {
     ++cell_entries_;
     return;
   }
-  forCells(box, box + k_, [&](std::uint64_t key) {
-    cells_[key].push_back(e);
-    ++cell_entries_;
-  });
+  if (cover_.empty()) {
+    forCells(box, box + k_, [&](std::uint64_t key) {
+      cells_[key].push_back(e);
+      ++cell_entries_;
+    });
+    return;
+  }
+  // The cells of the environment's finer cover (appendEdgeBox just computed it), each once.
+  keys_.clear();
+  for (std::size_t b = 0; b < cover_.size(); b += 2 * std::size_t(k_))
+    forCells(&cover_[b], &cover_[b + k_], [&](std::uint64_t key) { keys_.push_back(key); });
+  std::sort(keys_.begin(), keys_.end());
+  keys_.erase(std::unique(keys_.begin(), keys_.end()), keys_.end());
+  for (const std::uint64_t key : keys_) cells_[key].push_back(e);
+  cell_entries_ += keys_.size();
 }
 
 std::size_t Roadmap::cellMapBytes() const {

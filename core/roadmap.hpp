@@ -248,7 +248,8 @@ class Roadmap {
   /// The swept box of edge e (2 pointDim doubles: lo then hi) into edge_boxes_ at insertion.
   void appendEdgeBox(EdgeId e);
   const double* edgeBox(EdgeId e) const { return &edge_boxes_[std::size_t(e) * 2 * k_]; }
-  /// kCellMap: registers regular edge e in the cells its box touches.
+  /// kCellMap: registers regular edge e in the cells its box touches (or, where the environment
+  /// gives one, its finer cover's: right after appendEdgeBox(e)).
   void addToCells(EdgeId e);
   /// Calls f(cell key) for every cell the box [lo, hi] touches.
   template <class F>
@@ -298,6 +299,8 @@ class Roadmap {
   std::vector<double> edge_boxes_;
   std::unordered_map<std::uint64_t, std::vector<EdgeId>> cells_;
   std::vector<EdgeId> unbounded_edges_;
+  std::vector<double> cover_;         ///< the last appendEdgeBox's Environment::sweptCover
+  std::vector<std::uint64_t> keys_;  ///< addToCells' scratch
   std::size_t cell_entries_ = 0;
   std::vector<std::uint32_t> stamp_;  ///< per edge: the update that last took it (dedupe)
   std::uint32_t update_ = 0;

@@ -86,6 +86,9 @@ Family baxterFamily() {
     bx::Params p = params;
     p.landmark_motion = s.landmark_motion;
     if (s.landmark_motion != core::MotionKind::kJump) p.landmark_speed = s.landmark_speed * speed();
+    p.moving_obstacles = s.moving_obstacles;
+    p.obstacle_motion = s.obstacle_motion;
+    if (s.moving_obstacles > 0) p.obstacle_speed = s.obstacle_speed * speed();
     return bx::makeScenario(p, seed);
   };
   auto scene = std::make_shared<bx::Scene>(params, bx::Layout{});
@@ -106,6 +109,9 @@ Family baxterFamily() {
       {"move_distance", 0.1},
       {"move_samples_per_cycle", 10},
       {"time_cap_s", 90.0},
+      // A hand (moving obstacle) of 5 cm between a bowl and the bucket 11 cm apart: nav2d's
+      // 0.1 m margin would close the gap; 3 cm is several cycles of its motion.
+      {"obstacle_margin", 0.03},
   };
   applyValues(f);
   f.default_seeds = bx::defaultSeeds(params);

@@ -204,6 +204,34 @@ bool CapsuleScene::isMotionValidBetweenValid(const core::Vec& a, const core::Vec
                              [&](const Joints& q) { return inContact(q); });
 }
 
+bool CapsuleScene::motionClearOfBall(const core::Vec& a, const core::Vec& b, const core::Vec& c,
+                                     double r) const {
+  const Joints ja = Scene::toJoints(a), jb = Scene::toJoints(b);
+  if (c.size() != 3) throw core::InputError("baxter: a moving obstacle needs 3 coordinates");
+  const V3 centre(c);
+  const auto touches = [&](const Joints& q) {
+    for (const Capsule& cap : arm_.capsulesAt(q)) {
+      const double reach = cap.radius + r;
+      if (geometry::pointSegmentDistance2(centre, cap.a, cap.b) <= reach * reach) return true;
+    }
+    return false;
+  };
+  return !touches(ja) && !touches(jb) &&
+         interiorSamplesFree(a, b, params_.motion_resolution, touches);
+}
+
+bool CapsuleScene::sweptCover(const core::Vec& a, const core::Vec& b,
+                              std::vector<double>& boxes) const {
+  armSweptCover(arm_, a, b, params_.motion_resolution, 1e-6, boxes);
+  return true;
+}
+
+bool CapsuleScene::sweptBox(const core::Vec& a, const core::Vec& b, double* lo,
+                            double* hi) const {
+  armSweptBox(arm_, a, b, params_.motion_resolution, 1e-6, lo, hi);
+  return true;
+}
+
 double CapsuleScene::travelTime(const core::Vec& a, const core::Vec& b) const {
   return (b - a).cwiseAbs().maxCoeff() / params_.joint_speed;
 }

@@ -42,6 +42,14 @@ class CapsuleScene : public core::Environment {
   bool isMotionValid(const core::Vec& a, const core::Vec& b) const override;
   /// The interior samples of isMotionValid only (the ends are known valid).
   bool isMotionValidBetweenValid(const core::Vec& a, const core::Vec& b) const override;
+  /// No arm capsule (spoon included) meets the ball (c, r) at the motion samples of
+  /// isMotionValid (ends included), by exact capsule-point distance.
+  bool motionClearOfBall(const core::Vec& a, const core::Vec& b, const core::Vec& c,
+                         double r) const override;
+  /// As Scene's (the same capsules at the same samples).
+  bool sweptCover(const core::Vec& a, const core::Vec& b,
+                  std::vector<double>& boxes) const override;
+  bool sweptBox(const core::Vec& a, const core::Vec& b, double* lo, double* hi) const override;
   double motionResolution() const override { return params_.motion_resolution; }
   /// max_i |b_i - a_i| / joint_speed (s).
   double travelTime(const core::Vec& a, const core::Vec& b) const override;

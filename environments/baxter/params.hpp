@@ -99,6 +99,26 @@ struct Params {
   /// trigger and keeps moving in the bowl region (core::MovingPoint) at landmark_speed m/s.
   core::MotionKind landmark_motion = core::MotionKind::kJump;
   double landmark_speed = 0.0;  ///< m/s of a moving bowl (not of the scripted move)
+
+  // --- moving obstacles (docs/design.md §18): a person's hand crossing the carry path ---
+  int moving_obstacles = 0;  ///< hands (balls) that move on their own from the start of the trial
+  /// crossing only: to and fro along x (the region's longest side) at a seeded height and y
+  core::MotionKind obstacle_motion = core::MotionKind::kCrossing;
+  double obstacle_speed = 0.0;  ///< m/s of each hand
+  double moving_radius = 0.05;  ///< m, radius of the ball that stands for a hand
+  /// The region of a hand's centre: x from the front of the robot to the table's far side; y in
+  /// the gap between the bowl region and the bucket, which every carry from the bucket to a bowl
+  /// crosses; z from the bowl rim to above the spoon's carry height (the spoon and the hand).
+  double obstacle_x_min = 0.45;   ///< m
+  double obstacle_x_max = 1.00;   ///< m
+  double obstacle_y_min = 0.27;   ///< m
+  double obstacle_y_max = 0.32;   ///< m
+  double obstacle_z_min = -0.05;  ///< m
+  double obstacle_z_max = 0.20;   ///< m
+  /// m, least gap between a hand's whole line and the arm at the start and at the tool-down
+  /// poses over both bowl positions (a draw that comes nearer is repeated): the start and the
+  /// bowls stay reachable wherever the hand is.
+  double obstacle_clearance = 0.02;
 };
 
 }  // namespace strm::environments::baxter

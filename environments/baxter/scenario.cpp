@@ -3,24 +3,58 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 
 #include "environments/baxter/baxter.hpp"
+#include "environments/baxter/capsule_geometry.hpp"
 
 namespace strm::environments::baxter {
 
-namespace {
-
-// A collision-free, tool-down pose over the bowl exists (a few IK seeds).
-bool bowlReachable(const Scene& scene, const Eigen::Vector2d& bowl) {
+std::optional<Joints> bowlPose(const Scene& scene, const Eigen::Vector2d& bowl) {
   const Params& p = scene.params();
   const Eigen::Vector3d tip = bowlLandmark(p, bowl) + Eigen::Vector3d(0, 0, p.carry_height);
   Joints seed = taskSeed();
   for (int k = 0; k < 4; ++k) {
     seed[0] = taskSeed()[0] + 0.25 * k;
     const IkResult r = scene.arm().solve(IkTarget{tip, toolRotation(0.0, 0.0), true}, seed);
-    if (r.converged && !scene.firstContact(r.q)) return true;
+    if (r.converged && !scene.firstContact(r.q)) return r.q;
   }
-  return false;
+  return std::nullopt;
+}
+
+namespace {
+
+bool bowlReachable(const Scene& scene, const Eigen::Vector2d& bowl) {
+  return bowlPose(scene, bowl).has_value();
+}
+
+// The moving obstacles' settings; throws InputError naming the first one out of range.
+void checkObstacleParams(const Params& p) {
+  const auto fail = [](const std::string& field, const std::string& what) {
+    throw core::InputError("baxter: " + field + " " + what);
+  };
+  if (p.moving_obstacles < 0) fail("moving_obstacles", "must be non-negative");
+  if (p.moving_obstacles == 0) return;
+  if (p.obstacle_motion != core::MotionKind::kCrossing)
+    fail("obstacle_motion", "must be crossing (a hand crossing the carry path)");
+  if (!(p.obstacle_speed >= 0.0) || !std::isfinite(p.obstacle_speed))
+    fail("obstacle_speed", "must be a number >= 0");
+  if (!(p.moving_radius > 0.0) || !std::isfinite(p.moving_radius))
+    fail("moving_radius", "must be a positive number");
+  if (!(p.obstacle_clearance >= 0.0)) fail("obstacle_clearance", "must be a number >= 0");
+  if (!(p.obstacle_x_min < p.obstacle_x_max) || !(p.obstacle_y_min <= p.obstacle_y_max) ||
+      !(p.obstacle_z_min <= p.obstacle_z_max))
+    fail("obstacle region", "must have min <= max (x: min < max)");
+}
+
+// Least distance (m) between the arm's capsules at q and the segment [a, b], minus their radii.
+double armSegmentClearance(const Arm& arm, const Joints& q, const Eigen::Vector3d& a,
+                           const Eigen::Vector3d& b) {
+  double least = std::numeric_limits<double>::infinity();
+  for (const Capsule& c : arm.capsulesAt(q))
+    least = std::min(least,
+                     std::sqrt(geometry::segmentSegmentDistance2(c.a, c.b, a, b)) - c.radius);
+  return least;
 }
 
 std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 0, double e = 0) {
@@ -53,6 +87,7 @@ bool dumpFeasible(const Scene& scene, const Eigen::Vector2d& bowl) {
 }
 
 BaxterScenario::BaxterScenario(const Params& p, long seed) : params_(p), seed_(seed) {
+  checkObstacleParams(p);
   core::Rng rng(static_cast<std::uint64_t>(seed) * 0xD1B54A32D192ED03ull + 5);
   const double apart = p.bowl_radius + p.roll_radius + p.roll_clearance;
   for (int attempt = 0; attempt < 200; ++attempt) {
@@ -82,10 +117,79 @@ BaxterScenario::BaxterScenario(const Params& p, long seed) : params_(p), seed_(s
     bowl_before_ = bowl;
     bowl_after_ = after;
     bowl_now_ = bowl;
+    placeObstacles();
     return;
   }
   throw core::InputError("baxter: no usable test case in 200 draws for seed " +
                          std::to_string(seed) + "; check the region and obstacle sizes");
+}
+
+void BaxterScenario::placeObstacles() {
+  const Params& p = params_;
+  if (p.moving_obstacles == 0) return;
+  // What must stay reachable wherever a hand is: the start and a tool-down pose over each bowl.
+  std::vector<Joints> keep = {Joints(start_)};
+  for (const Eigen::Vector2d& bowl : {bowl_before_, bowl_after_})
+    if (const auto q = bowlPose(*scene_, bowl)) keep.push_back(*q);
+  core::Rng rng(static_cast<std::uint64_t>(seed_) * 0x9E3779B97F4A7C15ull + 0x4A4Dull);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto between = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
+  for (int j = 0; j < p.moving_obstacles; ++j) {
+    bool placed = false;
+    for (int attempt = 0; attempt < 200 && !placed; ++attempt) {
+      const double y = between(p.obstacle_y_min, p.obstacle_y_max);
+      const double z = between(p.obstacle_z_min, p.obstacle_z_max);
+      const double x = between(p.obstacle_x_min, p.obstacle_x_max);
+      const Eigen::Vector3d lo(p.obstacle_x_min, y, z), hi(p.obstacle_x_max, y, z);
+      const std::uint64_t motion_seed = rng();
+      placed = true;
+      for (const Joints& q : keep)
+        placed = placed && armSegmentClearance(scene_->arm(), q, lo, hi) >=
+                               p.moving_radius + p.obstacle_clearance;
+      if (placed)
+        moving_.emplace_back(core::MotionKind::kCrossing, core::Vec(lo), core::Vec(hi),
+                             core::Vec(Eigen::Vector3d(x, y, z)), p.obstacle_speed, motion_seed);
+    }
+    if (!placed)
+      throw core::InputError("baxter: no line for moving obstacle " + std::to_string(j) +
+                             " in 200 draws clear of the start and the bowls for seed " +
+                             std::to_string(seed_) + "; check the obstacle region and radius");
+  }
+}
+
+core::Balls BaxterScenario::movingObstaclesAt(double t) const {
+  core::Balls b;
+  b.centres.resize(3, static_cast<Eigen::Index>(moving_.size()));
+  for (std::size_t j = 0; j < moving_.size(); ++j) {
+    b.centres.col(static_cast<Eigen::Index>(j)) = moving_[j].at(t);
+    b.radii.push_back(params_.moving_radius);
+  }
+  return b;
+}
+
+double BaxterScenario::movingClearance(const core::Vec& qa, double ta, const core::Vec& qb,
+                                       double tb) const {
+  double least = std::numeric_limits<double>::infinity();
+  if (moving_.empty()) return least;
+  const Joints a = Scene::toJoints(qa), b = Scene::toJoints(qb);
+  std::vector<Eigen::Vector3d> from, to;
+  for (const core::MovingPoint& m : moving_) {
+    from.emplace_back(m.at(ta));
+    to.emplace_back(m.at(tb));
+  }
+  const int steps =
+      std::max(1, static_cast<int>(std::ceil((b - a).norm() / params_.motion_resolution)));
+  for (int k = 0; k <= steps; ++k) {
+    const double u = static_cast<double>(k) / steps;
+    const auto caps = scene_->arm().capsulesAt(Joints(a + u * (b - a)));
+    for (std::size_t j = 0; j < moving_.size(); ++j) {
+      const Eigen::Vector3d c = from[j] + u * (to[j] - from[j]);
+      for (const Capsule& cap : caps)
+        least = std::min(least, std::sqrt(geometry::pointSegmentDistance2(c, cap.a, cap.b)) -
+                                    cap.radius - params_.moving_radius);
+    }
+  }
+  return least;
 }
 
 const core::Environment& BaxterScenario::planningEnvironment(core::CollisionBackend backend) const {
@@ -107,9 +211,12 @@ core::Landmarks BaxterScenario::landmarksAt(double t) const {
 }
 
 double BaxterScenario::traceInterval() const {
-  if (params_.landmark_motion == core::MotionKind::kJump || !(params_.landmark_speed > 0.0))
-    return std::numeric_limits<double>::infinity();
-  return 0.25 * params_.bowl_radius / params_.landmark_speed;
+  double interval = std::numeric_limits<double>::infinity();
+  if (params_.landmark_motion != core::MotionKind::kJump && params_.landmark_speed > 0.0)
+    interval = 0.25 * params_.bowl_radius / params_.landmark_speed;
+  if (!moving_.empty() && params_.obstacle_speed > 0.0)
+    interval = std::min(interval, 0.25 * params_.moving_radius / params_.obstacle_speed);
+  return interval;
 }
 
 void BaxterScenario::advance(const core::Vec& q, int step, int states, double time) {
@@ -153,6 +260,14 @@ core::Verdict BaxterScenario::judge(const core::ExecutedTrace& trace) const {
     const core::Vec& b = trace.q[i];
     if (b.size() != kJoints) return fail("collision: sample " + std::to_string(i) + " malformed");
     const core::Vec a = i > 0 ? trace.q[i - 1] : b;
+    if (!moving_.empty() && i < trace.time.size()) {
+      const double ta = trace.time[i > 0 ? i - 1 : i], tb = trace.time[i];
+      const double clear = movingClearance(a, ta, b, tb);
+      if (clear < 0.0)
+        return fail(fmt("collision-moving: the arm comes %.3f m into a moving obstacle on the "
+                        "motion into sample %.0f (t = %.2f s)",
+                        -clear, static_cast<double>(i), tb));
+    }
     const int steps =
         std::max(1, static_cast<int>(std::ceil((b - a).norm() / p.motion_resolution)));
     for (int k = (i > 0 ? 1 : steps); k <= steps; ++k) {

@@ -3,7 +3,9 @@
 // checker.
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "core/scenario.hpp"
 #include "environments/baxter/capsule_scene.hpp"
@@ -21,6 +23,10 @@ namespace strm::environments::baxter {
 /// the bowl, opposite the lean direction) the task cannot be done by imitation at all; the
 /// generator rejects such draws.
 bool dumpFeasible(const Scene& scene, const Eigen::Vector2d& bowl_xy);
+
+/// A collision-free, tool-down pose with the spoon tip Params::carry_height over the bowl at
+/// `bowl_xy` (IK from the task seed and three turns of s0 beside it), if one is found.
+std::optional<Joints> bowlPose(const Scene& scene, const Eigen::Vector2d& bowl_xy);
 
 /// One test case. The bowl and the paper-towel roll are drawn uniformly from the permissible
 /// region (the roll redrawn while it overlaps the bowl, with Params::roll_clearance); the lamp
@@ -41,10 +47,23 @@ bool dumpFeasible(const Scene& scene, const Eigen::Vector2d& bowl_xy);
 /// core::MovingPoint in the bowl region at Params::landmark_speed, seeded by the case's seed,
 /// instead of moving once.
 ///
+/// Moving obstacles (Params::moving_obstacles > 0; docs/design.md §18): balls of moving_radius
+/// (a person's hand) whose centres go to and fro along x (crossing, at obstacle_speed) inside the
+/// region [obstacle_x_min, obstacle_x_max], at a y in [obstacle_y_min, obstacle_y_max] and a z in
+/// [obstacle_z_min, obstacle_z_max] drawn per hand with its start and first sense from a stream
+/// of their own (the static case is the same with or without them). A draw whose whole line
+/// comes within moving_radius + obstacle_clearance of the arm (any capsule, the spoon included)
+/// at the start or at the tool-down poses over either bowl position is repeated, so those stay
+/// reachable wherever the hand is. Contact: a capsule of the arm (spoon included) within a
+/// ball's radius, tested at the trace samples and between them every motion_resolution rad
+/// with the centre moving straight between the samples' times (movingClearance).
+///
 /// Success (judge), first failure reported:
 ///  1. "collision: link L with O at sample i" — every trace sample and the straight segments
 ///     between samples at Params::motion_resolution, against the fixed world, and the arm links
-///     and hand (not the spoon) against the bowl at the sample's landmark position;
+///     and hand (not the spoon) against the bowl at the sample's landmark position; before them
+///     at each sample, "collision-moving: ... at sample i" — contact with a moving obstacle on
+///     the motion into it (see above);
 ///  2. "no-scoop" — the spoon tip never went inside the bucket (tipInsideBucket);
 ///  3. "no-dump" — after the scoop the tilt never reached dump_tilt_deg;
 ///  4. "spilled" — between the last sample inside the bucket before the dump and the dump, the
@@ -73,8 +92,16 @@ class BaxterScenario : public core::Scenario {
   void advance(const core::Vec& q, int step, int states, double time) override;
   bool landmarksMoved() const override { return moved_; }
   core::Landmarks landmarksAt(double t) const override;
-  /// A moving bowl: the time it takes to move a quarter of its radius; otherwise +inf.
+  /// The time a moving bowl takes to move a quarter of its radius, or a moving obstacle a
+  /// quarter of moving_radius (the shorter); +inf when nothing moves on its own.
   double traceInterval() const override;
+  int movingObstacleCount() const override { return static_cast<int>(moving_.size()); }
+  core::Balls movingObstaclesAt(double t) const override;
+  /// Least distance between a hand and the arm's capsules (spoon included) minus the radii, at
+  /// qa, qb and every motion_resolution rad between, each hand's centre taken as moving
+  /// straight from its place at ta to its place at tb.
+  double movingClearance(const core::Vec& qa, double ta, const core::Vec& qb,
+                         double tb) const override;
   core::Verdict judge(const core::ExecutedTrace& trace) const override;
   /// Params::motion_resolution (rad).
   double traceResolution() const override { return params_.motion_resolution; }
@@ -90,6 +117,9 @@ class BaxterScenario : public core::Scenario {
   double moveTime() const { return move_time_; }
 
  private:
+  /// Draws the moving obstacles' lines (see the class comment); after the case is drawn.
+  void placeObstacles();
+
   Params params_;
   long seed_;
   std::unique_ptr<Scene> scene_, planning_scene_;
@@ -97,6 +127,7 @@ class BaxterScenario : public core::Scenario {
   core::Vec start_;
   Eigen::Vector2d bowl_before_, bowl_after_, bowl_now_;
   core::MovingPoint motion_;  ///< of a moving bowl, from move_time_ on
+  std::vector<core::MovingPoint> moving_;  ///< the hands' centres, from time 0
   bool moved_ = false;
   double move_time_ = -1.0;
 };

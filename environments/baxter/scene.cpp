@@ -9,6 +9,7 @@
 #include <fcl/narrowphase/collision_object.h>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "environments/baxter/capsule_geometry.hpp"
 
@@ -292,6 +293,66 @@ bool Scene::isMotionValidBetweenValid(const core::Vec& a, const core::Vec& b) co
   // The joint-limit box is convex: a segment between configurations inside it stays inside.
   return interiorSamplesFree(a, b, params_.motion_resolution,
                              [&](const Joints& q) { return firstContact(q).has_value(); });
+}
+
+void armSweptCover(const Arm& arm, const core::Vec& a, const core::Vec& b, double resolution,
+                   double pad, std::vector<double>& boxes) {
+  forMotionSamples(Scene::toJoints(a), Scene::toJoints(b), resolution, [&](const Joints& q) {
+    for (const Capsule& c : arm.capsulesAt(q)) {
+      const double r = c.radius + pad;
+      const Eigen::Vector3d lo = c.a.cwiseMin(c.b).array() - r, hi = c.a.cwiseMax(c.b).array() + r;
+      boxes.insert(boxes.end(), {lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z()});
+    }
+  });
+}
+
+void armSweptBox(const Arm& arm, const core::Vec& a, const core::Vec& b, double resolution,
+                 double pad, double* lo, double* hi) {
+  std::vector<double> boxes;
+  armSweptCover(arm, a, b, resolution, pad, boxes);
+  for (int i = 0; i < 3; ++i) {
+    lo[i] = std::numeric_limits<double>::infinity();
+    hi[i] = -std::numeric_limits<double>::infinity();
+  }
+  for (std::size_t k = 0; k < boxes.size(); k += 6)
+    for (int i = 0; i < 3; ++i) {
+      lo[i] = std::min(lo[i], boxes[k + i]);
+      hi[i] = std::max(hi[i], boxes[k + 3 + i]);
+    }
+}
+
+bool Scene::motionClearOfBall(const core::Vec& a, const core::Vec& b, const core::Vec& c,
+                              double r) const {
+  const Joints ja = toJoints(a), jb = toJoints(b);
+  if (c.size() != 3) throw core::InputError("baxter: a moving obstacle needs 3 coordinates");
+  const fcl::CollisionObjectd ball(std::make_shared<fcl::Sphered>(r), at(c[0], c[1], c[2]));
+  Lease lease(*this);
+  Probe& probe = lease.probe();
+  const auto touches = [&](const Joints& q) {
+    const auto poses = arm_.capsulePoses(arm_.forward(q));
+    for (int i = kCapsules - 1; i >= 0; --i) {
+      fcl::CollisionObjectd& link = *probe.links[i];
+      link.setTransform(poses[i]);
+      link.computeAABB();
+      fcl::CollisionRequestd request;
+      fcl::CollisionResultd result;
+      if (fcl::collide(&link, &ball, request, result) > 0) return true;
+    }
+    return false;
+  };
+  return !touches(ja) && !touches(jb) &&
+         interiorSamplesFree(a, b, params_.motion_resolution, touches);
+}
+
+// The FCL capsules are the capsulesAt ones up to rounding: a micrometre of padding covers it.
+bool Scene::sweptCover(const core::Vec& a, const core::Vec& b, std::vector<double>& boxes) const {
+  armSweptCover(arm_, a, b, params_.motion_resolution, 1e-6, boxes);
+  return true;
+}
+
+bool Scene::sweptBox(const core::Vec& a, const core::Vec& b, double* lo, double* hi) const {
+  armSweptBox(arm_, a, b, params_.motion_resolution, 1e-6, lo, hi);
+  return true;
 }
 
 double Scene::travelTime(const core::Vec& a, const core::Vec& b) const {

@@ -17,6 +17,7 @@
 //    assumes static obstacles, paper §III); bowlContact() checks the arm links and hand (not the
 //    spoon, which may dip below the rim) against a bowl at a given position, for the checker.
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <memory>
@@ -119,6 +120,23 @@ bool interiorSamplesFree(const core::Vec& a, const core::Vec& b, double resoluti
   return true;
 }
 
+/// Calls f(q) at every configuration the motion checks sample on a -> b: both ends and the
+/// interior samples of interiorSamplesFree (in order from a).
+template <class F>
+void forMotionSamples(const core::Vec& a, const core::Vec& b, double resolution, F&& f) {
+  const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / resolution)));
+  const Joints ja(a), delta(b - a);
+  for (int k = 0; k <= steps; ++k) f(Joints(ja + delta * (static_cast<double>(k) / steps)));
+}
+
+/// Environment::sweptCover of the arm on a -> b: one box per capsule (spoon included) per motion
+/// sample (forMotionSamples), padded by `pad` m.
+void armSweptCover(const Arm& arm, const core::Vec& a, const core::Vec& b, double resolution,
+                   double pad, std::vector<double>& boxes);
+/// Environment::sweptBox from that cover.
+void armSweptBox(const Arm& arm, const core::Vec& a, const core::Vec& b, double resolution,
+                 double pad, double* lo, double* hi);
+
 class Scene : public core::Environment {
  public:
   Scene(const Params& params, const Layout& layout);
@@ -141,6 +159,14 @@ class Scene : public core::Environment {
   bool isMotionValid(const core::Vec& a, const core::Vec& b) const override;
   /// The interior samples of isMotionValid only (the ends are known valid).
   bool isMotionValidBetweenValid(const core::Vec& a, const core::Vec& b) const override;
+  /// Moving obstacles (docs/design.md §18): no arm capsule (spoon included) meets the ball (c, r)
+  /// at the motion samples of isMotionValid (ends included), by FCL against a sphere.
+  bool motionClearOfBall(const core::Vec& a, const core::Vec& b, const core::Vec& c,
+                         double r) const override;
+  /// The capsules' boxes at those samples (armSweptCover) and their union.
+  bool sweptCover(const core::Vec& a, const core::Vec& b,
+                  std::vector<double>& boxes) const override;
+  bool sweptBox(const core::Vec& a, const core::Vec& b, double* lo, double* hi) const override;
   double motionResolution() const override { return params_.motion_resolution; }
   /// max_i |b_i - a_i| / joint_speed (s).
   double travelTime(const core::Vec& a, const core::Vec& b) const override;

@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <vector>
 
 #include "environments/baxter/baxter.hpp"
+#include "environments/baxter/capsule_geometry.hpp"
 
 namespace strm::environments::baxter {
 namespace {
@@ -254,6 +257,208 @@ TEST(BaxterChecker, ChecksTheArmAgainstTheBowlWhereverTheBowlIs) {
   // With the bowl elsewhere the same pose is not a collision.
   t.landmarks = {core::Landmarks(bowlLandmark(p, hand + Eigen::Vector2d(0.0, 0.3)))};
   EXPECT_EQ(s.judge(t).reason.rfind("collision", 0), std::string::npos) << s.judge(t).reason;
+}
+
+// --- moving obstacles (docs/design.md §18) ---
+
+Params withHands(int count, double speed) {
+  Params p;
+  p.moving_obstacles = count;
+  p.obstacle_speed = speed;
+  return p;
+}
+
+TEST(BaxterMovingObstacles, AreAPureFunctionOfTheSeedAndLeaveTheStaticCaseAlone) {
+  const Params still;
+  const Params p = withHands(2, 0.05);
+  for (long seed : {0L, 3L, 7L}) {
+    const BaxterScenario a(p, seed), b(p, seed), plain(still, seed);
+    EXPECT_EQ(a.bowlBefore(), plain.bowlBefore());
+    EXPECT_EQ(a.bowlAfter(), plain.bowlAfter());
+    EXPECT_EQ(a.rollXY(), plain.rollXY());
+    EXPECT_EQ(a.start(), plain.start());
+    EXPECT_EQ(plain.movingObstacleCount(), 0);
+    ASSERT_EQ(a.movingObstacleCount(), 2);
+    for (double t : {0.0, 0.7, 3.0, 12.5, 40.0}) {
+      const core::Balls x = a.movingObstaclesAt(t), y = b.movingObstaclesAt(t);
+      ASSERT_EQ(x.count(), 2);
+      EXPECT_EQ(x.centres, y.centres) << "seed " << seed << " t " << t;
+      EXPECT_EQ(x.radii, y.radii);
+      for (int j = 0; j < 2; ++j) {
+        // Crossing: along x inside the region, at a fixed y and z.
+        EXPECT_GE(x.centres(0, j), p.obstacle_x_min);
+        EXPECT_LE(x.centres(0, j), p.obstacle_x_max);
+        EXPECT_EQ(x.centres(1, j), a.movingObstaclesAt(0.0).centres(1, j));
+        EXPECT_EQ(x.centres(2, j), a.movingObstaclesAt(0.0).centres(2, j));
+        EXPECT_GE(x.centres(2, j), p.obstacle_z_min);
+        EXPECT_LE(x.centres(2, j), p.obstacle_z_max);
+      }
+    }
+    // It moves at the set speed (between the turns at the region's ends).
+    const double moved =
+        (a.movingObstaclesAt(0.2).centres.col(0) - a.movingObstaclesAt(0.0).centres.col(0)).norm();
+    EXPECT_LE(moved, 0.2 * p.obstacle_speed + 1e-12);
+  }
+  EXPECT_NE(BaxterScenario(p, 0).movingObstaclesAt(0.0).centres,
+            BaxterScenario(p, 1).movingObstaclesAt(0.0).centres);
+  // The checker samples the trace often enough for the hand: a quarter of its radius.
+  EXPECT_NEAR(BaxterScenario(p, 0).traceInterval(), 0.25 * p.moving_radius / p.obstacle_speed,
+              1e-12);
+  EXPECT_TRUE(std::isinf(BaxterScenario(still, 0).traceInterval()));
+}
+
+TEST(BaxterMovingObstacles, KeepClearOfTheStartAndTheToolDownPosesOverBothBowls) {
+  const Params p = withHands(2, 0.1);
+  for (long seed : defaultSeeds(p)) {
+    const BaxterScenario s(p, seed);
+    std::vector<core::Vec> keep = {s.start()};
+    for (const Eigen::Vector2d& bowl : {s.bowlBefore(), s.bowlAfter()}) {
+      const auto q = bowlPose(s.scene(), bowl);
+      ASSERT_TRUE(q.has_value()) << "seed " << seed;
+      keep.emplace_back(*q);
+    }
+    // Over a whole crossing and back, wherever the hands are.
+    for (double t = 0.0; t < 12.0; t += 0.05)
+      for (const core::Vec& q : keep)
+        ASSERT_GE(s.movingClearance(q, t, q, t), p.obstacle_clearance - 1e-12)
+            << "seed " << seed << " t " << t;
+  }
+}
+
+TEST(BaxterMovingObstacles, BadSettingsAreInputErrors) {
+  Params p = withHands(1, 0.1);
+  p.obstacle_motion = core::MotionKind::kConstantVelocity;
+  EXPECT_THROW(BaxterScenario(p, 0), core::InputError);
+  p = withHands(1, -1.0);
+  EXPECT_THROW(BaxterScenario(p, 0), core::InputError);
+  p = withHands(1, 0.1);
+  p.moving_radius = 0.0;
+  EXPECT_THROW(BaxterScenario(p, 0), core::InputError);
+  p = withHands(1, 0.1);
+  p.obstacle_y_min = p.obstacle_y_max + 0.1;
+  EXPECT_THROW(BaxterScenario(p, 0), core::InputError);
+  // A region whose every line passes through the start: no draw is clear of it.
+  p = withHands(1, 0.1);
+  const Eigen::Vector3d tip = BaxterScenario(Params{}, 0).scene().arm().tipPosition(
+      Joints(BaxterScenario(Params{}, 0).start()));
+  p.obstacle_x_min = tip.x() - 0.01;
+  p.obstacle_x_max = tip.x() + 0.01;
+  p.obstacle_y_min = p.obstacle_y_max = tip.y();
+  p.obstacle_z_min = p.obstacle_z_max = tip.z();
+  EXPECT_THROW(BaxterScenario(p, 0), core::InputError);
+}
+
+// Least clearance of the arm at q from point c (capsules minus their radii).
+double armPointClearance(const Arm& arm, const Joints& q, const Eigen::Vector3d& c) {
+  double least = std::numeric_limits<double>::infinity();
+  for (const Capsule& cap : arm.capsulesAt(q))
+    least = std::min(least, std::sqrt(geometry::pointSegmentDistance2(c, cap.a, cap.b)) - cap.radius);
+  return least;
+}
+
+TEST(BaxterChecker, ReportsCollisionMovingForAHandOnTheArmsPathAndNotForOneFarAway) {
+  const Params clear = clearParams();
+  const BaxterScenario plain(clear, 4);
+  const core::Demonstration d = demonstrateAt(clear, plain.bowlBefore(), 1);
+  const core::ExecutedTrace t = traceOf(d, bowlLandmark(clear, plain.bowlBefore()), 24);
+  ASSERT_TRUE(plain.judge(t).success) << plain.judge(t).reason;
+  // The spoon tip's place on the carry farthest from the arm at the start and over the bowls.
+  std::vector<Joints> keep = {Joints(plain.start())};
+  for (const Eigen::Vector2d& bowl : {plain.bowlBefore(), plain.bowlAfter()})
+    keep.push_back(*bowlPose(plain.scene(), bowl));
+  const Arm& arm = plain.scene().arm();
+  double best = -1.0;
+  int frame = -1;
+  for (int f = 0; f < d.frames(); ++f) {
+    const Joints q(d.configurations.col(f));
+    const Eigen::Vector3d tip = arm.tipPosition(q);
+    double least = std::numeric_limits<double>::infinity();
+    for (const Joints& k : keep) least = std::min(least, armPointClearance(arm, k, tip));
+    if (least > best) best = least, frame = f;
+  }
+  ASSERT_GT(best, clear.moving_radius + clear.obstacle_clearance);
+  const Eigen::Vector3d on_path = arm.tipPosition(Joints(d.configurations.col(frame)));
+  // A hand standing there (speed 0, a region 1 mm long about the point).
+  Params p = clear;
+  p.moving_obstacles = 1;
+  p.obstacle_x_min = on_path.x() - 5e-4;
+  p.obstacle_x_max = on_path.x() + 5e-4;
+  p.obstacle_y_min = p.obstacle_y_max = on_path.y();
+  p.obstacle_z_min = p.obstacle_z_max = on_path.z();
+  const BaxterScenario blocked(p, 4);
+  const core::Verdict v = blocked.judge(t);
+  EXPECT_FALSE(v.success);
+  EXPECT_EQ(v.reason.rfind("collision-moving", 0), 0u) << v.reason;
+  // One far from the arm all along (beyond the table's far edge, moving): no contact.
+  p.obstacle_x_min = 1.3;
+  p.obstacle_x_max = 1.45;
+  p.obstacle_y_min = p.obstacle_y_max = -0.4;
+  p.obstacle_z_min = p.obstacle_z_max = 0.6;
+  p.obstacle_speed = 0.05;
+  const BaxterScenario far(p, 4);
+  const core::Verdict w = far.judge(t);
+  EXPECT_TRUE(w.success) << w.reason;
+}
+
+TEST(BaxterPlanningScenes, SeeABallAtTheArmBothBackendsAlikeAndTheSweptCoverHoldsTheArm) {
+  const BaxterScenario s(Params{}, 2);
+  const core::Environment& fcl = s.planningEnvironment(core::CollisionBackend::kReference);
+  const core::Environment& caps = s.planningEnvironment(core::CollisionBackend::kAnalytic);
+  const Arm& arm = s.scene().arm();
+  core::Rng rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int blocked = 0, clear = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const core::Vec a = s.start();
+    const core::Vec b = a + 0.4 * core::Vec::NullaryExpr(kJoints, [&] { return unit(rng); });
+    // A ball near the hand somewhere along the motion, or well away from it.
+    const double u = 0.5 * (unit(rng) + 1.0);
+    const Eigen::Vector3d hand = arm.hand(Joints(a + u * (b - a))).translation();
+    const Eigen::Vector3d c =
+        hand + (trial % 2 == 0 ? 0.03 : 0.6) * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+    const double r = 0.05;
+    const bool fcl_clear = fcl.motionClearOfBall(a, b, core::Vec(c), r);
+    const bool caps_clear = caps.motionClearOfBall(a, b, core::Vec(c), r);
+    // FCL's and the closed form's tests differ only within their tolerances; the ball here is
+    // either well inside the reach of the arm or not.
+    const double least = [&] {
+      double m = std::numeric_limits<double>::infinity();
+      forMotionSamples(a, b, s.params().motion_resolution, [&](const Joints& q) {
+        m = std::min(m, armPointClearance(arm, q, c) - r);
+      });
+      return m;
+    }();
+    if (std::abs(least) > 1e-6) {
+      EXPECT_EQ(fcl_clear, least > 0.0) << trial;
+      EXPECT_EQ(caps_clear, least > 0.0) << trial;
+    }
+    (caps_clear ? clear : blocked)++;
+    // Every capsule at every sample lies in the cover, and the cover in the box.
+    std::vector<double> cover;
+    ASSERT_TRUE(caps.sweptCover(a, b, cover));
+    double lo[3], hi[3];
+    ASSERT_TRUE(fcl.sweptBox(a, b, lo, hi));
+    for (std::size_t k = 0; k < cover.size(); k += 6)
+      for (int i = 0; i < 3; ++i) {
+        EXPECT_GE(cover[k + i], lo[i]);
+        EXPECT_LE(cover[k + 3 + i], hi[i]);
+      }
+    forMotionSamples(a, b, s.params().motion_resolution, [&](const Joints& q) {
+      for (const Capsule& cap : arm.capsulesAt(q)) {
+        bool inside = false;
+        for (std::size_t k = 0; k < cover.size() && !inside; k += 6) {
+          bool all = true;
+          for (int i = 0; i < 3; ++i)
+            all = all && cover[k + i] <= std::min(cap.a[i], cap.b[i]) - cap.radius &&
+                  std::max(cap.a[i], cap.b[i]) + cap.radius <= cover[k + 3 + i];
+          inside = all;
+        }
+        EXPECT_TRUE(inside);
+      }
+    });
+  }
+  EXPECT_GT(blocked, 10);
+  EXPECT_GT(clear, 10);
 }
 
 }  // namespace

@@ -7,7 +7,11 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <random>
+#include <string>
 
+#include "core/task_model.hpp"
+#include "environments/baxter/baxter.hpp"
 #include "environments/plane/plane.hpp"
 #include "tests/support/sanitized.hpp"
 #include "tests/support/search_fixtures.hpp"
@@ -183,6 +187,93 @@ TEST(Revalidation, IncrementalEqualsAFromScratchDijkstraAndBglOnEachCyclesValidG
   std::printf("%d cycles with a path compared, %d label resets\n", compared, resets);
   EXPECT_GT(compared, 100);
   EXPECT_GT(resets, 0);
+}
+
+// Baxter with a hand crossing the carry path (environments/baxter/scenario.hpp): a roadmap
+// about the demonstrations in the capsule kernel's scene, the hand where the scenario has it
+// every half second; each cycle the incremental search equals a from-scratch Dijkstra on the
+// valid graph, and under each policy every edge's validity equals a brute-force check.
+TEST(Revalidation, BaxterIncrementalEqualsAFromScratchDijkstraAsAHandCrosses) {
+  namespace bx = environments::baxter;
+  bx::Params p;
+  p.moving_obstacles = 1;
+  p.obstacle_speed = 0.1;
+  const bx::BaxterScenario scenario(p, 3);
+  const core::DemoSet demos = bx::makeDemonstrations(bx::Params{}, 0);
+  const core::TaskModel model = core::learnTaskModel(demos, bx::learnSettings());
+  const core::Environment& env = scenario.planningEnvironment(core::CollisionBackend::kAnalytic);
+  const double margin = 0.03;
+  int compared = 0, resets = 0;
+  std::size_t blocked = 0;
+  for (auto revalidation :
+       {core::Revalidation::kAll, core::Revalidation::kLazy, core::Revalidation::kCellMap}) {
+    core::RoadmapSettings rs;
+    rs.connection_radius = 0.6;
+    rs.max_neighbors = 12;
+    rs.quadrature_points = 3;
+    rs.validity = core::EdgeValidity::kLazy;
+    rs.revalidation = revalidation;
+    rs.obstacle_margin = margin;
+    rs.cell_size = 0.1;
+    core::CostedRoadmap g(env, model, rs);
+    core::Rng rng(21);
+    std::normal_distribution<double> jitter(0.0, 0.12);
+    std::uniform_int_distribution<int> pick_demo(0, static_cast<int>(demos.size()) - 1);
+    const auto sample = [&] {
+      const core::Demonstration& d = demos[std::size_t(pick_demo(rng))];
+      std::uniform_int_distribution<int> pick_frame(0, d.frames() - 1);
+      core::Vec q = d.configurations.col(pick_frame(rng));
+      for (int i = 0; i < q.size(); ++i) q[i] += jitter(rng);
+      return q;
+    };
+    for (int i = 0; i < 220; ++i) g.addVertex(sample());
+    g.setLandmarks(scenario.landmarks());
+    core::SearchWorkspace kept;
+    core::Vec robot = scenario.start();
+    int step = 0;
+    for (int cycle = 0; cycle < 16; ++cycle) {
+      const std::string where = "policy " + std::to_string(static_cast<int>(revalidation)) +
+                                " cycle " + std::to_string(cycle);
+      const core::Balls balls = scenario.movingObstaclesAt(0.5 * cycle);
+      g.setMovingObstacles(balls);
+      for (int i = 0; i < 2; ++i) g.addVertex(sample());
+      if (cycle % 5 == 0) {
+        const core::Roadmap& rm = g.roadmap();
+        for (std::size_t e = 0; e < rm.edgeCount(); ++e) {
+          const auto id = static_cast<core::EdgeId>(e);
+          const core::Vec& a = rm.configuration(rm.edge(id).a);
+          const core::Vec& b = rm.configuration(rm.edge(id).b);
+          const bool statically = env.isMotionValid(a, b);
+          const bool clear = env.motionClearOfBall(a, b, balls.centre(0), balls.radii[0] + margin);
+          ASSERT_EQ(rm.edgeValid(id), statically && clear) << where << " edge " << e;
+          if (statically && !clear) ++blocked;
+        }
+      }
+      const core::VertexId t = g.joinTemporary(robot);
+      core::SearchQuery q;
+      q.start = t;
+      q.start_step = step;
+      const std::uint64_t before = kept.kept<engine::IncrementalState>().resets;
+      const core::SearchResult inc = runSearch("incremental", "cartesian", g, q, kept);
+      resets += static_cast<int>(kept.kept<engine::IncrementalState>().resets - before);
+      core::SearchWorkspace fresh;
+      const core::SearchResult ref = runSearch("dijkstra", "cartesian", g, q, fresh);
+      ASSERT_EQ(inc.found, ref.found) << where;
+      if (inc.found) {
+        ++compared;
+        EXPECT_NEAR(inc.cost, ref.cost, 1e-9 * std::max(1.0, ref.cost)) << where;
+        const auto& next = inc.path[std::min<std::size_t>(1, inc.path.size() - 1)];
+        robot = robot + 0.5 * (g.roadmap().configuration(next.vertex) - robot);
+        step = std::min(model.states() - 1, next.step);
+      }
+      g.removeTemporary();
+    }
+  }
+  std::printf("%d Baxter cycles with a path compared, %d label resets, %zu blocked edges\n",
+              compared, resets, blocked);
+  EXPECT_GT(compared, 20);
+  EXPECT_GT(resets, 0);
+  EXPECT_GT(blocked, 0u);  // the hand does block edges of the roadmap
 }
 
 }  // namespace
