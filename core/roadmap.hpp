@@ -299,7 +299,7 @@ class Roadmap {
   std::vector<double> edge_boxes_;
   std::unordered_map<std::uint64_t, std::vector<EdgeId>> cells_;
   std::vector<EdgeId> unbounded_edges_;
-  std::vector<double> cover_;         ///< the last appendEdgeBox's Environment::sweptCover
+  std::vector<double> cover_;        ///< the last appendEdgeBox's Environment::sweptCover
   std::vector<std::uint64_t> keys_;  ///< addToCells' scratch
   std::size_t cell_entries_ = 0;
   std::vector<std::uint32_t> stamp_;  ///< per edge: the update that last took it (dedupe)

@@ -226,8 +226,7 @@ bool CapsuleScene::sweptCover(const core::Vec& a, const core::Vec& b,
   return true;
 }
 
-bool CapsuleScene::sweptBox(const core::Vec& a, const core::Vec& b, double* lo,
-                            double* hi) const {
+bool CapsuleScene::sweptBox(const core::Vec& a, const core::Vec& b, double* lo, double* hi) const {
   armSweptBox(arm_, a, b, params_.motion_resolution, 1e-6, lo, hi);
   return true;
 }

@@ -52,8 +52,8 @@ double armSegmentClearance(const Arm& arm, const Joints& q, const Eigen::Vector3
                            const Eigen::Vector3d& b) {
   double least = std::numeric_limits<double>::infinity();
   for (const Capsule& c : arm.capsulesAt(q))
-    least = std::min(least,
-                     std::sqrt(geometry::segmentSegmentDistance2(c.a, c.b, a, b)) - c.radius);
+    least =
+        std::min(least, std::sqrt(geometry::segmentSegmentDistance2(c.a, c.b, a, b)) - c.radius);
   return least;
 }
 
@@ -264,9 +264,10 @@ core::Verdict BaxterScenario::judge(const core::ExecutedTrace& trace) const {
       const double ta = trace.time[i > 0 ? i - 1 : i], tb = trace.time[i];
       const double clear = movingClearance(a, ta, b, tb);
       if (clear < 0.0)
-        return fail(fmt("collision-moving: the arm comes %.3f m into a moving obstacle on the "
-                        "motion into sample %.0f (t = %.2f s)",
-                        -clear, static_cast<double>(i), tb));
+        return fail(
+            fmt("collision-moving: the arm comes %.3f m into a moving obstacle on the "
+                "motion into sample %.0f (t = %.2f s)",
+                -clear, static_cast<double>(i), tb));
     }
     const int steps =
         std::max(1, static_cast<int>(std::ceil((b - a).norm() / p.motion_resolution)));

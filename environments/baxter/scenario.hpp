@@ -126,7 +126,7 @@ class BaxterScenario : public core::Scenario {
   std::unique_ptr<CapsuleScene> analytic_scene_;  ///< over *planning_scene_
   core::Vec start_;
   Eigen::Vector2d bowl_before_, bowl_after_, bowl_now_;
-  core::MovingPoint motion_;  ///< of a moving bowl, from move_time_ on
+  core::MovingPoint motion_;               ///< of a moving bowl, from move_time_ on
   std::vector<core::MovingPoint> moving_;  ///< the hands' centres, from time 0
   bool moved_ = false;
   double move_time_ = -1.0;

@@ -339,8 +339,10 @@ TEST(BaxterMovingObstacles, BadSettingsAreInputErrors) {
   EXPECT_THROW(BaxterScenario(p, 0), core::InputError);
   // A region whose every line passes through the start: no draw is clear of it.
   p = withHands(1, 0.1);
-  const Eigen::Vector3d tip = BaxterScenario(Params{}, 0).scene().arm().tipPosition(
-      Joints(BaxterScenario(Params{}, 0).start()));
+  const Eigen::Vector3d tip = BaxterScenario(Params{}, 0)
+                                  .scene()
+                                  .arm()
+                                  .tipPosition(Joints(BaxterScenario(Params{}, 0).start()));
   p.obstacle_x_min = tip.x() - 0.01;
   p.obstacle_x_max = tip.x() + 0.01;
   p.obstacle_y_min = p.obstacle_y_max = tip.y();
@@ -352,7 +354,8 @@ TEST(BaxterMovingObstacles, BadSettingsAreInputErrors) {
 double armPointClearance(const Arm& arm, const Joints& q, const Eigen::Vector3d& c) {
   double least = std::numeric_limits<double>::infinity();
   for (const Capsule& cap : arm.capsulesAt(q))
-    least = std::min(least, std::sqrt(geometry::pointSegmentDistance2(c, cap.a, cap.b)) - cap.radius);
+    least =
+        std::min(least, std::sqrt(geometry::pointSegmentDistance2(c, cap.a, cap.b)) - cap.radius);
   return least;
 }
 
@@ -423,9 +426,8 @@ TEST(BaxterPlanningScenes, SeeABallAtTheArmBothBackendsAlikeAndTheSweptCoverHold
     // either well inside the reach of the arm or not.
     const double least = [&] {
       double m = std::numeric_limits<double>::infinity();
-      forMotionSamples(a, b, s.params().motion_resolution, [&](const Joints& q) {
-        m = std::min(m, armPointClearance(arm, q, c) - r);
-      });
+      forMotionSamples(a, b, s.params().motion_resolution,
+                       [&](const Joints& q) { m = std::min(m, armPointClearance(arm, q, c) - r); });
       return m;
     }();
     if (std::abs(least) > 1e-6) {

@@ -218,9 +218,9 @@ TEST(Revalidation, BaxterIncrementalEqualsAFromScratchDijkstraAsAHandCrosses) {
     core::CostedRoadmap g(env, model, rs);
     core::Rng rng(21);
     std::normal_distribution<double> jitter(0.0, 0.12);
-    std::uniform_int_distribution<int> pick_demo(0, static_cast<int>(demos.size()) - 1);
+    std::uniform_int_distribution<int> pick_demo(0, static_cast<int>(demos.demos.size()) - 1);
     const auto sample = [&] {
-      const core::Demonstration& d = demos[std::size_t(pick_demo(rng))];
+      const core::Demonstration& d = demos.demos[std::size_t(pick_demo(rng))];
       std::uniform_int_distribution<int> pick_frame(0, d.frames() - 1);
       core::Vec q = d.configurations.col(pick_frame(rng));
       for (int i = 0; i < q.size(); ++i) q[i] += jitter(rng);
