@@ -30,6 +30,9 @@ Roadmap::Roadmap(const Environment& env, RoadmapSettings settings)
     throw InputError("roadmap: cell_size must be a positive number");
   if (!(settings.obstacle_margin >= 0.0) || !std::isfinite(settings.obstacle_margin))
     throw InputError("roadmap: obstacle_margin must be a number >= 0");
+  if (!(settings.obstacle_tolerance >= 0.0) ||
+      !(settings.obstacle_tolerance <= settings.obstacle_margin))
+    throw InputError("roadmap: obstacle_tolerance must be a number in [0, obstacle_margin]");
   if (!(settings.connection_radius > 0.0))
     throw InputError("roadmap: connection_radius must be positive");
   if (settings.connection == Connection::kKNearest && settings.connect_k < 1)
@@ -225,12 +228,18 @@ std::size_t Roadmap::setMovingObstacles(const Balls& balls) {
   const double margin = settings_.obstacle_margin;
   // The box each changed obstacle swept: its old and new balls, grown by the margin.
   std::vector<double> regions;
+  // An obstacle within obstacle_tolerance of the ball the edges were judged against keeps that
+  // ball (the edges stay judged against it).
+  Balls next = balls;
   const int n = std::max(balls.count(), balls_.count());
   for (int j = 0; j < n; ++j) {
     const bool had = j < balls_.count(), has = j < balls.count();
     if (had && has && balls_.radii[std::size_t(j)] == balls.radii[std::size_t(j)] &&
-        balls_.centres.col(j) == balls.centres.col(j))
+        (balls_.centres.col(j) == balls.centres.col(j) ||
+         (balls_.centres.col(j) - balls.centres.col(j)).norm() <= settings_.obstacle_tolerance)) {
+      next.centres.col(j) = balls_.centres.col(j);
       continue;
+    }
     const std::size_t at = regions.size();
     regions.resize(at + 2 * k_);
     for (int i = 0; i < k_; ++i) {
@@ -238,7 +247,7 @@ std::size_t Roadmap::setMovingObstacles(const Balls& balls) {
       regions[at + k_ + i] = -std::numeric_limits<double>::infinity();
     }
     for (const Balls* b : {had ? &balls_ : static_cast<const Balls*>(nullptr),
-                           has ? &balls : static_cast<const Balls*>(nullptr)}) {
+                           has ? &next : static_cast<const Balls*>(nullptr)}) {
       if (b == nullptr) continue;
       const double r = b->radii[std::size_t(j)] + margin;
       for (int i = 0; i < k_; ++i) {
@@ -247,7 +256,7 @@ std::size_t Roadmap::setMovingObstacles(const Balls& balls) {
       }
     }
   }
-  balls_ = balls;
+  balls_ = std::move(next);
   ball_boxes_.resize(std::size_t(balls_.count()) * 2 * k_);
   for (int j = 0; j < balls_.count(); ++j)
     for (int i = 0; i < k_; ++i) {

@@ -78,6 +78,10 @@ struct RoadmapSettings {
   /// distance, so that it may move away but no nearer).
   double obstacle_margin = 0.0;
   double cell_size = 0.25;  ///< m, side of kCellMap's cells, > 0
+  /// m, at most obstacle_margin: an obstacle whose sensed centre is within this of the one the
+  /// edges were last judged against is not revisited (they keep clear of it by at least
+  /// obstacle_margin - obstacle_tolerance). 0: every change is revisited.
+  double obstacle_tolerance = 0.0;
 };
 
 /// The vertices a new vertex joins when the roadmap holds n: k(n) of Connection::kPrmStar in

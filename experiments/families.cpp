@@ -68,6 +68,9 @@ Family nav2dFamily() {
       // A beacon that keeps moving bursts once per 10 cm of travel; the jump (1 m) is one move.
       {"move_distance", 0.1},
       {"gamma", 2.0},
+      // Revisit edges when a disc has moved half the margin from where they were judged
+      // (development seeds: a quarter of the checks, the same outcomes).
+      {"obstacle_tolerance", 0.05},
   };
   applyValues(f);
   for (long s = 1; s <= 15; ++s) f.default_seeds.push_back(s);
@@ -112,6 +115,8 @@ Family baxterFamily() {
       // A hand (moving obstacle) of 5 cm between a bowl and the bucket 11 cm apart: nav2d's
       // 0.1 m margin would close the gap; 3 cm is several cycles of its motion.
       {"obstacle_margin", 0.03},
+      // Revisit edges when a hand has moved half the margin from where they were judged.
+      {"obstacle_tolerance", 0.015},
   };
   applyValues(f);
   f.default_seeds = bx::defaultSeeds(params);

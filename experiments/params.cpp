@@ -308,6 +308,10 @@ std::vector<Param> makeParams() {
                  "revalidation: added to a moving obstacle's radius for the roadmap's edges")),
       bind<&TS::planner, &PS::cell_size>(number("cell_size", "cell-size", kPlanner, "m", 0, true,
                                                 1e6, "revalidation cell-map: side of a cell")),
+      bind<&TS::planner, &PS::obstacle_tolerance>(
+          number("obstacle_tolerance", "obstacle-tolerance", kPlanner, "m", 0, false, 100,
+                 "revalidation: a sensed obstacle this near the ball the edges were judged "
+                 "against is not revisited (at most obstacle_margin)")),
       bind<&TS::executor, &ES::sensing, &SenS::reading_period>(
           number("reading_period_ms", "reading-period-ms", kExecutor, "ms", 0, false, 1e7,
                  "a landmark is read at most this often (0: every cycle, the paper's)"),
@@ -474,6 +478,10 @@ void checkParams(const TrialSettings& s, const std::string& where) {
     throw InputError(where +
                      ": obstacle_speed and obstacle_motion are the moving obstacles' (set "
                      "moving_obstacles, or leave them at their defaults)");
+  if (pl.obstacle_tolerance > pl.obstacle_margin)
+    throw InputError(where +
+                     ": obstacle_tolerance must not exceed obstacle_margin (edges judged "
+                     "with the margin keep clear of an obstacle by the difference)");
   if (pl.connection != core::Connection::kKNearest &&
       pl.connect_k != variants::PlannerSettings{}.connect_k)
     throw InputError(where +

@@ -49,12 +49,12 @@ class ComposedPlanner final : public core::ReplanningPlanner {
         owned_env_(std::move(owned_env)),
         env_(env),
         settings_(settings),
-        graph_(
-            env, model,
-            core::RoadmapSettings{settings.connection_radius, true, settings.quadrature_points,
-                                  settings.max_neighbors, composition.validity, settings.connection,
-                                  settings.connect_k, composition.revalidation,
-                                  settings.obstacle_margin, settings.cell_size}),
+        graph_(env, model,
+               core::RoadmapSettings{settings.connection_radius, true, settings.quadrature_points,
+                                     settings.max_neighbors, composition.validity,
+                                     settings.connection, settings.connect_k,
+                                     composition.revalidation, settings.obstacle_margin,
+                                     settings.cell_size, settings.obstacle_tolerance}),
         sampler_(std::move(sampler)),
         explorer_(env) {
     if (composition_.configure != nullptr) composition_.configure(workspace_, settings_);

@@ -95,7 +95,10 @@ struct PlannerSettings {
   /// m added to a moving obstacle's radius for the roadmap's edges under a revalidation policy
   /// (core::RoadmapSettings::obstacle_margin): how far it may move between a plan and the next.
   double obstacle_margin = 0.1;
-  double cell_size = 0.25;          ///< m, the cell-map revalidation's grid
+  double cell_size = 0.25;  ///< m, the cell-map revalidation's grid
+  /// m (core::RoadmapSettings::obstacle_tolerance): a sensed obstacle this near the ball the
+  /// edges were judged against is not revisited.
+  double obstacle_tolerance = 0.0;
   BiasedSamplingSettings biased;    ///< gamma and the guiding-path optimiser
   IncrementalSettings incremental;  ///< the `incremental` search's rebuild
 };

@@ -64,7 +64,7 @@ void BM_RoadmapBuild(benchmark::State& state) {
 BENCHMARK(BM_RoadmapBuild)
     ->ArgsProduct({{static_cast<int>(core::Revalidation::kStatic),
                     static_cast<int>(core::Revalidation::kCellMap)},
-                   {1000, 5000, 20000}})
+                   {1000, 2000, 5000, 10000, 20000}})
     ->Unit(benchmark::kMillisecond);
 
 void BM_ObstacleUpdate(benchmark::State& state) {
@@ -83,7 +83,7 @@ void BM_ObstacleUpdate(benchmark::State& state) {
 BENCHMARK(BM_ObstacleUpdate)
     ->ArgsProduct({{static_cast<int>(core::Revalidation::kLazy),
                     static_cast<int>(core::Revalidation::kCellMap)},
-                   {1000, 5000, 20000}})
+                   {1000, 2000, 5000, 10000, 20000}})
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -117,6 +117,9 @@ spec_case("obstacle motion jump", params(moving_obstacles=2, obstacle_motion="ju
           "obstacle_motion jump")
 spec_case("obstacle speed without obstacles", params(obstacle_speed=0.5), "moving_obstacles")
 spec_case("cell size 0", params(cell_size=0), "params.cell_size")
+spec_case("obstacle tolerance above the margin",
+          params(moving_obstacles=2, obstacle_margin=0.05, obstacle_tolerance=0.1),
+          "obstacle_tolerance")
 spec_case("product graph beyond 32-bit ids", params(max_vertices=10000000, states=10000), "32-bit")
 spec_case("demo_seed 1e300", '{"scenario": "nav2d", "seeds": [1], "variants": ["full"], '
           '"demo_seed": 1e300}', "demo_seed")
@@ -208,6 +211,8 @@ for name, argv, word in [
      "--obstacle-speed"),
     ("--obstacle-motion teleport", ["run", "--moving-obstacles", "2", "--obstacle-motion",
                                     "teleport"], "--obstacle-motion"),
+    ("baxter hands that do not cross", ["run", "--scenario", "baxter", "--moving-obstacles", "1"],
+     "crossing"),
     ("--guide-vertices maybe", ["run", "--guide-vertices", "maybe"], "--guide-vertices"),
     ("--max-vertices below n0", ["run", "--max-vertices", "100"], "exceeds max_vertices"),
     ("--slowdown without the scaled clock", ["run", "--slowdown", "4"], "scaled clock"),
