@@ -202,7 +202,9 @@ class Roadmap {
   }
 
   /// The moving obstacles as now sensed (docs/design.md §18). Under kStatic: ignored. Otherwise
-  /// every obstacle whose ball differs from the last call's (a new one, a gone one) has swept
+  /// an obstacle whose centre is within obstacle_tolerance of the ball the edges were judged
+  /// against (same radius) keeps that ball, and every other obstacle whose ball differs from the
+  /// last call's (a new one, a gone one) has swept
   /// the box holding its old and new balls (grown by obstacle_margin); the edges whose swept
   /// box meets one are re-checked at once (kAll) or marked unknown (kLazy, kCellMap), and
   /// validityEpoch() advances. Returns how many edges were re-checked or marked. Call it with

@@ -294,12 +294,13 @@ std::vector<Param> makeParams() {
                  "speed of a moving landmark (not of a jump)")),
       bind<&TS::scenario, &SS::moving_obstacles>(
           integer("moving_obstacles", "moving-obstacles", kScenario, 0, 64,
-                  "obstacles that move on their own from the start (nav2d discs; 0: none, the "
-                  "paper's; docs/design.md §18)")),
+                  "obstacles that move on their own from the start (nav2d discs, Baxter hands; "
+                  "0: none, the paper's; docs/design.md §18)")),
       bind<&TS::scenario, &SS::obstacle_motion>(
           choice("obstacle_motion", "obstacle-motion", kScenario, core::motionNames(),
                  "how a moving obstacle moves: constant-velocity (bouncing), random-walk, "
-                 "sinusoid or crossing (to and fro across the task's corridor); not jump")),
+                 "sinusoid or crossing (to and fro across the task's corridor; Baxter: crossing "
+                 "only); not jump")),
       bind<&TS::scenario, &SS::obstacle_speed>(number("obstacle_speed", "obstacle-speed", kScenario,
                                                       "x the demonstrations' mean task-point speed",
                                                       0, false, 100, "speed of a moving obstacle")),
