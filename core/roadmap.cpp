@@ -30,6 +30,9 @@ Roadmap::Roadmap(const Environment& env, RoadmapSettings settings)
     throw InputError("roadmap: cell_size must be a positive number");
   if (!(settings.obstacle_margin >= 0.0) || !std::isfinite(settings.obstacle_margin))
     throw InputError("roadmap: obstacle_margin must be a number >= 0");
+  if (!(settings.obstacle_tolerance >= 0.0) ||
+      !(settings.obstacle_tolerance <= settings.obstacle_margin))
+    throw InputError("roadmap: obstacle_tolerance must be a number in [0, obstacle_margin]");
   if (!(settings.connection_radius > 0.0))
     throw InputError("roadmap: connection_radius must be positive");
   if (settings.connection == Connection::kKNearest && settings.connect_k < 1)
@@ -122,7 +125,24 @@ void Roadmap::appendEdgeBox(EdgeId e) {
   const std::size_t at = edge_boxes_.size();
   edge_boxes_.resize(at + 2 * k_);
   double* lo = &edge_boxes_[at];
-  if (!env_->sweptBox(configs_[edges_[e].a], configs_[edges_[e].b], lo, lo + k_))
+  cover_.clear();
+  const Vec& qa = configs_[edges_[e].a];
+  const Vec& qb = configs_[edges_[e].b];
+  if (env_->sweptCover(qa, qb, cover_) && !cover_.empty()) {
+    // The edge's box: the union of its cover (addToCells then registers the cover's cells).
+    for (int i = 0; i < k_; ++i) {
+      lo[i] = std::numeric_limits<double>::infinity();
+      lo[k_ + i] = -std::numeric_limits<double>::infinity();
+    }
+    for (std::size_t b = 0; b < cover_.size(); b += 2 * std::size_t(k_))
+      for (int i = 0; i < k_; ++i) {
+        lo[i] = std::min(lo[i], cover_[b + i]);
+        lo[k_ + i] = std::max(lo[k_ + i], cover_[b + k_ + i]);
+      }
+    return;
+  }
+  cover_.clear();
+  if (!env_->sweptBox(qa, qb, lo, lo + k_))
     for (int i = 0; i < k_; ++i) {
       lo[i] = -std::numeric_limits<double>::infinity();
       lo[k_ + i] = std::numeric_limits<double>::infinity();
@@ -173,10 +193,21 @@ void Roadmap::addToCells(EdgeId e) {
     ++cell_entries_;
     return;
   }
-  forCells(box, box + k_, [&](std::uint64_t key) {
-    cells_[key].push_back(e);
-    ++cell_entries_;
-  });
+  if (cover_.empty()) {
+    forCells(box, box + k_, [&](std::uint64_t key) {
+      cells_[key].push_back(e);
+      ++cell_entries_;
+    });
+    return;
+  }
+  // The cells of the environment's finer cover (appendEdgeBox just computed it), each once.
+  keys_.clear();
+  for (std::size_t b = 0; b < cover_.size(); b += 2 * std::size_t(k_))
+    forCells(&cover_[b], &cover_[b + k_], [&](std::uint64_t key) { keys_.push_back(key); });
+  std::sort(keys_.begin(), keys_.end());
+  keys_.erase(std::unique(keys_.begin(), keys_.end()), keys_.end());
+  for (const std::uint64_t key : keys_) cells_[key].push_back(e);
+  cell_entries_ += keys_.size();
 }
 
 std::size_t Roadmap::cellMapBytes() const {
@@ -197,12 +228,18 @@ std::size_t Roadmap::setMovingObstacles(const Balls& balls) {
   const double margin = settings_.obstacle_margin;
   // The box each changed obstacle swept: its old and new balls, grown by the margin.
   std::vector<double> regions;
+  // An obstacle within obstacle_tolerance of the ball the edges were judged against keeps that
+  // ball (the edges stay judged against it).
+  Balls next = balls;
   const int n = std::max(balls.count(), balls_.count());
   for (int j = 0; j < n; ++j) {
     const bool had = j < balls_.count(), has = j < balls.count();
     if (had && has && balls_.radii[std::size_t(j)] == balls.radii[std::size_t(j)] &&
-        balls_.centres.col(j) == balls.centres.col(j))
+        (balls_.centres.col(j) == balls.centres.col(j) ||
+         (balls_.centres.col(j) - balls.centres.col(j)).norm() <= settings_.obstacle_tolerance)) {
+      next.centres.col(j) = balls_.centres.col(j);
       continue;
+    }
     const std::size_t at = regions.size();
     regions.resize(at + 2 * k_);
     for (int i = 0; i < k_; ++i) {
@@ -210,7 +247,7 @@ std::size_t Roadmap::setMovingObstacles(const Balls& balls) {
       regions[at + k_ + i] = -std::numeric_limits<double>::infinity();
     }
     for (const Balls* b : {had ? &balls_ : static_cast<const Balls*>(nullptr),
-                           has ? &balls : static_cast<const Balls*>(nullptr)}) {
+                           has ? &next : static_cast<const Balls*>(nullptr)}) {
       if (b == nullptr) continue;
       const double r = b->radii[std::size_t(j)] + margin;
       for (int i = 0; i < k_; ++i) {
@@ -219,7 +256,7 @@ std::size_t Roadmap::setMovingObstacles(const Balls& balls) {
       }
     }
   }
-  balls_ = balls;
+  balls_ = std::move(next);
   ball_boxes_.resize(std::size_t(balls_.count()) * 2 * k_);
   for (int j = 0; j < balls_.count(); ++j)
     for (int i = 0; i < k_; ++i) {

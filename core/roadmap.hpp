@@ -78,6 +78,10 @@ struct RoadmapSettings {
   /// distance, so that it may move away but no nearer).
   double obstacle_margin = 0.0;
   double cell_size = 0.25;  ///< m, side of kCellMap's cells, > 0
+  /// m, at most obstacle_margin: an obstacle whose sensed centre is within this of the one the
+  /// edges were last judged against is not revisited (they keep clear of it by at least
+  /// obstacle_margin - obstacle_tolerance). 0: every change is revisited.
+  double obstacle_tolerance = 0.0;
 };
 
 /// The vertices a new vertex joins when the roadmap holds n: k(n) of Connection::kPrmStar in
@@ -198,7 +202,9 @@ class Roadmap {
   }
 
   /// The moving obstacles as now sensed (docs/design.md §18). Under kStatic: ignored. Otherwise
-  /// every obstacle whose ball differs from the last call's (a new one, a gone one) has swept
+  /// an obstacle whose centre is within obstacle_tolerance of the ball the edges were judged
+  /// against (same radius) keeps that ball, and every other obstacle whose ball differs from the
+  /// last call's (a new one, a gone one) has swept
   /// the box holding its old and new balls (grown by obstacle_margin); the edges whose swept
   /// box meets one are re-checked at once (kAll) or marked unknown (kLazy, kCellMap), and
   /// validityEpoch() advances. Returns how many edges were re-checked or marked. Call it with
@@ -248,7 +254,8 @@ class Roadmap {
   /// The swept box of edge e (2 pointDim doubles: lo then hi) into edge_boxes_ at insertion.
   void appendEdgeBox(EdgeId e);
   const double* edgeBox(EdgeId e) const { return &edge_boxes_[std::size_t(e) * 2 * k_]; }
-  /// kCellMap: registers regular edge e in the cells its box touches.
+  /// kCellMap: registers regular edge e in the cells its box touches (or, where the environment
+  /// gives one, its finer cover's: right after appendEdgeBox(e)).
   void addToCells(EdgeId e);
   /// Calls f(cell key) for every cell the box [lo, hi] touches.
   template <class F>
@@ -298,6 +305,8 @@ class Roadmap {
   std::vector<double> edge_boxes_;
   std::unordered_map<std::uint64_t, std::vector<EdgeId>> cells_;
   std::vector<EdgeId> unbounded_edges_;
+  std::vector<double> cover_;        ///< the last appendEdgeBox's Environment::sweptCover
+  std::vector<std::uint64_t> keys_;  ///< addToCells' scratch
   std::size_t cell_entries_ = 0;
   std::vector<std::uint32_t> stamp_;  ///< per edge: the update that last took it (dedupe)
   std::uint32_t update_ = 0;
