@@ -59,7 +59,10 @@ def summarise(runs: list[sr.Run]) -> pd.DataFrame:
             p99, lo, hi = p99_interval(per_trial, rng)
             n, k = len(t), int(t["success"].sum())
             wl, wh = sr.wilson_interval(k, n)
-            rows.append({"scenario": scenario, "variant": variant, "speed": speed, "noise": noise,
+            # A spec's sweep labels each trial "variant landmark_speed=... sensor_noise=...":
+            # the speed and noise have their own columns, so a line is the variant's name.
+            rows.append({"scenario": scenario, "variant": variant.split(" ")[0], "speed": speed,
+                         "noise": noise,
                          "trials": n, "successes": k, "success": k / n if n else float("nan"),
                          "success_lo": wl, "success_hi": wh,
                          "median_ms": float(np.median(c["wall_ms"])) if len(c) else float("nan"),

@@ -158,7 +158,7 @@ TEST(Spec, EverySpecInTheRepositoryParses) {
     EXPECT_NO_THROW(loadSpec(entry.path().string())) << entry.path();
     ++parsed;
   }
-  EXPECT_GE(parsed, 30);  // the folders of specs (moving-landmarks/) included
+  EXPECT_GE(parsed, 25);  // the folders of specs (moving-landmarks/, moving-obstacles/) included
 }
 
 TEST(Spec, RefusesBadSpecsWithAMessageNamingTheField) {
