@@ -1,5 +1,6 @@
 #include "core/tp_gmm.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -120,32 +121,97 @@ int TpGmm::frameOffset(int j) const {
 }
 
 int TpGmm::globalDim() const {
+  if (point_is_config_) return features_.config_dim;
   return (features_.use_config ? features_.config_dim : 0) +
          (features_.landmarks.empty() ? 0 : features_.point_dim);
 }
 
+int TpGmm::frameColumn(int j) const {
+  if (point_is_config_ || (features_.use_config && j == 0)) return 0;
+  return features_.use_config ? features_.config_dim : 0;
+}
+
+void TpGmm::setPointIsConfig(bool shared) {
+  if (shared && !(features_.use_config && features_.config_dim == features_.point_dim))
+    throw InputError(
+        "tp-gmm: point_is_config needs configuration features of the task point's dimension");
+  point_is_config_ = shared;
+}
+
+void TpGmm::setSpread(std::vector<std::vector<Mat>> spread) {
+  if (!spread.empty() && static_cast<int>(spread.size()) != states())
+    throw InputError("tp-gmm: spread needs one entry per state");
+  for (int s = 0; s < static_cast<int>(spread.size()); ++s) {
+    const std::string at = "tp-gmm: state " + std::to_string(s);
+    if (static_cast<int>(spread[s].size()) != frames())
+      throw InputError(at + ": needs one spread per frame");
+    for (int j = 0; j < frames(); ++j) {
+      const Mat& b = spread[s][j];
+      const std::string fr = at + ", frame " + frameName(j) + ": spread";
+      if (b.rows() != frame_dims_[j] || b.cols() != frame_dims_[j] || !b.allFinite())
+        throw InputError(fr + " has the wrong dimension or a non-finite entry");
+      if ((b - b.transpose()).cwiseAbs().maxCoeff() > 1e-9 * (1.0 + b.cwiseAbs().maxCoeff()))
+        throw InputError(fr + " is not symmetric");
+      if (Eigen::LLT<Mat>(b).info() != Eigen::Success)
+        throw InputError(fr + " is not positive definite");
+      // The within-step part covs - spread must not be negative: the spread is a part of the
+      // state's scatter in that frame.
+      const Eigen::SelfAdjointEigenSolver<Mat> eig(covs_[s][j] - b, Eigen::EigenvaluesOnly);
+      if (eig.eigenvalues().minCoeff() < -1e-9 * (1.0 + covs_[s][j].cwiseAbs().maxCoeff()))
+        throw InputError(fr + " exceeds the frame's covariance");
+    }
+  }
+  spread_ = std::move(spread);
+}
+
+TpGmm::Fused TpGmm::fusedAffine(int s) const {
+  const int m = globalDim(), k = features_.point_dim;
+  const int L = static_cast<int>(features_.landmarks.size());
+  const int first_landmark = features_.use_config ? 1 : 0;
+  Mat precision = Mat::Zero(m, m), within = Mat::Zero(m, m);
+  Vec eta = Vec::Zero(m);
+  Mat eta_gain = Mat::Zero(m, k * L);  // d eta / d [a_l]
+  std::vector<int> group_frames(static_cast<std::size_t>(m), 0);
+  for (int j = 0; j < frames(); ++j) {
+    const int col = frameColumn(j), dim = frame_dims_[j];
+    // Which Gaussian weighs frame j in the product: its spread when learned (how much the
+    // step's position in that frame differs between demonstrations), else its covariance.
+    const Mat& weigh = spread_.empty() ? covs_[s][j] : spread_[s][j];
+    const Mat p = inverseSpd(weigh, "tp-gmm: a covariance");
+    precision.block(col, col, dim, dim) += p;
+    eta.segment(col, dim) += p * means_[s][j];
+    if (j >= first_landmark) eta_gain.block(col, (j - first_landmark) * k, dim, k) += p;
+    if (!spread_.empty()) within.block(col, col, dim, dim) += covs_[s][j] - spread_[s][j];
+    ++group_frames[static_cast<std::size_t>(col)];
+  }
+  const Eigen::LLT<Mat> llt(precision);
+  if (llt.info() != Eigen::Success) throw InputError("tp-gmm: a fused precision is singular");
+  Fused out;
+  out.mean = llt.solve(eta);
+  out.gain = llt.solve(eta_gain);
+  out.covariance = llt.solve(Mat::Identity(m, m));
+  if (!spread_.empty()) {
+    // Every frame of a block sees the same motion within the step (the frames differ by the
+    // demonstration's fixed landmarks): their mean within-step scatter is added once.
+    for (int col = 0; col < m; ++col)
+      if (const int count = group_frames[static_cast<std::size_t>(col)]; count > 0) {
+        const int dim = col == 0 && features_.use_config ? features_.config_dim : k;
+        out.covariance.block(col, col, dim, dim) += within.block(col, col, dim, dim) / count;
+      }
+    out.covariance = 0.5 * (out.covariance + out.covariance.transpose());
+  }
+  return out;
+}
+
 Gaussian TpGmm::fuse(int s, const Landmarks& a) const {
-  const int m = globalDim();
-  const int q_dim = features_.use_config ? features_.config_dim : 0;
   if (a.rows() != features_.point_dim || a.cols() < features_.landmarksRequired())
     throw InputError("features: annotation has the wrong landmark dimension or count");
-  Mat precision = Mat::Zero(m, m);
-  Vec eta = Vec::Zero(m);
-  for (int j = 0; j < frames(); ++j) {
-    const bool world = features_.use_config && j == 0;
-    const int col = world ? 0 : q_dim;  // C_j selects y's block [col, col + dim)
-    const int dim = frame_dims_[j];
-    Vec centre = means_[s][j];
-    if (!world)
-      centre += a.col(features_.landmarks[std::size_t(j - (features_.use_config ? 1 : 0))]);
-    const Mat p = inverseSpd(covs_[s][j], "tp-gmm: a covariance");
-    precision.block(col, col, dim, dim) += p;
-    eta.segment(col, dim) += p * centre;
-  }
-  Gaussian out;
-  out.covariance = inverseSpd(precision, "tp-gmm: a fused precision");
-  out.mean = out.covariance * eta;
-  return out;
+  const int k = features_.point_dim;
+  Vec stacked(k * static_cast<int>(features_.landmarks.size()));
+  for (std::size_t i = 0; i < features_.landmarks.size(); ++i)
+    stacked.segment(static_cast<Eigen::Index>(i) * k, k) = a.col(features_.landmarks[i]);
+  const Fused f = fusedAffine(s);
+  return Gaussian{f.mean + f.gain * stacked, f.covariance};
 }
 
 TaskModel TpGmm::stepGaussians() const {
@@ -155,35 +221,37 @@ TaskModel TpGmm::stepGaussians() const {
   // A_y (n x m): phi = A_y y - b(a); B (n x kL): b(a) = B [a_l]_l.
   Mat A = Mat::Zero(n, m), B = Mat::Zero(n, k * L);
   if (features_.use_config) A.topLeftCorner(q_dim, q_dim).setIdentity();
+  const int point_col = point_is_config_ ? 0 : q_dim;
   for (int i = 0; i < L; ++i) {
-    A.block(q_dim + i * k, q_dim, k, k).setIdentity();
+    A.block(q_dim + i * k, point_col, k, k).setIdentity();
     B.block(q_dim + i * k, i * k, k, k).setIdentity();
   }
+  std::vector<int> group_frames(static_cast<std::size_t>(m), 0);
+  for (int j = 0; j < frames(); ++j) ++group_frames[static_cast<std::size_t>(frameColumn(j))];
   std::vector<Vec> means;
   std::vector<Mat> covs, gains;
   std::vector<double> log_dets;
   for (int s = 0; s < S; ++s) {
+    const Fused f = fusedAffine(s);
+    // Block j's covariance: with a product of the frames' covariances, the frame's own (the sum
+    // of the blocks' quadratics is then the product's). With spreads, the fused covariance of
+    // the frame's part of y, times the frames that share it, so that the blocks' quadratics sum
+    // to the fused Gaussian's.
     Mat cov = Mat::Zero(n, n);
-    Mat precision = Mat::Zero(m, m);
-    Vec eta = Vec::Zero(m);
-    Mat eta_gain = Mat::Zero(m, k * L);  // d eta / d [a_l]
     for (int j = 0; j < frames(); ++j) {
-      const int row = frameOffset(j), dim = frame_dims_[j];
-      cov.block(row, row, dim, dim) = covs_[s][j];
-      const bool world = features_.use_config && j == 0;
-      const int col = world ? 0 : q_dim;
-      const Mat p = inverseSpd(covs_[s][j], "tp-gmm: a covariance");
-      precision.block(col, col, dim, dim) += p;
-      eta.segment(col, dim) += p * means_[s][j];
-      if (!world) eta_gain.block(col, (j - (features_.use_config ? 1 : 0)) * k, dim, k) += p;
+      const int row = frameOffset(j), dim = frame_dims_[j], col = frameColumn(j);
+      cov.block(row, row, dim, dim) =
+          spread_.empty() ? covs_[s][j]
+                          : Mat(group_frames[static_cast<std::size_t>(col)] *
+                                f.covariance.block(col, col, dim, dim));
     }
-    const Eigen::LLT<Mat> llt(precision);
-    if (llt.info() != Eigen::Success) throw InputError("tp-gmm: a fused precision is singular");
-    means.push_back(A * llt.solve(eta));
-    gains.push_back(A * llt.solve(eta_gain) - B);
+    means.push_back(A * f.mean);
+    gains.push_back(A * f.gain - B);
     covs.push_back(cov);
+    const Eigen::LLT<Mat> llt(f.covariance);
+    if (llt.info() != Eigen::Success) throw InputError("tp-gmm: a fused covariance is singular");
     const Mat l = llt.matrixL();
-    log_dets.push_back(-2.0 * l.diagonal().array().log().sum());
+    log_dets.push_back(2.0 * l.diagonal().array().log().sum());
   }
   TaskModel model(features_, std::move(means), std::move(covs), stay_, spatial_weight_);
   model.setLandmarkGain(std::move(gains));
@@ -218,13 +286,17 @@ std::string TpGmm::toJson() const {
   Json states = Json::array();
   for (int s = 0; s < this->states(); ++s) {
     Json fr = Json::array();
-    for (int f = 0; f < frames(); ++f)
-      fr.push_back({{"mean", json_io::toJson(means_[s][f])},
-                    {"covariance", json_io::rowsToJson(covs_[s][f])}});
+    for (int f = 0; f < frames(); ++f) {
+      Json frame = {{"mean", json_io::toJson(means_[s][f])},
+                    {"covariance", json_io::rowsToJson(covs_[s][f])}};
+      if (!spread_.empty()) frame["spread"] = json_io::rowsToJson(spread_[s][f]);
+      fr.push_back(std::move(frame));
+    }
     states.push_back(
         {{"frames", std::move(fr)}, {"stay", stay_[s]}, {"spatial_weight", spatial_weight_[s]}});
   }
   j["states"] = std::move(states);
+  if (point_is_config_) j["point_is_config"] = true;
   if (!clearance_.empty()) j["landmark_clearance"] = clearance_;
   if (frame_period_ > 0.0) j["frame_period"] = frame_period_;
   return j.dump(1);
@@ -261,7 +333,7 @@ TpGmm TpGmm::fromJson(const std::string& text, const std::string& where) {
   const Json& states = field(j, "states", where);
   if (!states.is_array()) throw InputError(where + ": states must be an array");
   std::vector<std::vector<Vec>> means(states.size());
-  std::vector<std::vector<Mat>> covs(states.size());
+  std::vector<std::vector<Mat>> covs(states.size()), spread;
   std::vector<double> stay, weight;
   for (std::size_t s = 0; s < states.size(); ++s) {
     const std::string at = where + ": states[" + std::to_string(s) + "]";
@@ -274,12 +346,24 @@ TpGmm TpGmm::fromJson(const std::string& text, const std::string& where) {
       means[s].push_back(vector(field(fr[k], "mean", fa), fa + ".mean", dims[k]));
       covs[s].push_back(
           matrix(field(fr[k], "covariance", fa), fa + ".covariance", dims[k], dims[k]));
+      // Spreads come with every frame of every state or with none.
+      const bool has_spread = fr[k].is_object() && fr[k].contains("spread");
+      if (s == 0 && k == 0 && has_spread) spread.resize(states.size());
+      if (has_spread != !spread.empty())
+        throw InputError(fa + ": every frame of every state has a spread, or none does");
+      if (has_spread)
+        spread[s].push_back(matrix(fr[k].at("spread"), fa + ".spread", dims[k], dims[k]));
     }
     stay.push_back(number(field(states[s], "stay", at), at + ".stay"));
     weight.push_back(number(field(states[s], "spatial_weight", at), at + ".spatial_weight"));
   }
   try {
     TpGmm m(f, std::move(means), std::move(covs), std::move(stay), std::move(weight));
+    m.setSpread(std::move(spread));
+    if (auto it = j.find("point_is_config"); it != j.end()) {
+      if (!it->is_boolean()) throw InputError("point_is_config must be true or false");
+      m.setPointIsConfig(it->get<bool>());
+    }
     if (auto it = j.find("landmark_clearance"); it != j.end()) {
       const Vec c = vector(*it, where + ": landmark_clearance", -1);
       for (Eigen::Index i = 0; i < c.size(); ++i)
@@ -321,10 +405,19 @@ struct Moments {
   std::vector<std::vector<Vec>> first;   // sum_t gamma x_j
   std::vector<std::vector<Mat>> second;  // sum_t gamma x_j x_j^T
   std::vector<double> stays, advances;   // expected s -> s and s -> s+1 transitions
+  std::vector<std::vector<double>> demo_count;            // [demo][s]: sum_t gamma
+  std::vector<std::vector<std::vector<Vec>>> demo_first;  // [demo][s][j]: sum_t gamma x_j
 };
 
-Moments zeroMoments(int S, const std::vector<int>& dims) {
+Moments zeroMoments(int S, const std::vector<int>& dims, std::size_t demos) {
   Moments m;
+  m.demo_count.assign(demos, std::vector<double>(S, 0.0));
+  m.demo_first.resize(demos);
+  for (auto& d : m.demo_first) {
+    d.resize(S);
+    for (auto& f : d)
+      for (int dim : dims) f.push_back(Vec::Zero(dim));
+  }
   m.count.assign(S, 0.0);
   m.first.resize(S);
   m.second.resize(S);
@@ -338,12 +431,15 @@ Moments zeroMoments(int S, const std::vector<int>& dims) {
   return m;
 }
 
-void addFrame(Moments& m, int s, double weight, const Vec& phi, const std::vector<int>& dims) {
+void addFrame(Moments& m, std::size_t demo, int s, double weight, const Vec& phi,
+              const std::vector<int>& dims) {
   m.count[s] += weight;
+  m.demo_count[demo][s] += weight;
   int row = 0;
   for (std::size_t j = 0; j < dims.size(); ++j) {
     const auto x = phi.segment(row, dims[j]);
     m.first[s][j] += weight * x;
+    m.demo_first[demo][s][j] += weight * x;
     m.second[s][j].noalias() += weight * x * x.transpose();
     row += dims[j];
   }
@@ -351,26 +447,38 @@ void addFrame(Moments& m, int s, double weight, const Vec& phi, const std::vecto
 
 struct Estimated {
   std::vector<std::vector<Vec>> means;
-  std::vector<std::vector<Mat>> covs;
+  std::vector<std::vector<Mat>> covs, spread;
   std::vector<double> stay, durations;
 };
 
 /// The M-step: maximises the expected complete-data log-likelihood plus the covariance prior
-/// -0.5 tr(Psi Sigma^-1), whose maximiser is (scatter + Psi) / N_s.
+/// -0.5 tr(Psi Sigma^-1), whose maximiser is (scatter + Psi) / N_s. Also the spreads: the
+/// between-demonstration part of that scatter, sum_i N_is (mu_isj - mu_sj)(...)^T / N_s with
+/// mu_isj demonstration i's responsibility-weighted mean, plus the same Psi / N_s.
 Estimated maximise(const Moments& m, const std::vector<int>& dims, double psi, double demos,
                    const LearnSettings& settings) {
   const int S = static_cast<int>(m.count.size());
   Estimated e;
   e.means.resize(S);
   e.covs.resize(S);
+  e.spread.resize(S);
   for (int s = 0; s < S; ++s) {
     const double n = std::max(m.count[s], 1e-300);
     for (std::size_t j = 0; j < dims.size(); ++j) {
       const Vec mu = m.first[s][j] / n;
       Mat c = m.second[s][j] / n - mu * mu.transpose();
       c.diagonal().array() += psi / n;
+      Mat b = Mat::Zero(dims[j], dims[j]);
+      for (std::size_t i = 0; i < m.demo_count.size(); ++i) {
+        const double n_i = m.demo_count[i][s];
+        if (!(n_i > 0.0)) continue;
+        const Vec d = m.demo_first[i][s][j] / n_i - mu;
+        b.noalias() += (n_i / n) * d * d.transpose();
+      }
+      b.diagonal().array() += psi / n;
       e.means[s].push_back(mu);
       e.covs[s].push_back(0.5 * (c + c.transpose()));
+      e.spread[s].push_back(0.5 * (b + b.transpose()));
     }
     const double duration = m.count[s] / demos;
     e.durations.push_back(duration);
@@ -403,12 +511,13 @@ TpGmm learnTpGmm(const DemoSet& demos, const LearnSettings& settings, LearnRepor
   const double w = spatialWeightOf(demos, S);
 
   // Initial estimate: the HMM's uniform segmentation, hard responsibilities.
-  Moments mom = zeroMoments(S, dims);
-  for (const Mat& x : feats) {
+  Moments mom = zeroMoments(S, dims, feats.size());
+  for (std::size_t i = 0; i < feats.size(); ++i) {
+    const Mat& x = feats[i];
     const int T = static_cast<int>(x.cols());
     for (int t = 0; t < T; ++t) {
       const int s = static_cast<int>((static_cast<long>(t) * S) / T);
-      addFrame(mom, s, 1.0, x.col(t), dims);
+      addFrame(mom, i, s, 1.0, x.col(t), dims);
       if (t + 1 < T) {
         const int next = static_cast<int>((static_cast<long>(t + 1) * S) / T);
         (next == s ? mom.stays : mom.advances)[s] += 1.0;
@@ -430,7 +539,7 @@ TpGmm learnTpGmm(const DemoSet& demos, const LearnSettings& settings, LearnRepor
       log_stay[s] = s + 1 < S ? std::log(est.stay[s]) : 0.0;  // the last state absorbs
       log_adv[s] = std::log1p(-est.stay[s]);
     }
-    mom = zeroMoments(S, dims);
+    mom = zeroMoments(S, dims, feats.size());
     double ll = 0.0;
     for (std::size_t i = 0; i < feats.size(); ++i) {
       const Mat& x = feats[i];
@@ -465,7 +574,7 @@ TpGmm learnTpGmm(const DemoSet& demos, const LearnSettings& settings, LearnRepor
             best = g;
             best_states[i][t] = s;
           }
-          addFrame(mom, s, gamma, x.col(t), dims);
+          addFrame(mom, i, s, gamma, x.col(t), dims);
           if (t + 1 < T) {
             mom.stays[s] +=
                 std::exp(alpha(s, t) + log_stay[s] + e(s, t + 1) + beta(s, t + 1) - log_p);
@@ -503,6 +612,11 @@ TpGmm learnTpGmm(const DemoSet& demos, const LearnSettings& settings, LearnRepor
     report->mean_durations = est.durations;
   }
   TpGmm model(f, est.means, est.covs, est.stay, std::vector<double>(S, w));
+  model.setSpread(est.spread);
+  bool point_is_config = f.use_config && f.config_dim == f.point_dim;
+  for (const Demonstration& d : demos.demos)
+    point_is_config = point_is_config && d.points == d.configurations;
+  model.setPointIsConfig(point_is_config);
   if (settings.clearance_factor > 0.0)
     model.setLandmarkClearance(learnedClearance(demos, settings.clearance_factor));
   model.setFramePeriod(demos.dt);

@@ -56,13 +56,29 @@ class TpGmm {
   const Mat& covariance(int s, int j) const { return covs_[s][j]; }
   double stayProbability(int s) const { return stay_[s]; }
 
+  /// The spread of state s in frame j: the covariance, between demonstrations, of the state's
+  /// mean position in that frame (plus the covariance prior), a part of covariance(s, j).
+  /// Empty when the model has none (the product then weighs frames by their covariances).
+  const std::vector<std::vector<Mat>>& spreads() const { return spread_; }
+  /// Sets the spreads (one per state and frame, symmetric positive definite, covariance(s, j) -
+  /// spread[s][j] not negative) or clears them (empty). Throws InputError.
+  void setSpread(std::vector<std::vector<Mat>> spread);
+  /// True when the task point is the configuration itself (nav2d's point robot): the landmark
+  /// frames then observe the same variable as the world frame, and y is q alone.
+  bool pointIsConfig() const { return point_is_config_; }
+  /// Throws InputError unless the features use the configuration and its dimension is the task
+  /// point's.
+  void setPointIsConfig(bool shared);
+
   void setLandmarkClearance(std::vector<double> clearance) { clearance_ = std::move(clearance); }
   void setFramePeriod(double seconds) { frame_period_ = seconds; }
 
   /// Dimension of y (see the top of this file).
   int globalDim() const;
-  /// Step s's Gaussian over y for landmarks a: the product over frames of frame j's Gaussian
-  /// moved to the landmark's pose, N(C_j y; mu_sj + o_j(a), Sigma_sj).
+  /// Step s's Gaussian over y for landmarks a. Without spreads: the product over frames of frame
+  /// j's Gaussian moved to the landmark's pose, N(C_j y; mu_sj + o_j(a), Sigma_sj). With them
+  /// (docs/models.md): mean the product of N(C_j y; mu_sj + o_j(a), spread_sj), covariance that
+  /// product's plus the frames' mean within-step scatter Sigma_sj - spread_sj.
   Gaussian fuse(int s, const Landmarks& a) const;
   /// The per-step Gaussians in feature space (TaskModel): covariance blockdiag(Sigma_sj), mean
   /// affine in the landmarks (TaskModel::meanAt) so that the cost's quadratic is the fused
@@ -74,7 +90,8 @@ class TpGmm {
 
   /// JSON (`"format": "strm-task-model"`, `"version": 1`, `"kind": "tp-gmm"`): features as the
   /// HMM's, "frames": [names], "states": [{"frames": [{"mean", "covariance"}], "stay",
-  /// "spatial_weight"}], optionally "landmark_clearance" and "frame_period".
+  /// "spatial_weight"}], optionally a "spread" beside each frame's covariance, "point_is_config",
+  /// "landmark_clearance" and "frame_period".
   std::string toJson() const;
   /// Reads a "tp-gmm" file; a file of another kind is refused with a one-line InputError.
   static TpGmm fromJson(const std::string& text, const std::string& where);
@@ -82,14 +99,24 @@ class TpGmm {
   static TpGmm load(const std::string& path);
 
  private:
+  /// Step s's fused Gaussian with its mean affine in the stacked used landmarks:
+  /// mean + gain [a_l]_l.
+  struct Fused {
+    Vec mean;
+    Mat gain;
+    Mat covariance;
+  };
+  Fused fusedAffine(int s) const;
   int frameOffset(int j) const;  ///< first row of frame j's block in phi
+  int frameColumn(int j) const;  ///< first row of y that frame j observes
   FeatureSpec features_;
   std::vector<int> frame_dims_;
   std::vector<std::vector<Vec>> means_;
-  std::vector<std::vector<Mat>> covs_, chol_;
+  std::vector<std::vector<Mat>> covs_, chol_, spread_;
   std::vector<std::vector<double>> log_det_;
   std::vector<double> stay_, spatial_weight_, clearance_;
   double frame_period_ = 0.0;
+  bool point_is_config_ = false;
 };
 
 /// What EM did.
