@@ -26,7 +26,7 @@ import pandas as pd
 # Schema
 
 #: The schema version (experiments/schema.hpp, kSchemaVersion) this module was written for.
-SCHEMA_VERSION = 4
+SCHEMA_VERSION = 5
 
 #: Columns of trials.csv the analysis reads. Kept in the order of kTrialColumns.
 TRIAL_COLUMNS: tuple[str, ...] = (
@@ -42,7 +42,7 @@ TRIAL_COLUMNS: tuple[str, ...] = (
     "clock", "fixed_period_ms", "slowdown", "time_cap_s", "initial_roadmap_ms",
     "learn_ms", "trial_wall_s", "landmark_motion", "landmark_speed", "reading_period_ms",
     "sensor_noise", "occlusion_rate", "occlusion_s", "moving_obstacles", "obstacle_motion",
-    "obstacle_speed", "moving_clearance_m", "obstacle_checks_mean",
+    "obstacle_speed", "moving_clearance_m", "obstacle_checks_mean", "model",
 )
 
 #: Columns of cycles.csv the analysis reads. Kept in the order of kCycleColumns.
@@ -58,7 +58,7 @@ CYCLE_COLUMNS: tuple[str, ...] = (
 #: Text columns; everything else is numeric.
 _TRIAL_TEXT = {"variant", "scenario", "failure_reason", "end", "search", "sampling", "view",
                "loop", "collision", "validity", "backend", "clock", "connection", "prediction",
-               "landmark_motion", "revalidation", "obstacle_motion"}
+               "landmark_motion", "revalidation", "obstacle_motion", "model"}
 _CYCLE_TEXT = {"variant", "scenario"}
 
 #: Columns added in schema version 2, with the value every version-1 row implies.
@@ -81,6 +81,10 @@ _ADDED_IN_4 = {"prediction": "none", "reading_changes": "", "landmark_motion": "
                "obstacle_motion": "constant-velocity", "obstacle_speed": "0.3",
                "moving_clearance_m": "inf", "obstacle_checks_mean": "0",
                "edges_invalidated": "0", "obstacle_checks": "0"}
+
+#: Columns added in schema version 5, with the value every version-4 row implies: the paper's HMM
+#: was the only task model.
+_ADDED_IN_5 = {"model": "hmm"}
 
 #: Deadline used when a run folder does not say (the paper's 250 ms update deadline).
 DEFAULT_DEADLINE_MS = 250.0
@@ -129,7 +133,7 @@ def _checked(df: pd.DataFrame, path: Path | str, columns: Sequence[str],
     # Older folders are read as the current version, each added column taking the value the
     # older rows imply. Version 1 had no validity/backend columns: every planner then was eager
     # and used the reference checker; version 2 had no scaled clock nor connection rule.
-    for old, added in (("1", _ADDED_IN_2), ("2", _ADDED_IN_3), ("3", _ADDED_IN_4)):
+    for old, added in (("1", _ADDED_IN_2), ("2", _ADDED_IN_3), ("3", _ADDED_IN_4), ("4", _ADDED_IN_5)):
         if "schema_version" in df.columns and set(df["schema_version"]) == {old}:
             for c, v in added.items():
                 if c in columns and c not in df.columns:

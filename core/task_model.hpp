@@ -140,7 +140,8 @@ struct LearnSettings {
   /// Learn from the first N demonstrations of the set (0: all of them); a set with fewer is an
   /// InputError. The families' demonstrators make exactly this many (experiments/families.hpp).
   int demonstrations = 0;
-  /// tp-gmm: EM stops when the penalised log-likelihood gains less than this per frame.
+  /// tp-gmm: EM also stops when the penalised log-likelihood gains no more than this share of
+  /// its magnitude in a round.
   double em_tolerance = 1e-6;
 };
 

@@ -14,14 +14,6 @@ namespace {
 
 const double kLog2Pi = std::log(2.0 * std::numbers::pi);
 
-/// log(exp(a) + exp(b)) without overflow; -inf + -inf = -inf.
-double logAdd(double a, double b) {
-  if (a == -std::numeric_limits<double>::infinity()) return b;
-  if (b == -std::numeric_limits<double>::infinity()) return a;
-  const double hi = std::max(a, b);
-  return hi + std::log1p(std::exp(std::min(a, b) - hi));
-}
-
 Mat inverseSpd(const Mat& m, const std::string& what) {
   const Eigen::LLT<Mat> llt(m);
   if (llt.info() != Eigen::Success) throw InputError(what + " is not positive definite");
@@ -388,13 +380,14 @@ void TpGmm::save(const std::string& path) const { json_io::writeFile(path, toJso
 
 TpGmm TpGmm::load(const std::string& path) { return fromJson(json_io::readFile(path), path); }
 
-TaskModel loadStepGaussians(const std::string& path) {
+TaskModel loadStepGaussians(const std::string& path, ModelKind* kind) {
   const std::string text = json_io::readFile(path);
   const Json j = json_io::parse(text, path);
   const auto it = j.is_object() ? j.find("kind") : j.end();
-  if (it != j.end() && it->is_string() && it->get<std::string>() == "tp-gmm")
-    return TpGmm::fromJson(text, path).stepGaussians();
-  return TaskModel::fromJson(text, path);
+  const bool tp = it != j.end() && it->is_string() && it->get<std::string>() == "tp-gmm";
+  TaskModel model = tp ? TpGmm::fromJson(text, path).stepGaussians() : TaskModel::fromJson(text, path);
+  if (kind) *kind = tp ? ModelKind::kTpGmm : ModelKind::kHmm;
+  return model;
 }
 
 namespace {
@@ -452,11 +445,14 @@ struct Estimated {
 };
 
 /// The M-step: maximises the expected complete-data log-likelihood plus the covariance prior
-/// -0.5 tr(Psi Sigma^-1), whose maximiser is (scatter + Psi) / N_s. Also the spreads: the
-/// between-demonstration part of that scatter, sum_i N_is (mu_isj - mu_sj)(...)^T / N_s with
-/// mu_isj demonstration i's responsibility-weighted mean, plus the same Psi / N_s.
-Estimated maximise(const Moments& m, const std::vector<int>& dims, double psi, double demos,
-                   const LearnSettings& settings) {
+/// -0.5 nu log det Sigma - 0.5 tr(Psi Sigma^-1), Psi = nu lambda I, whose maximiser is
+/// (scatter + Psi) / (N_s + nu): a state that few frames visit is shrunk towards lambda I, as
+/// the HMM's, rather than widened (a fixed Psi alone widens it, which drives frames away from
+/// it and its neighbours until they keep one frame a demonstration). Also the spreads: the
+/// between-demonstration part of that scatter, sum_i N_is (mu_isj - mu_sj)(...)^T with mu_isj
+/// demonstration i's responsibility-weighted mean, plus Psi, over the same N_s + nu.
+Estimated maximise(const Moments& m, const std::vector<int>& dims, double lambda, double nu,
+                   double demos, const LearnSettings& settings) {
   const int S = static_cast<int>(m.count.size());
   Estimated e;
   e.means.resize(S);
@@ -466,16 +462,16 @@ Estimated maximise(const Moments& m, const std::vector<int>& dims, double psi, d
     const double n = std::max(m.count[s], 1e-300);
     for (std::size_t j = 0; j < dims.size(); ++j) {
       const Vec mu = m.first[s][j] / n;
-      Mat c = m.second[s][j] / n - mu * mu.transpose();
-      c.diagonal().array() += psi / n;
+      Mat c = (m.second[s][j] - n * mu * mu.transpose()) / (n + nu);
+      c.diagonal().array() += nu * lambda / (n + nu);
       Mat b = Mat::Zero(dims[j], dims[j]);
       for (std::size_t i = 0; i < m.demo_count.size(); ++i) {
         const double n_i = m.demo_count[i][s];
         if (!(n_i > 0.0)) continue;
         const Vec d = m.demo_first[i][s][j] / n_i - mu;
-        b.noalias() += (n_i / n) * d * d.transpose();
+        b.noalias() += (n_i / (n + nu)) * d * d.transpose();
       }
-      b.diagonal().array() += psi / n;
+      b.diagonal().array() += nu * lambda / (n + nu);
       e.means[s].push_back(mu);
       e.covs[s].push_back(0.5 * (c + c.transpose()));
       e.spread[s].push_back(0.5 * (b + b.transpose()));
@@ -507,7 +503,9 @@ TpGmm learnTpGmm(const DemoSet& demos, const LearnSettings& settings, LearnRepor
     total_frames += static_cast<double>(feats.back().cols());
   }
   const double n_demos = static_cast<double>(feats.size());
-  const double psi = settings.shrinkage * total_frames / S;
+  // One pseudo-frame a demonstration at lambda = shrinkage: the prior weighs as much as one
+  // frame of every demonstration in each state.
+  const double lambda = settings.shrinkage, nu = n_demos;
   const double w = spatialWeightOf(demos, S);
 
   // Initial estimate: the HMM's uniform segmentation, hard responsibilities.
@@ -524,7 +522,7 @@ TpGmm learnTpGmm(const DemoSet& demos, const LearnSettings& settings, LearnRepor
       }
     }
   }
-  Estimated est = maximise(mom, dims, psi, n_demos, settings);
+  Estimated est = maximise(mom, dims, lambda, nu, n_demos, settings);
 
   TpGmmReport local_em;
   TpGmmReport& rep = em ? *em : local_em;
@@ -533,75 +531,56 @@ TpGmm learnTpGmm(const DemoSet& demos, const LearnSettings& settings, LearnRepor
   std::vector<std::vector<int>> best_states(feats.size());
   double previous = kNegInf;
   for (int iter = 1; iter <= settings.max_iterations; ++iter) {
+    // E-step in its hard form: each demonstration's most probable left-to-right alignment under
+    // the product of the frames' emissions (the last state absorbs: no transition term).
     const TpGmm model(f, est.means, est.covs, est.stay, std::vector<double>(S, w));
     std::vector<double> log_stay(S), log_adv(S);
     for (int s = 0; s < S; ++s) {
-      log_stay[s] = s + 1 < S ? std::log(est.stay[s]) : 0.0;  // the last state absorbs
+      log_stay[s] = s + 1 < S ? std::log(est.stay[s]) : 0.0;
       log_adv[s] = std::log1p(-est.stay[s]);
     }
     mom = zeroMoments(S, dims, feats.size());
     double ll = 0.0;
+    bool changed = false;
     for (std::size_t i = 0; i < feats.size(); ++i) {
       const Mat& x = feats[i];
       const int T = static_cast<int>(x.cols());
       Mat e(S, T);
       for (int s = 0; s < S; ++s) e.row(s) = model.logEmissions(s, x);
-      Mat alpha = Mat::Constant(S, T, kNegInf), beta = Mat::Constant(S, T, kNegInf);
-      alpha(0, 0) = e(0, 0);
-      for (int t = 1; t < T; ++t)
-        for (int s = 0; s < S; ++s) {
-          double v = alpha(s, t - 1) + log_stay[s];
-          if (s > 0) v = logAdd(v, alpha(s - 1, t - 1) + log_adv[s - 1]);
-          alpha(s, t) = v + e(s, t);
-        }
-      beta(S - 1, T - 1) = 0.0;
-      for (int t = T - 2; t >= 0; --t)
-        for (int s = 0; s < S; ++s) {
-          double v = beta(s, t + 1) + log_stay[s] + e(s, t + 1);
-          if (s + 1 < S) v = logAdd(v, beta(s + 1, t + 1) + log_adv[s] + e(s + 1, t + 1));
-          beta(s, t) = v;
-        }
-      const double log_p = alpha(S - 1, T - 1);
-      ll += log_p;
-      best_states[i].assign(T, 0);
+      double score = 0.0;
+      std::vector<int> path = viterbiLeftToRight(e, log_stay, log_adv, &score);
+      ll += score;
       for (int t = 0; t < T; ++t) {
-        double best = kNegInf;
-        for (int s = 0; s < S; ++s) {
-          const double g = alpha(s, t) + beta(s, t) - log_p;
-          if (g == kNegInf) continue;
-          const double gamma = std::exp(g);
-          if (g > best) {
-            best = g;
-            best_states[i][t] = s;
-          }
-          addFrame(mom, i, s, gamma, x.col(t), dims);
-          if (t + 1 < T) {
-            mom.stays[s] +=
-                std::exp(alpha(s, t) + log_stay[s] + e(s, t + 1) + beta(s, t + 1) - log_p);
-            if (s + 1 < S)
-              mom.advances[s] +=
-                  std::exp(alpha(s, t) + log_adv[s] + e(s + 1, t + 1) + beta(s + 1, t + 1) - log_p);
-          }
-        }
+        addFrame(mom, i, path[t], 1.0, x.col(t), dims);
+        if (t + 1 < T) (path[t + 1] == path[t] ? mom.stays : mom.advances)[path[t]] += 1.0;
       }
+      if (path != best_states[i]) changed = true;
+      best_states[i] = std::move(path);
     }
     double penalty = 0.0;
     for (int s = 0; s < S; ++s)
-      for (std::size_t j = 0; j < dims.size(); ++j)
-        penalty += 0.5 * psi * inverseSpd(est.covs[s][j], "tp-gmm: a covariance").trace();
+      for (std::size_t j = 0; j < dims.size(); ++j) {
+        const Mat& c = est.covs[s][j];
+        const Eigen::LLT<Mat> llt(c);
+        const double log_det = 2.0 * Mat(llt.matrixL()).diagonal().array().log().sum();
+        penalty += 0.5 * nu * (lambda * inverseSpd(c, "tp-gmm: a covariance").trace() + log_det);
+      }
     const double objective = ll - penalty;
     if (!std::isfinite(objective))
       throw InputError("learn: tp-gmm EM lost the likelihood (a demonstration has no path)");
     rep.objective.push_back(objective);
     rep.log_likelihood = ll;
     rep.iterations = iter;
-    const bool done = objective - previous < settings.em_tolerance * total_frames;
+    // The alignment repeating itself is a fixed point; a gain below the relative tolerance is
+    // as good as one.
+    const bool done =
+        !changed || objective - previous <= settings.em_tolerance * std::abs(objective);
     previous = objective;
     if (done) {
       rep.converged = true;
       break;
     }
-    est = maximise(mom, dims, psi, n_demos, settings);
+    est = maximise(mom, dims, lambda, nu, n_demos, settings);
   }
   if (report) {
     *report = LearnReport{};

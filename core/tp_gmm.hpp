@@ -123,25 +123,30 @@ class TpGmm {
 struct TpGmmReport {
   int iterations = 0;  ///< E-steps run after the initial estimate
   bool converged = false;
-  /// The penalised log-likelihood after each E-step: sum over demonstrations of log p(X_i) minus
-  /// the covariance prior's 0.5 tr(Psi Sigma_sj^-1). EM cannot decrease it.
+  /// The penalised log-likelihood of the alignment after each E-step: sum over demonstrations of
+  /// the best alignment's log p(X_i, z_i) plus the covariance prior's log density (docs/models.md).
+  /// Hard EM cannot decrease it.
   std::vector<double> objective;
-  double log_likelihood = 0.0;  ///< sum_i log p(X_i) of the last E-step
+  double log_likelihood = 0.0;  ///< sum_i log p(X_i, z_i) of the last E-step
 };
 
 /// Learns a TP-GMM (docs/models.md): initial per-state estimate from the uniform segmentation
-/// (the HMM's), then EM (forward-backward over the left-to-right chain that starts in state 0
-/// and ends in state S-1; per-frame weighted means and covariances with the fixed prior
-/// Psi = shrinkage x frames / S on every diagonal; stays from the expected transitions, clamped
-/// to [min_stay, max_stay]) until the objective gains less than em_tolerance per frame or
-/// max_iterations. The last state's stay, which the chain that must end there does not
-/// identify, is 1 - 1 / (its expected frames per demonstration), as the HMM's. Spatial weight,
-/// clearance and frame period as the HMM's. `report` also gets, per frame, the most probable
-/// state and the expected frames per state.
+/// (the HMM's), then EM in its hard form: the E-step aligns each demonstration with the
+/// left-to-right chain that starts in state 0 and ends in state S-1 (Viterbi, emissions the
+/// product over frames); the M-step takes per-frame means and covariances under an inverse-
+/// Wishart prior of nu = (demonstrations) pseudo-frames at shrinkage x I, the spreads between
+/// demonstrations, and the stays from the alignment's transitions clamped to [min_stay,
+/// max_stay]. It stops when the alignment repeats or the objective gains no more than
+/// em_tolerance x |objective|, or after max_iterations. The last state's stay, which the chain
+/// that must end there does not identify, is 1 - 1 / (its frames per demonstration), as the
+/// HMM's. Spatial weight, clearance and frame period as the HMM's; the task point is the
+/// configuration (TpGmm::pointIsConfig) when every demonstration's points equal its
+/// configurations. `report` also gets, per frame, the state and the frames per state.
 TpGmm learnTpGmm(const DemoSet& demos, const LearnSettings& settings, LearnReport* report = nullptr,
                  TpGmmReport* em = nullptr);
 
-/// Loads a model file of either kind and returns its per-step Gaussians.
-TaskModel loadStepGaussians(const std::string& path);
+/// Loads a model file of either kind and returns its per-step Gaussians; `kind`, if given, gets
+/// the file's kind.
+TaskModel loadStepGaussians(const std::string& path, ModelKind* kind = nullptr);
 
 }  // namespace strm::core

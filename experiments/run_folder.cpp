@@ -290,7 +290,7 @@ bool isNumber(const std::string& s) {
 const std::set<std::string_view> kTrialText = {
     "variant",    "scenario",   "failure_reason",  "end",          "search",         "sampling",
     "view",       "loop",       "collision",       "validity",     "backend",        "clock",
-    "connection", "prediction", "landmark_motion", "revalidation", "obstacle_motion"};
+    "connection", "prediction", "landmark_motion", "revalidation", "obstacle_motion", "model"};
 /// 0/1 columns that may be empty (not applicable to the trial).
 const std::set<std::string_view> kTrialOptionalFlag = {"homotopy_changed"};
 

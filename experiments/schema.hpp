@@ -14,9 +14,10 @@ namespace strm::experiments {
 /// cycles.csv; moving obstacles: revalidation, moving_obstacles, obstacle_motion, obstacle_speed,
 /// moving_clearance_m and obstacle_checks_mean in trials.csv, edges_invalidated and
 /// obstacle_checks in cycles.csv.
-inline constexpr int kSchemaVersion = 4;
+/// 5: model (the task model learned or read: hmm | tp-gmm) at the end of trials.csv.
+inline constexpr int kSchemaVersion = 5;
 
-inline constexpr std::array<std::string_view, 63> kTrialColumns = {"schema_version",
+inline constexpr std::array<std::string_view, 64> kTrialColumns = {"schema_version",
                                                                    "variant",
                                                                    "scenario",
                                                                    "seed",
@@ -78,7 +79,8 @@ inline constexpr std::array<std::string_view, 63> kTrialColumns = {"schema_versi
                                                                    "obstacle_motion",
                                                                    "obstacle_speed",
                                                                    "moving_clearance_m",
-                                                                   "obstacle_checks_mean"};
+                                                                   "obstacle_checks_mean",
+                                                                   "model"};
 
 inline constexpr std::array<std::string_view, 25> kCycleColumns = {"schema_version",
                                                                    "variant",

@@ -114,6 +114,7 @@ TrialRows runOne(const Spec& spec, const Family& fam, const Models& models, cons
   TrialSetup setup;
   setup.family = &fam;
   setup.model = &models.model.at(models.of(t));
+  setup.model_kind = settings.learn.model;
   setup.variant = *t.variant;
   setup.variant.name = t.name;
   setup.planner = settings.planner;

@@ -186,8 +186,9 @@ std::string trialRow(const TrialSetup& s, const TrialOutcome& o) {
       .cell(core::motionName(s.scenario.obstacle_motion))
       .number(s.scenario.obstacle_speed)
       .number(r.verdict.moving_clearance)
-      .number(mean(obstacle_checks));
-  static_assert(kTrialColumns.size() == 63);
+      .number(mean(obstacle_checks))
+      .text(core::modelKindName(s.model_kind));
+  static_assert(kTrialColumns.size() == 64);
   return row.str();
 }
 

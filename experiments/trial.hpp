@@ -19,6 +19,7 @@ namespace strm::experiments {
 struct TrialSetup {
   const Family* family = nullptr;
   const core::TaskModel* model = nullptr;
+  core::ModelKind model_kind = core::ModelKind::kHmm;  ///< which learner made `model` (the row's)
   variants::VariantSpec variant;
   variants::PlannerSettings planner;
   core::ExecutorSettings executor;

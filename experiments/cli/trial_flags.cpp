@@ -79,8 +79,9 @@ void prepareTrial(const Args& args, PreparedTrial& out, const variants::Registry
   s.scenario = settings.scenario;
   const auto t0 = std::chrono::steady_clock::now();
   if (args.given("model")) {
-    out.model = core::loadStepGaussians(args.str("model"));
+    out.model = core::loadStepGaussians(args.str("model"), &s.model_kind);
   } else {
+    s.model_kind = settings.learn.model;
     out.model = core::learnTaskModel(
         experiments::familyDemonstrations(fam, demo_seed, settings.learn), settings.learn);
   }

@@ -113,7 +113,7 @@ def trial(rng: random.Random, version: int, scenario: str, variant: str, seed: i
         "landmark_motion": "jump", "landmark_speed": 0.2, "reading_period_ms": 0,
         "sensor_noise": 0, "occlusion_rate": 0, "occlusion_s": 0.5, "revalidation": "static",
         "moving_obstacles": 0, "obstacle_motion": "constant-velocity", "obstacle_speed": 0.3,
-        "moving_clearance_m": "inf", "obstacle_checks_mean": 0,
+        "moving_clearance_m": "inf", "obstacle_checks_mean": 0, "model": "hmm",
     }
     return trial_row, cycles
 

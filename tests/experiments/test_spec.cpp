@@ -303,7 +303,7 @@ TEST(BuildInfo, TheCommitIsAFullShaWithADirtyMarkOrUnknown) {
 
 TEST(Schema, TheCsvHeadersArePinned) {
   // Golden headers: changing a column must bump kSchemaVersion and update results/README.md.
-  EXPECT_EQ(kSchemaVersion, 4);
+  EXPECT_EQ(kSchemaVersion, 5);
   EXPECT_EQ(trialHeader(),
             "schema_version,variant,scenario,seed,success,failure_reason,end,pauses,cycles,"
             "no_plan_cycles,update_mean_ms,update_median_ms,update_p95_ms,update_max_ms,"
@@ -315,7 +315,7 @@ TEST(Schema, TheCsvHeadersArePinned) {
             "connect_k,states,deadline_ms,clock,fixed_period_ms,slowdown,time_cap_s,"
             "initial_roadmap_ms,learn_ms,trial_wall_s,landmark_motion,landmark_speed,"
             "reading_period_ms,sensor_noise,occlusion_rate,occlusion_s,moving_obstacles,"
-            "obstacle_motion,obstacle_speed,moving_clearance_m,obstacle_checks_mean");
+            "obstacle_motion,obstacle_speed,moving_clearance_m,obstacle_checks_mean,model");
   EXPECT_EQ(cycleHeader(),
             "schema_version,variant,scenario,seed,n0,slowdown,cycle,sim_time_s,wall_ms,expand_ms,"
             "reevaluate_ms,search_ms,settled,relaxed,cost_evaluations,roadmap_vertices,"
