@@ -232,10 +232,10 @@ TaskModel TpGmm::stepGaussians() const {
     Mat cov = Mat::Zero(n, n);
     for (int j = 0; j < frames(); ++j) {
       const int row = frameOffset(j), dim = frame_dims_[j], col = frameColumn(j);
-      cov.block(row, row, dim, dim) =
-          spread_.empty() ? covs_[s][j]
-                          : Mat(group_frames[static_cast<std::size_t>(col)] *
-                                f.covariance.block(col, col, dim, dim));
+      cov.block(row, row, dim, dim) = spread_.empty()
+                                          ? covs_[s][j]
+                                          : Mat(group_frames[static_cast<std::size_t>(col)] *
+                                                f.covariance.block(col, col, dim, dim));
     }
     means.push_back(A * f.mean);
     gains.push_back(A * f.gain - B);
@@ -385,7 +385,8 @@ TaskModel loadStepGaussians(const std::string& path, ModelKind* kind) {
   const Json j = json_io::parse(text, path);
   const auto it = j.is_object() ? j.find("kind") : j.end();
   const bool tp = it != j.end() && it->is_string() && it->get<std::string>() == "tp-gmm";
-  TaskModel model = tp ? TpGmm::fromJson(text, path).stepGaussians() : TaskModel::fromJson(text, path);
+  TaskModel model =
+      tp ? TpGmm::fromJson(text, path).stepGaussians() : TaskModel::fromJson(text, path);
   if (kind) *kind = tp ? ModelKind::kTpGmm : ModelKind::kHmm;
   return model;
 }
@@ -394,11 +395,11 @@ namespace {
 
 /// Per-state, per-frame sufficient statistics of one EM round.
 struct Moments {
-  std::vector<double> count;             // N_s
-  std::vector<std::vector<Vec>> first;   // sum_t gamma x_j
-  std::vector<std::vector<Mat>> second;  // sum_t gamma x_j x_j^T
-  std::vector<double> stays, advances;   // expected s -> s and s -> s+1 transitions
-  std::vector<std::vector<double>> demo_count;            // [demo][s]: sum_t gamma
+  std::vector<double> count;                    // N_s
+  std::vector<std::vector<Vec>> first;          // sum_t gamma x_j
+  std::vector<std::vector<Mat>> second;         // sum_t gamma x_j x_j^T
+  std::vector<double> stays, advances;          // expected s -> s and s -> s+1 transitions
+  std::vector<std::vector<double>> demo_count;  // [demo][s]: sum_t gamma
   std::vector<std::vector<std::vector<Vec>>> demo_first;  // [demo][s][j]: sum_t gamma x_j
 };
 

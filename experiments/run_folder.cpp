@@ -288,8 +288,8 @@ bool isNumber(const std::string& s) {
 }
 
 const std::set<std::string_view> kTrialText = {
-    "variant",    "scenario",   "failure_reason",  "end",          "search",         "sampling",
-    "view",       "loop",       "collision",       "validity",     "backend",        "clock",
+    "variant",    "scenario",   "failure_reason",  "end",          "search",          "sampling",
+    "view",       "loop",       "collision",       "validity",     "backend",         "clock",
     "connection", "prediction", "landmark_motion", "revalidation", "obstacle_motion", "model"};
 /// 0/1 columns that may be empty (not applicable to the trial).
 const std::set<std::string_view> kTrialOptionalFlag = {"homotopy_changed"};

@@ -101,7 +101,8 @@ Models learnModels(const Spec& spec, const Family& fam) {
   for (std::size_t p = 0; p < count; ++p) {
     const auto t0 = std::chrono::steady_clock::now();
     const core::LearnSettings learn = settingsAt(spec, points[p]).learn;
-    m.model.push_back(core::learnTaskModel(familyDemonstrations(fam, spec.demo_seed, learn), learn));
+    m.model.push_back(
+        core::learnTaskModel(familyDemonstrations(fam, spec.demo_seed, learn), learn));
     m.learn_ms.push_back(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }

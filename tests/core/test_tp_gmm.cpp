@@ -204,6 +204,104 @@ TEST(TpGmmStepGaussians, OneFramePerBlockGivesLandmarkFreeMeans) {
   EXPECT_LT((at0.tail(2) - tp.mean(1, 1)).cwiseAbs().maxCoeff(), 1e-12);
 }
 
+/// twoLandmarkModel's states with spreads that are a share of each frame's covariance.
+TpGmm withSpreads(TpGmm tp, bool point_is_config) {
+  std::vector<std::vector<Mat>> spread(2);
+  for (int s = 0; s < 2; ++s)
+    for (int j = 0; j < 3; ++j) spread[s].push_back((0.2 + 0.3 * j) * tp.covariance(s, j));
+  tp.setSpread(spread);
+  tp.setPointIsConfig(point_is_config);
+  return tp;
+}
+
+TEST(TpGmmStepGaussians, SpreadsWeighTheFramesAndTheSharedMotionIsAddedOnce) {
+  // Closed form of the spread-weighted product: for y = q observed by all three frames (the task
+  // point is the configuration), mean (sum_j B_j^-1)^-1 sum_j B_j^-1 (mu_j + o_j) and covariance
+  // that plus the frames' mean within-step part (Sigma_j - B_j) / 3; the step cost is that
+  // Gaussian's negative log-density.
+  const TpGmm tp = withSpreads(twoLandmarkModel(), true);
+  ASSERT_EQ(tp.globalDim(), 2);
+  const TaskModel steps = tp.stepGaussians();
+  Rng rng(9u);
+  std::normal_distribution<double> g;
+  double k_min = std::numeric_limits<double>::infinity();
+  for (int s = 0; s < 2; ++s)
+    k_min = std::min(k_min, 0.5 * std::log(tp.fuse(s, Mat::Zero(2, 2)).covariance.determinant()));
+  EXPECT_NEAR(steps.kMin(), k_min, 1e-12);
+  for (int trial = 0; trial < 10; ++trial) {
+    Landmarks a(2, 2);
+    a << g(rng), g(rng), g(rng), g(rng);
+    const Vec q{{g(rng), g(rng)}};
+    for (int s = 0; s < 2; ++s) {
+      Mat lambda = Mat::Zero(2, 2), within = Mat::Zero(2, 2);
+      Vec eta = Vec::Zero(2);
+      for (int j = 0; j < 3; ++j) {
+        const Mat b = tp.spreads()[s][j];
+        const Vec centre = tp.mean(s, j) + (j == 0 ? Vec::Zero(2) : Vec(a.col(j - 1)));
+        lambda += b.inverse();
+        eta += b.inverse() * centre;
+        within += (tp.covariance(s, j) - b) / 3.0;
+      }
+      const Vec mean = lambda.inverse() * eta;
+      const Mat cov = lambda.inverse() + within;
+      const Gaussian fused = tp.fuse(s, a);
+      EXPECT_LT((fused.mean - mean).cwiseAbs().maxCoeff(), 1e-10);
+      EXPECT_LT((fused.covariance - cov).cwiseAbs().maxCoeff(), 1e-10);
+      const Vec r = q - mean;
+      const double expected =
+          0.5 * r.dot(cov.inverse() * r) + 0.5 * std::log(cov.determinant()) - k_min;
+      const double got = steps.stateCost(s, steps.features().phi(q, q, a), a);
+      EXPECT_NEAR(got, expected, 1e-9 * (1.0 + std::abs(expected))) << "state " << s;
+    }
+  }
+}
+
+TEST(TpGmmStepGaussians, ARelevantFrameWinsOverIrrelevantOnesThatShareTheMotion) {
+  // Demonstrations that end waiting at landmark 1 (a goal) wherever it is: in the last state the
+  // goal frame's position hardly varies between demonstrations, the world's and landmark 0's
+  // vary with the landmarks; all three see the same approach motion. The learned step must end
+  // at a new goal, not at a compromise with where the demonstrations' goals were.
+  Rng rng(21u);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  DemoSet set;
+  set.robot = "synthetic";
+  set.features = FeatureSpec{2, 2, true, {0, 1}};
+  set.dt = 0.1;
+  for (int i = 0; i < 7; ++i) {
+    Demonstration d;
+    Landmarks a(2, 2);
+    a << 4.0 + u(rng), 8.0 + u(rng), 4.0 + u(rng), 8.0 + u(rng);
+    d.landmarks = a;
+    const int T = 60;
+    d.configurations.resize(2, T);
+    for (int t = 0; t < T; ++t) {
+      const double r = std::min(1.0, static_cast<double>(t) / 40.0);  // then waits there
+      const Vec goal = a.col(1);
+      d.configurations.col(t) = r * goal;  // from the origin
+      d.configurations(0, t) += noise(rng);
+      d.configurations(1, t) += noise(rng);
+    }
+    d.points = d.configurations;
+    set.demos.push_back(d);
+  }
+  LearnSettings settings;
+  settings.states = 6;
+  settings.model = ModelKind::kTpGmm;
+  const TpGmm tp = learnTpGmm(set, settings);
+  ASSERT_TRUE(tp.pointIsConfig());
+  Landmarks a(2, 2);
+  a << 4.0, 9.5, 4.5, 6.5;  // the goal outside every demonstration's
+  const Gaussian last = tp.fuse(tp.states() - 1, a);
+  EXPECT_LT((last.mean - Vec(a.col(1))).norm(), 0.05) << last.mean.transpose();
+  // The frames' product by their covariances alone (no spreads) is pulled towards the
+  // demonstrated goals.
+  TpGmm plain = tp;
+  plain.setSpread({});
+  EXPECT_GT((plain.fuse(tp.states() - 1, a).mean - Vec(a.col(1))).norm(),
+            2.0 * (last.mean - Vec(a.col(1))).norm());
+}
+
 TEST(TpGmmFiles, RoundTripAndEachLoaderRefusesTheOtherKind) {
   const TpGmm tp = twoLandmarkModel();
   const std::string text = tp.toJson();
@@ -229,6 +327,15 @@ TEST(TpGmmFiles, RoundTripAndEachLoaderRefusesTheOtherKind) {
   EXPECT_THROW(TpGmm::fromJson(unknown, "u.json"), InputError);
   EXPECT_THROW(TaskModel::fromJson(unknown, "u.json"), InputError);
   EXPECT_THROW(tp.stepGaussians().toJson(), InputError);
+  // Spreads and point_is_config survive a file; a file with some spreads but not all is refused.
+  const TpGmm spread = withSpreads(twoLandmarkModel(), true);
+  const std::string spread_text = spread.toJson();
+  EXPECT_EQ(TpGmm::fromJson(spread_text, "s.json").toJson(), spread_text);
+  std::string partial = spread_text;
+  const std::size_t at = partial.find("\"spread\"");
+  ASSERT_NE(at, std::string::npos);
+  partial.replace(at, 8, "\"spreaX\"");
+  EXPECT_THROW(TpGmm::fromJson(partial, "p.json"), InputError);
 }
 
 TEST(TpGmmSettings, BadDemonstrationCountsAreInputErrors) {
