@@ -320,6 +320,68 @@ for name, argv, word, files in [
     case("db: " + name, argv, word, files)
 
 
+# Task model kinds (docs/models.md): a file's kind, a TP-GMM file's frames and spreads, the model
+# and demonstrations settings.
+def kind_unknown(m): m["kind"] = "gmr"
+def kind_number(m): m["kind"] = 3
+
+
+def as_tp_gmm(m):
+    """The HMM file m rewritten as a TP-GMM over the same features (world and landmark 0)."""
+    m["kind"] = "tp-gmm"
+    m["frames"] = ["world", "landmark 0"]
+    for st in m["states"]:
+        mu, cov = st.pop("mean"), st.pop("covariance")
+        st["frames"] = [{"mean": mu[:2], "covariance": [r[:2] for r in cov[:2]]},
+                        {"mean": mu[2:], "covariance": [r[2:] for r in cov[2:]]}]
+
+
+def tp_no_frames(m):
+    as_tp_gmm(m)
+    del m["states"][0]["frames"]
+
+
+def tp_one_frame(m):
+    as_tp_gmm(m)
+    m["states"][0]["frames"] = m["states"][0]["frames"][:1]
+
+
+def tp_some_spreads(m):
+    as_tp_gmm(m)
+    m["states"][0]["frames"][0]["spread"] = [[1e-6, 0.0], [0.0, 1e-6]]
+
+
+def tp_spread_too_wide(m):
+    as_tp_gmm(m)
+    for st in m["states"]:
+        for fr in st["frames"]:
+            fr["spread"] = [[1e3, 0.0], [0.0, 1e3]]
+
+
+def tp_point_is_config_text(m):
+    as_tp_gmm(m)
+    m["point_is_config"] = "yes"
+
+
+model_case("unknown kind", kind_unknown, "unknown model kind 'gmr'")
+model_case("kind not a string", kind_number, "kind")
+model_case("tp-gmm: a state without frames", tp_no_frames, "frames")
+model_case("tp-gmm: one frame of two", tp_one_frame, "frames must be an array of 2")
+model_case("tp-gmm: a spread on one frame only", tp_some_spreads, "spread")
+model_case("tp-gmm: spread wider than the covariance", tp_spread_too_wide, "exceeds")
+model_case("tp-gmm: point_is_config not a boolean", tp_point_is_config_text, "point_is_config")
+case("learn: unknown --model", ["learn", "--demos", "d.json", "--out",
+     "m.json", "--model", "gmr"], "--model", {"d.json": demos()})
+case("run: unknown --task-model", ["run", "--task-model", "gmr"], "--task-model")
+case("run: --demonstrations 20000", ["run", "--demonstrations", "20000"], "--demonstrations")
+case("run: --demonstrations -1", ["run", "--demonstrations", "-1"], "--demonstrations")
+case("learn: more demonstrations than the file holds", ["learn", "--demos", "d.json", "--out",
+     "m.json", "--demonstrations", "5"], "holds 2", {"d.json": demos()})
+spec_case("model unknown", params(model="gmr"), "gmr")
+spec_case("demonstrations 2.5", params(demonstrations=2.5), "demonstrations")
+spec_case("sweep over an unknown model", spec(sweep={"model": ["hmm", "gmr"]}), "gmr")
+
+
 def snapshot(root):
     out = {}
     for dirpath, dirnames, filenames in os.walk(root):
