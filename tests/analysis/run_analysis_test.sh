@@ -43,6 +43,16 @@ grep -q "Against roadmap size" "$t" || fail "tables.md lacks the roadmap-size ta
 # --out puts everything elsewhere.
 $py "$src/analysis/plot_run.py" "$tmp/run" --out "$tmp/elsewhere" >/dev/null 2>&1 \
   || fail "plot_run.py --out"
+
+# 1b. plot_models.py: the fixture's trials (all `model` hmm, no demonstrations axis) are one cell
+#    per task at the family's default demonstrations; a folder it cannot read is a one-line error.
+$py "$src/analysis/plot_models.py" "$tmp/run" --out "$tmp/models" >/dev/null 2>"$tmp/errm.txt" \
+  || { cat "$tmp/errm.txt"; fail "plot_models.py"; }
+[[ -s "$tmp/models/models.png" ]] || fail "plot_models.py drew no figure"
+grep -q "| nav2d | hmm | 7 |" "$tmp/models/models.md" || { cat "$tmp/models/models.md"; fail "plot_models.py: no nav2d hmm cell at 7 demonstrations"; }
+$py "$src/analysis/plot_models.py" "$tmp/nothing" --out "$tmp/models2" >/dev/null 2>"$tmp/errm2.txt"
+rc=$?
+[[ $rc -eq 2 && $(wc -l <"$tmp/errm2.txt") -eq 1 ]] || { cat "$tmp/errm2.txt"; fail "plot_models.py on a missing folder: exit code $rc"; }
 [[ -s $tmp/elsewhere/tables.md && -s $tmp/elsewhere/baxter_variants.png ]] || fail "--out ignored"
 
 # The Wilson intervals of the tables against published values.
@@ -160,5 +170,6 @@ $py "$src/analysis/plot_baselines.py" "$tmp/baselines.csv" --out "$tmp/bl" >"$tm
   || { cat "$tmp/bl.txt"; fail "plot_baselines.py"; }
 grep -q "| nav2d | RRT\\* | 1/1 | 20 | 1: 20 |" "$tmp/bl.txt" || { cat "$tmp/bl.txt"; fail "RRT* should reach strm's cost at 20x its time"; }
 grep -q "| nav2d | BIT\\* | 0/1 | >= 100 | 1: >= 100 |" "$tmp/bl.txt" || { cat "$tmp/bl.txt"; fail "BIT* never reaches strm's cost: >= 100x"; }
+
 
 echo "PASS"
