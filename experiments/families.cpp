@@ -54,6 +54,11 @@ Family nav2dFamily() {
     nav::Params p = params;
     p.placement = s.nav2d_placement == Nav2dPlacement::paper ? nav::Placement::paper
                                                              : nav::Placement::clear_loop;
+    if (s.extrapolation_margin > 0.0) {
+      const double shift = p.beacon_region.hi.x() - p.beacon_region.lo.x() + s.extrapolation_margin;
+      p.beacon_region.lo.x() += shift;
+      p.beacon_region.hi.x() += shift;
+    }
     p.landmark_motion = s.landmark_motion;
     if (s.landmark_motion != core::MotionKind::kJump) p.landmark_speed = s.landmark_speed * speed();
     p.moving_obstacles = s.moving_obstacles;

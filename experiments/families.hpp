@@ -41,6 +41,10 @@ struct ScenarioSettings {
   int moving_obstacles = 0;
   core::MotionKind obstacle_motion = core::MotionKind::kConstantVelocity;
   double obstacle_speed = 0.3;
+  /// nav2d, landmark extrapolation (docs/models.md): 0, the test case's beacon is drawn from the
+  /// demonstrations' beacon region; m > 0, from that region moved right (+x) by its width plus
+  /// m, so that every test beacon is at least m from every demonstrated one in x.
+  double extrapolation_margin = 0.0;
 };
 
 /// A family's value of one trial parameter, by the parameter's spec name, in its spec spelling.

@@ -297,6 +297,11 @@ std::vector<Param> makeParams() {
                  "nav2d obstacles: anywhere but over start, goal and beacon disc (paper §V-A), "
                  "or none within ~2.1 m of the beacon (the loop kept clear)"),
           "nav2d")),
+      bind<&TS::scenario, &SS::extrapolation_margin>(only(
+          number("extrapolation_margin", "extrapolation-margin", kScenario, "m", 0, false, 2,
+                 "nav2d test beacons outside the demonstrated region: 0, drawn from it; m > 0, "
+                 "from it moved +x by its width plus m (docs/models.md)"),
+          "nav2d")),
       bind<&TS::scenario, &SS::landmark_motion>(choice(
           "landmark_motion", "landmark-motion", kScenario, core::motionNames(),
           "how the landmark moves from its trigger on: the task's scripted jump (the paper's), "

@@ -380,6 +380,9 @@ case("learn: more demonstrations than the file holds", ["learn", "--demos", "d.j
 spec_case("model unknown", params(model="gmr"), "gmr")
 spec_case("demonstrations 2.5", params(demonstrations=2.5), "demonstrations")
 spec_case("sweep over an unknown model", spec(sweep={"model": ["hmm", "gmr"]}), "gmr")
+case("run: --extrapolation-margin 3", ["run", "--extrapolation-margin", "3"], "--extrapolation-margin")
+case("run: --extrapolation-margin on baxter", ["run", "--scenario", "baxter",
+     "--extrapolation-margin", "0.5"], "nav2d family only")
 
 
 def snapshot(root):
