@@ -361,8 +361,10 @@ TEST(RunFolder, ADamagedRowWithTheRightColumnCountIsAOneLineErrorNamingTheLine) 
   const std::string good = trials;
   std::string garbage = good;
   const std::size_t end_line2 = garbage.find('\n', line2);
+  // obstacle_checks_mean, the last number column (model, a text one, follows it).
   const std::size_t last_comma = garbage.rfind(',', end_line2);
-  garbage.replace(last_comma + 1, end_line2 - last_comma - 1, "12abc");
+  const std::size_t before = garbage.rfind(',', last_comma - 1);
+  garbage.replace(before + 1, last_comma - before - 1, "12abc");
   core::json_io::writeFile(run + "/trials.csv", garbage);
   const std::string msg2 = errorOf([&] { runSweep(spec, quiet(run)); });
   EXPECT_NE(msg2.find("line 2: obstacle_checks_mean '12abc' is not a number"), std::string::npos)
