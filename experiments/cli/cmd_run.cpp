@@ -96,6 +96,7 @@ nlohmann::json trialJson(const experiments::TrialSetup& s, const core::TrialResu
       {"k", s.planner.samples_per_cycle},
       {"eps", s.planner.connection_radius},
       {"states", s.model->states()},
+      {"model", core::modelKindName(s.model_kind)},
       {"clock", core::clockName(s.executor.clock)},
       {"slowdown", s.executor.slowdown},
       {"left_start", r.left_start},
@@ -148,7 +149,7 @@ int cmdRun(int argc, char** argv, const variants::Registry& registry) {
       "  variant, scenario, seed, success (bool), failure_reason, end, cycles, pauses,\n"
       "  no_plan_cycles, update_ms {mean, median, p95, max}, roadmap_vertices,\n"
       "  roadmap_edges, sim_time_s, last_plan_cost, landmarks_moved (bool), initial_roadmap_ms,\n"
-      "  learn_ms, search, sampling, view, loop, collision, n0, k, eps, states, clock,\n"
+      "  learn_ms, search, sampling, view, loop, collision, n0, k, eps, states, model, clock,\n"
       "  slowdown, left_start (bool), validity, backend, prediction, landmark_motion,\n"
       "  landmark_speed, sensor_noise, reading_changes (cycles whose reading changed).");
   addTrialFlags(args, registry);
