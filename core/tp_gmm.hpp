@@ -56,13 +56,29 @@ class TpGmm {
   const Mat& covariance(int s, int j) const { return covs_[s][j]; }
   double stayProbability(int s) const { return stay_[s]; }
 
+  /// The spread of state s in frame j: the covariance, between demonstrations, of the state's
+  /// mean position in that frame (plus the covariance prior), a part of covariance(s, j).
+  /// Empty when the model has none (the product then weighs frames by their covariances).
+  const std::vector<std::vector<Mat>>& spreads() const { return spread_; }
+  /// Sets the spreads (one per state and frame, symmetric positive definite, covariance(s, j) -
+  /// spread[s][j] not negative) or clears them (empty). Throws InputError.
+  void setSpread(std::vector<std::vector<Mat>> spread);
+  /// True when the task point is the configuration itself (nav2d's point robot): the landmark
+  /// frames then observe the same variable as the world frame, and y is q alone.
+  bool pointIsConfig() const { return point_is_config_; }
+  /// Throws InputError unless the features use the configuration and its dimension is the task
+  /// point's.
+  void setPointIsConfig(bool shared);
+
   void setLandmarkClearance(std::vector<double> clearance) { clearance_ = std::move(clearance); }
   void setFramePeriod(double seconds) { frame_period_ = seconds; }
 
   /// Dimension of y (see the top of this file).
   int globalDim() const;
-  /// Step s's Gaussian over y for landmarks a: the product over frames of frame j's Gaussian
-  /// moved to the landmark's pose, N(C_j y; mu_sj + o_j(a), Sigma_sj).
+  /// Step s's Gaussian over y for landmarks a. Without spreads: the product over frames of frame
+  /// j's Gaussian moved to the landmark's pose, N(C_j y; mu_sj + o_j(a), Sigma_sj). With them
+  /// (docs/models.md): mean the product of N(C_j y; mu_sj + o_j(a), spread_sj), covariance that
+  /// product's plus the frames' mean within-step scatter Sigma_sj - spread_sj.
   Gaussian fuse(int s, const Landmarks& a) const;
   /// The per-step Gaussians in feature space (TaskModel): covariance blockdiag(Sigma_sj), mean
   /// affine in the landmarks (TaskModel::meanAt) so that the cost's quadratic is the fused
@@ -74,7 +90,8 @@ class TpGmm {
 
   /// JSON (`"format": "strm-task-model"`, `"version": 1`, `"kind": "tp-gmm"`): features as the
   /// HMM's, "frames": [names], "states": [{"frames": [{"mean", "covariance"}], "stay",
-  /// "spatial_weight"}], optionally "landmark_clearance" and "frame_period".
+  /// "spatial_weight"}], optionally a "spread" beside each frame's covariance, "point_is_config",
+  /// "landmark_clearance" and "frame_period".
   std::string toJson() const;
   /// Reads a "tp-gmm" file; a file of another kind is refused with a one-line InputError.
   static TpGmm fromJson(const std::string& text, const std::string& where);
@@ -82,39 +99,54 @@ class TpGmm {
   static TpGmm load(const std::string& path);
 
  private:
+  /// Step s's fused Gaussian with its mean affine in the stacked used landmarks:
+  /// mean + gain [a_l]_l.
+  struct Fused {
+    Vec mean;
+    Mat gain;
+    Mat covariance;
+  };
+  Fused fusedAffine(int s) const;
   int frameOffset(int j) const;  ///< first row of frame j's block in phi
+  int frameColumn(int j) const;  ///< first row of y that frame j observes
   FeatureSpec features_;
   std::vector<int> frame_dims_;
   std::vector<std::vector<Vec>> means_;
-  std::vector<std::vector<Mat>> covs_, chol_;
+  std::vector<std::vector<Mat>> covs_, chol_, spread_;
   std::vector<std::vector<double>> log_det_;
   std::vector<double> stay_, spatial_weight_, clearance_;
   double frame_period_ = 0.0;
+  bool point_is_config_ = false;
 };
 
 /// What EM did.
 struct TpGmmReport {
   int iterations = 0;  ///< E-steps run after the initial estimate
   bool converged = false;
-  /// The penalised log-likelihood after each E-step: sum over demonstrations of log p(X_i) minus
-  /// the covariance prior's 0.5 tr(Psi Sigma_sj^-1). EM cannot decrease it.
+  /// The penalised log-likelihood of the alignment after each E-step: sum over demonstrations of
+  /// the best alignment's log p(X_i, z_i) plus the covariance prior's log density (docs/models.md).
+  /// Hard EM cannot decrease it.
   std::vector<double> objective;
-  double log_likelihood = 0.0;  ///< sum_i log p(X_i) of the last E-step
+  double log_likelihood = 0.0;  ///< sum_i log p(X_i, z_i) of the last E-step
 };
 
 /// Learns a TP-GMM (docs/models.md): initial per-state estimate from the uniform segmentation
-/// (the HMM's), then EM (forward-backward over the left-to-right chain that starts in state 0
-/// and ends in state S-1; per-frame weighted means and covariances with the fixed prior
-/// Psi = shrinkage x frames / S on every diagonal; stays from the expected transitions, clamped
-/// to [min_stay, max_stay]) until the objective gains less than em_tolerance per frame or
-/// max_iterations. The last state's stay, which the chain that must end there does not
-/// identify, is 1 - 1 / (its expected frames per demonstration), as the HMM's. Spatial weight,
-/// clearance and frame period as the HMM's. `report` also gets, per frame, the most probable
-/// state and the expected frames per state.
+/// (the HMM's), then EM in its hard form: the E-step aligns each demonstration with the
+/// left-to-right chain that starts in state 0 and ends in state S-1 (Viterbi, emissions the
+/// product over frames); the M-step takes per-frame means and covariances under an inverse-
+/// Wishart prior of nu = (demonstrations) pseudo-frames at shrinkage x I, the spreads between
+/// demonstrations, and the stays from the alignment's transitions clamped to [min_stay,
+/// max_stay]. It stops when the alignment repeats or the objective gains no more than
+/// em_tolerance x |objective|, or after max_iterations. The last state's stay, which the chain
+/// that must end there does not identify, is 1 - 1 / (its frames per demonstration), as the
+/// HMM's. Spatial weight, clearance and frame period as the HMM's; the task point is the
+/// configuration (TpGmm::pointIsConfig) when every demonstration's points equal its
+/// configurations. `report` also gets, per frame, the state and the frames per state.
 TpGmm learnTpGmm(const DemoSet& demos, const LearnSettings& settings, LearnReport* report = nullptr,
                  TpGmmReport* em = nullptr);
 
-/// Loads a model file of either kind and returns its per-step Gaussians.
-TaskModel loadStepGaussians(const std::string& path);
+/// Loads a model file of either kind and returns its per-step Gaussians; `kind`, if given, gets
+/// the file's kind.
+TaskModel loadStepGaussians(const std::string& path, ModelKind* kind = nullptr);
 
 }  // namespace strm::core

@@ -101,7 +101,8 @@ Models learnModels(const Spec& spec, const Family& fam) {
   for (std::size_t p = 0; p < count; ++p) {
     const auto t0 = std::chrono::steady_clock::now();
     const core::LearnSettings learn = settingsAt(spec, points[p]).learn;
-    m.model.push_back(core::learnTaskModel(familyDemonstrations(fam, spec.demo_seed, learn), learn));
+    m.model.push_back(
+        core::learnTaskModel(familyDemonstrations(fam, spec.demo_seed, learn), learn));
     m.learn_ms.push_back(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
@@ -114,6 +115,7 @@ TrialRows runOne(const Spec& spec, const Family& fam, const Models& models, cons
   TrialSetup setup;
   setup.family = &fam;
   setup.model = &models.model.at(models.of(t));
+  setup.model_kind = settings.learn.model;
   setup.variant = *t.variant;
   setup.variant.name = t.name;
   setup.planner = settings.planner;
