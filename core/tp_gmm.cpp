@@ -53,6 +53,33 @@ void checkModelKind(const Json& file, const std::string& expected, const std::st
                      "\" model is read");
 }
 
+FeatureSpec readModelHeader(const Json& j, const std::string& kind, const std::string& where) {
+  using namespace json_io;
+  const Json& fmt = field(j, "format", where);
+  if (!fmt.is_string() || fmt.get<std::string>() != "strm-task-model")
+    throw InputError(where + ": field 'format' must be \"strm-task-model\"");
+  if (integer(field(j, "version", where), where + ": version", 0, 1000000) != 1)
+    throw InputError(where + ": unsupported version (this build reads version 1)");
+  checkModelKind(j, kind, where);
+  FeatureSpec f;
+  f.config_dim = static_cast<int>(integer(field(j, "config_dim", where), where + ": config_dim", 1,
+                                          FeatureSpec::kMaxDimension));
+  f.point_dim = static_cast<int>(
+      integer(field(j, "point_dim", where), where + ": point_dim", 1, FeatureSpec::kMaxDimension));
+  const Json& feats = field(j, "features", where);
+  const Json& use_config = field(feats, "config", where + ": features");
+  if (!use_config.is_boolean()) throw InputError(where + ": features.config must be true or false");
+  f.use_config = use_config.get<bool>();
+  const Json& lms = field(feats, "landmarks", where + ": features");
+  if (!lms.is_array()) throw InputError(where + ": features.landmarks must be an array");
+  for (std::size_t i = 0; i < lms.size(); ++i)
+    f.landmarks.push_back(
+        static_cast<int>(integer(lms[i], where + ": features.landmarks[" + std::to_string(i) + "]",
+                                 0, FeatureSpec::kMaxDimension)));
+  f.validate(where + ": features");
+  return f;
+}
+
 TpGmm::TpGmm(FeatureSpec features, std::vector<std::vector<Vec>> means,
              std::vector<std::vector<Mat>> covariances, std::vector<double> stay,
              std::vector<double> spatial_weight)
@@ -297,28 +324,7 @@ std::string TpGmm::toJson() const {
 TpGmm TpGmm::fromJson(const std::string& text, const std::string& where) {
   using namespace json_io;
   const Json j = parse(text, where);
-  const Json& fmt = field(j, "format", where);
-  if (!fmt.is_string() || fmt.get<std::string>() != "strm-task-model")
-    throw InputError(where + ": field 'format' must be \"strm-task-model\"");
-  if (integer(field(j, "version", where), where + ": version", 0, 1000000) != 1)
-    throw InputError(where + ": unsupported version (this build reads version 1)");
-  checkModelKind(j, "tp-gmm", where);
-  FeatureSpec f;
-  f.config_dim = static_cast<int>(integer(field(j, "config_dim", where), where + ": config_dim", 1,
-                                          FeatureSpec::kMaxDimension));
-  f.point_dim = static_cast<int>(
-      integer(field(j, "point_dim", where), where + ": point_dim", 1, FeatureSpec::kMaxDimension));
-  const Json& feats = field(j, "features", where);
-  const Json& use_config = field(feats, "config", where + ": features");
-  if (!use_config.is_boolean()) throw InputError(where + ": features.config must be true or false");
-  f.use_config = use_config.get<bool>();
-  const Json& lms = field(feats, "landmarks", where + ": features");
-  if (!lms.is_array()) throw InputError(where + ": features.landmarks must be an array");
-  for (std::size_t i = 0; i < lms.size(); ++i)
-    f.landmarks.push_back(
-        static_cast<int>(integer(lms[i], where + ": features.landmarks[" + std::to_string(i) + "]",
-                                 0, FeatureSpec::kMaxDimension)));
-  f.validate(where + ": features");
+  FeatureSpec f = readModelHeader(j, "tp-gmm", where);
   std::vector<int> dims;
   if (f.use_config) dims.push_back(f.config_dim);
   for (std::size_t i = 0; i < f.landmarks.size(); ++i) dims.push_back(f.point_dim);

@@ -37,6 +37,11 @@ Gaussian productOfGaussians(const std::vector<Gaussian>& factors);
 void checkModelKind(const json_io::Json& file, const std::string& expected,
                     const std::string& where);
 
+/// Reads what every model file begins with (format, version, checkModelKind's kind, the feature
+/// spec) and returns the features. Throws InputError naming `where` and the field.
+FeatureSpec readModelHeader(const json_io::Json& file, const std::string& kind,
+                            const std::string& where);
+
 class TpGmm {
  public:
   TpGmm() = default;
