@@ -151,13 +151,7 @@ Eigen::RowVectorXd TaskModel::logLikelihoods(int s, const Mat& phis) const {
 std::string TaskModel::toJson() const {
   if (landmarkDependent())
     throw InputError("task model: a TP-GMM's step Gaussians are not an HMM file; save the TP-GMM");
-  Json j;
-  j["format"] = "strm-task-model";
-  j["version"] = 1;
-  j["kind"] = "hmm";
-  j["config_dim"] = features_.config_dim;
-  j["point_dim"] = features_.point_dim;
-  j["features"] = {{"config", features_.use_config}, {"landmarks", features_.landmarks}};
+  Json j = modelHeader(features_, "hmm");
   Json states = Json::array();
   for (int s = 0; s < this->states(); ++s)
     states.push_back({{"mean", json_io::toJson(means_[s])},

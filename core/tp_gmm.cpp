@@ -53,6 +53,17 @@ void checkModelKind(const Json& file, const std::string& expected, const std::st
                      "\" model is read");
 }
 
+Json modelHeader(const FeatureSpec& features, const std::string& kind) {
+  Json j;
+  j["format"] = "strm-task-model";
+  j["version"] = 1;
+  j["kind"] = kind;
+  j["config_dim"] = features.config_dim;
+  j["point_dim"] = features.point_dim;
+  j["features"] = {{"config", features.use_config}, {"landmarks", features.landmarks}};
+  return j;
+}
+
 FeatureSpec readModelHeader(const Json& j, const std::string& kind, const std::string& where) {
   using namespace json_io;
   const Json& fmt = field(j, "format", where);
@@ -292,13 +303,7 @@ Eigen::RowVectorXd TpGmm::logEmissions(int s, const Mat& phis) const {
 }
 
 std::string TpGmm::toJson() const {
-  Json j;
-  j["format"] = "strm-task-model";
-  j["version"] = 1;
-  j["kind"] = "tp-gmm";
-  j["config_dim"] = features_.config_dim;
-  j["point_dim"] = features_.point_dim;
-  j["features"] = {{"config", features_.use_config}, {"landmarks", features_.landmarks}};
+  Json j = modelHeader(features_, "tp-gmm");
   Json names = Json::array();
   for (int f = 0; f < frames(); ++f) names.push_back(frameName(f));
   j["frames"] = std::move(names);

@@ -37,6 +37,8 @@ Gaussian productOfGaussians(const std::vector<Gaussian>& factors);
 void checkModelKind(const json_io::Json& file, const std::string& expected,
                     const std::string& where);
 
+/// What every model file begins with, for `kind`: format, version, kind, the feature spec.
+json_io::Json modelHeader(const FeatureSpec& features, const std::string& kind);
 /// Reads what every model file begins with (format, version, checkModelKind's kind, the feature
 /// spec) and returns the features. Throws InputError naming `where` and the field.
 FeatureSpec readModelHeader(const json_io::Json& file, const std::string& kind,
