@@ -266,6 +266,7 @@ std::size_t Roadmap::setMovingObstacles(const Balls& balls) {
     }
   if (regions.empty()) return 0;
   ++validity_epoch_;
+  changes_.clear();
   const std::size_t m = regions.size() / (2 * k_);
   std::size_t touched = 0;
   // An edge statically invalid stays so; one never checked (lazy validity) is checked in full
@@ -279,6 +280,9 @@ std::size_t Roadmap::setMovingObstacles(const Balls& balls) {
       near = boxesOverlap(box, box + k_, &regions[r * 2 * k_], &regions[r * 2 * k_ + k_], k_);
     if (!near) return;
     ++touched;
+    changes_.push_back({e, state == kValid     ? Before::kValid
+                           : state == kBlocked ? Before::kBlocked
+                                               : Before::kUnchecked});
     if (settings_.revalidation == Revalidation::kAll)
       state = clearOfBalls(e) ? kValid : kBlocked;
     else

@@ -213,6 +213,17 @@ class Roadmap {
   /// Advances whenever a setMovingObstacles() may have changed some edge's validity: labels a
   /// search keeps across cycles (the incremental search) are stale under another epoch.
   std::uint32_t validityEpoch() const { return validity_epoch_; }
+  /// An edge the update that made validityEpoch() re-checked or marked, and what was known of
+  /// it just before. A search that keeps labels repairs them from these: a formerly valid edge
+  /// may now be blocked (a cost increase), a blocked one may now be free (a decrease); one still
+  /// to be re-checked was never asked for since its last mark, so no label went through it and
+  /// a search asks for it (and checks it) before it would use it, as before.
+  enum class Before : std::uint8_t { kValid, kBlocked, kUnchecked };
+  struct ValidityChange {
+    EdgeId edge;
+    Before before;
+  };
+  std::span<const ValidityChange> lastValidityChanges() const { return changes_; }
   /// Exact edge-against-moving-obstacle tests so far (the policy's cost; all threads).
   std::uint64_t obstacleChecks() const { return obstacle_checks_.load(std::memory_order_relaxed); }
   /// kCellMap: (cell, edge) entries and cells in use, and the bytes the map holds (its entries,
@@ -311,6 +322,7 @@ class Roadmap {
   std::vector<std::uint32_t> stamp_;  ///< per edge: the update that last took it (dedupe)
   std::uint32_t update_ = 0;
   std::uint32_t validity_epoch_ = 0;
+  std::vector<ValidityChange> changes_;  ///< lastValidityChanges()
   mutable std::atomic<std::uint64_t> obstacle_checks_{0};
   std::uint64_t reallocations_ = 0;
   std::vector<std::uint32_t> scratch_;

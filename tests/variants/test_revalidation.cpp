@@ -1,8 +1,8 @@
 // The revalidation axis (core/roadmap.hpp, docs/design.md §18): under every policy, after each
 // move of the obstacles, every edge's validity equals a brute-force check against the static
 // discs and the moved balls; `cell-map` finds exactly the edges the scan of `lazy` finds; and the
-// `incremental` search, whose labels a moved obstacle resets, equals a from-scratch Dijkstra and
-// Boost Graph Library on each cycle's valid graph.
+// `incremental` search, whose labels each move of the obstacles repairs (edges blocked and freed
+// again), equals a from-scratch Dijkstra and Boost Graph Library on each cycle's valid graph.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -125,7 +125,8 @@ TEST(Revalidation,
 }
 
 TEST(Revalidation, IncrementalEqualsAFromScratchDijkstraAndBglOnEachCyclesValidGraph) {
-  int compared = 0, resets = 0;
+  int compared = 0, resets = 0, repairs = 0;
+  std::uint64_t dropped = 0;
   const int seeds = testing::unlessSanitized(4, 2);
   for (long seed = 1; seed <= seeds; ++seed)
     for (auto validity : {core::EdgeValidity::kEager, core::EdgeValidity::kLazy})
@@ -164,6 +165,10 @@ TEST(Revalidation, IncrementalEqualsAFromScratchDijkstraAndBglOnEachCyclesValidG
           const std::uint64_t before = kept.kept<engine::IncrementalState>().resets;
           const core::SearchResult inc = runSearch("incremental", "cartesian", g, q, kept);
           resets += static_cast<int>(kept.kept<engine::IncrementalState>().resets - before);
+          if (cycle == 29) {
+            repairs += static_cast<int>(kept.kept<engine::IncrementalState>().repairs);
+            dropped += kept.kept<engine::IncrementalState>().repaired;
+          }
           core::SearchWorkspace fresh;
           const core::SearchResult ref = runSearch("dijkstra", "cartesian", g, q, fresh);
           core::CostCounter counter;
@@ -184,9 +189,13 @@ TEST(Revalidation, IncrementalEqualsAFromScratchDijkstraAndBglOnEachCyclesValidG
           g.removeTemporary();
         }
       }
-  std::printf("%d cycles with a path compared, %d label resets\n", compared, resets);
+  std::printf("%d cycles with a path compared, %d label resets, %d repairs dropping %llu labels\n",
+              compared, resets, repairs, static_cast<unsigned long long>(dropped));
   EXPECT_GT(compared, 100);
   EXPECT_GT(resets, 0);
+  // Most moves are repaired, not reset, and the repairs do drop labels a blocked edge broke.
+  EXPECT_GT(repairs, resets);
+  EXPECT_GT(dropped, 0u);
 }
 
 // Baxter with a hand crossing the carry path (environments/baxter/scenario.hpp): a roadmap
@@ -203,7 +212,7 @@ TEST(Revalidation, BaxterIncrementalEqualsAFromScratchDijkstraAsAHandCrosses) {
   const core::TaskModel model = core::learnTaskModel(demos, bx::learnSettings());
   const core::Environment& env = scenario.planningEnvironment(core::CollisionBackend::kAnalytic);
   const double margin = 0.03;
-  int compared = 0, resets = 0;
+  int compared = 0, resets = 0, repairs = 0;
   std::size_t blocked = 0;
   for (auto revalidation :
        {core::Revalidation::kAll, core::Revalidation::kLazy, core::Revalidation::kCellMap}) {
@@ -256,6 +265,7 @@ TEST(Revalidation, BaxterIncrementalEqualsAFromScratchDijkstraAsAHandCrosses) {
       const std::uint64_t before = kept.kept<engine::IncrementalState>().resets;
       const core::SearchResult inc = runSearch("incremental", "cartesian", g, q, kept);
       resets += static_cast<int>(kept.kept<engine::IncrementalState>().resets - before);
+      if (cycle == 15) repairs += static_cast<int>(kept.kept<engine::IncrementalState>().repairs);
       core::SearchWorkspace fresh;
       const core::SearchResult ref = runSearch("dijkstra", "cartesian", g, q, fresh);
       ASSERT_EQ(inc.found, ref.found) << where;
@@ -269,10 +279,13 @@ TEST(Revalidation, BaxterIncrementalEqualsAFromScratchDijkstraAsAHandCrosses) {
       g.removeTemporary();
     }
   }
-  std::printf("%d Baxter cycles with a path compared, %d label resets, %zu blocked edges\n",
-              compared, resets, blocked);
+  std::printf(
+      "%d Baxter cycles with a path compared, %d label resets, %d repairs, %zu blocked "
+      "edges\n",
+      compared, resets, repairs, blocked);
   EXPECT_GT(compared, 20);
   EXPECT_GT(resets, 0);
+  EXPECT_GT(repairs, 0);
   EXPECT_GT(blocked, 0u);  // the hand does block edges of the roadmap
 }
 

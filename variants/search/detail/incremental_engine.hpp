@@ -14,9 +14,10 @@
 //     (a path that leaves the robot's configuration and comes back to it later in the task) is
 //     propagated in a second heap whose labels are dropped after the search,
 //  4. reads the path along the `next` pointers.
-// Landmark moves (a new cost epoch), moving obstacles that may have made an edge invalid (a cost
-// increase: Roadmap::validityEpoch; the labels are reset, not repaired LPA*-style), another goal,
-// view or roadmap reset the labels; labels for a
+// An update of the moving obstacles (Roadmap::validityEpoch: edges blocked and freed, costs
+// that rise and fall) is repaired: the labels whose paths cross a newly blocked edge are dropped
+// and relabelled from the heap (IncrementalRun::repairValidity). Landmark moves (a new cost
+// epoch), two updates at once, another goal, view or roadmap reset the labels; labels for a
 // given goal and for any vertex at the last step are kept apart (IncrementalState). Rebuilding
 // them is a unidirectional backward Dijkstra over everything nearer the goal than the robot, which
 // after a landmark move evaluates every arc's new cost (on nav2d, millions of arcs: far over the
@@ -146,12 +147,109 @@ struct IncrementalRun {
     }
   }
 
-  // Whether the kept labels are for another roadmap, view, epoch (of costs or of the moving
-  // obstacles' edge validity), goal or a shrunk roadmap.
-  bool needsReset() const {
+  // Whether the kept labels are for another roadmap, view, cost epoch, goal or a shrunk roadmap.
+  bool otherCosts() const {
     return !L.valid || L.graph != &g || L.view != V::kName || L.epoch != g.epoch() ||
-           L.validity != g.roadmap().validityEpoch() || L.goal != q.goal ||
-           L.states != static_cast<int>(S) || regular < L.known_vertices;
+           L.goal != q.goal || L.states != static_cast<int>(S) || regular < L.known_vertices;
+  }
+  // Whether the moving obstacles moved since the labels were last brought up to date: one
+  // update behind, repairValidity() follows it; further behind, the labels are reset.
+  bool validityBehind() const { return L.validity != g.roadmap().validityEpoch(); }
+  bool needsReset() const {
+    return otherCosts() || (validityBehind() && L.validity + 1 != g.roadmap().validityEpoch());
+  }
+
+  // After one update of the moving obstacles (Roadmap::lastValidityChanges): the labels kept
+  // exact with costs that rose and fell, without a reset. Costs rise only on the edges valid
+  // before the update, so a label stays a path length of the new graph unless its chain of
+  // `next` arcs crosses one that is now invalid. Those labels (the update's affected set) are
+  // dropped, and each affected vertex waits in a second heap keyed by its old label, a lower
+  // bound of its new distance while no freed edge shortens its path; when the scan reaches that
+  // key it relabels from its out-arcs (relabelDeferred), so an affected vertex is looked at only
+  // if this or a later search needs its distance. Costs fall only on the edges blocked before:
+  // their ends relabel from their out-arcs at once, and a path shortened through one is found
+  // by the scan from there. Then every label is a path length of the new graph, and every vertex
+  // whose label may exceed its out-arcs' is on one of the heaps at a key no higher than its new
+  // distance, so the scan's invariant (labels below both heaps' top key are exact) holds as after
+  // a decrease-only repair. In the manner of LPA*'s under-consistent vertices (Koenig,
+  // Likhachev & Furcy, AIJ 2004), for all the update's edges at once.
+  void repairValidity() {
+    const core::Roadmap& rm = g.roadmap();
+    const auto changes = rm.lastValidityChanges();
+    enum : std::uint8_t { kOpen = 0, kExact = 1, kAffected = 2 };
+    st.flag.assign(regular, 0);
+    for (const auto& c : changes)
+      if (c.before == core::Roadmap::Before::kValid)
+        st.flag[rm.edge(c.edge).a] = st.flag[rm.edge(c.edge).b] = 1;
+    // The arc x -> next[x] between two roadmap vertices crosses their edge; only one whose ends
+    // both touch a formerly valid changed edge may have become invalid (checked now if marked).
+    const auto arcBlocked = [&](ProductVertex x, ProductVertex w) {
+      const auto u = static_cast<VertexId>(x / S), v = static_cast<VertexId>(w / S);
+      if (u == v || !st.flag[u] || !st.flag[v]) return false;
+      for (const core::RoadmapArc& arc : rm.arcs(u))
+        if (arc.to == v) return !rm.edgeValid(arc.edge);
+      return false;
+    };
+    st.mark.assign(n, kOpen);
+    for (const ProductVertex x : L.touched)
+      if (L.dist[x] < kInf && L.next[x] != kNoProductVertex && arcBlocked(x, L.next[x]))
+        st.mark[x] = kAffected;
+    // Affected: a chain reaching a blocked arc (goal labels end their chains, exactly).
+    std::size_t affected = 0;
+    for (const ProductVertex x : L.touched) {
+      st.stack.clear();
+      ProductVertex y = x;
+      while (y != kNoProductVertex && st.mark[y] == kOpen) st.stack.push_back(y), y = L.next[y];
+      const std::uint8_t m = y == kNoProductVertex ? std::uint8_t{kExact} : st.mark[y];
+      for (const ProductVertex z : st.stack) st.mark[z] = m;
+    }
+    std::erase_if(L.touched, [&](ProductVertex x) {
+      if (st.mark[x] != kAffected) return false;
+      L.deferred.push({L.dist[x], x, static_cast<int>(x % S)});
+      L.dist[x] = kInf;
+      L.next[x] = kNoProductVertex;
+      ++affected;
+      return true;
+    });
+    // Decreases: the ends of the edges that may have come free.
+    st.flag.assign(regular, 0);
+    for (const auto& c : changes)
+      if (c.before == core::Roadmap::Before::kBlocked)
+        for (const VertexId v : {rm.edge(c.edge).a, rm.edge(c.edge).b}) {
+          if (v >= L.known_vertices || st.flag[v]) continue;
+          st.flag[v] = 1;
+          for (const ProductVertex x : nodesOf(v)) {
+            if (view.isGoal(x, q, costs)) continue;
+            const auto [best, via] = bestOut(x, L.dist[x], persistent());
+            if (via != kNoProductVertex) label(x, best, via);
+          }
+        }
+    L.validity = rm.validityEpoch();
+    // A blocked way can put the start far (or out of reach): the scan to it then spends the
+    // rebuild's budget per search, the answer from scratch meanwhile, as after a reset.
+    L.building = true;
+    ++st.repairs;
+    st.repaired += affected;
+  }
+  // The deferred heap's top key (+inf: empty).
+  double topKeyD() const { return L.deferred.empty() ? kInf : L.deferred.top().key; }
+  // Relabels the deferred heap's top from its out-arcs (it may have been labelled since through
+  // a scan, from one out-arc only).
+  void relabelDeferred() {
+    const ProductVertex x = L.deferred.top().id;
+    L.deferred.pop();
+    ++settled;
+    const auto [best, via] = bestOut(x, L.dist[x], persistent());
+    if (via != kNoProductVertex) label(x, best, via);
+  }
+  // Both heaps' top key: labels below it are exact.
+  double topKey() { return std::min(topKeyP(), topKeyD()); }
+  // Scans or relabels whichever heap's top is lower.
+  void advance() {
+    if (topKeyD() <= topKeyP())
+      relabelDeferred();
+    else
+      scanP();
   }
 
   // Drops the labels, starts a rebuild from the goal set, and after a landmark move maybe fills
@@ -163,6 +261,7 @@ struct IncrementalRun {
     for (ProductVertex x : L.touched) L.dist[x] = kInf, L.next[x] = kNoProductVertex;
     L.touched.clear();
     L.heap.clear();
+    L.deferred.clear();
     L.graph = &g;
     L.view = V::kName;
     L.epoch = g.epoch();
@@ -289,13 +388,13 @@ struct IncrementalRun {
     const auto spent = [&] { return L.building && work() >= budget; };
     for (long batch = 256;; batch *= 2) {
       const double bound = startBound();
-      if (topKeyP() >= bound) {
+      if (topKey() >= bound) {
         covered = true;
         break;
       }
       if (bound == kInf && robotStuck()) return Scan::kStuck;
       if (spent()) break;
-      for (long i = 0; i < batch && topKeyP() < bound && !spent(); ++i) scanP();
+      for (long i = 0; i < batch && topKey() < bound && !spent(); ++i) advance();
     }
     st.rebuild_work = work();
     return covered ? Scan::kCovered : Scan::kSpent;
@@ -395,8 +494,9 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
   // (they are reset then, as after any move).
   IncrementalState& st = ws.kept<IncrementalState>();
   const IncrementalLabels& labels = st.labelsFor(q.goal);
+  const std::uint32_t validity = view.graph().roadmap().validityEpoch();
   if (q.costs_volatile && (labels.epoch != view.graph().epoch() ||
-                           labels.validity != view.graph().roadmap().validityEpoch())) {
+                           (labels.validity != validity && labels.validity + 1 != validity))) {
     ++st.volatile_searches;
     SearchResult r = runBidirectionalParallel(view, q, ws);
     r.from_scratch = true;
@@ -407,10 +507,12 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
   // Another roadmap, view, epoch or goal: the labels start again from the goal set; otherwise
   // the new vertices are labelled.
   run.reset = run.needsReset();
-  if (run.reset)
+  if (run.reset) {
     run.resetLabels();
-  else
+  } else {
+    if (run.validityBehind()) run.repairValidity();
     run.labelNewVertices();
+  }
   run.L.known_vertices = run.regular;
   switch (run.scanToStartBound()) {
     case IncrementalRun<V>::Scan::kStuck: {  // no path, answered without scanning

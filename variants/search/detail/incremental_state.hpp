@@ -29,9 +29,8 @@ struct IncrementalLabels {
   const void* graph = nullptr;
   std::string_view view;
   std::uint32_t epoch = 0;
-  /// Roadmap::validityEpoch the labels were built under: a moved obstacle may have made an
-  /// edge invalid (a cost increase, which the decrease-only repair cannot follow), so the labels
-  /// are reset rather than repaired.
+  /// Roadmap::validityEpoch the labels were built under. One epoch behind, they are repaired
+  /// from the update's changed edges (IncrementalRun::repairValidity); further behind, reset.
   std::uint32_t validity = 0;
   std::optional<VertexId> goal;
   int states = 0;
@@ -42,6 +41,9 @@ struct IncrementalLabels {
   std::vector<ProductVertex, HugePageAllocator<ProductVertex>> next;
   std::vector<ProductVertex> touched;
   QuaternaryHeap heap;  ///< vertices whose label fell since they were last scanned
+  /// Vertices whose labels a moved obstacle broke, keyed by their old label (a lower bound of
+  /// the new one), to relabel from their out-arcs when the scan reaches it (repairValidity).
+  QuaternaryHeap deferred;
   /// After a reset the labels are rebuilt over several searches, a budget of arc relaxations
   /// each, while a from-scratch bidirectional search answers; false once they cover the start.
   bool building = false;
@@ -63,7 +65,12 @@ struct IncrementalState : IncrementalSettings {
   std::vector<ProductVertex, HugePageAllocator<ProductVertex>> onext;
   std::vector<ProductVertex> otouched;
   QuaternaryHeap oheap;
-  std::uint64_t resets = 0;  ///< times either set of labels was rebuilt (diagnostics)
+  std::uint64_t resets = 0;    ///< times either set of labels was rebuilt (diagnostics)
+  std::uint64_t repairs = 0;   ///< times a set was repaired after moving obstacles (diagnostics)
+  std::uint64_t repaired = 0;  ///< labels those repairs dropped as no longer exact (diagnostics)
+  /// repairValidity's scratch: a state per product vertex, a flag per roadmap vertex.
+  std::vector<std::uint8_t> mark, flag;
+  std::vector<ProductVertex> stack;
   /// The cost epoch (of `batch_graph`) under which a reset last decided whether to fill the cost
   /// cache in one batch (batch_share): once per epoch, so the other set's reset under the same
   /// costs does not fill it again.
