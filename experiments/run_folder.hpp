@@ -21,7 +21,7 @@ namespace strm::experiments {
 /// position in that order (what `--shard I/N` takes modulo N).
 struct GridTrial {
   std::size_t index = 0;
-  const variants::VariantSpec* variant = nullptr;
+  const SpecVariant* variant = nullptr;
   std::size_t point = 0;  ///< into paramPoints(spec)
   std::string name;       ///< the variant's label in results: its name and the point's values
   int n0 = 0;

@@ -33,13 +33,24 @@ std::string string(const Json& j, const std::string& where) {
   return j.get<std::string>();
 }
 
-variants::VariantSpec parseVariant(const Json& j, const std::string& where) {
-  if (j.is_string()) return variants::namedVariant(j.get<std::string>());
+/// A variant: a named variant, or an object whose policy axes not given are those of the named
+/// variant "base" ("full" when absent) and whose "model", when given, is read as params.model is.
+SpecVariant parseVariant(const Json& j, const std::string& where) {
+  SpecVariant v;
+  if (j.is_string()) {
+    static_cast<variants::VariantSpec&>(v) = variants::namedVariant(j.get<std::string>());
+    return v;
+  }
   if (!j.is_object()) throw InputError(where + ": expected a variant name or object");
-  std::set<std::string> known = {"name"};
+  std::set<std::string> known = {"name", "base", "model"};
   for (const variants::VariantAxis& axis : variants::registry().axes()) known.insert(axis.name);
   refuseUnknown(j, known, where);
-  variants::VariantSpec v = variants::namedVariant("full");
+  const std::string base = j.contains("base") ? string(j["base"], where + ".base") : "full";
+  try {
+    static_cast<variants::VariantSpec&>(v) = variants::namedVariant(base);
+  } catch (const InputError& e) {
+    throw InputError(where + ".base: " + e.what());
+  }
   v.name = string(jio::field(j, "name", where), where + ".name");
   // A name is a CSV field (quoted when it holds a comma or a quote) and a resume key.
   if (v.name.empty() || v.name.find_first_of("\n\r") != std::string::npos)
@@ -47,6 +58,9 @@ variants::VariantSpec parseVariant(const Json& j, const std::string& where) {
   for (const variants::VariantAxis& axis : variants::registry().axes())
     if (j.contains(axis.name)) v.*axis.member = string(j[axis.name], where + "." + axis.name);
   variants::validate(v, where);
+  if (j.contains("model"))
+    v.model =
+        static_cast<core::ModelKind>(readParam(*findParam("model"), j["model"], where + ".model"));
   return v;
 }
 
@@ -105,15 +119,15 @@ std::string parseSeedSet(const Json& j, const std::string& where, const std::vec
 }
 
 /// The "variants" field: named variants or objects, no name twice.
-std::vector<variants::VariantSpec> parseVariants(const Json& j, const std::string& where) {
-  std::vector<variants::VariantSpec> out;
+std::vector<SpecVariant> parseVariants(const Json& j, const std::string& where) {
+  std::vector<SpecVariant> out;
   const Json& vars = jio::field(j, "variants", where);
   if (!vars.is_array() || vars.empty())
     throw InputError(where + ": variants: expected a non-empty array");
   std::set<std::string> names;
   for (std::size_t i = 0; i < vars.size(); ++i) {
     const std::string at = where + ": variants[" + std::to_string(i) + "]";
-    variants::VariantSpec v;
+    SpecVariant v;
     try {
       v = parseVariant(vars[i], at);
     } catch (const InputError& e) {
@@ -287,6 +301,13 @@ TrialSettings settingsAt(const Spec& spec, const std::vector<double>& point) {
   return s;
 }
 
+TrialSettings settingsAt(const Spec& spec, const SpecVariant& variant,
+                         const std::vector<double>& point) {
+  TrialSettings s = settingsAt(spec, point);
+  if (variant.model) s.learn.model = *variant.model;
+  return s;
+}
+
 std::string pointLabel(const Spec& spec, const std::vector<double>& point) {
   const TrialSettings s = settingsAt(spec, point);
   std::string label;
@@ -319,6 +340,7 @@ std::string specToJson(const Spec& spec) {
     Json var = {{"name", v.name}};
     for (const variants::VariantAxis& axis : variants::registry().axes())
       var[axis.name] = v.*axis.member;
+    if (v.model) var["model"] = core::modelKindName(*v.model);  // absent: the learn setting's
     vars.push_back(var);
   }
   j["variants"] = vars;

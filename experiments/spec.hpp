@@ -1,6 +1,7 @@
 #pragma once
 // Experiment specs (docs/design.md §9): which scenario family, seeds, variants and parameters a
 // sweep runs, and where it writes. Parsed from JSON once, at the edge; every error names the field.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,9 +18,12 @@ namespace strm::experiments {
 ///   scenario       string   scenario family: "nav2d" | "baxter"                     (required)
 ///   seeds          [int] or {"first": int, "count": int}   test-case seeds          (required)
 ///   variants       [string | object]  named variants (see `strm variants`) or objects
-///                  {"name", "search", "sampling", "view", "loop", "collision", "validity",
-///                  "backend", "prediction", "revalidation"} where every axis not given takes the
-///                  value of "full" (required)
+///                  {"name", "base", "search", "sampling", "view", "loop", "collision",
+///                  "validity", "backend", "prediction", "revalidation", "model"} where every
+///                  policy axis not given takes the value of the named variant "base" (default
+///                  "full"), and "model" (hmm | tp-gmm) is the task model the variant's trials
+///                  plan with, when it sets one (else the spec's params.model, or the sweep
+///                  point's) (required)
 ///   seed_set       string   "report" (every seed >= kFirstReportSeed: seeds no setting was tuned
 ///                  on, docs/design.md §12) or "development" (every seed < kDevelopmentSeedEnd);
 ///                  when absent it is inferred from the seeds ("mixed" if they are of neither set)
@@ -50,12 +54,20 @@ struct ParamAxis {
   std::vector<double> values;
 };
 
+/// A variant of a spec: the planner's choices (the VariantSpec makePlanner reads) and the task
+/// model its trials plan with when the variant object sets one. The model is a learning choice,
+/// made before the trial starts; the planner never sees it (it reads whatever TaskModel it is
+/// handed, through one interface).
+struct SpecVariant : variants::VariantSpec {
+  std::optional<core::ModelKind> model;  ///< nullopt: the learn setting of the trial's point
+};
+
 struct Spec {
   std::string name;
   std::string scenario;
   std::vector<long> seeds;
   std::string seed_set;  ///< "report", "development" or (inferred only) "mixed"
-  std::vector<variants::VariantSpec> variants;
+  std::vector<SpecVariant> variants;
   long demo_seed = 0;
   variants::PlannerSettings planner;
   core::LearnSettings learn;
@@ -78,11 +90,15 @@ Spec loadSpec(const std::string& path);
 std::vector<std::vector<double>> paramPoints(const Spec& spec);
 /// The settings of a point of paramPoints (the spec's, with the point's values set).
 TrialSettings settingsAt(const Spec& spec, const std::vector<double>& point);
+/// The settings a trial of `variant` at `point` runs with: settingsAt(spec, point), with the
+/// variant's model (when it sets one) in place of the point's learn.model.
+TrialSettings settingsAt(const Spec& spec, const SpecVariant& variant,
+                         const std::vector<double>& point);
 /// " landmark_speed=0.4 prediction=kalman" for a point ("" for the empty one): what a variant's
 /// label in results appends.
 std::string pointLabel(const Spec& spec, const std::vector<double>& point);
-/// True when an axis of `spec.param_sweep` changes what is learned (a learn parameter), so each
-/// point learns its own model.
+/// True when an axis of `spec.param_sweep` changes what is learned (a learn parameter), so points
+/// may learn different models (the sweep learns each distinct learn setting once).
 bool sweepsLearning(const Spec& spec);
 
 /// The resolved spec as JSON (every field explicit), for meta.json and `strm sweep --dry-run`.

@@ -86,32 +86,61 @@ struct TrialRows {
   double update_mean_ms = 0.0;
 };
 
-/// The models a sweep's trials plan with: one, or one per parameter point when an axis of the
-/// sweep is a learning parameter; learned before any trial (and any worker) starts.
+/// The learning parameters of the family in `learn`, as a spec spells them: what tells two
+/// models of one spec apart (its other learn settings are the family's, equal for every trial).
+nlohmann::json learnParams(const Spec& spec, const core::LearnSettings& learn) {
+  TrialSettings s;
+  s.learn = learn;
+  nlohmann::json j = nlohmann::json::object();
+  for (const Param& p : params())
+    if (p.group == ParamGroup::learn && appliesTo(p, spec.scenario)) j[p.name] = paramToJson(p, s);
+  return j;
+}
+
+/// The models a sweep's trials plan with: one per distinct learn setting of its trials (the
+/// learning parameters at the trial's point, with its variant's model when it sets one), in the
+/// order the grid first needs them; learned before any trial (and any worker) starts.
 struct Models {
   std::vector<core::TaskModel> model;
+  std::vector<core::LearnSettings> learn;  ///< what each was learned with
   std::vector<double> learn_ms;
-  std::size_t of(const GridTrial& t) const { return model.size() == 1 ? 0 : t.point; }
+  std::vector<std::size_t> of_trial;  ///< by GridTrial::index
+  std::size_t of(const GridTrial& t) const { return of_trial.at(t.index); }
 };
 
-Models learnModels(const Spec& spec, const Family& fam) {
+Models learnModels(const Spec& spec, const Family& fam, const std::vector<GridTrial>& grid) {
   Models m;
   const std::vector<std::vector<double>> points = paramPoints(spec);
-  const std::size_t count = sweepsLearning(spec) ? points.size() : 1;
-  for (std::size_t p = 0; p < count; ++p) {
+  std::map<std::string, std::size_t> by_key;
+  m.of_trial.resize(grid.size());
+  for (const GridTrial& t : grid) {
+    const core::LearnSettings learn = settingsAt(spec, *t.variant, points.at(t.point)).learn;
+    const auto [it, added] = by_key.emplace(learnParams(spec, learn).dump(), m.model.size());
+    m.of_trial.at(t.index) = it->second;
+    if (!added) continue;
     const auto t0 = std::chrono::steady_clock::now();
-    const core::LearnSettings learn = settingsAt(spec, points[p]).learn;
     m.model.push_back(
         core::learnTaskModel(familyDemonstrations(fam, spec.demo_seed, learn), learn));
+    m.learn.push_back(learn);
     m.learn_ms.push_back(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   return m;
 }
 
+/// meta.json's "models": every model the sweep learned, its kind, learn time and parameters.
+nlohmann::json modelsJson(const Spec& spec, const Models& models) {
+  nlohmann::json out = nlohmann::json::array();
+  for (std::size_t i = 0; i < models.model.size(); ++i)
+    out.push_back({{"model", core::modelKindName(models.learn[i].model)},
+                   {"learn_ms", models.learn_ms[i]},
+                   {"learn", learnParams(spec, models.learn[i])}});
+  return out;
+}
+
 TrialRows runOne(const Spec& spec, const Family& fam, const Models& models, const GridTrial& t) {
   const std::vector<double> point = paramPoints(spec).at(t.point);
-  const TrialSettings settings = settingsAt(spec, point);
+  const TrialSettings settings = settingsAt(spec, *t.variant, point);
   TrialSetup setup;
   setup.family = &fam;
   setup.model = &models.model.at(models.of(t));
@@ -519,12 +548,13 @@ SweepReport runSweep(const Spec& spec, const SweepOptions& options) {
   keepFinishedRows(report.folder, folder.rows);
 
   const Family& fam = family(spec.scenario);
-  const Models models = learnModels(spec, fam);
+  const std::vector<GridTrial> grid = expandGrid(spec);
+  const Models models = learnModels(spec, fam, grid);
   if (!folder.meta)
     writeFileDurably(report.folder + "/meta.json",
-                     metaJson(spec, options.shard, models.learn_ms.front()));
+                     metaJson(spec, options.shard, models.learn_ms.front(),
+                              nlohmann::json{{"models", modelsJson(spec, models)}}.dump()));
 
-  const std::vector<GridTrial> grid = expandGrid(spec);
   const std::vector<std::size_t> todo = trialsToRun(grid, folder.rows, options, report);
   if (report.trials_skipped > 0 && options.progress)
     std::fprintf(stderr, "sweep: resuming %s: %d of %d trials already done\n",
@@ -801,6 +831,7 @@ std::string mergedMeta(const Spec& spec, const std::vector<Part>& parts) {
   extra["fingerprint"] = core::json_io::parse(parts.front().meta.fingerprint, first_meta);
   extra["spec"] = core::json_io::parse(parts.front().meta.spec_json, first_meta);
   const nlohmann::json first = core::json_io::parse(parts.front().meta.json, first_meta);
+  if (first.contains("models")) extra["models"] = first["models"];  // every shard learned them
   return metaJson(spec, Shard{}, first.value("learn_ms", 0.0), extra.dump());
 }
 
