@@ -43,6 +43,20 @@ VariantSpec namedVariant(const std::string& name) {
   throw InputError("unknown variant '" + name + "' (known: " + known + ")");
 }
 
+const std::vector<LearningAxis>& learningAxes() {
+  static const std::vector<LearningAxis> kAxes = {
+      {"model",
+       "learned before the trial, not a planner policy (docs/models.md)",
+       {{core::modelKindName(core::ModelKind::kHmm),
+         "the paper's left-to-right HMM of Gaussians, learned by segmental k-means (the default: "
+         "a variant that sets no model takes params.model)"},
+        {core::modelKindName(core::ModelKind::kTpGmm),
+         "a task-parameterized left-to-right HMM: Gaussians in the world's and every landmark's "
+         "frame, learned by EM in all frames at once, fused at the sensed landmarks"}}},
+  };
+  return kAxes;
+}
+
 const Registry& registry() {
   static const Registry kDefault = Registry::of<DefaultPolicies>();
   return kDefault;
@@ -168,6 +182,9 @@ std::string axesMarkdown(const Registry& registry) {
   for (const VariantAxis& a : registry.axes())
     for (const PolicyInfo& p : a.choices)
       o += "| `" + a.name + "` | `" + p.name + "` | " + p.doc + " |\n";
+  for (const LearningAxis& a : learningAxes())
+    for (const PolicyInfo& p : a.choices)
+      o += "| `" + a.name + "` | `" + p.name + "` | *" + a.what + "*: " + p.doc + " |\n";
   return o;
 }
 
@@ -187,6 +204,14 @@ std::string variantsText(const Registry& registry) {
   o += "\naxes (a spec's variant field and strm run's flag; the policies and what they do):\n";
   for (const VariantAxis& a : registry.axes()) {
     o += "  " + a.name + "\n";
+    for (const PolicyInfo& p : a.choices) {
+      std::snprintf(line, sizeof line, "    %-16s %s\n", p.name.c_str(), p.doc.c_str());
+      o += line;
+    }
+  }
+  o += "\nlearning axes (a spec's variant field, or flag --task-model; named variants set none):\n";
+  for (const LearningAxis& a : learningAxes()) {
+    o += "  " + a.name + "  (" + a.what + ")\n";
     for (const PolicyInfo& p : a.choices) {
       std::snprintf(line, sizeof line, "    %-16s %s\n", p.name.c_str(), p.doc.c_str());
       o += line;

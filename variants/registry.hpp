@@ -42,6 +42,19 @@ struct VariantAxis {
   std::vector<PolicyInfo> choices;
 };
 
+/// An axis of a spec's variant objects that is not a planner policy: no VariantSpec member, and
+/// nothing makePlanner reads. `model` picks the task model a trial's planner is handed, learned
+/// before the trial starts (experiments/spec.hpp, SpecVariant); the planner reads whichever it is
+/// handed through core::TaskModel. Listed after the policy axes, saying what it is, by `strm
+/// variants` and the README's table.
+struct LearningAxis {
+  std::string name;
+  std::string what;  ///< what kind of choice it is, shown beside the name
+  std::vector<PolicyInfo> choices;
+};
+/// The learning axes, in the order lists show them: "model" (hmm | tp-gmm, core::ModelKind's).
+const std::vector<LearningAxis>& learningAxes();
+
 /// The policy lists at run time: a value built once from a Policies<...> type.
 class Registry {
  public:
@@ -123,10 +136,11 @@ core::SearchResult runSearch(std::string_view policy, std::string_view view,
 core::MaterialisedGraph materialiseView(std::string_view view, const core::CostedRoadmap& graph,
                                         const core::SearchQuery& query, core::CostCounter& counter);
 
-/// The README's table of axes (Markdown: axis, policy, meaning; ending in a newline).
+/// The README's table of axes (Markdown: axis, policy, meaning; ending in a newline): the policy
+/// axes, then the learning axes (learningAxes).
 std::string axesMarkdown(const Registry& registry);
 /// `strm variants`: the named variants with their choice on every axis, then every axis's
-/// policies with their docs.
+/// policies with their docs, then the learning axes' choices.
 std::string variantsText(const Registry& registry);
 
 }  // namespace strm::variants
