@@ -53,7 +53,9 @@ void addTrialFlags(Args& args, const variants::Registry& registry) {
     args.option(axis.name, "POLICY", "override: " + joined(axis.choices));
   addParamFlags(args, false);
   args.option("demo-seed", "N", "seed of the demonstrations the model is learned from", "0")
-      .option("model", "FILE", "use this learned model (strm learn) instead of learning one");
+      .option("model", "FILE",
+              "use this learned model (strm learn) instead of learning one; its kind is the "
+              "trial's model (a --task-model naming another kind is refused)");
 }
 
 void prepareTrial(const Args& args, PreparedTrial& out, const variants::Registry& registry) {
@@ -80,6 +82,14 @@ void prepareTrial(const Args& args, PreparedTrial& out, const variants::Registry
   const auto t0 = std::chrono::steady_clock::now();
   if (args.given("model")) {
     out.model = core::loadStepGaussians(args.str("model"), &s.model_kind);
+    // The file's kind is the trial's model: a model flag naming another is a contradiction, not
+    // a choice to make silently (named variants set no model, so --variant never conflicts).
+    const std::string& flag = experiments::findParam("model")->flag;
+    if (args.given(flag) && settings.learn.model != s.model_kind)
+      throw InputError("--" + flag + " " + args.str(flag) + ": the model file " +
+                       args.str("model") + " holds a " + core::modelKindName(s.model_kind) +
+                       " model; leave out --" + flag + " or learn a " + args.str(flag) +
+                       " model (strm learn --model " + args.str(flag) + ")");
   } else {
     s.model_kind = settings.learn.model;
     out.model = core::learnTaskModel(
