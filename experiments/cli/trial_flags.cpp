@@ -87,9 +87,10 @@ void prepareTrial(const Args& args, PreparedTrial& out, const variants::Registry
     const std::string& flag = experiments::findParam("model")->flag;
     if (args.given(flag) && settings.learn.model != s.model_kind)
       throw InputError("--" + flag + " " + args.str(flag) + ": the model file " +
-                       args.str("model") + " holds a " + core::modelKindName(s.model_kind) +
-                       " model; leave out --" + flag + " or learn a " + args.str(flag) +
-                       " model (strm learn --model " + args.str(flag) + ")");
+                       args.str("model") + " holds a model of kind " +
+                       core::modelKindName(s.model_kind) + "; leave out --" + flag +
+                       " or learn one of kind " + args.str(flag) + " (strm learn --model " +
+                       args.str(flag) + ")");
   } else {
     s.model_kind = settings.learn.model;
     out.model = core::learnTaskModel(
