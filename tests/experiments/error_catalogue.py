@@ -385,6 +385,18 @@ case("learn: more demonstrations than the file holds", ["learn", "--demos", "d.j
 spec_case("model unknown", params(model="gmr"), "gmr")
 spec_case("demonstrations 2.5", params(demonstrations=2.5), "demonstrations")
 spec_case("sweep over an unknown model", spec(sweep={"model": ["hmm", "gmr"]}), "gmr")
+# The model as a variant's field (docs/specs.md): read as params.model is; "base" names a variant.
+spec_case("variant object: unknown model", spec(variants=[{"name": "x", "model": "gmr"}]),
+          "variants[0].model: must be one of hmm | tp-gmm")
+spec_case("variant object: model not a string", spec(variants=[{"name": "x", "model": 1}]),
+          "variants[0].model")
+spec_case("variant object: unknown base", spec(variants=[{"name": "x", "base": "fastest"}]),
+          "variants[0].base: unknown variant 'fastest'")
+spec_case("variant object: base not a string", spec(variants=[{"name": "x", "base": ["fast"]}]),
+          "variants[0].base: expected a string")
+case("run: --model FILE of another kind than --task-model", ["run", "--model", "m.json",
+     "--task-model", "tp-gmm", "--clock", "fixed", "--time-cap", "1"], "holds a model of kind hmm",
+     {"m.json": ("MODEL", None)})
 case("run: --extrapolation-margin 3", ["run", "--extrapolation-margin", "3"], "--extrapolation-margin")
 case("run: --extrapolation-margin on baxter", ["run", "--scenario", "baxter",
      "--extrapolation-margin", "0.5"], "nav2d family only")
