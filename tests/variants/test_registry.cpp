@@ -124,9 +124,11 @@ TEST(Registry, TheReadmeCarriesExactlyTheGeneratedTableOfAxes) {
   ASSERT_NE(e, std::string::npos);
   EXPECT_EQ(text.substr(b + begin.size(), e - b - begin.size()), axesMarkdown(registry()))
       << "regenerate with: strm variants --markdown";
-  // The spec table's variant row (docs/specs.md) names every axis field, in order.
-  std::string fields = "`{\"name\"";
+  // The spec table's variant row (docs/specs.md) names every field of a variant object, in
+  // order: the name, the base, every policy axis, every learning axis.
+  std::string fields = "`{\"name\", \"base\"";
   for (const VariantAxis& a : registry().axes()) fields += ", \"" + a.name + "\"";
+  for (const LearningAxis& a : learningAxes()) fields += ", \"" + a.name + "\"";
   EXPECT_NE(sourceFile("docs/specs.md")
                 .find("| `variants` | names from `strm variants`, or objects " + fields + "}`"),
             std::string::npos)
