@@ -18,6 +18,7 @@
 #include "experiments/spec.hpp"
 #include "experiments/sweep.hpp"
 #include "tests/support/cli.hpp"
+#include "tests/support/input_error.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "variants/registry.hpp"
 
@@ -43,16 +44,6 @@ SweepOptions quiet(const std::string& folder, int max_trials = -1) {
   o.output = folder;
   o.max_trials = max_trials;
   return o;
-}
-
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const core::InputError& e) {
-    return e.what();
-  }
-  return "";
 }
 
 std::size_t column(std::string_view name) {
@@ -130,7 +121,7 @@ TEST(ModelAxis, AVariantObjectSetsTheModelAndStartsFromItsBase) {
 
 TEST(ModelAxis, AnUnknownModelOrBaseInAVariantObjectIsOneLineNamingTheField) {
   const auto parse = [](const std::string& variant) {
-    return errorOf([&] { parseSpec(specText(variant), "s.json", "s"); });
+    return testing::inputErrorOf([&] { parseSpec(specText(variant), "s.json", "s"); });
   };
   EXPECT_EQ(parse(R"({"name": "x", "model": "gmr"})"),
             R"(s.json: variants[0].model: must be one of hmm | tp-gmm, got "gmr")");

@@ -19,6 +19,7 @@
 #include "experiments/sweep.hpp"
 #include "experiments/trial.hpp"
 #include "tests/support/cli.hpp"
+#include "tests/support/input_error.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace strm::experiments {
@@ -58,17 +59,6 @@ std::string withoutWallTimes(const std::string& lines,
 }
 
 std::string read(const std::string& path) { return core::json_io::readFile(path); }
-
-/// The message of the InputError `f` throws ("" if none).
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const core::InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 /// Rows of a CSV file as cells (quoted fields unquoted), header first.
 std::vector<std::vector<std::string>> csvRows(const std::string& path) {
@@ -144,7 +134,7 @@ TEST(RunFolder, ResumingWithAnotherSpecIsRefusedNamingTheFieldAndMetaJsonIsKept)
   const std::string meta = read(run + "/meta.json");
   const Spec other =
       parseSpec(specText(R"("n0": 300, "clock": "fixed", "eps": 0.75)"), "b.json", "folder");
-  const std::string msg = errorOf([&] { runSweep(other, quiet(run)); });
+  const std::string msg = testing::inputErrorOf([&] { runSweep(other, quiet(run)); });
   EXPECT_NE(msg.find("spec.params.eps"), std::string::npos) << msg;
   EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
   EXPECT_EQ(read(run + "/meta.json"), meta);
@@ -157,7 +147,8 @@ TEST(RunFolder, AShardFolderIsNotResumedAsAnotherShard) {
   o.shard = {0, 2};
   runSweep(spec, o);
   o.shard = {1, 2};
-  EXPECT_NE(errorOf([&] { runSweep(spec, o); }).find("holds shard 0/2"), std::string::npos);
+  EXPECT_NE(testing::inputErrorOf([&] { runSweep(spec, o); }).find("holds shard 0/2"),
+            std::string::npos);
 }
 
 TEST(RunFolder, AVariantNameWithACommaIsQuotedAndMatchesOnResume) {
@@ -254,8 +245,8 @@ TEST(RunFolder, ASecondSweepOnAFolderIsRefusedNamingTheHoldersPid) {
   const std::string run = dir.file("run");
   std::filesystem::create_directories(run);
   const RunFolderLock held(run);
-  const std::string msg =
-      errorOf([&] { runSweep(parseSpec(specText(), "a.json", "folder"), quiet(run)); });
+  const std::string msg = testing::inputErrorOf(
+      [&] { runSweep(parseSpec(specText(), "a.json", "folder"), quiet(run)); });
   EXPECT_NE(msg.find("pid " + std::to_string(::getpid())), std::string::npos) << msg;
   EXPECT_EQ(lockHolder(run), static_cast<long>(::getpid()));
 }
@@ -306,7 +297,7 @@ TEST(RunFolder, ASweepRefusedForWhatItsFolderHoldsChangesNothingThereNotEvenALoc
     const std::string& folder = kept.first;
     const std::string& reason = kept.second;
     const auto before = listing(folder);
-    const std::string msg = errorOf([&] { runSweep(spec, quiet(folder)); });
+    const std::string msg = testing::inputErrorOf([&] { runSweep(spec, quiet(folder)); });
     EXPECT_NE(msg.find(reason), std::string::npos) << msg;
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
     EXPECT_EQ(listing(folder), before) << folder;
@@ -315,7 +306,7 @@ TEST(RunFolder, ASweepRefusedForWhatItsFolderHoldsChangesNothingThereNotEvenALoc
   const std::string whole = dir.file("whole");
   runSweep(spec, quiet(whole));
   const auto before = listing(other_schema);
-  const std::string msg = errorOf([&] { mergeRuns(other_schema, {whole}); });
+  const std::string msg = testing::inputErrorOf([&] { mergeRuns(other_schema, {whole}); });
   EXPECT_NE(msg.find("holds a run already"), std::string::npos) << msg;
   EXPECT_EQ(listing(other_schema), before);
 }
@@ -333,9 +324,10 @@ TEST(RunFolder, AMetaJsonWithARepeatedKeyIsRefusedInOneLineBySweepMergeAndStatus
   meta.insert(brace, ",\n \"shard\": {\"index\": 0, \"count\": 1}\n");
   dir.write("run/meta.json", meta);
   const auto before = listing(run);
-  for (const std::string& msg : {errorOf([&] { runSweep(spec, quiet(run)); }),
-                                 errorOf([&] { mergeRuns(dir.file("merged"), {run}); }),
-                                 errorOf([&] { runStatus({run}); })}) {
+  for (const std::string& msg :
+       {testing::inputErrorOf([&] { runSweep(spec, quiet(run)); }),
+        testing::inputErrorOf([&] { mergeRuns(dir.file("merged"), {run}); }),
+        testing::inputErrorOf([&] { runStatus({run}); })}) {
     EXPECT_NE(msg.find(run + "/meta.json: duplicate key 'shard'"), std::string::npos) << msg;
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
   }
@@ -353,7 +345,7 @@ TEST(RunFolder, ADamagedRowWithTheRightColumnCountIsAOneLineErrorNamingTheLine) 
   const std::size_t seed_at = trials.find(",nav2d,", line2) + 7;
   trials.replace(seed_at, 1, "x");  // seed 1 -> x: same number of columns
   core::json_io::writeFile(run + "/trials.csv", trials);
-  const std::string msg = errorOf([&] { runSweep(spec, quiet(run)); });
+  const std::string msg = testing::inputErrorOf([&] { runSweep(spec, quiet(run)); });
   EXPECT_NE(msg.find("trials.csv line 2: seed 'x' is not a number"), std::string::npos) << msg;
   EXPECT_EQ(msg.find('\n'), std::string::npos);
   // Garbage in a number column too.
@@ -366,7 +358,7 @@ TEST(RunFolder, ADamagedRowWithTheRightColumnCountIsAOneLineErrorNamingTheLine) 
   const std::size_t before = garbage.rfind(',', last_comma - 1);
   garbage.replace(before + 1, last_comma - before - 1, "12abc");
   core::json_io::writeFile(run + "/trials.csv", garbage);
-  const std::string msg2 = errorOf([&] { runSweep(spec, quiet(run)); });
+  const std::string msg2 = testing::inputErrorOf([&] { runSweep(spec, quiet(run)); });
   EXPECT_NE(msg2.find("line 2: obstacle_checks_mean '12abc' is not a number"), std::string::npos)
       << msg2;
   core::json_io::writeFile(run + "/trials.csv", good);
@@ -387,7 +379,7 @@ TEST(RunFolder, ARealClockSweepWithMoreJobsThanCoresIsRefusedWithTheReason) {
   const Spec spec = parseSpec(specText(R"("n0": 300, "clock": "real")"), "a.json", "folder");
   SweepOptions o = quiet(dir.file("run"));
   o.jobs = 4096;
-  EXPECT_NE(errorOf([&] { runSweep(spec, o); }).find("a real-clock sweep's timings"),
+  EXPECT_NE(testing::inputErrorOf([&] { runSweep(spec, o); }).find("a real-clock sweep's timings"),
             std::string::npos);
 }
 
@@ -395,15 +387,15 @@ TEST(Spec, DuplicateN0ValuesAndN0AboveMaxVerticesAreRefused) {
   const auto spec = [](const std::string& extra) {
     return R"({"scenario": "nav2d", "seeds": [1], "variants": ["full"], )" + extra + "}";
   };
-  EXPECT_NE(errorOf([&] {
+  EXPECT_NE(testing::inputErrorOf([&] {
               parseSpec(spec(R"("sweep": {"n0": [500, 900, 500]})"), "s", "s");
             }).find("sweep.n0[2]: n0 500 is listed twice"),
             std::string::npos);
-  EXPECT_NE(errorOf([&] {
+  EXPECT_NE(testing::inputErrorOf([&] {
               parseSpec(spec(R"("sweep": {"n0": [500, 6000]})"), "s", "s");
             }).find("n0 (6000) exceeds max_vertices (4000)"),
             std::string::npos);
-  EXPECT_NE(errorOf([&] {
+  EXPECT_NE(testing::inputErrorOf([&] {
               parseSpec(spec(R"("params": {"n0": 5000})"), "s", "s");
             }).find("exceeds max_vertices"),
             std::string::npos);
@@ -454,18 +446,19 @@ TEST(Merge, AMissingShardADuplicateAndAnotherSpecAreRefusedByName) {
     o.shard = {i, 2};
     runSweep(spec, o);
   }
-  const std::string missing = errorOf([&] { mergeRuns(dir.file("m1"), {dir.file("s0")}); });
+  const std::string missing =
+      testing::inputErrorOf([&] { mergeRuns(dir.file("m1"), {dir.file("s0")}); });
   EXPECT_NE(missing.find("1 trials missing: open,serial seed 2 n0 300 (no folder holds shard 1/2)"),
             std::string::npos)
       << missing;
-  const std::string dup = errorOf([&] {
+  const std::string dup = testing::inputErrorOf([&] {
     mergeRuns(dir.file("m2"), {dir.file("s0"), dir.file("s1"), dir.file("s0")});
   });
   EXPECT_NE(dup.find("appear in two folders: open,serial seed 1 n0 300"), std::string::npos) << dup;
   SweepOptions o = quiet(dir.file("other"));
   o.shard = {1, 2};
   runSweep(parseSpec(specText(R"("n0": 300, "clock": "fixed", "k": 7)"), "b.json", "folder"), o);
-  const std::string other = errorOf([&] {
+  const std::string other = testing::inputErrorOf([&] {
     mergeRuns(dir.file("m3"), {dir.file("s0"), dir.file("other")});
   });
   EXPECT_NE(other.find("spec.params.k: 10 -> 7"), std::string::npos) << other;
