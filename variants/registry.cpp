@@ -46,7 +46,7 @@ VariantSpec namedVariant(const std::string& name) {
 const std::vector<LearningAxis>& learningAxes() {
   static const std::vector<LearningAxis> kAxes = {
       {"model",
-       "learned before the trial, not a planner policy (docs/models.md)",
+       "learned before the trial, not a planner policy; docs/models.md",
        {{core::modelKindName(core::ModelKind::kHmm),
          "the paper's left-to-right HMM of Gaussians, learned by segmental k-means (the default: "
          "a variant that sets no model takes params.model)"},
