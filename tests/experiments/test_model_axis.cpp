@@ -19,6 +19,7 @@
 #include "experiments/sweep.hpp"
 #include "tests/support/cli.hpp"
 #include "tests/support/input_error.hpp"
+#include "tests/support/quiet_sweep.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "variants/registry.hpp"
 
@@ -36,14 +37,6 @@ std::string specText(const std::string& variants, const std::string& params = ""
                      const std::string& rest = "") {
   return R"({"name": "m", "scenario": "nav2d", "seeds": [1, 2], "variants": [)" + variants +
          R"(], "params": {"n0": 300, "clock": "fixed")" + params + "}" + rest + "}";
-}
-
-SweepOptions quiet(const std::string& folder, int max_trials = -1) {
-  SweepOptions o;
-  o.progress = false;
-  o.output = folder;
-  o.max_trials = max_trials;
-  return o;
 }
 
 std::size_t column(std::string_view name) {
@@ -137,7 +130,7 @@ TEST(ModelAxis, TwoVariantsDifferingOnlyInTheirModelLearnTwoModelsAndSayEachInTh
   testing::TempDir dir;
   const Spec both = parseSpec(specText(std::string(kOpen) + ", " + kOpenTp), "s.json", "m");
   const std::string run = dir.file("both");
-  runSweep(both, quiet(run));
+  runSweep(both, testing::quietSweep(run));
   const nlohmann::json models = metaModels(run);
   ASSERT_EQ(models.size(), 2u);
   EXPECT_EQ(models[0].at("model"), "hmm");
@@ -158,7 +151,7 @@ TEST(ModelAxis, TwoVariantsDifferingOnlyInTheirModelLearnTwoModelsAndSayEachInTh
     const Spec plain =
         parseSpec(specText(kOpen, tp ? R"(, "model": "tp-gmm")" : ""), "p.json", "m");
     const std::string plain_run = dir.file(tp ? "plain-tp" : "plain");
-    runSweep(plain, quiet(plain_run));
+    runSweep(plain, testing::quietSweep(plain_run));
     EXPECT_EQ(metaModels(plain_run).size(), 1u);
     const FolderRows p = readFolderRows(plain_run, plain, Shard{});
     for (std::size_t seed = 0; seed < 2; ++seed) {
@@ -178,7 +171,7 @@ TEST(ModelAxis, EachDistinctLearnSettingIsLearnedOnceWhateverSetsIt) {
   const Spec s = parseSpec(specText(std::string(kOpen) + ", " + kOpenTp, "",
                                     R"(, "sweep": {"model": ["hmm", "tp-gmm"]})"),
                            "s.json", "m");
-  runSweep(s, quiet(dir.file("run"), 0));
+  runSweep(s, testing::quietSweep(dir.file("run"), 0));
   const nlohmann::json models = metaModels(dir.file("run"));
   ASSERT_EQ(models.size(), 2u);
   EXPECT_EQ(models[0].at("model"), "hmm");
@@ -186,7 +179,7 @@ TEST(ModelAxis, EachDistinctLearnSettingIsLearnedOnceWhateverSetsIt) {
   // A learning axis over two values with one variant: a model a value.
   const Spec states =
       parseSpec(specText(kOpen, "", R"(, "sweep": {"states": [30, 40]})"), "s.json", "m");
-  runSweep(states, quiet(dir.file("states"), 0));
+  runSweep(states, testing::quietSweep(dir.file("states"), 0));
   const nlohmann::json by_states = metaModels(dir.file("states"));
   ASSERT_EQ(by_states.size(), 2u);
   EXPECT_EQ(by_states[0].at("learn").at("states"), 30);
@@ -196,10 +189,11 @@ TEST(ModelAxis, EachDistinctLearnSettingIsLearnedOnceWhateverSetsIt) {
 TEST(ModelAxis, ASpecOfTwoModelsResumesTrialByTrialIntoTheRowsOfOneRun) {
   testing::TempDir dir;
   const Spec s = parseSpec(specText(std::string(kOpen) + ", " + kOpenTp), "s.json", "m");
-  runSweep(s, quiet(dir.file("whole")));
+  runSweep(s, testing::quietSweep(dir.file("whole")));
   const std::string run = dir.file("run");
-  EXPECT_EQ(runSweep(s, quiet(run, 3)).trials_run, 3);  // stops inside open-tp's trials
-  const SweepReport second = runSweep(s, quiet(run));
+  EXPECT_EQ(runSweep(s, testing::quietSweep(run, 3)).trials_run,
+            3);  // stops inside open-tp's trials
+  const SweepReport second = runSweep(s, testing::quietSweep(run));
   EXPECT_EQ(second.trials_skipped, 3);
   EXPECT_EQ(second.trials_run, 1);
   const FolderRows whole = readFolderRows(dir.file("whole"), s, Shard{});

@@ -20,6 +20,7 @@
 #include "experiments/trial.hpp"
 #include "tests/support/cli.hpp"
 #include "tests/support/input_error.hpp"
+#include "tests/support/quiet_sweep.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace strm::experiments {
@@ -31,14 +32,6 @@ std::string specText(const std::string& params = R"("n0": 300, "clock": "fixed")
     "variants": [{"name": "open,serial", "search": "bidijkstra", "loop": "open-loop"}],
     "params": {)" +
          params + "}}";
-}
-
-SweepOptions quiet(const std::string& folder, int max_trials = -1) {
-  SweepOptions o;
-  o.progress = false;
-  o.output = folder;
-  o.max_trials = max_trials;
-  return o;
 }
 
 /// CSV lines with every wall-time column blanked (the rest must repeat exactly).
@@ -130,11 +123,11 @@ TEST(Sweep, AnInterruptedSweepResumesWithEveryTrialAndItsCyclesExactlyOnce) {
 TEST(RunFolder, ResumingWithAnotherSpecIsRefusedNamingTheFieldAndMetaJsonIsKept) {
   testing::TempDir dir;
   const std::string run = dir.file("run");
-  runSweep(parseSpec(specText(), "a.json", "folder"), quiet(run, 1));
+  runSweep(parseSpec(specText(), "a.json", "folder"), testing::quietSweep(run, 1));
   const std::string meta = read(run + "/meta.json");
   const Spec other =
       parseSpec(specText(R"("n0": 300, "clock": "fixed", "eps": 0.75)"), "b.json", "folder");
-  const std::string msg = testing::inputErrorOf([&] { runSweep(other, quiet(run)); });
+  const std::string msg = testing::inputErrorOf([&] { runSweep(other, testing::quietSweep(run)); });
   EXPECT_NE(msg.find("spec.params.eps"), std::string::npos) << msg;
   EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
   EXPECT_EQ(read(run + "/meta.json"), meta);
@@ -143,7 +136,7 @@ TEST(RunFolder, ResumingWithAnotherSpecIsRefusedNamingTheFieldAndMetaJsonIsKept)
 TEST(RunFolder, AShardFolderIsNotResumedAsAnotherShard) {
   testing::TempDir dir;
   const Spec spec = parseSpec(specText(), "a.json", "folder");
-  SweepOptions o = quiet(dir.file("run"), 0);
+  SweepOptions o = testing::quietSweep(dir.file("run"), 0);
   o.shard = {0, 2};
   runSweep(spec, o);
   o.shard = {1, 2};
@@ -155,8 +148,8 @@ TEST(RunFolder, AVariantNameWithACommaIsQuotedAndMatchesOnResume) {
   testing::TempDir dir;
   const std::string run = dir.file("run");
   const Spec spec = parseSpec(specText(), "a.json", "folder");
-  EXPECT_EQ(runSweep(spec, quiet(run, 1)).trials_run, 1);
-  const SweepReport second = runSweep(spec, quiet(run));
+  EXPECT_EQ(runSweep(spec, testing::quietSweep(run, 1)).trials_run, 1);
+  const SweepReport second = runSweep(spec, testing::quietSweep(run));
   EXPECT_EQ(second.trials_skipped, 1);
   EXPECT_EQ(second.trials_run, 2);
   const FolderRows rows = readFolderRows(run, spec, Shard{});
@@ -172,9 +165,9 @@ TEST(RunFolder, ASlowdownSweepResumesTrialByTrialAndItsRowsSayTheirSlowdown) {
     "variants": [{"name": "open", "search": "bidijkstra", "loop": "open-loop"}],
     "params": {"n0": 300, "clock": "scaled"}, "sweep": {"slowdown": [1, 2.5, 8]}})",
                               "s.json", "folder");
-  runSweep(spec, quiet(run, 4));
+  runSweep(spec, testing::quietSweep(run, 4));
   EXPECT_EQ(readFolderRows(run, spec, Shard{}).done.size(), 4u);
-  runSweep(spec, quiet(run));  // resumes the last two
+  runSweep(spec, testing::quietSweep(run));  // resumes the last two
   const FolderRows rows = readFolderRows(run, spec, Shard{});
   ASSERT_EQ(rows.done.size(), 6u);
   const auto grid = expandGrid(spec);
@@ -204,9 +197,9 @@ TEST(RunFolder, AParameterSweepResumesTrialByTrialAndItsRowsCarryTheirPoint) {
     "params": {"n0": 300, "clock": "fixed"},
     "sweep": {"sensor_noise": [0, 0.05], "states": [30, 40]}})",
                               "s.json", "folder");
-  runSweep(spec, quiet(run, 5));
+  runSweep(spec, testing::quietSweep(run, 5));
   EXPECT_EQ(readFolderRows(run, spec, Shard{}).done.size(), 5u);
-  runSweep(spec, quiet(run));  // resumes the last three
+  runSweep(spec, testing::quietSweep(run));  // resumes the last three
   const FolderRows rows = readFolderRows(run, spec, Shard{});
   ASSERT_EQ(rows.done.size(), 8u);
   const auto column = [](std::string_view name) {
@@ -225,7 +218,7 @@ TEST(RunFolder, AParameterSweepResumesTrialByTrialAndItsRowsCarryTheirPoint) {
     "variants": [{"name": "open", "search": "bidijkstra", "loop": "open-loop"}],
     "params": {"n0": 300, "clock": "fixed", "sensor_noise": 0.05, "states": 30}})",
                                "p.json", "folder");
-  runSweep(plain, quiet(plain_run));
+  runSweep(plain, testing::quietSweep(plain_run));
   const FolderRows plain_rows = readFolderRows(plain_run, plain, Shard{});
   for (long seed : {1L, 2L}) {
     const std::size_t swept = seed == 1 ? 4 : 5;  // point (0.05, 30) is the third, after 2 x 2
@@ -246,7 +239,7 @@ TEST(RunFolder, ASecondSweepOnAFolderIsRefusedNamingTheHoldersPid) {
   std::filesystem::create_directories(run);
   const RunFolderLock held(run);
   const std::string msg = testing::inputErrorOf(
-      [&] { runSweep(parseSpec(specText(), "a.json", "folder"), quiet(run)); });
+      [&] { runSweep(parseSpec(specText(), "a.json", "folder"), testing::quietSweep(run)); });
   EXPECT_NE(msg.find("pid " + std::to_string(::getpid())), std::string::npos) << msg;
   EXPECT_EQ(lockHolder(run), static_cast<long>(::getpid()));
 }
@@ -260,7 +253,9 @@ TEST(RunFolder, TheLockOfAProcessThatDiedIsTakenOver) {
   ::waitpid(child, nullptr, 0);
   std::ofstream(run + "/lock") << child << "\n";  // what a sweep killed by SIGKILL leaves
   EXPECT_EQ(lockHolder(run), 0);
-  EXPECT_EQ(runSweep(parseSpec(specText(), "a.json", "folder"), quiet(run, 1)).trials_run, 1);
+  EXPECT_EQ(
+      runSweep(parseSpec(specText(), "a.json", "folder"), testing::quietSweep(run, 1)).trials_run,
+      1);
 }
 
 /// Every file of a folder with its contents: what a refused sweep must leave as it was.
@@ -277,7 +272,7 @@ TEST(RunFolder, ASweepRefusedForWhatItsFolderHoldsChangesNothingThereNotEvenALoc
   // Run folders as they are copied or shipped: without the lock file a sweep leaves.
   const std::string other_spec = dir.file("other-spec");
   runSweep(parseSpec(specText(R"("n0": 300, "clock": "fixed", "eps": 0.75)"), "b.json", "folder"),
-           quiet(other_spec, 1));
+           testing::quietSweep(other_spec, 1));
   std::filesystem::remove(other_spec + "/lock");
   const std::string older = dir.file("older");
   std::filesystem::create_directories(older);
@@ -297,14 +292,15 @@ TEST(RunFolder, ASweepRefusedForWhatItsFolderHoldsChangesNothingThereNotEvenALoc
     const std::string& folder = kept.first;
     const std::string& reason = kept.second;
     const auto before = listing(folder);
-    const std::string msg = testing::inputErrorOf([&] { runSweep(spec, quiet(folder)); });
+    const std::string msg =
+        testing::inputErrorOf([&] { runSweep(spec, testing::quietSweep(folder)); });
     EXPECT_NE(msg.find(reason), std::string::npos) << msg;
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
     EXPECT_EQ(listing(folder), before) << folder;
   }
   // A merge into a folder that holds a run is refused the same way.
   const std::string whole = dir.file("whole");
-  runSweep(spec, quiet(whole));
+  runSweep(spec, testing::quietSweep(whole));
   const auto before = listing(other_schema);
   const std::string msg = testing::inputErrorOf([&] { mergeRuns(other_schema, {whole}); });
   EXPECT_NE(msg.find("holds a run already"), std::string::npos) << msg;
@@ -315,7 +311,7 @@ TEST(RunFolder, AMetaJsonWithARepeatedKeyIsRefusedInOneLineBySweepMergeAndStatus
   testing::TempDir dir;
   const Spec spec = parseSpec(specText(), "a.json", "folder");
   const std::string run = dir.file("run");
-  runSweep(spec, quiet(run, 1));
+  runSweep(spec, testing::quietSweep(run, 1));
   std::filesystem::remove(run + "/lock");
   // The second "shard" would silently win if the file were read without json_io.
   std::string meta = read(run + "/meta.json");
@@ -325,7 +321,7 @@ TEST(RunFolder, AMetaJsonWithARepeatedKeyIsRefusedInOneLineBySweepMergeAndStatus
   dir.write("run/meta.json", meta);
   const auto before = listing(run);
   for (const std::string& msg :
-       {testing::inputErrorOf([&] { runSweep(spec, quiet(run)); }),
+       {testing::inputErrorOf([&] { runSweep(spec, testing::quietSweep(run)); }),
         testing::inputErrorOf([&] { mergeRuns(dir.file("merged"), {run}); }),
         testing::inputErrorOf([&] { runStatus({run}); })}) {
     EXPECT_NE(msg.find(run + "/meta.json: duplicate key 'shard'"), std::string::npos) << msg;
@@ -339,13 +335,13 @@ TEST(RunFolder, ADamagedRowWithTheRightColumnCountIsAOneLineErrorNamingTheLine) 
   testing::TempDir dir;
   const std::string run = dir.file("run");
   const Spec spec = parseSpec(specText(), "a.json", "folder");
-  runSweep(spec, quiet(run, 2));
+  runSweep(spec, testing::quietSweep(run, 2));
   std::string trials = read(run + "/trials.csv");
   const std::size_t line2 = trials.find('\n') + 1;
   const std::size_t seed_at = trials.find(",nav2d,", line2) + 7;
   trials.replace(seed_at, 1, "x");  // seed 1 -> x: same number of columns
   core::json_io::writeFile(run + "/trials.csv", trials);
-  const std::string msg = testing::inputErrorOf([&] { runSweep(spec, quiet(run)); });
+  const std::string msg = testing::inputErrorOf([&] { runSweep(spec, testing::quietSweep(run)); });
   EXPECT_NE(msg.find("trials.csv line 2: seed 'x' is not a number"), std::string::npos) << msg;
   EXPECT_EQ(msg.find('\n'), std::string::npos);
   // Garbage in a number column too.
@@ -358,11 +354,11 @@ TEST(RunFolder, ADamagedRowWithTheRightColumnCountIsAOneLineErrorNamingTheLine) 
   const std::size_t before = garbage.rfind(',', last_comma - 1);
   garbage.replace(before + 1, last_comma - before - 1, "12abc");
   core::json_io::writeFile(run + "/trials.csv", garbage);
-  const std::string msg2 = testing::inputErrorOf([&] { runSweep(spec, quiet(run)); });
+  const std::string msg2 = testing::inputErrorOf([&] { runSweep(spec, testing::quietSweep(run)); });
   EXPECT_NE(msg2.find("line 2: obstacle_checks_mean '12abc' is not a number"), std::string::npos)
       << msg2;
   core::json_io::writeFile(run + "/trials.csv", good);
-  EXPECT_EQ(runSweep(spec, quiet(run)).trials_run, 1);
+  EXPECT_EQ(runSweep(spec, testing::quietSweep(run)).trials_run, 1);
 }
 
 TEST(RunFolder, MaxTrialsBelowZeroIsRefused) {
@@ -377,7 +373,7 @@ TEST(RunFolder, MaxTrialsBelowZeroIsRefused) {
 TEST(RunFolder, ARealClockSweepWithMoreJobsThanCoresIsRefusedWithTheReason) {
   testing::TempDir dir;
   const Spec spec = parseSpec(specText(R"("n0": 300, "clock": "real")"), "a.json", "folder");
-  SweepOptions o = quiet(dir.file("run"));
+  SweepOptions o = testing::quietSweep(dir.file("run"));
   o.jobs = 4096;
   EXPECT_NE(testing::inputErrorOf([&] { runSweep(spec, o); }).find("a real-clock sweep's timings"),
             std::string::npos);
@@ -408,11 +404,11 @@ TEST(Spec, DuplicateN0ValuesAndN0AboveMaxVerticesAreRefused) {
 TEST(Merge, ShardsMergeIntoWhatOneSweepWritesAndTheJobsRunnerWritesTheSame) {
   testing::TempDir dir;
   const Spec spec = parseSpec(specText(), "a.json", "folder");
-  SweepOptions whole = quiet(dir.file("whole"));
+  SweepOptions whole = testing::quietSweep(dir.file("whole"));
   whole.jobs = 2;
   runSweep(spec, whole);
   for (int i = 0; i < 2; ++i) {
-    SweepOptions o = quiet(dir.file("s" + std::to_string(i)));
+    SweepOptions o = testing::quietSweep(dir.file("s" + std::to_string(i)));
     o.shard = {i, 2};
     runSweep(spec, o);
   }
@@ -442,7 +438,7 @@ TEST(Merge, AMissingShardADuplicateAndAnotherSpecAreRefusedByName) {
   testing::TempDir dir;
   const Spec spec = parseSpec(specText(), "a.json", "folder");
   for (int i = 0; i < 2; ++i) {
-    SweepOptions o = quiet(dir.file("s" + std::to_string(i)));
+    SweepOptions o = testing::quietSweep(dir.file("s" + std::to_string(i)));
     o.shard = {i, 2};
     runSweep(spec, o);
   }
@@ -455,7 +451,7 @@ TEST(Merge, AMissingShardADuplicateAndAnotherSpecAreRefusedByName) {
     mergeRuns(dir.file("m2"), {dir.file("s0"), dir.file("s1"), dir.file("s0")});
   });
   EXPECT_NE(dup.find("appear in two folders: open,serial seed 1 n0 300"), std::string::npos) << dup;
-  SweepOptions o = quiet(dir.file("other"));
+  SweepOptions o = testing::quietSweep(dir.file("other"));
   o.shard = {1, 2};
   runSweep(parseSpec(specText(R"("n0": 300, "clock": "fixed", "k": 7)"), "b.json", "folder"), o);
   const std::string other = testing::inputErrorOf([&] {
