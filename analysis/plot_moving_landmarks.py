@@ -4,11 +4,13 @@
 
 usage: plot_moving_landmarks.py RUN_DIR [RUN_DIR ...] --out DIR
 
-Writes DIR/moving-landmarks.png (two panels per task: success rate with 95% Wilson intervals, and
-the 99th percentile of the cycles whose landmark reading changed after the landmark began to move,
-with a 95% bootstrap interval over trials; one line per variant and sensor noise) and
-DIR/moving-landmarks.md (the same figures as a table, with the median of those cycles). Exits 2
-with one line on stderr for a folder it cannot read.
+Writes DIR/moving-landmarks.png (two panels per task: success rate with 95% Wilson intervals, one
+line per variant, sensor noise and clock; and the 99th percentile of the cycles whose landmark
+reading changed after the landmark began to move, with a 95% bootstrap interval over trials, from
+real-clock trials only) and DIR/moving-landmarks.md (the same figures as a table, with the median
+of those cycles). A fixed-clock trial's cycle times are not plotted: its simulated time does not
+depend on them, so such sweeps run several trials at once beside other work, and their wall times
+are not measurements. Exits 2 with one line on stderr for a folder it cannot read.
 """
 from __future__ import annotations
 
@@ -50,11 +52,13 @@ def summarise(runs: list[sr.Run]) -> pd.DataFrame:
     rows = []
     for run in runs:
         cyc = changed_cycles(run)
-        for (scenario, variant, speed, noise), t in run.trials.groupby(
-                ["scenario", "variant", "landmark_speed", "sensor_noise"]):
+        for (scenario, variant, speed, noise, clock), t in run.trials.groupby(
+                ["scenario", "variant", "landmark_speed", "sensor_noise", "clock"]):
             seeds = set(t["seed"])
             c = cyc[(cyc["scenario"] == scenario) & (cyc["variant"] == variant) &
                     cyc["seed"].isin(seeds)]
+            if clock != "real":
+                c = c.iloc[0:0]  # wall times of a fixed-clock sweep are not measurements
             per_trial = [g["wall_ms"].to_numpy() for _, g in c.groupby("seed")]
             p99, lo, hi = p99_interval(per_trial, rng)
             n, k = len(t), int(t["success"].sum())
@@ -62,7 +66,7 @@ def summarise(runs: list[sr.Run]) -> pd.DataFrame:
             # A spec's sweep labels each trial "variant landmark_speed=... sensor_noise=...":
             # the speed and noise have their own columns, so a line is the variant's name.
             rows.append({"scenario": scenario, "variant": variant.split(" ")[0], "speed": speed,
-                         "noise": noise,
+                         "noise": noise, "clock": clock,
                          "trials": n, "successes": k, "success": k / n if n else float("nan"),
                          "success_lo": wl, "success_hi": wh,
                          "median_ms": float(np.median(c["wall_ms"])) if len(c) else float("nan"),
@@ -71,10 +75,10 @@ def summarise(runs: list[sr.Run]) -> pd.DataFrame:
     table = pd.DataFrame(rows)
     # A variant run in several folders at one speed (e.g. with another landmark_tolerance, which
     # is a parameter, not a column) is told apart by its folder's name.
-    key = ["scenario", "variant", "speed", "noise"]
+    key = ["scenario", "variant", "speed", "noise", "clock"]
     twice = table.duplicated(key, keep=False)
     table.loc[twice, "variant"] = table.loc[twice, "variant"] + " (" + table.loc[twice, "run"] + ")"
-    return table.sort_values(["scenario", "noise", "variant", "speed"])
+    return table.sort_values(["scenario", "clock", "noise", "variant", "speed"])
 
 
 def plot(table: pd.DataFrame, path: Path) -> None:
@@ -85,20 +89,22 @@ def plot(table: pd.DataFrame, path: Path) -> None:
     fig, axes = plt.subplots(len(scenarios), 2, figsize=(11, 3.8 * len(scenarios)), squeeze=False)
     for row, scenario in enumerate(scenarios):
         t = table[table["scenario"] == scenario]
-        for (variant, noise), g in t.groupby(["variant", "noise"]):
-            label = f"{variant}" + (f", noise {noise:g} m" if noise else "")
+        for (variant, noise, clock), g in t.groupby(["variant", "noise", "clock"]):
+            label = f"{variant}" + (f", noise {noise:g} m" if noise else "") + f", {clock} clock"
             style = "--" if noise else "-"
             ax = axes[row][0]
             ax.errorbar(g["speed"], g["success"],
                         yerr=[g["success"] - g["success_lo"], g["success_hi"] - g["success"]],
                         ls=style, marker="o", capsize=3, label=label)
+            if clock != "real":
+                continue
             ax = axes[row][1]
             ax.errorbar(g["speed"], g["p99_ms"],
                         yerr=[g["p99_ms"] - g["p99_lo"], g["p99_hi"] - g["p99_ms"]],
                         ls=style, marker="o", capsize=3, label=label)
         axes[row][0].set(title=f"{scenario}: success", xlabel="landmark speed (x demo speed)",
                          ylabel="success rate", ylim=(-0.05, 1.05))
-        axes[row][1].set(title=f"{scenario}: p99 of cycles whose reading changed",
+        axes[row][1].set(title=f"{scenario}: p99 of cycles whose reading changed (real clock)",
                          xlabel="landmark speed (x demo speed)", ylabel="ms", yscale="log")
         axes[row][0].legend(fontsize=7)
     fig.tight_layout()
@@ -106,11 +112,11 @@ def plot(table: pd.DataFrame, path: Path) -> None:
 
 
 def markdown(table: pd.DataFrame) -> str:
-    header = ["task", "variant", "noise (m)", "speed", "success", "median ms", "p99 ms [95% CI]",
+    header = ["task", "variant", "clock", "noise (m)", "speed", "success", "median ms", "p99 ms [95% CI]",
               "cycles"]
     rows = []
     for _, r in table.iterrows():
-        rows.append([r["scenario"], r["variant"], f"{r['noise']:g}", f"{r['speed']:g}",
+        rows.append([r["scenario"], r["variant"], r["clock"], f"{r['noise']:g}", f"{r['speed']:g}",
                      f"{r['successes']}/{r['trials']} [{r['success_lo']:.2f}, {r['success_hi']:.2f}]",
                      sr.fmt(r["median_ms"], 2), f"{sr.fmt(r['p99_ms'], 1)} "
                      f"[{sr.fmt(r['p99_lo'], 1)}, {sr.fmt(r['p99_hi'], 1)}]", str(r["cycles"])])

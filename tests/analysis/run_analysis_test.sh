@@ -55,6 +55,21 @@ rc=$?
 [[ $rc -eq 2 && $(wc -l <"$tmp/errm2.txt") -eq 1 ]] || { cat "$tmp/errm2.txt"; fail "plot_models.py on a missing folder: exit code $rc"; }
 [[ -s $tmp/elsewhere/tables.md && -s $tmp/elsewhere/baxter_variants.png ]] || fail "--out ignored"
 
+# 1c. plot_moving_landmarks.py: a real-clock folder's changed-reading cycles give a p99 (the
+#    fixture's full on nav2d changes its reading once per trial, 3 trials); the same trials under
+#    a fixed clock give none, their successes kept.
+$py "$src/analysis/plot_moving_landmarks.py" "$tmp/run" --out "$tmp/ml" >/dev/null 2>"$tmp/errml.txt" \
+  || { cat "$tmp/errml.txt"; fail "plot_moving_landmarks.py"; }
+[[ -s "$tmp/ml/moving-landmarks.png" ]] || fail "plot_moving_landmarks.py drew no figure"
+grep -Eq '^\| nav2d \| full \| real \| 0 \| 0.2 \| 3/3 [^|]*\| [0-9.]+ \| [0-9.]+ \[[^|]*\| 3 \|$' "$tmp/ml/moving-landmarks.md" \
+  || { cat "$tmp/ml/moving-landmarks.md"; fail "plot_moving_landmarks.py: no real-clock p99 for nav2d full"; }
+cp -r "$tmp/run" "$tmp/fixed"
+sed -i '2,$s/,real,/,fixed,/' "$tmp/fixed/trials.csv"
+$py "$src/analysis/plot_moving_landmarks.py" "$tmp/fixed" --out "$tmp/ml2" >/dev/null 2>&1 \
+  || fail "plot_moving_landmarks.py on a fixed-clock folder"
+grep -q '^| nav2d | full | fixed | 0 | 0.2 | 3/3 .*| – | – \[–, –\] | 0 |$' "$tmp/ml2/moving-landmarks.md" \
+  || { cat "$tmp/ml2/moving-landmarks.md"; fail "plot_moving_landmarks.py: a fixed-clock cell has cycle times"; }
+
 # The Wilson intervals of the tables against published values.
 $py -c "
 import sys; sys.path.insert(0, '$src/analysis'); import strm_results as sr
