@@ -188,10 +188,11 @@ Forecast Predictor::forecast(double t_from, const std::vector<double>& when,
     return a;
   };
   f.now = predict(t_from);
-  f.variance = Mat::Zero(states, L);
+  if (settings_.widen) f.variance = Mat::Zero(states, L);
   for (int s = 0; s < states; ++s) {
     const double t = when[static_cast<std::size_t>(s)];
     f.steps.push_back(predict(t));
+    if (!settings_.widen) continue;
     for (Eigen::Index l = 0; l < L; ++l)
       f.variance(s, l) = predictVariance(tracks_[static_cast<std::size_t>(l)], t);
   }

@@ -89,6 +89,10 @@ struct PredictionSettings {
   double accel_density = 1e-4;
   /// kalman: prior standard deviation of each velocity coordinate at the first reading, m/s.
   double initial_speed = 0.3;
+  /// kalman: whether the prediction variance widens each step's Gaussian (docs/design.md §17);
+  /// false plans for the predicted means alone (certainty equivalence), an ablation of the
+  /// variance's share.
+  bool widen = true;
   /// kalman: floor on the measurement standard deviation, m (the sensor's noise when larger):
   /// a filter told that readings are exact would trust one reading's rounding as a velocity.
   double min_noise = 1e-3;

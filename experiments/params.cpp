@@ -354,6 +354,10 @@ std::vector<Param> makeParams() {
       bind<&TS::executor, &ES::prediction, &PrS::initial_speed>(
           number("kalman_initial_speed", "kalman-initial-speed", kExecutor, "m/s", 0, false, 1e6,
                  "prediction kalman: prior standard deviation of each velocity coordinate")),
+      bind<&TS::executor, &ES::prediction, &PrS::widen>(
+          boolean("kalman_widen", "kalman-widen", kExecutor,
+                  "prediction kalman: the prediction variance widens each step's Gaussian "
+                  "(false: plan for the predicted means alone)")),
   };
 }
 

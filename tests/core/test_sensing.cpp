@@ -168,6 +168,31 @@ TEST(Predictor, KalmanAgreesWithATextbookMatrixFilter) {
   EXPECT_EQ(f.now, f.steps[0]);
 }
 
+TEST(Predictor, KalmanWithoutWideningPlansForTheSameMeansAndNoVariance) {
+  PredictionSettings wide, narrow;
+  wide.kind = narrow.kind = PredictionKind::kKalman;
+  narrow.widen = false;
+  Sensor sensor(SensingSettings{}, 3);
+  Predictor a(wide, 0.0), b(narrow, 0.0);
+  for (int i = 0; i <= 40; ++i) {
+    const Reading& r = sensor.read(0.1 * i, at(1.0 + 0.2 * i * 0.1, 1.0));
+    a.observe(r);
+    b.observe(r);
+  }
+  const std::vector<double> when = stepTimesAtPace(4.0, 0, 3, {1.0, 1.0, 1.0});
+  const Forecast fa = a.forecast(4.0, when, {}), fb = b.forecast(4.0, when, {});
+  ASSERT_EQ(fb.steps.size(), 3u);
+  EXPECT_EQ(fb.now, fa.now);
+  for (int s = 0; s < 3; ++s) {
+    EXPECT_EQ(fb.at(s), fa.at(s)) << s;
+    EXPECT_GT(fa.varianceAt(s, 0), 0.0) << s;
+    EXPECT_EQ(fb.varianceAt(s, 0), 0.0) << s;
+  }
+  EXPECT_EQ(fb.variance.size(), 0);
+  // Two seconds ahead the filter has the beacon's 0.2 m/s: 1.8 + 0.4 m at 4 + 2 s.
+  EXPECT_NEAR(fb.at(2)(0, 0), 2.2, 0.01);
+}
+
 TEST(Predictor, NoneIsTheLastReadingAndOracleTheTruthAtEachStepsTime) {
   Sensor sensor(SensingSettings{}, 1);
   Predictor none(PredictionSettings{}, 0.0);
