@@ -277,6 +277,12 @@ TrialResult runTrial(Scenario& scenario, ReplanningPlanner& planner,
   // The sensor's streams are seeded by the test case alone, apart from the planner's generator.
   Sensor sensor(settings.sensing, static_cast<std::uint64_t>(scenario.seed()));
   Predictor predictor(settings.prediction, settings.sensing.noise);
+  {
+    std::vector<std::optional<Box>> regions;
+    for (Eigen::Index l = 0; l < scenario.landmarks().cols(); ++l)
+      regions.push_back(scenario.landmarkRegion(static_cast<int>(l)));
+    predictor.setRegions(std::move(regions));
+  }
   // Moving obstacles: their centres read like landmarks by a second sensor, seeded apart; their
   // radii are known.
   const int obstacles = scenario.movingObstacleCount();

@@ -106,23 +106,23 @@ Vec MovingPoint::unbounded(double tau) const {
   return start_;
 }
 
-Vec MovingPoint::reflect(Vec x) const {
+Vec reflectIntoBox(Vec x, const Vec& lo, const Vec& hi) {
   for (Eigen::Index i = 0; i < x.size(); ++i) {
-    const double span = hi_[i] - lo_[i];
+    const double span = hi[i] - lo[i];
     if (!(span > 0.0)) {
-      x[i] = lo_[i];
+      x[i] = lo[i];
       continue;
     }
-    double y = std::fmod(x[i] - lo_[i], 2.0 * span);
+    double y = std::fmod(x[i] - lo[i], 2.0 * span);
     if (y < 0.0) y += 2.0 * span;
-    x[i] = lo_[i] + (y <= span ? y : 2.0 * span - y);
+    x[i] = lo[i] + (y <= span ? y : 2.0 * span - y);
   }
   return x;
 }
 
 Vec MovingPoint::at(double tau) const {
   if (!(tau > 0.0) || kind_ == MotionKind::kJump) return start_;
-  return reflect(unbounded(tau));
+  return reflectIntoBox(unbounded(tau), lo_, hi_);
 }
 
 }  // namespace strm::core

@@ -29,6 +29,10 @@ const char* motionName(MotionKind kind);
 /// The names above in MotionKind's order (spec choices).
 std::vector<std::string> motionNames();
 
+/// x folded into the box [lo, hi] coordinate by coordinate, as a ball bounces off its walls: the
+/// point an unbounded path reaches, reflected (a coordinate whose span is 0 is lo's).
+Vec reflectIntoBox(Vec x, const Vec& lo, const Vec& hi);
+
 /// A point moving inside the box [lo, hi] from `start` (inside the box) at time 0. The path
 /// (straight, a random walk of straight pieces, or a sine) is first laid out unbounded and then
 /// reflected into the box coordinate by coordinate, as a ball bounces off the walls: the speed is
@@ -55,7 +59,6 @@ class MovingPoint {
 
  private:
   Vec unbounded(double tau) const;
-  Vec reflect(Vec x) const;
 
   MotionKind kind_ = MotionKind::kJump;
   Vec lo_, hi_, start_, direction_;

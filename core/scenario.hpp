@@ -4,6 +4,7 @@
 // scenario is a pure function of (seed, parameters) and one object serves one trial.
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -77,6 +78,13 @@ class Scenario {
   virtual Landmarks landmarksAt(double t) const {
     static_cast<void>(t);
     return landmarks();
+  }
+  /// The box landmark l moves in (its coordinates; a coordinate that never changes has lo = hi),
+  /// or nothing for a landmark that stays put or moves without bounds: what a robot may know of
+  /// its world, used by `kalman_walls` (docs/design.md §17). The default: nothing.
+  virtual std::optional<Box> landmarkRegion(int l) const {
+    static_cast<void>(l);
+    return std::nullopt;
   }
   /// Largest gap of simulated time between trace samples the checker needs while something in
   /// the world moves (+inf: the world moves only when the robot does, so traceResolution()

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/motion.hpp"
+
 namespace strm::core {
 
 namespace {
@@ -184,6 +186,9 @@ Forecast Predictor::forecast(double t_from, const std::vector<double>& when,
     for (Eigen::Index l = 0; l < L; ++l) {
       const Track& k = tracks_[static_cast<std::size_t>(l)];
       a.col(l) = k.position + std::max(0.0, t - k.time) * k.velocity;
+      const auto i = static_cast<std::size_t>(l);
+      if (settings_.walls && i < regions_.size() && regions_[i])
+        a.col(l) = reflectIntoBox(a.col(l), regions_[i]->lo, regions_[i]->hi);
     }
     return a;
   };

@@ -6,6 +6,7 @@
 // it, which is the paper's closed loop.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -93,6 +94,9 @@ struct PredictionSettings {
   /// false plans for the predicted means alone (certainty equivalence), an ablation of the
   /// variance's share.
   bool widen = true;
+  /// kalman: each predicted mean folded into its landmark's region (Scenario::landmarkRegion) as
+  /// the motion bounces off the region's walls; false extrapolates in a straight line.
+  bool walls = false;
   /// kalman: floor on the measurement standard deviation, m (the sensor's noise when larger):
   /// a filter told that readings are exact would trust one reading's rounding as a velocity.
   double min_noise = 1e-3;
@@ -134,6 +138,8 @@ class Predictor {
   Predictor(const PredictionSettings& settings, double sensor_noise);
   /// Takes in a reading: the landmarks read since the last call update the filter.
   void observe(const Reading& reading);
+  /// The regions of the landmarks (index l: landmark l's, or nothing), used with `walls`.
+  void setRegions(std::vector<std::optional<Box>> regions) { regions_ = std::move(regions); }
   /// The forecast for a plan that takes over at t_from; `step_times[s]` is when task step s is
   /// expected (one per step, e.g. stepTimesAtPace's). `truth(t)`: the true landmarks at time t
   /// (the oracle's; unused otherwise).
@@ -156,6 +162,7 @@ class Predictor {
   double measurement_variance_;
   Reading last_;
   std::vector<Track> tracks_;
+  std::vector<std::optional<Box>> regions_;
 };
 
 }  // namespace strm::core

@@ -13,6 +13,11 @@ using Mat = Eigen::MatrixXd;
 /// Landmark positions in task space: one column per landmark (point_dim x L).
 using Landmarks = Eigen::MatrixXd;
 
+/// An axis-aligned box [lo, hi] (each coordinate lo <= hi), e.g. the region a landmark moves in.
+struct Box {
+  Vec lo, hi;
+};
+
 /// The one random generator type; every trial owns one, seeded explicitly (no global state).
 using Rng = std::mt19937_64;
 

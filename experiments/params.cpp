@@ -358,6 +358,10 @@ std::vector<Param> makeParams() {
           boolean("kalman_widen", "kalman-widen", kExecutor,
                   "prediction kalman: the prediction variance widens each step's Gaussian "
                   "(false: plan for the predicted means alone)")),
+      bind<&TS::executor, &ES::prediction, &PrS::walls>(
+          boolean("kalman_walls", "kalman-walls", kExecutor,
+                  "prediction kalman: predicted landmarks bounce off the walls of their region "
+                  "(false: straight on)")),
   };
 }
 

@@ -210,6 +210,13 @@ core::Landmarks BaxterScenario::landmarksAt(double t) const {
   return a;
 }
 
+std::optional<core::Box> BaxterScenario::landmarkRegion(int l) const {
+  if (l != 0 || params_.landmark_motion == core::MotionKind::kJump) return std::nullopt;
+  const Params& p = params_;
+  return core::Box{bowlLandmark(p, Eigen::Vector2d(p.bowl_x_min, p.bowl_y_min)),
+                   bowlLandmark(p, Eigen::Vector2d(p.bowl_x_max, p.bowl_y_max))};
+}
+
 double BaxterScenario::traceInterval() const {
   double interval = std::numeric_limits<double>::infinity();
   if (params_.landmark_motion != core::MotionKind::kJump && params_.landmark_speed > 0.0)

@@ -92,6 +92,8 @@ class BaxterScenario : public core::Scenario {
   void advance(const core::Vec& q, int step, int states, double time) override;
   bool landmarksMoved() const override { return moved_; }
   core::Landmarks landmarksAt(double t) const override;
+  /// The bowl's region (at its height) when it moves on its own (landmark 0, not under `jump`).
+  std::optional<core::Box> landmarkRegion(int l) const override;
   /// The time a moving bowl takes to move a quarter of its radius, or a moving obstacle a
   /// quarter of moving_radius (the shorter); +inf when nothing moves on its own.
   double traceInterval() const override;

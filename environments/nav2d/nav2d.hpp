@@ -342,6 +342,8 @@ class Nav2dScenario : public core::Scenario {
   void advance(const core::Vec& q, int step, int states, double time) override;
   bool landmarksMoved() const override { return moved_; }
   core::Landmarks landmarksAt(double t) const override;
+  /// The beacon's region when it moves on its own (landmark 0, not under `jump`); nothing else.
+  std::optional<core::Box> landmarkRegion(int l) const override;
   /// A quarter of trace_resolution at the speed of a moving beacon or of the moving discs (the
   /// faster); +inf when nothing moves on its own.
   double traceInterval() const override;

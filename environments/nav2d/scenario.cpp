@@ -351,6 +351,11 @@ core::Landmarks Nav2dScenario::landmarksAt(double t) const {
   return a;
 }
 
+std::optional<core::Box> Nav2dScenario::landmarkRegion(int l) const {
+  if (l != 0 || params_.landmark_motion == core::MotionKind::kJump) return std::nullopt;
+  return core::Box{params_.beacon_region.lo, params_.beacon_region.hi};
+}
+
 double Nav2dScenario::traceInterval() const {
   double speed = 0.0;
   if (params_.landmark_motion != core::MotionKind::kJump) speed = params_.landmark_speed;

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "core/edge_cost.hpp"
+#include "core/motion.hpp"
 #include "core/task_model.hpp"
 #include "environments/plane/plane.hpp"
 
@@ -191,6 +192,42 @@ TEST(Predictor, KalmanWithoutWideningPlansForTheSameMeansAndNoVariance) {
   EXPECT_EQ(fb.variance.size(), 0);
   // Two seconds ahead the filter has the beacon's 0.2 m/s: 1.8 + 0.4 m at 4 + 2 s.
   EXPECT_NEAR(fb.at(2)(0, 0), 2.2, 0.01);
+}
+
+// With walls, a forecast seconds ahead follows a landmark that bounces in its box: the filter's
+// straight line folded at the walls lands where the true (reflected) motion is, and without walls
+// it runs out of the box.
+TEST(Predictor, KalmanWithWallsFoldsItsForecastIntoTheLandmarksRegion) {
+  const Box box{(Vec(2) << 0.0, 0.0).finished(), (Vec(2) << 2.0, 1.0).finished()};
+  const MovingPoint truth(MotionKind::kConstantVelocity, box.lo, box.hi,
+                          (Vec(2) << 0.5, 0.5).finished(), 1.0, 7);
+  PredictionSettings straight, walls;
+  straight.kind = walls.kind = PredictionKind::kKalman;
+  walls.walls = true;
+  Predictor a(straight, 0.0), b(walls, 0.0);
+  b.setRegions({box});
+  Sensor sensor(SensingSettings{}, 5);
+  // 0.3 s of readings: the landmark has not reached a wall yet, so the filter sees a straight
+  // line at 1 m/s.
+  double t = 0.0;
+  for (; t <= 0.3 + 1e-9; t += 0.02) {
+    const Landmarks l = truth.at(t);
+    a.observe(sensor.read(t, l));
+    b.observe(sensor.read(t, l));
+  }
+  const std::vector<double> when{t, t + 1.5, t + 3.0};
+  const Forecast fa = a.forecast(t, when, {}), fb = b.forecast(t, when, {});
+  for (int s = 0; s < 3; ++s) {
+    const Vec x = fb.at(s).col(0), truth_x = truth.at(when[s]);
+    EXPECT_LE((x - truth_x).norm(), 0.03) << s;
+    EXPECT_TRUE((x.array() >= box.lo.array()).all() && (x.array() <= box.hi.array()).all()) << s;
+  }
+  // Straight on, 3 s at 1 m/s leaves a box 2 m wide.
+  const Vec far = fa.at(2).col(0);
+  EXPECT_FALSE((far.array() >= box.lo.array()).all() && (far.array() <= box.hi.array()).all());
+  // A hand-folded case: 4.5 in [0, 2] bounces off 2 and off 0 to 0.5; -0.25 off 0 to 0.25.
+  EXPECT_EQ(reflectIntoBox((Vec(2) << 4.5, -0.25).finished(), box.lo, box.hi),
+            (Vec(2) << 0.5, 0.25).finished());
 }
 
 TEST(Predictor, NoneIsTheLastReadingAndOracleTheTruthAtEachStepsTime) {

@@ -325,6 +325,25 @@ TEST(BaxterMovingObstacles, KeepClearOfTheStartAndTheToolDownPosesOverBothBowls)
   }
 }
 
+// The moving bowl's region (for kalman_walls): the bowl's landmark at the region's corners, at
+// one height; none for the scripted move.
+TEST(BaxterScenario, AMovingBowlsRegionIsItsPatchOfTheTableAtTheBowlsHeight) {
+  Params p;
+  EXPECT_FALSE(BaxterScenario(p, 0).landmarkRegion(0));
+  p.landmark_motion = core::MotionKind::kConstantVelocity;
+  p.landmark_speed = 0.1;
+  const BaxterScenario s(p, 0);
+  const std::optional<core::Box> box = s.landmarkRegion(0);
+  ASSERT_TRUE(box);
+  ASSERT_EQ(box->lo.size(), 3);
+  EXPECT_DOUBLE_EQ(box->lo.x(), p.bowl_x_min);
+  EXPECT_DOUBLE_EQ(box->hi.y(), p.bowl_y_max);
+  EXPECT_DOUBLE_EQ(box->lo.z(), box->hi.z());
+  EXPECT_DOUBLE_EQ(box->lo.z(), s.landmarks()(2, 0));  // the bowl's own height
+  const core::Vec bowl = s.landmarks().col(0);
+  EXPECT_TRUE((bowl.array() >= box->lo.array()).all() && (bowl.array() <= box->hi.array()).all());
+}
+
 TEST(BaxterMovingObstacles, BadSettingsAreInputErrors) {
   Params p = withHands(1, 0.1);
   p.obstacle_motion = core::MotionKind::kConstantVelocity;

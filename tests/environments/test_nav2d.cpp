@@ -906,5 +906,31 @@ TEST(Nav2dScenarios, TheDemonstratedPathsOfAnyCaseSucceedWithoutObstaclesOrMotio
   }
 }
 
+// The region a moving beacon stays in is what the scenario reports for kalman_walls: the truth
+// never leaves it over 30 s at twice the demonstrations' speed; the goal and a jumping beacon
+// report none.
+TEST(Nav2dScenario, AMovingBeaconsRegionHoldsItsTruthAndNothingElseHasOne) {
+  Params p = obstacleFree();
+  EXPECT_FALSE(Nav2dScenario(p, 4).landmarkRegion(0));
+  p.landmark_motion = core::MotionKind::kConstantVelocity;
+  p.landmark_speed = 2.0;
+  Nav2dScenario s(p, 4);
+  const std::optional<core::Box> box = s.landmarkRegion(0);
+  ASSERT_TRUE(box);
+  EXPECT_EQ(box->lo, p.beacon_region.lo);
+  EXPECT_EQ(box->hi, p.beacon_region.hi);
+  EXPECT_FALSE(s.landmarkRegion(1));
+  s.advance(s.start(), 40, 40, 1.0);  // past the trigger: the beacon starts moving at t = 1 s
+  ASSERT_TRUE(s.landmarksMoved());
+  bool left_start = false;
+  for (double t = 1.0; t < 31.0; t += 0.05) {
+    const core::Vec b = s.landmarksAt(t).col(0);
+    ASSERT_TRUE((b.array() >= box->lo.array()).all() && (b.array() <= box->hi.array()).all())
+        << "t " << t;
+    left_start = left_start || (b - s.landmarksAt(1.0).col(0)).norm() > 0.5;
+  }
+  EXPECT_TRUE(left_start);
+}
+
 }  // namespace
 }  // namespace strm::environments::nav2d
