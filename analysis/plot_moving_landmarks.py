@@ -86,27 +86,30 @@ def plot(table: pd.DataFrame, path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     scenarios = [s for s in sr.SCENARIO_ORDER if s in set(table["scenario"])]
-    fig, axes = plt.subplots(len(scenarios), 2, figsize=(11, 3.8 * len(scenarios)), squeeze=False)
+    fig, axes = plt.subplots(len(scenarios), 2, figsize=(15, 4.2 * len(scenarios)), squeeze=False)
+    colours = plt.get_cmap("tab20").colors
     for row, scenario in enumerate(scenarios):
         t = table[table["scenario"] == scenario]
-        for (variant, noise, clock), g in t.groupby(["variant", "noise", "clock"]):
+        # One colour per line in both panels; a real-clock line is drawn with squares.
+        for i, ((variant, noise, clock), g) in enumerate(t.groupby(["variant", "noise", "clock"])):
             label = f"{variant}" + (f", noise {noise:g} m" if noise else "") + f", {clock} clock"
-            style = "--" if noise else "-"
-            ax = axes[row][0]
-            ax.errorbar(g["speed"], g["success"],
-                        yerr=[g["success"] - g["success_lo"], g["success_hi"] - g["success"]],
-                        ls=style, marker="o", capsize=3, label=label)
+            style = dict(ls="--" if noise else "-", marker="s" if clock == "real" else "o",
+                         color=colours[i % len(colours)], capsize=3, label=label)
+            axes[row][0].errorbar(
+                g["speed"], g["success"],
+                yerr=[g["success"] - g["success_lo"], g["success_hi"] - g["success"]], **style)
             if clock != "real":
                 continue
-            ax = axes[row][1]
-            ax.errorbar(g["speed"], g["p99_ms"],
-                        yerr=[g["p99_ms"] - g["p99_lo"], g["p99_hi"] - g["p99_ms"]],
-                        ls=style, marker="o", capsize=3, label=label)
+            axes[row][1].errorbar(g["speed"], g["p99_ms"],
+                                  yerr=[g["p99_ms"] - g["p99_lo"], g["p99_hi"] - g["p99_ms"]],
+                                  **style)
         axes[row][0].set(title=f"{scenario}: success", xlabel="landmark speed (x demo speed)",
                          ylabel="success rate", ylim=(-0.05, 1.05))
         axes[row][1].set(title=f"{scenario}: p99 of cycles whose reading changed (real clock)",
                          xlabel="landmark speed (x demo speed)", ylabel="ms", yscale="log")
-        axes[row][0].legend(fontsize=7)
+        handles, labels = axes[row][0].get_legend_handles_labels()
+        axes[row][1].legend(handles, labels, fontsize=7, loc="center left",
+                            bbox_to_anchor=(1.02, 0.5))
     fig.tight_layout()
     fig.savefig(path, dpi=110)
 
