@@ -16,8 +16,13 @@
 #include <map>
 #include <memory>
 #include <numbers>
+#include <string>
+#include <vector>
 
+#include "core/detail/worker.hpp"
+#include "core/replanning_planner.hpp"
 #include "core/roadmap_costs.hpp"
+#include "core/scenario.hpp"
 #include "core/search.hpp"
 #include "environments/plane/plane.hpp"
 #include "experiments/bench/bench_util.hpp"
@@ -120,18 +125,19 @@ struct ProductCsr {
   std::vector<std::uint32_t> to;
   std::vector<double> cost;
   core::ProductVertex start = 0;
+  core::ProductVertex goal = core::kNoProductVertex;  ///< none: any vertex at the last step
   std::uint32_t states = 0;
   double width = 0.0;  ///< the view's arcCostLowerBound
-  bool isGoal(std::uint32_t u) const { return u % states == states - 1; }
+  bool isGoal(std::uint32_t u) const {
+    return goal == core::kNoProductVertex ? u % states == states - 1 : u == goal;
+  }
 };
 
-ProductCsr& productCsr(int n, int states) {
-  static std::map<std::pair<int, int>, ProductCsr> cache;
-  auto [it, fresh] = cache.try_emplace({n, states});
-  ProductCsr& g = it->second;
-  if (!fresh) return g;
-  Instance& inst = instance(n, states);
-  const variants::CartesianView view(*inst.graph);
+/// The Cartesian view of `graph` materialised with every cost under its current landmarks (every
+/// product vertex's arcs, reachable from the query's start or not), the query's start and goal.
+ProductCsr csrOf(const core::CostedRoadmap& graph, const core::SearchQuery& query) {
+  ProductCsr g;
+  const variants::CartesianView view(graph);
   core::CostCounter counter;
   const auto size = static_cast<std::uint32_t>(view.productSize());
   g.first.reserve(size + 1);
@@ -145,9 +151,21 @@ ProductCsr& productCsr(int n, int states) {
     });
     g.first.push_back(static_cast<std::uint32_t>(g.to.size()));
   }
-  g.start = view.startVertex(core::SearchQuery{.start = inst.start}, counter);
-  g.states = static_cast<std::uint32_t>(states);
+  g.start = view.startVertex(query, counter);
+  if (query.goal) g.goal = *query.goal * static_cast<core::ProductVertex>(graph.states()) +
+                           static_cast<core::ProductVertex>(graph.states() - 1);
+  g.states = static_cast<std::uint32_t>(graph.states());
   g.width = core::arcCostLowerBound(view);
+  return g;
+}
+
+ProductCsr& productCsr(int n, int states) {
+  static std::map<std::pair<int, int>, ProductCsr> cache;
+  auto [it, fresh] = cache.try_emplace({n, states});
+  ProductCsr& g = it->second;
+  if (!fresh) return g;
+  const Instance& inst = instance(n, states);
+  g = csrOf(*inst.graph, core::SearchQuery{.start = inst.start});
   return g;
 }
 
@@ -187,6 +205,82 @@ double csrDijkstra(const ProductCsr& g, double width, core::detail::FrontierQueu
     }
   }
   return best;
+}
+
+/// `g` with every arc reversed, searched from g's goal towards its start (g must have a goal).
+ProductCsr reversed(const ProductCsr& g) {
+  ProductCsr r;
+  const std::size_t size = g.first.size() - 1;
+  r.first.assign(size + 1, 0);
+  for (std::uint32_t w : g.to) ++r.first[w + 1];
+  for (std::size_t v = 0; v < size; ++v) r.first[v + 1] += r.first[v];
+  r.to.resize(g.to.size());
+  r.cost.resize(g.cost.size());
+  std::vector<std::uint32_t> fill(r.first.begin(), r.first.end() - 1);
+  for (std::uint32_t u = 0; u < size; ++u)
+    for (std::uint32_t i = g.first[u]; i < g.first[u + 1]; ++i) {
+      const std::uint32_t at = fill[g.to[i]]++;
+      r.to[at] = u;
+      r.cost[at] = g.cost[i];
+    }
+  r.start = g.goal;
+  r.goal = g.start;
+  r.states = g.states;
+  r.width = g.width;
+  return r;
+}
+
+/// One side of csrBidirectional: its frontier and labels.
+struct CsrSide {
+  core::detail::FrontierQueue queue;
+  std::vector<double> dist;
+  std::vector<std::uint32_t> touched;
+};
+
+/// Textbook bidirectional Dijkstra: forward over `fg` from its start, backward over `bg` (its
+/// reverse) from fg's goal, strictly alternating, frontiers in buckets of the least arc cost;
+/// stops when the two frontiers' floors sum to at least mu, the best meeting found (exact: a
+/// shorter path would hold a vertex below both floors). Adds to relaxed and settled; returns mu.
+double csrBidirectional(const ProductCsr& fg, const ProductCsr& bg, CsrSide& f, CsrSide& b,
+                        std::uint64_t& relaxed, std::uint64_t& settled) {
+  const auto reset = [](const ProductCsr& g, CsrSide& side) {
+    for (std::uint32_t v : side.touched) side.dist[v] = core::detail::kInf;
+    side.touched.clear();
+    side.queue.clear();
+    side.queue.setWidth(g.width);
+    side.dist[g.start] = 0.0;
+    side.touched.push_back(g.start);
+    side.queue.push({0.0, g.start, 0});
+  };
+  reset(fg, f);
+  reset(bg, b);
+  double mu = fg.start == bg.start ? 0.0 : core::detail::kInf;
+  bool forward = true;
+  while (!f.queue.empty() && !b.queue.empty()) {
+    f.queue.top();
+    b.queue.top();
+    if (f.queue.floor() + b.queue.floor() >= mu) break;
+    CsrSide& side = forward ? f : b;
+    const CsrSide& other = forward ? b : f;
+    const ProductCsr& g = forward ? fg : bg;
+    forward = !forward;
+    const core::detail::HeapEntry e = side.queue.top();
+    side.queue.pop();
+    if (e.key != side.dist[e.id]) continue;  // stale
+    ++settled;
+    for (std::uint32_t i = g.first[e.id]; i < g.first[e.id + 1]; ++i) {
+      ++relaxed;
+      const std::uint32_t w = g.to[i];
+      const double d = e.key + g.cost[i];
+      if (d < side.dist[w]) {
+        if (side.dist[w] == core::detail::kInf) side.touched.push_back(w);
+        side.dist[w] = d;
+        side.queue.push({d, w, 0});
+        mu = std::min(mu, d + other.dist[w]);
+      }
+    }
+  }
+  return mu;
 }
 
 void BM_SearchReference(benchmark::State& state) {
@@ -262,6 +356,171 @@ BENCHMARK(BM_SearchReference)
     ->ArgsProduct({{0, 1, 2}, {1000, 5000, 20000}, {20, 50}})
     ->Unit(benchmark::kMicrosecond)
     ->MinTime(0.1);
+
+/// The search after nav2d's beacon jumps (the paper's scenario), on a planner's own roadmap: case
+/// 1's `full` planner grown at the start, cycle by cycle, to its max_vertices, then rebuilt as a
+/// costed roadmap from the same vertices; the beacon jumps as when the robot, on the guiding path,
+/// enters the trigger step; the query starts there and ends at the best final vertex for the new
+/// beacon. Every cost changed, so any exact search is a search from scratch: what the from-scratch
+/// answer costs when it is done by textbook code (a floor for `fast`'s jump cycle,
+/// docs/design.md §17) beside strm's searches. impl 0: the textbook bucket Dijkstra
+/// (BM_SearchReference impl 1) on the graph materialised with the new costs (not timed: a floor
+/// that pays nothing for costs); 1: CostedRoadmap::evaluateAll on two threads, every new cost
+/// (what `fast` pays before its from-scratch answer); 2-4: `dijkstra`, `bidijkstra-par`,
+/// `biastar` with the new costs evaluated lazily (the landmark alternates before each search); 5:
+/// the textbook bidirectional Dijkstra on one thread on the materialised graph, costs not timed.
+struct MoveInstance {
+  std::unique_ptr<core::Scenario> scenario;
+  std::unique_ptr<core::CostedRoadmap> graph;
+  core::Landmarks before, after;
+  core::SearchQuery query;
+};
+
+MoveInstance& moveInstance() {
+  static MoveInstance inst;
+  if (inst.graph) return inst;
+  bench::FamilyCase& c = bench::familyCase("nav2d", 1);
+  inst.scenario = c.family->scenario(c.scenario->seed(), c.family->scenario_settings);
+  const variants::VariantSpec full = variants::namedVariant("full");
+  const core::Environment& env =
+      inst.scenario->planningEnvironment(variants::collisionBackend(full));
+  const variants::PlannerSettings& settings = c.family->planner;
+  const std::unique_ptr<core::ReplanningPlanner> planner =
+      variants::makePlanner(full, *c.model, env, settings);
+  core::Rng rng(5);
+  const core::Vec start = inst.scenario->start();
+  inst.before = inst.scenario->landmarks();
+  planner->initialize(start, inst.before, rng);
+  core::CycleStats stats;
+  for (int i = 0; i < 1000 && stats.roadmap_vertices < settings.max_vertices; ++i) {
+    stats = {};
+    planner->replan(start, 0, inst.before, rng, stats);
+  }
+  std::vector<core::Vec> vertices;
+  std::vector<std::pair<int, int>> edges;
+  planner->roadmapSnapshot(vertices, edges);
+  core::RoadmapSettings rs;
+  rs.connection_radius = settings.connection_radius;
+  rs.quadrature_points = settings.quadrature_points;
+  rs.max_neighbors = settings.max_neighbors;
+  rs.connection = settings.connection;
+  rs.connect_k = settings.connect_k;
+  inst.graph = std::make_unique<core::CostedRoadmap>(env, *c.model, rs);
+  for (const core::Vec& q : vertices) inst.graph->addVertex(q);
+  const std::vector<core::Vec> guide = planner->guidingPath();
+  const int S = inst.graph->states();
+  int step = 0;
+  while (step < S && !inst.scenario->landmarksMoved()) {
+    inst.scenario->advance(guide.at(static_cast<std::size_t>(step)), step, S, 0.0);
+    if (!inst.scenario->landmarksMoved()) ++step;
+  }
+  inst.after = inst.scenario->landmarks();
+  inst.graph->setLandmarks(inst.after);
+  inst.query = core::SearchQuery{.start = *inst.graph->roadmap().nearest(guide.at(step)),
+                                 .start_step = step};
+  // The goal: of the last step's vertices the start reaches, the one with the least state cost
+  // (the planner's best final vertex).
+  const ProductCsr g = csrOf(*inst.graph, inst.query);
+  std::vector<char> seen(g.first.size() - 1, 0);
+  std::vector<std::uint32_t> open{static_cast<std::uint32_t>(g.start)};
+  seen[g.start] = 1;
+  core::CostCounter counter;
+  double least = core::detail::kInf;
+  while (!open.empty()) {
+    const std::uint32_t u = open.back();
+    open.pop_back();
+    if (g.isGoal(u)) {
+      const auto v = static_cast<core::VertexId>(u / g.states);
+      const double cost = inst.graph->temporalCost(v, S - 1, counter);
+      if (cost < least) least = cost, inst.query.goal = v;
+    }
+    for (std::uint32_t i = g.first[u]; i < g.first[u + 1]; ++i)
+      if (!seen[g.to[i]]) seen[g.to[i]] = 1, open.push_back(g.to[i]);
+  }
+  return inst;
+}
+
+void BM_LandmarkMoveSearch(benchmark::State& state) {
+  const int impl = static_cast<int>(state.range(0));
+  MoveInstance& inst = moveInstance();
+  core::CostedRoadmap& graph = *inst.graph;
+  std::uint64_t relaxed = 0, settled = 0;
+  double ns = 0.0, cost = 0.0;
+  if (impl == 0) {
+    graph.setLandmarks(inst.after);
+    const ProductCsr g = csrOf(graph, inst.query);
+    core::detail::FrontierQueue queue;
+    std::vector<double> dist(g.first.size() - 1, core::detail::kInf);
+    std::vector<std::uint32_t> touched;
+    for (auto _ : state) {
+      const auto t0 = std::chrono::steady_clock::now();
+      cost = csrDijkstra(g, g.width, queue, dist, touched, relaxed, settled);
+      ns += std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0)
+                .count();
+      benchmark::DoNotOptimize(cost);
+    }
+  } else if (impl == 5) {
+    graph.setLandmarks(inst.after);
+    const ProductCsr g = csrOf(graph, inst.query);
+    const ProductCsr r = reversed(g);
+    CsrSide f, b;
+    f.dist.assign(g.first.size() - 1, core::detail::kInf);
+    b.dist = f.dist;
+    for (auto _ : state) {
+      const auto t0 = std::chrono::steady_clock::now();
+      cost = csrBidirectional(g, r, f, b, relaxed, settled);
+      ns += std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0)
+                .count();
+      benchmark::DoNotOptimize(cost);
+    }
+  } else if (impl == 1) {
+    core::detail::Worker worker;
+    bool flip = false;
+    for (auto _ : state) {
+      state.PauseTiming();
+      graph.setLandmarks((flip = !flip) ? inst.before : inst.after);
+      state.ResumeTiming();
+      const auto t0 = std::chrono::steady_clock::now();
+      graph.evaluateAll(&worker);
+      ns += std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0)
+                .count();
+    }
+    state.counters["entries"] = static_cast<double>(graph.costEntries());
+  } else {
+    const std::string policy = impl == 2 ? "dijkstra" : impl == 3 ? "bidijkstra-par" : "biastar";
+    core::SearchWorkspace ws;
+    for (auto _ : state) {
+      state.PauseTiming();
+      graph.setLandmarks(inst.before);
+      graph.setLandmarks(inst.after);
+      state.ResumeTiming();
+      const core::SearchResult r = variants::runSearch(policy, "cartesian", graph, inst.query, ws);
+      benchmark::DoNotOptimize(r.cost);
+      cost = r.cost;
+      relaxed += r.relaxed;
+      settled += r.settled;
+      ns += static_cast<double>(r.nanoseconds);
+    }
+  }
+  const auto n = static_cast<double>(state.iterations());
+  state.counters["ms"] = ns / n * 1e-6;
+  state.counters["relaxed"] = static_cast<double>(relaxed) / n;
+  state.counters["settled"] = static_cast<double>(settled) / n;
+  state.counters["ns_per_arc"] = relaxed > 0 ? ns / static_cast<double>(relaxed) : 0.0;
+  state.counters["cost"] = cost;
+  state.counters["start_step"] = inst.query.start_step;
+  state.counters["vertices"] = static_cast<double>(graph.roadmap().vertexCount());
+  state.counters["edges"] = static_cast<double>(graph.roadmap().edgeCount());
+  const char* names[] = {"textbook/buckets",       "evaluate-all/2-threads", "dijkstra",
+                         "bidijkstra-par",         "biastar",
+                         "textbook/bidirectional"};
+  state.SetLabel(names[impl]);
+}
+BENCHMARK(BM_LandmarkMoveSearch)
+    ->ArgName("impl")
+    ->DenseRange(0, 5)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(0.5);
 
 /// Edge line integrals at every step: moments fast path (arg 0) or direct quadrature (arg 1). The
 /// same loop on the learned nav2d and Baxter tasks is BM_EdgeCostTask (bench_costs.cpp).
