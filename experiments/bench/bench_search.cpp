@@ -369,6 +369,9 @@ BENCHMARK(BM_SearchReference)
 /// (what `fast` pays before its from-scratch answer); 2-4: `dijkstra`, `bidijkstra-par`,
 /// `biastar` with the new costs evaluated lazily (the landmark alternates before each search); 5:
 /// the textbook bidirectional Dijkstra on one thread on the materialised graph, costs not timed.
+/// impl 0 also reports what per-step potentials could prune: the sum over the remaining steps of
+/// biastar's bounds (step_bounds) and of each step's least state cost over the roadmap's vertices
+/// for the new beacon (step_minima), beside the path's cost.
 struct MoveInstance {
   std::unique_ptr<core::Scenario> scenario;
   std::unique_ptr<core::CostedRoadmap> graph;
@@ -448,6 +451,20 @@ void BM_LandmarkMoveSearch(benchmark::State& state) {
   double ns = 0.0, cost = 0.0;
   if (impl == 0) {
     graph.setLandmarks(inst.after);
+    // How much of the path's cost per-step bounds account for: biastar's (landmark-free) and,
+    // for the new beacon, each remaining step's least state cost over every roadmap vertex.
+    const variants::CartesianView view(graph);
+    core::CostCounter counter;
+    double bounds = 0.0, minima = 0.0;
+    for (int s = inst.query.start_step + 1; s < graph.states(); ++s) {
+      double least = core::detail::kInf;
+      for (std::size_t v = 0; v < graph.roadmap().vertexCount(); ++v)
+        least = std::min(least, graph.temporalCost(static_cast<core::VertexId>(v), s, counter));
+      bounds += view.stepLowerBound(s);
+      minima += least;
+    }
+    state.counters["step_bounds"] = bounds;
+    state.counters["step_minima"] = minima;
     const ProductCsr g = csrOf(graph, inst.query);
     core::detail::FrontierQueue queue;
     std::vector<double> dist(g.first.size() - 1, core::detail::kInf);
