@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <tuple>
 
 #include "core/edge_cost.hpp"
 #include "core/roadmap_costs.hpp"
@@ -222,13 +223,15 @@ TEST(EdgeCost, TemporaryVertexSlotsAreFreshAfterEveryJoin) {
 }
 
 /// evaluateAll against the lazy path: every edge's and vertex's cost at every step, the robot's
-/// temporary vertex and a learned keep-out included, on one thread and on two.
+/// temporary vertex and a learned keep-out included, on one thread and on two, for one reading
+/// and for a forecast (landmarks per step, widened Gaussians: a landmark that keeps moving).
 TEST(EdgeCost, ABatchFillGivesTheLazyValuesBitForBitAndLeavesNothingToEvaluate) {
   const testing::TwoLinkArm arm;
   // Step counts that use every chunk width of the kernel (32, 24, 16, 8, 4 and single steps).
-  for (const auto& [S, two_threads] :
-       {std::pair{50, false}, std::pair{7, true}, std::pair{24, true}, std::pair{61, false},
-        std::pair{45, true}}) {
+  for (const auto& [S, two_threads, forecast] :
+       {std::tuple{50, false, false}, std::tuple{7, true, false}, std::tuple{24, true, false},
+        std::tuple{61, false, false}, std::tuple{45, true, false}, std::tuple{24, true, true},
+        std::tuple{45, false, true}}) {
     Rng rng(11);
     TaskModel model = randomArmModel(rng, S);
     model.setLandmarkClearance({0.6, 0.0});
@@ -238,7 +241,17 @@ TEST(EdgeCost, ABatchFillGivesTheLazyValuesBitForBitAndLeavesNothingToEvaluate) 
     ASSERT_GT(g.roadmap().edgeCount(), 16 * 32 * 2u) << "large enough to split over two threads";
     Landmarks lm(2, 2);
     lm << 0.3, -1.0, 0.9, 1.2;
-    g.setLandmarks(lm);
+    Forecast f(lm);
+    if (forecast) {
+      f.variance = Mat::Zero(S, 2);
+      for (int s = 0; s < S; ++s) {
+        Landmarks at = lm;
+        at(0, 1) += 0.01 * s;
+        f.steps.push_back(at);
+        f.variance(s, 1) = 1e-3 * s;
+      }
+    }
+    g.setLandmarks(f);
     CostCounter lazy;
     g.spatialCost(0, 1, lazy);  // one entry cached lazily beforehand: the batch rewrites it
     const VertexId t = g.joinTemporary(vec({0.4, 1.0}));

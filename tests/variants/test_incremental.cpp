@@ -70,7 +70,7 @@ struct GrowingPlane {
 /// Cycles of: grow the roadmap, join the robot at a point near the previous plan, search with the
 /// kept workspace and with a fresh one, compare, remove the robot.
 void replay(const Replay& c, int* compared, int* kept_cycles, int* from_scratch,
-            int* batches = nullptr) {
+            int* batches = nullptr, int* volatile_batches = nullptr) {
   GrowingPlane plane(c.seed, c.validity);
   core::CostedRoadmap& g = plane.graph;
   core::Landmarks& a = plane.landmarks;
@@ -116,9 +116,11 @@ void replay(const Replay& c, int* compared, int* kept_cycles, int* from_scratch,
     // landmark: both the from-scratch short cut and the reset path are compared.
     q.costs_volatile = c.moving && cycle % 2 == 1;
     const std::uint64_t resets = state(kept).resets, scratch = state(kept).from_scratch,
-                        shortcuts = state(kept).volatile_searches;
+                        shortcuts = state(kept).volatile_searches, fills = state(kept).batches;
     const core::SearchResult inc = runSearch("incremental", c.view, g, q, kept);
     const bool shortcut = state(kept).volatile_searches != shortcuts;
+    if (shortcut && state(kept).batches != fills && volatile_batches != nullptr)
+      ++*volatile_batches;
     if (state(kept).resets == resets && !shortcut) ++*kept_cycles;
     // The result says whether it came from scratch (what a planner's cycle statistics report).
     EXPECT_EQ(inc.from_scratch, shortcut || state(kept).from_scratch == scratch + 1) << where;
@@ -180,18 +182,24 @@ TEST(Incremental, EveryCycleEqualsAFromScratchDijkstraAndBgl) {
 TEST(Incremental, ALandmarkThatMovesEveryCycleKeepsEveryAnswerEqualToDijkstraAndBgl) {
   // Every cost changes every cycle (per-step landmarks and widened Gaussians from a forecast):
   // the kept labels never survive a cycle, and every answer must still be the optimum.
-  int compared = 0, kept = 0, from_scratch = 0;
+  // A search answered from scratch alone (the costs changed the cycle before too) fills the cost
+  // cache in one batch when the last from-scratch answer reached far (batch_share), never
+  // without a share.
+  int compared = 0, kept = 0, from_scratch = 0, unused = 0, filled = 0, filled_without = 0;
   for (long seed = 1; seed <= testing::unlessSanitized(3, 1); ++seed)
     for (auto validity : {core::EdgeValidity::kEager, core::EdgeValidity::kLazy})
       for (const char* view : {"cartesian", "tensor", "spatial-only"})
         for (double batch : {0.03, 0.0}) {
           Replay r{seed, validity, view, std::uint64_t{300}, 0.5, batch};
           r.moving = true;
-          replay(r, &compared, &kept, &from_scratch);
+          replay(r, &compared, &kept, &from_scratch, &unused,
+                 batch > 0.0 ? &filled : &filled_without);
         }
   EXPECT_GT(compared, 100);
   EXPECT_EQ(kept, 0);  // no cycle searched on the last cycle's labels
   EXPECT_GT(from_scratch, 0);
+  EXPECT_GT(filled, 0);
+  EXPECT_EQ(filled_without, 0);
 }
 
 TEST(Incremental, ARebuildGivenAShareOfTheFromScratchAnswersWorkEndsInFewerSearches) {

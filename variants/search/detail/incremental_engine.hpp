@@ -51,6 +51,26 @@ concept GraphBackedView = ProductView<V> && requires(const V& view) {
   { view.graph() } -> std::same_as<const CostedRoadmap&>;
 };
 
+/// Under costs of a new epoch (a landmark move), fills the whole cost cache in one batch
+/// (CostedRoadmap::evaluateAll, both threads) when `first` or when the last from-scratch answer
+/// relaxed at least IncrementalSettings::batch_share arcs per cache entry, so that this search
+/// likely reaches as far; decided once per epoch, so a second search under the same costs (the
+/// other label set's reset) does not fill again. Every cost is the lazy path's to the bit, so no
+/// answer depends on it. Returns the entries filled (0: none).
+inline std::uint64_t fillCostsIfFar(const CostedRoadmap& g, IncrementalState& st,
+                                    SearchWorkspace& ws, bool first) {
+  if (st.batch_graph == &g && st.batch_epoch == g.epoch()) return 0;
+  st.batch_graph = &g;
+  st.batch_epoch = g.epoch();
+  if (!(st.batch_share > 0.0) ||
+      !(first || static_cast<double>(st.reset_relaxed) >=
+                     st.batch_share * static_cast<double>(g.costEntries())))
+    return 0;
+  g.evaluateAll(&ws.worker);
+  ++st.batches;
+  return g.costEntries();
+}
+
 /// One incremental search's context: the view, the query, the kept state and this search's
 /// counters, with a member function per step of runIncremental (docs above).
 template <GraphBackedView V>
@@ -256,8 +276,6 @@ struct IncrementalRun {
   // the whole cost cache in one batch.
   void resetLabels() {
     const bool first = st.resets == 0;
-    // New costs, unless the other set's reset already decided on a batch for them.
-    const bool new_costs = st.batch_graph != &g || st.batch_epoch != g.epoch();
     for (ProductVertex x : L.touched) L.dist[x] = kInf, L.next[x] = kNoProductVertex;
     L.touched.clear();
     L.heap.clear();
@@ -272,17 +290,7 @@ struct IncrementalRun {
     L.building = true;
     L.scratch_relaxed = 0;
     ++st.resets;
-    // New costs: fill the whole cache at once when the last reset's search reached far enough
-    // for that to pay (IncrementalSettings::batch_share).
-    if (new_costs && st.batch_share > 0.0 &&
-        (first || static_cast<double>(st.reset_relaxed) >=
-                      st.batch_share * static_cast<double>(g.costEntries()))) {
-      g.evaluateAll(&ws.worker);
-      costs.evaluations += g.costEntries();
-      ++st.batches;
-    }
-    st.batch_graph = &g;
-    st.batch_epoch = g.epoch();
+    costs.evaluations += fillCostsIfFar(g, st, ws, first);
     view.forEachGoal(q, costs, [&](ProductVertex x) {
       if (!isTemp(x) && L.dist[x] != 0.0) label(x, 0.0, kNoProductVertex);
     });
@@ -489,17 +497,24 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
   // A goal at the robot's own vertex lives for one cycle: nothing to keep.
   if (q.goal && temp && *q.goal == *temp) return runBidirectional(view, q, ws, ZeroPotential{});
   // Costs that change every cycle (SearchQuery::costs_volatile) and labels not for these costs:
-  // labels built now would be dropped at the next cycle, so it is answered from scratch alone,
-  // every cost lazily (no batch fill, no rebuild), and the kept labels wait for costs that last
-  // (they are reset then, as after any move).
+  // labels built now would be dropped at the next cycle, so it is answered from scratch alone
+  // (no rebuild; the costs in one batch when the last from-scratch answer reached far, else
+  // lazily), and the kept labels wait for costs that last (they are reset then, as after any
+  // move).
   IncrementalState& st = ws.kept<IncrementalState>();
   const IncrementalLabels& labels = st.labelsFor(q.goal);
   const std::uint32_t validity = view.graph().roadmap().validityEpoch();
   if (q.costs_volatile && (labels.epoch != view.graph().epoch() ||
                            (labels.validity != validity && labels.validity + 1 != validity))) {
     ++st.volatile_searches;
+    const std::uint64_t filled = fillCostsIfFar(view.graph(), st, ws, false);
     SearchResult r = runBidirectionalParallel(view, q, ws);
+    st.reset_relaxed = r.relaxed;
+    r.cost_evaluations += filled;
     r.from_scratch = true;
+    r.nanoseconds =
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0)
+            .count();
     return r;
   }
   IncrementalRun<V> run(view, q, ws, t0);

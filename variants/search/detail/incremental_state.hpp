@@ -71,12 +71,14 @@ struct IncrementalState : IncrementalSettings {
   /// repairValidity's scratch: a state per product vertex, a flag per roadmap vertex.
   std::vector<std::uint8_t> mark, flag;
   std::vector<ProductVertex> stack;
-  /// The cost epoch (of `batch_graph`) under which a reset last decided whether to fill the cost
-  /// cache in one batch (batch_share): once per epoch, so the other set's reset under the same
-  /// costs does not fill it again.
+  /// The cost epoch (of `batch_graph`) under which a search last decided whether to fill the cost
+  /// cache in one batch (batch_share, fillCostsIfFar): once per epoch, so the other set's reset
+  /// under the same costs does not fill it again.
   const void* batch_graph = nullptr;
   std::uint32_t batch_epoch = 0;
-  std::uint64_t reset_relaxed = 0;  ///< arcs the last reset search's answer relaxed
+  /// Arcs relaxed by the last from-scratch answer under new costs (a reset's or a volatile
+  /// search's).
+  std::uint64_t reset_relaxed = 0;
   std::uint64_t batches = 0;        ///< batch fills so far (diagnostics)
   /// Searches answered from scratch alone because the costs change every cycle
   /// (SearchQuery::costs_volatile; diagnostics).
