@@ -261,6 +261,10 @@ std::vector<Param> makeParams() {
           number("batch_share", "batch-share", kPlanner, "", 0, false, 1e6,
                  "incremental search: on new landmarks fill every cost at once if the last reset "
                  "relaxed this many arcs per cost (0: never)")),
+      bind<&TS::planner, &PS::incremental, &IS::volatile_batch_share>(
+          number("volatile_batch_share", "volatile-batch-share", kPlanner, "", 0, false, 1e6,
+                 "incremental search: the same when the landmarks move every cycle (a search "
+                 "answered from scratch alone; 0: never)")),
       bind<&TS::executor, &ES::deadline>(number("deadline_ms", "deadline-ms", kExecutor, "ms", 0,
                                                 true, 1e7, "replanning deadline"),
                                          1000.0),

@@ -80,6 +80,7 @@ void replay(const Replay& c, int* compared, int* kept_cycles, int* from_scratch,
   state(kept).rebuild_budget = c.rebuild_budget;
   state(kept).rebuild_share = c.rebuild_share;
   state(kept).batch_share = c.batch_share;
+  state(kept).volatile_batch_share = c.batch_share;
   core::Vec robot = sample();
   int step = 0;
   std::optional<core::VertexId> goal;

@@ -29,11 +29,10 @@ struct IncrementalSettings {
   /// Baxter, whose bowl moves often, it then rarely covers the start before the next move, and
   /// both tasks relax more arcs in all (docs/history.md, 2026-12-18).
   double evaluation_weight = 0.0;
-  /// On a reset with new costs (the first search, a landmark move), and on a search answered
-  /// from scratch alone because the costs change every cycle, the whole cost cache is filled at
-  /// once on both threads (CostedRoadmap::evaluateAll) before the from-scratch answer, if the
-  /// last from-scratch answer relaxed at least this many arcs per cost entry (always on the
-  /// first search). A batch computes every entry in a few ns, a lazy search only the entries it
+  /// On a reset with new costs (the first search, a landmark move), the whole cost cache is
+  /// filled at once on both threads (CostedRoadmap::evaluateAll) before the from-scratch answer,
+  /// if the last from-scratch answer relaxed at least this many arcs per cost entry (always on
+  /// the first search). A batch computes every entry in a few ns, a lazy search only the entries it
   /// reaches but at tens of ns each (a miss on the entry and on the edge's moments). The
   /// threshold sits below what reset answers reach on both tasks' development seeds before a
   /// landmark move, with a margin; a landmark moving every cycle keeps the lazy path where its
@@ -41,6 +40,11 @@ struct IncrementalSettings {
   /// move on both tasks (docs/history.md, 2026-12-18). 0: never (every cost lazily, as the
   /// paper).
   double batch_share = 0.03;
+  /// The same for a search answered from scratch alone because the costs change every cycle
+  /// (SearchQuery::costs_volatile). Higher than batch_share: such a search is often of middle
+  /// size, and on the development seeds a batch paid only above about 0.045 arcs per entry on
+  /// Baxter and 0.1-0.14 on nav2d (docs/history.md, 2026-12-25). 0: every cost lazily.
+  double volatile_batch_share = 0.12;
 };
 
 }  // namespace strm::variants

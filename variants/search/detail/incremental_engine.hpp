@@ -53,18 +53,19 @@ concept GraphBackedView = ProductView<V> && requires(const V& view) {
 
 /// Under costs of a new epoch (a landmark move), fills the whole cost cache in one batch
 /// (CostedRoadmap::evaluateAll, both threads) when `first` or when the last from-scratch answer
-/// relaxed at least IncrementalSettings::batch_share arcs per cache entry, so that this search
-/// likely reaches as far; decided once per epoch, so a second search under the same costs (the
-/// other label set's reset) does not fill again. Every cost is the lazy path's to the bit, so no
+/// relaxed at least `share` arcs per cache entry (IncrementalSettings::batch_share, or
+/// volatile_batch_share for a search answered from scratch alone), so that this search likely
+/// reaches as far; decided once per epoch, so a second search under the same costs (the other
+/// label set's reset) does not fill again. Every cost is the lazy path's to the bit, so no
 /// answer depends on it. Returns the entries filled (0: none).
 inline std::uint64_t fillCostsIfFar(const CostedRoadmap& g, IncrementalState& st,
-                                    SearchWorkspace& ws, bool first) {
+                                    SearchWorkspace& ws, bool first, double share) {
   if (st.batch_graph == &g && st.batch_epoch == g.epoch()) return 0;
   st.batch_graph = &g;
   st.batch_epoch = g.epoch();
-  if (!(st.batch_share > 0.0) ||
-      !(first || static_cast<double>(st.reset_relaxed) >=
-                     st.batch_share * static_cast<double>(g.costEntries())))
+  if (!(share > 0.0) ||
+      !(first ||
+        static_cast<double>(st.reset_relaxed) >= share * static_cast<double>(g.costEntries())))
     return 0;
   g.evaluateAll(&ws.worker);
   ++st.batches;
@@ -290,7 +291,7 @@ struct IncrementalRun {
     L.building = true;
     L.scratch_relaxed = 0;
     ++st.resets;
-    costs.evaluations += fillCostsIfFar(g, st, ws, first);
+    costs.evaluations += fillCostsIfFar(g, st, ws, first, st.batch_share);
     view.forEachGoal(q, costs, [&](ProductVertex x) {
       if (!isTemp(x) && L.dist[x] != 0.0) label(x, 0.0, kNoProductVertex);
     });
@@ -498,16 +499,17 @@ SearchResult runIncremental(const V& view, const SearchQuery& q, SearchWorkspace
   if (q.goal && temp && *q.goal == *temp) return runBidirectional(view, q, ws, ZeroPotential{});
   // Costs that change every cycle (SearchQuery::costs_volatile) and labels not for these costs:
   // labels built now would be dropped at the next cycle, so it is answered from scratch alone
-  // (no rebuild; the costs in one batch when the last from-scratch answer reached far, else
-  // lazily), and the kept labels wait for costs that last (they are reset then, as after any
-  // move).
+  // (no rebuild; the costs in one batch when the last from-scratch answer reached far:
+  // volatile_batch_share; else lazily), and the kept labels wait for costs that last (they are
+  // reset then, as after any move).
   IncrementalState& st = ws.kept<IncrementalState>();
   const IncrementalLabels& labels = st.labelsFor(q.goal);
   const std::uint32_t validity = view.graph().roadmap().validityEpoch();
   if (q.costs_volatile && (labels.epoch != view.graph().epoch() ||
                            (labels.validity != validity && labels.validity + 1 != validity))) {
     ++st.volatile_searches;
-    const std::uint64_t filled = fillCostsIfFar(view.graph(), st, ws, false);
+    const std::uint64_t filled =
+        fillCostsIfFar(view.graph(), st, ws, false, st.volatile_batch_share);
     SearchResult r = runBidirectionalParallel(view, q, ws);
     st.reset_relaxed = r.relaxed;
     r.cost_evaluations += filled;
