@@ -152,8 +152,9 @@ ProductCsr csrOf(const core::CostedRoadmap& graph, const core::SearchQuery& quer
     g.first.push_back(static_cast<std::uint32_t>(g.to.size()));
   }
   g.start = view.startVertex(query, counter);
-  if (query.goal) g.goal = *query.goal * static_cast<core::ProductVertex>(graph.states()) +
-                           static_cast<core::ProductVertex>(graph.states() - 1);
+  if (query.goal)
+    g.goal = *query.goal * static_cast<core::ProductVertex>(graph.states()) +
+             static_cast<core::ProductVertex>(graph.states() - 1);
   g.states = static_cast<std::uint32_t>(graph.states());
   g.width = core::arcCostLowerBound(view);
   return g;
@@ -472,8 +473,7 @@ void BM_LandmarkMoveSearch(benchmark::State& state) {
     for (auto _ : state) {
       const auto t0 = std::chrono::steady_clock::now();
       cost = csrDijkstra(g, g.width, queue, dist, touched, relaxed, settled);
-      ns += std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0)
-                .count();
+      ns += std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
       benchmark::DoNotOptimize(cost);
     }
   } else if (impl == 5) {
@@ -486,8 +486,7 @@ void BM_LandmarkMoveSearch(benchmark::State& state) {
     for (auto _ : state) {
       const auto t0 = std::chrono::steady_clock::now();
       cost = csrBidirectional(g, r, f, b, relaxed, settled);
-      ns += std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0)
-                .count();
+      ns += std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
       benchmark::DoNotOptimize(cost);
     }
   } else if (impl == 1) {
@@ -499,8 +498,7 @@ void BM_LandmarkMoveSearch(benchmark::State& state) {
       state.ResumeTiming();
       const auto t0 = std::chrono::steady_clock::now();
       graph.evaluateAll(&worker);
-      ns += std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0)
-                .count();
+      ns += std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
     }
     state.counters["entries"] = static_cast<double>(graph.costEntries());
   } else {
@@ -528,9 +526,8 @@ void BM_LandmarkMoveSearch(benchmark::State& state) {
   state.counters["start_step"] = inst.query.start_step;
   state.counters["vertices"] = static_cast<double>(graph.roadmap().vertexCount());
   state.counters["edges"] = static_cast<double>(graph.roadmap().edgeCount());
-  const char* names[] = {"textbook/buckets",       "evaluate-all/2-threads", "dijkstra",
-                         "bidijkstra-par",         "biastar",
-                         "textbook/bidirectional"};
+  const char* names[] = {"textbook/buckets", "evaluate-all/2-threads", "dijkstra", "bidijkstra-par",
+                         "biastar",          "textbook/bidirectional"};
   state.SetLabel(names[impl]);
 }
 BENCHMARK(BM_LandmarkMoveSearch)

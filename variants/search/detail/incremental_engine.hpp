@@ -63,9 +63,8 @@ inline std::uint64_t fillCostsIfFar(const CostedRoadmap& g, IncrementalState& st
   if (st.batch_graph == &g && st.batch_epoch == g.epoch()) return 0;
   st.batch_graph = &g;
   st.batch_epoch = g.epoch();
-  if (!(share > 0.0) ||
-      !(first ||
-        static_cast<double>(st.reset_relaxed) >= share * static_cast<double>(g.costEntries())))
+  if (!(share > 0.0) || !(first || static_cast<double>(st.reset_relaxed) >=
+                                       share * static_cast<double>(g.costEntries())))
     return 0;
   g.evaluateAll(&ws.worker);
   ++st.batches;

@@ -79,7 +79,7 @@ struct IncrementalState : IncrementalSettings {
   /// Arcs relaxed by the last from-scratch answer under new costs (a reset's or a volatile
   /// search's).
   std::uint64_t reset_relaxed = 0;
-  std::uint64_t batches = 0;        ///< batch fills so far (diagnostics)
+  std::uint64_t batches = 0;  ///< batch fills so far (diagnostics)
   /// Searches answered from scratch alone because the costs change every cycle
   /// (SearchQuery::costs_volatile; diagnostics).
   std::uint64_t volatile_searches = 0;
