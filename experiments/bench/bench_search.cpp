@@ -133,6 +133,11 @@ struct ProductCsr {
   }
 };
 
+/// Nanoseconds of wall time since t0.
+double nanosSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
+}
+
 /// The Cartesian view of `graph` materialised with every cost under its current landmarks (every
 /// product vertex's arcs, reachable from the query's start or not), the query's start and goal.
 ProductCsr csrOf(const core::CostedRoadmap& graph, const core::SearchQuery& query) {
@@ -294,8 +299,7 @@ void BM_SearchReference(benchmark::State& state) {
   const auto timed = [&](auto&& search) {
     const auto t0 = std::chrono::steady_clock::now();
     cost = search();
-    search_ns +=
-        std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
+    search_ns += nanosSince(t0);
     benchmark::DoNotOptimize(cost);
   };
   if (impl < 2) {
@@ -473,7 +477,7 @@ void BM_LandmarkMoveSearch(benchmark::State& state) {
     for (auto _ : state) {
       const auto t0 = std::chrono::steady_clock::now();
       cost = csrDijkstra(g, g.width, queue, dist, touched, relaxed, settled);
-      ns += std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
+      ns += nanosSince(t0);
       benchmark::DoNotOptimize(cost);
     }
   } else if (impl == 5) {
@@ -486,7 +490,7 @@ void BM_LandmarkMoveSearch(benchmark::State& state) {
     for (auto _ : state) {
       const auto t0 = std::chrono::steady_clock::now();
       cost = csrBidirectional(g, r, f, b, relaxed, settled);
-      ns += std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
+      ns += nanosSince(t0);
       benchmark::DoNotOptimize(cost);
     }
   } else if (impl == 1) {
@@ -498,7 +502,7 @@ void BM_LandmarkMoveSearch(benchmark::State& state) {
       state.ResumeTiming();
       const auto t0 = std::chrono::steady_clock::now();
       graph.evaluateAll(&worker);
-      ns += std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
+      ns += nanosSince(t0);
     }
     state.counters["entries"] = static_cast<double>(graph.costEntries());
   } else {
